@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(nbvscout VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(NBVSCOUT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(NBVSCOUT_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(NBVSCOUT_ONBOARD_ONLY "Build only what runs on the robot PC (cross builds)" OFF)
+set(NBVSCOUT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Reference data (real SICK logs and floor plans), read in place")
+
+include(cmake/NbvscoutTargets.cmake)
+
+if(NBVSCOUT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+add_subdirectory(onboard)
+add_subdirectory(hal)
+add_subdirectory(offboard_link)
+if(NOT NBVSCOUT_ONBOARD_ONLY)
+  add_subdirectory(sim)
+  add_subdirectory(offboard)
+  if(NBVSCOUT_BUILD_BENCH)
+    add_subdirectory(bench)
+  endif()
+endif()
+if(NBVSCOUT_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,14 @@
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "offboard/cli/fit_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"nbvscout: offline inspection of the onboard pipeline"};
+  app.require_subcommand(1);
+  nbvscout::cli::FitOptions fit;
+  CLI::App* fit_cmd = nbvscout::cli::add_fit_command(app, fit);
+  CLI11_PARSE(app, argc, argv);
+  if (fit_cmd->parsed()) return nbvscout::cli::run_fit(fit, std::cerr);
+  return 2;
+}

@@ -1,0 +1,2 @@
+add_subdirectory(sick)
+add_subdirectory(fit)

@@ -1,0 +1,60 @@
+// The scan as the fitter sees it: ranges in metres along regularly spaced
+// bearings, in the sensor frame (REP-103: x forward, y left, bearings
+// counter-clockwise from x). The LMS 2xx scans right to left, so beam 0 is
+// the rightmost bearing (angle_min, -pi/2 for a 180 deg scan).
+//
+// Invalid beams (no echo, dazzle, max range, NaN/inf/negative input) hold NaN.
+// Capacity is fixed: the largest LMS 2xx scan has 401 values (100 deg at
+// 0.25 deg).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace nbvscout::fit {
+
+inline constexpr std::size_t kMaxBeams = 401;
+
+template <std::size_t N>
+struct BasicScan {
+  double stamp_s = 0.0;          // seconds
+  float angle_min = 0.0F;        // radians, bearing of beam 0
+  float angle_increment = 0.0F;  // radians, > 0 (counter-clockwise)
+  std::uint16_t count = 0;       // beams in use, <= N
+  std::array<float, N> range{};  // metres; NaN = invalid beam
+
+  [[nodiscard]] static constexpr std::size_t capacity() noexcept { return N; }
+  [[nodiscard]] double bearing(std::size_t i) const noexcept {
+    return static_cast<double>(angle_min) + static_cast<double>(i) * angle_increment;
+  }
+  [[nodiscard]] bool valid(std::size_t i) const noexcept { return std::isfinite(range[i]); }
+};
+
+using Scan = BasicScan<kMaxBeams>;
+
+struct Point2f {
+  float x = 0.0F;
+  float y = 0.0F;
+};
+
+// One beam turned into a point, with its place in the scan.
+struct BeamPoint {
+  double x = 0.0;
+  double y = 0.0;
+  double r = 0.0;        // metres
+  double bearing = 0.0;  // radians
+  std::uint16_t beam = 0;
+};
+
+// Marks a raw range invalid (NaN) unless it is finite and inside
+// [min_valid_m, max_valid_m). Used by every scan source.
+[[nodiscard]] inline float sanitize_range(double r, double min_valid_m, double max_valid_m) noexcept {
+  if (!std::isfinite(r) || r < min_valid_m || r >= max_valid_m || r <= 0.0) {
+    return std::nanf("");
+  }
+  return static_cast<float>(r);
+}
+
+}  // namespace nbvscout::fit

@@ -1,0 +1,1 @@
+nbvscout_library(nbvscout_sick SOURCES telegram.cpp measured_values.cpp)

@@ -1,0 +1,91 @@
+// Reader for CARMEN robot logs (plain or gzip), the format of the Radish
+// SICK LMS data sets:
+//   FLASER n r1 .. rn x y theta odom_x odom_y odom_theta timestamp host logger_timestamp
+//   ODOM x y theta tv rv accel timestamp host logger_timestamp
+// Ranges are metres, angles radians. In the "corrected" logs the FLASER pose
+// is the SLAM-corrected pose (ground truth) and ODOM lines carry the robot's
+// own odometry. Other message types (PARAM, NEFF, SYNC, ...) and comments
+// are skipped. A malformed line is reported with its line number and the
+// rest of the log is still read.
+//
+// This is a tool-side reader (it allocates); scans reach the onboard fitter
+// through to_scan(), which fills the fixed-capacity fit::Scan.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "onboard/fit/scan.hpp"
+
+namespace nbvscout::carmen {
+
+struct Pose2 {
+  double x = 0.0;      // metres
+  double y = 0.0;      // metres
+  double theta = 0.0;  // radians
+};
+
+struct LaserRecord {
+  std::size_t line = 0;  // 1-based line number in the file
+  double timestamp = 0.0;
+  std::vector<float> ranges;  // metres, as logged
+  Pose2 pose;                 // corrected pose (ground truth in *-corrected logs)
+  Pose2 odom;                 // odometry pose printed on the FLASER line
+};
+
+struct OdomRecord {
+  std::size_t line = 0;
+  double timestamp = 0.0;
+  Pose2 pose;
+  double tv = 0.0;  // m/s
+  double rv = 0.0;  // rad/s
+};
+
+struct ParseError {
+  std::size_t line = 0;
+  std::string message;
+};
+
+struct Log {
+  std::vector<LaserRecord> scans;
+  std::vector<OdomRecord> odometry;
+  std::vector<ParseError> errors;
+  std::size_t lines = 0;
+};
+
+// Appends what `text` (one line, without its newline) holds to `log`.
+void parse_line(std::string_view text, std::size_t line_number, Log& log);
+
+// Reads a whole log. Returns nullopt, with `error` set, only if the file
+// cannot be opened or read; malformed lines land in Log::errors.
+[[nodiscard]] std::optional<Log> read_log(const std::filesystem::path& path, std::string& error);
+
+// Bearing of beam i for logs with n beams over 180 deg. For n = 181 or 361
+// beam i is at -90 deg + i * 180 deg / (n - 1). For n = 180 or 360 the CARMEN
+// tools differ by half a step, so the convention is a choice:
+//   kStartAtMinus90: beam i at -90 deg + i * 180 deg / n   (the default)
+//   kCentred:        beam i at -90 deg + (i + 0.5) * 180 deg / n
+enum class BearingConvention : std::uint8_t { kStartAtMinus90, kCentred };
+
+struct ScanGeometry {
+  float angle_min = 0.0F;        // radians
+  float angle_increment = 0.0F;  // radians
+};
+[[nodiscard]] ScanGeometry geometry_for(std::size_t beams, BearingConvention convention) noexcept;
+
+// Readings at or beyond this are "no return" (the logs use 50 m, 80 m and
+// 81.83 m for it).
+inline constexpr double kDefaultMaxValidRange = 50.0;
+
+// Fills `out` from a record: NaN, inf, negative, zero and max-range readings
+// become invalid beams. False if the record has more beams than fit::Scan
+// holds or fewer than 2.
+[[nodiscard]] bool to_scan(const LaserRecord& record, BearingConvention convention,
+                           double max_valid_range_m, fit::Scan& out) noexcept;
+
+}  // namespace nbvscout::carmen
