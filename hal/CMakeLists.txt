@@ -1,2 +1,2 @@
-# hal/ owns devices and file descriptors (serial, CAN, sockets) and nothing else.
-add_library(nbvscout_hal INTERFACE)
+# hal/ owns devices and file descriptors (serial, CAN, sockets) and nothing
+# else; each device class is a subfolder with its own library.

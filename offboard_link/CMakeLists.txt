@@ -1,2 +1,2 @@
-# offboard_link/ is the only code the onboard and offboard programs share.
-add_library(nbvscout_link INTERFACE)
+# offboard_link/ is the only code the onboard and offboard programs share:
+# the radio link's wire format and transport.
