@@ -1,8 +1,6 @@
 # `nbvscout`, the offline inspection and benchmark command. It is a tool, not
 # the offboard planning process: it links the onboard fitter to reproduce on a
 # desk exactly what the robot sends.
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json REQUIRED)
 nbvscout_library(nbvscout_cli_commands SOURCES fit_command.cpp
   DEPS nbvscout_fit nbvscout_carmen CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(nbvscout main.cpp)

@@ -32,7 +32,7 @@ namespace nbvscout::sick {
 
 class TelegramFramer {
  public:
-  enum class Event : std::uint8_t { kTelegram, kAck, kNak };
+  enum class Event : std::uint8_t { kTelegram, kAckByte, kNakByte };
 
   struct Counters {
     std::uint64_t telegrams = 0;      // valid telegrams delivered
@@ -100,10 +100,10 @@ class TelegramFramer {
           state_ = State::kAddress;
         } else if (byte == kAck) {
           ++counters_.acks;
-          on_event(Event::kAck, TelegramView{});
+          on_event(Event::kAckByte, TelegramView{});
         } else if (byte == kNak) {
           ++counters_.naks;
-          on_event(Event::kNak, TelegramView{});
+          on_event(Event::kNakByte, TelegramView{});
         } else {
           ++counters_.garbage_bytes;
         }

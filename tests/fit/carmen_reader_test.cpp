@@ -1,0 +1,123 @@
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "sim/carmen/carmen_log.hpp"
+
+namespace nbvscout::carmen {
+namespace {
+
+std::filesystem::path write_gz(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  gzFile f = gzopen(path.c_str(), "wb");
+  EXPECT_NE(f, nullptr);
+  EXPECT_EQ(gzwrite(f, text.data(), static_cast<unsigned>(text.size())), static_cast<int>(text.size()));
+  gzclose(f);
+  return path;
+}
+
+TEST(CarmenParse, ReadsFlaserAndOdom) {
+  Log log;
+  parse_line("FLASER 3 1.5 nan 81.83 0.1 0.2 0.3 1.1 1.2 1.3 100.5 host 100.6", 7, log);
+  parse_line("ODOM 1.0 2.0 0.5 0.3 0.1 0 101.25 host 101.3", 8, log);
+  ASSERT_EQ(log.scans.size(), 1U);
+  ASSERT_EQ(log.odometry.size(), 1U);
+  EXPECT_TRUE(log.errors.empty());
+  const LaserRecord& s = log.scans[0];
+  EXPECT_EQ(s.line, 7U);
+  ASSERT_EQ(s.ranges.size(), 3U);
+  EXPECT_NEAR(s.ranges[0], 1.5F, 1e-6F);
+  EXPECT_TRUE(std::isnan(s.ranges[1]));
+  EXPECT_NEAR(s.pose.theta, 0.3, 1e-12);
+  EXPECT_NEAR(s.odom.x, 1.1, 1e-12);
+  EXPECT_NEAR(s.timestamp, 100.5, 1e-12);
+  EXPECT_NEAR(log.odometry[0].pose.y, 2.0, 1e-12);
+  EXPECT_NEAR(log.odometry[0].timestamp, 101.25, 1e-12);
+}
+
+TEST(CarmenParse, SkipsOtherMessagesAndComments) {
+  Log log;
+  parse_line("# FLASER num_readings [range_readings] x y theta", 1, log);
+  parse_line("PARAM robot_use_laser on 1 b21 1", 2, log);
+  parse_line("NEFF 15", 3, log);
+  parse_line("", 4, log);
+  EXPECT_TRUE(log.scans.empty());
+  EXPECT_TRUE(log.errors.empty());
+}
+
+TEST(CarmenParse, BadLinesNameTheirLineAndField) {
+  Log log;
+  parse_line("FLASER 3 1.0 2.0", 12, log);
+  parse_line("FLASER 2 1.0 x2 0 0 0 0 0 0 1 h 1", 13, log);
+  parse_line("FLASER -4 1.0", 14, log);
+  parse_line("ODOM 1 2", 15, log);
+  ASSERT_EQ(log.errors.size(), 4U);
+  EXPECT_EQ(log.errors[0].line, 12U);
+  EXPECT_NE(log.errors[0].message.find("range[2]"), std::string::npos) << log.errors[0].message;
+  EXPECT_EQ(log.errors[1].line, 13U);
+  EXPECT_NE(log.errors[1].message.find("'x2'"), std::string::npos) << log.errors[1].message;
+  EXPECT_EQ(log.errors[2].line, 14U);
+  EXPECT_EQ(log.errors[3].line, 15U);
+  EXPECT_NE(log.errors[3].message.find("theta"), std::string::npos) << log.errors[3].message;
+  EXPECT_TRUE(log.scans.empty());
+}
+
+TEST(CarmenRead, GzipLogWithABadLineKeepsTheOtherScans) {
+  const auto path = write_gz("nbvscout_reader_test.log.gz",
+                             "FLASER 2 1 2 0 0 0 0 0 0 1.0 h 1\n"
+                             "FLASER 2 1 oops 0 0 0 0 0 0 2.0 h 2\n"
+                             "FLASER 2 3 4 0 0 0 0 0 0 3.0 h 3\n");
+  std::string error;
+  const auto log = read_log(path, error);
+  ASSERT_TRUE(log) << error;
+  EXPECT_EQ(log->lines, 3U);
+  ASSERT_EQ(log->scans.size(), 2U);
+  EXPECT_NEAR(log->scans[1].timestamp, 3.0, 1e-12);
+  ASSERT_EQ(log->errors.size(), 1U);
+  EXPECT_EQ(log->errors[0].line, 2U);
+  std::filesystem::remove(path);
+}
+
+TEST(CarmenRead, MissingFileIsAClearError) {
+  std::string error;
+  EXPECT_FALSE(read_log("/nonexistent/nbvscout.log.gz", error));
+  EXPECT_NE(error.find("/nonexistent/nbvscout.log.gz"), std::string::npos);
+}
+
+TEST(CarmenGeometry, OddCountsSpanExactly180Degrees) {
+  for (std::size_t n : {181U, 361U}) {
+    const ScanGeometry g = geometry_for(n, BearingConvention::kStartAtMinus90);
+    EXPECT_NEAR(g.angle_min, -std::numbers::pi / 2, 1e-6);
+    EXPECT_NEAR(g.angle_min + g.angle_increment * static_cast<double>(n - 1), std::numbers::pi / 2, 1e-5);
+    const ScanGeometry c = geometry_for(n, BearingConvention::kCentred);
+    EXPECT_EQ(c.angle_min, g.angle_min) << "the convention only matters for even counts";
+  }
+}
+
+TEST(CarmenGeometry, EvenCountsFollowTheChosenConvention) {
+  const ScanGeometry start = geometry_for(180, BearingConvention::kStartAtMinus90);
+  EXPECT_NEAR(start.angle_min, -std::numbers::pi / 2, 1e-6);
+  EXPECT_NEAR(start.angle_increment, std::numbers::pi / 180, 1e-7);
+  EXPECT_NEAR(start.angle_min + 179 * start.angle_increment, 89.0 * std::numbers::pi / 180, 1e-5);
+  const ScanGeometry centred = geometry_for(360, BearingConvention::kCentred);
+  EXPECT_NEAR(centred.angle_min, -89.75 * std::numbers::pi / 180, 1e-6);
+  EXPECT_NEAR(centred.angle_min + 359 * centred.angle_increment, 89.75 * std::numbers::pi / 180, 1e-5);
+}
+
+TEST(CarmenToScan, InvalidReadingsBecomeInvalidBeams) {
+  LaserRecord rec;
+  rec.ranges = {1.0F, NAN, INFINITY, -1.0F, 0.0F, 81.83F, 50.0F, 49.9F};
+  fit::Scan scan;
+  ASSERT_TRUE(to_scan(rec, BearingConvention::kStartAtMinus90, kDefaultMaxValidRange, scan));
+  EXPECT_EQ(scan.count, 8);
+  const bool expected[] = {true, false, false, false, false, false, false, true};
+  for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(scan.valid(i), expected[i]) << "beam " << i;
+  rec.ranges.assign(402, 1.0F);
+  EXPECT_FALSE(to_scan(rec, BearingConvention::kStartAtMinus90, kDefaultMaxValidRange, scan));
+}
+
+}  // namespace
+}  // namespace nbvscout::carmen

@@ -1,0 +1,109 @@
+// `nbvscout fit` run as a user runs it: on a small gzip log made here, with
+// one malformed line, checked through its JSON-lines output.
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string output;
+};
+
+CliRun run_cli(const std::string& args) {
+  CliRun r;
+  const std::string cmd = std::string(NBVSCOUT_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// A scan of a wall 3 m ahead (x = 3), 181 beams; beams beyond 30 m have no return.
+std::string wall_scan_line(double stamp) {
+  std::ostringstream line;
+  line << "FLASER 181";
+  for (int i = 0; i < 181; ++i) {
+    const double b = -std::numbers::pi / 2 + i * std::numbers::pi / 180.0;
+    const double r = std::cos(b) > 0.1 ? 3.0 / std::cos(b) : 81.83;
+    line << " " << (r > 30.0 ? 81.83 : r);
+  }
+  line << " 0 0 0 0 0 0 " << stamp << " host " << stamp << "\n";
+  return line.str();
+}
+
+class FitCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("nbvscout_fit_cmd_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+    log_ = dir_ / "wall.log.gz";
+    const std::string text = wall_scan_line(1.0) + "FLASER 181 1 2 3\n" + wall_scan_line(2.0);
+    gzFile f = gzopen(log_.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    gzwrite(f, text.data(), static_cast<unsigned>(text.size()));
+    gzclose(f);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+  std::filesystem::path log_;
+};
+
+TEST_F(FitCommand, WritesOneJsonObjectPerScanAndNamesTheBadLine) {
+  const auto out = dir_ / "fit.jsonl";
+  const CliRun r = run_cli("fit --carmen " + log_.string() + " --epsilon 0.025 --out " + out.string());
+  EXPECT_EQ(r.status, 3) << "a bad line must make the exit status non-zero\n" << r.output;
+  EXPECT_NE(r.output.find("wall.log.gz:2:"), std::string::npos) << r.output;
+  std::ifstream in(out);
+  std::string line;
+  int scans = 0;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_EQ(j.at("scan").get<int>(), scans);
+    const auto& points = j.at("points");
+    ASSERT_EQ(points.size(), 181U);
+    EXPECT_TRUE(points[0].is_null()) << "beam 0 looks along the wall: no return";
+    ASSERT_TRUE(points[90].is_array());
+    EXPECT_NEAR(points[90][0].get<double>(), 3.0, 1e-4);
+    EXPECT_NEAR(points[90][1].get<double>(), 0.0, 1e-4);
+    const auto& polylines = j.at("polylines");
+    ASSERT_EQ(polylines.size(), 1U);
+    EXPECT_LT(polylines[0].at("first").get<int>(), 90);
+    EXPECT_GT(polylines[0].at("last").get<int>(), 90);
+    const auto& v = polylines[0].at("vertices");
+    ASSERT_EQ(v.size(), 2U) << "a straight wall is one segment";
+    EXPECT_NEAR(v[0][0].get<double>(), 3.0, 1e-3);
+    EXPECT_NEAR(v[1][0].get<double>(), 3.0, 1e-3);
+    EXPECT_TRUE(j.at("discarded").is_array());
+    ++scans;
+  }
+  EXPECT_EQ(scans, 2);
+}
+
+TEST_F(FitCommand, HelpStatesTheBearingConvention) {
+  const CliRun r = run_cli("fit --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("-90 deg + i * 180 deg / n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("centred"), std::string::npos);
+}
+
+TEST_F(FitCommand, RejectsOutOfRangeEpsilonAndMissingFile) {
+  EXPECT_NE(run_cli("fit --carmen " + log_.string() + " --epsilon 5 --out /dev/null").status, 0);
+  const CliRun missing = run_cli("fit --carmen /nonexistent.log.gz --out /dev/null");
+  EXPECT_NE(missing.status, 0);
+  EXPECT_NE(missing.output.find("nonexistent"), std::string::npos);
+}
+
+}  // namespace
