@@ -14,44 +14,50 @@ struct Worst {
   std::size_t index = 0;
 };
 
-// The (u, v) chord test on points[first..last], in the run's own frame.
+// The (u, v) chord test on points[first..last]. In a frame rotated so the
+// run faces the sensor, every interior point has 1/v = r sin(theta) > 0, and
+// the paper's bound |v - a - b*u| <= epsilon * v * sqrt(a^2 + b^2) multiplied
+// through by 1/v reads |1 - b*x - a*y| <= epsilon * sqrt(a^2 + b^2). Both
+// sides are invariant under the rotation (it maps (a, b) with the points), so
+// the test runs on sensor-frame coordinates: no trigonometry, no division per
+// point. The ratio returned is the point's distance to the chord's line over
+// epsilon.
+// The chord's line b*x + a*y = 1 through points[first] and points[last],
+// and the bound epsilon * sqrt(a^2 + b^2) on |1 - b*x - a*y|. False when the
+// line passes through the sensor (end bearings 180 deg apart): no (a, b).
+struct ChordLine {
+  double a = 0.0;
+  double b = 0.0;
+  double bound = 0.0;
+};
+
+bool chord_line(const BeamPoint& pi, const BeamPoint& pj, double epsilon, ChordLine& line) noexcept {
+  const double det = pi.x * pj.y - pj.x * pi.y;
+  if (std::abs(det) <= 1e-9 * pi.r * pj.r || pj.bearing - pi.bearing >= std::numbers::pi) return false;
+  line.b = (pj.y - pi.y) / det;
+  line.a = (pi.x - pj.x) / det;
+  line.bound = epsilon * std::sqrt(line.a * line.a + line.b * line.b);
+  return true;
+}
+
 Worst worst_uv_deviation(std::span<const BeamPoint> points, std::size_t first, std::size_t last,
                          double epsilon) noexcept {
   Worst worst{0.0, (first + last) / 2};
   if (last <= first + 1) return worst;
-  const double phi = 0.5 * (points[first].bearing + points[last].bearing) - std::numbers::pi / 2.0;
-  const double c = std::cos(phi);
-  const double s = std::sin(phi);
-  auto rotate = [c, s](const BeamPoint& p, double& xr, double& yr) {
-    xr = p.x * c + p.y * s;
-    yr = -p.x * s + p.y * c;
-  };
-  double xi = 0.0;
-  double yi = 0.0;
-  double xj = 0.0;
-  double yj = 0.0;
-  rotate(points[first], xi, yi);
-  rotate(points[last], xj, yj);
-  // b*x + a*y = 1 through both end points.
-  const double det = xi * yj - xj * yi;
-  const double scale = std::hypot(xi, yi) * std::hypot(xj, yj);
-  if (std::abs(det) <= 1e-9 * scale) {
-    worst.ratio = 2.0;  // line through the sensor: no (a, b); split in the middle
+  ChordLine line;
+  if (!chord_line(points[first], points[last], epsilon, line)) {
+    worst.ratio = 2.0;  // split in the middle
     return worst;
   }
-  const double b = (yj - yi) / det;
-  const double a = (xi - xj) / det;
-  const double norm = std::hypot(a, b);
+  double worst_dev = 0.0;
   for (std::size_t k = first + 1; k < last; ++k) {
-    double xk = 0.0;
-    double yk = 0.0;
-    rotate(points[k], xk, yk);
-    if (yk <= 0.0) return Worst{2.0, k};  // cannot happen for a run under 180 deg
-    const double u = xk / yk;
-    const double v = 1.0 / yk;
-    const double ratio = std::abs(v - a - b * u) / (epsilon * v * norm);
-    if (ratio > worst.ratio) worst = Worst{ratio, k};
+    const double dev = std::abs(1.0 - line.b * points[k].x - line.a * points[k].y);
+    if (dev > worst_dev) {
+      worst_dev = dev;
+      worst.index = k;
+    }
   }
+  worst.ratio = worst_dev / line.bound;
   return worst;
 }
 
@@ -63,11 +69,11 @@ std::size_t enforce_exact_bound(std::span<const BeamPoint> points, double epsilo
   while (t + 1 < n) {
     const std::size_t i = breaks[t];
     const std::size_t j = breaks[t + 1];
-    double worst = epsilon;
+    double worst = epsilon * epsilon;
     std::size_t worst_k = 0;
+    const SegmentProbe segment(points[i].x, points[i].y, points[j].x, points[j].y);
     for (std::size_t k = i + 1; k < j; ++k) {
-      const double d = distance_to_segment(points[k].x, points[k].y, points[i].x, points[i].y,
-                                           points[j].x, points[j].y);
+      const double d = segment.squared_distance(points[k].x, points[k].y);
       if (d > worst) {
         worst = d;
         worst_k = k;
@@ -88,7 +94,13 @@ std::size_t enforce_exact_bound(std::span<const BeamPoint> points, double epsilo
 
 bool chord_within_bound(std::span<const BeamPoint> points, std::size_t first, std::size_t last,
                         double epsilon_m) noexcept {
-  return worst_uv_deviation(points, first, last, epsilon_m).ratio <= 1.0;
+  if (last <= first + 1) return true;
+  ChordLine line;
+  if (!chord_line(points[first], points[last], epsilon_m, line)) return false;
+  for (std::size_t k = first + 1; k < last; ++k) {
+    if (std::abs(1.0 - line.b * points[k].x - line.a * points[k].y) > line.bound) return false;
+  }
+  return true;
 }
 
 std::size_t fit_breakpoints(std::span<const BeamPoint> points, double epsilon_m,
@@ -113,19 +125,16 @@ std::size_t fit_breakpoints(std::span<const BeamPoint> points, double epsilon_m,
     stack[top++] = IndexRange{r.first, k};
   }
 
-  // Merge: drop breakpoints whose neighbours' chord meets the bound.
-  bool changed = true;
-  while (changed) {
-    changed = false;
-    std::size_t t = 1;
-    while (t + 1 < n) {
-      if (chord_within_bound(points, breaks[t - 1], breaks[t + 1], epsilon_m)) {
-        for (std::size_t q = t; q + 1 < n; ++q) breaks[q] = breaks[q + 1];
-        --n;
-        changed = true;
-      } else {
-        ++t;
-      }
+  // Merge: drop breakpoints whose neighbours' chord meets the bound. After a
+  // removal the previous breakpoint's chord has changed, so step back one.
+  std::size_t t = 1;
+  while (t + 1 < n) {
+    if (chord_within_bound(points, breaks[t - 1], breaks[t + 1], epsilon_m)) {
+      for (std::size_t q = t; q + 1 < n; ++q) breaks[q] = breaks[q + 1];
+      --n;
+      if (t > 1) --t;
+    } else {
+      ++t;
     }
   }
   return enforce_exact_bound(points, epsilon_m, breaks, n);

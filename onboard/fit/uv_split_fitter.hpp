@@ -11,14 +11,18 @@
 // splits at the worst point; the merge step then removes every breakpoint
 // whose neighbours' chord still satisfies it.
 //
-// Degenerate cases. Each run is tested in its own frame, rotated so the run's
-// mid-bearing is at 90 deg: inside a run (which spans less than 180 deg) sin
-// never vanishes. A chord whose line passes through the sensor (the two end
-// bearings 180 deg apart) has no (a, b); such a run is split at its middle.
-// Finally the exact point-to-segment distance in (x, y) is checked for every
-// point, because near a vertex the perpendicular foot can leave the segment;
-// any violation adds a breakpoint. A run of two points has no interior point,
-// so the loop always ends with the bound met.
+// Degenerate cases. The (u, v) form needs sin(theta) != 0 inside a run: in
+// a frame rotated to the run's mid-bearing that holds for any run spanning
+// less than 180 deg, and the bound multiplied through by 1/v = r sin(theta)
+// > 0 becomes |1 - b*x - a*y| <= epsilon * sqrt(a^2 + b^2), which is the same
+// in every rotated frame, so the test is evaluated on sensor-frame
+// coordinates without trigonometry or division per point. A chord whose line
+// passes through the sensor (end bearings 180 deg apart) has no (a, b); such
+// a run is split at its middle. Finally the exact point-to-segment distance
+// in (x, y) is checked for every point, because near a vertex the
+// perpendicular foot can leave the segment; any violation adds a
+// breakpoint. A run of two points has no interior point, so the loop always
+// ends with the bound met.
 //
 // Memory: the caller's spans only. Complexity: O(n log n) typical, O(n^2)
 // worst case, in the cluster's n points.

@@ -1,8 +1,10 @@
 #include "onboard/fit/vertex_refiner.hpp"
 
+#include "onboard/fit/segment_distance.hpp"
+
+#include <algorithm>
 #include <cmath>
 
-#include "onboard/fit/segment_distance.hpp"
 
 namespace nbvscout::fit {
 
@@ -16,28 +18,50 @@ struct Line {
 };
 
 Line total_least_squares(std::span<const BeamPoint> points, std::size_t first, std::size_t last) noexcept {
-  const double count = static_cast<double>(last - first + 1);
-  double mx = 0.0;
-  double my = 0.0;
-  for (std::size_t k = first; k <= last; ++k) {
-    mx += points[k].x;
-    my += points[k].y;
-  }
-  mx /= count;
-  my /= count;
+  // One pass of sums about the first point (which keeps them well conditioned).
+  const double ox = points[first].x;
+  const double oy = points[first].y;
+  double sx = 0.0;
+  double sy = 0.0;
   double sxx = 0.0;
   double sxy = 0.0;
   double syy = 0.0;
   for (std::size_t k = first; k <= last; ++k) {
-    const double dx = points[k].x - mx;
-    const double dy = points[k].y - my;
+    const double dx = points[k].x - ox;
+    const double dy = points[k].y - oy;
+    sx += dx;
+    sy += dy;
     sxx += dx * dx;
     sxy += dx * dy;
     syy += dy * dy;
   }
-  const double direction = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
-  Line line{-std::sin(direction), std::cos(direction), 0.0};
-  line.c = line.nx * mx + line.ny * my;
+  const double count = static_cast<double>(last - first + 1);
+  const double mx = sx / count;
+  const double my = sy / count;
+  sxx -= sx * mx;
+  sxy -= sx * my;
+  syy -= sy * my;
+  // The normal is the eigenvector of the scatter matrix with the smaller
+  // eigenvalue; take whichever of the two closed forms is better conditioned.
+  const double half_diff = 0.5 * (sxx - syy);
+  const double root = std::sqrt(half_diff * half_diff + sxy * sxy);
+  const double small = 0.5 * (sxx + syy) - root;
+  double nx = sxy;
+  double ny = small - sxx;
+  if (std::abs(sxx - small) < std::abs(syy - small)) {
+    nx = small - syy;
+    ny = sxy;
+  }
+  const double norm = std::sqrt(nx * nx + ny * ny);
+  Line line;
+  if (norm > 0.0) {
+    line.nx = nx / norm;
+    line.ny = ny / norm;
+  } else {  // all points equal: any line through them
+    line.nx = 1.0;
+    line.ny = 0.0;
+  }
+  line.c = line.nx * (mx + ox) + line.ny * (my + oy);
   return line;
 }
 
@@ -46,27 +70,26 @@ Point2f project(const Line& l, double x, double y) noexcept {
   return Point2f{static_cast<float>(x - d * l.nx), static_cast<float>(y - d * l.ny)};
 }
 
-double segment_distance(const BeamPoint& p, const Point2f& a, const Point2f& b) noexcept {
-  return distance_to_segment(p.x, p.y, a.x, a.y, b.x, b.y);
-}
-
 }  // namespace
 
 bool polyline_within_bound(std::span<const BeamPoint> points, std::span<const std::uint16_t> breaks,
                            std::span<const Point2f> vertices, double epsilon_m) noexcept {
   const std::size_t n = breaks.size();
   if (n < 2 || vertices.size() < n) return false;
+  const double limit = epsilon_m * epsilon_m;
+  // Each point against its own segment; a breakpoint may instead be within
+  // the bound of the segment before it.
+  bool pending_break = false;  // the last point of the previous segment failed it
   for (std::size_t t = 0; t + 1 < n; ++t) {
-    for (std::size_t k = breaks[t]; k <= breaks[t + 1]; ++k) {
-      double d = segment_distance(points[k], vertices[t], vertices[t + 1]);
-      if (k == breaks[t] && t > 0) d = std::min(d, segment_distance(points[k], vertices[t - 1], vertices[t]));
-      if (k == breaks[t + 1] && t + 2 < n) {
-        d = std::min(d, segment_distance(points[k], vertices[t + 1], vertices[t + 2]));
-      }
-      if (d > epsilon_m) return false;
+    const SegmentProbe segment(vertices[t].x, vertices[t].y, vertices[t + 1].x, vertices[t + 1].y);
+    if (pending_break && segment.squared_distance(points[breaks[t]].x, points[breaks[t]].y) > limit) return false;
+    if (!pending_break && t == 0 && segment.squared_distance(points[breaks[0]].x, points[breaks[0]].y) > limit) return false;
+    for (std::size_t k = breaks[t] + 1u; k < breaks[t + 1]; ++k) {
+      if (segment.squared_distance(points[k].x, points[k].y) > limit) return false;
     }
+    pending_break = segment.squared_distance(points[breaks[t + 1]].x, points[breaks[t + 1]].y) > limit;
   }
-  return true;
+  return !pending_break;
 }
 
 bool refine_vertices(std::span<const BeamPoint> points, std::span<const std::uint16_t> breaks,
@@ -84,7 +107,7 @@ bool refine_vertices(std::span<const BeamPoint> points, std::span<const std::uin
     if (std::abs(det) >= kMinSinAngle) {
       const double x = (previous.c * next.ny - previous.ny * next.c) / det;
       const double y = (previous.nx * next.c - previous.c * next.nx) / det;
-      if (std::hypot(x - p.x, y - p.y) <= 2.0 * epsilon_m) {
+      if ((x - p.x) * (x - p.x) + (y - p.y) * (y - p.y) <= 4.0 * epsilon_m * epsilon_m) {
         out[t] = Point2f{static_cast<float>(x), static_cast<float>(y)};
         placed = true;
       }
