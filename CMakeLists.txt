@@ -16,7 +16,16 @@ include(cmake/NbvscoutTargets.cmake)
 
 if(NBVSCOUT_BUILD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
+  if(CMAKE_CROSSCOMPILING)
+    # The host's libgtest is built for the host: build GoogleTest from
+    # Debian's source package (googletest, /usr/src/googletest) for the target.
+    set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+    set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+    # Its CMake project defines the GTest::gtest and GTest::gtest_main aliases.
+    add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+  else()
+    find_package(GTest REQUIRED)
+  endif()
   include(GoogleTest)
 endif()
 

@@ -1,0 +1,15 @@
+# Cross build for a modern 64-bit ARM robot PC: Debian's
+# g++-aarch64-linux-gnu. Target libraries come from Debian's arm64 packages
+# (e.g. libserial1:arm64) with the host's headers; the tests run under
+# qemu-aarch64-static -L /usr/aarch64-linux-gnu (see scripts/cross-test).
+set(CMAKE_SYSTEM_NAME Linux)
+set(CMAKE_SYSTEM_PROCESSOR aarch64)
+set(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)
+set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
+set(CMAKE_FIND_ROOT_PATH /usr/aarch64-linux-gnu /usr/lib/aarch64-linux-gnu)
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)
+set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
+set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64-static -L /usr/aarch64-linux-gnu)
+set(NBVSCOUT_TARGET_LIBDIR /usr/lib/aarch64-linux-gnu)
