@@ -1,0 +1,65 @@
+// SimulatedLaser: the LMS 2xx of the simulated robot, casting one ray per
+// beam against the floor plan's walls (SegmentGrid) under the sensor model of
+// laser_params.hpp. The noise comes from a seeded Mersenne Twister, so a run
+// is reproducible for a given seed and call sequence.
+//
+// The caller owns the buffers: cast() fills ranges[i] for bearings[i]
+// (radians in the sensor frame, REP-103), cast_regular() for the bearings
+// angle_min + i * angle_increment of an LMS telegram. Metres, NaN for no
+// return. The sensor frame is taken at one instant (no motion during a scan).
+//
+// Memory: the generator's 2.5 KiB state plus the parameters; no heap. cast()
+// and cast_regular() allocate nothing, throw nothing, and cost one
+// SegmentGrid::raycast per beam. A call with mismatched spans or a
+// non-finite pose fills NaN and is counted in bad_calls.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <span>
+
+#include "sim/world/geometry.hpp"
+#include "sim/world/laser_params.hpp"
+#include "sim/world/segment_grid.hpp"
+
+namespace nbvscout::world {
+
+struct LaserCounters {
+  std::uint64_t beams = 0;             // beams cast
+  std::uint64_t returns = 0;           // beams with a finite range
+  std::uint64_t outside_fov = 0;       // bearing outside the field of view
+  std::uint64_t no_return = 0;         // no wall within max range, or measured outside [min, max)
+  std::uint64_t grazing_dropouts = 0;  // lost beyond the incidence limit
+  std::uint64_t grazing_returns = 0;   // kept beyond the incidence limit, with grazing noise
+  std::uint64_t bad_calls = 0;         // mismatched spans or non-finite pose
+};
+
+class SimulatedLaser {
+ public:
+  // `walls` must outlive the laser; `params` must have passed validate().
+  SimulatedLaser(const SegmentGrid& walls, const LaserParams& params) noexcept;
+
+  void cast(const Pose2& sensor, std::span<const double> bearings, std::span<float> ranges) noexcept;
+  void cast_regular(const Pose2& sensor, double angle_min, double angle_increment, std::span<float> ranges) noexcept;
+
+  // The noise-free first hit along one bearing, within max range (for tests
+  // and for ground truth).
+  [[nodiscard]] RayHit exact(const Pose2& sensor, double bearing) const noexcept;
+
+  void reseed(std::uint64_t seed) noexcept { rng_.seed(seed); }
+  [[nodiscard]] const LaserParams& params() const noexcept { return params_; }
+  [[nodiscard]] const LaserCounters& counters() const noexcept { return counters_; }
+
+ private:
+  [[nodiscard]] float beam(const Pose2& sensor, double bearing) noexcept;
+  [[nodiscard]] double uniform() noexcept;
+  [[nodiscard]] double gaussian() noexcept;
+
+  const SegmentGrid& walls_;
+  LaserParams params_;
+  double cos_incidence_limit_;
+  std::mt19937_64 rng_;
+  LaserCounters counters_;
+};
+
+}  // namespace nbvscout::world
