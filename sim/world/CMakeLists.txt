@@ -11,3 +11,4 @@ nbvscout_library(nbvscout_world
           simulated_laser.cpp diff_drive_robot.cpp reachable_area.cpp world_config.cpp
   DEPS PNG::PNG yaml-cpp nlohmann_json::nlohmann_json ${POLYCLIPPING_LIBRARY} ${POTRACE_LIBRARY})
 target_include_directories(nbvscout_world SYSTEM PRIVATE ${POTRACE_INCLUDE_DIR})
+add_subdirectory(maps)
