@@ -8,6 +8,7 @@
 #include <png.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -366,6 +367,43 @@ TEST(OfficeMap, LoadsWithItsRoomsCorridorAndDoors) {
     diagonal = diagonal || (l > 2.8 && std::abs(a - kPi / 6) < 0.01);
   }
   EXPECT_TRUE(diagonal);
+}
+
+// "Explorable in a handful of views": eight 360 deg views (two in the
+// corridor, one per room, one behind the diagonal partition) of the
+// noise-free laser with R = 8 m see at least 95 % of
+// the area a 0.25 m robot reaches. Each view's visible region is the polygon
+// of its 720 beam end points (a hit, or the point at R).
+TEST(OfficeMap, EightViewsSeeNinetyFivePercent) {
+  std::string error;
+  const auto plan = FloorPlan::load(fs::path(NBVSCOUT_SOURCE_DIR) / "sim/world/maps/office.yaml", MapLoadParams{}, error);
+  ASSERT_TRUE(plan) << error;
+  const auto area = ReachableArea::compute(*plan, {10.0, 7.0}, 0.25, error);
+  ASSERT_TRUE(area) << error;
+  LaserParams p;
+  p.range_sigma_m = 0.0;
+  p.max_range_m = 8.0;
+  p.field_of_view_rad = 2.0 * kPi;
+  p.incidence_limit_rad = kPi / 2;
+  SimulatedLaser laser(plan->index(), p);
+  const std::vector<Vec2> views{{5, 7}, {15, 7}, {5.0, 4.0}, {14.5, 3}, {3.25, 11}, {10, 11}, {17.5, 12.5}, {7.5, 0.8}};
+  std::vector<Ring> seen;
+  double previous = 0.0;
+  for (const Vec2 v : views) {
+    Ring fan;
+    for (int i = 0; i < 720; ++i) {
+      const double b = -kPi + i * kPi / 360.0;
+      const RayHit hit = laser.exact({v.x, v.y, 0.0}, b);
+      const double r = hit.hit ? hit.range : p.max_range_m;
+      fan.push_back({v.x + r * std::cos(b), v.y + r * std::sin(b)});
+    }
+    seen.push_back(std::move(fan));
+    const double coverage = area->fraction_inside(seen, PolygonFill::kNonZero);
+    EXPECT_GT(coverage, previous);  // every view adds area
+    previous = coverage;
+  }
+  std::printf("[office] coverage after %zu views: %.4f\n", views.size(), previous);
+  EXPECT_GE(previous, 0.95);
 }
 
 }  // namespace
