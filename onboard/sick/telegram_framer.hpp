@@ -32,7 +32,11 @@ namespace nbvscout::sick {
 
 class TelegramFramer {
  public:
+  // GCC's -Wshadow flags these scoped enumerators against sick::kAck/kNak.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wshadow"
   enum class Event : std::uint8_t { kTelegram, kAck, kNak };
+#pragma GCC diagnostic pop
 
   struct Counters {
     std::uint64_t telegrams = 0;      // valid telegrams delivered

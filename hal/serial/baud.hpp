@@ -1,0 +1,25 @@
+// Baud rates the LMS 2xx link uses, and their wire timing.
+//
+// 8N1 framing puts 10 bits on the wire per byte (start, 8 data, stop), so a
+// byte takes 10 / baud seconds; the emulator paces its output by this and the
+// driver sizes its reply time-outs by it. Memory: none. O(1) per call.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace nbvscout::hal::serial {
+
+inline constexpr std::uint32_t kBitsPerByte8N1 = 10;
+
+[[nodiscard]] constexpr bool supported_baud(std::uint32_t baud) noexcept {
+  return baud == 9600 || baud == 19200 || baud == 38400 || baud == 500000;
+}
+
+// Seconds the wire needs for `bytes` bytes at `baud` (8N1).
+[[nodiscard]] constexpr double wire_seconds(std::size_t bytes, std::uint32_t baud) noexcept {
+  return baud == 0 ? 0.0
+                   : static_cast<double>(bytes) * kBitsPerByte8N1 / static_cast<double>(baud);
+}
+
+}  // namespace nbvscout::hal::serial

@@ -1,0 +1,245 @@
+#include "hal/serial/serial_port.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <pty.h>
+#include <sys/ioctl.h>
+#include <termios.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <exception>
+#include <libserial/SerialPort.h>
+
+#include "hal/serial/baud.hpp"
+
+namespace nbvscout::hal::serial {
+
+namespace {
+
+bool to_libserial(std::uint32_t baud, LibSerial::BaudRate& out) noexcept {
+  switch (baud) {
+    case 9600:
+      out = LibSerial::BaudRate::BAUD_9600;
+      return true;
+    case 19200:
+      out = LibSerial::BaudRate::BAUD_19200;
+      return true;
+    case 38400:
+      out = LibSerial::BaudRate::BAUD_38400;
+      return true;
+    case 500000:
+      out = LibSerial::BaudRate::BAUD_500000;
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Puts a fresh pseudo-terminal slave on `fd` so that LibSerial's Close()
+// (tcsetattr, then close) succeeds on a descriptor whose device is gone.
+bool swap_in_throwaway_tty(int fd) noexcept {
+  int master = -1;
+  int slave = -1;
+  if (::openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) return false;
+  const bool ok = ::dup2(slave, fd) == fd;
+  ::close(slave);
+  ::close(master);
+  return ok;
+}
+
+}  // namespace
+
+const char* describe(SerialStatus s) noexcept {
+  switch (s) {
+    case SerialStatus::kOk:
+      return "ok";
+    case SerialStatus::kNoData:
+      return "no data";
+    case SerialStatus::kNotOpen:
+      return "port not open";
+    case SerialStatus::kOpenFailed:
+      return "cannot open device";
+    case SerialStatus::kBadBaud:
+      return "unsupported baud rate";
+    case SerialStatus::kHangup:
+      return "device hung up";
+    case SerialStatus::kIoError:
+      return "device I/O error";
+    case SerialStatus::kTooLong:
+      return "write longer than the bound";
+    case SerialStatus::kWouldBlock:
+      return "device does not take output now";
+  }
+  return "unknown";
+}
+
+SerialPort::SerialPort() {
+  read_buffer_.reserve(kReadChunk);
+  write_buffer_.reserve(kMaxWriteBytes);
+}
+
+SerialPort::~SerialPort() { close(); }
+
+std::int64_t SerialPort::now_ns() noexcept {
+  timespec ts{};
+  ::clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+SerialStatus SerialPort::open(std::string_view path, std::uint32_t baud) {
+  close();
+  LibSerial::BaudRate rate{};
+  if (!to_libserial(baud, rate)) return SerialStatus::kBadBaud;
+  path_.assign(path);
+  try {
+    auto port = std::make_unique<LibSerial::SerialPort>();
+    port->Open(path_);
+    port_ = std::move(port);
+    fd_ = port_->GetFileDescriptor();
+    port_->SetBaudRate(rate);
+    port_->SetCharacterSize(LibSerial::CharacterSize::CHAR_SIZE_8);
+    port_->SetParity(LibSerial::Parity::PARITY_NONE);
+    port_->SetStopBits(LibSerial::StopBits::STOP_BITS_1);
+    port_->SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
+    port_->FlushIOBuffers();
+  } catch (const std::exception&) {
+    if (!port_) return SerialStatus::kOpenFailed;
+    close();
+    return SerialStatus::kOpenFailed;
+  }
+  baud_ = baud;
+  return SerialStatus::kOk;
+}
+
+void SerialPort::close() noexcept {
+  if (!port_) {
+    fd_ = -1;
+    return;
+  }
+  if (fd_ >= 0) {
+    termios probe{};
+    if (::tcgetattr(fd_, &probe) != 0) (void)swap_in_throwaway_tty(fd_);
+  }
+  bool closed = false;
+  try {
+    if (port_->IsOpen()) port_->Close();
+    closed = true;
+  } catch (const std::exception&) {
+    closed = false;
+  }
+  if (!closed) {
+    // LibSerial still holds the fd and would throw again from its
+    // destructor: close the descriptor here and let the object go unfreed.
+    ::close(fd_);
+    (void)port_.release();
+  }
+  port_.reset();
+  fd_ = -1;
+  baud_ = 0;
+}
+
+SerialStatus SerialPort::fail(SerialStatus s) noexcept {
+  close();
+  return s;
+}
+
+SerialStatus SerialPort::set_baud(std::uint32_t baud) noexcept {
+  if (!port_) return SerialStatus::kNotOpen;
+  LibSerial::BaudRate rate{};
+  if (!to_libserial(baud, rate)) return SerialStatus::kBadBaud;
+  try {
+    port_->SetBaudRate(rate);
+  } catch (const std::exception&) {
+    return fail(SerialStatus::kIoError);
+  }
+  baud_ = baud;
+  return SerialStatus::kOk;
+}
+
+SerialStatus SerialPort::flush_input() noexcept {
+  if (!port_) return SerialStatus::kNotOpen;
+  try {
+    port_->FlushInputBuffer();
+  } catch (const std::exception&) {
+    return fail(SerialStatus::kIoError);
+  }
+  return SerialStatus::kOk;
+}
+
+ReadResult SerialPort::read(std::span<std::uint8_t> out) noexcept {
+  ReadResult r;
+  if (!port_) return r;
+  r.stamp_ns = now_ns();
+  pollfd p{fd_, POLLIN, 0};
+  const int ready = ::poll(&p, 1, 0);
+  if (ready < 0) {
+    r.status = errno == EINTR ? SerialStatus::kNoData : fail(SerialStatus::kIoError);
+    return r;
+  }
+  if (ready == 0) {
+    r.status = SerialStatus::kNoData;
+    return r;
+  }
+  int available = 0;
+  if (::ioctl(fd_, FIONREAD, &available) != 0) {
+    r.status = fail(SerialStatus::kIoError);
+    return r;
+  }
+  if (available <= 0) {
+    // Readable with nothing to read: the device is gone (POLLHUP / EIO).
+    r.status = (p.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0 ? fail(SerialStatus::kHangup)
+                                                                  : SerialStatus::kNoData;
+    return r;
+  }
+  const std::size_t n =
+      std::min({static_cast<std::size_t>(available), out.size(), read_buffer_.capacity()});
+  try {
+    port_->Read(read_buffer_, n, 0);
+  } catch (const std::exception&) {
+    r.status = fail(SerialStatus::kHangup);
+    return r;
+  }
+  const std::size_t got = std::min(read_buffer_.size(), n);
+  std::copy_n(read_buffer_.begin(), got, out.begin());
+  r.bytes = got;
+  r.status = SerialStatus::kOk;
+  return r;
+}
+
+SerialStatus SerialPort::write(std::span<const std::uint8_t> bytes) noexcept {
+  if (!port_) return SerialStatus::kNotOpen;
+  if (bytes.size() > kMaxWriteBytes) return SerialStatus::kTooLong;
+  if (bytes.empty()) return SerialStatus::kOk;
+  pollfd p{fd_, POLLOUT, 0};
+  const int ready = ::poll(&p, 1, 0);
+  if (ready < 0) return errno == EINTR ? SerialStatus::kWouldBlock : fail(SerialStatus::kIoError);
+  if ((p.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0) return fail(SerialStatus::kHangup);
+  if ((p.revents & POLLOUT) == 0) return SerialStatus::kWouldBlock;
+  int queued = 0;
+  // A tty's output queue takes at least 2 KiB; refuse when it is nearly full
+  // so that LibSerial's write loop never has to wait.
+  if (::ioctl(fd_, TIOCOUTQ, &queued) == 0 && queued > 2048 - static_cast<int>(bytes.size())) {
+    return SerialStatus::kWouldBlock;
+  }
+  write_buffer_.assign(bytes.begin(), bytes.end());
+  try {
+    port_->Write(write_buffer_);
+  } catch (const std::exception&) {
+    return fail(SerialStatus::kHangup);
+  }
+  return SerialStatus::kOk;
+}
+
+SerialStatus SerialPort::wait_readable(int timeout_ms) noexcept {
+  if (!port_) return SerialStatus::kNotOpen;
+  pollfd p{fd_, POLLIN, 0};
+  const int ready = ::poll(&p, 1, timeout_ms);
+  if (ready < 0) return errno == EINTR ? SerialStatus::kNoData : fail(SerialStatus::kIoError);
+  return ready == 0 ? SerialStatus::kNoData : SerialStatus::kOk;
+}
+
+}  // namespace nbvscout::hal::serial

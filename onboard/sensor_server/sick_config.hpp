@@ -1,0 +1,36 @@
+// Loading of config/sick.yaml: the LMS link (device path, rates, variant,
+// time-outs), the fitter's parameters and the sensor server's start mode.
+// Units are those the file states (seconds, metres, degrees). Run once at
+// initialisation; it allocates and reports every problem as text, never by
+// exception.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "onboard/sensor_server/sick_sensor_server.hpp"
+#include "onboard/sick/lms_driver.hpp"
+
+namespace nbvscout::sensor_server {
+
+struct StartMode {
+  Mode mode = Mode::kContinuous;
+  std::uint16_t value = 0;  // scans/s, batch size or mean-of
+};
+
+struct SickConfig {
+  sick::DriverConfig driver;
+  ServerConfig server;
+  StartMode start;
+};
+
+// Reads and validates the file. nullopt with `error` set on any problem.
+[[nodiscard]] std::optional<SickConfig> load_sick_config(const std::string& path, std::string& error);
+
+// Parses "continuous", "rate:N", "batch:N" or "mean:N".
+[[nodiscard]] std::optional<StartMode> parse_mode(const std::string& text);
+
+// Applies a start mode to a server.
+[[nodiscard]] ServerStatus apply(const StartMode& m, SickSensorServer& server) noexcept;
+
+}  // namespace nbvscout::sensor_server

@@ -1,0 +1,198 @@
+// LmsSession: the LMS 2xx start-up sequence, streaming watchdog and output
+// mode changes as a pure state machine (no descriptor, no clock of its own).
+//
+// Inputs are the framer's events (telegram / ACK / NAK), the port's fate
+// (opened, open failed, lost) and the time, in seconds of a monotonic clock.
+// Outputs are actions the thin driver carries out: open the port at baud B,
+// set the open port to baud B, send these bytes; and, per telegram, whether
+// it is a scan to hand out. The sequence follows the sensor's real start-up:
+//
+//   probe 0x31 at 9600 (power-on), else 500000, else 38400 (the LMS may
+//   still be switched from an earlier run) -> 0x3A type -> 0x20 0x25 stop
+//   (the LMS stops streaming if the variant changes mid-stream) -> 0x3B
+//   variant -> 0x74 read configuration; if the units are not mm:
+//   0x20 0x00 "SICK_LMS" installation mode, 0x77 the same block with mm
+//   -> 0x20 0x48 (reply 0xA0 0x00 at the old rate), wait baud_settle_s,
+//   set the port to 500000 -> 0x20 0x24 continuous (or 0x20 0x26 n mean
+//   values) -> Streaming.
+//
+// Each request waits for its reply for reply_timeout_s plus twice the wire
+// time of request and reply at the current rate; a NAK or time-out resends
+// it up to max_retries times, then the sequence restarts (during probing:
+// the next rate). In Streaming, no valid scan telegram for nodata_periods
+// scan periods enters NoData; a valid one there returns to Streaming, and
+// after nodata_restart_s more the sequence restarts at the current rate. A
+// lost port enters Reconnecting: reopen every reopen_interval_s, first at
+// the last rate that worked. A refusal by the sensor (variant, password,
+// configuration) enters Fault, which restarts after fault_retry_s.
+//
+// Memory: one pending request (kMaxRequestBytes) and a queue of kMaxActions
+// actions, inline; about 400 bytes. Every call is O(1) (O(data) to copy a
+// configuration block); nothing allocates, nothing throws.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "onboard/common/static_vector.hpp"
+#include "onboard/sick/lms_commands.hpp"
+#include "onboard/sick/lms_configuration.hpp"
+#include "onboard/sick/telegram.hpp"
+#include "onboard/sick/telegram_framer.hpp"
+
+namespace nbvscout::sick {
+
+enum class LinkState : std::uint8_t {
+  kClosed,          // start() not called yet
+  kReconnecting,    // waiting to (re)open the port
+  kProbing,         // 0x31 at one candidate rate after another
+  kIdentifying,     // 0x3A
+  kStopping,        // 0x20 0x25
+  kSettingVariant,  // 0x3B
+  kReadingConfig,   // 0x74
+  kInstallation,    // 0x20 0x00 SICK_LMS
+  kWritingConfig,   // 0x77
+  kSwitchingBaud,   // 0x20 0x48, waiting for 0xA0
+  kBaudSettle,      // waiting for the new rate to take effect
+  kStartingStream,  // 0x20 0x24 or 0x20 0x26 n
+  kStreaming,
+  kNoData,  // streaming, but no valid telegram for nodata_periods scan periods
+  kFault,   // the sensor refused the configuration
+};
+
+[[nodiscard]] const char* describe(LinkState s) noexcept;
+
+struct SessionConfig {
+  std::uint32_t target_baud = 500000;
+  std::uint32_t probe_bauds[3] = {9600, 500000, 38400};
+  std::uint16_t angle_deg = 180;
+  std::uint16_t resolution_cdeg = 50;  // 50 (0.5 deg, 361 values) or 100 (1 deg, 181)
+  double reply_timeout_s = 0.15;
+  double config_write_timeout_s = 3.0;  // the LMS writes its EEPROM
+  std::uint8_t max_retries = 2;
+  double baud_settle_s = 0.03;
+  double reopen_interval_s = 0.25;
+  double nodata_periods = 3.0;
+  double nodata_restart_s = 0.5;
+  double fault_retry_s = 5.0;
+};
+
+enum class [[nodiscard]] SessionConfigError : std::uint8_t { kOk, kBaud, kVariant, kTimes };
+[[nodiscard]] SessionConfigError validate(const SessionConfig& c) noexcept;
+[[nodiscard]] const char* describe(SessionConfigError e) noexcept;
+
+// What the LMS streams: every scan (0xB0) or the mean of n scans (0xB6).
+struct OutputMode {
+  std::uint8_t mean_of = 0;  // 0 = continuous, 2..250 = mean values
+  [[nodiscard]] bool operator==(const OutputMode&) const = default;
+};
+
+struct Action {
+  enum class Kind : std::uint8_t { kOpenPort, kSetBaud, kSend };
+  Kind kind = Kind::kSend;
+  std::uint32_t baud = 0;
+  StaticVector<std::uint8_t, kMaxRequestBytes> bytes;
+};
+
+class LmsSession {
+ public:
+  static constexpr std::size_t kMaxActions = 4;
+
+  struct Counters {
+    std::uint64_t scans = 0;         // scan telegrams handed to the driver
+    std::uint64_t naks = 0;          // NAKs to our requests
+    std::uint64_t timeouts = 0;      // requests unanswered in time
+    std::uint64_t resends = 0;
+    std::uint64_t restarts = 0;      // the sequence started again
+    std::uint64_t nodata = 0;        // entries into NoData
+    std::uint64_t reconnects = 0;    // port reopened after a loss
+    std::uint64_t refusals = 0;      // entries into Fault
+    std::uint64_t unexpected = 0;    // valid telegrams nobody asked for
+    std::uint64_t dropped_actions = 0;
+  };
+
+  // `config` must have passed validate().
+  explicit LmsSession(const SessionConfig& config) noexcept;
+
+  // Begins: asks to open the port at the first probe rate.
+  void start(double now) noexcept;
+  void on_port_opened(double now) noexcept;
+  void on_port_open_failed(double now) noexcept;
+  void on_port_lost(double now) noexcept;
+
+  // Feeds one framer event. True if the telegram is a scan (0xB0, or 0xB6
+  // in mean-values mode) that the driver should decode and hand out.
+  [[nodiscard]] bool on_event(TelegramFramer::Event event, const TelegramView& telegram,
+                              double now) noexcept;
+  // Time-outs, the watchdog, settling and reopen timers.
+  void tick(double now) noexcept;
+
+  // Asks for another output mode; applied at once while streaming, else at
+  // the end of the start-up sequence.
+  void request_output(OutputMode mode) noexcept;
+
+  // Pops the oldest pending action. False when none is pending.
+  [[nodiscard]] bool next_action(Action& out) noexcept;
+
+  [[nodiscard]] LinkState state() const noexcept { return state_; }
+  // Configured and streaming (possibly in NoData, waiting for telegrams).
+  [[nodiscard]] bool streaming() const noexcept {
+    return configured_ && (state_ == LinkState::kStreaming || state_ == LinkState::kNoData);
+  }
+  [[nodiscard]] std::uint32_t baud() const noexcept { return baud_; }
+  [[nodiscard]] OutputMode output_mode() const noexcept { return active_mode_; }
+  [[nodiscard]] OutputMode requested_mode() const noexcept { return wanted_mode_; }
+  [[nodiscard]] const Counters& counters() const noexcept { return counters_; }
+  [[nodiscard]] const LmsConfiguration& sensor_configuration() const noexcept { return configuration_; }
+  // Seconds between two scan telegrams in the active output mode.
+  [[nodiscard]] double scan_period_s() const noexcept;
+
+ private:
+  struct Pending {
+    bool active = false;
+    std::uint8_t expected_reply = 0;
+    double deadline = 0.0;
+    double timeout = 0.0;
+    std::uint8_t retries_left = 0;
+    StaticVector<std::uint8_t, kMaxRequestBytes> bytes;
+  };
+
+  void push(Action::Kind kind, std::uint32_t baud, const std::uint8_t* bytes, std::size_t n) noexcept;
+  void send(LinkState next, std::size_t n, std::uint8_t expected_reply, std::size_t reply_bytes,
+            double base_timeout, double now) noexcept;
+  void restart_sequence(double now) noexcept;
+  void begin_probe(std::size_t index, double now) noexcept;
+  void probe_next(double now) noexcept;
+  void request_failed(double now) noexcept;
+  void on_reply(const TelegramView& telegram, double now) noexcept;
+  void after_configuration(double now) noexcept;
+  void start_stream(double now) noexcept;
+  void enter_fault(double now) noexcept;
+  void send_mode_change(double now) noexcept;
+  void build_probe_order(std::uint32_t first) noexcept;
+
+  SessionConfig config_;
+  LinkState state_ = LinkState::kClosed;
+  std::array<Action, kMaxActions> actions_{};
+  std::size_t action_head_ = 0;
+  std::size_t action_count_ = 0;
+  Pending pending_;
+  std::array<std::uint8_t, kMaxRequestBytes> scratch_{};
+  LmsConfiguration configuration_{};
+  std::uint32_t probe_order_[4] = {};
+  std::size_t probe_count_ = 0;
+  std::size_t probe_index_ = 0;
+  std::uint32_t baud_ = 0;
+  std::uint32_t last_good_baud_ = 0;
+  OutputMode wanted_mode_{};
+  OutputMode active_mode_{};
+  OutputMode switching_to_{};
+  bool mode_change_pending_ = false;
+  bool configured_ = false;  // the sequence reached streaming since the last restart
+  double timer_ = 0.0;       // settle / reopen / restart deadline
+  double last_scan_ = 0.0;   // time of the last valid scan telegram
+  Counters counters_{};
+};
+
+}  // namespace nbvscout::sick
