@@ -1,0 +1,262 @@
+#include "sim/lms_emulator/lms_device.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstring>
+
+#include "onboard/sick/lms_commands.hpp"
+#include "onboard/sick/measured_values.hpp"
+#include "onboard/sick/telegram.hpp"
+
+namespace nbvscout::lms_emulator {
+
+namespace {
+
+constexpr std::uint8_t kStatusByte = 0x10;  // the sensor's status: ok
+
+std::uint16_t encode_range(float r, bool mm) noexcept {
+  constexpr std::uint16_t kOverflow = 0x1FFF;
+  if (!std::isfinite(r) || r <= 0.0F) return kOverflow;
+  const double units = static_cast<double>(r) * (mm ? 1000.0 : 100.0);
+  const long v = std::lround(units);
+  if (v <= 0) return kOverflow;
+  if (v >= sick::kFirstErrorCode) return kOverflow;
+  return static_cast<std::uint16_t>(v);
+}
+
+}  // namespace
+
+LmsDevice::LmsDevice(const DeviceOptions& options)
+    : options_(options),
+      baud_(options.initial_baud),
+      angle_deg_(options.angle_deg),
+      resolution_cdeg_(options.resolution_cdeg),
+      streaming_(options.initially_streaming) {
+  config_.fill(0);
+  config_[0] = 0x00;  // blanking
+  config_[2] = 0x46;  // sensitivity, as shipped
+  config_[5] = 0x00;  // measuring mode: 8/80 m, reflector bits
+  config_[sick::kConfigUnitsOffset] = sick::kConfigUnitsCentimetres;
+}
+
+std::size_t LmsDevice::beams() const noexcept {
+  return static_cast<std::size_t>(angle_deg_) * 100U / resolution_cdeg_ + 1U;
+}
+
+double LmsDevice::scan_period_s() const noexcept {
+  double period = 1.0 / 75.0;
+  if (resolution_cdeg_ == 50) period *= 2.0;
+  if (resolution_cdeg_ == 25) period *= 4.0;
+  return period;
+}
+
+void LmsDevice::reply(std::uint8_t command, std::span<const std::uint8_t> data, double not_before_s) {
+  std::array<std::uint8_t, sick::kMaxTelegramBytes> buffer{};
+  std::vector<std::uint8_t> payload(data.begin(), data.end());
+  payload.push_back(kStatusByte);
+  const std::size_t n = sick::encode_telegram(sick::kLmsToHost, command, payload, buffer);
+  queue_.push_back(WireSegment{std::vector<std::uint8_t>(buffer.begin(), buffer.begin() + static_cast<long>(n)),
+                               baud_, not_before_s, false});
+}
+
+void LmsDevice::ack(double now_s) { queue_.push_back(WireSegment{{sick::kAck}, baud_, now_s, false}); }
+
+void LmsDevice::nak(double now_s) {
+  ++counters_.naks;
+  queue_.push_back(WireSegment{{sick::kNak}, baud_, now_s, false});
+}
+
+void LmsDevice::receive(std::span<const std::uint8_t> bytes, double now_s) {
+  for (const std::uint8_t b : bytes) {
+    const std::uint64_t bad_before = framer_.counters().bad_crc;
+    framer_.feed(std::span<const std::uint8_t>(&b, 1), [&](sick::TelegramFramer::Event e, const sick::TelegramView& t) {
+      if (e == sick::TelegramFramer::Event::kTelegram && (t.address & sick::kLmsToHost) == 0) handle(t, now_s);
+    });
+    if (framer_.counters().bad_crc != bad_before) nak(now_s);
+  }
+}
+
+void LmsDevice::handle(const sick::TelegramView& t, double now_s) {
+  ++counters_.requests;
+  const std::uint8_t r = static_cast<std::uint8_t>(t.command | sick::kReplyBit);
+  switch (t.command) {
+    case sick::command::kStatus: {
+      ack(now_s);
+      std::array<std::uint8_t, sick::kStatusReplyData> status{};
+      const char version[] = "V02.10 ";
+      std::memcpy(status.data(), version, 7);
+      status[7] = streaming_ ? sick::mode::kContinuous : sick::mode::kStopStreaming;
+      status[8] = kStatusByte;
+      const char product[] = "LMS200 ";
+      std::memcpy(status.data() + 9, product, 7);
+      reply(r, status, now_s);
+      return;
+    }
+    case sick::command::kType: {
+      ack(now_s);
+      std::array<std::uint8_t, sick::kTypeReplyData> type{};
+      type.fill(' ');
+      const char name[] = "LMS200;30106";
+      std::memcpy(type.data(), name, sizeof(name) - 1);
+      reply(r, type, now_s);
+      return;
+    }
+    case sick::command::kVariant: {
+      if (t.data.size() != 4) {
+        nak(now_s);
+        return;
+      }
+      ack(now_s);
+      const auto angle = static_cast<std::uint16_t>(t.data[0] | (t.data[1] << 8U));
+      const auto res = static_cast<std::uint16_t>(t.data[2] | (t.data[3] << 8U));
+      const bool ok = (angle == 180 && (res == 50 || res == 100)) ||
+                      (angle == 100 && (res == 25 || res == 50 || res == 100));
+      if (ok && (angle != angle_deg_ || res != resolution_cdeg_)) {
+        streaming_ = false;  // the LMS stops sending when the variant changes mid-stream
+        angle_deg_ = angle;
+        resolution_cdeg_ = res;
+      }
+      const std::array<std::uint8_t, 5> data{static_cast<std::uint8_t>(ok ? 1 : 0),
+                                             static_cast<std::uint8_t>(angle_deg_ & 0xFFU),
+                                             static_cast<std::uint8_t>(angle_deg_ >> 8U),
+                                             static_cast<std::uint8_t>(resolution_cdeg_ & 0xFFU),
+                                             static_cast<std::uint8_t>(resolution_cdeg_ >> 8U)};
+      reply(r, data, now_s);
+      return;
+    }
+    case sick::command::kReadConfiguration:
+      ack(now_s);
+      reply(r, config_, now_s);
+      return;
+    case sick::command::kWriteConfiguration: {
+      if (t.data.size() != sick::kConfigBytes) {
+        nak(now_s);
+        return;
+      }
+      ack(now_s);
+      std::array<std::uint8_t, 1 + sick::kConfigBytes> data{};
+      if (installation_) {
+        std::memcpy(config_.data(), t.data.data(), sick::kConfigBytes);
+        ++counters_.config_writes;
+        data[0] = 1;
+      }
+      std::memcpy(data.data() + 1, config_.data(), sick::kConfigBytes);
+      reply(r, data, now_s + (installation_ ? options_.eeprom_write_s : 0.0));
+      return;
+    }
+    case sick::command::kOperatingMode:
+      if (t.data.empty()) {
+        nak(now_s);
+        return;
+      }
+      ack(now_s);
+      mode_change(t.data, now_s);
+      return;
+    default:
+      nak(now_s);
+      return;
+  }
+}
+
+void LmsDevice::mode_change(std::span<const std::uint8_t> data, double now_s) {
+  const std::uint8_t m = data[0];
+  std::uint8_t result = sick::kModeChangeDone;
+  std::uint32_t new_baud = 0;
+  switch (m) {
+    case sick::mode::kInstallation: {
+      const bool password = data.size() == 9 && std::memcmp(data.data() + 1, sick::kInstallationPassword, 8) == 0;
+      if (password) {
+        installation_ = true;
+        streaming_ = false;
+      } else {
+        result = 0x02;
+      }
+      break;
+    }
+    case sick::mode::kContinuous:
+      installation_ = false;
+      streaming_ = true;
+      mean_of_ = 0;
+      break;
+    case sick::mode::kStopStreaming:
+      installation_ = false;
+      streaming_ = false;
+      break;
+    case sick::mode::kMeanValues:
+      if (data.size() == 2 && data[1] >= 2 && data[1] <= 250) {
+        installation_ = false;
+        streaming_ = true;
+        mean_of_ = data[1];
+        mean_count_ = 0;
+      } else {
+        result = 0x01;
+      }
+      break;
+    case sick::mode::kBaud9600:
+    case sick::mode::kBaud38400:
+    case sick::mode::kBaud500000:
+      new_baud = sick::baud_of_mode_byte(m);
+      break;
+    default:
+      result = 0x01;
+      break;
+  }
+  const std::array<std::uint8_t, 1> reply_data{result};
+  reply(static_cast<std::uint8_t>(sick::command::kOperatingMode | sick::kReplyBit), reply_data, now_s);
+  if (new_baud != 0) {
+    baud_ = new_baud;  // everything after the reply goes at the new rate
+    ++counters_.baud_changes;
+  }
+}
+
+void LmsDevice::send_scan(std::span<const float> ranges_m, std::uint8_t averaged, double now_s) {
+  for (const WireSegment& s : queue_) {
+    if (s.scan) {
+      ++counters_.scans_not_sent;
+      return;
+    }
+  }
+  const bool mm = millimetres();
+  std::vector<std::uint8_t> data;
+  data.reserve(4 + 2 * ranges_m.size());
+  if (averaged > 1) data.push_back(averaged);
+  const auto count = static_cast<std::uint16_t>(ranges_m.size() | ((mm ? 1U : 0U) << 14U));
+  data.push_back(static_cast<std::uint8_t>(count & 0xFFU));
+  data.push_back(static_cast<std::uint8_t>(count >> 8U));
+  for (const float r : ranges_m) {
+    const std::uint16_t v = encode_range(r, mm);
+    data.push_back(static_cast<std::uint8_t>(v & 0xFFU));
+    data.push_back(static_cast<std::uint8_t>(v >> 8U));
+  }
+  const std::uint8_t cmd = averaged > 1 ? sick::reply::kMeanMeasuredValues : sick::reply::kMeasuredValues;
+  reply(cmd, data, now_s);
+  queue_.back().scan = true;
+  ++counters_.scan_telegrams;
+}
+
+void LmsDevice::on_scan(std::span<const float> ranges_m, double now_s) {
+  if (!streaming_) return;
+  if (mean_of_ < 2) {
+    send_scan(ranges_m, 1, now_s);
+    return;
+  }
+  if (mean_count_ == 0) {
+    mean_sum_.assign(ranges_m.size(), 0.0);
+    mean_valid_.assign(ranges_m.size(), 0);
+  }
+  for (std::size_t i = 0; i < ranges_m.size() && i < mean_sum_.size(); ++i) {
+    if (std::isfinite(ranges_m[i])) {
+      mean_sum_[i] += ranges_m[i];
+      ++mean_valid_[i];
+    }
+  }
+  if (++mean_count_ < mean_of_) return;
+  std::vector<float> mean(mean_sum_.size());
+  for (std::size_t i = 0; i < mean.size(); ++i) {
+    mean[i] = mean_valid_[i] == 0 ? std::nanf("") : static_cast<float>(mean_sum_[i] / mean_valid_[i]);
+  }
+  mean_count_ = 0;
+  send_scan(mean, mean_of_, now_s);
+}
+
+}  // namespace nbvscout::lms_emulator

@@ -1,0 +1,111 @@
+// LmsDevice: the command side of an LMS 200 as a pure state machine, for
+// the emulator. Host bytes go in (through the same TelegramFramer the driver
+// uses); ACK/NAK bytes and reply telegrams come out as wire segments, each
+// tagged with the baud rate it is sent at and the earliest time it may go.
+//
+// It answers what the telegram listing documents (lms_commands.hpp): 0x31
+// status, 0x3A type, 0x3B variant (and stops streaming when the variant
+// changes mid-stream), 0x74/0x77 configuration (0x77 only in installation
+// mode, answered after the EEPROM write delay), and the 0x20 modes:
+// installation with the "SICK_LMS" password, continuous 0xB0 output, stop,
+// mean values (0xB6, the mean of n scans), and 9600/38400/500000 baud, which
+// are answered at the old rate and take effect for everything after the
+// reply. A valid request is preceded by ACK; a request with a bad CRC or an
+// unknown command gets NAK. Power-on state: 9600 baud, not streaming,
+// 180 deg at 0.5 deg... unless the caller starts it "still switched".
+//
+// Scans come from the emulator's scan source through on_scan(); while the
+// previous telegram is still queued the new scan is not sent (the real
+// sensor sends the newest scan when its interface is free).
+//
+// Memory: a queue of pending segments (heap; this is a simulator) and one
+// configuration block. receive() is O(bytes), on_scan() O(beams).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <span>
+#include <vector>
+
+#include "onboard/sick/lms_configuration.hpp"
+#include "onboard/sick/telegram_framer.hpp"
+
+namespace nbvscout::lms_emulator {
+
+struct WireSegment {
+  std::vector<std::uint8_t> bytes;
+  std::uint32_t baud = 9600;
+  double not_before_s = 0.0;
+  bool scan = false;  // a measured-values telegram
+};
+
+struct DeviceOptions {
+  std::uint32_t initial_baud = 9600;
+  bool initially_streaming = false;
+  std::uint16_t angle_deg = 180;
+  std::uint16_t resolution_cdeg = 50;
+  double eeprom_write_s = 0.1;
+};
+
+class LmsDevice {
+ public:
+  struct Counters {
+    std::uint64_t requests = 0;
+    std::uint64_t naks = 0;
+    std::uint64_t scan_telegrams = 0;
+    std::uint64_t scans_not_sent = 0;  // wire still busy with the previous one
+    std::uint64_t baud_changes = 0;
+    std::uint64_t config_writes = 0;
+  };
+
+  explicit LmsDevice(const DeviceOptions& options);
+
+  // Bytes from the host (already through the wire model) at time now_s.
+  void receive(std::span<const std::uint8_t> bytes, double now_s);
+  // One new scan from the source, ranges in metres (NaN = no echo), one
+  // value per beam of the current variant (see beams()).
+  void on_scan(std::span<const float> ranges_m, double now_s);
+
+  // The segment queue the wire transmits from, oldest first.
+  [[nodiscard]] std::deque<WireSegment>& queue() noexcept { return queue_; }
+  // Drops everything not yet sent (cable pulled).
+  void drop_queue() noexcept { queue_.clear(); }
+
+  [[nodiscard]] std::uint32_t baud() const noexcept { return baud_; }
+  [[nodiscard]] bool streaming() const noexcept { return streaming_; }
+  [[nodiscard]] std::uint8_t mean_of() const noexcept { return mean_of_; }
+  [[nodiscard]] std::uint16_t angle_deg() const noexcept { return angle_deg_; }
+  [[nodiscard]] std::uint16_t resolution_cdeg() const noexcept { return resolution_cdeg_; }
+  [[nodiscard]] std::size_t beams() const noexcept;
+  [[nodiscard]] bool millimetres() const noexcept {
+    return config_[sick::kConfigUnitsOffset] == sick::kConfigUnitsMillimetres;
+  }
+  [[nodiscard]] double scan_period_s() const noexcept;
+  [[nodiscard]] const Counters& counters() const noexcept { return counters_; }
+
+ private:
+  void handle(const sick::TelegramView& t, double now_s);
+  void reply(std::uint8_t command, std::span<const std::uint8_t> data, double not_before_s);
+  void ack(double now_s);
+  void nak(double now_s);
+  void mode_change(std::span<const std::uint8_t> data, double now_s);
+  void send_scan(std::span<const float> ranges_m, std::uint8_t averaged, double now_s);
+
+  DeviceOptions options_;
+  sick::TelegramFramer framer_;
+  std::deque<WireSegment> queue_;
+  sick::LmsConfiguration config_{};
+  std::uint32_t baud_;
+  std::uint16_t angle_deg_;
+  std::uint16_t resolution_cdeg_;
+  bool streaming_;
+  bool installation_ = false;
+  std::uint8_t mean_of_ = 0;
+  std::vector<double> mean_sum_;
+  std::vector<std::uint16_t> mean_valid_;
+  std::uint8_t mean_count_ = 0;
+  Counters counters_{};
+};
+
+}  // namespace nbvscout::lms_emulator

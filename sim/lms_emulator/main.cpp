@@ -1,0 +1,165 @@
+// nbvscout-lms-emulator: an LMS 200 on a pseudo-terminal.
+//
+//   nbvscout-lms-emulator --carmen LOG.gz --link /tmp/lms0 [--clock sensor|recorded]
+//   nbvscout-lms-emulator --room 6x4 --pose 2,1.5,0.3 --link /tmp/lms0
+// Prints the slave path on the first line of stdout, then runs until SIGINT
+// or SIGTERM (or --duration), and prints its counters as one JSON line.
+// SIGUSR1 unplugs the device at once (close, then reopen after --replug-after).
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "hal/serial/pty_device.hpp"
+#include "sim/lms_emulator/carmen_scan_source.hpp"
+#include "sim/lms_emulator/lms_device.hpp"
+#include "sim/lms_emulator/lms_emulator.hpp"
+#include "sim/lms_emulator/raycast_scan_source.hpp"
+#include "sim/lms_emulator/rectangle_room.hpp"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;    // SIGINT / SIGTERM
+volatile std::sig_atomic_t g_unplug = 0;  // SIGUSR1
+void on_stop(int) { g_stop = 1; }
+void on_unplug(int) { g_unplug = 1; }
+
+bool parse_numbers(const std::string& text, char sep, std::vector<double>& out) {
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, sep)) {
+    try {
+      out.push_back(std::stod(item));
+    } catch (const std::logic_error&) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace em = nbvscout::lms_emulator;
+  CLI::App app{"An LMS 200 on a pseudo-terminal: the LMS 2xx protocol with the wire's timing"};
+  std::string carmen;
+  std::string room;
+  std::string pose_text = "1,1,0";
+  std::string link;
+  em::ReplayClock clock = em::ReplayClock::kSensorRate;
+  nbvscout::carmen::BearingConvention convention = nbvscout::carmen::BearingConvention::kStartAtMinus90;
+  double max_range = nbvscout::carmen::kDefaultMaxValidRange;
+  em::DeviceOptions device_options;
+  double resolution_deg = 0.5;
+  em::FaultOptions faults;
+  double duration = 0.0;
+
+  auto* source_group = app.add_option_group("source", "where the scans come from");
+  source_group->add_option("--carmen", carmen, "replay the scans of a CARMEN log (.gz or plain)")
+      ->check(CLI::ExistingFile);
+  source_group->add_option("--room", room, "ray cast a rectangular room WIDTHxDEPTH (m), e.g. 6x4");
+  source_group->require_option(1);
+  app.add_option("--pose", pose_text, "sensor pose x,y,theta (m, m, rad) in --room");
+  app.add_option("--link", link, "symlink pointing at the slave (kept across unplugs)");
+  const std::map<std::string, em::ReplayClock> clocks{{"sensor", em::ReplayClock::kSensorRate},
+                                                      {"recorded", em::ReplayClock::kRecorded}};
+  app.add_option("--clock", clock, "CARMEN replay: next scan every sensor period, or as recorded")
+      ->transform(CLI::CheckedTransformer(clocks, CLI::ignore_case));
+  const std::map<std::string, nbvscout::carmen::BearingConvention> conventions{
+      {"start", nbvscout::carmen::BearingConvention::kStartAtMinus90},
+      {"centred", nbvscout::carmen::BearingConvention::kCentred}};
+  app.add_option("--bearing", convention, "bearing convention of 180/360-beam logs")
+      ->transform(CLI::CheckedTransformer(conventions, CLI::ignore_case));
+  app.add_option("--max-range", max_range, "readings at or beyond this are no echo (m)")->capture_default_str();
+  app.add_option("--baud", device_options.initial_baud, "rate at start (9600 = power-on)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({9600, 38400, 500000}));
+  app.add_flag("--streaming", device_options.initially_streaming, "start already streaming (an earlier run)");
+  app.add_option("--resolution", resolution_deg, "initial beam spacing (deg): 0.5 or 1")->capture_default_str();
+  app.add_option("--eeprom-s", device_options.eeprom_write_s, "0x77 reply delay (s)")->capture_default_str();
+  app.add_option("--ber", faults.bit_error_rate, "bit error rate, both directions")->check(CLI::Range(0.0, 0.5));
+  app.add_option("--drop", faults.drop_rate, "probability a byte to the host is lost")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--stall-prob", faults.stall_probability, "probability the wire stalls before a scan")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--stall-s", faults.stall_s, "stall length (s)")->capture_default_str();
+  app.add_option("--garbage-per-s", faults.garbage_per_s, "garbage bursts per second");
+  app.add_option("--garbage-bytes", faults.garbage_bytes, "bytes per garbage burst")->capture_default_str();
+  app.add_option("--unplug-at", faults.unplug_at_s, "unplug this long after start (s)");
+  app.add_option("--unplug-every", faults.unplug_every_s, "then unplug again this often (s)");
+  app.add_option("--replug-after", faults.replug_after_s, "the device is away this long (s)")->capture_default_str();
+  app.add_option("--seed", faults.seed, "seed of the fault generator")->capture_default_str();
+  app.add_option("--duration", duration, "stop after this long (s, 0: until a signal)");
+  CLI11_PARSE(app, argc, argv);
+
+  if (resolution_deg != 0.5 && resolution_deg != 1.0) {
+    std::cerr << "nbvscout-lms-emulator: --resolution must be 0.5 or 1\n";
+    return 2;
+  }
+  device_options.resolution_cdeg = resolution_deg == 0.5 ? 50 : 100;
+
+  std::unique_ptr<em::ScanSource> source;
+  std::unique_ptr<em::RectangleRoom> world;
+  if (!carmen.empty()) {
+    auto replay = std::make_unique<em::CarmenScanSource>(carmen, clock, convention, max_range);
+    if (!replay->ok()) {
+      std::cerr << "nbvscout-lms-emulator: " << replay->error() << "\n";
+      return 1;
+    }
+    source = std::move(replay);
+  } else {
+    std::vector<double> size;
+    std::vector<double> pose;
+    if (!parse_numbers(room, 'x', size) || size.size() != 2 || size[0] <= 0 || size[1] <= 0 ||
+        !parse_numbers(pose_text, ',', pose) || pose.size() != 3) {
+      std::cerr << "nbvscout-lms-emulator: --room WIDTHxDEPTH and --pose x,y,theta\n";
+      return 2;
+    }
+    world = std::make_unique<em::RectangleRoom>(size[0], size[1]);
+    source = std::make_unique<em::RaycastScanSource>(*world, em::Pose2d{pose[0], pose[1], pose[2]}, max_range);
+  }
+
+  nbvscout::hal::serial::PtyDevice pty;
+  std::string error;
+  if (!pty.open(link, error)) {
+    std::cerr << "nbvscout-lms-emulator: " << error << "\n";
+    return 1;
+  }
+  std::cout << pty.slave_path() << std::endl;
+  em::LmsDevice device(device_options);
+  em::LmsEmulator emulator(pty, device, *source, faults);
+  std::signal(SIGINT, on_stop);
+  std::signal(SIGTERM, on_stop);
+  std::signal(SIGUSR1, on_unplug);
+  if (duration > 0.0) {
+    std::signal(SIGALRM, on_stop);
+    ::alarm(static_cast<unsigned>(std::ceil(duration)));
+  }
+  emulator.run(&g_stop, &g_unplug);
+
+  const auto& w = emulator.counters();
+  const auto& d = device.counters();
+  std::cout << nlohmann::json{{"scan_telegrams_sent", w.scan_telegrams_sent},
+                              {"scan_telegrams_damaged", w.scan_telegrams_damaged},
+                              {"bytes_sent", w.bytes_sent},
+                              {"bit_errors", w.bit_errors},
+                              {"dropped_bytes", w.dropped_bytes},
+                              {"garbled_bytes", w.garbled_bytes},
+                              {"garbage_bursts", w.garbage_bursts},
+                              {"stalls", w.stalls},
+                              {"unplugs", w.unplugs},
+                              {"lost_bytes", w.lost_bytes},
+                              {"requests", d.requests},
+                              {"naks", d.naks},
+                              {"scans_not_sent", d.scans_not_sent},
+                              {"baud_changes", d.baud_changes},
+                              {"config_writes", d.config_writes},
+                              {"baud", device.baud()},
+                              {"streaming", device.streaming()}}
+                   .dump()
+            << std::endl;
+  return 0;
+}

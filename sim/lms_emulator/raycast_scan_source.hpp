@@ -1,0 +1,44 @@
+// RaycastScanSource: an LMS scan ray cast from the sensor's pose into a
+// floor plan (any RayCaster). Beam i goes along world angle theta + bearing
+// of beam i; ranges beyond max_range_m are "no echo" (NaN). The pose can be
+// moved between scans (the world simulator will drive it). O(beams) casts
+// per scan, no memory of its own.
+#pragma once
+
+#include <cmath>
+
+#include "sim/lms_emulator/ray_caster.hpp"
+#include "sim/lms_emulator/scan_source.hpp"
+
+namespace nbvscout::lms_emulator {
+
+struct Pose2d {
+  double x = 0.0;      // metres
+  double y = 0.0;      // metres
+  double theta = 0.0;  // radians
+};
+
+class RaycastScanSource final : public ScanSource {
+ public:
+  RaycastScanSource(const RayCaster& world, Pose2d pose, double max_range_m) noexcept
+      : world_(world), pose_(pose), max_range_(max_range_m) {}
+
+  void set_pose(Pose2d pose) noexcept { pose_ = pose; }
+  [[nodiscard]] Pose2d pose() const noexcept { return pose_; }
+
+  bool scan_at(double, const BeamGeometry& g, std::span<float> ranges_m) override {
+    for (std::size_t i = 0; i < g.beams && i < ranges_m.size(); ++i) {
+      const double bearing = g.angle_min + static_cast<double>(i) * g.increment;
+      const double r = world_.cast(pose_.x, pose_.y, pose_.theta + bearing, max_range_);
+      ranges_m[i] = std::isfinite(r) ? static_cast<float>(r) : std::nanf("");
+    }
+    return true;
+  }
+
+ private:
+  const RayCaster& world_;
+  Pose2d pose_;
+  double max_range_;
+};
+
+}  // namespace nbvscout::lms_emulator
