@@ -95,10 +95,9 @@ SerialStatus SerialPort::open(std::string_view path, std::uint32_t baud) {
   LibSerial::BaudRate rate{};
   if (!to_libserial(baud, rate)) return SerialStatus::kBadBaud;
   path_.assign(path);
+  port_ = std::make_unique<LibSerial::SerialPort>();
   try {
-    auto port = std::make_unique<LibSerial::SerialPort>();
-    port->Open(path_);
-    port_ = std::move(port);
+    port_->Open(path_);
     fd_ = port_->GetFileDescriptor();
     port_->SetBaudRate(rate);
     port_->SetCharacterSize(LibSerial::CharacterSize::CHAR_SIZE_8);
@@ -107,7 +106,12 @@ SerialStatus SerialPort::open(std::string_view path, std::uint32_t baud) {
     port_->SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
     port_->FlushIOBuffers();
   } catch (const std::exception&) {
-    if (!port_) return SerialStatus::kOpenFailed;
+    // Open() may fail after open(2) (e.g. not a tty) and keep the fd.
+    try {
+      fd_ = port_->GetFileDescriptor();
+    } catch (const std::exception&) {
+      fd_ = -1;
+    }
     close();
     return SerialStatus::kOpenFailed;
   }
@@ -186,7 +190,8 @@ ReadResult SerialPort::read(std::span<std::uint8_t> out) noexcept {
   }
   int available = 0;
   if (::ioctl(fd_, FIONREAD, &available) != 0) {
-    r.status = fail(SerialStatus::kIoError);
+    const bool gone = errno == EIO || (p.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0;
+    r.status = fail(gone ? SerialStatus::kHangup : SerialStatus::kIoError);
     return r;
   }
   if (available <= 0) {
