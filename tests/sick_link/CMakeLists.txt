@@ -7,3 +7,16 @@ nbvscout_test(sick_link_data_tests
   SOURCES scan_source_test.cpp
   DEPS nbvscout_lms_emulator
   LABELS data)
+foreach(hil sick_link_hil_tests sick_link_allocation_tests)
+  if(hil STREQUAL sick_link_hil_tests)
+    set(src hil_test.cpp)
+  else()
+    set(src allocation_test.cpp)
+  endif()
+  nbvscout_test(${hil}
+    SOURCES ${src}
+    DEPS nbvscout_sick_driver nbvscout_sensor_server nbvscout_lms_emulator nbvscout_lms_emulator_process
+    LABELS hil TIMEOUT 120)
+  target_compile_definitions(${hil} PRIVATE NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>")
+  add_dependencies(${hil} nbvscout-lms-emulator)
+endforeach()

@@ -1,0 +1,163 @@
+// HIL: nbvscout-lms-emulator and the LMS driver on a real pty at 500000
+// baud, with real LibSerial; no mock serial anywhere. Timing assertions
+// state only the requirement, with the margins a shared machine needs.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "tests/sick_link/hil_link.hpp"
+
+namespace nbvscout::hil {
+namespace {
+
+using sick::LinkState;
+
+TEST(SickLinkHil, StartsFrom9600AndStreams2000TelegramsWithoutLoss) {
+  Link link;
+  std::string error;
+  ASSERT_TRUE(link.start({}, 100, error)) << error;  // power-on 9600; 1 deg: 75 scans/s
+  const double t0 = Link::now_s();
+  ASSERT_TRUE(link.run_until([&] { return link.driver->session().state() == LinkState::kStreaming; }, 10.0))
+      << "state " << sick::describe(link.driver->session().state());
+  std::printf("[ figures ] start-up 9600 -> streaming at 500000: %.3f s\n", Link::now_s() - t0);
+  EXPECT_EQ(link.driver->session().baud(), 500000U);
+  EXPECT_EQ(link.driver->session().counters().timeouts, 0U);  // the LMS answered the 9600 probe
+  ASSERT_TRUE(link.run_until([&] { return link.sink->scans >= 2000; }, 60.0)) << link.sink->scans << " scans";
+  const std::string stats = link.emulator.stop();
+  link.run_for(0.1);
+  const std::uint64_t sent = json_counter(stats, "scan_telegrams_sent");
+  std::printf("[ figures ] emulator %s\n[ figures ] driver received %llu scans\n", stats.c_str(),
+              static_cast<unsigned long long>(link.sink->scans));
+  EXPECT_EQ(json_counter(stats, "baud_changes"), 1U);
+  EXPECT_EQ(json_counter(stats, "scans_not_sent"), 0U);
+  EXPECT_GE(link.sink->scans + 1, sent);  // at most the one in flight when the emulator stopped
+  EXPECT_LE(link.sink->scans, sent);
+  EXPECT_EQ(link.sink->mismatches, 0U);
+  const auto& f = link.driver->framer_counters();
+  EXPECT_EQ(f.bad_crc, 0U);
+  EXPECT_EQ(f.resyncs, 0U);
+  EXPECT_EQ(link.driver->session().counters().nodata, 0U);
+  EXPECT_EQ(link.driver->session().counters().restarts, 0U);
+  EXPECT_EQ(link.driver->counters().decode_errors, 0U);
+}
+
+TEST(SickLinkHil, BitErrorsNeverHandOutACorruptScanAndTheStreamComesBackAtOnce) {
+  Link link;
+  std::string error;
+  ASSERT_TRUE(link.start({"--ber", "1e-4", "--seed", "7"}, 50, error)) << error;
+  ASSERT_TRUE(link.run_until([&] { return link.driver->session().state() == LinkState::kStreaming; }, 20.0))
+      << "state " << sick::describe(link.driver->session().state());
+  ASSERT_TRUE(link.run_until([&] { return link.sink->scans >= 300; }, 40.0)) << link.sink->scans;
+  const std::string stats = link.emulator.stop();
+  link.run_for(0.1);
+  std::printf("[ figures ] emulator %s\n[ figures ] driver received %llu scans, %llu CRC errors, %llu resyncs\n",
+              stats.c_str(), static_cast<unsigned long long>(link.sink->scans),
+              static_cast<unsigned long long>(link.driver->framer_counters().bad_crc),
+              static_cast<unsigned long long>(link.driver->framer_counters().resyncs));
+  const std::uint64_t sent = json_counter(stats, "scan_telegrams_sent");
+  const std::uint64_t damaged = json_counter(stats, "scan_telegrams_damaged");
+  EXPECT_GT(damaged, 0U);
+  EXPECT_GT(link.driver->framer_counters().bad_crc, 0U);
+  EXPECT_EQ(link.sink->mismatches, 0U);  // no corrupt scan is ever handed out
+  // Every telegram that arrived intact was handed out: after each error the
+  // stream is back with the very next good telegram (one may be in flight).
+  EXPECT_GE(link.sink->scans + 1, sent - damaged);
+}
+
+TEST(SickLinkHil, StreamsAgainWithin2SecondsAfterAnUnplug) {
+  Link link;
+  std::string error;
+  ASSERT_TRUE(link.start({"--replug-after", "0.3"}, 50, error)) << error;
+  ASSERT_TRUE(link.run_until([&] { return link.sink->scans >= 20; }, 20.0));
+  for (int round = 0; round < 2; ++round) {
+    const std::uint64_t losses = link.driver->counters().port_losses;
+    const double t_unplug = Link::now_s();
+    ASSERT_TRUE(link.emulator.unplug());
+    ASSERT_TRUE(link.run_until([&] { return link.driver->counters().port_losses > losses; }, 2.0));
+    EXPECT_FALSE(link.driver->session().streaming());
+    const std::uint64_t before = link.sink->scans;
+    ASSERT_TRUE(link.run_until([&] { return link.sink->scans > before; }, 5.0));
+    const double back = Link::now_s() - t_unplug;
+    std::printf("[ figures ] unplug %d: streaming again %.3f s after the unplug (device away 0.3 s)\n", round,
+                back);
+    EXPECT_LT(back, 2.0);
+    EXPECT_EQ(link.driver->session().state(), LinkState::kStreaming);
+  }
+  EXPECT_EQ(link.driver->session().counters().reconnects, 2U);
+  EXPECT_EQ(link.sink->mismatches, 0U);
+}
+
+double measured_rate(Link& link, std::uint16_t rate, double window_s) {
+  EXPECT_EQ(link.server->set_rate(rate), sensor_server::ServerStatus::kOk);
+  std::uint64_t seen = link.server->counters().served;
+  std::int64_t first = 0;
+  std::int64_t last = 0;
+  std::size_t n = 0;
+  const double end = Link::now_s() + window_s;
+  while (Link::now_s() < end) {
+    link.step();
+    if (const auto* s = link.server->latest_after(seen)) {
+      seen = s->sequence;
+      if (n == 0) first = s->raw.stamp_ns;
+      last = s->raw.stamp_ns;
+      ++n;
+    }
+  }
+  return n < 2 ? 0.0 : static_cast<double>(n - 1) / (static_cast<double>(last - first) * 1e-9);
+}
+
+TEST(SickLinkHil, SpeedModesDeliverTheirRatesWithinTenPercent) {
+  Link link;
+  std::string error;
+  ASSERT_TRUE(link.start({}, 50, error)) << error;
+  ASSERT_TRUE(link.run_until([&] { return link.sink->scans >= 10; }, 20.0));
+  for (const auto& [rate, window] : {std::pair<std::uint16_t, double>{30, 3.0}, {5, 3.0}, {1, 5.5}}) {
+    const double got = measured_rate(link, rate, window);
+    std::printf("[ figures ] speed mode %u scans/s: measured %.3f scans/s\n", rate, got);
+    EXPECT_NEAR(got, rate, 0.1 * rate);
+  }
+}
+
+TEST(SickLinkHil, BatchAndSensorAveragingDeliverWhatWasAsked) {
+  Link link;
+  std::string error;
+  ASSERT_TRUE(link.start({}, 50, error)) << error;
+  ASSERT_TRUE(link.run_until([&] { return link.sink->scans >= 10; }, 20.0));
+  ASSERT_EQ(link.server->request_batch(10), sensor_server::ServerStatus::kOk);
+  ASSERT_TRUE(link.run_until([&] { return link.server->batch_ready(); }, 3.0));
+  const auto batch = link.server->batch();
+  ASSERT_EQ(batch.size(), 10U);
+  for (std::size_t i = 1; i < batch.size(); ++i) {
+    EXPECT_EQ(batch[i].raw.sequence, batch[i - 1].raw.sequence + 1);  // consecutive scans
+    EXPECT_TRUE(batch[i].fitted);
+    EXPECT_GT(batch[i].fit.polylines.size(), 0U);
+  }
+
+  ASSERT_EQ(link.server->set_mean(5), sensor_server::ServerStatus::kOk);
+  std::vector<std::int64_t> stamps;
+  std::uint64_t seen = link.server->counters().served;
+  ASSERT_TRUE(link.run_until(
+      [&] {
+        if (const auto* s = link.server->latest_after(seen)) {
+          seen = s->sequence;
+          EXPECT_EQ(s->raw.header.averaged_scans, 5);
+          stamps.push_back(s->raw.stamp_ns);
+        }
+        return stamps.size() >= 8;
+      },
+      5.0));
+  EXPECT_EQ(link.driver->session().output_mode().mean_of, 5);
+  const double period = static_cast<double>(stamps.back() - stamps.front()) * 1e-9 / 7.0;
+  std::printf("[ figures ] mean of 5: one 0xB6 every %.1f ms (expected %.1f)\n", period * 1e3, 5 * 2000.0 / 75.0);
+  EXPECT_NEAR(period, 5.0 * 2.0 / 75.0, 0.1 * 5.0 * 2.0 / 75.0);
+  EXPECT_EQ(link.sink->mismatches, 0U);  // the mean of identical scans is the scan
+
+  ASSERT_EQ(link.server->set_continuous(), sensor_server::ServerStatus::kOk);
+  ASSERT_TRUE(link.run_until([&] { return link.driver->session().output_mode().mean_of == 0; }, 2.0));
+  seen = link.server->counters().served;
+  ASSERT_TRUE(link.run_until([&] { return link.server->latest_after(seen) != nullptr; }, 2.0));
+  EXPECT_EQ(link.server->latest_after(seen)->raw.header.averaged_scans, 1);
+}
+
+}  // namespace
+}  // namespace nbvscout::hil
