@@ -159,5 +159,35 @@ TEST(SickLinkHil, BatchAndSensorAveragingDeliverWhatWasAsked) {
   EXPECT_EQ(link.server->latest_after(seen)->raw.header.averaged_scans, 1);
 }
 
+TEST(SickLinkHil, SurvivesDroppedBytesGarbageBurstsAndStalls) {
+  Link link;
+  std::string error;
+  // 0.15 s stalls are longer than 3 scan periods (80 ms): the watchdog must
+  // enter NoData and come back without a restart.
+  ASSERT_TRUE(link.start({"--drop", "1e-4", "--garbage-per-s", "4", "--garbage-bytes", "64", "--stall-prob", "0.03",
+                          "--stall-s", "0.15", "--seed", "11"},
+                         50, error))
+      << error;
+  ASSERT_TRUE(link.run_until([&] { return link.driver->session().streaming(); }, 20.0));
+  const std::uint64_t start = link.sink->scans;
+  link.run_for(6.0);
+  const std::string stats = link.emulator.stop();
+  std::printf("[ figures ] emulator %s\n[ figures ] driver: %llu scans, %llu garbage bytes, %llu resyncs, %llu NoData\n",
+              stats.c_str(), static_cast<unsigned long long>(link.sink->scans - start),
+              static_cast<unsigned long long>(link.driver->framer_counters().garbage_bytes),
+              static_cast<unsigned long long>(link.driver->framer_counters().resyncs),
+              static_cast<unsigned long long>(link.driver->session().counters().nodata));
+  EXPECT_GT(json_counter(stats, "garbage_bursts"), 0U);
+  EXPECT_GT(json_counter(stats, "stalls"), 0U);
+  EXPECT_GT(link.sink->scans - start, 100U);
+  EXPECT_EQ(link.sink->mismatches, 0U);
+  EXPECT_GT(link.driver->framer_counters().resyncs, 0U);
+  EXPECT_GT(link.driver->session().counters().nodata, 0U);
+  EXPECT_EQ(link.driver->session().counters().restarts, 0U);
+  const std::uint64_t sent = json_counter(stats, "scan_telegrams_sent");
+  const std::uint64_t damaged = json_counter(stats, "scan_telegrams_damaged");
+  EXPECT_GE(link.sink->scans + 1, sent - damaged);
+}
+
 }  // namespace
 }  // namespace nbvscout::hil
