@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+add_executable(sick_link_bench sick_link_bench.cpp)
+nbvscout_defaults(sick_link_bench)
+target_link_libraries(sick_link_bench PRIVATE nbvscout_sick_driver nbvscout_sensor_server nbvscout_carmen
+                      nbvscout_lms_emulator_process benchmark::benchmark)
+target_compile_definitions(sick_link_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_DATA_DIR}"
+                           NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>")
+add_dependencies(sick_link_bench nbvscout-lms-emulator)

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hal/serial/serial_port.hpp"
+#include "onboard/sensor_server/link_wait.hpp"
 #include "onboard/sensor_server/sick_config.hpp"
 #include "onboard/sensor_server/sick_sensor_server.hpp"
 #include "onboard/sick/lms_driver.hpp"
@@ -100,11 +101,7 @@ int main(int argc, char** argv) {
   long printed = 0;
   nbvscout::sick::LinkState last_state = driver->session().state();
   while (g_stop == 0) {
-    if (port->is_open()) {
-      (void)port->wait_readable(5);
-    } else {
-      ::usleep(5000);
-    }
+    ss::wait_for_link(*port, *driver, 5);
     (void)driver->update();
     driver->request_output(server->wanted_output());
     if (driver->session().state() != last_state) {

@@ -3,6 +3,7 @@
 #include <numbers>
 #include <span>
 
+#include "hal/serial/baud.hpp"
 #include "onboard/sick/measured_values.hpp"
 
 namespace nbvscout::sick {
@@ -72,6 +73,12 @@ void LmsDriver::handle(TelegramFramer::Event event, const TelegramView& view) no
   ++scan_.sequence;
   ++scans_this_update_;
   sink_.on_scan(scan_);
+}
+
+std::int64_t LmsDriver::frame_wait_ns() const noexcept {
+  const std::size_t missing = framer_.bytes_to_complete();
+  if (missing == 0 || port_.baud() == 0) return 0;
+  return static_cast<std::int64_t>(hal::serial::wire_seconds(missing, port_.baud()) * 1e9);
 }
 
 int LmsDriver::update() noexcept {

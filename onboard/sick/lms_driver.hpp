@@ -51,6 +51,11 @@ class LmsDriver {
   int update() noexcept;
   void request_output(OutputMode mode) noexcept { session_.request_output(mode); }
 
+  // How long the loop may sleep before the telegram being received can be
+  // complete (its missing bytes at the port's rate), in nanoseconds; 0 when
+  // no frame is under way. Saves waking once per chunk of a telegram.
+  [[nodiscard]] std::int64_t frame_wait_ns() const noexcept;
+
   [[nodiscard]] const LmsSession& session() const noexcept { return session_; }
   [[nodiscard]] const TelegramFramer::Counters& framer_counters() const noexcept { return framer_.counters(); }
   [[nodiscard]] const Counters& counters() const noexcept { return counters_; }

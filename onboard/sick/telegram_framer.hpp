@@ -72,6 +72,13 @@ class TelegramFramer {
   }
 
   [[nodiscard]] bool mid_frame() const noexcept { return state_ != State::kIdle; }
+  // Bytes still missing from the frame being received once its length is
+  // known (0 when idle or before the length field): lets a driver sleep
+  // until the frame's last byte is due instead of waking per byte.
+  [[nodiscard]] std::size_t bytes_to_complete() const noexcept {
+    if (state_ != State::kPayload && state_ != State::kCrc) return 0;
+    return kHeaderBytes + payload_len_ + kCrcBytes - frame_len_;
+  }
   [[nodiscard]] const Counters& counters() const noexcept { return counters_; }
   void reset() noexcept {
     state_ = State::kIdle;

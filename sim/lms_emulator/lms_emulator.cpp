@@ -64,6 +64,7 @@ void LmsEmulator::receive(double now_s) {
 
 void LmsEmulator::transmit(double now_s) {
   out_.clear();
+  completed_scans_ = 0;
   auto& queue = device_.queue();
   const std::uint32_t slave_baud = pty_.slave_baud();
   while (!queue.empty()) {
@@ -111,6 +112,7 @@ void LmsEmulator::transmit(double now_s) {
     }
     if (segment_offset_ < seg.bytes.size()) break;
     if (seg.scan) {
+      ++completed_scans_;
       ++counters_.scan_telegrams_sent;
       if (segment_damaged_) ++counters_.scan_telegrams_damaged;
     }
@@ -123,6 +125,12 @@ void LmsEmulator::transmit(double now_s) {
   const std::size_t w = written > 0 ? static_cast<std::size_t>(written) : 0;
   counters_.bytes_sent += w;
   counters_.lost_bytes += out_.size() - w;
+  if (trace_on_) {
+    const std::int64_t t = hal::serial::SerialPort::now_ns();
+    for (std::size_t i = 0; i < completed_scans_; ++i) {
+      trace_.push_back(TraceEntry{counters_.scan_telegrams_sent - completed_scans_ + i + 1, t});
+    }
+  }
 }
 
 double LmsEmulator::step(double now_s) {

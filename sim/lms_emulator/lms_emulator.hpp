@@ -41,6 +41,14 @@ class LmsEmulator {
   void unplug(double now_s);
 
   [[nodiscard]] const WireCounters& counters() const noexcept { return counters_; }
+  // When on, records for every scan telegram put on the wire its number
+  // (1, 2, ...) and the CLOCK_MONOTONIC time its last byte was written.
+  void record_trace(bool on) { trace_on_ = on; }
+  struct TraceEntry {
+    std::uint64_t telegram = 0;
+    std::int64_t last_byte_ns = 0;
+  };
+  [[nodiscard]] const std::vector<TraceEntry>& trace() const noexcept { return trace_; }
   [[nodiscard]] double now_s() const noexcept;
   [[nodiscard]] bool plugged() const noexcept { return pty_.is_open(); }
   [[nodiscard]] const std::string& error() const noexcept { return error_; }
@@ -70,6 +78,9 @@ class LmsEmulator {
   std::vector<std::uint8_t> in_;
   WireCounters counters_{};
   std::string error_;
+  bool trace_on_ = false;
+  std::size_t completed_scans_ = 0;  // scan telegrams finished in this transmit()
+  std::vector<TraceEntry> trace_;
 };
 
 }  // namespace nbvscout::lms_emulator

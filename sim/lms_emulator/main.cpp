@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   double resolution_deg = 0.5;
   em::FaultOptions faults;
   double duration = 0.0;
+  std::string trace_path;
 
   auto* source_group = app.add_option_group("source", "where the scans come from");
   source_group->add_option("--carmen", carmen, "replay the scans of a CARMEN log (.gz or plain)")
@@ -93,6 +94,8 @@ int main(int argc, char** argv) {
   app.add_option("--replug-after", faults.replug_after_s, "the device is away this long (s)")->capture_default_str();
   app.add_option("--seed", faults.seed, "seed of the fault generator")->capture_default_str();
   app.add_option("--duration", duration, "stop after this long (s, 0: until a signal)");
+  app.add_option("--trace", trace_path,
+                 "at exit, write 'telegram last_byte_ns' (CLOCK_MONOTONIC) per scan telegram sent");
   CLI11_PARSE(app, argc, argv);
 
   if (resolution_deg != 0.5 && resolution_deg != 1.0) {
@@ -131,6 +134,7 @@ int main(int argc, char** argv) {
   std::cout << pty.slave_path() << std::endl;
   em::LmsDevice device(device_options);
   em::LmsEmulator emulator(pty, device, *source, faults);
+  emulator.record_trace(!trace_path.empty());
   std::signal(SIGINT, on_stop);
   std::signal(SIGTERM, on_stop);
   std::signal(SIGUSR1, on_unplug);
@@ -140,6 +144,17 @@ int main(int argc, char** argv) {
   }
   emulator.run(&g_stop, &g_unplug);
 
+  if (!trace_path.empty()) {
+    std::FILE* f = std::fopen(trace_path.c_str(), "w");
+    if (f == nullptr) {
+      std::cerr << "nbvscout-lms-emulator: cannot write " << trace_path << "\n";
+    } else {
+      for (const auto& e : emulator.trace()) {
+        std::fprintf(f, "%llu %lld\n", static_cast<unsigned long long>(e.telegram), static_cast<long long>(e.last_byte_ns));
+      }
+      std::fclose(f);
+    }
+  }
   const auto& w = emulator.counters();
   const auto& d = device.counters();
   std::cout << nlohmann::json{{"scan_telegrams_sent", w.scan_telegrams_sent},

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "hal/serial/serial_port.hpp"
+#include "onboard/sensor_server/link_wait.hpp"
 #include "onboard/sensor_server/sick_sensor_server.hpp"
 #include "onboard/sick/lms_driver.hpp"
 #include "sim/lms_emulator/emulator_process.hpp"
@@ -87,11 +88,7 @@ class Link {
 
   // One pass of the onboard loop.
   void step() {
-    if (port.is_open()) {
-      (void)port.wait_readable(2);
-    } else {
-      ::usleep(2000);
-    }
+    sensor_server::wait_for_link(port, *driver, 2);
     (void)driver->update();
     driver->request_output(server->wanted_output());
   }
