@@ -13,6 +13,7 @@
 // BM_DecodeAndFit is the pure CPU part for one telegram: framing, decoding
 // and fitting a real 361-beam scan, without any I/O.
 #include <benchmark/benchmark.h>
+#include <sched.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -48,6 +49,20 @@ std::string log_path() { return std::string(NBVSCOUT_DATA_DIR) + "/carmen/csail-
 
 void BM_SickLinkStreaming(benchmark::State& state) {
   const double seconds = static_cast<double>(state.range(0));
+  // range(1) = 1: the loop thread at SCHED_FIFO priority 50, as the robot runs
+  // it; the emulator stays a normal process.
+  bool realtime = false;
+  sched_param normal{};
+  const int normal_policy = ::sched_getscheduler(0);
+  ::sched_getparam(0, &normal);
+  if (state.range(1) == 1) {
+    const sched_param rt{50};
+    realtime = ::sched_setscheduler(0, SCHED_FIFO, &rt) == 0;
+    if (!realtime) {
+      state.SkipWithError("SCHED_FIFO not permitted here");
+      return;
+    }
+  }
   std::vector<std::string> args{"--resolution", "0.5"};
   const bool real = std::filesystem::exists(log_path());
   if (real) {
@@ -73,7 +88,7 @@ void BM_SickLinkStreaming(benchmark::State& state) {
     config.device = link;
     auto driver = std::make_unique<nbvscout::sick::LmsDriver>(port, config, *server);
     auto step = [&] {
-      nbvscout::sensor_server::wait_for_link(port, *driver, 5);
+      nbvscout::sensor_server::wait_for_link(port, 5);
       (void)driver->update();
     };
     driver->start();
@@ -137,11 +152,17 @@ void BM_SickLinkStreaming(benchmark::State& state) {
     state.counters["lat_p99_us"] = pct(0.99);
     state.counters["lat_max_us"] = latency_us.empty() ? 0.0 : latency_us.back();
     state.counters["crc_errors"] = static_cast<double>(driver->framer_counters().bad_crc);
+    state.counters["resyncs"] = static_cast<double>(driver->framer_counters().resyncs);
+    std::printf("[ figures ] emulator %s\n[ figures ] framer: %llu telegrams, %llu truncated, %llu resyncs\n", stats.c_str(),
+                static_cast<unsigned long long>(driver->framer_counters().telegrams),
+                static_cast<unsigned long long>(driver->framer_counters().truncated),
+                static_cast<unsigned long long>(driver->framer_counters().resyncs));
     std::printf(
-        "[ figures ] %s, 361 beams at 0.5 deg, 500 kbaud, fitting every scan (epsilon 2.5 cm), %.1f s:\n"
+        "[ figures ] %s, 361 beams at 0.5 deg, 500 kbaud, fitting every scan (epsilon 2.5 cm), %.1f s, %s:\n"
         "[ figures ]   onboard CPU %.3f %% of one core (%.4f s CPU in %.2f s), %.1f scans/s\n"
         "[ figures ]   last byte -> polylines: p50 %.1f us, p99 %.1f us, max %.1f us over %zu scans\n",
-        real ? "csail-corrected CARMEN replay" : "ray-cast room (CARMEN log not found)", wall, 100.0 * cpu / wall,
+        real ? "csail-corrected CARMEN replay" : "ray-cast room (CARMEN log not found)", wall,
+        realtime ? "loop at SCHED_FIFO 50" : "loop at normal priority", 100.0 * cpu / wall,
         cpu, wall, served / wall, pct(0.5), pct(0.99), latency_us.empty() ? 0.0 : latency_us.back(),
         latency_us.size());
     if (aligned && !e2e_us.empty()) {
@@ -152,8 +173,16 @@ void BM_SickLinkStreaming(benchmark::State& state) {
                   pct_of(e2e_us, 0.5), pct_of(e2e_us, 0.99), e2e_us.back());
     }
   }
+  if (realtime) ::sched_setscheduler(0, normal_policy, &normal);
 }
-BENCHMARK(BM_SickLinkStreaming)->Arg(10)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+BENCHMARK(BM_SickLinkStreaming)
+    ->Args({10, 0})
+    ->Args({10, 1})
+    ->ArgNames({"seconds", "fifo"})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 void BM_DecodeAndFit(benchmark::State& state) {
   std::string error;

@@ -77,10 +77,7 @@ const char* describe(SerialStatus s) noexcept {
   return "unknown";
 }
 
-SerialPort::SerialPort() {
-  read_buffer_.reserve(kReadChunk);
-  write_buffer_.reserve(kMaxWriteBytes);
-}
+SerialPort::SerialPort() { write_buffer_.reserve(kMaxWriteBytes); }
 
 SerialPort::~SerialPort() { close(); }
 
@@ -104,6 +101,8 @@ SerialStatus SerialPort::open(std::string_view path, std::uint32_t baud) {
     port_->SetParity(LibSerial::Parity::PARITY_NONE);
     port_->SetStopBits(LibSerial::StopBits::STOP_BITS_1);
     port_->SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
+    port_->SetVMin(1);
+    port_->SetVTime(0);
     port_->FlushIOBuffers();
   } catch (const std::exception&) {
     // Open() may fail after open(2) (e.g. not a tty) and keep the fd.
@@ -116,6 +115,7 @@ SerialStatus SerialPort::open(std::string_view path, std::uint32_t baud) {
     return SerialStatus::kOpenFailed;
   }
   baud_ = baud;
+  vmin_ = 1;
   return SerialStatus::kOk;
 }
 
@@ -144,6 +144,7 @@ void SerialPort::close() noexcept {
   port_.reset();
   fd_ = -1;
   baud_ = 0;
+  vmin_ = 1;
 }
 
 SerialStatus SerialPort::fail(SerialStatus s) noexcept {
@@ -164,6 +165,19 @@ SerialStatus SerialPort::set_baud(std::uint32_t baud) noexcept {
   return SerialStatus::kOk;
 }
 
+SerialStatus SerialPort::set_wake_threshold(std::uint8_t bytes) noexcept {
+  if (!port_) return SerialStatus::kNotOpen;
+  if (bytes == 0) bytes = 1;
+  if (bytes == vmin_) return SerialStatus::kOk;
+  try {
+    port_->SetVMin(static_cast<short>(bytes));
+  } catch (const std::exception&) {
+    return fail(SerialStatus::kIoError);
+  }
+  vmin_ = bytes;
+  return SerialStatus::kOk;
+}
+
 SerialStatus SerialPort::flush_input() noexcept {
   if (!port_) return SerialStatus::kNotOpen;
   try {
@@ -178,14 +192,11 @@ ReadResult SerialPort::read(std::span<std::uint8_t> out) noexcept {
   ReadResult r;
   if (!port_) return r;
   r.stamp_ns = now_ns();
+  // poll() only for a hang-up: with a wake threshold (VMIN) above what is
+  // waiting it reports no input, but FIONREAD still counts every byte.
   pollfd p{fd_, POLLIN, 0};
-  const int ready = ::poll(&p, 1, 0);
-  if (ready < 0) {
-    r.status = errno == EINTR ? SerialStatus::kNoData : fail(SerialStatus::kIoError);
-    return r;
-  }
-  if (ready == 0) {
-    r.status = SerialStatus::kNoData;
+  if (::poll(&p, 1, 0) < 0 && errno != EINTR) {
+    r.status = fail(SerialStatus::kIoError);
     return r;
   }
   int available = 0;
@@ -195,23 +206,28 @@ ReadResult SerialPort::read(std::span<std::uint8_t> out) noexcept {
     return r;
   }
   if (available <= 0) {
-    // Readable with nothing to read: the device is gone (POLLHUP / EIO).
     r.status = (p.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0 ? fail(SerialStatus::kHangup)
                                                                   : SerialStatus::kNoData;
     return r;
   }
-  const std::size_t n =
-      std::min({static_cast<std::size_t>(available), out.size(), read_buffer_.capacity()});
-  try {
-    port_->Read(read_buffer_, n, 0);
-  } catch (const std::exception&) {
-    r.status = fail(SerialStatus::kHangup);
+  // read(2) on LibSerial's descriptor: LibSerial's Read() sleeps 100 us
+  // whenever the tty hands over less than asked, which a wake threshold
+  // (VMIN) above 1 makes it do at every ring-buffer wrap.
+  const std::size_t n = std::min({static_cast<std::size_t>(available), out.size(), kReadChunk});
+  std::size_t got = 0;
+  while (got < n) {
+    const ssize_t k = ::read(fd_, out.data() + got, n - got);
+    if (k > 0) {
+      got += static_cast<std::size_t>(k);
+      continue;
+    }
+    if (k < 0 && errno == EINTR) continue;
+    if (k < 0 && errno == EAGAIN) break;
+    r.status = fail(SerialStatus::kHangup);  // 0 (end of file) or EIO: the device is gone
     return r;
   }
-  const std::size_t got = std::min(read_buffer_.size(), n);
-  std::copy_n(read_buffer_.begin(), got, out.begin());
   r.bytes = got;
-  r.status = SerialStatus::kOk;
+  r.status = got > 0 ? SerialStatus::kOk : SerialStatus::kNoData;
   return r;
 }
 

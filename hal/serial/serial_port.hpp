@@ -5,9 +5,10 @@
 // open() sets raw 8N1, no flow control, at 9600, 19200, 38400 or 500000
 // baud (LibSerial sets BAUD_500000 on real UARTs and on pseudo-terminals
 // alike); set_baud() changes it at run time. read() never blocks: it polls
-// the descriptor, reads only what FIONREAD says is there (so LibSerial's
-// loop returns at once), and samples CLOCK_MONOTONIC *before* the read, so
-// the stamp is never later than the bytes' arrival. write() is bounded: at
+// the descriptor for a hang-up, reads only what FIONREAD says is there, with
+// read(2) on LibSerial's descriptor (LibSerial's Read() sleeps 100 us each
+// time the tty returns less than asked), and samples CLOCK_MONOTONIC
+// *before* the read, so the stamp is never later than the bytes' arrival. write() is bounded: at
 // most kMaxWriteBytes per call, and only when poll() says the device takes
 // output now. A vanished device (hang-up, EIO) closes the port and reports
 // kHangup; the caller reopens by path when it reappears.
@@ -19,10 +20,9 @@
 // therefore first swaps a throw-away pseudo-terminal onto the dead
 // descriptor (dup2) so that the restore succeeds and the fd is released.
 //
-// Memory: two byte buffers of kReadChunk / kMaxWriteBytes reserved at
-// construction; LibSerial's own object is created by open(). open() and
+// Memory: a write buffer of kMaxWriteBytes reserved at construction; LibSerial's own object is created by open(). open() and
 // close() allocate (LibSerial's pimpl, the path string); read(), write(),
-// set_baud() and wait_readable() never do. Each call is O(bytes moved).
+// set_baud(), set_wake_threshold() and wait_readable() never do. Each call is O(bytes moved).
 #pragma once
 
 #include <cstddef>
@@ -75,6 +75,11 @@ class SerialPort {
   SerialStatus set_baud(std::uint32_t baud) noexcept;
   // Drops bytes received but not yet read.
   SerialStatus flush_input() noexcept;
+  // termios VMIN (1..255): wait_readable() (poll) reports input only once
+  // this many bytes are waiting, so a driver that knows how many bytes its
+  // frame still needs wakes once, when the last one arrives. read() stays
+  // non-blocking. No-op when unchanged.
+  SerialStatus set_wake_threshold(std::uint8_t bytes) noexcept;
 
   // Non-blocking: up to out.size() bytes (capped at kReadChunk).
   ReadResult read(std::span<std::uint8_t> out) noexcept;
@@ -96,11 +101,11 @@ class SerialPort {
   SerialStatus fail(SerialStatus s) noexcept;
 
   std::unique_ptr<LibSerial::SerialPort> port_;
-  std::vector<std::uint8_t> read_buffer_;
   std::vector<std::uint8_t> write_buffer_;
   std::string path_;
   int fd_ = -1;
   std::uint32_t baud_ = 0;
+  std::uint8_t vmin_ = 1;
 };
 
 }  // namespace nbvscout::hal::serial

@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   long printed = 0;
   nbvscout::sick::LinkState last_state = driver->session().state();
   while (g_stop == 0) {
-    ss::wait_for_link(*port, *driver, 5);
+    ss::wait_for_link(*port, 5);
     (void)driver->update();
     driver->request_output(server->wanted_output());
     if (driver->session().state() != last_state) {

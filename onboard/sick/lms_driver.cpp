@@ -3,7 +3,6 @@
 #include <numbers>
 #include <span>
 
-#include "hal/serial/baud.hpp"
 #include "onboard/sick/measured_values.hpp"
 
 namespace nbvscout::sick {
@@ -75,12 +74,6 @@ void LmsDriver::handle(TelegramFramer::Event event, const TelegramView& view) no
   sink_.on_scan(scan_);
 }
 
-std::int64_t LmsDriver::frame_wait_ns() const noexcept {
-  const std::size_t missing = framer_.bytes_to_complete();
-  if (missing == 0 || port_.baud() == 0) return 0;
-  return static_cast<std::int64_t>(hal::serial::wire_seconds(missing, port_.baud()) * 1e9);
-}
-
 int LmsDriver::update() noexcept {
   scans_this_update_ = 0;
   auto on_event = [this](TelegramFramer::Event e, const TelegramView& v) { handle(e, v); };
@@ -107,6 +100,11 @@ int LmsDriver::update() noexcept {
   }
   session_.tick(now);
   run_actions(now);
+  if (port_.is_open()) {
+    const std::size_t missing = framer_.bytes_to_complete();
+    const auto wake = static_cast<std::uint8_t>(missing == 0 ? 1 : (missing < 255 ? missing : 255));
+    if (port_.set_wake_threshold(wake) != SerialStatus::kOk) port_lost(now);
+  }
   return scans_this_update_;
 }
 

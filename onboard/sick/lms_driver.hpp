@@ -6,7 +6,11 @@
 // actions (open, set baud, send), read what the port holds (non-blocking,
 // clock sampled before each read), feed the framer, decode each scan
 // telegram into one LmsScan and pass it to the sink, abandon a partial frame
-// after frame_gap_s of silence, tick the session's timers.
+// after frame_gap_s of silence, tick the session's timers. While a telegram
+// is under way it sets the port's wake threshold (termios VMIN) to the bytes
+// the frame still needs (at most 255), so the loop's poll wakes a few times
+// per telegram, the last time when its last byte arrives, instead of once
+// per chunk the line delivers.
 //
 // Memory: one LmsScan, the framer (about 2.5 KiB), the session and a read
 // buffer of SerialPort::kReadChunk, all inline. update() is O(bytes read) plus
@@ -50,11 +54,6 @@ class LmsDriver {
   // One step; returns the number of scans handed to the sink.
   int update() noexcept;
   void request_output(OutputMode mode) noexcept { session_.request_output(mode); }
-
-  // How long the loop may sleep before the telegram being received can be
-  // complete (its missing bytes at the port's rate), in nanoseconds; 0 when
-  // no frame is under way. Saves waking once per chunk of a telegram.
-  [[nodiscard]] std::int64_t frame_wait_ns() const noexcept;
 
   [[nodiscard]] const LmsSession& session() const noexcept { return session_; }
   [[nodiscard]] const TelegramFramer::Counters& framer_counters() const noexcept { return framer_.counters(); }

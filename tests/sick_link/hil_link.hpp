@@ -88,7 +88,7 @@ class Link {
 
   // One pass of the onboard loop.
   void step() {
-    sensor_server::wait_for_link(port, *driver, 2);
+    sensor_server::wait_for_link(port, 2);
     (void)driver->update();
     driver->request_output(server->wanted_output());
   }
