@@ -12,10 +12,6 @@ namespace nbvscout::hal::serial {
 
 inline constexpr std::uint32_t kBitsPerByte8N1 = 10;
 
-[[nodiscard]] constexpr bool supported_baud(std::uint32_t baud) noexcept {
-  return baud == 9600 || baud == 19200 || baud == 38400 || baud == 500000;
-}
-
 // Seconds the wire needs for `bytes` bytes at `baud` (8N1).
 [[nodiscard]] constexpr double wire_seconds(std::size_t bytes, std::uint32_t baud) noexcept {
   return baud == 0 ? 0.0

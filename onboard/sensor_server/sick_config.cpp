@@ -73,7 +73,13 @@ std::optional<SickConfig> load_sick_config(const std::string& path, std::string&
     s.resolution_cdeg = static_cast<std::uint16_t>(std::lround(resolution_deg * 100.0));
     read(sick, "reply_timeout_s", s.reply_timeout_s);
     read(sick, "config_write_timeout_s", s.config_write_timeout_s);
-    read(sick, "max_retries", s.max_retries);
+    int retries = s.max_retries;  // yaml-cpp would read a uint8_t as a character
+    read(sick, "max_retries", retries);
+    if (retries < 0 || retries > 10) {
+      error = path + ": sick.max_retries must be 0..10";
+      return std::nullopt;
+    }
+    s.max_retries = static_cast<std::uint8_t>(retries);
     read(sick, "baud_settle_s", s.baud_settle_s);
     read(sick, "reopen_interval_s", s.reopen_interval_s);
     read(sick, "nodata_periods", s.nodata_periods);

@@ -209,13 +209,17 @@ void LmsDevice::mode_change(std::span<const std::uint8_t> data, double now_s) {
   }
 }
 
+void LmsDevice::on_wire_idle(double now_s) {
+  if (waiting_scan_.bytes.empty() || !queue_.empty()) return;
+  waiting_scan_.not_before_s = now_s;
+  queue_.push_back(std::move(waiting_scan_));
+  waiting_scan_ = WireSegment{};
+  ++counters_.scan_telegrams;
+}
+
 void LmsDevice::send_scan(std::span<const float> ranges_m, std::uint8_t averaged, double now_s) {
-  for (const WireSegment& s : queue_) {
-    if (s.scan) {
-      ++counters_.scans_not_sent;
-      return;
-    }
-  }
+  bool busy = false;
+  for (const WireSegment& s : queue_) busy = busy || s.scan;
   const bool mm = millimetres();
   std::vector<std::uint8_t> data;
   data.reserve(4 + 2 * ranges_m.size());
@@ -231,7 +235,13 @@ void LmsDevice::send_scan(std::span<const float> ranges_m, std::uint8_t averaged
   const std::uint8_t cmd = averaged > 1 ? sick::reply::kMeanMeasuredValues : sick::reply::kMeasuredValues;
   reply(cmd, data, now_s);
   queue_.back().scan = true;
-  ++counters_.scan_telegrams;
+  if (!busy) {
+    ++counters_.scan_telegrams;
+    return;
+  }
+  if (!waiting_scan_.bytes.empty()) ++counters_.scans_not_sent;
+  waiting_scan_ = std::move(queue_.back());
+  queue_.pop_back();
 }
 
 void LmsDevice::on_scan(std::span<const float> ranges_m, double now_s) {

@@ -12,11 +12,13 @@
 // are answered at the old rate and take effect for everything after the
 // reply. A valid request is preceded by ACK; a request with a bad CRC or an
 // unknown command gets NAK. Power-on state: 9600 baud, not streaming,
-// 180 deg at 0.5 deg... unless the caller starts it "still switched".
+// 180 deg at 0.5 deg, cm units; DeviceOptions can start it "still switched"
+// from an earlier run (another rate, already streaming).
 //
 // Scans come from the emulator's scan source through on_scan(); while the
-// previous telegram is still queued the new scan is not sent (the real
-// sensor sends the newest scan when its interface is free).
+// previous telegram is still on the wire the newest scan waits (replacing an
+// older waiting one) and goes out as soon as the wire is idle (on_wire_idle),
+// as the real sensor sends the newest scan when its interface is free.
 //
 // Memory: a queue of pending segments (heap; this is a simulator) and one
 // configuration block. receive() is O(bytes), on_scan() O(beams).
@@ -54,7 +56,7 @@ class LmsDevice {
     std::uint64_t requests = 0;
     std::uint64_t naks = 0;
     std::uint64_t scan_telegrams = 0;
-    std::uint64_t scans_not_sent = 0;  // wire still busy with the previous one
+    std::uint64_t scans_not_sent = 0;  // replaced by a newer one while the wire was busy
     std::uint64_t baud_changes = 0;
     std::uint64_t config_writes = 0;
   };
@@ -67,10 +69,15 @@ class LmsDevice {
   // value per beam of the current variant (see beams()).
   void on_scan(std::span<const float> ranges_m, double now_s);
 
+  // The wire has sent everything queued: the waiting scan, if any, goes.
+  void on_wire_idle(double now_s);
   // The segment queue the wire transmits from, oldest first.
   [[nodiscard]] std::deque<WireSegment>& queue() noexcept { return queue_; }
   // Drops everything not yet sent (cable pulled).
-  void drop_queue() noexcept { queue_.clear(); }
+  void drop_queue() noexcept {
+    queue_.clear();
+    waiting_scan_.bytes.clear();
+  }
 
   [[nodiscard]] std::uint32_t baud() const noexcept { return baud_; }
   [[nodiscard]] bool streaming() const noexcept { return streaming_; }
@@ -95,6 +102,7 @@ class LmsDevice {
   DeviceOptions options_;
   sick::TelegramFramer framer_;
   std::deque<WireSegment> queue_;
+  WireSegment waiting_scan_;  // empty bytes: none
   sick::LmsConfiguration config_{};
   std::uint32_t baud_;
   std::uint16_t angle_deg_;

@@ -118,6 +118,7 @@ void LmsEmulator::transmit(double now_s) {
     }
     segment_started_ = false;
     queue.pop_front();
+    if (queue.empty()) device_.on_wire_idle(wire_free_s_);
   }
   if (queue.empty() && !segment_started_) wire_free_s_ = std::max(wire_free_s_, now_s);
   if (out_.empty()) return;

@@ -3,8 +3,11 @@
 // state only the requirement, with the margins a shared machine needs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 
+#include "onboard/sick/telegram_framer.hpp"
 #include "tests/sick_link/hil_link.hpp"
 
 namespace nbvscout::hil {
@@ -189,6 +192,75 @@ TEST(SickLinkHil, SurvivesDroppedBytesGarbageBurstsAndStalls) {
   const std::uint64_t sent = json_counter(stats, "scan_telegrams_sent");
   const std::uint64_t damaged = json_counter(stats, "scan_telegrams_damaged");
   EXPECT_GE(link.sink->scans + 1, sent - damaged);
+}
+
+struct WireRate {
+  double bytes_per_s = 0.0;
+  double telegram_period_ms = 0.0;
+  std::size_t telegrams = 0;
+};
+
+// Reads the raw stream of an emulator started "still switched" from an
+// earlier run (streaming at `baud`) for `seconds`, between the ends of the
+// first and the last complete telegram (read stamps; a late read only shifts
+// bytes between windows, so the means are robust on a busy machine).
+WireRate measure_wire(const char* baud, double seconds) {
+  WireRate w;
+  lms_emulator::EmulatorProcess emulator;
+  std::string error;
+  const std::string link = "/tmp/nbv-lms-pace-" + std::to_string(::getpid());
+  EXPECT_TRUE(emulator.start(NBVSCOUT_LMS_EMULATOR, link, {"--room", "6x4", "--baud", baud, "--streaming"}, error))
+      << error;
+  hal::serial::SerialPort port;
+  EXPECT_EQ(port.open(link, static_cast<std::uint32_t>(std::stoul(baud))), hal::serial::SerialStatus::kOk);
+  sick::TelegramFramer framer;
+  std::array<std::uint8_t, 4096> buf{};
+  std::int64_t first_end = 0;
+  std::int64_t last_end = 0;
+  std::uint64_t bytes_after_first = 0;
+  std::uint64_t bytes_at_last = 0;
+  const std::int64_t until = hal::serial::SerialPort::now_ns() + static_cast<std::int64_t>(seconds * 1e9);
+  while (hal::serial::SerialPort::now_ns() < until) {
+    (void)port.wait_readable(5);
+    const auto r = port.read(buf);
+    if (r.status != hal::serial::SerialStatus::kOk) continue;
+    for (std::size_t i = 0; i < r.bytes; ++i) {
+      if (first_end != 0) ++bytes_after_first;
+      framer.feed(std::span<const std::uint8_t>(&buf[i], 1), [&](sick::TelegramFramer::Event e, const sick::TelegramView& v) {
+        if (e != sick::TelegramFramer::Event::kTelegram || v.command != sick::reply::kMeasuredValues) return;
+        EXPECT_EQ(v.data.size(), 2U + 2U * 361U + 1U);  // 361 values: 732 bytes with header and CRC
+        if (first_end == 0) {
+          first_end = r.stamp_ns;
+        } else {
+          last_end = r.stamp_ns;
+          bytes_at_last = bytes_after_first;
+          ++w.telegrams;
+        }
+      });
+    }
+  }
+  (void)emulator.stop();
+  if (w.telegrams == 0) return w;
+  const double span = static_cast<double>(last_end - first_end) * 1e-9;
+  w.bytes_per_s = static_cast<double>(bytes_at_last) / span;
+  w.telegram_period_ms = span * 1e3 / static_cast<double>(w.telegrams);
+  return w;
+}
+
+TEST(SickLinkHil, EmulatorPacesBytesAsTheWireCarriesThem) {
+  // At 38400 baud a 732-byte telegram (190.6 ms) is longer than the scan
+  // period, so the wire runs full: 3840 bytes/s, one telegram per 190.6 ms.
+  const WireRate slow = measure_wire("38400", 2.5);
+  std::printf("[ figures ] 38400 baud, wire full: %.0f bytes/s (38400 / 10 = 3840), one telegram every %.1f ms "
+              "(732 x 10 / 38400 = 190.6)\n",
+              slow.bytes_per_s, slow.telegram_period_ms);
+  EXPECT_NEAR(slow.bytes_per_s, 3840.0, 0.05 * 3840.0);
+  EXPECT_NEAR(slow.telegram_period_ms, 190.6, 0.05 * 190.6);
+  // At 500000 baud the same telegram takes 14.64 ms and the sensor's 0.5 deg
+  // scan period (26.7 ms, 37.5 scans/s) sets the pace.
+  const WireRate fast = measure_wire("500000", 1.5);
+  std::printf("[ figures ] 500000 baud: one telegram every %.2f ms (2 / 75 s = 26.67)\n", fast.telegram_period_ms);
+  EXPECT_NEAR(fast.telegram_period_ms, 2000.0 / 75.0, 0.05 * 2000.0 / 75.0);
 }
 
 }  // namespace

@@ -154,8 +154,14 @@ TEST(LmsDevice, StreamsScansInTheConfiguredUnitsAndMeansOfN) {
   std::vector<float> ranges(d.beams(), 2.345F);
   ranges[3] = std::nanf("");
   d.on_scan(ranges, 0.0);
-  d.on_scan(ranges, 0.01);  // wire still busy: not sent
+  d.on_scan(ranges, 0.01);  // wire still busy: waits
+  d.on_scan(ranges, 0.02);  // replaces the waiting one
   EXPECT_EQ(d.counters().scans_not_sent, 1U);
+  ASSERT_EQ(d.queue().size(), 1U);
+  d.queue().pop_front();
+  d.on_wire_idle(0.03);  // the newest goes as soon as the wire is free
+  ASSERT_EQ(d.queue().size(), 1U);
+  EXPECT_TRUE(d.queue().front().scan);
   auto r = replies(d);
   ASSERT_EQ(r.size(), 1U);
   EXPECT_EQ(r[0].command, sick::reply::kMeasuredValues);

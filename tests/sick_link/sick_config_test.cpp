@@ -18,6 +18,7 @@ TEST(SickConfig, LoadsTheShippedFile) {
   EXPECT_EQ(c->driver.session.target_baud, 500000U);
   EXPECT_EQ(c->driver.session.probe_bauds[0], 9600U);
   EXPECT_EQ(c->driver.session.resolution_cdeg, 50);
+  EXPECT_EQ(c->driver.session.max_retries, 2);
   EXPECT_NEAR(c->server.fit.epsilon_m, 0.025, 1e-12);
   EXPECT_EQ(c->start.mode, Mode::kContinuous);
 }
