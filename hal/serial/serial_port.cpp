@@ -41,14 +41,18 @@ bool to_libserial(std::uint32_t baud, LibSerial::BaudRate& out) noexcept {
 
 // Puts a fresh pseudo-terminal slave on `fd` so that LibSerial's Close()
 // (tcsetattr, then close) succeeds on a descriptor whose device is gone.
-bool swap_in_throwaway_tty(int fd) noexcept {
+// Returns the spare pair's master, to be closed after Close(), or -1.
+int swap_in_spare_tty(int fd) noexcept {
   int master = -1;
   int slave = -1;
-  if (::openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) return false;
+  if (::openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) return -1;
   const bool ok = ::dup2(slave, fd) == fd;
   ::close(slave);
-  ::close(master);
-  return ok;
+  if (!ok) {
+    ::close(master);
+    return -1;
+  }
+  return master;
 }
 
 }  // namespace
@@ -124,9 +128,10 @@ void SerialPort::close() noexcept {
     fd_ = -1;
     return;
   }
+  int spare_master = -1;
   if (fd_ >= 0) {
     termios probe{};
-    if (::tcgetattr(fd_, &probe) != 0) (void)swap_in_throwaway_tty(fd_);
+    if (::tcgetattr(fd_, &probe) != 0) spare_master = swap_in_spare_tty(fd_);
   }
   bool closed = false;
   try {
@@ -135,6 +140,7 @@ void SerialPort::close() noexcept {
   } catch (const std::exception&) {
     closed = false;
   }
+  if (spare_master >= 0) ::close(spare_master);
   if (!closed) {
     // LibSerial still holds the fd and would throw again from its
     // destructor: close the descriptor here and let the object go unfreed.

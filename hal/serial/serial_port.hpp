@@ -17,8 +17,9 @@
 // here and turned into a SerialStatus, so nothing escapes into the loop.
 // LibSerial's Close() restores the saved termios first and throws on a
 // hung-up tty, which its destructor would turn into std::terminate; close()
-// therefore first swaps a throw-away pseudo-terminal onto the dead
-// descriptor (dup2) so that the restore succeeds and the fd is released.
+// therefore first swaps a spare pseudo-terminal onto the dead descriptor
+// (dup2) so that the restore succeeds and the fd is released; only if even
+// that fails is LibSerial's object (about 100 bytes) left unfreed.
 //
 // Memory: a write buffer of kMaxWriteBytes reserved at construction; LibSerial's own object is created by open(). open() and
 // close() allocate (LibSerial's pimpl, the path string); read(), write(),
