@@ -30,6 +30,7 @@
 #include "onboard/sensor_server/rate_decimator.hpp"
 #include "onboard/sensor_server/served_scan.hpp"
 #include "onboard/sick/lms_scan.hpp"
+#include "onboard/sick/scan_sink.hpp"
 #include "onboard/sick/lms_session.hpp"
 
 namespace nbvscout::sensor_server {

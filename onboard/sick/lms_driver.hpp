@@ -24,6 +24,7 @@
 
 #include "hal/serial/serial_port.hpp"
 #include "onboard/sick/lms_scan.hpp"
+#include "onboard/sick/scan_sink.hpp"
 #include "onboard/sick/lms_session.hpp"
 #include "onboard/sick/telegram_framer.hpp"
 

@@ -1,5 +1,4 @@
-// LmsScan: one decoded LMS 2xx scan as the driver hands it out, and the
-// interface of whoever takes it (the sensor server, a test, a tool).
+// LmsScan: one decoded LMS 2xx scan as the driver hands it out.
 //
 // The ranges are in metres along REP-103 bearings (beam 0 rightmost, angle
 // increasing counter-clockwise); invalid beams are NaN. stamp_ns is the
@@ -19,13 +18,6 @@ struct LmsScan {
   MeasuredValuesHeader header;
   std::int64_t stamp_ns = 0;
   std::uint64_t sequence = 0;  // scans handed out by this driver so far
-};
-
-class ScanSink {
- public:
-  virtual ~ScanSink() = default;
-  // Called from the driver's update(); must not block or allocate.
-  virtual void on_scan(const LmsScan& scan) noexcept = 0;
 };
 
 }  // namespace nbvscout::sick

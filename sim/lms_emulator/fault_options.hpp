@@ -1,6 +1,7 @@
 // Wire faults the emulator injects, and what it counts about them. All rates
 // are probabilities per bit, per byte or per telegram as named, or events
 // per second; times are seconds. A negative unplug time disables it.
+// Plain values (no heap); LmsEmulator applies them per byte, O(1) each.
 #pragma once
 
 #include <cstddef>

@@ -2,6 +2,7 @@
 // the world simulator implements. cast() returns the distance (metres) from
 // (x, y) along the world direction `angle` (radians, counter-clockwise from
 // the world x axis) to the first wall, or +inf if none within max_range_m.
+// Implementations state their memory and the cost of one cast.
 #pragma once
 
 namespace nbvscout::lms_emulator {

@@ -4,6 +4,7 @@
 // angle_min + i * increment (REP-103, radians). Implementations: CARMEN log
 // replay (carmen_scan_source.hpp) and ray casting a floor plan from a pose
 // (raycast_scan_source.hpp), which the world simulator of a later issue fills.
+// Each implementation states its memory; scan_at() is O(beams) for both.
 #pragma once
 
 #include <cstddef>
