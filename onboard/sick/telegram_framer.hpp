@@ -73,8 +73,8 @@ class TelegramFramer {
 
   [[nodiscard]] bool mid_frame() const noexcept { return state_ != State::kIdle; }
   // Bytes still missing from the frame being received once its length is
-  // known (0 when idle or before the length field): lets a driver sleep
-  // until the frame's last byte is due instead of waking per byte.
+  // known (0 when idle or before the length field): lets a driver ask the
+  // tty to wake it once, when the frame's last byte arrives (termios VMIN).
   [[nodiscard]] std::size_t bytes_to_complete() const noexcept {
     if (state_ != State::kPayload && state_ != State::kCrc) return 0;
     return kHeaderBytes + payload_len_ + kCrcBytes - frame_len_;

@@ -2,6 +2,7 @@
 // listing documents them; no descriptor, no emulator.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <vector>
 
 #include "onboard/sick/lms_session.hpp"
@@ -245,6 +246,23 @@ TEST(LmsSession, ScanTelegramsDuringStartUpAreNotHandedOut) {
   EXPECT_FALSE(h.reply(reply::kMeasuredValues, {0x69, 0x41}));
   EXPECT_EQ(h.session.state(), LinkState::kProbing);
   EXPECT_EQ(h.session.counters().scans, 0U);
+}
+
+TEST(TelegramFramer, SaysHowManyBytesTheFrameUnderWayStillNeeds) {
+  std::array<std::uint8_t, kMaxTelegramBytes> t{};
+  const std::vector<std::uint8_t> data(20, 0x33);
+  const std::size_t n = encode_telegram(kLmsToHost, reply::kMeasuredValues, data, t);
+  TelegramFramer framer;
+  int telegrams = 0;
+  auto count = [&](TelegramFramer::Event, const TelegramView&) { ++telegrams; };
+  EXPECT_EQ(framer.bytes_to_complete(), 0U);
+  framer.feed(std::span<const std::uint8_t>(t.data(), 3), count);  // length not known yet
+  EXPECT_EQ(framer.bytes_to_complete(), 0U);
+  framer.feed(std::span<const std::uint8_t>(t.data() + 3, 7), count);
+  EXPECT_EQ(framer.bytes_to_complete(), n - 10);
+  framer.feed(std::span<const std::uint8_t>(t.data() + 10, n - 10), count);
+  EXPECT_EQ(telegrams, 1);
+  EXPECT_EQ(framer.bytes_to_complete(), 0U);
 }
 
 TEST(LmsSession, ValidatesItsConfiguration) {
