@@ -1,1 +1,2 @@
 add_subdirectory(carmen)
+add_subdirectory(drive_emulator)

@@ -1,3 +1,5 @@
 add_subdirectory(sick)
 add_subdirectory(fit)
 add_subdirectory(can)
+add_subdirectory(canopen)
+add_subdirectory(base)

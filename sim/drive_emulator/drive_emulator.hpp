@@ -1,0 +1,61 @@
+// DriveEmulator: the robot base's two wheel drives (EmulatedDrive) and the
+// ground truth of where their wheels take the robot.
+//
+// Time comes in as an argument. advance() integrates both motors and the
+// ground-truth pose in steps of at most 1 ms (midpoint rule on the true wheel
+// travel), then lets the drives send due heartbeats; on_frame() first
+// advances to the frame's time, so a SYNC samples both encoders at the same
+// instant. The true wheel travel is the motor's travel converted with the
+// configured kinematics times (1 - slip) per wheel: slip is what makes the
+// master's odometry wrong, encoder noise what makes it noisy. The world
+// simulator reads ground_truth().
+//
+// This is simulation code: it may allocate. Complexity: O(elapsed / 1 ms) per advance.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "onboard/base/base_config.hpp"
+#include "onboard/base/diff_drive_kinematics.hpp"
+#include "onboard/base/pose2d.hpp"
+#include "sim/drive_emulator/emulated_drive.hpp"
+
+namespace nbvscout::sim {
+
+struct DriveEmulatorOptions {
+  base::BaseConfig base;              // node ids, kinematics, mounting
+  double slip_left = 0.0;             // fraction of motor travel lost at the left wheel, 0..1
+  double slip_right = 0.0;
+  double encoder_noise_counts = 0.0;  // standard deviation, counts
+  std::uint32_t seed = 1;
+};
+
+class DriveEmulator {
+ public:
+  using Frames = EmulatedDrive::Frames;
+  enum class Side : std::uint8_t { kLeft, kRight };
+
+  explicit DriveEmulator(const DriveEmulatorOptions& options);
+
+  void power_on(std::int64_t now_ns, Frames& out);
+  void on_frame(const canopen::CanFrame& f, std::int64_t now_ns, Frames& out);
+  void advance(std::int64_t now_ns, Frames& out);
+
+  [[nodiscard]] EmulatedDrive& drive(Side s) { return s == Side::kLeft ? left_ : right_; }
+  [[nodiscard]] const base::Pose2D& ground_truth() const { return truth_; }
+  [[nodiscard]] base::Twist2D ground_truth_twist() const { return twist_; }
+  void reset_ground_truth(base::Pose2D pose) { truth_ = pose; }
+
+ private:
+  DriveEmulatorOptions options_;
+  base::DiffDriveKinematics kinematics_;
+  EmulatedDrive left_;
+  EmulatedDrive right_;
+  base::Pose2D truth_{};
+  base::Twist2D twist_{};
+  std::int64_t now_ns_ = 0;
+  bool started_ = false;
+};
+
+}  // namespace nbvscout::sim
