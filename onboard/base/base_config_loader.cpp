@@ -16,7 +16,7 @@ namespace {
 // leave a default in place).
 std::string check_keys(const YAML::Node& node, const std::string& where,
                        std::initializer_list<std::string_view> known) {
-  if (!node) return {};
+  if (!node || node.IsNull()) return {};
   if (!node.IsMap()) return where + " must be a mapping";
   for (const auto& kv : node) {
     const auto key = kv.first.as<std::string>();

@@ -54,16 +54,18 @@ bool DriveChannel::on_frame(const canopen::CanFrame& f, std::int64_t now_ns) noe
         return true;
       }
       if (*state == canopen::NmtState::kBootUp) {
-        if (phase_ == Phase::kResetting) {
+        // A boot-up read in the same period as the reset command predates it.
+        if (phase_ == Phase::kResetting && now_ns > phase_started_ns_) {
           booted_ = true;
         } else if (phase_ == Phase::kConfiguring || phase_ == Phase::kStarting || phase_ == Phase::kOperational) {
-          ++counters_.unexpected_boots;
+          // A boot-up during bring-up is a late answer to our reset (or a
+          // power-on); while operational it means the drive reset itself.
+          if (phase_ == Phase::kOperational) ++counters_.unexpected_boots;
           heartbeat_.disarm();
           sdo_.reset();
           next_write_ = 0;
           attempts_ = 0;
           phase_ = Phase::kConfiguring;
-          booted_ = true;
         }
         return true;
       }

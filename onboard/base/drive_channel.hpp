@@ -12,8 +12,8 @@
 //                RPDO1 (controlword, target velocity) built on request
 //   kFailed      a retry budget ran out or an SDO was aborted
 // Timeouts resend the NMT command or SDO request, up to the configured
-// retries. A boot-up message while configured means the drive reset: it is
-// counted and the bring-up starts again from kConfiguring. The heartbeat
+// retries. A boot-up message after the reset restarts the configuration
+// (while operational it means the drive reset itself, and is counted). The heartbeat
 // consumer arms on the first heartbeat after 0x1017 is written. Frames for
 // other nodes are left alone (on_frame returns false); frames for this node
 // that do not decode are counted. Pure: time is an argument, frames to send

@@ -4,7 +4,8 @@
 // In order: clamp |v| and |w| to their maxima; scale v and w together so that
 // neither wheel exceeds max_wheel_speed (keeping the path's curvature); then
 // move the output toward that target by at most accel * dt in v and alpha *
-// dt in w (the same ramp brakes, so a controlled stop is a target of zero).
+// dt in w (the same ramp brakes, so a controlled stop is a target of zero);
+// a ramp output above the wheel limit is scaled down the same way.
 // The ramp is what keeps wheel slip low; the drives' quick stop bypasses it.
 //
 // Memory: 64 bytes. Complexity: O(1) per call.
@@ -42,6 +43,13 @@ class VelocityLimiter {
     }
     output_.v += std::clamp(target.v - output_.v, -max_a_ * dt, max_a_ * dt);
     output_.w += std::clamp(target.w - output_.w, -max_alpha_ * dt, max_alpha_ * dt);
+    // The wheel limit is the motors' and holds even mid-ramp.
+    const double out_wheel = std::fabs(output_.v) + std::fabs(output_.w) * half_track_;
+    if (out_wheel > max_wheel_) {
+      const double k = max_wheel_ / out_wheel;
+      output_.v *= k;
+      output_.w *= k;
+    }
     return output_;
   }
 

@@ -1,0 +1,37 @@
+// The YAML loader on the shipped config/base.yaml and on broken inputs.
+#include "onboard/base/base_config_loader.hpp"
+
+#include <gtest/gtest.h>
+
+namespace nbvscout::base {
+namespace {
+
+TEST(BaseConfigLoader, ShippedConfigLoadsAndValidates) {
+  LoadedBaseConfig c;
+  const std::string e = load_base_config(std::string(NBVSCOUT_SOURCE_DIR) + "/config/base.yaml", c);
+  ASSERT_EQ(e, "");
+  EXPECT_EQ(c.can.backend, "socketcan");
+  EXPECT_EQ(c.base.left.node_id, 1);
+  EXPECT_TRUE(c.base.right.inverted);
+  EXPECT_DOUBLE_EQ(c.base.heartbeat_period_s, 0.02);
+  EXPECT_DOUBLE_EQ(c.base.command_timeout_s, 0.5);
+  EXPECT_DOUBLE_EQ(c.base.counts_per_rev, 4096.0);
+}
+
+TEST(BaseConfigLoader, ErrorsNameTheProblem) {
+  const auto parse = [](const std::string& text) {
+    LoadedBaseConfig c;
+    return parse_base_config(text, c);
+  };
+  EXPECT_EQ(parse("kinematics: {wheel_radius: 0.1}"), "unknown key kinematics.wheel_radius");
+  EXPECT_EQ(parse("drives: {left: {node_id: 2}}"), "drives.*.node_id must be distinct CANopen node ids 1..127");
+  EXPECT_EQ(parse("can: {backend: uart}"), "can.backend must be socketcan or virtual");
+  EXPECT_EQ(parse("control: {command_timeout_s: -1}").substr(0, 8), "control.");
+  EXPECT_NE(parse("limits: {max_linear_speed_mps: fast}").find("base config:"), std::string::npos);
+  EXPECT_NE(parse("limits: [1, 2").find("base config:"), std::string::npos);
+  LoadedBaseConfig c;
+  EXPECT_NE(load_base_config("/nonexistent.yaml", c).find("cannot read"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace nbvscout::base

@@ -1,0 +1,98 @@
+// The path follower on a unicycle integrated here, with no drives: it must
+// reach each waypoint and rotation target, and refuse bad paths.
+#include "onboard/base/path_follower.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "onboard/base/velocity_limiter.hpp"
+
+namespace nbvscout::base {
+namespace {
+
+struct Unicycle {
+  Pose2D pose;
+  void step(Twist2D t, double dt) {
+    pose.x += t.v * std::cos(pose.theta + t.w * dt / 2) * dt;
+    pose.y += t.v * std::sin(pose.theta + t.w * dt / 2) * dt;
+    pose.theta += t.w * dt;
+  }
+};
+
+// Runs follower + limiter at 50 Hz until done; returns the steps taken.
+int run(PathFollower& f, VelocityLimiter& l, Unicycle& u, int max_steps = 5000) {
+  int steps = 0;
+  while (steps < max_steps && (f.active() || !l.stopped())) {
+    u.step(l.apply(f.update(u.pose), 0.02), 0.02);
+    ++steps;
+  }
+  return steps;
+}
+
+TEST(PathFollower, DrivesAnLShapedPathAndEndsAtTheFinalHeading) {
+  const BaseConfig c;
+  PathFollower f;
+  f.configure(c);
+  VelocityLimiter l;
+  l.configure(c);
+  Unicycle u;
+  const std::vector<Waypoint> path{{1.0, 0.0}, {1.0, 0.5}};
+  ASSERT_EQ(f.follow(path, std::numbers::pi, u.pose), PathFollower::LoadResult::kOk);
+  EXPECT_EQ(f.phase(), PathFollower::Phase::kRotating);
+  const int steps = run(f, l, u);
+  EXPECT_LT(steps, 5000);
+  EXPECT_EQ(f.phase(), PathFollower::Phase::kDone);
+  EXPECT_NEAR(u.pose.x, 1.0, 0.02);
+  EXPECT_NEAR(u.pose.y, 0.5, 0.02);
+  EXPECT_NEAR(wrap_angle(u.pose.theta - std::numbers::pi), 0.0, 0.03);
+}
+
+TEST(PathFollower, CorrectsCrossTrackError) {
+  const BaseConfig c;
+  PathFollower f;
+  f.configure(c);
+  VelocityLimiter l;
+  l.configure(c);
+  Unicycle u;
+  u.pose = {0.0, 0.05, 0.0};  // 5 cm left of the line to (2, 0) from (0, 0)
+  const std::vector<Waypoint> path{{0.0, 0.0}, {2.0, 0.0}};
+  ASSERT_EQ(f.follow(path, std::nullopt, u.pose), PathFollower::LoadResult::kOk);
+  (void)run(f, l, u);
+  EXPECT_NEAR(u.pose.x, 2.0, 0.02);
+  EXPECT_NEAR(u.pose.y, 0.0, 0.02);
+}
+
+TEST(PathFollower, RotationsBeyondHalfATurn) {
+  const BaseConfig c;
+  PathFollower f;
+  f.configure(c);
+  VelocityLimiter l;
+  l.configure(c);
+  Unicycle u;
+  ASSERT_EQ(f.rotate_by(2 * std::numbers::pi, u.pose), PathFollower::LoadResult::kOk);
+  (void)run(f, l, u);
+  EXPECT_NEAR(u.pose.theta, 2 * std::numbers::pi, 0.03);
+  ASSERT_EQ(f.rotate_by(-std::numbers::pi / 2, u.pose), PathFollower::LoadResult::kOk);
+  (void)run(f, l, u);
+  EXPECT_NEAR(u.pose.theta, 1.5 * std::numbers::pi, 0.03);
+  EXPECT_NEAR(u.pose.x, 0.0, 1e-9);
+}
+
+TEST(PathFollower, RefusesBadPaths) {
+  const BaseConfig c;
+  PathFollower f;
+  f.configure(c);
+  EXPECT_EQ(f.follow({}, std::nullopt, {}), PathFollower::LoadResult::kEmpty);
+  std::vector<Waypoint> long_path(PathFollower::kMaxWaypoints + 1);
+  EXPECT_EQ(f.follow(long_path, std::nullopt, {}), PathFollower::LoadResult::kTooLong);
+  const std::vector<Waypoint> nan_path{{1.0, std::nan("")}};
+  EXPECT_EQ(f.follow(nan_path, std::nullopt, {}), PathFollower::LoadResult::kNotFinite);
+  EXPECT_EQ(f.rotate_by(INFINITY, {}), PathFollower::LoadResult::kNotFinite);
+  EXPECT_FALSE(f.active());
+}
+
+}  // namespace
+}  // namespace nbvscout::base
