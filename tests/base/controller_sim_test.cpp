@@ -73,6 +73,7 @@ TEST(ControllerSim, OneMetreSquareOdometryWithinTwoCentimetresOfTruth) {
   bring_up(h);
   const double t = square(h);
   EXPECT_LT(t, 30.0);
+  h.run(0.5);  // let the drives' last ramp and its TPDO arrive
   const base::Pose2D& truth = h.emulator().ground_truth();
   const base::Pose2D& odom = h.status().pose;
   std::printf("[figure] square: %.1f s simulated, odometry - truth = (%.2e, %.2e) m, %.2e rad\n", t,

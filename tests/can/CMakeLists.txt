@@ -2,3 +2,13 @@ nbvscout_test(test_virtual_can_bus SOURCES virtual_can_bus_test.cpp DEPS nbvscou
 # Runs for real inside the canvm VM; on a kernel without CAN its contract
 # tests skip with the reason and only the configuration checks run.
 nbvscout_test(test_socket_can_bus SOURCES socket_can_bus_test.cpp DEPS nbvscout_hal_can)
+
+# The base controller against the drive emulator in real time: on the
+# virtual bus here (label unit), on SocketCAN vcan0 inside the VM.
+nbvscout_test(test_base_system_virtual SOURCES base_system_test.cpp
+  DEPS nbvscout_base_loop nbvscout_drive_emulator TIMEOUT 120)
+add_executable(test_base_system_socketcan base_system_test.cpp)
+nbvscout_defaults(test_base_system_socketcan)
+target_compile_definitions(test_base_system_socketcan PRIVATE NBVSCOUT_SYSTEM_TEST_SOCKETCAN=1)
+target_link_libraries(test_base_system_socketcan PRIVATE nbvscout_base_loop nbvscout_drive_emulator
+  GTest::gtest GTest::gtest_main)
