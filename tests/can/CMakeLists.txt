@@ -12,3 +12,14 @@ nbvscout_defaults(test_base_system_socketcan)
 target_compile_definitions(test_base_system_socketcan PRIVATE NBVSCOUT_SYSTEM_TEST_SOCKETCAN=1)
 target_link_libraries(test_base_system_socketcan PRIVATE nbvscout_base_loop nbvscout_drive_emulator
   GTest::gtest GTest::gtest_main)
+
+# canvm: the SocketCAN binaries above, run against the real Linux CAN stack
+# in a qemu VM (scripts/canvm/run-canvm). The kernel and initramfs are cached
+# under the build tree.
+add_executable(nbvscout-vcan-up ${PROJECT_SOURCE_DIR}/scripts/canvm/vcan_up.cpp)
+nbvscout_defaults(nbvscout-vcan-up)
+add_test(NAME canvm
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/canvm/run-canvm ${CMAKE_BINARY_DIR}/canvm
+          $<TARGET_FILE:nbvscout-vcan-up> $<TARGET_FILE:test_socket_can_bus>
+          $<TARGET_FILE:test_base_system_socketcan>)
+set_tests_properties(canvm PROPERTIES LABELS canvm TIMEOUT 300)

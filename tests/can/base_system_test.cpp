@@ -114,7 +114,7 @@ class BaseSystem : public ::testing::Test {
     std::string why;
     master_bus_ = open_bus(why);
     if (!master_bus_) {
-      if (kSkipWhenUnavailable) GTEST_SKIP() << why;
+      if (kSkipWhenUnavailable && std::getenv("NBVSCOUT_REQUIRE_CAN") == nullptr) GTEST_SKIP() << why;
       FAIL() << why;
     }
     drive_bus_ = open_bus(why);

@@ -22,11 +22,18 @@ std::string interface_name() {
 }
 
 struct SocketCanFactory {
+  // Empty when usable. Where CAN is required (the VM sets
+  // NBVSCOUT_REQUIRE_CAN) an unusable bus fails the test instead of skipping.
   static std::string unavailable() {
     hal::SocketCanBus probe;
     const auto s = probe.open(interface_name(), {});
     if (s == hal::SocketCanBus::OpenStatus::kOk) return {};
-    return std::string("SocketCAN on ") + interface_name() + " unavailable: " + hal::describe(s);
+    const std::string why = std::string("SocketCAN on ") + interface_name() + " unavailable: " + hal::describe(s);
+    if (std::getenv("NBVSCOUT_REQUIRE_CAN") != nullptr) {
+      ADD_FAILURE() << why;
+      return {};
+    }
+    return why;
   }
   static std::unique_ptr<hal::CanBus> open(std::span<const hal::CanFilter> filters) {
     auto bus = std::make_unique<hal::SocketCanBus>();
