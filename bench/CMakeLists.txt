@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(nbvscout_bench_base base_loop_bench.cpp)
+nbvscout_defaults(nbvscout_bench_base)
+target_link_libraries(nbvscout_bench_base PRIVATE nbvscout_base_loop nbvscout_drive_emulator benchmark::benchmark)
