@@ -23,3 +23,9 @@ add_test(NAME canvm
           $<TARGET_FILE:nbvscout-vcan-up> $<TARGET_FILE:test_socket_can_bus>
           $<TARGET_FILE:test_base_system_socketcan>)
 set_tests_properties(canvm PROPERTIES LABELS canvm TIMEOUT 300)
+
+nbvscout_test(test_drive_emulator_process SOURCES drive_emulator_process_test.cpp
+  DEPS nbvscout_base_loop TIMEOUT 120)
+target_compile_definitions(test_drive_emulator_process PRIVATE
+  NBVSCOUT_DRIVE_EMULATOR="$<TARGET_FILE:nbvscout-drive-emulator>")
+add_dependencies(test_drive_emulator_process nbvscout-drive-emulator)
