@@ -33,6 +33,8 @@ struct BaseConfig {
   DriveConfig right{2, true};
 
   // CANopen timing.
+  std::uint8_t master_node_id = 127;        // the controller's own heartbeat (0x700 + id), every loop period
+  double master_heartbeat_timeout_s = 0.1;  // drives' consumer time for it (0x1016:01); 0 disables
   double heartbeat_period_s = 0.02;         // drives' producer heartbeat time (0x1017)
   std::uint32_t heartbeat_loss_periods = 3; // missing periods before a heartbeat loss
   double sdo_timeout_s = 0.1;
@@ -78,10 +80,13 @@ enum class [[nodiscard]] ConfigError : std::uint8_t {
 
 [[nodiscard]] constexpr ConfigError validate(const BaseConfig& c) noexcept {
   const auto node_ok = [](std::uint8_t n) { return n >= 1 && n <= 127; };
-  if (!node_ok(c.left.node_id) || !node_ok(c.right.node_id) || c.left.node_id == c.right.node_id) {
+  if (!node_ok(c.left.node_id) || !node_ok(c.right.node_id) || !node_ok(c.master_node_id) ||
+      c.left.node_id == c.right.node_id || c.master_node_id == c.left.node_id || c.master_node_id == c.right.node_id) {
     return ConfigError::kNodeIds;
   }
-  if (!(c.heartbeat_period_s >= 0.001 && c.heartbeat_period_s <= 65.535) || c.heartbeat_loss_periods < 1) {
+  if (!(c.heartbeat_period_s >= 0.001 && c.heartbeat_period_s <= 65.535) || c.heartbeat_loss_periods < 1 ||
+      !(c.master_heartbeat_timeout_s == 0.0 ||
+        (c.master_heartbeat_timeout_s >= 2.0 / c.loop_rate_hz && c.master_heartbeat_timeout_s <= 65.535))) {
     return ConfigError::kHeartbeat;
   }
   if (!(c.sdo_timeout_s > 0.0 && c.sdo_timeout_s < 10.0)) return ConfigError::kSdo;
@@ -115,9 +120,10 @@ enum class [[nodiscard]] ConfigError : std::uint8_t {
     case ConfigError::kOk:
       return "ok";
     case ConfigError::kNodeIds:
-      return "drives.*.node_id must be distinct CANopen node ids 1..127";
+      return "drives.*.node_id and drives.master_node_id must be distinct CANopen node ids 1..127";
     case ConfigError::kHeartbeat:
-      return "drives.heartbeat_period_s must be in [0.001, 65.535] s and heartbeat_loss_periods >= 1";
+      return "drives.heartbeat_period_s must be in [0.001, 65.535] s, heartbeat_loss_periods >= 1, "
+             "master_heartbeat_timeout_s 0 or at least two loop periods";
     case ConfigError::kSdo:
       return "drives.sdo_timeout_s must be in (0, 10) s";
     case ConfigError::kBoot:

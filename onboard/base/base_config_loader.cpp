@@ -52,7 +52,7 @@ std::string parse(const YAML::Node& root, LoadedBaseConfig& out) {
 
   const YAML::Node drives = root["drives"];
   if (std::string e = check_keys(drives, "drives",
-                                 {"left", "right", "heartbeat_period_s", "heartbeat_loss_periods", "sdo_timeout_s",
+                                 {"left", "right", "master_node_id", "master_heartbeat_timeout_s", "heartbeat_period_s", "heartbeat_loss_periods", "sdo_timeout_s",
                                   "sdo_retries", "boot_timeout_s", "boot_retries", "quick_stop_decel_mps2",
                                   "profile_accel_mps2"});
       !e.empty()) {
@@ -65,6 +65,8 @@ std::string parse(const YAML::Node& root, LoadedBaseConfig& out) {
     read_u8(d, "node_id", dc.node_id);
     read(d, "inverted", dc.inverted);
   }
+  read_u8(drives, "master_node_id", c.master_node_id);
+  read(drives, "master_heartbeat_timeout_s", c.master_heartbeat_timeout_s);
   read(drives, "heartbeat_period_s", c.heartbeat_period_s);
   read(drives, "heartbeat_loss_periods", c.heartbeat_loss_periods);
   read(drives, "sdo_timeout_s", c.sdo_timeout_s);

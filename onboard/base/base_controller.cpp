@@ -55,6 +55,8 @@ ConfigError BaseController::configure(const BaseConfig& config) noexcept {
   setup.boot_retries = config.boot_retries;
   setup.profile_accel_counts = counts_per_s2(config.profile_accel_mps2, kinematics_);
   setup.quick_stop_decel_counts = counts_per_s2(config.quick_stop_decel_mps2, kinematics_);
+  setup.master_node_id = config.master_node_id;
+  setup.master_heartbeat_timeout_ms = static_cast<std::uint16_t>(std::lround(config.master_heartbeat_timeout_s * 1000.0));
   setup.node_id = config.left.node_id;
   left_.configure(setup);
   setup.node_id = config.right.node_id;
@@ -348,6 +350,9 @@ void BaseController::write(TxQueue& out) noexcept {
     }
   }
   if (!out.push_back(canopen::encode_sync())) ++status_.protocol.tx_dropped;
+  if (!out.push_back(canopen::encode_heartbeat(config_.master_node_id, canopen::NmtState::kOperational))) {
+    ++status_.protocol.tx_dropped;
+  }
 }
 
 void BaseController::refresh_status() noexcept {

@@ -6,7 +6,8 @@
 //
 // It owns two DriveChannels (NMT + SDO bring-up, PDOs, heartbeat consumer),
 // acts as the network's SYNC producer (one SYNC per cycle, after the RPDOs,
-// so the drives sample their TPDOs at the same instant), drives the CiA 402
+// so the drives sample their TPDOs at the same instant) and sends its own
+// heartbeat every cycle (the drives watch it, 0x1016), drives the CiA 402
 // state machines toward Operation enabled when motion is wanted
 // (cia402::enable_command), integrates Odometry from both drives' position
 // counts of the same SYNC, and turns motion commands (a twist, a waypoint
@@ -19,7 +20,8 @@
 //   - a drive's heartbeat missing for heartbeat_loss_periods: quick stop of
 //     both drives (controlword 0x02), latched;
 //   - a drive in Fault (or rebooting unexpectedly): quick stop of the other, latched;
-//   - bus-off: nothing can be sent; after the bus recovers and both
+//   - bus-off: nothing can be sent, so the drives, missing the master's
+//     heartbeat, stop themselves (fault); after the bus recovers and both
 //     heartbeats are back, quick stop, latched;
 //   - no TPDO for nodata_periods while the heartbeats are alive: controlled
 //     stop, latched.

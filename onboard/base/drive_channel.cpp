@@ -10,6 +10,8 @@ void DriveChannel::configure(const DriveSetup& setup) noexcept {
   heartbeat_.configure(static_cast<std::int64_t>(setup.heartbeat_ms) * 1'000'000, setup.heartbeat_loss_periods);
   writes_ = {{
       {{cia402::object::kModesOfOperation, 0}, static_cast<std::uint8_t>(cia402::kProfileVelocityMode), 1},
+      {{cia402::object::kConsumerHeartbeat, 1},
+       (static_cast<std::uint32_t>(setup.master_node_id) << 16U) | setup.master_heartbeat_timeout_ms, 4},
       {{cia402::object::kProducerHeartbeat, 0}, setup.heartbeat_ms, 2},
       {{cia402::object::kTpdo1Communication, 2}, 1, 1},
       {{cia402::object::kTpdo2Communication, 2}, 1, 1},
@@ -17,7 +19,10 @@ void DriveChannel::configure(const DriveSetup& setup) noexcept {
       {{cia402::object::kProfileDeceleration, 0}, setup.profile_accel_counts, 4},
       {{cia402::object::kQuickStopDeceleration, 0}, setup.quick_stop_decel_counts, 4},
   }};
-  write_count_ = writes_.size();
+  write_count_ = setup.master_heartbeat_timeout_ms > 0 ? writes_.size() : writes_.size() - 1;
+  if (setup.master_heartbeat_timeout_ms == 0) {
+    for (std::size_t i = 1; i + 1 < writes_.size(); ++i) writes_[i] = writes_[i + 1];
+  }
   phase_ = Phase::kOff;
   counters_ = {};
 }

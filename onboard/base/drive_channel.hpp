@@ -6,7 +6,10 @@
 //                0x1017 = heartbeat period (ms), 0x1800:02 = 0x1801:02 = 1
 //                (TPDO1/2 synchronous, every SYNC), 0x6083/0x6084 profile
 //                acceleration/deceleration and 0x6085 quick stop
-//                deceleration (counts/s^2)
+//                deceleration (counts/s^2), and 0x1016:01 = the master's
+//                node id << 16 | consumer time (ms) when the drive is to
+//                watch the master's heartbeat (it stops itself when the
+//                master goes quiet, for example bus-off)
 //   kStarting    NMT start, wait for a heartbeat saying operational
 //   kOperational TPDO1 (statusword, position) and TPDO2 (velocity) decoded,
 //                RPDO1 (controlword, target velocity) built on request
@@ -50,6 +53,8 @@ struct DriveSetup {
   std::uint32_t boot_retries = 3;
   std::uint32_t profile_accel_counts = 0;     // counts/s^2
   std::uint32_t quick_stop_decel_counts = 0;  // counts/s^2
+  std::uint8_t master_node_id = 127;
+  std::uint16_t master_heartbeat_timeout_ms = 0;  // 0: the drive does not watch the master
 };
 
 struct DriveCounters {
@@ -108,7 +113,7 @@ class DriveChannel {
   void send_sdo(std::int64_t now_ns, TxQueue& out) noexcept;
 
   DriveSetup setup_{};
-  std::array<SdoWrite, 7> writes_{};
+  std::array<SdoWrite, 8> writes_{};
   std::size_t write_count_ = 0;
   std::size_t next_write_ = 0;
   std::uint32_t attempts_ = 0;

@@ -21,6 +21,8 @@ void EmulatedDrive::emit(const co::CanFrame& f, Frames& out) const {
 
 void EmulatedDrive::reset_communication(std::int64_t now_ns, Frames& out) {
   heartbeat_ms_ = 0;
+  consumer_heartbeat_ = 0;
+  master_heartbeat_ns_ = -1;
   tpdo1_type_ = 255;
   tpdo2_type_ = 255;
   nmt_ = co::NmtState::kPreOperational;
@@ -76,6 +78,14 @@ void EmulatedDrive::advance(double dt) {
 }
 
 void EmulatedDrive::poll(std::int64_t now_ns, Frames& out) {
+  const std::int64_t consumer_ns = static_cast<std::int64_t>(consumer_heartbeat_ & 0xFFFFU) * 1'000'000;
+  if (consumer_ns > 0 && master_heartbeat_ns_ >= 0 && now_ns - master_heartbeat_ns_ > consumer_ns) {
+    master_heartbeat_ns_ = -1;  // re-armed by the next heartbeat
+    ++master_heartbeat_losses_;
+    if (device_.state() == cia402::State::kOperationEnabled || device_.state() == cia402::State::kQuickStopActive) {
+      inject_fault(0x8130, out);  // heartbeat error
+    }
+  }
   if (heartbeat_ms_ == 0 || nmt_ == co::NmtState::kBootUp) return;
   if (now_ns < next_heartbeat_ns_) return;
   emit(co::encode_heartbeat(node_, nmt_), out);
@@ -104,6 +114,10 @@ void EmulatedDrive::on_frame(const co::CanFrame& f, std::int64_t now_ns, Frames&
         reset_communication(now_ns, out);
         return;
     }
+    return;
+  }
+  if (consumer_heartbeat_ != 0 && co::decode_heartbeat(f, static_cast<std::uint8_t>(consumer_heartbeat_ >> 16U))) {
+    master_heartbeat_ns_ = now_ns;
     return;
   }
   if (co::is_sync(f)) {
@@ -150,6 +164,7 @@ void EmulatedDrive::handle_sdo(const co::SdoRequest& r, Frames& out) {
     case cia402::object::kDeviceType: o = {4, false, 0x00020192}; break;  // CiA 402, servo
     case cia402::object::kErrorRegister: o = {1, false, error_code_ != 0 ? 1U : 0U}; break;
     case cia402::object::kProducerHeartbeat: o = {2, true, heartbeat_ms_}; break;
+    case cia402::object::kConsumerHeartbeat: o = {4, true, consumer_heartbeat_}; break;
     case cia402::object::kTpdo1Communication: o = {1, true, tpdo1_type_}; break;
     case cia402::object::kTpdo2Communication: o = {1, true, tpdo2_type_}; break;
     case cia402::object::kControlword: o = {2, true, 0}; break;
@@ -168,9 +183,12 @@ void EmulatedDrive::handle_sdo(const co::SdoRequest& r, Frames& out) {
     abort(co::sdo_abort::kNoObject);
     return;
   }
-  const bool comm_record = a.index == cia402::object::kTpdo1Communication ||
-                           a.index == cia402::object::kTpdo2Communication;
-  if ((comm_record && a.subindex != 2) || (!comm_record && a.subindex != 0)) {
+  const std::uint8_t wanted_sub = (a.index == cia402::object::kTpdo1Communication ||
+                                   a.index == cia402::object::kTpdo2Communication)
+                                      ? 2
+                                  : a.index == cia402::object::kConsumerHeartbeat ? 1
+                                                                                  : 0;
+  if (a.subindex != wanted_sub) {
     abort(co::sdo_abort::kNoSubindex);
     return;
   }
@@ -190,6 +208,10 @@ void EmulatedDrive::handle_sdo(const co::SdoRequest& r, Frames& out) {
   switch (a.index) {
     case cia402::object::kProducerHeartbeat:
       heartbeat_ms_ = static_cast<std::uint16_t>(v);
+      break;
+    case cia402::object::kConsumerHeartbeat:
+      consumer_heartbeat_ = v;
+      master_heartbeat_ns_ = -1;
       break;
     case cia402::object::kTpdo1Communication:
     case cia402::object::kTpdo2Communication: {

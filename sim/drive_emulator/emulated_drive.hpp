@@ -6,9 +6,13 @@
 // reset node; a boot-up message after each reset), an expedited SDO server
 // over the objects 0x1000, 0x1001, 0x1017, 0x1800:02, 0x1801:02, 0x6040,
 // 0x6041, 0x6060, 0x6061, 0x6064, 0x606C, 0x6083, 0x6084, 0x6085, 0x60FF
-// (aborts for anything else, wrong sizes, read-only writes, bad values),
+// and 0x1016:01 (aborts for anything else, wrong sizes, read-only writes,
+// bad values),
 // RPDO1 (controlword, target velocity), TPDO1/TPDO2 on SYNC when their
-// transmission type is synchronous, and heartbeats every 0x1017 ms. Its power
+// transmission type is synchronous, and heartbeats every 0x1017 ms. When
+// 0x1016:01 names a node and a time, a missing heartbeat of that node (the
+// master) faults the drive (EMCY 0x8130, fault reaction: quick stop ramp),
+// as a drive configured to stop on a communication error does. Its power
 // state machine is canopen::cia402::Cia402Device, the same code a test of
 // the master checks against the standard. The motor follows the target
 // velocity with the profile acceleration (0x6083/0x6084) only in Operation
@@ -67,6 +71,7 @@ class EmulatedDrive {
   // Times (ns) of the first quick stop controlword received since arm_quick_stop_watch().
   void arm_quick_stop_watch() { quick_stop_ns_ = -1; }
   [[nodiscard]] std::int64_t quick_stop_ns() const { return quick_stop_ns_; }
+  [[nodiscard]] std::uint32_t master_heartbeat_losses() const { return master_heartbeat_losses_; }
 
  private:
   void emit(const canopen::CanFrame& f, Frames& out) const;
@@ -81,6 +86,8 @@ class EmulatedDrive {
   double velocity_ = 0.0;  // counts/s
   std::int64_t next_heartbeat_ns_ = 0;
   std::int64_t quick_stop_ns_ = -1;
+  std::int64_t master_heartbeat_ns_ = -1;  // last heartbeat of the consumed node; -1: none yet
+  std::uint32_t consumer_heartbeat_ = 0;    // 0x1016:01: node << 16 | time in ms
   std::uint32_t profile_accel_ = 200000;
   std::uint32_t profile_decel_ = 200000;
   std::uint32_t quick_stop_decel_ = 400000;
@@ -93,6 +100,7 @@ class EmulatedDrive {
   std::uint8_t tpdo2_type_ = 255;
   std::int8_t mode_ = 0;
   std::uint8_t node_;
+  std::uint32_t master_heartbeat_losses_ = 0;
   bool silent_ = false;
 };
 

@@ -24,7 +24,8 @@ TEST(BaseConfigLoader, ErrorsNameTheProblem) {
     return parse_base_config(text, c);
   };
   EXPECT_EQ(parse("kinematics: {wheel_radius: 0.1}"), "unknown key kinematics.wheel_radius");
-  EXPECT_EQ(parse("drives: {left: {node_id: 2}}"), "drives.*.node_id must be distinct CANopen node ids 1..127");
+  EXPECT_EQ(parse("drives: {left: {node_id: 2}}"),
+            "drives.*.node_id and drives.master_node_id must be distinct CANopen node ids 1..127");
   EXPECT_EQ(parse("can: {backend: uart}"), "can.backend must be socketcan or virtual");
   EXPECT_EQ(parse("control: {command_timeout_s: -1}").substr(0, 8), "control.");
   EXPECT_NE(parse("limits: {max_linear_speed_mps: fast}").find("base config:"), std::string::npos);

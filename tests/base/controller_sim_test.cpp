@@ -207,10 +207,15 @@ TEST(ControllerSim, BusOffStopsRecoversAndWaitsForANewCommand) {
   EXPECT_EQ(h.status().state, BaseState::kBusOff);
   EXPECT_EQ(h.status().safety.bus_offs, 1U);
   EXPECT_EQ(h.status().safety.heartbeat_losses, 0U) << "the bus, not the drives, is at fault";
+  // The drives missed the master's heartbeat and stopped themselves.
+  EXPECT_NEAR(h.emulator().ground_truth_twist().v, 0.0, 1e-9);
+  EXPECT_EQ(h.emulator().drive(sim::DriveEmulator::Side::kLeft).device().state(), State::kFault);
+  EXPECT_EQ(h.emulator().drive(sim::DriveEmulator::Side::kLeft).master_heartbeat_losses(), 1U);
   h.set_bus_off(false);
   h.run(0.3, [&] { h.controller().keep_alive(h.now()); });
   EXPECT_EQ(h.status().state, BaseState::kHalted);
   EXPECT_EQ(h.status().halt_reason, HaltReason::kBusOff);
+  EXPECT_EQ(h.status().safety.drive_faults, 2U);
   EXPECT_NEAR(h.emulator().ground_truth_twist().v, 0.0, 1e-9);
   h.run(1.0, [&] { (void)h.controller().command_velocity({0.2, 0.0}, h.now()); });
   EXPECT_EQ(h.status().state, BaseState::kMoving);

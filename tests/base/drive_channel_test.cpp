@@ -19,6 +19,7 @@ DriveSetup setup() {
   s.boot_timeout_ns = 500 * kMs;
   s.profile_accel_counts = 1000;
   s.quick_stop_decel_counts = 2000;
+  s.master_heartbeat_timeout_ms = 100;
   return s;
 }
 
@@ -47,8 +48,8 @@ TEST(DriveChannel, BringUpSequence) {
   EXPECT_FALSE(d.on_frame(canopen::encode_heartbeat(4, canopen::NmtState::kBootUp), 20 * kMs));
 
   // The SDO writes, one at a time, in order.
-  const std::array<std::pair<std::uint16_t, std::uint8_t>, 7> expected{{
-      {0x6060, 0}, {0x1017, 0}, {0x1800, 2}, {0x1801, 2}, {0x6083, 0}, {0x6084, 0}, {0x6085, 0}}};
+  const std::array<std::pair<std::uint16_t, std::uint8_t>, 8> expected{{
+      {0x6060, 0}, {0x1016, 1}, {0x1017, 0}, {0x1800, 2}, {0x1801, 2}, {0x6083, 0}, {0x6084, 0}, {0x6085, 0}}};
   std::int64_t now = 30 * kMs;
   for (const auto& [index, sub] : expected) {
     out.clear();
@@ -61,6 +62,8 @@ TEST(DriveChannel, BringUpSequence) {
     EXPECT_EQ(r->address.subindex, sub);
     if (index == 0x6060) {
       EXPECT_EQ(r->value, 3U);
+    } else if (index == 0x1016) {
+      EXPECT_EQ(r->value, (127U << 16U) | 100U);
     } else if (index == 0x1017) {
       EXPECT_EQ(r->value, 20U);
     } else if (index == 0x6085) {
@@ -151,7 +154,7 @@ TEST(DriveChannel, UnexpectedBootUpRestartsConfiguration) {
   d.start(0, out);
   (void)d.on_frame(canopen::encode_heartbeat(3, canopen::NmtState::kBootUp), kMs);
   std::int64_t now = 2 * kMs;
-  for (int i = 0; i < 7; ++i) {
+  for (int i = 0; i < 8; ++i) {
     out.clear();
     d.update(now, out);
     ack_sdo(d, out, now);

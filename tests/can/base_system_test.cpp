@@ -5,6 +5,7 @@
 // the canvm VM) and against the virtual bus (run on the host, label unit).
 // Prints the figures: loop period jitter, frames per second, stop latency.
 #include <gtest/gtest.h>
+#include <linux/can/error.h>
 #include <poll.h>
 #include <time.h>
 
@@ -244,6 +245,37 @@ TEST_F(BaseSystem, QuickStopWithin100msOfAHeartbeatLoss) {
   EXPECT_EQ(controller_.status().safety.heartbeat_losses, 1U);
   EXPECT_EQ(controller_.status().state, base::BaseState::kHalted);
   EXPECT_NEAR(v, 0.0, 1e-9) << "the robot is standing 400 ms after the stop";
+}
+
+TEST_F(BaseSystem, BusOffReportedByTheControllerStopsUntilRestartAndANewCommand) {
+  ASSERT_TRUE(bring_up()) << "drives not ready";
+  run(0.6, [&] { (void)controller_.command_velocity({0.2, 0.0}, monotonic_ns()); }, [] { return false; });
+  ASSERT_EQ(controller_.status().state, base::BaseState::kMoving);
+  // A third endpoint stands in for the CAN controller's error reports (on
+  // SocketCAN these are real error frames through the kernel's error filter).
+  std::string why;
+  auto controller_reports = open_bus(why);
+  ASSERT_NE(controller_reports, nullptr) << why;
+  canopen::CanFrame bus_off;
+  bus_off.flags = canopen::CanFrame::kError;
+  bus_off.id = CAN_ERR_BUSOFF;
+  bus_off.len = CAN_ERR_DLC;
+  ASSERT_EQ(controller_reports->send(bus_off), hal::SendStatus::kOk);
+  run(0.3, [&] { (void)controller_.command_velocity({0.2, 0.0}, monotonic_ns()); }, [] { return false; });
+  EXPECT_EQ(controller_.status().state, base::BaseState::kBusOff);
+  EXPECT_EQ(controller_.status().safety.bus_offs, 1U);
+  EXPECT_EQ(master_bus_->state(), hal::BusState::kBusOff);
+
+  canopen::CanFrame restarted = bus_off;
+  restarted.id = CAN_ERR_RESTARTED;
+  ASSERT_EQ(controller_reports->send(restarted), hal::SendStatus::kOk);
+  run(0.5, [&] { controller_.keep_alive(monotonic_ns()); }, [] { return false; });
+  EXPECT_EQ(controller_.status().state, base::BaseState::kHalted);
+  EXPECT_EQ(controller_.status().halt_reason, base::HaltReason::kBusOff);
+  run(1.0, [&] { (void)controller_.command_velocity({0.2, 0.0}, monotonic_ns()); },
+      [&] { return controller_.status().state == base::BaseState::kMoving; });
+  EXPECT_EQ(controller_.status().state, base::BaseState::kMoving);
+  EXPECT_EQ(master_bus_->counters().restarts, 1U);
 }
 
 }  // namespace
