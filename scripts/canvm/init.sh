@@ -8,7 +8,7 @@ mount -t proc proc /proc
 mount -t sysfs sys /sys
 mount -t devtmpfs dev /dev
 result() {
-  echo "NBVSCOUT-CANVM-RESULT: $1 uptime_s=$(cut -d' ' -f1 /proc/uptime) $2"
+  echo "NBVSCOUT-CANVM-RESULT: $1 boot_s=${boot_s:-none} uptime_s=$(cut -d' ' -f1 /proc/uptime) $2"
   poweroff -f
 }
 for m in can can-raw can-dev vcan; do
@@ -16,7 +16,8 @@ for m in can can-raw can-dev vcan; do
 done
 nbvscout-vcan-up vcan0 || result FAIL "vcan0_not_created"
 ip link set lo up
-echo "[canvm] vcan0 up, tests start at uptime $(cut -d' ' -f1 /proc/uptime) s"
+boot_s=$(cut -d' ' -f1 /proc/uptime)
+echo "[canvm] vcan0 up, tests start at uptime $boot_s s"
 passed=0
 failed=""
 for t in /tests/*; do
