@@ -6,6 +6,8 @@
 // revolution, quadrature included); gear_ratio is motor revolutions per
 // wheel revolution. Drive velocities on the bus are counts per second,
 // accelerations counts per second squared.
+//
+// Memory: ~250 bytes of plain data. validate() is O(1) and constexpr.
 #pragma once
 
 #include <cstdint>

@@ -73,7 +73,7 @@ class EmulatorProcess {
     const std::size_t begin = output_.rfind('\n', end - 1);
     return output_.substr(begin == std::string::npos ? 0 : begin + 1, end - (begin == std::string::npos ? 0 : begin + 1));
   }
-  // Closing stdin makes the emulator keep running; "quit" ends it.
+  // "quit" on stdin ends the emulator; its exit status is returned.
   int quit() {
     say("quit\n");
     int status = -1;
@@ -101,24 +101,25 @@ TEST(DriveEmulatorProcess, DrivesAndGoesSilentOnRequest) {
   EmulatorProcess emulator({NBVSCOUT_DRIVE_EMULATOR, "--config", std::string(NBVSCOUT_SOURCE_DIR) + "/config/base.yaml",
                             "--backend", "virtual", "--interface", bus_name, "--pose-rate", "20", "--duration", "30"});
   ASSERT_TRUE(emulator.running());
-  ::usleep(200'000);  // the emulator's boot-up message predates our reset; give it time to bind
 
   base::BaseController controller;
   ASSERT_EQ(controller.configure(base::BaseConfig{}), base::ConfigError::kOk);
   base::BaseLoop loop(bus, controller);
   std::int64_t now = monotonic_ns();
   controller.start(now);
-  const auto run = [&](double seconds, auto each) {
+  const auto run = [&](double seconds, auto each, auto done) {
     const std::int64_t end = monotonic_ns() + static_cast<std::int64_t>(seconds * 1e9);
-    while (monotonic_ns() < end) {
+    while (monotonic_ns() < end && !done()) {
       each();
       ::usleep(20'000);
       loop.tick(monotonic_ns());
     }
   };
-  run(2.0, [] {});
+  const auto never = [] { return false; };
+  // Bring-up retries its NMT reset every second if the emulator was not listening yet.
+  run(6.0, [] {}, [&] { return controller.status().state == base::BaseState::kReady; });
   ASSERT_EQ(controller.status().state, base::BaseState::kReady);
-  run(1.5, [&] { (void)controller.command_velocity({0.2, 0.0}, monotonic_ns()); });
+  run(1.5, [&] { (void)controller.command_velocity({0.2, 0.0}, monotonic_ns()); }, never);
   EXPECT_EQ(controller.status().state, base::BaseState::kMoving);
   emulator.collect();
   const std::string pose = emulator.last_line();
@@ -127,7 +128,7 @@ TEST(DriveEmulatorProcess, DrivesAndGoesSilentOnRequest) {
   EXPECT_NEAR(field(pose, "y"), 0.0, 1e-3) << pose;
 
   emulator.say("silent right\n");
-  run(0.5, [&] { (void)controller.command_velocity({0.2, 0.0}, monotonic_ns()); });
+  run(0.5, [&] { (void)controller.command_velocity({0.2, 0.0}, monotonic_ns()); }, never);
   EXPECT_EQ(controller.status().safety.heartbeat_losses, 1U);
   EXPECT_EQ(controller.status().state, base::BaseState::kHalted);
   EXPECT_EQ(emulator.quit(), 0);
