@@ -14,7 +14,8 @@ drives:
     inverted: true          # mounted mirrored
   master_node_id: 127       # the base controller's own heartbeat id (0x700 + id), sent every loop period
   master_heartbeat_timeout_s: 0.1  # drives stop themselves when it is missing this long (0x1016:01); 0: off
-  heartbeat_period_s: 0.02  # written to each drive's 0x1017 (ms on the wire)
+  heartbeat_period_s: 0.015 # written to each drive's 0x1017 (ms on the wire); 3 periods + one loop
+                            # period (65 ms) leaves margin for the 100 ms stop after a loss
   heartbeat_loss_periods: 3 # a heartbeat missing this many periods: quick stop
   sdo_timeout_s: 0.1
   sdo_retries: 3

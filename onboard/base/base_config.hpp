@@ -37,7 +37,7 @@ struct BaseConfig {
   // CANopen timing.
   std::uint8_t master_node_id = 127;        // the controller's own heartbeat (0x700 + id), every loop period
   double master_heartbeat_timeout_s = 0.1;  // drives' consumer time for it (0x1016:01); 0 disables
-  double heartbeat_period_s = 0.02;         // drives' producer heartbeat time (0x1017)
+  double heartbeat_period_s = 0.015;        // drives' producer heartbeat time (0x1017)
   std::uint32_t heartbeat_loss_periods = 3; // missing periods before a heartbeat loss
   double sdo_timeout_s = 0.1;
   std::uint32_t sdo_retries = 3;

@@ -13,7 +13,7 @@ TEST(BaseConfigLoader, ShippedConfigLoadsAndValidates) {
   EXPECT_EQ(c.can.backend, "socketcan");
   EXPECT_EQ(c.base.left.node_id, 1);
   EXPECT_TRUE(c.base.right.inverted);
-  EXPECT_DOUBLE_EQ(c.base.heartbeat_period_s, 0.02);
+  EXPECT_DOUBLE_EQ(c.base.heartbeat_period_s, 0.015);
   EXPECT_DOUBLE_EQ(c.base.command_timeout_s, 0.5);
   EXPECT_DOUBLE_EQ(c.base.counts_per_rev, 4096.0);
 }

@@ -33,7 +33,7 @@ TEST(ControllerSim, BringUpConfiguresBothDrivesOverSdoAndStartsThem) {
   for (const auto side : {sim::DriveEmulator::Side::kLeft, sim::DriveEmulator::Side::kRight}) {
     const sim::EmulatedDrive& d = h.emulator().drive(side);
     EXPECT_EQ(d.mode(), 3);
-    EXPECT_EQ(d.heartbeat_ms(), 20);
+    EXPECT_EQ(d.heartbeat_ms(), 15);
     EXPECT_EQ(d.nmt_state(), canopen::NmtState::kOperational);
     // Not enabled until motion is wanted: shutdown leaves it ready to switch on.
     EXPECT_EQ(d.device().state(), State::kReadyToSwitchOn);

@@ -22,7 +22,9 @@ add_test(NAME canvm
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/canvm/run-canvm ${CMAKE_BINARY_DIR}/canvm
           $<TARGET_FILE:nbvscout-vcan-up> $<TARGET_FILE:test_socket_can_bus>
           $<TARGET_FILE:test_base_system_socketcan>)
-set_tests_properties(canvm PROPERTIES LABELS canvm TIMEOUT 300)
+# RUN_SERIAL: the VM's two TCG vCPUs would otherwise share the two cores with the
+# other real-time tests and stretch every deadline.
+set_tests_properties(canvm PROPERTIES LABELS canvm TIMEOUT 300 RUN_SERIAL TRUE)
 
 nbvscout_test(test_drive_emulator_process SOURCES drive_emulator_process_test.cpp
   DEPS nbvscout_base_loop TIMEOUT 120)

@@ -75,6 +75,14 @@ std::unique_ptr<hal::CanBus> open_bus(std::string& why) {
 }
 #endif
 
+std::string describe(const base::BaseStatus& s) {
+  return "state " + std::to_string(static_cast<int>(s.state)) + ", halt reason " +
+         std::to_string(static_cast<int>(s.halt_reason)) + ", heartbeat losses " +
+         std::to_string(s.safety.heartbeat_losses) + ", drive faults " + std::to_string(s.safety.drive_faults) +
+         ", no-data " + std::to_string(s.safety.nodata_events) + ", timeouts " +
+         std::to_string(s.safety.command_timeouts) + ", tx dropped " + std::to_string(s.protocol.tx_dropped);
+}
+
 // The emulator on its own thread; every access from the test goes through `mutex`.
 class EmulatorThread {
  public:
@@ -112,6 +120,15 @@ class EmulatorThread {
 class BaseSystem : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The square is about odometry, not deadlines: under an emulated CPU on a
+    // shared machine a stalled period must not trip a watchdog there. The
+    // heartbeat test keeps the shipped timing.
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    if (test.find("Square") != std::string::npos) {
+      config_.heartbeat_period_s = 0.05;
+      config_.master_heartbeat_timeout_s = 0.5;
+      config_.nodata_periods = 25;
+    }
     std::string why;
     master_bus_ = open_bus(why);
     if (!master_bus_) {
@@ -182,7 +199,8 @@ TEST_F(BaseSystem, OneMetreSquareOdometryWithinTwoCentimetresOfGroundTruth) {
       [&] {
         return controller_.status().state == base::BaseState::kReady && !controller_.follower().active();
       });
-  ASSERT_TRUE(done) << "square not finished, state " << static_cast<int>(controller_.status().state);
+  ASSERT_TRUE(done) << "square not finished: " << describe(controller_.status()) << ", longest period "
+                    << static_cast<double>(*std::max_element(periods_.begin(), periods_.end())) * 1e-6 << " ms";
   run(0.5, [] {}, [] { return false; });
   const double seconds = static_cast<double>(monotonic_ns() - t0) * 1e-9;
   const std::uint64_t frames = loop_->counters().rx_frames + loop_->counters().tx_frames - frames0;
