@@ -4,7 +4,7 @@
 //   BM_Loop50Hz         the real 50 Hz loop (clock_nanosleep to absolute
 //                       deadlines) against the drive emulator on its own thread
 //                       over the virtual CAN bus while driving: period
-//                       jitter p50/p99/max and CAN frames per second.
+//                       jitter p50/p99/max (microseconds) and CAN frames per second.
 // Run: build/release/bench/nbvscout_bench_base
 #include <benchmark/benchmark.h>
 #include <poll.h>
@@ -111,7 +111,7 @@ void BM_Loop50Hz(benchmark::State& state) {
     wait();
     loop.tick(monotonic_ns());
   }
-  std::vector<double> deviation_ms;
+  std::vector<double> deviation_us;
   std::uint64_t frames = 0;
   double seconds = 0.0;
   for (auto _ : state) {
@@ -122,7 +122,7 @@ void BM_Loop50Hz(benchmark::State& state) {
       (void)controller.command_velocity({0.2, 0.5}, monotonic_ns());
       wait();
       const std::int64_t now = monotonic_ns();
-      if (last != 0) deviation_ms.push_back(std::fabs(static_cast<double>(now - last - period)) * 1e-6);
+      if (last != 0) deviation_us.push_back(std::fabs(static_cast<double>(now - last - period)) * 1e-3);
       last = now;
       loop.tick(now);
     }
@@ -133,13 +133,13 @@ void BM_Loop50Hz(benchmark::State& state) {
   }
   stop = true;
   drives.join();
-  std::sort(deviation_ms.begin(), deviation_ms.end());
+  std::sort(deviation_us.begin(), deviation_us.end());
   const auto at = [&](double q) {
-    return deviation_ms[static_cast<std::size_t>(q * static_cast<double>(deviation_ms.size() - 1))];
+    return deviation_us[static_cast<std::size_t>(q * static_cast<double>(deviation_us.size() - 1))];
   };
-  state.counters["jitter_p50_ms"] = at(0.5);
-  state.counters["jitter_p99_ms"] = at(0.99);
-  state.counters["jitter_max_ms"] = deviation_ms.back();
+  state.counters["jitter_p50_us"] = at(0.5);
+  state.counters["jitter_p99_us"] = at(0.99);
+  state.counters["jitter_max_us"] = deviation_us.back();
   state.counters["can_frames_per_s"] = static_cast<double>(frames) / seconds;
   state.counters["moving"] = controller.status().state == base::BaseState::kMoving ? 1.0 : 0.0;
 }
