@@ -18,3 +18,7 @@ target_link_libraries(sick_link_bench PRIVATE nbvscout_sick_driver nbvscout_sens
 target_compile_definitions(sick_link_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_DATA_DIR}"
                            NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>")
 add_dependencies(sick_link_bench nbvscout-lms-emulator)
+
+add_executable(nbvscout_bench_base base_loop_bench.cpp)
+nbvscout_defaults(nbvscout_bench_base)
+target_link_libraries(nbvscout_bench_base PRIVATE nbvscout_base_loop nbvscout_drive_emulator benchmark::benchmark)

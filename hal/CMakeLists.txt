@@ -1,3 +1,4 @@
 # hal/ owns devices and file descriptors (serial, CAN, sockets) and nothing
 # else; each device class is a subfolder with its own library.
 add_subdirectory(serial)
+add_subdirectory(can)

@@ -1,3 +1,4 @@
 add_subdirectory(carmen)
 add_subdirectory(world)
 add_subdirectory(lms_emulator)
+add_subdirectory(drive_emulator)
