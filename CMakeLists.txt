@@ -13,6 +13,7 @@ set(NBVSCOUT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Reference data (real SICK logs and floor plans), read in place")
 
 include(cmake/NbvscoutTargets.cmake)
+include(cmake/NbvscoutDeps.cmake)
 
 if(NBVSCOUT_BUILD_TESTS)
   enable_testing()

@@ -2,6 +2,9 @@ nbvscout_test(test_virtual_can_bus SOURCES virtual_can_bus_test.cpp DEPS nbvscou
 # Runs for real inside the canvm VM; on a kernel without CAN its contract
 # tests skip with the reason and only the configuration checks run.
 nbvscout_test(test_socket_can_bus SOURCES socket_can_bus_test.cpp DEPS nbvscout_hal_can)
+if(NOT TARGET nbvscout_drive_emulator)
+  return()  # onboard-only build: the rest needs the drive emulator
+endif()
 
 # The base controller against the drive emulator in real time: on the
 # virtual bus here (label unit), on SocketCAN vcan0 inside the VM.

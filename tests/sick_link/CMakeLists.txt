@@ -1,7 +1,14 @@
+# Onboard code alone (also cross-built for the robot PCs).
 nbvscout_test(sick_link_unit_tests
-  SOURCES lms_session_test.cpp lms_device_test.cpp sensor_server_test.cpp sick_config_test.cpp
-          serial_port_test.cpp session_meets_device_test.cpp
-  DEPS nbvscout_sick nbvscout_sensor_server nbvscout_sick_config nbvscout_lms_emulator nbvscout_hal_serial
+  SOURCES lms_session_test.cpp sensor_server_test.cpp sick_config_test.cpp serial_port_test.cpp
+  DEPS nbvscout_sick nbvscout_sensor_server nbvscout_sick_config nbvscout_hal_serial
+  LABELS unit)
+if(NOT TARGET nbvscout_lms_emulator)
+  return()  # onboard-only build: the rest needs the emulator
+endif()
+nbvscout_test(sick_link_emulator_tests
+  SOURCES lms_device_test.cpp session_meets_device_test.cpp
+  DEPS nbvscout_sick nbvscout_sick_driver nbvscout_lms_emulator
   LABELS unit)
 nbvscout_test(sick_link_data_tests
   SOURCES scan_source_test.cpp
