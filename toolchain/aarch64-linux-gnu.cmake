@@ -11,5 +11,7 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
-set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64-static -L /usr/aarch64-linux-gnu)
+# NBVSCOUT_UNDER_QEMU_USER lets the one test that needs a 500000 baud tty skip
+# with its reason: qemu-user cannot set that rate.
+set(CMAKE_CROSSCOMPILING_EMULATOR env NBVSCOUT_UNDER_QEMU_USER=1 qemu-aarch64-static -L /usr/aarch64-linux-gnu)
 set(NBVSCOUT_TARGET_LIBDIR /usr/lib/aarch64-linux-gnu)

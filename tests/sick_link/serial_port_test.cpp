@@ -1,5 +1,7 @@
 // hal::serial::SerialPort (LibSerial) on a real pseudo-terminal.
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 #include <unistd.h>
 
 #include <array>
@@ -38,6 +40,9 @@ ReadResult read_some(SerialPort& port, std::span<std::uint8_t> out, std::size_t 
 }
 
 TEST(SerialPort, OpensAPtyAt500000AndChangesRateAtRunTime) {
+  if (std::getenv("NBVSCOUT_UNDER_QEMU_USER") != nullptr) {
+    GTEST_SKIP() << "qemu-user cannot set 500000 baud: its termios translation drops the rate";
+  }
   PtyDevice pty;
   std::string error;
   ASSERT_TRUE(pty.open(temp_link("nbv-serial-a"), error)) << error;
