@@ -1,2 +1,3 @@
 # hal/ owns devices and file descriptors (serial, CAN, sockets) and nothing
 # else; each device class is a subfolder with its own library.
+add_subdirectory(net)

@@ -1,2 +1,15 @@
 # offboard_link/ is the only code the onboard and offboard programs share:
 # the radio link's wire format and transport.
+#   nbvscout_link         wire format, payload codecs, authentication, the
+#                         client and server state machines (pure, no fd)
+#   nbvscout_link_config  config/link.yaml (start-up only; yaml-cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+nbvscout_library(nbvscout_link
+  SOURCES ack.cpp command.cpp command_clamp.cpp frame_codec.cpp hello.cpp link_client.cpp
+          link_key.cpp link_server.cpp local_model.cpp raw_scan.cpp resend_ring.cpp status.cpp
+  DEPS PkgConfig::SODIUM)
+if(NOT NBVSCOUT_FUZZ)
+  find_package(yaml-cpp REQUIRED)
+  nbvscout_library(nbvscout_link_config SOURCES link_config.cpp DEPS nbvscout_link yaml-cpp)
+endif()

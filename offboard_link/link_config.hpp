@@ -1,0 +1,39 @@
+// LinkConfig: config/link.yaml, read and validated once at start-up (it
+// allocates and uses yaml-cpp; nothing here runs in the loop).
+//
+// Every key is required, so a typo is an error, not a silent default.
+// Relative key_file paths are taken relative to the YAML file. The resend
+// ring sizes must fit the compile-time storage (kMaxRingRecords,
+// kMaxRingBytes) the onboard program reserves.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "offboard_link/link_client.hpp"
+#include "offboard_link/link_server.hpp"
+
+namespace nbvscout::link {
+
+inline constexpr std::size_t kMaxRingRecords = 4096;
+inline constexpr std::size_t kMaxRingBytes = 4U << 20U;
+
+struct LinkConfig {
+  std::string server_host;
+  std::uint16_t server_port = 0;
+  std::string listen_host;
+  std::filesystem::path key_file;
+  std::size_t ring_models = 0;
+  std::size_t ring_bytes = 0;
+  LinkClientConfig client;
+  LinkServerConfig server;
+};
+
+// Returns the configuration, or nullopt with `error` naming the file, the
+// key and what is wrong.
+[[nodiscard]] std::optional<LinkConfig> load_link_config(const std::filesystem::path& path, std::string& error);
+
+}  // namespace nbvscout::link

@@ -1,0 +1,60 @@
+// LocalModel: what the robot sends for every scan, the polylines of the
+// local model m = (p, f) of Gonzalez-Banos et al. (1999) with the data the
+// planner needs to place them: scan time, odometry pose, the sensing model
+// (alpha, r, R, eta) and the apexes of detected small objects. The safe
+// region f is not sent: the base recomputes it from p and the sensing model.
+//
+// Payload layout (field_codec.hpp, quantize.hpp):
+//   varint model_seq | varint stamp (us) | zigzag x, y (mm), theta (1e-5 rad)
+//   varint alpha, eta (1e-5 rad) and r, R (mm)
+//   varint polyline count, then per polyline: varint vertex count (>= 2),
+//     its vertices as zig-zag mm deltas (dx, dy) from the previous vertex
+//     (the first vertex of the scan from the sensor origin)
+//   varint apex count, apexes delta-coded the same way
+// Vertices and apexes are in the sensor frame, |x|, |y| <= 1000 m.
+//
+// Memory: a LocalModel is 4.3 KiB inline (kMaxVertices vertices,
+// kMaxPolylines counts, kMaxApexes apexes); the codecs use the caller's
+// spans and never allocate. Both are O(vertices + apexes).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "offboard_link/codec_status.hpp"
+#include "offboard_link/link_types.hpp"
+
+namespace nbvscout::link {
+
+inline constexpr std::size_t kMaxVertices = 401;  // one per beam of the largest LMS 2xx scan
+inline constexpr std::size_t kMaxPolylines = 200;
+inline constexpr std::size_t kMaxApexes = 64;
+
+struct LocalModel {
+  std::uint32_t model_seq = 0;  // set by the onboard link client
+  double stamp_s = 0.0;         // scan time, onboard monotonic clock (s, >= 0)
+  Pose2 odometry;               // robot pose at the scan, odometry frame
+  SensorParams sensor;
+  std::uint16_t polyline_count = 0;
+  std::array<std::uint16_t, kMaxPolylines> polyline_vertices{};  // vertices in polyline i
+  std::uint16_t vertex_count = 0;  // = sum of polyline_vertices
+  std::array<Point2f, kMaxVertices> vertices{};  // polyline i follows polyline i-1
+  std::uint16_t apex_count = 0;
+  std::array<Point2f, kMaxApexes> apexes{};
+
+  // Appends a polyline; false if it has under 2 vertices or does not fit.
+  [[nodiscard]] bool add_polyline(std::span<const Point2f> polyline) noexcept;
+  [[nodiscard]] bool add_apex(Point2f apex) noexcept;
+  // Vertices of polyline i (O(i)).
+  [[nodiscard]] std::span<const Point2f> polyline(std::size_t i) const noexcept;
+};
+
+// Largest payload encode_local_model can produce.
+[[nodiscard]] std::size_t max_local_model_bytes() noexcept;
+
+EncodeResult encode_local_model(const LocalModel& model, std::span<std::uint8_t> out) noexcept;
+CodecStatus decode_local_model(std::span<const std::uint8_t> in, LocalModel& model) noexcept;
+
+}  // namespace nbvscout::link
