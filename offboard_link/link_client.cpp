@@ -9,6 +9,7 @@ namespace nbvscout::link {
 namespace {
 
 constexpr std::uint32_t kLastSequence = UINT32_MAX - 1;
+constexpr std::size_t kMaxAckPayload = 12;  // u8 + varint (<= 10) + u8
 
 std::span<const std::uint8_t> payload_of(std::span<const std::uint8_t> frame, const FrameHeader& h) noexcept {
   return frame.subspan(kHeaderBytes, h.payload_length);
@@ -268,7 +269,19 @@ void LinkClient::handle_command(std::span<const std::uint8_t> payload, TimePoint
     }
     if (is_motion(rc.command.kind)) last_motion_ = now;
   }
-  if (ack_count_ < acks_.size()) acks_[ack_count_++] = Ack{MessageType::kCommand, rc.command.command_id, result};
+  send_ack(Ack{MessageType::kCommand, rc.command.command_id, result});
+}
+
+void LinkClient::send_ack(const Ack& ack) noexcept {
+  const std::span<std::uint8_t> slot = ack_count_ == 0 ? frame_slot(kMaxAckPayload) : std::span<std::uint8_t>{};
+  if (!slot.empty()) {
+    const EncodeResult e = encode_ack(ack, payload_area(slot));
+    if (e.status == CodecStatus::kOk) commit_frame(MessageType::kAck, e.size);
+  } else if (ack_count_ < acks_.size()) {
+    acks_[ack_count_++] = ack;  // the outbox is full: sent by the next pump
+  } else {
+    ++counters_.acks_dropped;
+  }
 }
 
 void LinkClient::handle_ack(std::span<const std::uint8_t> payload) noexcept {
@@ -318,7 +331,7 @@ void LinkClient::tick(TimePoint now) noexcept {
 void LinkClient::pump() noexcept {
   while (true) {
     if (ack_count_ > 0) {
-      const std::span<std::uint8_t> slot = frame_slot();
+      const std::span<std::uint8_t> slot = frame_slot(kMaxAckPayload);
       if (slot.empty()) return;
       const EncodeResult e = encode_ack(acks_[0], payload_area(slot));
       for (std::size_t i = 1; i < ack_count_; ++i) acks_[i - 1] = acks_[i];
@@ -365,7 +378,7 @@ bool LinkClient::queue_status() noexcept {
 
 bool LinkClient::queue_model() noexcept {
   const std::span<const std::uint8_t> payload = ring_.payload(ring_.sent());
-  const std::span<std::uint8_t> slot = frame_slot();
+  const std::span<std::uint8_t> slot = frame_slot(payload.size());
   if (slot.empty()) return false;
   std::memcpy(slot.data() + kHeaderBytes, payload.data(), payload.size());
   if (ring_.record(ring_.sent()).sends > 0) ++counters_.models_resent;
@@ -375,19 +388,20 @@ bool LinkClient::queue_model() noexcept {
   return true;
 }
 
-std::span<std::uint8_t> LinkClient::frame_slot() noexcept {
-  if (outbox_.size() - out_end_ < kMaxFrameBytes && out_begin_ > 0) {
+std::span<std::uint8_t> LinkClient::frame_slot(std::size_t max_payload) noexcept {
+  const std::size_t need = kHeaderBytes + max_payload + kTagBytes;
+  if (outbox_.size() - out_end_ < need && out_begin_ > 0) {
     std::memmove(outbox_.data(), outbox_.data() + out_begin_, out_end_ - out_begin_);
     out_end_ -= out_begin_;
     out_begin_ = 0;
   }
-  if (outbox_.size() - out_end_ < kMaxFrameBytes) return {};
-  return std::span<std::uint8_t>(outbox_.data() + out_end_, kMaxFrameBytes);
+  if (outbox_.size() - out_end_ < need) return {};
+  return std::span<std::uint8_t>(outbox_.data() + out_end_, need);
 }
 
 void LinkClient::commit_frame(MessageType type, std::size_t payload_length) noexcept {
   const std::size_t n = codec_.seal(Direction::kRobotToBase, context_, type, tx_seq_, payload_length,
-                                    std::span<std::uint8_t>(outbox_.data() + out_end_, kMaxFrameBytes));
+                                    std::span<std::uint8_t>(outbox_.data() + out_end_, outbox_.size() - out_end_));
   if (n == 0) return;
   ++tx_seq_;
   out_end_ += n;

@@ -97,6 +97,7 @@ class LinkClient {
     std::uint64_t commands_clamped = 0;
     std::uint64_t commands_rejected = 0;
     std::uint64_t commands_dropped_queue_full = 0;
+    std::uint64_t acks_dropped = 0;  // outbox and ack queue both full
     std::uint64_t connects = 0;  // sessions established
     std::uint64_t connection_losses = 0;
     std::uint64_t connect_timeouts = 0;
@@ -157,7 +158,9 @@ class LinkClient {
   void handle_command(std::span<const std::uint8_t> payload, TimePoint now) noexcept;
   void handle_ack(std::span<const std::uint8_t> payload) noexcept;
   void pump() noexcept;
-  [[nodiscard]] std::span<std::uint8_t> frame_slot() noexcept;
+  // Room at the outbox's end for a frame of up to max_payload bytes (empty if none).
+  [[nodiscard]] std::span<std::uint8_t> frame_slot(std::size_t max_payload = kMaxPayloadBytes) noexcept;
+  void send_ack(const Ack& ack) noexcept;
   void commit_frame(MessageType type, std::size_t payload_length) noexcept;
   [[nodiscard]] bool queue_status() noexcept;
   [[nodiscard]] bool queue_model() noexcept;
@@ -190,7 +193,7 @@ class LinkClient {
   std::array<ReceivedCommand, kCommandQueue> commands_{};
   std::size_t command_head_ = 0;
   std::size_t command_count_ = 0;
-  std::array<Ack, kCommandQueue> acks_{};
+  std::array<Ack, 4 * kCommandQueue> acks_{};
   std::size_t ack_count_ = 0;
   std::optional<TimePoint> last_motion_;
   Counters counters_{};
