@@ -14,6 +14,16 @@ set(NBVSCOUT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 
 include(cmake/NbvscoutTargets.cmake)
 
+# scripts/fuzz: a clang configuration with only the libFuzzer targets and
+# the libraries they fuzz.
+option(NBVSCOUT_FUZZ "Build only the libFuzzer targets (clang; see scripts/fuzz)" OFF)
+if(NBVSCOUT_FUZZ)
+  add_subdirectory(onboard/sick)
+  add_subdirectory(offboard_link)
+  add_subdirectory(tests/fuzz/libfuzzer)
+  return()
+endif()
+
 if(NBVSCOUT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -5,7 +5,9 @@
 // the link adds nothing visible to a 2.5 cm polyline fit, coarse enough that
 // typical values take 1-3 varint bytes. Each field has a bound; encoding a
 // value beyond it (or NaN/inf) fails, and decoding a value beyond it fails
-// too, so every accepted payload re-encodes to the same bytes.
+// too, so every accepted payload re-encodes to the same bytes. Bounds keep
+// every field under 2e15 steps, where steps -> double -> steps is exact
+// (relative error 2.2e-16 x 2e15 < 0.5 step).
 //
 // No memory; every call O(1).
 #pragma once
@@ -29,7 +31,7 @@ inline constexpr Quantum kRange{0.001, 1000.0};             // ranges, sensor li
 inline constexpr Quantum kAngle{1.0e-5, 1.0e4};             // radians (odometry may unwrap)
 inline constexpr Quantum kAngularRate{1.0e-5, 100.0};       // rad/s
 inline constexpr Quantum kSpeed{0.001, 100.0};              // m/s
-inline constexpr Quantum kTime{1.0e-6, 1.0e12};             // s (monotonic stamps, >= 0)
+inline constexpr Quantum kTime{1.0e-6, 2.0e9};              // s (monotonic, or Unix time to 2033)
 
 // SI -> steps. False if `value` is not finite or beyond the bound.
 [[nodiscard]] inline bool to_steps(double value, const Quantum& q, std::int64_t& steps) noexcept {

@@ -132,7 +132,7 @@ TEST(LocalModelCodec, WorstCaseFitsThePayloadLimit) {
   EXPECT_LE(max_local_model_bytes(), kMaxPayloadBytes);
   LocalModel m;
   m.model_seq = UINT32_MAX;
-  m.stamp_s = 0.9e12;
+  m.stamp_s = 1.9e9;
   m.odometry = Pose2{-0.9e6, 0.9e6, -9999.0};
   m.sensor = SensorParams{9999.0, 999.0, 999.0, 9999.0};
   std::array<Point2f, 2> zigzag{Point2f{-1000.0F, 1000.0F}, Point2f{1000.0F, -1000.0F}};
