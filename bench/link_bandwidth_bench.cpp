@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -48,13 +49,10 @@ struct LogFrames {
   std::vector<std::vector<std::uint8_t>> frames;  // the sealed LocalModel frames
 };
 
-const link::LinkKey& bench_key() {
-  static const link::LinkKey key = [] {
-    std::array<std::uint8_t, link::LinkKey::kBytes> b{};
-    for (std::size_t i = 0; i < b.size(); ++i) b[i] = static_cast<std::uint8_t>(i * 13 + 5);
-    return link::LinkKey(b);
-  }();
-  return key;
+link::LinkKey bench_key() {
+  std::array<std::uint8_t, link::LinkKey::kBytes> b{};
+  for (std::size_t i = 0; i < b.size(); ++i) b[i] = static_cast<std::uint8_t>(i * 13 + 5);
+  return link::LinkKey(b);
 }
 
 link::SessionContext bench_context() {
@@ -192,13 +190,7 @@ void print_table(const std::vector<LogFrames>& logs) {
   std::printf("\n");
 }
 
-const std::vector<LogFrames>& logs() {
-  static const std::vector<LogFrames> all = load_all();
-  return all;
-}
-
-void BM_EncodeAndSealLocalModel(benchmark::State& state) {
-  const LogFrames& l = logs()[static_cast<std::size_t>(state.range(0))];
+void BM_EncodeAndSealLocalModel(benchmark::State& state, const LogFrames& l) {
   std::vector<std::unique_ptr<link::LocalModel>> models;
   for (const auto& f : l.frames) {
     auto m = std::make_unique<link::LocalModel>();
@@ -214,14 +206,12 @@ void BM_EncodeAndSealLocalModel(benchmark::State& state) {
     benchmark::DoNotOptimize(frame.data());
     i = (i + 1) % models.size();
   }
-  state.SetLabel(l.name);
   state.SetBytesProcessed(static_cast<std::int64_t>(bytes));
   state.counters["frame_B"] = mean(l.model_frames);
   state.counters["raw_B"] = mean(l.raw_bytes);
 }
 
-void BM_VerifyAndDecodeLocalModel(benchmark::State& state) {
-  const LogFrames& l = logs()[static_cast<std::size_t>(state.range(0))];
+void BM_VerifyAndDecodeLocalModel(benchmark::State& state, const LogFrames& l) {
   const link::FrameCodec codec(bench_key());
   const link::SessionContext ctx = bench_context();
   auto model = std::make_unique<link::LocalModel>();
@@ -235,7 +225,6 @@ void BM_VerifyAndDecodeLocalModel(benchmark::State& state) {
     benchmark::DoNotOptimize(model->vertex_count);
     i = (i + 1) % l.frames.size();
   }
-  state.SetLabel(l.name);
   if (bad > 0) state.SkipWithError("frames failed to verify or decode");
 }
 
@@ -243,10 +232,14 @@ void BM_VerifyAndDecodeLocalModel(benchmark::State& state) {
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  print_table(logs());
-  for (std::size_t i = 0; i < logs().size(); ++i) {
-    benchmark::RegisterBenchmark("EncodeAndSealLocalModel", BM_EncodeAndSealLocalModel)->Arg(static_cast<int>(i));
-    benchmark::RegisterBenchmark("VerifyAndDecodeLocalModel", BM_VerifyAndDecodeLocalModel)->Arg(static_cast<int>(i));
+  const std::vector<LogFrames> logs = load_all();
+  print_table(logs);
+  for (const LogFrames& l : logs) {
+    if (l.frames.empty()) continue;
+    const std::string log = l.name.substr(0, l.name.find('-'));
+    benchmark::RegisterBenchmark(("EncodeAndSealLocalModel/" + log).c_str(), BM_EncodeAndSealLocalModel, std::cref(l));
+    benchmark::RegisterBenchmark(("VerifyAndDecodeLocalModel/" + log).c_str(), BM_VerifyAndDecodeLocalModel,
+                                 std::cref(l));
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

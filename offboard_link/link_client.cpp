@@ -43,6 +43,8 @@ std::string_view describe(ClientConfigError e) noexcept {
       return "command limits are invalid";
     case ClientConfigError::kCrypto:
       return "libsodium failed to initialise";
+    case ClientConfigError::kAlreadyConfigured:
+      return "the link client is configured once, before it runs";
   }
   return "unknown";
 }
@@ -51,6 +53,7 @@ LinkClient::LinkClient(const LinkKey& key, ResendRing& ring, std::uint64_t boot_
     : codec_(key), ring_(ring), boot_id_(boot_id) {}
 
 ClientConfigError LinkClient::configure(const LinkClientConfig& c) noexcept {
+  if (state_ != State::kUnconfigured) return ClientConfigError::kAlreadyConfigured;
   const Duration zero{};
   if (c.connect_timeout <= zero || c.handshake_timeout <= zero || c.rx_timeout <= zero ||
       c.motion_timeout <= zero) {

@@ -24,7 +24,7 @@
 // time the base controller's watchdog uses. Status is sent every
 // status_period and acked by the base: the link's heartbeat.
 //
-// Memory: about 45 KiB inline (outbox of 3 frames, parser, payload scratch,
+// Memory: 38 KiB inline (outbox of 3 frames, parser, payload scratch,
 // command queue), plus the caller's ring; no heap. on_bytes is O(bytes +
 // frame), tick O(frames queued), the rest O(1).
 #pragma once
@@ -62,7 +62,7 @@ struct LinkClientConfig {
 };
 
 enum class [[nodiscard]] ClientConfigError : std::uint8_t {
-  kOk, kTimeouts, kStatusPeriod, kBackoff, kLimits, kCrypto,
+  kOk, kTimeouts, kStatusPeriod, kBackoff, kLimits, kCrypto, kAlreadyConfigured,
 };
 [[nodiscard]] std::string_view describe(ClientConfigError e) noexcept;
 
@@ -115,8 +115,8 @@ class LinkClient {
 
   LinkClient(const LinkKey& key, ResendRing& ring, std::uint64_t boot_id) noexcept;
 
-  // Validates and applies the configuration; on success the client is
-  // Disconnected and wants to connect.
+  // Validates and applies the configuration, once; on success the client
+  // is Disconnected and wants to connect.
   ClientConfigError configure(const LinkClientConfig& config) noexcept;
 
   // --- the onboard program ---

@@ -13,7 +13,7 @@
 //   varint apex count, apexes delta-coded the same way
 // Vertices and apexes are in the sensor frame, |x|, |y| <= 1000 m.
 //
-// Memory: a LocalModel is 4.3 KiB inline (kMaxVertices vertices,
+// Memory: a LocalModel is 4.1 KiB inline (kMaxVertices vertices,
 // kMaxPolylines counts, kMaxApexes apexes); the codecs use the caller's
 // spans and never allocate. Both are O(vertices + apexes).
 #pragma once

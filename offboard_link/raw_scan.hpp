@@ -6,7 +6,7 @@
 // the beam geometry arrives exactly) | varint count | count ranges in mm,
 // 0 = invalid beam, each a zig-zag delta from the previous range (from 0).
 //
-// Memory: 1.7 KiB inline; codecs use the caller's spans, O(count).
+// Memory: 1.6 KiB inline; codecs use the caller's spans, O(count).
 #pragma once
 
 #include <array>

@@ -273,6 +273,9 @@ TEST_F(ClientProtocol, RejectsBadConfiguration) {
   bad.limits.max_speed_m_s = -1.0;
   EXPECT_EQ(c.configure(bad), ClientConfigError::kLimits);
   EXPECT_EQ(c.state(), LinkClient::State::kUnconfigured);
+  EXPECT_EQ(c.configure(LinkClientConfig{}), ClientConfigError::kOk);
+  EXPECT_EQ(c.configure(LinkClientConfig{}), ClientConfigError::kAlreadyConfigured);
+  EXPECT_EQ(c.state(), LinkClient::State::kDisconnected);
 }
 
 // The base's side, with a scripted robot.

@@ -195,6 +195,30 @@ TEST(LinkTcp, ForgedFramesNeverReachTheRobot) {
   ASSERT_TRUE(rig.run_until([&] { return !drain_commands(rig.client()).empty(); }));
 }
 
+TEST(LinkTcp, ForgedAndReplayedModelsNeverReachThePlanner) {
+  LinkRig rig;
+  ASSERT_TRUE(rig.connect());
+  LocalModel m = test::sample_model(3);
+  ASSERT_EQ(rig.client().submit_local_model(m), LinkClient::Submit::kQueued);
+  std::vector<TcpProxy::Frame> to_base;
+  rig.proxy().set_hook([&](Direction d, TcpProxy::Frame& f) {
+    if (d == Direction::kRobotToBase && f[3] == static_cast<std::uint8_t>(MessageType::kLocalModel)) to_base.push_back(f);
+    return true;
+  });
+  ASSERT_TRUE(rig.run_until([&] { return rig.ring().empty(); }));
+  ASSERT_EQ(to_base.size(), 1U);
+  ASSERT_TRUE(rig.server().pop_model().has_value());
+  TcpProxy::Frame forged = to_base[0];
+  forged[kHeaderBytes + 1] ^= 0x01U;  // a different scan time, same tag
+  rig.proxy().inject(Direction::kRobotToBase, forged);
+  rig.proxy().inject(Direction::kRobotToBase, to_base[0]);  // a replay
+  ASSERT_TRUE(rig.run_until([&] {
+    return rig.server().counters().rejected_bad_tag == 1 && rig.server().counters().rejected_old_sequence == 1;
+  }));
+  EXPECT_FALSE(rig.server().pop_model().has_value());
+  EXPECT_EQ(rig.server().counters().models_delivered, 1U);
+}
+
 TEST(LinkTcp, ReplayedFramesAreRejected) {
   LinkRig rig;
   ASSERT_TRUE(rig.connect());

@@ -24,13 +24,10 @@ using link::CodecStatus;
 using link::MessageType;
 using Bytes = std::vector<std::uint8_t>;
 
-const link::LinkKey& fuzz_key() {
-  static const link::LinkKey key = [] {
-    std::array<std::uint8_t, link::LinkKey::kBytes> b{};
-    for (std::size_t i = 0; i < b.size(); ++i) b[i] = static_cast<std::uint8_t>(0xA5U ^ i);
-    return link::LinkKey(b);
-  }();
-  return key;
+link::LinkKey fuzz_key() {
+  std::array<std::uint8_t, link::LinkKey::kBytes> b{};
+  for (std::size_t i = 0; i < b.size(); ++i) b[i] = static_cast<std::uint8_t>(0xA5U ^ i);
+  return link::LinkKey(b);
 }
 
 link::SessionContext fuzz_context() {
@@ -214,7 +211,8 @@ int client_session(std::span<const std::uint8_t> data) {
   struct Rig {
     link::ResendRingStorage<8, 16384> storage;
     link::ResendRing ring{storage};
-    link::LinkClient client{fuzz_key(), ring, 1};
+    link::LinkKey key = fuzz_key();
+    link::LinkClient client{key, ring, 1};
   };
   auto rig = std::make_unique<Rig>();
   link::LinkClient& client = rig->client;
