@@ -154,6 +154,11 @@ void LinkClient::on_connection_lost(TimePoint now) noexcept {
   close_pending_ = false;  // the driver already closed the socket
 }
 
+void LinkClient::rejected(std::uint64_t& counter, std::string_view why) noexcept {
+  ++counter;
+  last_rejection_ = why;
+}
+
 void LinkClient::drop(TimePoint now) noexcept {
   if (state_ == State::kConnected) ++counters_.connection_losses;
   state_ = State::kReconnecting;
@@ -179,7 +184,7 @@ void LinkClient::on_bytes(std::span<const std::uint8_t> bytes, TimePoint now) no
       bytes, [&](const FrameHeader& header, std::span<const std::uint8_t> frame) { handle_frame(header, frame, now); });
   if (close_pending_) return;
   if (h != HeaderStatus::kOk) {
-    ++counters_.rejected_bad_header;
+    rejected(counters_.rejected_bad_header, describe(h));
     if (h == HeaderStatus::kUnknownVersion) ++counters_.rejected_unknown_version;
     drop(now);
   }
@@ -194,22 +199,22 @@ void LinkClient::handle_frame(const FrameHeader& header, std::span<const std::ui
     return;
   }
   if (!codec_.verify(Direction::kBaseToRobot, context_, frame)) {
-    ++counters_.rejected_bad_tag;
+    rejected(counters_.rejected_bad_tag, "frame tag does not verify (forged, corrupted or from another session)");
     return;
   }
   if (header.sequence <= rx_seq_) {
-    ++counters_.rejected_old_sequence;
+    rejected(counters_.rejected_old_sequence, "frame sequence number is not above the last accepted (replay)");
     return;
   }
   rx_seq_ = header.sequence;
   last_rx_ = now;
   if (!known_type(header.type)) {
-    ++counters_.rejected_unknown_type;
+    rejected(counters_.rejected_unknown_type, "frame has an unknown message type");
     return;
   }
   const auto type = static_cast<MessageType>(header.type);
   if (!allowed(Direction::kBaseToRobot, type) || type == MessageType::kHello) {
-    ++counters_.rejected_wrong_direction;
+    rejected(counters_.rejected_wrong_direction, "message type the base may not send");
     return;
   }
   if (type == MessageType::kCommand) {
@@ -223,18 +228,18 @@ void LinkClient::handle_hello(const FrameHeader& header, std::span<const std::ui
                               TimePoint now) noexcept {
   Hello hello;
   if (header.type != static_cast<std::uint8_t>(MessageType::kHello) || header.sequence != 0) {
-    ++counters_.protocol_errors;
+    rejected(counters_.protocol_errors, "expected the base's Hello first");
     drop(now);
     return;
   }
-  if (decode_hello(payload_of(frame, header), hello) != CodecStatus::kOk) {
-    ++counters_.rejected_bad_payload;
+  if (const CodecStatus s = decode_hello(payload_of(frame, header), hello); s != CodecStatus::kOk) {
+    rejected(counters_.rejected_bad_payload, describe(s));
     drop(now);
     return;
   }
   const SessionContext candidate{context_.robot_nonce, hello.nonce};
   if (!codec_.verify(Direction::kBaseToRobot, candidate, frame)) {
-    ++counters_.rejected_bad_tag;
+    rejected(counters_.rejected_bad_tag, "base Hello tag does not verify (wrong key?)");
     ++counters_.handshake_failures;
     drop(now);
     return;
@@ -250,15 +255,15 @@ void LinkClient::handle_hello(const FrameHeader& header, std::span<const std::ui
 
 void LinkClient::handle_command(std::span<const std::uint8_t> payload, TimePoint now) noexcept {
   ReceivedCommand rc;
-  if (decode_command(payload, rc.command) != CodecStatus::kOk) {
-    ++counters_.rejected_bad_payload;
+  if (const CodecStatus s = decode_command(payload, rc.command); s != CodecStatus::kOk) {
+    rejected(counters_.rejected_bad_payload, describe(s));
     return;
   }
   rc.clamp = clamp_command(rc.command, config_.limits, MotionState{status_.odometry, status_.speed_m_s});
   rc.received = now;
   AckResult result = ack_result(rc.clamp.outcome);
   if (rc.clamp.outcome == ClampOutcome::kRejected) {
-    ++counters_.commands_rejected;
+    rejected(counters_.commands_rejected, describe(rc.clamp.reason));
   } else if (command_count_ == kCommandQueue) {
     ++counters_.commands_dropped_queue_full;
     result = AckResult::kRejected;
@@ -289,8 +294,8 @@ void LinkClient::send_ack(const Ack& ack) noexcept {
 
 void LinkClient::handle_ack(std::span<const std::uint8_t> payload) noexcept {
   Ack ack;
-  if (decode_ack(payload, ack) != CodecStatus::kOk) {
-    ++counters_.rejected_bad_payload;
+  if (const CodecStatus s = decode_ack(payload, ack); s != CodecStatus::kOk) {
+    rejected(counters_.rejected_bad_payload, describe(s));
     return;
   }
   if (ack.acked_type == MessageType::kLocalModel) {

@@ -133,6 +133,8 @@ class LinkClient {
 
   [[nodiscard]] State state() const noexcept { return state_; }
   [[nodiscard]] const Counters& counters() const noexcept { return counters_; }
+  // Why the most recent frame or command was rejected ("none" before any).
+  [[nodiscard]] std::string_view last_rejection() const noexcept { return last_rejection_; }
   [[nodiscard]] const ResendRing& ring() const noexcept { return ring_; }
   [[nodiscard]] std::uint32_t next_model_seq() const noexcept { return next_model_seq_; }
 
@@ -151,6 +153,7 @@ class LinkClient {
   void consume_tx(std::size_t n) noexcept;
 
  private:
+  void rejected(std::uint64_t& counter, std::string_view why) noexcept;
   void drop(TimePoint now) noexcept;
   void reset_session() noexcept;
   void handle_frame(const FrameHeader& header, std::span<const std::uint8_t> frame, TimePoint now) noexcept;
@@ -197,6 +200,7 @@ class LinkClient {
   std::size_t ack_count_ = 0;
   std::optional<TimePoint> last_motion_;
   Counters counters_{};
+  std::string_view last_rejection_ = "none";
 };
 
 }  // namespace nbvscout::link

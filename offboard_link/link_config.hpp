@@ -5,6 +5,8 @@
 // Relative key_file paths are taken relative to the YAML file. The resend
 // ring sizes must fit the compile-time storage (kMaxRingRecords,
 // kMaxRingBytes) the onboard program reserves.
+//
+// Memory: the returned struct (a few strings); load is O(file size).
 #pragma once
 
 #include <cstddef>

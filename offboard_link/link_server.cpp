@@ -23,6 +23,11 @@ std::optional<T> pop_front(std::deque<T>& q) {
 LinkServer::LinkServer(const LinkKey& key, const LinkServerConfig& config, std::uint64_t boot_id)
     : codec_(key), config_(config), boot_id_(boot_id), crypto_ready_(sodium_init() >= 0), scratch_(kMaxFrameBytes) {}
 
+void LinkServer::rejected(std::uint64_t& counter, std::string_view why) {
+  ++counter;
+  last_rejection_ = why;
+}
+
 void LinkServer::on_accepted(ConnectionId id, TimePoint now) {
   Session& s = sessions_[id];
   s.deadline = now + config_.handshake_timeout;
@@ -39,7 +44,7 @@ void LinkServer::on_bytes(ConnectionId id, std::span<const std::uint8_t> bytes, 
   });
   if (s.closing) return;
   if (h != HeaderStatus::kOk) {
-    ++counters_.rejected_bad_header;
+    rejected(counters_.rejected_bad_header, describe(h));
     if (h == HeaderStatus::kUnknownVersion) ++counters_.rejected_unknown_version;
     close(id, s);
     return;
@@ -58,23 +63,23 @@ void LinkServer::handle_frame(ConnectionId id, Session& s, const FrameHeader& h,
     return;
   }
   if (!codec_.verify(Direction::kRobotToBase, s.context, frame)) {
-    ++counters_.rejected_bad_tag;
+    rejected(counters_.rejected_bad_tag, "frame tag does not verify (forged, corrupted or from another session)");
     return;
   }
   if (h.sequence <= s.rx_seq) {
-    ++counters_.rejected_old_sequence;
+    rejected(counters_.rejected_old_sequence, "frame sequence number is not above the last accepted (replay)");
     return;
   }
   s.rx_seq = h.sequence;
   s.deadline = now + config_.rx_timeout;
   if (s.phase != Session::Phase::kActive) activate(id, s);
   if (!known_type(h.type)) {
-    ++counters_.rejected_unknown_type;
+    rejected(counters_.rejected_unknown_type, "frame has an unknown message type");
     return;
   }
   const auto type = static_cast<MessageType>(h.type);
   if (!allowed(Direction::kRobotToBase, type) || type == MessageType::kHello) {
-    ++counters_.rejected_wrong_direction;
+    rejected(counters_.rejected_wrong_direction, "message type the robot may not send");
     return;
   }
   const std::span<const std::uint8_t> payload = payload_of(frame, h);
@@ -84,8 +89,8 @@ void LinkServer::handle_frame(ConnectionId id, Session& s, const FrameHeader& h,
       return;
     case MessageType::kStatus: {
       Status status;
-      if (decode_status(payload, status) != CodecStatus::kOk) {
-        ++counters_.rejected_bad_payload;
+      if (const CodecStatus c = decode_status(payload, status); c != CodecStatus::kOk) {
+        rejected(counters_.rejected_bad_payload, describe(c));
         return;
       }
       ++counters_.statuses;
@@ -95,8 +100,8 @@ void LinkServer::handle_frame(ConnectionId id, Session& s, const FrameHeader& h,
     }
     case MessageType::kRawScan: {
       RawScan scan;
-      if (decode_raw_scan(payload, scan) != CodecStatus::kOk) {
-        ++counters_.rejected_bad_payload;
+      if (const CodecStatus c = decode_raw_scan(payload, scan); c != CodecStatus::kOk) {
+        rejected(counters_.rejected_bad_payload, describe(c));
         return;
       }
       ++counters_.raw_scans;
@@ -106,7 +111,7 @@ void LinkServer::handle_frame(ConnectionId id, Session& s, const FrameHeader& h,
     case MessageType::kAck: {
       Ack ack;
       if (decode_ack(payload, ack) != CodecStatus::kOk || ack.acked_type != MessageType::kCommand) {
-        ++counters_.rejected_bad_payload;
+        rejected(counters_.rejected_bad_payload, "robot Ack payload is malformed or not for a command");
         return;
       }
       ++counters_.command_acks;
@@ -122,15 +127,15 @@ void LinkServer::handle_frame(ConnectionId id, Session& s, const FrameHeader& h,
 bool LinkServer::handle_hello(Session& s, const FrameHeader& h, std::span<const std::uint8_t> frame) {
   Hello hello;
   if (h.type != static_cast<std::uint8_t>(MessageType::kHello) || h.sequence != 0) {
-    ++counters_.protocol_errors;
+    rejected(counters_.protocol_errors, "expected the robot's Hello first");
     return false;
   }
-  if (decode_hello(payload_of(frame, h), hello) != CodecStatus::kOk) {
-    ++counters_.rejected_bad_payload;
+  if (const CodecStatus c = decode_hello(payload_of(frame, h), hello); c != CodecStatus::kOk) {
+    rejected(counters_.rejected_bad_payload, describe(c));
     return false;
   }
   if (!codec_.verify(Direction::kRobotToBase, SessionContext{hello.nonce, {}}, frame)) {
-    ++counters_.rejected_bad_tag;
+    rejected(counters_.rejected_bad_tag, "robot Hello tag does not verify (wrong key?)");
     ++counters_.handshake_failures;
     return false;
   }
@@ -161,8 +166,8 @@ void LinkServer::activate(ConnectionId id, Session& s) {
 
 void LinkServer::handle_model(Session& s, std::span<const std::uint8_t> payload) {
   LocalModel model;
-  if (decode_local_model(payload, model) != CodecStatus::kOk) {
-    ++counters_.rejected_bad_payload;
+  if (const CodecStatus c = decode_local_model(payload, model); c != CodecStatus::kOk) {
+    rejected(counters_.rejected_bad_payload, describe(c));
     return;
   }
   s.ack_models = true;

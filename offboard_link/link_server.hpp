@@ -27,6 +27,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "offboard_link/ack.hpp"
@@ -96,6 +97,8 @@ class LinkServer {
   [[nodiscard]] bool robot_connected() const noexcept { return active_.has_value(); }
   [[nodiscard]] std::uint32_t last_model_seq() const noexcept { return last_model_seq_; }
   [[nodiscard]] const Counters& counters() const noexcept { return counters_; }
+  // Why the most recent frame was rejected ("none" before any).
+  [[nodiscard]] std::string_view last_rejection() const noexcept { return last_rejection_; }
   [[nodiscard]] bool crypto_ready() const noexcept { return crypto_ready_; }
 
  private:
@@ -114,6 +117,7 @@ class LinkServer {
     bool closing = false;
   };
 
+  void rejected(std::uint64_t& counter, std::string_view why);
   void handle_frame(ConnectionId id, Session& s, const FrameHeader& h, std::span<const std::uint8_t> frame,
                     TimePoint now);
   [[nodiscard]] bool handle_hello(Session& s, const FrameHeader& h, std::span<const std::uint8_t> frame);
@@ -139,6 +143,7 @@ class LinkServer {
   std::deque<Ack> command_acks_;
   std::vector<std::uint8_t> scratch_;
   Counters counters_{};
+  std::string_view last_rejection_ = "none";
 };
 
 }  // namespace nbvscout::link

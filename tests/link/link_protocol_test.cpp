@@ -136,11 +136,14 @@ TEST_F(ClientProtocol, HandshakeThenStatusFramesCarryIncreasingSequences) {
 TEST_F(ClientProtocol, ValidTagsButWrongContentAreCountedAndSurvived) {
   handshake();
   std::uint32_t seq = 1;
+  EXPECT_EQ(client_->last_rejection(), "none");
   client_->on_bytes(base_.seal_raw(99, seq++, Bytes{1, 2, 3}), now_);                     // unknown type
+  EXPECT_EQ(client_->last_rejection(), "frame has an unknown message type");
   client_->on_bytes(base_.seal(MessageType::kLocalModel, seq++, Bytes{1}), now_);         // robot-only type
   client_->on_bytes(base_.seal(MessageType::kHello, seq++, Bytes(24, 0)), now_);          // second Hello
   client_->on_bytes(base_.seal(MessageType::kCommand, seq++, Bytes{0x01, 0x09}), now_);   // unknown command kind
   client_->on_bytes(base_.seal(MessageType::kCommand, seq++, Bytes{0x01}), now_);         // truncated payload
+  EXPECT_EQ(client_->last_rejection(), describe(CodecStatus::kTruncated));
   const auto& c = client_->counters();
   EXPECT_EQ(c.rejected_unknown_type, 1U);
   EXPECT_EQ(c.rejected_wrong_direction, 2U);
@@ -355,6 +358,7 @@ TEST_F(ServerProtocol, RejectsForgeriesReplaysAndWrongTypes) {
   forged[kHeaderBytes + 2] ^= 1U;
   server_.on_bytes(2, forged, now_);
   EXPECT_EQ(server_.counters().rejected_bad_tag, 1U);
+  EXPECT_NE(server_.last_rejection().find("tag does not verify"), std::string_view::npos);
   server_.on_bytes(2, model_frame(2, 1, ctx), now_);
   server_.on_bytes(2, model_frame(2, 1, ctx), now_);  // same sequence again
   EXPECT_EQ(server_.counters().rejected_old_sequence, 1U);
