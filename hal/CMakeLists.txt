@@ -2,3 +2,4 @@
 # else; each device class is a subfolder with its own library.
 add_subdirectory(serial)
 add_subdirectory(can)
+add_subdirectory(net)
