@@ -5,7 +5,8 @@ nbvscout_test(fit_unit_test
 # Tests on real data and of the offline tools need the host-side libraries
 # (not built in onboard-only cross builds).
 if(TARGET nbvscout_carmen)
-  nbvscout_test(fit_alloc_test SOURCES fit_alloc_test.cpp DEPS nbvscout_fit nbvscout_carmen)
+  nbvscout_test(fit_alloc_test SOURCES fit_alloc_test.cpp DEPS nbvscout_fit nbvscout_carmen
+    nbvscout_test_heap_counter)
   nbvscout_test(fit_carmen_test SOURCES fit_carmen_test.cpp DEPS nbvscout_fit nbvscout_carmen LABELS data
     TIMEOUT 600)
   nbvscout_test(carmen_reader_test SOURCES carmen_reader_test.cpp DEPS nbvscout_carmen)

@@ -3,38 +3,21 @@
 // real log when present) must not move the counter.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
-#include <new>
 
 #include "onboard/fit/scan_fitter.hpp"
 #include "sim/carmen/carmen_log.hpp"
 #include "tests/fit/synthetic_scan.hpp"
-
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/common/heap_counter.hpp"
 
 namespace nbvscout::fit {
 namespace {
 
 TEST(FitAllocations, CounterSeesAllocations) {
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = test::heap_allocations();
   auto probe = std::make_unique<int>(7);
-  EXPECT_GT(g_allocations.load(), before);
+  EXPECT_GT(test::heap_allocations(), before);
   EXPECT_EQ(*probe, 7);
 }
 
@@ -46,12 +29,12 @@ TEST(FitAllocations, SyntheticScansAllocateNothing) {
   auto fitter = std::make_unique<ScanFitter>(FitParams{});
   auto result = std::make_unique<FitResult>();
   std::size_t vertices = 0;
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = test::heap_allocations();
   for (const Scan& s : scans) {
     fitter->fit(s, *result);
     vertices += result->vertices.size();
   }
-  const std::size_t allocations = g_allocations.load() - before;
+  const std::size_t allocations = test::heap_allocations() - before;
   EXPECT_EQ(allocations, 0U);
   EXPECT_GT(vertices, 0U);
 }
@@ -70,12 +53,12 @@ TEST(FitAllocations, RealLogAllocatesNothingPerScan) {
   auto fitter = std::make_unique<ScanFitter>(FitParams{});
   auto result = std::make_unique<FitResult>();
   std::size_t polylines = 0;
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = test::heap_allocations();
   for (const Scan& s : scans) {
     fitter->fit(s, *result);
     polylines += result->polylines.size();
   }
-  const std::size_t allocations = g_allocations.load() - before;
+  const std::size_t allocations = test::heap_allocations() - before;
   std::printf("[ figures  ] %zu scans fitted, %zu polylines, %zu heap allocations\n", scans.size(), polylines,
               allocations);
   EXPECT_EQ(allocations, 0U);

@@ -3,39 +3,18 @@
 // counted while the real link streams from the emulator over a real pty.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "tests/common/heap_counter.hpp"
 #include "tests/sick_link/hil_link.hpp"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<std::uint64_t> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace nbvscout::hil {
 namespace {
 
 TEST(SickLinkAllocations, NoneWhileStreamingAndFitting) {
   {
-    const std::uint64_t before = g_allocations.load();
-    g_counting = true;
+    const std::uint64_t before = test::heap_allocations();
     void* p = ::operator new(16);
-    g_counting = false;
     ::operator delete(p);
-    ASSERT_EQ(g_allocations.load(), before + 1) << "the counter must see allocations";
+    ASSERT_EQ(test::heap_allocations(), before + 1) << "the counter must see allocations";
   }
   Link link;
   std::string error;
@@ -44,8 +23,7 @@ TEST(SickLinkAllocations, NoneWhileStreamingAndFitting) {
   const std::uint64_t scans = link.sink->scans;
   std::uint64_t seen = 0;
   std::uint64_t fitted = 0;
-  g_allocations = 0;
-  g_counting = true;
+  const std::uint64_t before = test::heap_allocations();
   for (int mode = 0; mode < 2; ++mode) {
     if (mode == 1) (void)link.server->set_rate(30);
     const double end = Link::now_s() + 1.0;
@@ -57,8 +35,7 @@ TEST(SickLinkAllocations, NoneWhileStreamingAndFitting) {
       }
     }
   }
-  g_counting = false;
-  const std::uint64_t allocations = g_allocations.load();
+  const std::uint64_t allocations = test::heap_allocations() - before;
   EXPECT_EQ(allocations, 0U);
   EXPECT_GT(link.sink->scans - scans, 50U);
   EXPECT_GT(fitted, 40U);

@@ -3,38 +3,21 @@
 // included) allocate nothing: every operator new in this binary is counted.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <memory>
-#include <new>
 #include <numbers>
 #include <vector>
 
 #include "sim/world/robot_scan_source.hpp"
+#include "tests/common/heap_counter.hpp"
 #include "tests/world/worlds.hpp"
-
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace nbvscout::world {
 namespace {
 
 TEST(WorldAllocations, CounterSeesAllocations) {
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = nbvscout::test::heap_allocations();
   auto probe = std::make_unique<int>(7);
-  EXPECT_GT(g_allocations.load(), before);
+  EXPECT_GT(nbvscout::test::heap_allocations(), before);
   EXPECT_EQ(*probe, 7);
 }
 
@@ -50,14 +33,14 @@ TEST(WorldAllocations, ScansAndStepsAllocateNothing) {
   std::vector<float> ranges(361);
   std::vector<double> bearings(361);
   for (std::size_t i = 0; i < bearings.size(); ++i) bearings[i] = -std::numbers::pi / 2 + 0.5 * static_cast<double>(i) * std::numbers::pi / 180;
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = nbvscout::test::heap_allocations();
   std::size_t collisions = 0;
   for (int i = 0; i < 300; ++i) {
     source.scan(-std::numbers::pi / 2, std::numbers::pi / 360, ranges);
     laser->cast(robot.pose(), bearings, ranges);
     collisions += robot.step(0.8, 0.6, 0.05) == MoveStatus::kCollision ? 1U : 0U;
   }
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(nbvscout::test::heap_allocations(), before);
   EXPECT_GT(collisions, 0U);  // the collision path was taken too
   EXPECT_GT(laser->counters().returns, 1000U);
 }
