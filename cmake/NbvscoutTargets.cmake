@@ -24,6 +24,12 @@ function(nbvscout_library name)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
+# Tests that measure real time (labels hil, deadline, e2e, fuzz, and the
+# real-time system tests) hold the CTest resource lock "realtime", so CTest
+# never runs two of them at once on the two cores: each gets a core while
+# the plain unit tests fill the other.
+set(NBVSCOUT_REALTIME_LABELS hil deadline e2e fuzz realtime)
+
 # nbvscout_test(NAME SOURCES... [DEPS ...] [LABELS ...]) — one GoogleTest binary,
 # each TEST registered with CTest under the given labels.
 function(nbvscout_test name)
@@ -44,8 +50,14 @@ function(nbvscout_test name)
   # gtest_discover_tests loses list-valued properties (a second label would
   # become a property name), so the discovered tests are labelled by a
   # script CTest runs after the discovery script.
+  set(lock "")
+  foreach(label IN LISTS ARG_LABELS)
+    if(label IN_LIST NBVSCOUT_REALTIME_LABELS)
+      set(lock " RESOURCE_LOCK realtime")
+    endif()
+  endforeach()
   set(labels_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
   file(WRITE "${labels_script}"
-       "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+       "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\"${lock})\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_script}")
 endfunction()

@@ -9,7 +9,7 @@ endif()
 # The base controller against the drive emulator in real time: on the
 # virtual bus here (label unit), on SocketCAN vcan0 inside the VM.
 nbvscout_test(test_base_system_virtual SOURCES base_system_test.cpp
-  DEPS nbvscout_base_loop nbvscout_drive_emulator TIMEOUT 120)
+  DEPS nbvscout_base_loop nbvscout_drive_emulator LABELS unit realtime TIMEOUT 120)
 add_executable(test_base_system_socketcan base_system_test.cpp)
 nbvscout_defaults(test_base_system_socketcan)
 target_compile_definitions(test_base_system_socketcan PRIVATE NBVSCOUT_SYSTEM_TEST_SOCKETCAN=1)
@@ -30,7 +30,7 @@ add_test(NAME canvm
 set_tests_properties(canvm PROPERTIES LABELS canvm TIMEOUT 300 RUN_SERIAL TRUE)
 
 nbvscout_test(test_drive_emulator_process SOURCES drive_emulator_process_test.cpp
-  DEPS nbvscout_base_loop TIMEOUT 120)
+  DEPS nbvscout_base_loop LABELS unit realtime TIMEOUT 120)
 target_compile_definitions(test_drive_emulator_process PRIVATE
   NBVSCOUT_DRIVE_EMULATOR="$<TARGET_FILE:nbvscout-drive-emulator>")
 add_dependencies(test_drive_emulator_process nbvscout-drive-emulator)

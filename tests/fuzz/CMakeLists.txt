@@ -10,10 +10,11 @@ nbvscout_test(fuzz_regression_tests
 
 set(NBVSCOUT_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz target runs under CTest")
 add_test(NAME fuzz_build COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz build)
-set_tests_properties(fuzz_build PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_binaries TIMEOUT 1200)
+set_tests_properties(fuzz_build PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_binaries TIMEOUT 1200
+                     RESOURCE_LOCK realtime)
 foreach(name frame_decoder telegram_framer)
   add_test(NAME fuzz_${name} COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz run ${name} ${NBVSCOUT_FUZZ_SECONDS})
-  # One at a time: the machine has two cores and other suites run alongside.
+  # One at a time, and never beside a timing test: the machine has two cores.
   set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz FIXTURES_REQUIRED fuzz_binaries
-                       RESOURCE_LOCK libfuzzer TIMEOUT 600)
+                       RESOURCE_LOCK realtime TIMEOUT 600)
 endforeach()
