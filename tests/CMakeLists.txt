@@ -1,2 +1,3 @@
 add_subdirectory(sick)
 add_subdirectory(fit)
+add_subdirectory(layout)

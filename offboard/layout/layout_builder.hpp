@@ -1,0 +1,72 @@
+// LayoutBuilder: the per-position loop of the paper's model construction.
+// For each local model: pre-align with odometry (the previous estimate
+// composed with the odometry increment), align with the layout
+// (ModelAligner), and, if the alignment is reliable, detect transient
+// objects (TransientDetector), merge f into F (RegionMerger: union, labels,
+// fusion), add the small objects, and re-index P for the next alignment.
+// An unreliable alignment is reported, its position is kept at the prior,
+// and its local model is not merged. The first local model is merged at its
+// odometry pose, which fixes the world frame; so is any local model while
+// the layout is still empty.
+//
+// Memory: the model plus the aligner's and merger's indexes, O(N) for a
+// layout of N edges. Complexity per step: alignment (see ModelAligner) plus
+// O(N log N) for the merge and O(N) to re-index.
+#pragma once
+
+#include <cstdint>
+
+#include "offboard/layout/layout_model.hpp"
+#include "offboard/layout/layout_params.hpp"
+#include "offboard/layout/local_model.hpp"
+#include "offboard/layout/model_aligner.hpp"
+#include "offboard/layout/region_merger.hpp"
+#include "offboard/layout/transient_detector.hpp"
+
+namespace nbvscout::layout {
+
+struct StepReport {
+  std::uint32_t step = 0;
+  Pose2 prior;
+  AlignmentResult alignment;  // alignment.pose is the estimate
+  bool aligned = false;       // an alignment was attempted
+  bool merged = false;
+  MergeStats merge;
+  std::size_t transients_found = 0;
+  std::size_t small_objects_seen = 0;
+  double align_s = 0.0;       // wall time of the alignment (s)
+  double merge_s = 0.0;       // wall time of transient detection, merge and re-indexing (s)
+};
+
+class LayoutBuilder {
+ public:
+  // `params` must have passed validate().
+  explicit LayoutBuilder(const LayoutParams& params);
+
+  // A local model with the odometry pose it was taken at (only increments
+  // of odometry are used).
+  StepReport add(const LocalModel& local, const Pose2& odometry);
+  // A local model with its prior pose in the world frame; `align` false
+  // merges it there without alignment.
+  StepReport add_at(const LocalModel& local, const Pose2& prior, bool align);
+
+  [[nodiscard]] const LayoutModel& model() const noexcept { return model_; }
+  [[nodiscard]] LayoutModel& model() noexcept { return model_; }
+  [[nodiscard]] const Pose2& pose() const noexcept { return estimate_; }
+  [[nodiscard]] const LayoutParams& params() const noexcept { return params_; }
+  // Re-indexes P after the model was changed from outside (e.g. imported).
+  void reindex();
+
+ private:
+  LayoutParams params_;
+  ModelAligner aligner_;
+  RegionMerger merger_;
+  TransientDetector transients_;
+  LayoutModel model_;
+  bool started_ = false;
+  Pose2 estimate_;
+  Pose2 odometry_;
+  std::uint32_t step_ = 0;
+};
+
+}  // namespace nbvscout::layout

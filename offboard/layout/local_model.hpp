@@ -1,0 +1,51 @@
+// LocalModel: what one sensing position contributes, m = (p, f) in the paper,
+// in the sensor frame (REP-103, metres).
+//   p: every fitted polyline segment, ordered by increasing bearing so that
+//      free space is on its left, with flags saying whether each end is a
+//      real end of the surface (used by alignment in the parallel case);
+//   f: the safe region, one counter-clockwise ring whose edges are labelled
+//      solid (parts of polylines seen within [r, R] at incidence <= eta) or
+//      free (arcs at R and r, occlusion rays, spirals beyond which a surface
+//      would be seen at more than eta, the field-of-view rays);
+//   small objects: the apexes of the narrow inward spikes of f (chair legs,
+//      tripods), kept apart from the layout.
+//
+// Memory: O(beams) vectors. It is a plain value; LocalModelBuilder fills it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "offboard/layout/vec2.hpp"
+
+namespace nbvscout::layout {
+
+enum class EdgeLabel : std::uint8_t { kFree = 0, kSolid = 1 };
+
+struct LocalSegment {
+  Vec2 a;
+  Vec2 b;
+  std::uint16_t polyline = 0;  // index in the fit result
+  bool a_real_end = false;     // a is the first vertex of its polyline and a real surface end
+  bool b_real_end = false;
+  bool small_object = false;   // belongs to a small object: not part of the layout
+};
+
+struct SmallObject {
+  Vec2 centre;          // metres, in the frame of the model holding it
+  double radius_m = 0.0;
+  std::uint32_t sightings = 1;
+};
+
+struct LocalModel {
+  double stamp_s = 0.0;
+  std::vector<LocalSegment> segments;
+  std::vector<Vec2> region;         // f, counter-clockwise, not closed (last != first)
+  std::vector<EdgeLabel> labels;    // labels[i]: edge region[i] -> region[(i + 1) % n]
+  std::vector<SmallObject> small_objects;
+  std::uint16_t valid_beams = 0;
+
+  [[nodiscard]] bool empty() const noexcept { return region.size() < 3; }
+};
+
+}  // namespace nbvscout::layout

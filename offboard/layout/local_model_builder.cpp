@@ -1,0 +1,335 @@
+#include "offboard/layout/local_model_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace nbvscout::layout {
+
+namespace {
+
+constexpr double kBearingTol = 1e-9;
+constexpr double kPointTol = 1e-7;
+constexpr double kWindowTol = 1e-6;  // bearings are stored as float
+
+Vec2 beam_point(const fit::Scan& scan, std::size_t i) {
+  return polar(static_cast<double>(scan.range[i]), scan.bearing(i));
+}
+
+// Range along bearing `beta` to the line through p0 and p1.
+double ray_range(Vec2 p0, Vec2 p1, double beta) {
+  const Vec2 e{std::cos(beta), std::sin(beta)};
+  const Vec2 d = p1 - p0;
+  const double denom = cross(e, d);
+  if (std::abs(denom) < 1e-15) return std::min(norm(p0), norm(p1));
+  return cross(p0, d) / denom;
+}
+
+}  // namespace
+
+LocalModelBuilder::LocalModelBuilder(const SensingModel& sensing, const LocalModelParams& params)
+    : sensing_(sensing), params_(params) {}
+
+void LocalModelBuilder::build(const fit::Scan& scan, const fit::FitResult& fit, LocalModel& out) {
+  out.segments.clear();
+  out.region.clear();
+  out.labels.clear();
+  out.small_objects.clear();
+  out.stamp_s = scan.stamp_s;
+  out.valid_beams = 0;
+  pieces_.clear();
+  const std::size_t n = std::min<std::size_t>(scan.count, fit::Scan::capacity());
+  if (n < 2) return;
+  const double half = 0.5 * sensing_.fov_rad;
+  std::size_t first = n;
+  std::size_t last = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double b = scan.bearing(i);
+    if (b < -half - kWindowTol || b > half + kWindowTol) continue;
+    first = std::min(first, i);
+    last = i;
+  }
+  if (first >= last) return;
+  std::uint16_t valid = 0;
+  for (std::size_t i = first; i <= last; ++i) {
+    if (scan.valid(i)) ++valid;
+  }
+  out.valid_beams = valid;
+  small_beam_.assign(n, 0);
+  find_small_objects(scan, first, last, out);
+  add_segments(scan, fit, first, last, out);
+  if (valid < params_.min_valid_beams) return;
+  sources_.clear();
+  for (std::size_t i = first; i <= last; ++i) {
+    if (scan.valid(i) && scan.range[i] > 0.0F) {
+      sources_.push_back(Source{scan.bearing(i), std::log(static_cast<double>(scan.range[i]))});
+    }
+  }
+  for (const Piece& p : pieces_) {
+    sources_.push_back(Source{p.t0, std::log(norm(p.p0))});
+    sources_.push_back(Source{p.t1, std::log(norm(p.p1))});
+  }
+  std::sort(sources_.begin(), sources_.end(),
+            [](const Source& a, const Source& b) { return a.bearing < b.bearing; });
+  std::sort(pieces_.begin(), pieces_.end(), [](const Piece& a, const Piece& b) { return a.t0 < b.t0; });
+  profile(scan.bearing(first), scan.bearing(last), out);
+}
+
+void LocalModelBuilder::find_small_objects(const fit::Scan& scan, std::size_t first, std::size_t last,
+                                           LocalModel& out) {
+  const double inc = std::abs(static_cast<double>(scan.angle_increment));
+  const auto farther_beside = [&](std::size_t beam, int step, double range) {
+    for (std::size_t k = 1; k <= params_.small_object_search_beams; ++k) {
+      const auto nb = static_cast<std::ptrdiff_t>(beam) + step * static_cast<std::ptrdiff_t>(k);
+      if (nb < static_cast<std::ptrdiff_t>(first) || nb > static_cast<std::ptrdiff_t>(last)) return false;
+      const auto b = static_cast<std::size_t>(nb);
+      if (scan.valid(b)) return static_cast<double>(scan.range[b]) >= range + params_.small_object_min_depth_m;
+    }
+    return true;
+  };
+  std::size_t i = first;
+  while (i <= last) {
+    if (!scan.valid(i)) {
+      ++i;
+      continue;
+    }
+    std::size_t e = i;
+    while (e + 1 <= last && scan.valid(e + 1)) {
+      const double r = static_cast<double>(scan.range[e]);
+      const double join = std::max(params_.small_object_join_m, 2.5 * r * inc);
+      if (norm(beam_point(scan, e + 1) - beam_point(scan, e)) > join) break;
+      ++e;
+    }
+    Vec2 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    Vec2 hi{-lo.x, -lo.y};
+    Vec2 sum{};
+    double min_r = std::numeric_limits<double>::max();
+    double max_r = 0.0;
+    for (std::size_t k = i; k <= e; ++k) {
+      const Vec2 p = beam_point(scan, k);
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+      sum = sum + p;
+      min_r = std::min(min_r, static_cast<double>(scan.range[k]));
+      max_r = std::max(max_r, static_cast<double>(scan.range[k]));
+    }
+    const bool small = norm(hi - lo) <= params_.small_object_max_size_m && i > first && e < last &&
+                       max_r <= sensing_.max_range_m && min_r >= sensing_.min_range_m &&
+                       farther_beside(i, -1, max_r) && farther_beside(e, +1, max_r);
+    if (small) {
+      const Vec2 centre = (1.0 / static_cast<double>(e - i + 1)) * sum;
+      double radius = 0.0;
+      for (std::size_t k = i; k <= e; ++k) {
+        small_beam_[k] = 1;
+        radius = std::max(radius, norm(beam_point(scan, k) - centre));
+      }
+      out.small_objects.push_back(SmallObject{centre, radius, 1});
+    }
+    i = e + 1;
+  }
+}
+
+bool LocalModelBuilder::real_end(const fit::Scan& scan, std::size_t beam, int step, std::size_t first,
+                                 std::size_t last, Vec2 end, Vec2 along) const {
+  if ((step < 0 && beam <= first) || (step > 0 && beam >= last)) return false;
+  const double re = norm(end);
+  if (re > sensing_.max_range_m || re < sensing_.min_range_m || re <= 0.0) return false;
+  const double len = norm(along);
+  if (len <= 0.0) return false;
+  // |sin(ray, segment)| = cos(incidence) must be >= cos(eta).
+  if (std::abs(cross((1.0 / re) * end, (1.0 / len) * along)) < std::cos(sensing_.max_incidence_rad)) return false;
+  for (std::size_t k = 1; k <= params_.small_object_search_beams; ++k) {
+    const auto nb = static_cast<std::ptrdiff_t>(beam) + step * static_cast<std::ptrdiff_t>(k);
+    if (nb < static_cast<std::ptrdiff_t>(first) || nb > static_cast<std::ptrdiff_t>(last)) return false;
+    const auto b = static_cast<std::size_t>(nb);
+    if (scan.valid(b)) return static_cast<double>(scan.range[b]) >= re + params_.real_end_jump_m;
+  }
+  return true;
+}
+
+void LocalModelBuilder::add_segments(const fit::Scan& scan, const fit::FitResult& fit, std::size_t first,
+                                     std::size_t last, LocalModel& out) {
+  const double lo = scan.bearing(first);
+  const double hi = scan.bearing(last);
+  for (std::size_t k = 0; k < fit.polylines.size(); ++k) {
+    const fit::Polyline& pl = fit.polylines[k];
+    if (pl.vertex_count < 2 || pl.last_beam < first || pl.first_beam > last) continue;
+    const auto vs = fit.vertices_of(pl);
+    const auto v = [&](std::size_t j) { return Vec2{static_cast<double>(vs[j].x), static_cast<double>(vs[j].y)}; };
+    const bool small = small_beam_[pl.first_beam] != 0 && small_beam_[pl.last_beam] != 0;
+    const std::size_t m = vs.size();
+    const bool first_real = real_end(scan, pl.first_beam, -1, first, last, v(0), v(1) - v(0));
+    const bool last_real = real_end(scan, pl.last_beam, +1, first, last, v(m - 1), v(m - 1) - v(m - 2));
+    for (std::size_t j = 0; j + 1 < m; ++j) {
+      LocalSegment s;
+      s.a = v(j);
+      s.b = v(j + 1);
+      s.polyline = static_cast<std::uint16_t>(k);
+      s.a_real_end = j == 0 && first_real;
+      s.b_real_end = j + 2 == m && last_real;
+      s.small_object = small;
+      out.segments.push_back(s);
+      if (!small) add_pieces(s.a, s.b, lo, hi);
+    }
+  }
+}
+
+void LocalModelBuilder::add_pieces(Vec2 a, Vec2 b, double lo, double hi) {
+  const Vec2 d = b - a;
+  const double len = norm(d);
+  if (len < 1e-6 || cross(a, b) <= 0.0) return;  // degenerate, or facing away from the sensor
+  const Vec2 u = (1.0 / len) * d;
+  const double h = cross(a, u);  // distance from the sensor to the line, > 0 here
+  const double sa = dot(a, u);
+  const Vec2 foot = a - sa * u;
+  const double big_r = sensing_.max_range_m;
+  if (h >= big_r) return;
+  const double m = std::min(h * std::tan(sensing_.max_incidence_rad), std::sqrt(big_r * big_r - h * h));
+  const double s0 = std::max(sa, -m);
+  const double s1 = std::min(sa + len, m);
+  if (s1 <= s0) return;
+  double cut0 = 0.0;
+  double cut1 = 0.0;  // the part of the line inside the disk of radius r: (cut0, cut1)
+  const double small_r = sensing_.min_range_m;
+  if (small_r > h) {
+    const double q = std::sqrt(small_r * small_r - h * h);
+    cut0 = -q;
+    cut1 = q;
+  }
+  const auto emit = [&](double from, double to) {
+    if (to - from <= 1e-6) return;
+    Piece p{foot + from * u, foot + to * u, 0.0, 0.0};
+    p.t0 = bearing(p.p0);
+    p.t1 = bearing(p.p1);
+    if (p.t1 <= lo || p.t0 >= hi || p.t1 - p.t0 <= kBearingTol) return;
+    if (p.t0 < lo) {
+      const Vec2 q = polar(ray_range(p.p0, p.p1, lo), lo);
+      p.p0 = q;
+      p.t0 = lo;
+    }
+    if (p.t1 > hi) {
+      const Vec2 q = polar(ray_range(p.p0, p.p1, hi), hi);
+      p.p1 = q;
+      p.t1 = hi;
+    }
+    pieces_.push_back(p);
+  };
+  if (cut1 > cut0) {
+    emit(s0, std::min(s1, cut0));
+    emit(std::max(s0, cut1), s1);
+  } else {
+    emit(s0, s1);
+  }
+}
+
+void LocalModelBuilder::profile(double lo, double hi, LocalModel& out) {
+  const double step = params_.free_curve_step_rad;
+  bearings_.clear();
+  bearings_.push_back(lo);
+  bearings_.push_back(hi);
+  for (const Source& s : sources_) {
+    if (s.bearing > lo && s.bearing < hi) bearings_.push_back(s.bearing);
+  }
+  std::sort(bearings_.begin(), bearings_.end());
+  // Unique within tolerance, then subdivide long steps.
+  std::vector<double>& b = bearings_;
+  std::size_t w = 0;
+  for (std::size_t i = 1; i < b.size(); ++i) {
+    if (b[i] - b[w] > kBearingTol) b[++w] = b[i];
+  }
+  b.resize(w + 1);
+  gap_.clear();
+  for (std::size_t i = 0; i + 1 < b.size(); ++i) {
+    gap_.push_back(b[i]);
+    const double span = b[i + 1] - b[i];
+    if (span > step) {
+      const auto parts = static_cast<std::size_t>(std::ceil(span / step));
+      for (std::size_t k = 1; k < parts; ++k) {
+        gap_.push_back(b[i] + span * static_cast<double>(k) / static_cast<double>(parts));
+      }
+    }
+  }
+  gap_.push_back(b.back());
+  b.swap(gap_);
+  const std::size_t ns = b.size();
+
+  // Lower envelope of the spirals, in ln rho: forward and backward sweeps.
+  const double k = std::tan(sensing_.max_incidence_rad);
+  const double inf = std::numeric_limits<double>::infinity();
+  gap_.assign(ns, inf);
+  double best = inf;
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < ns; ++i) {
+    while (j < sources_.size() && sources_[j].bearing <= b[i] + kBearingTol) {
+      best = std::min(best, sources_[j].log_range - k * sources_[j].bearing);
+      ++j;
+    }
+    gap_[i] = best + k * b[i];
+  }
+  best = inf;
+  std::ptrdiff_t jb = static_cast<std::ptrdiff_t>(sources_.size()) - 1;
+  for (std::size_t ii = ns; ii-- > 0;) {
+    while (jb >= 0 && sources_[static_cast<std::size_t>(jb)].bearing >= b[ii] - kBearingTol) {
+      const Source& s = sources_[static_cast<std::size_t>(jb)];
+      best = std::min(best, s.log_range + k * s.bearing);
+      --jb;
+    }
+    const double log_rho = std::min(gap_[ii], best - k * b[ii]);
+    gap_[ii] = std::min(sensing_.max_range_m, std::exp(std::min(log_rho, 700.0)));
+  }
+
+  // Owner of each interval: the nearest piece covering its middle, or -1.
+  owner_.assign(ns - 1, -1);
+  for (std::size_t i = 0; i + 1 < ns; ++i) {
+    const double mid = 0.5 * (b[i] + b[i + 1]);
+    double nearest = inf;
+    for (std::size_t p = 0; p < pieces_.size() && pieces_[p].t0 <= mid; ++p) {
+      if (pieces_[p].t1 < mid) continue;
+      const double r = ray_range(pieces_[p].p0, pieces_[p].p1, mid);
+      if (r > 0.0 && r < nearest) {
+        nearest = r;
+        owner_[i] = static_cast<int>(p);
+      }
+    }
+  }
+
+  const double r_min = sensing_.min_range_m;
+  incoming_.clear();
+  std::vector<Vec2>& ring = out.region;
+  const auto push = [&](Vec2 q, EdgeLabel in) {
+    if (!ring.empty() && norm(q - ring.back()) < kPointTol) return;
+    ring.push_back(q);
+    incoming_.push_back(in);
+  };
+  if (r_min <= 0.0) push(Vec2{0.0, 0.0}, EdgeLabel::kFree);
+  for (std::size_t i = 0; i + 1 < ns; ++i) {
+    const int o = owner_[i];
+    double ra = gap_[i];
+    double rb = gap_[i + 1];
+    if (o >= 0) {
+      const Piece& p = pieces_[static_cast<std::size_t>(o)];
+      ra = ray_range(p.p0, p.p1, b[i]);
+      rb = ray_range(p.p0, p.p1, b[i + 1]);
+    }
+    push(polar(std::max(ra, r_min), b[i]), EdgeLabel::kFree);
+    push(polar(std::max(rb, r_min), b[i + 1]), o >= 0 ? EdgeLabel::kSolid : EdgeLabel::kFree);
+  }
+  if (r_min > 0.0) {
+    for (std::size_t i = ns; i-- > 0;) push(polar(r_min, b[i]), EdgeLabel::kFree);
+  }
+  EdgeLabel closing = EdgeLabel::kFree;
+  if (ring.size() > 1 && norm(ring.front() - ring.back()) < kPointTol) {
+    closing = incoming_.back();
+    ring.pop_back();
+    incoming_.pop_back();
+  }
+  if (ring.size() < 3) {
+    ring.clear();
+    return;
+  }
+  incoming_[0] = closing;
+  out.labels.resize(ring.size());
+  for (std::size_t i = 0; i < ring.size(); ++i) out.labels[i] = incoming_[(i + 1) % ring.size()];
+}
+
+}  // namespace nbvscout::layout

@@ -1,0 +1,90 @@
+// LocalModelBuilder: one scan and its fitted polylines to the local model
+// m = (p, f) of Gonzalez-Banos et al. (1999), section 3.
+//
+// The safe region f is star-shaped around the sensor, so it is built as a
+// radial profile rho(beta) over the field of view:
+//   * Solid pieces: the part of each polyline segment within [r, R] and at
+//     incidence <= eta. For a line at distance h from the sensor whose foot
+//     is at parameter 0, the incidence at parameter s is atan(|s| / h), so the
+//     piece is the segment cut to |s| <= min(h tan eta, sqrt(R^2 - h^2)) and
+//     |s| >= sqrt(r^2 - h^2). Segments facing away are never solid.
+//   * Where a piece is the nearest surface along the ray, rho is its range
+//     and the boundary is solid.
+//   * Elsewhere (occlusions, no return, grazing or out-of-range surfaces,
+//     discarded readings) no surface was reliably seen, and an unseen surface
+//     could only cross the gap at incidence > eta, i.e. with
+//     |d ln rho / d beta| > tan eta. Such a curve entering past a seen point
+//     (r_j, theta_j) stays beyond the logarithmic spiral
+//     r_j exp(tan eta |beta - theta_j|), so
+//       rho(beta) = min(R, min_j r_j exp(tan eta |beta - theta_j|))
+//     over every seen point j (valid readings and piece ends). This is the
+//     free curve: spirals, arcs at R, and, where it meets a farther piece,
+//     an occlusion edge along the ray. Surfaces seen at grazing angles bound
+//     rho through their readings but never enlarge f.
+//   * With r > 0 the region is the annulus sector between r and rho; with
+//     r = 0 the sensor itself is a vertex and the field-of-view rays are free
+//     edges.
+// The lower envelope of spirals is computed in ln rho by one forward and one
+// backward sweep. Free curves are polygonised with the beam bearings and at
+// most free_curve_step_rad between vertices.
+//
+// Small objects are runs of readings no wider than small_object_max_size_m
+// whose valid neighbours are farther by small_object_min_depth_m: they are
+// the apexes of narrow inward spikes of f. Their polylines are kept in p but
+// flagged, never solid, and their readings still bound f.
+//
+// Memory: vectors sized by the scan, reused between calls (no allocation in
+// steady state). Complexity: O((n + s) log(n + s)) for n beams and s polyline
+// segments (the sort of bearings), plus O(n * s) worst case to find the
+// nearest piece of each profile interval.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "offboard/layout/layout_params.hpp"
+#include "offboard/layout/local_model.hpp"
+#include "onboard/fit/scan.hpp"
+#include "onboard/fit/scan_fitter.hpp"
+
+namespace nbvscout::layout {
+
+class LocalModelBuilder {
+ public:
+  // Parameters must have passed validate().
+  LocalModelBuilder(const SensingModel& sensing, const LocalModelParams& params);
+
+  void build(const fit::Scan& scan, const fit::FitResult& fit, LocalModel& out);
+
+ private:
+  struct Piece {
+    Vec2 p0;
+    Vec2 p1;
+    double t0 = 0.0;  // bearing of p0 (rad)
+    double t1 = 0.0;  // bearing of p1 (rad), > t0
+  };
+  struct Source {
+    double bearing = 0.0;
+    double log_range = 0.0;
+  };
+
+  void find_small_objects(const fit::Scan& scan, std::size_t first, std::size_t last, LocalModel& out);
+  void add_segments(const fit::Scan& scan, const fit::FitResult& fit, std::size_t first, std::size_t last,
+                    LocalModel& out);
+  void add_pieces(Vec2 a, Vec2 b, double lo, double hi);
+  void profile(double lo, double hi, LocalModel& out);
+  [[nodiscard]] bool real_end(const fit::Scan& scan, std::size_t beam, int step, std::size_t first,
+                              std::size_t last, Vec2 end, Vec2 inward) const;
+
+  SensingModel sensing_;
+  LocalModelParams params_;
+  std::vector<Piece> pieces_;
+  std::vector<Source> sources_;
+  std::vector<double> bearings_;
+  std::vector<double> gap_;
+  std::vector<int> owner_;
+  std::vector<std::uint8_t> small_beam_;
+  std::vector<EdgeLabel> incoming_;
+};
+
+}  // namespace nbvscout::layout

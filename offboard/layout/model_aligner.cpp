@@ -1,0 +1,358 @@
+#include "offboard/layout/model_aligner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace nbvscout::layout {
+
+namespace {
+
+constexpr std::size_t kBuckets = 180;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kOverlapSlack = 0.1;       // m, ends of a sampled pair may overhang their match
+constexpr double kMinModelSegment = 0.05;   // m
+constexpr double kReachMargin = 1.0;        // m, beyond the local model's extent
+
+std::size_t bucket_of(double angle) {
+  double a = std::fmod(angle, kTwoPi);
+  if (a < 0.0) a += kTwoPi;
+  return std::min(kBuckets - 1, static_cast<std::size_t>(a / kTwoPi * static_cast<double>(kBuckets)));
+}
+
+std::uint64_t pose_key(const Pose2& p) {
+  const auto q = [](double v, double step) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::llround(v / step))); };
+  std::uint64_t h = q(p.x, 0.02) * 0x9e3779b97f4a7c15ULL;
+  h ^= q(p.y, 0.02) + 0x7f4a7c159e3779b9ULL + (h << 6) + (h >> 2);
+  h ^= q(p.theta, 0.0035) + 0x94d049bb133111ebULL + (h << 6) + (h >> 2);
+  return h;
+}
+
+double cauchy(double r, double scale) {
+  const double z = r / scale;
+  return 1.0 / (1.0 + z * z);
+}
+
+}  // namespace
+
+ModelAligner::ModelAligner(const AlignParams& params)
+    : params_(params), rng_(params.seed), grid_(1.0), buckets_(kBuckets) {}
+
+void ModelAligner::set_model(const SafeRegion& region) {
+  std::vector<ModelSegment> segs;
+  region.solid_segments(kMinModelSegment, segs);
+  model_.clear();
+  model_a_.clear();
+  model_b_.clear();
+  for (const ModelSegment& m : segs) {
+    Seg s;
+    s.a = m.a;
+    s.b = m.b;
+    s.length = norm(m.b - m.a);
+    s.u = (1.0 / s.length) * (m.b - m.a);
+    s.n = perp(s.u);
+    s.c = dot(s.n, s.a);
+    s.angle = bearing(s.u);
+    s.a_end = m.a_terminal;
+    s.b_end = m.b_terminal;
+    model_.push_back(s);
+    model_a_.push_back(m.a);
+    model_b_.push_back(m.b);
+  }
+  grid_.build(model_a_, model_b_);
+}
+
+void ModelAligner::prepare_local(const LocalModel& local) {
+  local_.clear();
+  cumulative_.clear();
+  double total = 0.0;
+  for (const LocalSegment& l : local.segments) {
+    if (l.small_object) continue;
+    const double len = norm(l.b - l.a);
+    if (len < params_.min_segment_length_m || len <= 0.0) continue;
+    Seg s;
+    s.a = l.a;
+    s.b = l.b;
+    s.length = len;
+    s.u = (1.0 / len) * (l.b - l.a);
+    s.n = perp(s.u);
+    s.c = dot(s.n, s.a);
+    s.angle = bearing(s.u);
+    s.a_end = l.a_real_end;
+    s.b_end = l.b_real_end;
+    local_.push_back(s);
+    total += len;
+    cumulative_.push_back(total);
+  }
+}
+
+void ModelAligner::gather_candidates(const Pose2& prior) {
+  double reach = 0.0;
+  for (const Seg& s : local_) reach = std::max({reach, norm(s.a), norm(s.b)});
+  reach += params_.translation_gate_m + kReachMargin;
+  candidates_.clear();
+  for (auto& b : buckets_) b.clear();
+  const Vec2 c = prior.translation();
+  grid_.query(Vec2{c.x - reach, c.y - reach}, Vec2{c.x + reach, c.y + reach}, [&](std::size_t i) {
+    candidates_.push_back(static_cast<std::uint32_t>(i));
+    buckets_[bucket_of(model_[i].angle)].push_back(static_cast<std::uint32_t>(i));
+  });
+}
+
+double ModelAligner::match_segment(const Seg& u, const Pose2& pose, double tol, LinePoseSolver* solver,
+                                   double& sq_sum, double& weight_sum) {
+  const Vec2 pa = pose.apply(u.a);
+  const Vec2 pb = pose.apply(u.b);
+  const double phi = u.angle + pose.theta;
+  double matched = 0.0;
+  near_.clear();
+  grid_.query(Vec2{std::min(pa.x, pb.x) - tol, std::min(pa.y, pb.y) - tol},
+              Vec2{std::max(pa.x, pb.x) + tol, std::max(pa.y, pb.y) + tol},
+              [&](std::size_t i) { near_.push_back(static_cast<std::uint32_t>(i)); });
+  for (const std::uint32_t i : near_) {
+    const Seg& v = model_[i];
+    if (std::abs(wrap_angle(phi - v.angle)) > params_.match_angle_rad) continue;
+    const double sa = dot(pa - v.a, v.u);
+    const double sb = dot(pb - v.a, v.u);
+    if (sb <= sa) continue;
+    const double s0 = std::max(sa, 0.0);
+    const double s1 = std::min(sb, v.length);
+    if (s1 <= s0) continue;
+    const double l0 = (s0 - sa) / (sb - sa);
+    const double l1 = (s1 - sa) / (sb - sa);
+    const double da = dot(v.n, pa) - v.c;
+    const double db = dot(v.n, pb) - v.c;
+    const double d0 = da + l0 * (db - da);
+    const double d1 = da + l1 * (db - da);
+    if (std::abs(d0) > tol || std::abs(d1) > tol) continue;
+    const double overlap = (l1 - l0) * u.length;
+    matched += overlap;
+    sq_sum += overlap * (d0 * d0 + d0 * d1 + d1 * d1) / 3.0;
+    weight_sum += overlap;
+    if (solver != nullptr) {
+      const Vec2 p0 = u.a + l0 * (u.b - u.a);
+      const Vec2 p1 = u.a + l1 * (u.b - u.a);
+      const Vec2 pm = 0.5 * (p0 + p1);
+      const double scale = 0.5 * tol;
+      solver->add(p0, v.n, v.c, overlap / 6.0 * cauchy(d0, scale));
+      solver->add(pm, v.n, v.c, 4.0 * overlap / 6.0 * cauchy(0.5 * (d0 + d1), scale));
+      solver->add(p1, v.n, v.c, overlap / 6.0 * cauchy(d1, scale));
+    }
+  }
+  return std::min(matched, u.length);
+}
+
+double ModelAligner::quick_score(const Pose2& pose) {
+  double sq = 0.0;
+  double w = 0.0;
+  double score = 0.0;
+  for (const Seg& u : local_) score += match_segment(u, pose, params_.coarse_match_distance_m, nullptr, sq, w);
+  return score;
+}
+
+void ModelAligner::consider(const Pose2& pose, const Pose2& prior) {
+  if (std::abs(wrap_angle(pose.theta - prior.theta)) > params_.rotation_gate_rad) return;
+  if (norm(pose.translation() - prior.translation()) > params_.translation_gate_m) return;
+  if (!seen_.insert(pose_key(pose)).second) return;
+  hypotheses_.push_back(Hypothesis{pose, quick_score(pose)});
+}
+
+void ModelAligner::sample_hypotheses(const Pose2& prior) {
+  if (local_.size() < 2 || candidates_.empty()) return;
+  const double total = cumulative_.back();
+  std::uniform_real_distribution<double> pick(0.0, total);
+  const auto draw = [&]() {
+    const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), pick(rng_));
+    return std::min(static_cast<std::size_t>(it - cumulative_.begin()), local_.size() - 1);
+  };
+  const double sin_min = std::sin(params_.min_pair_angle_rad);
+  const double tol = params_.pair_angle_tol_rad;
+  const auto span = static_cast<std::ptrdiff_t>(std::ceil(tol / (kTwoPi / static_cast<double>(kBuckets)))) + 1;
+  const auto overlaps = [](const Seg& u, const Seg& v, const Pose2& pose) {
+    const double sa = dot(pose.apply(u.a) - v.a, v.u);
+    const double sb = dot(pose.apply(u.b) - v.a, v.u);
+    return std::min(sa, sb) < v.length + kOverlapSlack && std::max(sa, sb) > -kOverlapSlack;
+  };
+  std::uint32_t taken = 0;
+  for (std::uint32_t draws = 0; taken < params_.samples && draws < 8 * params_.samples; ++draws) {
+    const std::size_t i1 = draw();
+    const std::size_t i2 = draw();
+    if (i1 == i2) continue;
+    const Seg& u1 = local_[i1];
+    const Seg& u2 = local_[i2];
+    if (std::abs(std::sin(u2.angle - u1.angle)) < sin_min) continue;
+    ++taken;
+    const double du = wrap_angle(u2.angle - u1.angle);
+    const double w2 = u2.length / (u1.length + u2.length);
+    for (const std::uint32_t c1 : candidates_) {
+      const Seg& v1 = model_[c1];
+      const double th1 = wrap_angle(v1.angle - u1.angle);
+      if (std::abs(wrap_angle(th1 - prior.theta)) > params_.rotation_gate_rad + tol) continue;
+      const auto centre = static_cast<std::ptrdiff_t>(bucket_of(u2.angle + th1));
+      for (std::ptrdiff_t db = -span; db <= span; ++db) {
+        const auto bucket = static_cast<std::size_t>((centre + db + static_cast<std::ptrdiff_t>(kBuckets)) %
+                                                     static_cast<std::ptrdiff_t>(kBuckets));
+        for (const std::uint32_t c2 : buckets_[bucket]) {
+          if (c2 == c1) continue;
+          const Seg& v2 = model_[c2];
+          if (std::abs(wrap_angle(wrap_angle(v2.angle - v1.angle) - du)) > tol) continue;
+          const double th2 = wrap_angle(v2.angle - u2.angle);
+          const double theta = wrap_angle(th1 + w2 * wrap_angle(th2 - th1));
+          const double det = cross(v1.n, v2.n);
+          if (std::abs(det) < 1e-6) continue;
+          const Pose2 rot{0.0, 0.0, theta};
+          const double b1 = v1.c - dot(v1.n, rot.apply(0.5 * (u1.a + u1.b)));
+          const double b2 = v2.c - dot(v2.n, rot.apply(0.5 * (u2.a + u2.b)));
+          const Pose2 h{(b1 * v2.n.y - b2 * v1.n.y) / det, (v1.n.x * b2 - v2.n.x * b1) / det, theta};
+          if (norm(h.translation() - prior.translation()) > params_.translation_gate_m) continue;
+          if (!overlaps(u1, v1, h) || !overlaps(u2, v2, h)) continue;
+          consider(h, prior);
+        }
+      }
+    }
+  }
+}
+
+bool ModelAligner::endpoint_offset(const Pose2& pose, Vec2 direction, double& offset) {
+  offsets_.clear();
+  const double gate = params_.endpoint_gate_m;
+  for (const Seg& u : local_) {
+    for (int end = 0; end < 2; ++end) {
+      if ((end == 0 && !u.a_end) || (end == 1 && !u.b_end)) continue;
+      const Vec2 q = pose.apply(end == 0 ? u.a : u.b);
+      const double phi = u.angle + pose.theta;
+      near_.clear();
+      grid_.query(Vec2{q.x - gate, q.y - gate}, Vec2{q.x + gate, q.y + gate},
+                  [&](std::size_t i) { near_.push_back(static_cast<std::uint32_t>(i)); });
+      for (const std::uint32_t i : near_) {
+        const Seg& v = model_[i];
+        if (!(end == 0 ? v.a_end : v.b_end)) continue;
+        if (std::abs(wrap_angle(phi - v.angle)) > params_.match_angle_rad) continue;
+        if (std::abs(dot(v.n, q) - v.c) > params_.coarse_match_distance_m) continue;
+        const Vec2 m = end == 0 ? v.a : v.b;
+        const double along = dot(m - q, direction);
+        if (std::abs(along) <= gate) offsets_.push_back(along);
+      }
+    }
+  }
+  if (offsets_.empty()) return false;
+  const auto mid = offsets_.begin() + static_cast<std::ptrdiff_t>(offsets_.size() / 2);
+  std::nth_element(offsets_.begin(), mid, offsets_.end());
+  offset = *mid;
+  return true;
+}
+
+Pose2 ModelAligner::refine(const Pose2& start, const Pose2& prior, Evaluation& out, bool& parallel,
+                           AlongSource& along) {
+  Pose2 pose = start;
+  const double coarse = params_.coarse_match_distance_m;
+  const double fine = params_.match_distance_m;
+  const std::size_t iters = params_.refine_iterations;
+  parallel = false;
+  along = AlongSource::kLines;
+  for (std::size_t it = 0; it < iters; ++it) {
+    const double progress =
+        iters > 2 ? std::min(1.0, static_cast<double>(it) / static_cast<double>(iters - 2)) : 1.0;
+    const double tol = coarse * std::pow(fine / coarse, progress);
+    solver_.reset(pose);
+    double sq = 0.0;
+    double w = 0.0;
+    for (const Seg& u : local_) (void)match_segment(u, pose, tol, &solver_, sq, w);
+    if (solver_.weight() <= 0.0) break;
+    const TranslationInformation info = solver_.information();
+    std::optional<Vec2> pin;
+    double target = 0.0;
+    parallel = info.weak < params_.min_along_information_m;
+    along = AlongSource::kLines;
+    if (parallel) {
+      const Vec2 d = info.weak_direction;
+      double off = 0.0;
+      if (endpoint_offset(pose, d, off)) {
+        target = dot(d, pose.translation()) + off;
+        along = AlongSource::kEndpoints;
+      } else {
+        target = dot(d, prior.translation());
+        along = AlongSource::kOdometry;
+      }
+      pin = d;
+    }
+    const std::optional<Pose2> next = solver_.solve(pin, target);
+    if (!next) break;
+    const double step = norm(next->translation() - pose.translation()) + std::abs(wrap_angle(next->theta - pose.theta));
+    pose = *next;
+    if (progress >= 1.0 && step < 1e-6) break;
+  }
+  double sq = 0.0;
+  double w = 0.0;
+  out.matched = 0.0;
+  for (const Seg& u : local_) out.matched += match_segment(u, pose, fine, nullptr, sq, w);
+  out.rms = w > 0.0 ? std::sqrt(sq / w) : 0.0;
+  return pose;
+}
+
+AlignmentResult ModelAligner::align(const LocalModel& local, const Pose2& prior) {
+  AlignmentResult res;
+  res.pose = prior;
+  prepare_local(local);
+  res.usable_m = cumulative_.empty() ? 0.0 : cumulative_.back();
+  if (local_.empty()) {
+    res.reason = "no usable local segment";
+    return res;
+  }
+  if (model_.empty()) {
+    res.reason = "the layout has no solid edge";
+    return res;
+  }
+  gather_candidates(prior);
+  if (candidates_.empty()) {
+    res.reason = "no layout segment within reach of the prior";
+    return res;
+  }
+  hypotheses_.clear();
+  seen_.clear();
+  consider(prior, prior);
+  sample_hypotheses(prior);
+  res.hypotheses = hypotheses_.size();
+  const std::size_t keep = std::min<std::size_t>(params_.keep_hypotheses, hypotheses_.size());
+  std::partial_sort(hypotheses_.begin(), hypotheses_.begin() + static_cast<std::ptrdiff_t>(keep), hypotheses_.end(),
+                    [](const Hypothesis& a, const Hypothesis& b) { return a.score > b.score; });
+  bool found = false;
+  Evaluation best;
+  for (std::size_t k = 0; k < keep; ++k) {
+    Evaluation ev;
+    bool parallel = false;
+    AlongSource along = AlongSource::kLines;
+    const Pose2 p = refine(hypotheses_[k].pose, prior, ev, parallel, along);
+    if (std::abs(wrap_angle(p.theta - prior.theta)) > params_.rotation_gate_rad ||
+        norm(p.translation() - prior.translation()) > params_.translation_gate_m) {
+      continue;
+    }
+    const bool better = !found || ev.matched > best.matched + 1e-6 ||
+                        (std::abs(ev.matched - best.matched) <= 1e-6 && ev.rms < best.rms);
+    if (!better) continue;
+    found = true;
+    best = ev;
+    res.pose = p;
+    res.parallel = parallel;
+    res.along = along;
+  }
+  if (!found) {
+    res.reason = "no hypothesis within the gates";
+    return res;
+  }
+  res.matched_m = best.matched;
+  res.quality = res.usable_m > 0.0 ? best.matched / res.usable_m : 0.0;
+  res.rms_m = best.rms;
+  if (res.matched_m < params_.min_matched_length_m) {
+    res.reason = "matched length below min_matched_length_m";
+  } else if (res.quality < params_.min_quality) {
+    res.reason = "quality below min_quality";
+  } else if (res.rms_m > params_.max_rms_m) {
+    res.reason = "RMS residual above max_rms_m";
+  } else {
+    res.reliable = true;
+  }
+  return res;
+}
+
+}  // namespace nbvscout::layout

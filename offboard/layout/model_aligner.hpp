@@ -1,0 +1,135 @@
+// ModelAligner: the transform that aligns a local model with the layout,
+// after Gonzalez-Banos et al. (1999), section 3 ("Model alignment"), which
+// follows the randomised substructure matching of Finn et al. (1998).
+//
+//   0. Odometry pre-aligns: the prior pose T0 (previous estimate composed
+//      with the odometry increment) seeds everything and gates hypotheses
+//      (rotation_gate, translation_gate), and T0 itself is one hypothesis.
+//   1. Pairs of local segments (u1, u2), drawn at random with probability
+//      proportional to length and at least min_pair_angle from parallel,
+//      are matched to pairs (v1, v2) of layout segments with the same
+//      directed angle between them (free space on the left of every
+//      segment, so a wall never matches its back face). Layout segments are
+//      bucketed by direction, so v2 is looked up, not searched. Each
+//      correspondence gives T by least squares (rotation from the angles,
+//      translation from the two lines).
+//   2. Every hypothesis is scored by the local length that matches under it
+//      (direction within match_angle, ends within coarse_match_distance of a
+//      layout line, overlapping along it); the best keep_hypotheses are
+//      refined: all matching segments form a new correspondence, T is
+//      recomputed (LinePoseSolver, Simpson weights so that each segment's
+//      squared distance is integrated exactly, Cauchy down-weighting), and
+//      the tolerance shrinks towards match_distance.
+//   3. The best refined T wins on matched length. Its quality is the matched
+//      fraction of the usable local length; it is reliable only when the
+//      matched length, the quality and the RMS residual all pass their
+//      thresholds, otherwise the caller must not merge silently.
+//   Parallel case: when the matched lines leave the translation along their
+//   common direction nearly free (information below min_along_information),
+//   that component comes from real polyline ends matched to layout wall ends
+//   (median offset) or, without any, from odometry.
+//
+// The random generator belongs to the aligner and is seeded from the
+// parameters, so runs are reproducible.
+//
+// Memory: O(M) for the M layout segments (index and buckets) plus O(k) per
+// alignment. Complexity: set_model O(M); align O(S * C * b + H * k * q) for
+// S samples, C candidate v1 within the rotation gate, b segments per
+// direction bucket, H scored hypotheses, k local segments and q layout
+// segments near each.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <random>
+#include <string_view>
+#include <unordered_set>
+#include <vector>
+
+#include "offboard/layout/layout_params.hpp"
+#include "offboard/layout/line_pose_solver.hpp"
+#include "offboard/layout/local_model.hpp"
+#include "offboard/layout/pose2.hpp"
+#include "offboard/layout/safe_region.hpp"
+#include "offboard/layout/segment_grid.hpp"
+
+namespace nbvscout::layout {
+
+enum class AlongSource : std::uint8_t { kLines, kEndpoints, kOdometry };
+
+struct AlignmentResult {
+  Pose2 pose;                 // sensor pose in the world frame
+  bool reliable = false;
+  std::string_view reason;    // why it is unreliable (empty when reliable)
+  double matched_m = 0.0;     // local length matched under the final tolerance
+  double usable_m = 0.0;      // local length that could be matched
+  double quality = 0.0;       // matched_m / usable_m
+  double rms_m = 0.0;         // RMS distance of the matched local segments to their lines
+  bool parallel = false;      // the parallel-corridor case
+  AlongSource along = AlongSource::kLines;
+  std::size_t hypotheses = 0; // distinct hypotheses scored
+};
+
+class ModelAligner {
+ public:
+  explicit ModelAligner(const AlignParams& params);
+
+  // Indexes the layout's solid edges (call after every merge).
+  void set_model(const SafeRegion& region);
+  [[nodiscard]] std::size_t model_segments() const noexcept { return model_.size(); }
+
+  [[nodiscard]] AlignmentResult align(const LocalModel& local, const Pose2& prior);
+
+ private:
+  struct Seg {
+    Vec2 a;
+    Vec2 b;
+    Vec2 u;           // unit direction
+    Vec2 n;           // unit normal, on the free side (left)
+    double c = 0.0;   // n . a
+    double length = 0.0;
+    double angle = 0.0;
+    bool a_end = false;  // a real end (local) / a terminal end (layout)
+    bool b_end = false;
+  };
+  struct Hypothesis {
+    Pose2 pose;
+    double score = 0.0;
+  };
+  struct Evaluation {
+    double matched = 0.0;
+    double rms = 0.0;
+  };
+
+  void prepare_local(const LocalModel& local);
+  void gather_candidates(const Pose2& prior);
+  void sample_hypotheses(const Pose2& prior);
+  void consider(const Pose2& pose, const Pose2& prior);
+  [[nodiscard]] double quick_score(const Pose2& pose);
+  // Refines `start`; fills `out` with the final evaluation.
+  [[nodiscard]] Pose2 refine(const Pose2& start, const Pose2& prior, Evaluation& out, bool& parallel,
+                             AlongSource& along);
+  // Adds the constraints of local segment `u` under `pose` within `tol`;
+  // returns the matched length (at most u's length).
+  double match_segment(const Seg& u, const Pose2& pose, double tol, LinePoseSolver* solver, double& sq_sum,
+                       double& weight_sum);
+  [[nodiscard]] bool endpoint_offset(const Pose2& pose, Vec2 direction, double& offset);
+
+  AlignParams params_;
+  std::mt19937_64 rng_;
+  std::vector<Seg> model_;
+  std::vector<Vec2> model_a_;
+  std::vector<Vec2> model_b_;
+  SegmentGrid grid_;
+  std::vector<Seg> local_;
+  std::vector<double> cumulative_;
+  std::vector<std::uint32_t> candidates_;
+  std::vector<std::vector<std::uint32_t>> buckets_;  // candidates by direction
+  std::vector<Hypothesis> hypotheses_;
+  std::unordered_set<std::uint64_t> seen_;
+  std::vector<double> offsets_;
+  std::vector<std::uint32_t> near_;
+  LinePoseSolver solver_;
+};
+
+}  // namespace nbvscout::layout

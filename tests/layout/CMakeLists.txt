@@ -1,0 +1,4 @@
+nbvscout_test(layout_unit_tests
+  SOURCES local_model_test.cpp
+  DEPS nbvscout_layout
+  LABELS unit)

@@ -1,0 +1,213 @@
+// The safe region of hand-made scenes: incidence, range limits, occlusion,
+// field of view and small objects.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "offboard/layout/safe_region.hpp"
+#include "offboard/layout/world_ring.hpp"
+#include "tests/layout/scene.hpp"
+
+namespace nbvscout::layout {
+namespace {
+
+using test::Scene;
+
+SafeRegion as_region(const LocalModel& m) {
+  SafeRegion r;
+  LabelledRing ring = to_world_ring(m, Pose2{});
+  if (ring.size() >= 3) r.rings.push_back(std::move(ring));
+  return r;
+}
+
+struct Edge {
+  Vec2 a;
+  Vec2 b;
+};
+
+std::vector<Edge> edges(const LocalModel& m, EdgeLabel label) {
+  std::vector<Edge> out;
+  for (std::size_t i = 0; i < m.region.size(); ++i) {
+    if (m.labels[i] == label) out.push_back({m.region[i], m.region[(i + 1) % m.region.size()]});
+  }
+  return out;
+}
+
+LayoutParams params_with(double eta_deg, double max_range = 8.0, double min_range = 0.0) {
+  LayoutParams p;
+  p.sensing.max_incidence_rad = eta_deg * kDegree;
+  p.sensing.max_range_m = max_range;
+  p.sensing.min_range_m = min_range;
+  EXPECT_TRUE(validate(p).empty()) << validate(p);
+  return p;
+}
+
+// A side wall along y = 1 seen from the origin, at incidence atan(x) at x.
+Scene corridor_side() {
+  Scene s;
+  s.walls.push_back({{6.0, 1.0}, {0.2, 1.0}});
+  s.walls.push_back({{6.0, -2.0}, {6.0, 1.0}});
+  return s;
+}
+
+TEST(LocalModel, GrazingWallIsExcludedAtEta50) {
+  const LocalModel m = test::local_model(corridor_side(), Pose2{}, params_with(50.0));
+  ASSERT_FALSE(m.empty());
+  // Solid edges on the side wall end where the incidence reaches 50 deg: x = tan(50 deg).
+  double max_x = 0.0;
+  for (const Edge& e : edges(m, EdgeLabel::kSolid)) {
+    if (std::abs(e.a.y - 1.0) < 0.03 && std::abs(e.b.y - 1.0) < 0.03) max_x = std::max({max_x, e.a.x, e.b.x});
+  }
+  EXPECT_NEAR(max_x, std::tan(50.0 * kDegree), 0.03);
+  // Just inside the grazing part of the wall is not safe, and no vertex of f reaches it.
+  const SafeRegion f = as_region(m);
+  EXPECT_FALSE(f.contains({3.0, 0.9}));
+  EXPECT_FALSE(f.contains({5.0, 0.9}));
+  EXPECT_TRUE(f.contains({0.8, 0.9}));
+  EXPECT_TRUE(f.contains({3.0, 0.3}));
+  for (const Vec2& v : m.region) {
+    if (v.x > 2.0 && v.x < 5.9) {  // the spiral leaves the wall tangentially at x = tan(eta)
+      EXPECT_LT(v.y, 0.95) << v.x;
+    }
+  }
+}
+
+TEST(LocalModel, GrazingWallIsIncludedAtEta85) {
+  const LocalModel m = test::local_model(corridor_side(), Pose2{}, params_with(85.0));
+  ASSERT_FALSE(m.empty());
+  double solid_on_wall = 0.0;
+  for (const Edge& e : edges(m, EdgeLabel::kSolid)) {
+    if (std::abs(e.a.y - 1.0) < 0.03 && std::abs(e.b.y - 1.0) < 0.03) solid_on_wall += norm(e.b - e.a);
+  }
+  // 0.2 <= x <= 6 is all below 85 deg (atan 6 = 80.5 deg); the fitter may drop
+  // the last, most grazing beams, spaced ~0.6 m apart there.
+  EXPECT_GT(solid_on_wall, 4.5);
+  const SafeRegion f = as_region(m);
+  EXPECT_TRUE(f.contains({3.0, 0.9}));
+  EXPECT_TRUE(f.contains({4.0, 0.95}));
+}
+
+TEST(LocalModel, MaximalRangeCutsWallsAndBoundsTheRegion) {
+  Scene s;
+  s.walls.push_back({{6.0, -8.0}, {6.0, 8.0}});
+  const LocalModel m = test::local_model(s, Pose2{}, params_with(70.0, 8.0));
+  ASSERT_FALSE(m.empty());
+  for (const Vec2& v : m.region) EXPECT_LE(norm(v), 8.0 + 1e-6);
+  const auto solid = edges(m, EdgeLabel::kSolid);
+  ASSERT_FALSE(solid.empty());
+  double max_y = 0.0;
+  for (const Edge& e : solid) {
+    EXPECT_NEAR(e.a.x, 6.0, 0.03);
+    EXPECT_NEAR(e.b.x, 6.0, 0.03);
+    max_y = std::max({max_y, std::abs(e.a.y), std::abs(e.b.y)});
+  }
+  EXPECT_NEAR(max_y, std::sqrt(64.0 - 36.0), 0.05);
+  // Nothing solid beyond R: a wall at 9 m leaves the half disc of radius R, all free.
+  Scene far;
+  far.walls.push_back({{9.0, -20.0}, {9.0, 20.0}});
+  const LocalModel mf = test::local_model(far, Pose2{}, params_with(70.0, 8.0));
+  EXPECT_TRUE(edges(mf, EdgeLabel::kSolid).empty());
+  EXPECT_NEAR(as_region(mf).area_m2(), 0.5 * std::numbers::pi * 64.0, 0.5);
+}
+
+TEST(LocalModel, MinimalRangeExcludesTheNearDisc) {
+  Scene s;
+  s.walls.push_back({{0.3, -0.2}, {0.3, 0.2}});
+  s.walls.push_back({{4.0, -8.0}, {4.0, 8.0}});
+  const LocalModel m = test::local_model(s, Pose2{}, params_with(70.0, 8.0, 0.5));
+  ASSERT_FALSE(m.empty());
+  for (const Edge& e : edges(m, EdgeLabel::kSolid)) EXPECT_NEAR(e.a.x, 4.0, 0.03);
+  const SafeRegion f = as_region(m);
+  EXPECT_FALSE(f.contains({0.1, 0.0}));
+  EXPECT_FALSE(f.contains({0.0, 0.3}));
+  EXPECT_TRUE(f.contains({2.0, 2.0}));
+  EXPECT_FALSE(f.contains({1.5, 0.0}));  // behind the object closer than r
+}
+
+TEST(LocalModel, OcclusionLeavesTheShadowOutAndAddsFreeRays) {
+  Scene s;
+  s.box({2.0, -0.5}, {2.3, 0.5});
+  s.walls.push_back({{5.0, -4.0}, {5.0, 4.0}});
+  const LocalModel m = test::local_model(s, Pose2{}, params_with(70.0));
+  ASSERT_FALSE(m.empty());
+  const SafeRegion f = as_region(m);
+  EXPECT_FALSE(f.contains({3.5, 0.0}));
+  EXPECT_FALSE(f.contains({4.5, 0.5}));
+  EXPECT_TRUE(f.contains({3.5, 1.5}));
+  EXPECT_TRUE(f.contains({1.5, 0.0}));
+  // Two free edges run along the occlusion rays, from the box (~2.1 m) to the wall (~5.2 m).
+  int radial = 0;
+  for (const Edge& e : edges(m, EdgeLabel::kFree)) {
+    const Vec2 d = e.b - e.a;
+    const Vec2 mid = 0.5 * (e.a + e.b);
+    const bool fov_ray = norm(e.a) < 1e-6 || norm(e.b) < 1e-6;
+    if (!fov_ray && norm(d) > 2.5 && std::abs(cross(d, mid)) < 0.05 * norm(d) * norm(mid)) ++radial;
+  }
+  EXPECT_EQ(radial, 2);
+  // The box's face is solid, the wall's visible parts are solid.
+  double box = 0.0;
+  double wall = 0.0;
+  for (const Edge& e : edges(m, EdgeLabel::kSolid)) {
+    if (std::abs(e.a.x - 2.0) < 0.03) box += norm(e.b - e.a);
+    if (std::abs(e.a.x - 5.0) < 0.03) wall += norm(e.b - e.a);
+  }
+  EXPECT_NEAR(box, 1.0, 0.06);
+  EXPECT_GT(wall, 5.0);
+}
+
+TEST(LocalModel, SmallObjectIsAnApexOutsideTheLayout) {
+  Scene s;
+  s.box({1.98, -0.02}, {2.02, 0.02});
+  s.walls.push_back({{5.0, -4.0}, {5.0, 4.0}});
+  const LocalModel m = test::local_model(s, Pose2{}, params_with(70.0));
+  ASSERT_EQ(m.small_objects.size(), 1U);
+  EXPECT_NEAR(m.small_objects[0].centre.x, 1.98, 0.03);
+  EXPECT_NEAR(m.small_objects[0].centre.y, 0.0, 0.03);
+  for (const Edge& e : edges(m, EdgeLabel::kSolid)) EXPECT_NEAR(e.a.x, 5.0, 0.03);
+  // f keeps the spike: the ray through the post stops at the post.
+  const SafeRegion f = as_region(m);
+  EXPECT_TRUE(f.contains({1.5, 0.0}));
+  EXPECT_FALSE(f.contains({3.5, 0.0}));
+  EXPECT_TRUE(f.contains({3.5, 0.5}));
+  // A wide object is not small.
+  Scene wide;
+  wide.box({1.98, -0.4}, {2.02, 0.4});
+  wide.walls.push_back({{5.0, -4.0}, {5.0, 4.0}});
+  EXPECT_TRUE(test::local_model(wide, Pose2{}, params_with(70.0)).small_objects.empty());
+}
+
+TEST(LocalModel, FieldOfViewLimitsTheRegion) {
+  Scene s;
+  s.box({-3.0, -3.0}, {3.0, 3.0});
+  LayoutParams p = params_with(70.0);
+  p.sensing.fov_rad = 100.0 * kDegree;
+  const LocalModel m = test::local_model(s, Pose2{}, p);
+  ASSERT_FALSE(m.empty());
+  for (const Vec2& v : m.region) {
+    if (norm(v) > 1e-9) {
+      EXPECT_LE(std::abs(bearing(v)), 50.0 * kDegree + 1e-6);
+    }
+  }
+}
+
+TEST(LocalModel, RegionIsCounterClockwiseWithOneLabelPerEdge) {
+  Scene s;
+  s.box({-3.0, -2.0}, {4.0, 2.5});
+  const LocalModel m = test::local_model(s, Pose2{}, params_with(70.0));
+  ASSERT_FALSE(m.empty());
+  EXPECT_EQ(m.labels.size(), m.region.size());
+  double area2 = 0.0;
+  for (std::size_t i = 0; i < m.region.size(); ++i) area2 += cross(m.region[i], m.region[(i + 1) % m.region.size()]);
+  EXPECT_GT(area2, 0.0);
+}
+
+TEST(LocalModel, TooFewValidBeamsGiveAnEmptyRegion) {
+  const Scene nothing;
+  const LocalModel m = test::local_model(nothing, Pose2{}, params_with(70.0));
+  EXPECT_TRUE(m.empty());
+  EXPECT_EQ(m.valid_beams, 0);
+}
+
+}  // namespace
+}  // namespace nbvscout::layout

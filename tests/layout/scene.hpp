@@ -1,0 +1,79 @@
+// Test helper: a polygonal scene of wall segments, ray cast into fit::Scan
+// readings the way a SICK LMS would see it (nearest hit per beam, optional
+// Gaussian range noise, no return beyond max range), then fitted by the
+// onboard ScanFitter and turned into a local model.
+#pragma once
+
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "offboard/layout/layout_params.hpp"
+#include "offboard/layout/local_model.hpp"
+#include "offboard/layout/local_model_builder.hpp"
+#include "offboard/layout/pose2.hpp"
+#include "onboard/fit/scan.hpp"
+#include "onboard/fit/scan_fitter.hpp"
+
+namespace nbvscout::layout::test {
+
+struct Wall {
+  Vec2 a;
+  Vec2 b;
+};
+
+struct Scene {
+  std::vector<Wall> walls;
+  void box(Vec2 lo, Vec2 hi) {  // a closed rectangle
+    walls.push_back({lo, {hi.x, lo.y}});
+    walls.push_back({{hi.x, lo.y}, hi});
+    walls.push_back({hi, {lo.x, hi.y}});
+    walls.push_back({{lo.x, hi.y}, lo});
+  }
+};
+
+struct ScanSpec {
+  std::size_t beams = 181;
+  double fov_rad = 180.0 * kDegree;
+  double max_range_m = 50.0;
+  double noise_sigma_m = 0.0;
+};
+
+inline fit::Scan cast(const Scene& scene, const Pose2& sensor, const ScanSpec& spec = {}, std::mt19937* rng = nullptr) {
+  fit::Scan s;
+  s.count = static_cast<std::uint16_t>(spec.beams);
+  s.angle_min = static_cast<float>(-0.5 * spec.fov_rad);
+  s.angle_increment = static_cast<float>(spec.fov_rad / static_cast<double>(spec.beams - 1));
+  std::normal_distribution<double> noise(0.0, spec.noise_sigma_m > 0.0 ? spec.noise_sigma_m : 1.0);
+  for (std::size_t i = 0; i < spec.beams; ++i) {
+    const Vec2 dir = sensor.rotate(polar(1.0, s.bearing(i)));
+    const Vec2 o = sensor.translation();
+    double best = spec.max_range_m;
+    for (const Wall& w : scene.walls) {
+      const Vec2 e = w.b - w.a;
+      const double den = cross(dir, e);
+      if (std::abs(den) < 1e-12) continue;
+      const double t = cross(w.a - o, e) / den;
+      const double u = cross(w.a - o, dir) / den;
+      if (t > 1e-9 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
+    }
+    if (best < spec.max_range_m && spec.noise_sigma_m > 0.0 && rng != nullptr) best += noise(*rng);
+    s.range[i] = fit::sanitize_range(best, 0.0, spec.max_range_m);
+  }
+  return s;
+}
+
+// Ray casts, fits with the onboard fitter and builds the local model.
+inline LocalModel local_model(const Scene& scene, const Pose2& sensor, const LayoutParams& params,
+                              const ScanSpec& spec = {}, std::mt19937* rng = nullptr) {
+  const fit::Scan scan = cast(scene, sensor, spec, rng);
+  auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
+  auto result = std::make_unique<fit::FitResult>();
+  fitter->fit(scan, *result);
+  LocalModel m;
+  LocalModelBuilder builder(params.sensing, params.local);
+  builder.build(scan, *result, m);
+  return m;
+}
+
+}  // namespace nbvscout::layout::test
