@@ -3,8 +3,8 @@
 # desk exactly what the robot sends.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-nbvscout_library(nbvscout_cli_commands SOURCES fit_command.cpp
-  DEPS nbvscout_fit nbvscout_carmen CLI11::CLI11 nlohmann_json::nlohmann_json)
+nbvscout_library(nbvscout_cli_commands SOURCES fit_command.cpp layout_command.cpp carmen_odometry.cpp
+  DEPS nbvscout_fit nbvscout_carmen nbvscout_layout CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(nbvscout main.cpp)
 nbvscout_defaults(nbvscout)
 target_link_libraries(nbvscout PRIVATE nbvscout_cli_commands)

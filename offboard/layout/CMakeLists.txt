@@ -21,4 +21,8 @@ nbvscout_library(nbvscout_layout
     line_pose_solver.cpp
     model_aligner.cpp
     layout_builder.cpp
+    relative_pose_error.cpp
+    model_svg.cpp
+    model_json.cpp
+    layout_config.cpp
   DEPS nbvscout_fit Eigen3::Eigen PkgConfig::POLYCLIPPING nlohmann_json::nlohmann_json yaml-cpp)

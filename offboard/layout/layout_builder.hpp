@@ -1,20 +1,32 @@
 // LayoutBuilder: the per-position loop of the paper's model construction.
 // For each local model: pre-align with odometry (the previous estimate
-// composed with the odometry increment), align with the layout
+// composed with the odometry increment), align with the layout's polylines
 // (ModelAligner), and, if the alignment is reliable, detect transient
 // objects (TransientDetector), merge f into F (RegionMerger: union, labels,
-// fusion), add the small objects, and re-index P for the next alignment.
-// An unreliable alignment is reported, its position is kept at the prior,
-// and its local model is not merged. The first local model is merged at its
+// fusion), add the small objects, and keep the view's polylines.
+//
+// Alignment reference: the polylines of the last recent_views merged views
+// plus those of the nearby_views merged views taken nearest the prior, each
+// carried into the world by its own pose. The paper aligns with P, the
+// solid edges of F; but F's union keeps the outermost copy of every wall,
+// so each misplaced view pushes walls outwards for good, and on the intel
+// log aligning with F's solid edges gave a median per-step error of about
+// 3.5 cm against 2.3 cm with the views' own polylines. F is still built
+// exactly as the paper says; only the matching uses the views.
+// An unreliable alignment is reported and flagged in the path; its local
+// model is left out, or, with align.merge_unreliable, merged at the best
+// pose found. The first local model is merged at its
 // odometry pose, which fixes the world frame; so is any local model while
 // the layout is still empty.
 //
 // Memory: the model plus the aligner's and merger's indexes, O(N) for a
 // layout of N edges. Complexity per step: alignment (see ModelAligner) plus
-// O(N log N) for the merge and O(N) to re-index.
+// O(N log N) for the merge, plus O(V) to pick the reference views among V.
 #pragma once
 
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "offboard/layout/layout_model.hpp"
 #include "offboard/layout/layout_params.hpp"
@@ -54,8 +66,6 @@ class LayoutBuilder {
   [[nodiscard]] LayoutModel& model() noexcept { return model_; }
   [[nodiscard]] const Pose2& pose() const noexcept { return estimate_; }
   [[nodiscard]] const LayoutParams& params() const noexcept { return params_; }
-  // Re-indexes P after the model was changed from outside (e.g. imported).
-  void reindex();
 
  private:
   LayoutParams params_;
@@ -67,6 +77,10 @@ class LayoutBuilder {
   Pose2 estimate_;
   Pose2 odometry_;
   std::uint32_t step_ = 0;
+  std::vector<ModelSegment> reference_;
+  std::vector<std::pair<double, std::size_t>> nearest_;
+
+  void select_reference(const Pose2& prior);
 };
 
 }  // namespace nbvscout::layout

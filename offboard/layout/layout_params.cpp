@@ -13,7 +13,7 @@ bool non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
 
 std::string_view validate(const LayoutParams& p) noexcept {
   const SensingModel& s = p.sensing;
-  if (!(positive(s.fov_rad) && s.fov_rad <= 2.0 * std::numbers::pi)) return "sensing.fov_rad must be in (0, 2 pi]";
+  if (!(positive(s.fov_rad) && s.fov_rad <= std::numbers::pi + 1e-9)) return "sensing.fov_rad must be in (0, pi]";
   if (!non_negative(s.min_range_m)) return "sensing.min_range_m must be >= 0";
   if (!(positive(s.max_range_m) && s.max_range_m > s.min_range_m)) return "sensing.max_range_m must exceed min_range_m";
   if (!(positive(s.max_incidence_rad) && s.max_incidence_rad < 89.5 * kDegree)) {

@@ -7,6 +7,7 @@
 //      solid (parts of polylines seen within [r, R] at incidence <= eta) or
 //      free (arcs at R and r, occlusion rays, spirals beyond which a surface
 //      would be seen at more than eta, the field-of-view rays);
+//   points: the readings on those polylines, for alignment;
 //   small objects: the apexes of the narrow inward spikes of f (chair legs,
 //      tripods), kept apart from the layout.
 //
@@ -31,6 +32,15 @@ struct LocalSegment {
   bool small_object = false;   // belongs to a small object: not part of the layout
 };
 
+// A reading that belongs to a polyline (not to a small object), with the
+// direction of its polyline segment: the points the alignment's final,
+// point-to-line refinement uses.
+struct SurfacePoint {
+  Vec2 p;
+  Vec2 tangent;         // unit, in increasing bearing
+  double weight_m = 0;  // the surface length it stands for: half the distance to its neighbours
+};
+
 struct SmallObject {
   Vec2 centre;          // metres, in the frame of the model holding it
   double radius_m = 0.0;
@@ -40,6 +50,7 @@ struct SmallObject {
 struct LocalModel {
   double stamp_s = 0.0;
   std::vector<LocalSegment> segments;
+  std::vector<SurfacePoint> points;
   std::vector<Vec2> region;         // f, counter-clockwise, not closed (last != first)
   std::vector<EdgeLabel> labels;    // labels[i]: edge region[i] -> region[(i + 1) % n]
   std::vector<SmallObject> small_objects;

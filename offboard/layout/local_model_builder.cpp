@@ -32,6 +32,7 @@ LocalModelBuilder::LocalModelBuilder(const SensingModel& sensing, const LocalMod
 
 void LocalModelBuilder::build(const fit::Scan& scan, const fit::FitResult& fit, LocalModel& out) {
   out.segments.clear();
+  out.points.clear();
   out.region.clear();
   out.labels.clear();
   out.small_objects.clear();
@@ -160,6 +161,35 @@ void LocalModelBuilder::add_segments(const fit::Scan& scan, const fit::FitResult
     const std::size_t m = vs.size();
     const bool first_real = real_end(scan, pl.first_beam, -1, first, last, v(0), v(1) - v(0));
     const bool last_real = real_end(scan, pl.last_beam, +1, first, last, v(m - 1), v(m - 1) - v(m - 2));
+    if (!small) {
+      const std::size_t first_point = out.points.size();
+      for (std::size_t beam = pl.first_beam; beam <= pl.last_beam; ++beam) {
+        if (!scan.valid(beam)) continue;
+        const Vec2 q = beam_point(scan, beam);
+        double best = std::numeric_limits<double>::max();
+        Vec2 tangent{};
+        for (std::size_t j = 0; j + 1 < m; ++j) {
+          const Vec2 d = v(j + 1) - v(j);
+          const double len = norm(d);
+          if (len <= 0.0) continue;
+          const double t = std::clamp(dot(q - v(j), d) / (len * len), 0.0, 1.0);
+          const double dist = norm(q - (v(j) + t * d));
+          if (dist < best) {
+            best = dist;
+            tangent = (1.0 / len) * d;
+          }
+        }
+        if (best < std::numeric_limits<double>::max()) out.points.push_back(SurfacePoint{q, tangent, 0.0});
+      }
+      // Each point stands for half the gap to each neighbour on its polyline.
+      constexpr double kMaxWeight = 0.2;
+      for (std::size_t i = first_point; i < out.points.size(); ++i) {
+        double w = 0.0;
+        if (i > first_point) w += 0.5 * std::min(kMaxWeight, norm(out.points[i].p - out.points[i - 1].p));
+        if (i + 1 < out.points.size()) w += 0.5 * std::min(kMaxWeight, norm(out.points[i + 1].p - out.points[i].p));
+        out.points[i].weight_m = w;
+      }
+    }
     for (std::size_t j = 0; j + 1 < m; ++j) {
       LocalSegment s;
       s.a = v(j);
@@ -199,6 +229,11 @@ void LocalModelBuilder::add_pieces(Vec2 a, Vec2 b, double lo, double hi) {
   const auto emit = [&](double from, double to) {
     if (to - from <= 1e-6) return;
     Piece p{foot + from * u, foot + to * u, 0.0, 0.0};
+    if (params_.solid_offset_m > 0.0 && h > 2.0 * params_.solid_offset_m) {
+      const Vec2 towards_sensor = (-params_.solid_offset_m / h) * foot;
+      p.p0 = p.p0 + towards_sensor;
+      p.p1 = p.p1 + towards_sensor;
+    }
     p.t0 = bearing(p.p0);
     p.t1 = bearing(p.p1);
     if (p.t1 <= lo || p.t0 >= hi || p.t1 - p.t0 <= kBearingTol) return;

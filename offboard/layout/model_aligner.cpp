@@ -28,6 +28,13 @@ std::uint64_t pose_key(const Pose2& p) {
   return h;
 }
 
+// Wraps to (-pi, pi] for arguments within a few turns (cheaper than std::remainder).
+double fast_wrap(double a) {
+  while (a > std::numbers::pi) a -= kTwoPi;
+  while (a <= -std::numbers::pi) a += kTwoPi;
+  return a;
+}
+
 double cauchy(double r, double scale) {
   const double z = r / scale;
   return 1.0 / (1.0 + z * z);
@@ -41,6 +48,10 @@ ModelAligner::ModelAligner(const AlignParams& params)
 void ModelAligner::set_model(const SafeRegion& region) {
   std::vector<ModelSegment> segs;
   region.solid_segments(kMinModelSegment, segs);
+  set_model(segs);
+}
+
+void ModelAligner::set_model(std::span<const ModelSegment> segs) {
   model_.clear();
   model_a_.clear();
   model_b_.clear();
@@ -70,6 +81,7 @@ void ModelAligner::prepare_local(const LocalModel& local) {
     if (l.small_object) continue;
     const double len = norm(l.b - l.a);
     if (len < params_.min_segment_length_m || len <= 0.0) continue;
+    if (norm(l.a) > params_.max_match_range_m || norm(l.b) > params_.max_match_range_m) continue;
     Seg s;
     s.a = l.a;
     s.b = l.b;
@@ -142,6 +154,12 @@ double ModelAligner::match_segment(const Seg& u, const Pose2& pose, double tol, 
   return std::min(matched, u.length);
 }
 
+double ModelAligner::prior_penalty(const Pose2& pose, const Pose2& prior) const {
+  const double dr = fast_wrap(pose.theta - prior.theta) / params_.prior_rotation_sigma_rad;
+  const double dt = norm(pose.translation() - prior.translation()) / params_.prior_translation_sigma_m;
+  return params_.prior_weight_m * 0.5 * (dr * dr + dt * dt);
+}
+
 double ModelAligner::quick_score(const Pose2& pose) {
   double sq = 0.0;
   double w = 0.0;
@@ -154,11 +172,11 @@ void ModelAligner::consider(const Pose2& pose, const Pose2& prior) {
   if (std::abs(wrap_angle(pose.theta - prior.theta)) > params_.rotation_gate_rad) return;
   if (norm(pose.translation() - prior.translation()) > params_.translation_gate_m) return;
   if (!seen_.insert(pose_key(pose)).second) return;
-  hypotheses_.push_back(Hypothesis{pose, quick_score(pose)});
+  hypotheses_.push_back(Hypothesis{pose, quick_score(pose) - prior_penalty(pose, prior)});
 }
 
 void ModelAligner::sample_hypotheses(const Pose2& prior) {
-  if (local_.size() < 2 || candidates_.empty()) return;
+  if (local_.empty() || candidates_.empty()) return;
   const double total = cumulative_.back();
   std::uniform_real_distribution<double> pick(0.0, total);
   const auto draw = [&]() {
@@ -167,49 +185,85 @@ void ModelAligner::sample_hypotheses(const Pose2& prior) {
   };
   const double sin_min = std::sin(params_.min_pair_angle_rad);
   const double tol = params_.pair_angle_tol_rad;
+  const double gate = params_.rotation_gate_rad;
   const auto span = static_cast<std::ptrdiff_t>(std::ceil(tol / (kTwoPi / static_cast<double>(kBuckets)))) + 1;
   const auto overlaps = [](const Seg& u, const Seg& v, const Pose2& pose) {
     const double sa = dot(pose.apply(u.a) - v.a, v.u);
     const double sb = dot(pose.apply(u.b) - v.a, v.u);
     return std::min(sa, sb) < v.length + kOverlapSlack && std::max(sa, sb) > -kOverlapSlack;
   };
+  const auto full = [&]() { return hypotheses_.size() >= params_.max_hypotheses; };
+  // Candidates v within the rotation gate of u (the prior's rotation), by bucket.
+  const auto for_gated = [&](const Seg& u, auto&& visit) {
+    const auto centre = static_cast<std::ptrdiff_t>(bucket_of(u.angle + prior.theta));
+    const auto reach = static_cast<std::ptrdiff_t>(std::ceil(gate / (kTwoPi / static_cast<double>(kBuckets)))) + 1;
+    for (std::ptrdiff_t db = -reach; db <= reach && !full(); ++db) {
+      const auto bucket = static_cast<std::size_t>((centre + db + 2 * static_cast<std::ptrdiff_t>(kBuckets)) %
+                                                   static_cast<std::ptrdiff_t>(kBuckets));
+      for (const std::uint32_t c : buckets_[bucket]) {
+        const double theta = fast_wrap(model_[c].angle - u.angle);
+        if (std::abs(fast_wrap(theta - prior.theta)) <= gate) visit(c, theta);
+      }
+    }
+  };
+  // Single segments, the longest first: rotation and the perpendicular offset
+  // from u -> v, the translation along v from the prior (the paper's parallel
+  // case, where no pair of local segments fixes the translation).
+  order_.resize(local_.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<std::uint32_t>(i);
+  const std::size_t singles = std::min<std::size_t>(params_.single_segments, order_.size());
+  std::partial_sort(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(singles), order_.end(),
+                    [&](std::uint32_t a, std::uint32_t b) { return local_[a].length > local_[b].length; });
+  for (std::size_t k = 0; k < singles && !full(); ++k) {
+    const Seg& u = local_[order_[k]];
+    const Vec2 mid = 0.5 * (u.a + u.b);
+    for_gated(u, [&](std::uint32_t c, double theta) {
+      const Seg& v = model_[c];
+      const Pose2 rot{prior.x, prior.y, theta};
+      const Vec2 t = prior.translation() + (v.c - dot(v.n, rot.apply(mid))) * v.n;
+      const Pose2 h{t.x, t.y, theta};
+      if (overlaps(u, v, h)) consider(h, prior);
+    });
+  }
+  if (local_.size() < 2) return;
   std::uint32_t taken = 0;
-  for (std::uint32_t draws = 0; taken < params_.samples && draws < 8 * params_.samples; ++draws) {
+  for (std::uint32_t draws = 0; taken < params_.samples && draws < 8 * params_.samples && !full(); ++draws) {
     const std::size_t i1 = draw();
     const std::size_t i2 = draw();
     if (i1 == i2) continue;
     const Seg& u1 = local_[i1];
     const Seg& u2 = local_[i2];
-    if (std::abs(std::sin(u2.angle - u1.angle)) < sin_min) continue;
+    if (std::abs(cross(u1.u, u2.u)) < sin_min) continue;
     ++taken;
-    const double du = wrap_angle(u2.angle - u1.angle);
+    const double du = fast_wrap(u2.angle - u1.angle);
     const double w2 = u2.length / (u1.length + u2.length);
-    for (const std::uint32_t c1 : candidates_) {
+    const Vec2 m1 = 0.5 * (u1.a + u1.b);
+    const Vec2 m2 = 0.5 * (u2.a + u2.b);
+    for_gated(u1, [&](std::uint32_t c1, double th1) {
       const Seg& v1 = model_[c1];
-      const double th1 = wrap_angle(v1.angle - u1.angle);
-      if (std::abs(wrap_angle(th1 - prior.theta)) > params_.rotation_gate_rad + tol) continue;
       const auto centre = static_cast<std::ptrdiff_t>(bucket_of(u2.angle + th1));
       for (std::ptrdiff_t db = -span; db <= span; ++db) {
-        const auto bucket = static_cast<std::size_t>((centre + db + static_cast<std::ptrdiff_t>(kBuckets)) %
+        const auto bucket = static_cast<std::size_t>((centre + db + 2 * static_cast<std::ptrdiff_t>(kBuckets)) %
                                                      static_cast<std::ptrdiff_t>(kBuckets));
         for (const std::uint32_t c2 : buckets_[bucket]) {
           if (c2 == c1) continue;
           const Seg& v2 = model_[c2];
-          if (std::abs(wrap_angle(wrap_angle(v2.angle - v1.angle) - du)) > tol) continue;
-          const double th2 = wrap_angle(v2.angle - u2.angle);
-          const double theta = wrap_angle(th1 + w2 * wrap_angle(th2 - th1));
+          if (std::abs(fast_wrap(fast_wrap(v2.angle - v1.angle) - du)) > tol) continue;
+          const double th2 = fast_wrap(v2.angle - u2.angle);
+          const double theta = fast_wrap(th1 + w2 * fast_wrap(th2 - th1));
           const double det = cross(v1.n, v2.n);
           if (std::abs(det) < 1e-6) continue;
           const Pose2 rot{0.0, 0.0, theta};
-          const double b1 = v1.c - dot(v1.n, rot.apply(0.5 * (u1.a + u1.b)));
-          const double b2 = v2.c - dot(v2.n, rot.apply(0.5 * (u2.a + u2.b)));
+          const double b1 = v1.c - dot(v1.n, rot.apply(m1));
+          const double b2 = v2.c - dot(v2.n, rot.apply(m2));
           const Pose2 h{(b1 * v2.n.y - b2 * v1.n.y) / det, (v1.n.x * b2 - v2.n.x * b1) / det, theta};
           if (norm(h.translation() - prior.translation()) > params_.translation_gate_m) continue;
           if (!overlaps(u1, v1, h) || !overlaps(u2, v2, h)) continue;
           consider(h, prior);
+          if (full()) return;
         }
       }
-    }
+    });
   }
 }
 
@@ -242,6 +296,70 @@ bool ModelAligner::endpoint_offset(const Pose2& pose, Vec2 direction, double& of
   return true;
 }
 
+void ModelAligner::pin_weak_direction(const Pose2& pose, const Pose2& prior, std::optional<Vec2>& pin,
+                                      double& target, bool& parallel, AlongSource& along) {
+  const TranslationInformation info = solver_.information();
+  parallel = info.weak < params_.min_along_information_m;
+  along = AlongSource::kLines;
+  pin.reset();
+  if (!parallel) return;
+  const Vec2 d = info.weak_direction;
+  double off = 0.0;
+  if (params_.use_endpoints && endpoint_offset(pose, d, off)) {
+    target = dot(d, pose.translation()) + off;
+    along = AlongSource::kEndpoints;
+  } else {
+    target = dot(d, prior.translation());
+    along = AlongSource::kOdometry;
+  }
+  pin = d;
+}
+
+Pose2 ModelAligner::refine_points(const Pose2& start, const Pose2& prior, bool& parallel, AlongSource& along,
+                                  double& rms) {
+  Pose2 pose = start;
+  const double tol = params_.match_distance_m;
+  rms = 0.0;
+  if (points_ == nullptr || points_->empty()) return pose;
+  for (std::size_t it = 0; it < params_.point_iterations; ++it) {
+    solver_.reset(pose);
+    const double c = std::cos(pose.theta);
+    const double s = std::sin(pose.theta);
+    for (const SurfacePoint& sp : *points_) {
+      const Vec2 q = pose.apply(sp.p);
+      const Vec2 t{c * sp.tangent.x - s * sp.tangent.y, s * sp.tangent.x + c * sp.tangent.y};
+      near_.clear();
+      grid_.query(Vec2{q.x - tol, q.y - tol}, Vec2{q.x + tol, q.y + tol},
+                  [&](std::size_t i) { near_.push_back(static_cast<std::uint32_t>(i)); });
+      const Seg* best = nullptr;
+      double best_d = tol;
+      for (const std::uint32_t i : near_) {
+        const Seg& v = model_[i];
+        if (dot(t, v.u) < std::cos(params_.match_angle_rad)) continue;
+        const double along_v = dot(q - v.a, v.u);
+        if (along_v < -tol || along_v > v.length + tol) continue;
+        const double d = std::abs(dot(v.n, q) - v.c);
+        if (d <= best_d) {
+          best_d = d;
+          best = &v;
+        }
+      }
+      if (best != nullptr) solver_.add(sp.p, best->n, best->c, sp.weight_m * cauchy(best_d, 0.5 * tol));
+    }
+    if (solver_.weight() <= 0.0) break;
+    rms = std::sqrt(solver_.weighted_squared_residual() / solver_.weight());
+    std::optional<Vec2> pin;
+    double target = 0.0;
+    pin_weak_direction(pose, prior, pin, target, parallel, along);
+    const std::optional<Pose2> next = solver_.solve(pin, target);
+    if (!next) break;
+    const double step = norm(next->translation() - pose.translation()) + std::abs(wrap_angle(next->theta - pose.theta));
+    pose = *next;
+    if (step < 1e-6) break;
+  }
+  return pose;
+}
+
 Pose2 ModelAligner::refine(const Pose2& start, const Pose2& prior, Evaluation& out, bool& parallel,
                            AlongSource& along) {
   Pose2 pose = start;
@@ -259,23 +377,9 @@ Pose2 ModelAligner::refine(const Pose2& start, const Pose2& prior, Evaluation& o
     double w = 0.0;
     for (const Seg& u : local_) (void)match_segment(u, pose, tol, &solver_, sq, w);
     if (solver_.weight() <= 0.0) break;
-    const TranslationInformation info = solver_.information();
     std::optional<Vec2> pin;
     double target = 0.0;
-    parallel = info.weak < params_.min_along_information_m;
-    along = AlongSource::kLines;
-    if (parallel) {
-      const Vec2 d = info.weak_direction;
-      double off = 0.0;
-      if (endpoint_offset(pose, d, off)) {
-        target = dot(d, pose.translation()) + off;
-        along = AlongSource::kEndpoints;
-      } else {
-        target = dot(d, prior.translation());
-        along = AlongSource::kOdometry;
-      }
-      pin = d;
-    }
+    pin_weak_direction(pose, prior, pin, target, parallel, along);
     const std::optional<Pose2> next = solver_.solve(pin, target);
     if (!next) break;
     const double step = norm(next->translation() - pose.translation()) + std::abs(wrap_angle(next->theta - pose.theta));
@@ -294,6 +398,7 @@ AlignmentResult ModelAligner::align(const LocalModel& local, const Pose2& prior)
   AlignmentResult res;
   res.pose = prior;
   prepare_local(local);
+  points_ = &local.points;
   res.usable_m = cumulative_.empty() ? 0.0 : cumulative_.back();
   if (local_.empty()) {
     res.reason = "no usable local segment";
@@ -318,6 +423,7 @@ AlignmentResult ModelAligner::align(const LocalModel& local, const Pose2& prior)
                     [](const Hypothesis& a, const Hypothesis& b) { return a.score > b.score; });
   bool found = false;
   Evaluation best;
+  double best_score = 0.0;
   for (std::size_t k = 0; k < keep; ++k) {
     Evaluation ev;
     bool parallel = false;
@@ -327,11 +433,12 @@ AlignmentResult ModelAligner::align(const LocalModel& local, const Pose2& prior)
         norm(p.translation() - prior.translation()) > params_.translation_gate_m) {
       continue;
     }
-    const bool better = !found || ev.matched > best.matched + 1e-6 ||
-                        (std::abs(ev.matched - best.matched) <= 1e-6 && ev.rms < best.rms);
+    const double score = ev.matched - prior_penalty(p, prior);
+    const bool better = !found || score > best_score + 1e-6 || (std::abs(score - best_score) <= 1e-6 && ev.rms < best.rms);
     if (!better) continue;
     found = true;
     best = ev;
+    best_score = score;
     res.pose = p;
     res.parallel = parallel;
     res.along = along;
@@ -339,6 +446,26 @@ AlignmentResult ModelAligner::align(const LocalModel& local, const Pose2& prior)
   if (!found) {
     res.reason = "no hypothesis within the gates";
     return res;
+  }
+  if (params_.point_iterations > 0 && points_ != nullptr && !points_->empty()) {
+    double point_rms = 0.0;
+    bool parallel = res.parallel;
+    AlongSource along = res.along;
+    const Pose2 p = refine_points(res.pose, prior, parallel, along, point_rms);
+    if (std::abs(wrap_angle(p.theta - prior.theta)) <= params_.rotation_gate_rad &&
+        norm(p.translation() - prior.translation()) <= params_.translation_gate_m) {
+      double sq = 0.0;
+      double w = 0.0;
+      double matched = 0.0;
+      for (const Seg& u : local_) matched += match_segment(u, p, params_.match_distance_m, nullptr, sq, w);
+      if (matched >= best.matched - 0.05 * res.usable_m) {
+        res.pose = p;
+        res.parallel = parallel;
+        res.along = along;
+        best.matched = matched;
+        best.rms = w > 0.0 ? std::sqrt(sq / w) : 0.0;
+      }
+    }
   }
   res.matched_m = best.matched;
   res.quality = res.usable_m > 0.0 ? best.matched / res.usable_m : 0.0;
@@ -352,6 +479,7 @@ AlignmentResult ModelAligner::align(const LocalModel& local, const Pose2& prior)
   } else {
     res.reliable = true;
   }
+  if (!res.reliable) res.pose = prior;  // what matched is too little to trust over odometry
   return res;
 }
 

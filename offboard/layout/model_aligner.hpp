@@ -42,6 +42,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <random>
+#include <span>
 #include <string_view>
 #include <unordered_set>
 #include <vector>
@@ -76,6 +77,8 @@ class ModelAligner {
 
   // Indexes the layout's solid edges (call after every merge).
   void set_model(const SafeRegion& region);
+  // Indexes these segments (world frame, free space on their left) instead.
+  void set_model(std::span<const ModelSegment> segments);
   [[nodiscard]] std::size_t model_segments() const noexcept { return model_.size(); }
 
   [[nodiscard]] AlignmentResult align(const LocalModel& local, const Pose2& prior);
@@ -106,11 +109,19 @@ class ModelAligner {
   void sample_hypotheses(const Pose2& prior);
   void consider(const Pose2& pose, const Pose2& prior);
   [[nodiscard]] double quick_score(const Pose2& pose);
+  // Odometry prior as a penalty on a hypothesis (metres of matched length).
+  [[nodiscard]] double prior_penalty(const Pose2& pose, const Pose2& prior) const;
   // Refines `start`; fills `out` with the final evaluation.
   [[nodiscard]] Pose2 refine(const Pose2& start, const Pose2& prior, Evaluation& out, bool& parallel,
                              AlongSource& along);
   // Adds the constraints of local segment `u` under `pose` within `tol`;
   // returns the matched length (at most u's length).
+  // Point-to-line refinement with the local readings; returns the pose and the points' RMS.
+  [[nodiscard]] Pose2 refine_points(const Pose2& start, const Pose2& prior, bool& parallel, AlongSource& along,
+                                    double& rms);
+  // Pins the weak direction when the solver's constraints leave it free.
+  void pin_weak_direction(const Pose2& pose, const Pose2& prior, std::optional<Vec2>& pin, double& target,
+                          bool& parallel, AlongSource& along);
   double match_segment(const Seg& u, const Pose2& pose, double tol, LinePoseSolver* solver, double& sq_sum,
                        double& weight_sum);
   [[nodiscard]] bool endpoint_offset(const Pose2& pose, Vec2 direction, double& offset);
@@ -122,7 +133,9 @@ class ModelAligner {
   std::vector<Vec2> model_b_;
   SegmentGrid grid_;
   std::vector<Seg> local_;
+  const std::vector<SurfacePoint>* points_ = nullptr;
   std::vector<double> cumulative_;
+  std::vector<std::uint32_t> order_;
   std::vector<std::uint32_t> candidates_;
   std::vector<std::vector<std::uint32_t>> buckets_;  // candidates by direction
   std::vector<Hypothesis> hypotheses_;

@@ -1,0 +1,291 @@
+#include "offboard/cli/layout_command.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <ostream>
+#include <vector>
+
+#include "offboard/layout/layout_builder.hpp"
+#include "offboard/layout/layout_config.hpp"
+#include "offboard/layout/local_model_builder.hpp"
+#include "offboard/layout/model_json.hpp"
+#include "offboard/layout/model_svg.hpp"
+#include "onboard/fit/scan_fitter.hpp"
+
+namespace nbvscout::cli {
+
+namespace {
+
+layout::Pose2 to_pose(const carmen::Pose2& p) { return layout::Pose2{p.x, p.y, p.theta}; }
+
+bool write_tum(const std::filesystem::path& path, const std::vector<double>& stamps,
+               const std::vector<layout::Pose2>& poses) {
+  std::ofstream out(path);
+  if (!out) return false;
+  out << std::setprecision(15);
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const layout::Pose2& p = poses[i];
+    out << stamps[i] << ' ' << p.x << ' ' << p.y << " 0 0 0 " << std::sin(0.5 * p.theta) << ' '
+        << std::cos(0.5 * p.theta) << '\n';
+  }
+  out.flush();
+  return static_cast<bool>(out);
+}
+
+// One line per scan; the error columns are E = (G_{i-1}^-1 G_i)^-1 (X_{i-1}^-1 X_i)
+// in the frame of the corrected step (x along the robot's heading).
+bool write_steps(const std::filesystem::path& path, const std::vector<double>& stamps,
+                 const std::vector<layout::StepReport>& reports, const std::vector<layout::Pose2>& estimate,
+                 const std::vector<layout::Pose2>& truth, const std::vector<layout::Pose2>& odometry) {
+  std::ofstream out(path);
+  if (!out) return false;
+  out << "step,t,aligned,reliable,merged,reason,parallel,along,matched_m,usable_m,quality,rms_m,hypotheses,"
+         "align_ms,merge_ms,edges_out,x,y,theta,err_x_m,err_y_m,err_theta_rad,odo_err_x_m,odo_err_y_m,"
+         "odo_err_theta_rad\n";
+  out << std::setprecision(10);
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    const layout::StepReport& r = reports[i];
+    const layout::AlignmentResult& a = r.alignment;
+    layout::Pose2 e;
+    layout::Pose2 eo;
+    if (i > 0) {
+      const layout::Pose2 g = truth[i - 1].between(truth[i]);
+      e = g.between(estimate[i - 1].between(estimate[i]));
+      eo = g.between(odometry[i - 1].between(odometry[i]));
+    }
+    const char* along = a.along == layout::AlongSource::kLines       ? "lines"
+                        : a.along == layout::AlongSource::kEndpoints ? "endpoints"
+                                                                     : "odometry";
+    out << r.step << ',' << stamps[i] << ',' << r.aligned << ',' << a.reliable << ',' << r.merged << ",\""
+        << a.reason << "\"," << a.parallel << ',' << along << ',' << a.matched_m << ',' << a.usable_m << ','
+        << a.quality << ',' << a.rms_m << ',' << a.hypotheses << ',' << r.align_s * 1e3 << ',' << r.merge_s * 1e3
+        << ',' << r.merge.output_edges << ',' << a.pose.x << ',' << a.pose.y << ',' << a.pose.theta << ',' << e.x
+        << ',' << e.y << ',' << e.theta << ',' << eo.x << ',' << eo.y << ',' << eo.theta << '\n';
+  }
+  out.flush();
+  return static_cast<bool>(out);
+}
+
+double median_ms(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  return layout::error_stats(std::move(v)).median * 1e3;
+}
+
+void print_rpe(std::ostream& log, const char* name, const layout::RelativePoseError& e) {
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  log << "  " << std::left << std::setw(10) << name << std::right << std::fixed << std::setprecision(2)
+      << " translation median " << std::setw(6) << e.translation_m.median * 100.0 << " cm, p95 " << std::setw(6)
+      << e.translation_m.p95 * 100.0 << " cm | rotation median " << std::setprecision(3) << std::setw(6)
+      << e.rotation_rad.median * kDeg << " deg, p95 " << std::setw(6) << e.rotation_rad.p95 * kDeg << " deg\n"
+      << std::defaultfloat << std::setprecision(6);
+}
+
+double shrunk_area_m2(const layout::SafeRegion& region, double radius_m) {
+  double a = 0.0;
+  for (const ClipperLib::Path& p : region.shrunk(radius_m)) a += ClipperLib::Area(p);
+  return a * 1e-6;
+}
+
+}  // namespace
+
+CLI::App* add_layout_command(CLI::App& app, LayoutOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "layout",
+      "Build the layout model of a building from a CARMEN log: scans through the onboard\n"
+      "fitter, local models (safe regions), alignment seeded by the log's raw ODOM lines,\n"
+      "merging. Prints the per-step relative pose error against the corrected poses, next to\n"
+      "raw odometry's. Parameters come from --config (YAML, see config/layout.yaml, whose\n"
+      "values are also the built-in defaults).");
+  cmd->add_option("--carmen", options.carmen, "CARMEN log, plain or .gz")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", options.out, "model, JSON");
+  cmd->add_option("--svg", options.svg, "drawing of the model, SVG");
+  cmd->add_option("--trajectory", options.trajectory, "estimated pose of every scan, TUM format");
+  cmd->add_option("--groundtruth", options.groundtruth, "the log's corrected pose of every scan, TUM format");
+  cmd->add_option("--config", options.config, "parameters, YAML")->check(CLI::ExistingFile);
+  cmd->add_option("--steps", options.steps,
+                  "per-step CSV: alignment figures, timings, and the step's error against the corrected poses");
+  const std::map<std::string, carmen::BearingConvention> conventions{
+      {"start", carmen::BearingConvention::kStartAtMinus90}, {"centred", carmen::BearingConvention::kCentred}};
+  cmd->add_option("--bearing", options.convention, "bearing convention for 180/360-beam logs (see `fit --help`)")
+      ->transform(CLI::CheckedTransformer(conventions, CLI::ignore_case))
+      ->default_str("start");
+  const std::map<std::string, OdometryPairing> pairings{{"auto", OdometryPairing::kAuto},
+                                                        {"timestamp", OdometryPairing::kTimestamp},
+                                                        {"order", OdometryPairing::kFileOrder}};
+  cmd->add_option("--pair", options.pairing, "scan-to-ODOM pairing: auto, timestamp or order (file order)")
+      ->transform(CLI::CheckedTransformer(pairings, CLI::ignore_case))
+      ->default_str("auto");
+  cmd->add_option("--max-range", options.max_range_m, "readings at or beyond this are no return, metres")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 1000.0));
+  cmd->add_option("--first", options.first, "first scan to use")->capture_default_str();
+  cmd->add_option("--limit", options.limit, "number of scans to use (0: all)")->capture_default_str();
+  cmd->add_flag("--verbose", options.verbose, "print every unreliable alignment");
+  return cmd;
+}
+
+int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* summary_out) {
+  layout::LayoutConfig config;
+  if (!options.config.empty()) {
+    std::string error;
+    std::optional<layout::LayoutConfig> c = layout::load_layout_config(options.config, error);
+    if (!c) {
+      log << "nbvscout layout: " << error << "\n";
+      return 2;
+    }
+    config = *c;
+  } else if (const std::string_view e = layout::validate(config.layout); !e.empty()) {
+    log << "nbvscout layout: " << e << "\n";
+    return 2;
+  }
+  std::string error;
+  const std::optional<carmen::Log> data = carmen::read_log(options.carmen, error);
+  if (!data) {
+    log << "nbvscout layout: " << error << "\n";
+    return 1;
+  }
+  for (const carmen::ParseError& e : data->errors) log << options.carmen.string() << ":" << e.line << ": " << e.message << "\n";
+  const PairedOdometry odometry = pair_odometry(*data, options.pairing);
+
+  auto fitter = std::make_unique<fit::ScanFitter>(config.fit);
+  auto fitted = std::make_unique<fit::FitResult>();
+  auto scan = std::make_unique<fit::Scan>();
+  layout::LocalModelBuilder local_builder(config.layout.sensing, config.layout.local);
+  layout::LayoutBuilder builder(config.layout);
+  layout::LocalModel local;
+
+  LayoutSummary s;
+  s.odometry_missing = odometry.missing;
+  std::vector<double> stamps;
+  std::vector<layout::Pose2> estimate;
+  std::vector<layout::Pose2> truth;
+  std::vector<layout::Pose2> odo;
+  std::vector<double> align_s;
+  std::vector<double> merge_s;
+  std::vector<double> step_s;
+  std::map<std::string, std::size_t> reasons;
+  std::vector<layout::StepReport> reports;
+  double rms_sum = 0.0;
+  std::size_t rms_n = 0;
+  std::optional<carmen::Pose2> last_odometry;
+  const std::size_t end = options.limit == 0 ? data->scans.size()
+                                             : std::min(data->scans.size(), options.first + options.limit);
+  for (std::size_t i = options.first; i < end; ++i) {
+    const carmen::LaserRecord& rec = data->scans[i];
+    if (odometry.per_scan[i]) last_odometry = odometry.per_scan[i];
+    if (!last_odometry) {
+      ++s.skipped;
+      continue;
+    }
+    if (!carmen::to_scan(rec, options.convention, options.max_range_m, *scan)) {
+      log << options.carmen.string() << ":" << rec.line << ": scan has " << rec.ranges.size()
+          << " beams; the fitter takes 2.." << fit::Scan::capacity() << "\n";
+      ++s.skipped;
+      continue;
+    }
+    fitter->fit(*scan, *fitted);
+    local_builder.build(*scan, *fitted, local);
+    const layout::StepReport r = builder.add(local, to_pose(*last_odometry));
+    reports.push_back(r);
+    ++s.scans;
+    stamps.push_back(rec.timestamp);
+    estimate.push_back(r.alignment.pose);
+    truth.push_back(to_pose(rec.pose));
+    odo.push_back(to_pose(*last_odometry));
+    if (r.merged) ++s.merged;
+    if (r.aligned) {
+      align_s.push_back(r.align_s);
+      if (!r.alignment.reliable) {
+        ++s.unreliable;
+        ++reasons[std::string(r.alignment.reason)];
+        if (options.verbose) {
+          log << "  scan " << i << " (line " << rec.line << "): unreliable, " << r.alignment.reason << " (matched "
+              << r.alignment.matched_m << " of " << r.alignment.usable_m << " m, rms " << r.alignment.rms_m << " m)\n";
+        }
+      } else {
+        rms_sum += r.alignment.rms_m;
+        ++rms_n;
+        if (r.alignment.parallel && r.alignment.along == layout::AlongSource::kEndpoints) ++s.parallel_endpoints;
+        if (r.alignment.parallel && r.alignment.along == layout::AlongSource::kOdometry) ++s.parallel_odometry;
+      }
+    }
+    if (r.merged) merge_s.push_back(r.merge_s);
+    if (r.aligned) step_s.push_back(r.align_s + r.merge_s);
+  }
+  const layout::LayoutModel& model = builder.model();
+  s.estimate = layout::relative_pose_error(estimate, truth);
+  s.odometry = layout::relative_pose_error(odo, truth);
+  s.mean_rms_m = rms_n > 0 ? rms_sum / static_cast<double>(rms_n) : 0.0;
+  s.align_median_ms = median_ms(align_s);
+  s.merge_median_ms = median_ms(merge_s);
+  if (!step_s.empty()) {
+    const layout::ErrorStats st = layout::error_stats(step_s);
+    s.step_p95_ms = st.p95 * 1e3;
+    s.step_max_ms = st.max * 1e3;
+  }
+  s.edges = model.region.edge_count();
+  s.solid_edges = model.region.solid_edge_count();
+  s.area_m2 = model.region.area_m2();
+  s.small_objects = model.small_objects.objects().size();
+  s.transients = model.transients.size();
+
+  bool io_ok = true;
+  if (!options.out.empty()) {
+    std::ofstream out(options.out);
+    if (out) layout::write_model_json(model, out);
+    if (!out) {
+      log << "nbvscout layout: cannot write " << options.out.string() << "\n";
+      io_ok = false;
+    }
+  }
+  if (!options.svg.empty()) {
+    std::ofstream out(options.svg);
+    if (out) layout::write_svg(model, out);
+    if (!out) {
+      log << "nbvscout layout: cannot write " << options.svg.string() << "\n";
+      io_ok = false;
+    }
+  }
+  if (!options.trajectory.empty() && !write_tum(options.trajectory, stamps, estimate)) {
+    log << "nbvscout layout: cannot write " << options.trajectory.string() << "\n";
+    io_ok = false;
+  }
+  if (!options.steps.empty() && !write_steps(options.steps, stamps, reports, estimate, truth, odo)) {
+    log << "nbvscout layout: cannot write " << options.steps.string() << "\n";
+    io_ok = false;
+  }
+  if (!options.groundtruth.empty() && !write_tum(options.groundtruth, stamps, truth)) {
+    log << "nbvscout layout: cannot write " << options.groundtruth.string() << "\n";
+    io_ok = false;
+  }
+
+  const layout::TerminationReport term = model.region.termination(config.layout.termination.max_free_edge_m);
+  log << "nbvscout layout: " << options.carmen.filename().string() << ": " << s.scans << " scans (odometry paired by "
+      << describe(odometry.used) << ", " << s.odometry_missing << " without), " << s.merged << " merged, "
+      << s.unreliable << " unreliable alignments (" << (config.layout.align.merge_unreliable ? "merged" : "not merged")
+      << ", flagged in the path), " << s.skipped << " skipped\n";
+  for (const auto& [reason, count] : reasons) log << "  unreliable: " << count << " x " << reason << "\n";
+  log << "  parallel case: " << s.parallel_endpoints << " steps fixed by endpoints, " << s.parallel_odometry
+      << " by odometry; mean alignment RMS " << s.mean_rms_m * 100.0 << " cm\n";
+  log << "  per-step relative pose error against the corrected poses (" << s.estimate.translation_m.count
+      << " steps):\n";
+  print_rpe(log, "estimate", s.estimate);
+  print_rpe(log, "odometry", s.odometry);
+  log << "  layout: " << model.region.rings.size() << " rings, " << s.edges << " edges (" << s.solid_edges
+      << " solid), safe region " << s.area_m2 << " m^2 (" << shrunk_area_m2(model.region, config.layout.robot_radius_m)
+      << " m^2 shrunk by the robot radius " << config.layout.robot_radius_m << " m)"
+      << ", free edges over " << config.layout.termination.max_free_edge_m << " m: " << term.free_edges_over
+      << (term.complete ? " (complete)" : " (not complete)") << "\n";
+  log << "  small objects " << s.small_objects << ", transient objects " << s.transients << "\n";
+  log << "  time per step (ms): align median " << s.align_median_ms << ", merge median " << s.merge_median_ms
+      << ", align+merge p95 " << s.step_p95_ms << ", max " << s.step_max_ms << "\n";
+  if (summary_out != nullptr) *summary_out = s;
+  if (!io_ok) return 1;
+  return (s.skipped > 0 || !data->errors.empty()) ? 3 : 0;
+}
+
+}  // namespace nbvscout::cli

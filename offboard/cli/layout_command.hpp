@@ -1,0 +1,68 @@
+// `nbvscout layout`: the layout of a building from a CARMEN log's scans, with
+// the log's raw ODOM lines as the odometry prior. Each scan goes through the
+// onboard fitter, becomes a local model, is aligned with the layout and
+// merged. Writes the model (JSON), its drawing (SVG) and the estimated pose
+// of every scan (TUM: timestamp x y z qx qy qz qw, z = 0), and prints the
+// per-step relative pose error against the log's corrected poses next to
+// the same figures for raw odometry.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstddef>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "offboard/cli/carmen_odometry.hpp"
+#include "offboard/layout/relative_pose_error.hpp"
+#include "sim/carmen/carmen_log.hpp"
+
+namespace nbvscout::cli {
+
+struct LayoutOptions {
+  std::filesystem::path carmen;
+  std::filesystem::path out;         // model JSON (optional)
+  std::filesystem::path svg;         // drawing (optional)
+  std::filesystem::path trajectory;  // TUM estimate (optional)
+  std::filesystem::path groundtruth; // TUM corrected poses (optional)
+  std::filesystem::path config;      // YAML (optional: built-in defaults = config/layout.yaml)
+  std::filesystem::path steps;       // per-step CSV (optional)
+  carmen::BearingConvention convention = carmen::BearingConvention::kStartAtMinus90;
+  OdometryPairing pairing = OdometryPairing::kAuto;
+  double max_range_m = carmen::kDefaultMaxValidRange;
+  std::size_t first = 0;  // first scan used
+  std::size_t limit = 0;  // scans used (0: all)
+  bool verbose = false;   // one line per unreliable step
+};
+
+// What a run measured (also what the data tests check).
+struct LayoutSummary {
+  std::size_t scans = 0;
+  std::size_t merged = 0;
+  std::size_t unreliable = 0;
+  std::size_t parallel_endpoints = 0;
+  std::size_t parallel_odometry = 0;
+  std::size_t skipped = 0;         // records the fitter cannot take
+  std::size_t odometry_missing = 0;
+  layout::RelativePoseError estimate;
+  layout::RelativePoseError odometry;
+  double mean_rms_m = 0.0;         // mean alignment residual of reliable steps
+  double align_median_ms = 0.0;
+  double merge_median_ms = 0.0;
+  double step_p95_ms = 0.0;        // align + merge
+  double step_max_ms = 0.0;
+  std::size_t edges = 0;
+  std::size_t solid_edges = 0;
+  double area_m2 = 0.0;
+  std::size_t small_objects = 0;
+  std::size_t transients = 0;
+};
+
+CLI::App* add_layout_command(CLI::App& app, LayoutOptions& options);
+
+// Runs it; the process exit code. Messages go to `log`.
+[[nodiscard]] int run_layout(const LayoutOptions& options, std::ostream& log,
+                             LayoutSummary* summary = nullptr);
+
+}  // namespace nbvscout::cli

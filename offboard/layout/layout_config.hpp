@@ -1,0 +1,28 @@
+// LayoutConfig: the layout's parameters and the fitter's, read from a YAML
+// file (config/layout.yaml; every key states its unit in its name: _m
+// metres, _rad radians, _m2 square metres). Keys that are absent keep their
+// defaults; unknown keys and values that are not numbers are errors, so a
+// typo never silently falls back to a default. The result is validated.
+//
+// Memory: the parsed document while loading. Complexity: O(file size).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "offboard/layout/layout_params.hpp"
+#include "onboard/fit/fit_params.hpp"
+
+namespace nbvscout::layout {
+
+struct LayoutConfig {
+  LayoutParams layout;
+  fit::FitParams fit;
+};
+
+[[nodiscard]] std::optional<LayoutConfig> parse_layout_config(std::string_view yaml, std::string& error);
+[[nodiscard]] std::optional<LayoutConfig> load_layout_config(const std::filesystem::path& path, std::string& error);
+
+}  // namespace nbvscout::layout

@@ -1,0 +1,37 @@
+#include "offboard/layout/relative_pose_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace nbvscout::layout {
+
+ErrorStats error_stats(std::vector<double> values) {
+  ErrorStats s;
+  s.count = values.size();
+  if (values.empty()) return s;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  s.median = n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  const auto rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(n)));
+  s.p95 = values[std::max<std::size_t>(rank, 1) - 1];
+  s.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(n);
+  s.max = values.back();
+  return s;
+}
+
+RelativePoseError relative_pose_error(std::span<const Pose2> estimate, std::span<const Pose2> reference) {
+  const std::size_t n = std::min(estimate.size(), reference.size());
+  std::vector<double> t;
+  std::vector<double> r;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Pose2 g = reference[i].between(reference[i + 1]);
+    const Pose2 x = estimate[i].between(estimate[i + 1]);
+    const Pose2 e = g.between(x);
+    t.push_back(norm(e.translation()));
+    r.push_back(std::abs(wrap_angle(e.theta)));
+  }
+  return RelativePoseError{error_stats(std::move(t)), error_stats(std::move(r))};
+}
+
+}  // namespace nbvscout::layout
