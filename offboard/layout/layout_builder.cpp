@@ -38,7 +38,8 @@ void LayoutBuilder::select_reference(const Pose2& prior) {
   for (const auto& [distance, i] : nearest_) {
     const MergedView& v = views[i];
     for (const LocalSegment& s : v.segments) {
-      reference_.push_back(ModelSegment{v.pose.apply(s.a), v.pose.apply(s.b), s.a_real_end, s.b_real_end});
+      reference_.push_back(ModelSegment{v.pose.apply(s.a), v.pose.apply(s.b), s.a_real_end, s.b_real_end,
+                                        s.a_half_gap_m, s.b_half_gap_m});
     }
   }
   aligner_.set_model(reference_);

@@ -93,9 +93,9 @@ std::optional<LayoutConfig> parse_layout_config(std::string_view yaml, std::stri
                      error) &&
         read_section(root["local_model"], "local_model",
                      {{"free_curve_step_rad", &p.local.free_curve_step_rad},
-                      {"solid_offset_m", &p.local.solid_offset_m},
                       {"min_valid_beams", &p.local.min_valid_beams},
                       {"real_end_jump_m", &p.local.real_end_jump_m},
+                      {"real_end_max_spacing_m", &p.local.real_end_max_spacing_m},
                       {"small_object_max_size_m", &p.local.small_object_max_size_m},
                       {"small_object_min_depth_m", &p.local.small_object_min_depth_m},
                       {"small_object_search_beams", &p.local.small_object_search_beams},

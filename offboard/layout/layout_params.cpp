@@ -23,13 +23,21 @@ std::string_view validate(const LayoutParams& p) noexcept {
   if (!(positive(l.free_curve_step_rad) && l.free_curve_step_rad <= 10.0 * kDegree)) {
     return "local.free_curve_step_rad must be in (0, 10 deg]";
   }
-  if (!positive(l.real_end_jump_m)) return "local.real_end_jump_m must be > 0";
+  if (!positive(l.real_end_jump_m) || !positive(l.real_end_max_spacing_m)) {
+    return "local.real_end_jump_m and real_end_max_spacing_m must be > 0";
+  }
   if (!positive(l.small_object_max_size_m) || !positive(l.small_object_min_depth_m) ||
       !positive(l.small_object_join_m)) {
     return "local.small_object_* distances must be > 0";
   }
   const AlignParams& a = p.align;
-  if (a.samples == 0) return "align.samples must be > 0";
+  if (a.recent_views == 0) return "align.recent_views must be > 0";
+  if (a.samples == 0 || a.max_hypotheses == 0) return "align.samples and max_hypotheses must be > 0";
+  if (!positive(a.max_match_range_m)) return "align.max_match_range_m must be > 0";
+  if (!positive(a.prior_rotation_sigma_rad) || !positive(a.prior_translation_sigma_m) ||
+      !non_negative(a.prior_weight_m)) {
+    return "align prior sigmas must be > 0 and prior_weight_m >= 0";
+  }
   if (!non_negative(a.min_segment_length_m)) return "align.min_segment_length_m must be >= 0";
   if (!(positive(a.min_pair_angle_rad) && a.min_pair_angle_rad < 80.0 * kDegree)) {
     return "align.min_pair_angle_rad must be in (0, 80 deg)";

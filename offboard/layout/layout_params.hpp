@@ -1,7 +1,7 @@
 // Parameters of the layout model (local model, alignment, merging, small and
 // transient objects, termination), with their SI units, and the one-time
 // validation done at configuration. config/layout.yaml holds the same
-// values; the defaults here are the ones it documents.
+// values (a unit test checks that they agree).
 //
 // Memory: a few hundred bytes. Complexity: validate() O(1).
 #pragma once
@@ -20,24 +20,23 @@ inline constexpr double kDegree = std::numbers::pi / 180.0;
 struct SensingModel {
   double fov_rad = 180.0 * kDegree;
   double min_range_m = 0.0;
-  double max_range_m = 8.0;
-  double max_incidence_rad = 70.0 * kDegree;
+  double max_range_m = 12.0;
+  double max_incidence_rad = 80.0 * kDegree;
 };
 
 struct LocalModelParams {
   // Free curves (arcs at R, spirals, the arc at r) are polygonised with at
   // most this bearing step (rad); beam bearings are always vertices as well.
   double free_curve_step_rad = 1.0 * kDegree;
-  // Solid pieces are moved this far (m) towards the sensor before f is
-  // built, so that the union of many views (which keeps the outermost copy
-  // of every wall) does not push walls outwards by their noise.
-  double solid_offset_m = 0.0;
   // A scan with fewer valid beams yields an empty safe region.
   std::uint16_t min_valid_beams = 10;
   // A polyline end is a real end of a surface (a wall end, a door jamb) when
   // the next valid beam beyond it is farther by at least this (m) or there is
   // no return; a nearer beam means the end is an occlusion.
   double real_end_jump_m = 0.15;
+  // ... and the beams there are at most this far apart along the surface (m),
+  // so that the end is known to that precision (grazing ends are not real).
+  double real_end_max_spacing_m = 0.05;
   // Small objects: a run of readings no wider than small_object_max_size_m
   // whose nearest valid neighbours (looked for up to small_object_search_beams
   // beams away) are farther by at least small_object_min_depth_m, or absent.
@@ -45,7 +44,7 @@ struct LocalModelParams {
   double small_object_min_depth_m = 0.3;
   std::uint16_t small_object_search_beams = 3;
   // Two consecutive readings belong to one small-object run when closer than
-  // this (m).
+  // this (m) or 2.5 beam spacings at their range, whichever is larger.
   double small_object_join_m = 0.1;
 };
 
@@ -55,15 +54,21 @@ struct AlignParams {
   // views whose sensing positions are nearest the prior (revisits).
   std::uint16_t recent_views = 3;
   std::uint16_t nearby_views = 10;
-  std::uint32_t samples = 80;            // random segment pairs drawn per alignment
-  std::uint32_t single_segments = 4;     // longest local segments also matched alone (parallel case)
-  std::uint32_t max_hypotheses = 400;    // hypotheses scored per alignment, at most
-  double max_match_range_m = 15.0;       // local segments farther from the sensor are not matched
-  std::uint64_t seed = 1;                // of the aligner's own generator (reproducible runs)
-  double min_segment_length_m = 0.25;    // shorter local segments are not matched
-  double min_pair_angle_rad = 20.0 * kDegree;  // a sampled pair must be at least this far from parallel
-  double pair_angle_tol_rad = 3.0 * kDegree;   // |angle(v1, v2) - angle(u1, u2)| for a candidate pair
-  double rotation_gate_rad = 45.0 * kDegree;   // hypotheses farther from the odometry prior are dropped
+  // Local segments that take part: at least this long (m), within this range.
+  double min_segment_length_m = 0.1;
+  double max_match_range_m = 15.0;
+  // Hypotheses: random segment pairs, at least min_pair_angle from parallel,
+  // matched to layout pairs whose angle agrees within pair_angle_tol; the
+  // longest single_segments local segments also alone (parallel case); at
+  // most max_hypotheses scored; the generator is the aligner's own.
+  std::uint32_t samples = 40;
+  std::uint32_t single_segments = 4;
+  std::uint32_t max_hypotheses = 200;
+  std::uint64_t seed = 1;
+  double min_pair_angle_rad = 20.0 * kDegree;
+  double pair_angle_tol_rad = 3.0 * kDegree;
+  // Odometry pre-alignment: hypotheses farther from the prior are dropped.
+  double rotation_gate_rad = 45.0 * kDegree;
   double translation_gate_m = 1.2;
   // Odometry's uncertainty per step and the weight of the prior when
   // hypotheses compete: score = matched length - prior_weight_m * d^2 / 2,
@@ -71,31 +76,36 @@ struct AlignParams {
   double prior_rotation_sigma_rad = 5.0 * kDegree;
   double prior_translation_sigma_m = 0.15;
   double prior_weight_m = 0.2;
-  double coarse_match_distance_m = 0.2;  // matching tolerance of the first refinement pass
-  double match_distance_m = 0.05;        // final matching tolerance (endpoint to line)
-  double match_angle_rad = 5.0 * kDegree;
+  // Refinement: the best keep_hypotheses coarse hypotheses are refined over
+  // refine_iterations, the matching tolerance (end to line) shrinking from
+  // coarse_match_distance_m to match_distance_m, directions within
+  // match_angle_rad; the best is refined again over point_iterations with
+  // the local readings (point to line).
+  std::uint16_t keep_hypotheses = 6;
   std::uint16_t refine_iterations = 8;
-  // Final refinement of the best hypothesis with the local model's readings
-  // against the layout's segments (point to line), within match_distance_m.
   std::uint16_t point_iterations = 6;
-  std::uint16_t keep_hypotheses = 6;     // best coarse hypotheses refined per alignment
+  double coarse_match_distance_m = 0.2;
+  double match_distance_m = 0.05;
+  double match_angle_rad = 5.0 * kDegree;
   // Reliability: a result is reliable when the matched local length, its
   // fraction of the usable local length and the RMS residual all pass.
-  double min_matched_length_m = 1.5;
-  double min_quality = 0.2;
+  double min_matched_length_m = 1.0;
+  double min_quality = 0.1;
   double max_rms_m = 0.04;
-  // Parallel case: the matched segments constrain the translation along their
-  // common direction with less than this much perpendicular length (m).
-  double min_along_information_m = 0.3;
-  double endpoint_gate_m = 0.3;          // |along offset| of an endpoint pair in the parallel case
-  bool use_endpoints = false;
+  // Parallel case: the matched lines constrain the translation along their
+  // common direction with less than this much perpendicular length (m); the
+  // missing component then comes from real polyline ends matched within
+  // endpoint_gate_m (if use_endpoints) or else from odometry.
+  double min_along_information_m = 0.1;
+  double endpoint_gate_m = 0.3;
+  bool use_endpoints = true;
   // What happens to a local model whose alignment is unreliable: false, it is
-  // left out; true, it is merged at the best pose found (the aligned one, or
-  // the odometry prior when nothing matched). Either way it is reported and
-  // its sensing position is flagged unreliable. A replayed log cannot sense
-  // again, and leaving views out starves the layout of the overlap later
-  // views need, so config/layout.yaml sets true for log replays.
-  bool merge_unreliable = false;
+  // left out; true, it is merged at the odometry prior. Either way it is
+  // reported and its sensing position is flagged unreliable. A replayed log
+  // cannot sense again, and leaving views out starves the layout of the
+  // overlap later views need (on the aces log, 354 of 440 views were then
+  // left out), so the default is true.
+  bool merge_unreliable = true;
 };
 
 struct MergeParams {

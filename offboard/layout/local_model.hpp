@@ -29,6 +29,10 @@ struct LocalSegment {
   std::uint16_t polyline = 0;  // index in the fit result
   bool a_real_end = false;     // a is the first vertex of its polyline and a real surface end
   bool b_real_end = false;
+  // At a real end, half the beam spacing along the surface there: the surface
+  // ends between the vertex and this far beyond it (m).
+  double a_half_gap_m = 0.0;
+  double b_half_gap_m = 0.0;
   bool small_object = false;   // belongs to a small object: not part of the layout
 };
 

@@ -131,14 +131,20 @@ void LocalModelBuilder::find_small_objects(const fit::Scan& scan, std::size_t fi
 }
 
 bool LocalModelBuilder::real_end(const fit::Scan& scan, std::size_t beam, int step, std::size_t first,
-                                 std::size_t last, Vec2 end, Vec2 along) const {
+                                 std::size_t last, Vec2 end, Vec2 along, double& half_gap) const {
+  half_gap = 0.0;
   if ((step < 0 && beam <= first) || (step > 0 && beam >= last)) return false;
   const double re = norm(end);
   if (re > sensing_.max_range_m || re < sensing_.min_range_m || re <= 0.0) return false;
   const double len = norm(along);
   if (len <= 0.0) return false;
-  // |sin(ray, segment)| = cos(incidence) must be >= cos(eta).
-  if (std::abs(cross((1.0 / re) * end, (1.0 / len) * along)) < std::cos(sensing_.max_incidence_rad)) return false;
+  // |sin(ray, segment)| = cos(incidence) must be >= cos(eta), and the beams
+  // must be close along the surface there: r dphi / cos(incidence).
+  const double cos_incidence = std::abs(cross((1.0 / re) * end, (1.0 / len) * along));
+  if (cos_incidence < std::cos(sensing_.max_incidence_rad)) return false;
+  const double spacing = re * std::abs(static_cast<double>(scan.angle_increment)) / cos_incidence;
+  if (spacing > params_.real_end_max_spacing_m) return false;
+  half_gap = 0.5 * spacing;
   for (std::size_t k = 1; k <= params_.small_object_search_beams; ++k) {
     const auto nb = static_cast<std::ptrdiff_t>(beam) + step * static_cast<std::ptrdiff_t>(k);
     if (nb < static_cast<std::ptrdiff_t>(first) || nb > static_cast<std::ptrdiff_t>(last)) return false;
@@ -159,8 +165,10 @@ void LocalModelBuilder::add_segments(const fit::Scan& scan, const fit::FitResult
     const auto v = [&](std::size_t j) { return Vec2{static_cast<double>(vs[j].x), static_cast<double>(vs[j].y)}; };
     const bool small = small_beam_[pl.first_beam] != 0 && small_beam_[pl.last_beam] != 0;
     const std::size_t m = vs.size();
-    const bool first_real = real_end(scan, pl.first_beam, -1, first, last, v(0), v(1) - v(0));
-    const bool last_real = real_end(scan, pl.last_beam, +1, first, last, v(m - 1), v(m - 1) - v(m - 2));
+    double first_gap = 0.0;
+    double last_gap = 0.0;
+    const bool first_real = real_end(scan, pl.first_beam, -1, first, last, v(0), v(1) - v(0), first_gap);
+    const bool last_real = real_end(scan, pl.last_beam, +1, first, last, v(m - 1), v(m - 1) - v(m - 2), last_gap);
     if (!small) {
       const std::size_t first_point = out.points.size();
       for (std::size_t beam = pl.first_beam; beam <= pl.last_beam; ++beam) {
@@ -197,6 +205,8 @@ void LocalModelBuilder::add_segments(const fit::Scan& scan, const fit::FitResult
       s.polyline = static_cast<std::uint16_t>(k);
       s.a_real_end = j == 0 && first_real;
       s.b_real_end = j + 2 == m && last_real;
+      if (s.a_real_end) s.a_half_gap_m = first_gap;
+      if (s.b_real_end) s.b_half_gap_m = last_gap;
       s.small_object = small;
       out.segments.push_back(s);
       if (!small) add_pieces(s.a, s.b, lo, hi);
@@ -229,11 +239,6 @@ void LocalModelBuilder::add_pieces(Vec2 a, Vec2 b, double lo, double hi) {
   const auto emit = [&](double from, double to) {
     if (to - from <= 1e-6) return;
     Piece p{foot + from * u, foot + to * u, 0.0, 0.0};
-    if (params_.solid_offset_m > 0.0 && h > 2.0 * params_.solid_offset_m) {
-      const Vec2 towards_sensor = (-params_.solid_offset_m / h) * foot;
-      p.p0 = p.p0 + towards_sensor;
-      p.p1 = p.p1 + towards_sensor;
-    }
     p.t0 = bearing(p.p0);
     p.t1 = bearing(p.p1);
     if (p.t1 <= lo || p.t0 >= hi || p.t1 - p.t0 <= kBearingTol) return;

@@ -74,7 +74,7 @@ class LocalModelBuilder {
   void add_pieces(Vec2 a, Vec2 b, double lo, double hi);
   void profile(double lo, double hi, LocalModel& out);
   [[nodiscard]] bool real_end(const fit::Scan& scan, std::size_t beam, int step, std::size_t first,
-                              std::size_t last, Vec2 end, Vec2 inward) const;
+                              std::size_t last, Vec2 end, Vec2 along, double& half_gap) const;
 
   SensingModel sensing_;
   LocalModelParams params_;

@@ -66,6 +66,8 @@ void ModelAligner::set_model(std::span<const ModelSegment> segs) {
     s.angle = bearing(s.u);
     s.a_end = m.a_terminal;
     s.b_end = m.b_terminal;
+    s.a_tip = s.a - m.a_half_gap_m * s.u;
+    s.b_tip = s.b + m.b_half_gap_m * s.u;
     model_.push_back(s);
     model_a_.push_back(m.a);
     model_b_.push_back(m.b);
@@ -92,6 +94,8 @@ void ModelAligner::prepare_local(const LocalModel& local) {
     s.angle = bearing(s.u);
     s.a_end = l.a_real_end;
     s.b_end = l.b_real_end;
+    s.a_tip = s.a - l.a_half_gap_m * s.u;
+    s.b_tip = s.b + l.b_half_gap_m * s.u;
     local_.push_back(s);
     total += len;
     cumulative_.push_back(total);
@@ -113,9 +117,11 @@ void ModelAligner::gather_candidates(const Pose2& prior) {
 
 double ModelAligner::match_segment(const Seg& u, const Pose2& pose, double tol, LinePoseSolver* solver,
                                    double& sq_sum, double& weight_sum) {
-  const Vec2 pa = pose.apply(u.a);
-  const Vec2 pb = pose.apply(u.b);
-  const double phi = u.angle + pose.theta;
+  const PoseTrig trig(pose);
+  const Vec2 pa = trig.apply(u.a);
+  const Vec2 pb = trig.apply(u.b);
+  const Vec2 dir = trig.rotate(u.u);
+  const double cos_tol = std::cos(params_.match_angle_rad);
   double matched = 0.0;
   near_.clear();
   grid_.query(Vec2{std::min(pa.x, pb.x) - tol, std::min(pa.y, pb.y) - tol},
@@ -123,7 +129,7 @@ double ModelAligner::match_segment(const Seg& u, const Pose2& pose, double tol, 
               [&](std::size_t i) { near_.push_back(static_cast<std::uint32_t>(i)); });
   for (const std::uint32_t i : near_) {
     const Seg& v = model_[i];
-    if (std::abs(wrap_angle(phi - v.angle)) > params_.match_angle_rad) continue;
+    if (dot(dir, v.u) < cos_tol) continue;
     const double sa = dot(pa - v.a, v.u);
     const double sb = dot(pb - v.a, v.u);
     if (sb <= sa) continue;
@@ -169,7 +175,7 @@ double ModelAligner::quick_score(const Pose2& pose) {
 }
 
 void ModelAligner::consider(const Pose2& pose, const Pose2& prior) {
-  if (std::abs(wrap_angle(pose.theta - prior.theta)) > params_.rotation_gate_rad) return;
+  if (std::abs(fast_wrap(pose.theta - prior.theta)) > params_.rotation_gate_rad) return;
   if (norm(pose.translation() - prior.translation()) > params_.translation_gate_m) return;
   if (!seen_.insert(pose_key(pose)).second) return;
   hypotheses_.push_back(Hypothesis{pose, quick_score(pose) - prior_penalty(pose, prior)});
@@ -187,11 +193,12 @@ void ModelAligner::sample_hypotheses(const Pose2& prior) {
   const double tol = params_.pair_angle_tol_rad;
   const double gate = params_.rotation_gate_rad;
   const auto span = static_cast<std::ptrdiff_t>(std::ceil(tol / (kTwoPi / static_cast<double>(kBuckets)))) + 1;
-  const auto overlaps = [](const Seg& u, const Seg& v, const Pose2& pose) {
+  const auto overlaps = [](const Seg& u, const Seg& v, const PoseTrig& pose) {
     const double sa = dot(pose.apply(u.a) - v.a, v.u);
     const double sb = dot(pose.apply(u.b) - v.a, v.u);
     return std::min(sa, sb) < v.length + kOverlapSlack && std::max(sa, sb) > -kOverlapSlack;
   };
+  const double gate2 = params_.translation_gate_m * params_.translation_gate_m;
   const auto full = [&]() { return hypotheses_.size() >= params_.max_hypotheses; };
   // Candidates v within the rotation gate of u (the prior's rotation), by bucket.
   const auto for_gated = [&](const Seg& u, auto&& visit) {
@@ -219,10 +226,10 @@ void ModelAligner::sample_hypotheses(const Pose2& prior) {
     const Vec2 mid = 0.5 * (u.a + u.b);
     for_gated(u, [&](std::uint32_t c, double theta) {
       const Seg& v = model_[c];
-      const Pose2 rot{prior.x, prior.y, theta};
+      const PoseTrig rot(Pose2{prior.x, prior.y, theta});
       const Vec2 t = prior.translation() + (v.c - dot(v.n, rot.apply(mid))) * v.n;
       const Pose2 h{t.x, t.y, theta};
-      if (overlaps(u, v, h)) consider(h, prior);
+      if (overlaps(u, v, PoseTrig(h))) consider(h, prior);
     });
   }
   if (local_.size() < 2) return;
@@ -241,6 +248,12 @@ void ModelAligner::sample_hypotheses(const Pose2& prior) {
     const Vec2 m2 = 0.5 * (u2.a + u2.b);
     for_gated(u1, [&](std::uint32_t c1, double th1) {
       const Seg& v1 = model_[c1];
+      // Rotated by th1 (within pair_angle_tol of every hypothesis from v1),
+      // for a cheap translation gate before the exact solution.
+      const PoseTrig rot1(Pose2{0.0, 0.0, th1});
+      const Vec2 r1 = rot1.rotate(m1);
+      const Vec2 r2 = rot1.rotate(m2);
+      const double slack = params_.translation_gate_m + tol * (norm(m1) + norm(m2));
       const auto centre = static_cast<std::ptrdiff_t>(bucket_of(u2.angle + th1));
       for (std::ptrdiff_t db = -span; db <= span; ++db) {
         const auto bucket = static_cast<std::size_t>((centre + db + 2 * static_cast<std::ptrdiff_t>(kBuckets)) %
@@ -249,16 +262,26 @@ void ModelAligner::sample_hypotheses(const Pose2& prior) {
           if (c2 == c1) continue;
           const Seg& v2 = model_[c2];
           if (std::abs(fast_wrap(fast_wrap(v2.angle - v1.angle) - du)) > tol) continue;
-          const double th2 = fast_wrap(v2.angle - u2.angle);
-          const double theta = fast_wrap(th1 + w2 * fast_wrap(th2 - th1));
           const double det = cross(v1.n, v2.n);
           if (std::abs(det) < 1e-6) continue;
-          const Pose2 rot{0.0, 0.0, theta};
-          const double b1 = v1.c - dot(v1.n, rot.apply(m1));
-          const double b2 = v2.c - dot(v2.n, rot.apply(m2));
+          {
+            const double a1 = v1.c - dot(v1.n, r1);
+            const double a2 = v2.c - dot(v2.n, r2);
+            const Vec2 d0 = Vec2{(a1 * v2.n.y - a2 * v1.n.y) / det, (v1.n.x * a2 - v2.n.x * a1) / det} -
+                            prior.translation();
+            if (dot(d0, d0) > slack * slack) continue;
+          }
+          const double th2 = fast_wrap(v2.angle - u2.angle);
+          const double theta = fast_wrap(th1 + w2 * fast_wrap(th2 - th1));
+          PoseTrig rot(Pose2{0.0, 0.0, theta});
+          const double b1 = v1.c - dot(v1.n, rot.rotate(m1));
+          const double b2 = v2.c - dot(v2.n, rot.rotate(m2));
           const Pose2 h{(b1 * v2.n.y - b2 * v1.n.y) / det, (v1.n.x * b2 - v2.n.x * b1) / det, theta};
-          if (norm(h.translation() - prior.translation()) > params_.translation_gate_m) continue;
-          if (!overlaps(u1, v1, h) || !overlaps(u2, v2, h)) continue;
+          const Vec2 dt = h.translation() - prior.translation();
+          if (dot(dt, dt) > gate2) continue;
+          rot.x = h.x;
+          rot.y = h.y;
+          if (!overlaps(u1, v1, rot) || !overlaps(u2, v2, rot)) continue;
           consider(h, prior);
           if (full()) return;
         }
@@ -273,7 +296,7 @@ bool ModelAligner::endpoint_offset(const Pose2& pose, Vec2 direction, double& of
   for (const Seg& u : local_) {
     for (int end = 0; end < 2; ++end) {
       if ((end == 0 && !u.a_end) || (end == 1 && !u.b_end)) continue;
-      const Vec2 q = pose.apply(end == 0 ? u.a : u.b);
+      const Vec2 q = pose.apply(end == 0 ? u.a_tip : u.b_tip);
       const double phi = u.angle + pose.theta;
       near_.clear();
       grid_.query(Vec2{q.x - gate, q.y - gate}, Vec2{q.x + gate, q.y + gate},
@@ -283,7 +306,7 @@ bool ModelAligner::endpoint_offset(const Pose2& pose, Vec2 direction, double& of
         if (!(end == 0 ? v.a_end : v.b_end)) continue;
         if (std::abs(wrap_angle(phi - v.angle)) > params_.match_angle_rad) continue;
         if (std::abs(dot(v.n, q) - v.c) > params_.coarse_match_distance_m) continue;
-        const Vec2 m = end == 0 ? v.a : v.b;
+        const Vec2 m = end == 0 ? v.a_tip : v.b_tip;
         const double along = dot(m - q, direction);
         if (std::abs(along) <= gate) offsets_.push_back(along);
       }
@@ -323,11 +346,10 @@ Pose2 ModelAligner::refine_points(const Pose2& start, const Pose2& prior, bool& 
   if (points_ == nullptr || points_->empty()) return pose;
   for (std::size_t it = 0; it < params_.point_iterations; ++it) {
     solver_.reset(pose);
-    const double c = std::cos(pose.theta);
-    const double s = std::sin(pose.theta);
+    const PoseTrig trig(pose);
     for (const SurfacePoint& sp : *points_) {
-      const Vec2 q = pose.apply(sp.p);
-      const Vec2 t{c * sp.tangent.x - s * sp.tangent.y, s * sp.tangent.x + c * sp.tangent.y};
+      const Vec2 q = trig.apply(sp.p);
+      const Vec2 t = trig.rotate(sp.tangent);
       near_.clear();
       grid_.query(Vec2{q.x - tol, q.y - tol}, Vec2{q.x + tol, q.y + tol},
                   [&](std::size_t i) { near_.push_back(static_cast<std::uint32_t>(i)); });

@@ -94,6 +94,8 @@ class ModelAligner {
     double angle = 0.0;
     bool a_end = false;  // a real end (local) / a terminal end (layout)
     bool b_end = false;
+    Vec2 a_tip;          // where the surface is estimated to end beyond a
+    Vec2 b_tip;
   };
   struct Hypothesis {
     Pose2 pose;

@@ -57,6 +57,10 @@ void RegionMerger::index_inputs(const SafeRegion& region, const LabelledRing& f)
   near_b_.clear();
   Bounds fb;
   for (const ClipperLib::IntPoint& p : f.path) fb.add(p);
+  f_x0_ = fb.x0;
+  f_y0_ = fb.y0;
+  f_x1_ = fb.x1;
+  f_y1_ = fb.y1;
   const auto pad = static_cast<ClipperLib::cInt>(kLabelToleranceMm) + 1;
   std::size_t total = f.size();
   for (const LabelledRing& r : region.rings) total += r.size();
@@ -80,10 +84,11 @@ void RegionMerger::index_inputs(const SafeRegion& region, const LabelledRing& f)
   near_grid_.build(near_a_, near_b_);
 }
 
-EdgeLabel RegionMerger::label_of(const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b, MergeStats& stats) {
+void RegionMerger::label_edge(const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b, MergeStats& stats) {
+  pieces_.clear();
   const auto it = exact_.find(edge_key(a, b));
+  bool found = false;
   if (it != exact_.end()) {
-    bool found = false;
     bool solid = false;
     for (std::uint32_t i = it->second; i != kNone; i = chain_[i]) {
       if (edges_[i].a == a && edges_[i].b == b) {
@@ -91,17 +96,50 @@ EdgeLabel RegionMerger::label_of(const ClipperLib::IntPoint& a, const ClipperLib
         solid = solid || edges_[i].label == EdgeLabel::kSolid;
       }
     }
-    if (found) return solid ? EdgeLabel::kSolid : EdgeLabel::kFree;
+    // A free input edge may coincide with (part of) a solid one of the other
+    // input, where both boundaries run; only near f can that happen.
+    if (found && (solid || !near_f(a, b))) {
+      pieces_.emplace_back(a, solid ? EdgeLabel::kSolid : EdgeLabel::kFree);
+      return;
+    }
   }
-  ++stats.split_edges;
+  if (!found) ++stats.split_edges;
   const Vec2 pa = to_m(a);
   const Vec2 pb = to_m(b);
+  const double len = norm(pb - pa);
+  const double covered = coverage(pa, pb);
+  if (!found && covered < 0.5 * len) ++stats.unlabelled_edges;
+  // Pieces along a-b: solid where solid inputs run, free elsewhere; pieces
+  // shorter than kMinPieceMm join their neighbours.
+  constexpr double kMinPiece = kMinPieceMm / kMillimetresPerMetre;
+  const Vec2 u = len > 0.0 ? (1.0 / len) * (pb - pa) : Vec2{};
+  const auto push = [&](double s, EdgeLabel label) {
+    if (!pieces_.empty() && pieces_.back().second == label) return;
+    pieces_.emplace_back(s <= 0.0 ? a : to_mm(pa + s * u), label);
+  };
+  double pos = 0.0;
+  for (const auto& [s0, s1] : spans_) {
+    if (s1 - s0 < kMinPiece) continue;
+    if (s0 - pos >= kMinPiece) push(pos, EdgeLabel::kFree);
+    push(pieces_.empty() ? 0.0 : std::max(pos, s0), EdgeLabel::kSolid);
+    pos = std::max(pos, s1);
+  }
+  if (pieces_.empty() || len - pos >= kMinPiece) push(pos, EdgeLabel::kFree);
+}
+
+bool RegionMerger::near_f(const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b) const {
+  const auto pad = static_cast<ClipperLib::cInt>(kLabelToleranceMm) + 1;
+  return std::max(a.X, b.X) >= f_x0_ - pad && std::min(a.X, b.X) <= f_x1_ + pad && std::max(a.Y, b.Y) >= f_y0_ - pad &&
+         std::min(a.Y, b.Y) <= f_y1_ + pad;
+}
+
+double RegionMerger::coverage(Vec2 pa, Vec2 pb) {
+  spans_.clear();
   const Vec2 d = pb - pa;
   const double len = norm(d);
-  if (len <= 0.0) return EdgeLabel::kFree;
+  if (len <= 0.0) return 0.0;
   const Vec2 u = (1.0 / len) * d;
   const double tol = kLabelToleranceMm / kMillimetresPerMetre;
-  double solid = 0.0;
   double total = 0.0;
   const Vec2 lo{std::min(pa.x, pb.x) - tol, std::min(pa.y, pb.y) - tol};
   const Vec2 hi{std::max(pa.x, pb.x) + tol, std::max(pa.y, pb.y) + tol};
@@ -125,13 +163,10 @@ EdgeLabel RegionMerger::label_of(const ClipperLib::IntPoint& a, const ClipperLib
     const double s1 = std::min(len, dot(eb - pa, u));
     if (s1 <= s0) return;
     total += s1 - s0;
-    if (e.label == EdgeLabel::kSolid) solid += s1 - s0;
+    if (e.label == EdgeLabel::kSolid) spans_.emplace_back(s0, s1);
   });
-  if (total < 0.5 * len) {
-    ++stats.unlabelled_edges;
-    return EdgeLabel::kFree;
-  }
-  return solid >= 0.5 * len ? EdgeLabel::kSolid : EdgeLabel::kFree;
+  std::sort(spans_.begin(), spans_.end());
+  return total;
 }
 
 MergeStats RegionMerger::merge(SafeRegion& region, const LabelledRing& f) {
@@ -150,9 +185,15 @@ MergeStats RegionMerger::merge(SafeRegion& region, const LabelledRing& f) {
   for (ClipperLib::Path& p : out) {
     if (p.size() < 3) continue;
     LabelledRing r;
-    r.path = std::move(p);
-    r.labels.resize(r.path.size());
-    for (std::size_t i = 0; i < r.path.size(); ++i) r.labels[i] = label_of(r.path[i], r.next(i), stats);
+    r.path.reserve(p.size());
+    r.labels.reserve(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      label_edge(p[i], p[i + 1 == p.size() ? 0 : i + 1], stats);
+      for (const auto& [point, label] : pieces_) {
+        r.path.push_back(point);
+        r.labels.push_back(label);
+      }
+    }
     stats.fused_vertices += fuser_.fuse(r);
     if (r.size() < 3 || std::abs(ClipperLib::Area(r.path)) < min_area_mm2) {
       ++stats.dropped_rings;

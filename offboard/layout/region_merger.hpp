@@ -4,10 +4,12 @@
 // Clipper keeps no attributes on edges, so every edge of the union is
 // labelled afterwards from the inputs it came from: an output edge either
 // is an input edge (looked up exactly in a hash of directed input edges) or
-// lies along one (split at an intersection; found through a SegmentGrid of
-// the input edges near f, within label_tolerance and with the same
-// direction). It is solid if any input edge it lies on is solid; an edge
-// found on none (rounding) is free, the conservative label, and counted.
+// lies along input edges (split at an intersection, or where the two
+// inputs' boundaries coincide; found through a SegmentGrid of the input
+// edges near f, collinear within kLabelToleranceMm and with the same
+// direction). Where solid input edges run along it, it is solid, and it is
+// split where that changes; an edge found on no input (rounding) is free,
+// the conservative label, and counted.
 // Collinear input vertices are preserved during the union so that a solid
 // and a free edge never come out as one; EdgeFuser then fuses same-label
 // runs. Outer rings and holes both keep free space on their left, and the
@@ -25,6 +27,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "offboard/layout/edge_fuser.hpp"
@@ -46,6 +49,7 @@ struct MergeStats {
 class RegionMerger {
  public:
   static constexpr double kLabelToleranceMm = 2.0;
+  static constexpr double kMinPieceMm = 10.0;
 
   explicit RegionMerger(const MergeParams& params);
 
@@ -63,7 +67,11 @@ class RegionMerger {
   };
 
   void index_inputs(const SafeRegion& region, const LabelledRing& f);
-  [[nodiscard]] EdgeLabel label_of(const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b, MergeStats& stats);
+  // The labelled pieces of output edge a-b into pieces_ (a first).
+  void label_edge(const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b, MergeStats& stats);
+  // Length of input edges collinear with a-b along it; their solid spans into spans_.
+  double coverage(Vec2 a, Vec2 b);
+  [[nodiscard]] bool near_f(const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b) const;
 
   MergeParams params_;
   EdgeFuser fuser_;
@@ -74,6 +82,12 @@ class RegionMerger {
   std::vector<Vec2> near_a_;
   std::vector<Vec2> near_b_;
   SegmentGrid near_grid_;
+  ClipperLib::cInt f_x0_ = 0;
+  ClipperLib::cInt f_y0_ = 0;
+  ClipperLib::cInt f_x1_ = 0;
+  ClipperLib::cInt f_y1_ = 0;
+  std::vector<std::pair<double, double>> spans_;
+  std::vector<std::pair<ClipperLib::IntPoint, EdgeLabel>> pieces_;
 };
 
 }  // namespace nbvscout::layout

@@ -30,6 +30,8 @@ struct ModelSegment {
   Vec2 b;
   bool a_terminal = false;  // a meets a free edge (an end of a wall in the layout)
   bool b_terminal = false;
+  double a_half_gap_m = 0.0;  // the end lies about this far beyond a (see LocalSegment)
+  double b_half_gap_m = 0.0;
 };
 
 struct TerminationReport {

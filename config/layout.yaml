@@ -1,0 +1,73 @@
+# Layout model parameters (offboard/layout, `nbvscout layout --config`).
+# Units are in the key names: _m metres, _m2 square metres, _rad radians
+# (degrees in the comments), counts are plain integers. These values are the
+# built-in defaults as well (tests/layout/config_test.cpp checks they agree).
+# Every key is optional; unknown keys are errors.
+
+sensing:                       # the paper's sensing model (alpha, r, R, eta)
+  fov_rad: 3.141592653589793   # alpha, 180 deg: the SICK LMS 2xx scan
+  min_range_m: 0.0             # r
+  max_range_m: 12.0            # R; the CARMEN logs use the LMS cm mode (ranges to 50-80 m)
+  max_incidence_rad: 1.3962634015954636  # eta, 80 deg
+
+local_model:
+  free_curve_step_rad: 0.017453292519943295  # 1 deg, polygonisation of arcs and spirals
+  min_valid_beams: 10          # fewer valid beams: empty safe region
+  real_end_jump_m: 0.15        # a polyline end is a real surface end if the next beam is this much farther
+  real_end_max_spacing_m: 0.05 # ... and beams there are this close along the surface
+  small_object_max_size_m: 0.3
+  small_object_min_depth_m: 0.3
+  small_object_search_beams: 3
+  small_object_join_m: 0.1
+
+alignment:
+  recent_views: 3              # reference: polylines of the last merged views ...
+  nearby_views: 10             # ... and of the merged views taken nearest the prior
+  min_segment_length_m: 0.1
+  max_match_range_m: 15.0
+  samples: 40                  # random segment pairs per alignment
+  single_segments: 4           # longest local segments also matched alone
+  max_hypotheses: 200
+  seed: 1
+  min_pair_angle_rad: 0.3490658503988659     # 20 deg
+  pair_angle_tol_rad: 0.05235987755982988    # 3 deg
+  rotation_gate_rad: 0.7853981633974483      # 45 deg from the odometry prior
+  translation_gate_m: 1.2
+  prior_rotation_sigma_rad: 0.08726646259971647  # 5 deg
+  prior_translation_sigma_m: 0.15
+  prior_weight_m: 0.2
+  keep_hypotheses: 6
+  refine_iterations: 8
+  point_iterations: 6
+  coarse_match_distance_m: 0.2
+  match_distance_m: 0.05
+  match_angle_rad: 0.08726646259971647       # 5 deg
+  min_matched_length_m: 1.0    # reliability thresholds
+  min_quality: 0.1             # matched fraction of the usable local length
+  max_rms_m: 0.04
+  min_along_information_m: 0.1 # parallel case below this perpendicular length
+  endpoint_gate_m: 0.3
+  use_endpoints: true
+  merge_unreliable: true       # merge unreliable views at the odometry prior (flagged and counted)
+
+merge:
+  solid_fuse_tolerance_m: 0.01
+  free_fuse_tolerance_m: 0.03
+  min_ring_area_m2: 0.0001
+  transient_margin_m: 0.15
+  transient_min_length_m: 0.3
+  small_object_merge_radius_m: 0.25
+
+termination:
+  max_free_edge_m: 0.5         # complete when no free edge is longer
+
+robot:
+  radius_m: 0.25               # F shrunk by this is where the robot's centre may go
+
+fit:                           # the onboard fitter (onboard/fit/fit_params.hpp)
+  epsilon_m: 0.025             # the paper's 2.5 cm bound
+  breakpoint_lambda_rad: 0.17453292519943295  # 10 deg
+  range_sigma_m: 0.01
+  max_gap_beams: 1
+  min_cluster_points: 4
+  refine_vertices: true
