@@ -109,20 +109,34 @@ void RegionMerger::label_edge(const ClipperLib::IntPoint& a, const ClipperLib::I
   const double len = norm(pb - pa);
   const double covered = coverage(pa, pb);
   if (!found && covered < 0.5 * len) ++stats.unlabelled_edges;
-  // Pieces along a-b: solid where solid inputs run, free elsewhere; pieces
-  // shorter than kMinPieceMm join their neighbours.
+  // Solid spans along a-b, gaps under kMinPieceMm bridged, spans under it dropped.
   constexpr double kMinPiece = kMinPieceMm / kMillimetresPerMetre;
-  const Vec2 u = len > 0.0 ? (1.0 / len) * (pb - pa) : Vec2{};
-  const auto push = [&](double s, EdgeLabel label) {
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < spans_.size(); ++i) {
+    if (w > 0 && spans_[i].first - spans_[w - 1].second < kMinPiece) {
+      spans_[w - 1].second = std::max(spans_[w - 1].second, spans_[i].second);
+    } else {
+      spans_[w++] = spans_[i];
+    }
+  }
+  spans_.resize(w);
+  double solid = 0.0;
+  for (const auto& [s0, s1] : spans_) solid += s1 - s0;
+  if (len < 2.0 * kMinPiece || spans_.empty()) {  // one piece, the majority label
+    pieces_.emplace_back(a, solid >= 0.5 * len ? EdgeLabel::kSolid : EdgeLabel::kFree);
+    return;
+  }
+  const Vec2 u = (1.0 / len) * (pb - pa);
+  const auto push = [&](double at, EdgeLabel label) {
     if (!pieces_.empty() && pieces_.back().second == label) return;
-    pieces_.emplace_back(s <= 0.0 ? a : to_mm(pa + s * u), label);
+    pieces_.emplace_back(pieces_.empty() ? a : to_mm(pa + at * u), label);
   };
   double pos = 0.0;
   for (const auto& [s0, s1] : spans_) {
     if (s1 - s0 < kMinPiece) continue;
     if (s0 - pos >= kMinPiece) push(pos, EdgeLabel::kFree);
-    push(pieces_.empty() ? 0.0 : std::max(pos, s0), EdgeLabel::kSolid);
-    pos = std::max(pos, s1);
+    push(s0, EdgeLabel::kSolid);
+    pos = s1;
   }
   if (pieces_.empty() || len - pos >= kMinPiece) push(pos, EdgeLabel::kFree);
 }
