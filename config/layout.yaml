@@ -30,7 +30,7 @@ alignment:
   max_hypotheses: 200
   seed: 1
   min_pair_angle_rad: 0.3490658503988659     # 20 deg
-  pair_angle_tol_rad: 0.05235987755982988    # 3 deg
+  pair_angle_tol_rad: 0.05235987755982989    # 3 deg
   rotation_gate_rad: 0.7853981633974483      # 45 deg from the odometry prior
   translation_gate_m: 1.2
   prior_rotation_sigma_rad: 0.08726646259971647  # 5 deg

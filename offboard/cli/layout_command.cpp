@@ -125,6 +125,7 @@ CLI::App* add_layout_command(CLI::App& app, LayoutOptions& options) {
   cmd->add_option("--first", options.first, "first scan to use")->capture_default_str();
   cmd->add_option("--limit", options.limit, "number of scans to use (0: all)")->capture_default_str();
   cmd->add_flag("--verbose", options.verbose, "print every unreliable alignment");
+  cmd->add_flag("--print-config", options.print_config, "print the parameters in effect (YAML) and stop");
   return cmd;
 }
 
@@ -141,6 +142,10 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
   } else if (const std::string_view e = layout::validate(config.layout); !e.empty()) {
     log << "nbvscout layout: " << e << "\n";
     return 2;
+  }
+  if (options.print_config) {
+    log << layout::dump_layout_config(config);
+    return 0;
   }
   std::string error;
   const std::optional<carmen::Log> data = carmen::read_log(options.carmen, error);

@@ -34,6 +34,7 @@ struct LayoutOptions {
   std::size_t first = 0;  // first scan used
   std::size_t limit = 0;  // scans used (0: all)
   bool verbose = false;   // one line per unreliable step
+  bool print_config = false;
 };
 
 // What a run measured (also what the data tests check).

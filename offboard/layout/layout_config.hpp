@@ -3,6 +3,7 @@
 // metres, _rad radians, _m2 square metres). Keys that are absent keep their
 // defaults; unknown keys and values that are not numbers are errors, so a
 // typo never silently falls back to a default. The result is validated.
+// One table lists every key, for reading and for dumping.
 //
 // Memory: the parsed document while loading. Complexity: O(file size).
 #pragma once
@@ -24,5 +25,7 @@ struct LayoutConfig {
 
 [[nodiscard]] std::optional<LayoutConfig> parse_layout_config(std::string_view yaml, std::string& error);
 [[nodiscard]] std::optional<LayoutConfig> load_layout_config(const std::filesystem::path& path, std::string& error);
+// Every key with its value, in the same sections (what --print-config shows).
+[[nodiscard]] std::string dump_layout_config(const LayoutConfig& config);
 
 }  // namespace nbvscout::layout

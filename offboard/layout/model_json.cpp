@@ -124,6 +124,17 @@ void write_model_json(const LayoutModel& model, std::ostream& out) {
                     {"reliable", s.reliable}});
   }
   j["path"] = std::move(path);
+  json views = json::array();
+  for (const MergedView& v : model.views) {
+    json segments = json::array();
+    for (const LocalSegment& s : v.segments) {
+      segments.push_back(json::array({s.a.x, s.a.y, s.b.x, s.b.y, s.a_real_end ? 1 : 0, s.b_real_end ? 1 : 0,
+                                      s.a_half_gap_m, s.b_half_gap_m}));
+    }
+    views.push_back({{"step", v.step}, {"x", v.pose.x}, {"y", v.pose.y}, {"theta", v.pose.theta},
+                     {"segments", std::move(segments)}});
+  }
+  j["views"] = std::move(views);
   out << j.dump() << "\n";
 }
 
@@ -147,8 +158,10 @@ bool read_model_json(std::istream& in, LayoutModel& model, std::string& error) {
   const json* small = nullptr;
   const json* transients = nullptr;
   const json* path = nullptr;
+  const json* views = nullptr;
   if (!get_array(root, "region", region, error) || !get_array(root, "small_objects", small, error) ||
-      !get_array(root, "transients", transients, error) || !get_array(root, "path", path, error)) {
+      !get_array(root, "transients", transients, error) || !get_array(root, "path", path, error) ||
+      !get_array(root, "views", views, error)) {
     return false;
   }
   for (std::size_t k = 0; k < region->size(); ++k) {
@@ -222,6 +235,36 @@ bool read_model_json(std::istream& in, LayoutModel& model, std::string& error) {
       return false;
     }
     m.path.push_back(p);
+  }
+  for (std::size_t k = 0; k < views->size(); ++k) {
+    const json& v = (*views)[k];
+    const std::string where = "views[" + std::to_string(k) + "]";
+    MergedView view;
+    if (!v.is_object() || !get_count(v, "step", view.step, error, where) ||
+        !get_number(v, "x", view.pose.x, error, where) || !get_number(v, "y", view.pose.y, error, where) ||
+        !get_number(v, "theta", view.pose.theta, error, where) || !v.contains("segments") ||
+        !v["segments"].is_array()) {
+      if (error.empty()) error = where + ": expected {\"step\", \"x\", \"y\", \"theta\", \"segments\"}";
+      return false;
+    }
+    for (std::size_t i = 0; i < v["segments"].size(); ++i) {
+      const json& s = v["segments"][i];
+      bool ok = s.is_array() && s.size() == 8;
+      for (std::size_t c = 0; ok && c < 8; ++c) ok = s[c].is_number() && std::isfinite(s[c].get<double>());
+      if (!ok) {
+        error = where + ".segments[" + std::to_string(i) + "]: expected 8 numbers";
+        return false;
+      }
+      LocalSegment seg;
+      seg.a = {s[0].get<double>(), s[1].get<double>()};
+      seg.b = {s[2].get<double>(), s[3].get<double>()};
+      seg.a_real_end = s[4].get<double>() != 0.0;
+      seg.b_real_end = s[5].get<double>() != 0.0;
+      seg.a_half_gap_m = s[6].get<double>();
+      seg.b_half_gap_m = s[7].get<double>();
+      view.segments.push_back(seg);
+    }
+    m.views.push_back(std::move(view));
   }
   model = std::move(m);
   return true;
