@@ -27,7 +27,8 @@ class SegmentGrid {
   // Segment i runs from a[i] to b[i].
   void build(std::span<const Vec2> a, std::span<const Vec2> b);
 
-  // Calls visit(i) once for each segment whose box meets [lo, hi].
+  // Calls visit(i) once for each segment whose box shares a cell with
+  // [lo, hi]: every segment whose box meets it, and maybe some within a cell.
   template <typename Visit>
   void query(Vec2 lo, Vec2 hi, Visit&& visit) {
     if (items_.empty()) return;

@@ -28,7 +28,7 @@ struct Vec2 {
 [[nodiscard]] inline Vec2 polar(double range, double angle) noexcept {
   return {range * std::cos(angle), range * std::sin(angle)};
 }
-// Angle wrapped to (-pi, pi].
+// Angle wrapped to [-pi, pi] (std::remainder: an odd multiple of pi may give either end).
 [[nodiscard]] inline double wrap_angle(double a) noexcept { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 }  // namespace nbvscout::layout

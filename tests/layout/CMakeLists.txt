@@ -1,4 +1,12 @@
 nbvscout_test(layout_unit_tests
-  SOURCES local_model_test.cpp alignment_test.cpp merge_test.cpp io_test.cpp
+  SOURCES local_model_test.cpp alignment_test.cpp merge_test.cpp io_test.cpp geometry_test.cpp
   DEPS nbvscout_layout
   LABELS unit)
+nbvscout_test(layout_cli_tests
+  SOURCES cli_test.cpp
+  DEPS nbvscout_cli_commands
+  LABELS unit)
+nbvscout_test(layout_data_tests
+  SOURCES layout_data_test.cpp
+  DEPS nbvscout_cli_commands
+  LABELS data)
