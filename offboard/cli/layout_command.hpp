@@ -4,7 +4,11 @@
 // merged. Writes the model (JSON), its drawing (SVG) and the estimated pose
 // of every scan (TUM: timestamp x y z qx qy qz qw, z = 0), and prints the
 // per-step relative pose error against the log's corrected poses next to
-// the same figures for raw odometry.
+// the same figures for raw odometry. The corrected poses are used for those
+// figures (and --groundtruth) only, never by the layout.
+//
+// Memory: the whole log, the model and one record per scan. Complexity: one
+// fit, one local model, one alignment and one merge per scan.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -64,8 +64,6 @@ class LayoutBuilder {
 
   [[nodiscard]] const LayoutModel& model() const noexcept { return model_; }
   [[nodiscard]] LayoutModel& model() noexcept { return model_; }
-  [[nodiscard]] const Pose2& pose() const noexcept { return estimate_; }
-  [[nodiscard]] const LayoutParams& params() const noexcept { return params_; }
 
  private:
   LayoutParams params_;

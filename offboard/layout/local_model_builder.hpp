@@ -33,8 +33,17 @@
 // the apexes of narrow inward spikes of f. Their polylines are kept in p but
 // flagged, never solid, and their readings still bound f.
 //
+// p also says which polyline ends are real ends of a surface: the next valid
+// beam beyond is farther by real_end_jump_m (or there is none), the end is
+// seen at incidence <= eta, and beams there are at most
+// real_end_max_spacing_m apart along the surface (r dphi / cos incidence),
+// half of which is kept as the end's uncertainty. The readings on polylines
+// are kept with their segment's direction, for the alignment's last step.
+// Polylines are trusted as the fitter made them (vertices in increasing
+// bearing); the field of view is centred on the sensor's x axis.
+//
 // Memory: vectors sized by the scan, reused between calls (no allocation in
-// steady state). Complexity: O((n + s) log(n + s)) for n beams and s polyline
+// steady state beyond the output's vectors). Complexity: O((n + s) log(n + s)) for n beams and s polyline
 // segments (the sort of bearings), plus O(n * s) worst case to find the
 // nearest piece of each profile interval.
 #pragma once

@@ -56,6 +56,7 @@ void ModelAligner::set_model(std::span<const ModelSegment> segs) {
   model_a_.clear();
   model_b_.clear();
   for (const ModelSegment& m : segs) {
+    if (norm(m.b - m.a) < kMinModelSegment) continue;
     Seg s;
     s.a = m.a;
     s.b = m.b;

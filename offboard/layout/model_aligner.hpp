@@ -3,40 +3,44 @@
 // follows the randomised substructure matching of Finn et al. (1998).
 //
 //   0. Odometry pre-aligns: the prior pose T0 (previous estimate composed
-//      with the odometry increment) seeds everything and gates hypotheses
-//      (rotation_gate, translation_gate), and T0 itself is one hypothesis.
+//      with the odometry increment) seeds everything, gates hypotheses
+//      (rotation_gate, translation_gate) and is one hypothesis itself.
 //   1. Pairs of local segments (u1, u2), drawn at random with probability
 //      proportional to length and at least min_pair_angle from parallel,
 //      are matched to pairs (v1, v2) of layout segments with the same
-//      directed angle between them (free space on the left of every
+//      directed angle between them (free space is on the left of every
 //      segment, so a wall never matches its back face). Layout segments are
-//      bucketed by direction, so v2 is looked up, not searched. Each
-//      correspondence gives T by least squares (rotation from the angles,
-//      translation from the two lines).
+//      bucketed by direction, so v1 and v2 are looked up, not searched. Each
+//      correspondence gives T by least squares: the rotation from the
+//      angles, the translation from the two lines. The longest local
+//      segments are also matched alone (rotation and offset from the line,
+//      the along component from T0), for views whose segments are parallel.
 //   2. Every hypothesis is scored by the local length that matches under it
 //      (direction within match_angle, ends within coarse_match_distance of a
-//      layout line, overlapping along it); the best keep_hypotheses are
-//      refined: all matching segments form a new correspondence, T is
-//      recomputed (LinePoseSolver, Simpson weights so that each segment's
-//      squared distance is integrated exactly, Cauchy down-weighting), and
-//      the tolerance shrinks towards match_distance.
-//   3. The best refined T wins on matched length. Its quality is the matched
-//      fraction of the usable local length; it is reliable only when the
-//      matched length, the quality and the RMS residual all pass their
-//      thresholds, otherwise the caller must not merge silently.
+//      layout line, overlapping along it), less a penalty for its distance
+//      from T0 in odometry's sigmas; the best keep_hypotheses are refined:
+//      all matching segments form a new correspondence, T is recomputed
+//      (LinePoseSolver; Simpson weights integrate each segment's squared
+//      distance exactly; Cauchy down-weighting), and the tolerance shrinks
+//      towards match_distance. The best refined T is refined once more with
+//      the local readings themselves (point to line, point_iterations).
+//   3. Its quality is the matched fraction of the usable local length; it
+//      is reliable only when the matched length, the quality and the RMS
+//      residual all pass their thresholds. An unreliable result reports why
+//      and keeps the prior pose; the caller must not merge it silently.
 //   Parallel case: when the matched lines leave the translation along their
 //   common direction nearly free (information below min_along_information),
-//   that component comes from real polyline ends matched to layout wall ends
-//   (median offset) or, without any, from odometry.
+//   that component comes from real polyline ends matched to the layout's
+//   real ends (median offset), or, without any, from odometry.
 //
 // The random generator belongs to the aligner and is seeded from the
 // parameters, so runs are reproducible.
 //
-// Memory: O(M) for the M layout segments (index and buckets) plus O(k) per
-// alignment. Complexity: set_model O(M); align O(S * C * b + H * k * q) for
-// S samples, C candidate v1 within the rotation gate, b segments per
-// direction bucket, H scored hypotheses, k local segments and q layout
-// segments near each.
+// Memory: O(M) for the M layout segments (index and buckets) plus O(k + H)
+// per alignment. Complexity: set_model O(M); align O(S * C * b + H * k * q)
+// for S samples, C candidates within the rotation gate, b segments per
+// direction bucket, H <= max_hypotheses scored hypotheses, k local segments
+// and q layout segments near each.
 #pragma once
 
 #include <cstddef>
@@ -79,7 +83,6 @@ class ModelAligner {
   void set_model(const SafeRegion& region);
   // Indexes these segments (world frame, free space on their left) instead.
   void set_model(std::span<const ModelSegment> segments);
-  [[nodiscard]] std::size_t model_segments() const noexcept { return model_.size(); }
 
   [[nodiscard]] AlignmentResult align(const LocalModel& local, const Pose2& prior);
 

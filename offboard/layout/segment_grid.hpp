@@ -53,8 +53,6 @@ class SegmentGrid {
     }
   }
 
-  [[nodiscard]] std::size_t size() const noexcept { return seen_.size(); }
-
  private:
   [[nodiscard]] std::size_t cell_x(double x) const noexcept;
   [[nodiscard]] std::size_t cell_y(double y) const noexcept;

@@ -126,6 +126,24 @@ TEST(Alignment, ParallelCorridorTakesTheAlongComponentFromRealEnds) {
   EXPECT_NEAR(r.alignment.pose.theta, b.theta, 0.3 * kDegree);
 }
 
+TEST(Alignment, AlignsWithTheSafeRegionsSolidEdgesAsThePaperDoes) {
+  // P = the solid edges of F, instead of the views' polylines.
+  const Scene scene = room_with_features();
+  LayoutParams params;
+  LayoutBuilder builder(params);
+  const Pose2 a{0.0, 0.0, 0.0};
+  const Pose2 b{0.7, -0.3, -0.25};
+  (void)builder.add_at(test::local_model(scene, a, params), a, false);
+  ModelAligner aligner(params.align);
+  aligner.set_model(builder.model().region);
+  const AlignmentResult r =
+      aligner.align(test::local_model(scene, b, params), Pose2{b.x - 0.2, b.y + 0.15, b.theta + 6.0 * kDegree});
+  ASSERT_TRUE(r.reliable) << r.reason;
+  EXPECT_NEAR(r.pose.x, b.x, 0.015);
+  EXPECT_NEAR(r.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
+}
+
 TEST(Alignment, OdometryIncrementsSeedTheBuilder) {
   // add() composes the previous estimate with the odometry increment, whatever
   // frame odometry is in: here it is rotated and shifted from the world.
