@@ -1,3 +1,4 @@
+# Google Benchmark binaries; each prints its figures.
 find_package(benchmark REQUIRED)
 
 add_executable(bench_fit bench_fit.cpp)
@@ -23,8 +24,6 @@ add_executable(nbvscout_bench_base base_loop_bench.cpp)
 nbvscout_defaults(nbvscout_bench_base)
 target_link_libraries(nbvscout_bench_base PRIVATE nbvscout_base_loop nbvscout_drive_emulator benchmark::benchmark)
 
-# Google Benchmark binaries; each prints its figures.
-find_package(benchmark REQUIRED)
 
 # link_bandwidth_bench: bytes per scan on the radio link vs the raw 0xB0
 # telegram for every CARMEN log, and encode/verify timings.
@@ -34,3 +33,9 @@ target_link_libraries(link_bandwidth_bench PRIVATE nbvscout_link nbvscout_fit nb
                                                    benchmark::benchmark)
 target_include_directories(link_bandwidth_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(link_bandwidth_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_DATA_DIR}")
+
+# Align + merge per step on a building-size layout (intel log, read in place).
+add_executable(layout_bench layout_bench.cpp)
+nbvscout_defaults(layout_bench)
+target_link_libraries(layout_bench PRIVATE nbvscout_layout nbvscout_carmen benchmark::benchmark)
+target_compile_definitions(layout_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_DATA_DIR}")
