@@ -33,7 +33,7 @@ alignment:
   pair_angle_tol_rad: 0.05235987755982989    # 3 deg
   rotation_gate_rad: 0.7853981633974483      # 45 deg from the odometry prior
   translation_gate_m: 1.2
-  prior_rotation_sigma_rad: 0.08726646259971647  # 5 deg
+  prior_rotation_sigma_rad: 0.2617993877991494  # 15 deg (odometry turns 10-40 deg wrong in these logs)
   prior_translation_sigma_m: 0.15
   prior_weight_m: 0.2
   keep_hypotheses: 6

@@ -73,7 +73,7 @@ struct AlignParams {
   // Odometry's uncertainty per step and the weight of the prior when
   // hypotheses compete: score = matched length - prior_weight_m * d^2 / 2,
   // d the hypothesis' distance from the prior in these sigmas.
-  double prior_rotation_sigma_rad = 5.0 * kDegree;
+  double prior_rotation_sigma_rad = 15.0 * kDegree;
   double prior_translation_sigma_m = 0.15;
   double prior_weight_m = 0.2;
   // Refinement: the best keep_hypotheses coarse hypotheses are refined over
