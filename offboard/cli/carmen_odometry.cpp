@@ -1,6 +1,7 @@
 #include "offboard/cli/carmen_odometry.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -8,9 +9,13 @@ namespace nbvscout::cli {
 
 namespace {
 
+bool finite(const carmen::Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+
 PairedOdometry by_timestamp(const carmen::Log& log) {
   std::map<double, carmen::Pose2> at;
-  for (const carmen::OdomRecord& o : log.odometry) at.emplace(o.timestamp, o.pose);
+  for (const carmen::OdomRecord& o : log.odometry) {
+    if (finite(o.pose)) at.emplace(o.timestamp, o.pose);
+  }
   PairedOdometry p;
   p.used = OdometryPairing::kTimestamp;
   for (const carmen::LaserRecord& s : log.scans) {
@@ -27,7 +32,9 @@ PairedOdometry by_timestamp(const carmen::Log& log) {
 
 PairedOdometry by_file_order(const carmen::Log& log) {
   std::vector<const carmen::OdomRecord*> odo;
-  for (const carmen::OdomRecord& o : log.odometry) odo.push_back(&o);
+  for (const carmen::OdomRecord& o : log.odometry) {
+    if (finite(o.pose)) odo.push_back(&o);
+  }
   std::sort(odo.begin(), odo.end(), [](const auto* a, const auto* b) { return a->line < b->line; });
   PairedOdometry p;
   p.used = OdometryPairing::kFileOrder;

@@ -6,7 +6,8 @@
 //              six-digit timestamps are all equal);
 //   auto: timestamp when the scans' timestamps are distinct and every scan
 //         finds its ODOM line, file order otherwise.
-// A scan with no odometry found gets none (the caller holds the last one).
+// A scan with no odometry found gets none (the caller holds the last one);
+// ODOM lines whose pose is not finite (the logs may print nan) are ignored.
 //
 // Memory: O(scans + odometry). Complexity: O((s + o) log o).
 #pragma once

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <ostream>
 #include <vector>
 
@@ -76,7 +77,7 @@ double median_ms(std::vector<double> v) {
 }
 
 void print_rpe(std::ostream& log, const char* name, const layout::RelativePoseError& e) {
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  constexpr double kDeg = 180.0 / std::numbers::pi;
   log << "  " << std::left << std::setw(10) << name << std::right << std::fixed << std::setprecision(2)
       << " translation median " << std::setw(6) << e.translation_m.median * 100.0 << " cm, p95 " << std::setw(6)
       << e.translation_m.p95 * 100.0 << " cm | rotation median " << std::setprecision(3) << std::setw(6)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "offboard/layout/world_ring.hpp"
 
@@ -56,6 +57,12 @@ StepReport LayoutBuilder::add_at(const LocalModel& local, const Pose2& prior, bo
   report.step = step_++;
   report.prior = prior;
   report.alignment.pose = prior;
+  if (!std::isfinite(prior.x) || !std::isfinite(prior.y) || !std::isfinite(prior.theta)) {
+    report.alignment.pose = estimate_;
+    report.alignment.reason = "the prior pose is not finite";
+    model_.path.push_back(SensingPosition{estimate_, local.stamp_s, false, false});
+    return report;
+  }
   started_ = true;
   if (align && !model_.views.empty()) {
     const auto t0 = std::chrono::steady_clock::now();

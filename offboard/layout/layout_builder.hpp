@@ -17,7 +17,8 @@
 // model is left out, or, with align.merge_unreliable, merged at the best
 // pose found. The first local model is merged at its
 // odometry pose, which fixes the world frame; so is any local model while
-// the layout is still empty.
+// the layout is still empty. A prior that is not finite (NaN odometry) is
+// reported and its local model left out.
 //
 // Memory: the model plus the aligner's and merger's indexes, O(N) for a
 // layout of N edges. Complexity per step: alignment (see ModelAligner) plus

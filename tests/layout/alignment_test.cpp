@@ -144,6 +144,19 @@ TEST(Alignment, AlignsWithTheSafeRegionsSolidEdgesAsThePaperDoes) {
   EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
 }
 
+TEST(Alignment, ANotFinitePriorIsReportedAndNotMerged) {
+  const Scene scene = room_with_features();
+  LayoutParams params;
+  LayoutBuilder builder(params);
+  (void)builder.add_at(test::local_model(scene, Pose2{}, params), Pose2{}, false);
+  const StepReport r =
+      builder.add_at(test::local_model(scene, Pose2{}, params), Pose2{std::nan(""), 0.0, 0.0}, true);
+  EXPECT_FALSE(r.alignment.reliable);
+  EXPECT_FALSE(r.merged);
+  EXPECT_EQ(builder.model().views.size(), 1U);
+  EXPECT_TRUE(std::isfinite(builder.model().path.back().pose.x));
+}
+
 TEST(Alignment, OdometryIncrementsSeedTheBuilder) {
   // add() composes the previous estimate with the odometry increment, whatever
   // frame odometry is in: here it is rotated and shifted from the world.

@@ -53,6 +53,20 @@ TEST(OdometryPairing, ByFileOrderWhenTimestampsRepeat) {
   EXPECT_EQ(pair_odometry(log, OdometryPairing::kTimestamp).used, OdometryPairing::kTimestamp);
 }
 
+TEST(OdometryPairing, NotFinitePosesAreIgnored) {
+  const carmen::Log log = log_of({
+      "ODOM 1 0 0 0 0 0 10.0 h 10.0",
+      "ODOM nan 0 0 0 0 0 11.0 h 11.0",
+      "FLASER 3 1 1 1 9 9 9 9 9 9 10.0 h 10.0",
+      "FLASER 3 1 1 1 9 9 9 9 9 9 11.0 h 11.0",
+  });
+  const PairedOdometry p = pair_odometry(log, OdometryPairing::kTimestamp);
+  ASSERT_EQ(p.per_scan.size(), 2U);
+  EXPECT_DOUBLE_EQ(p.per_scan[0]->x, 1.0);
+  EXPECT_FALSE(p.per_scan[1].has_value());
+  EXPECT_EQ(p.missing, 1U);
+}
+
 TEST(LayoutCommand, ABadConfigurationIsReportedAndNothingRuns) {
   LayoutOptions o;
   o.carmen = "/nonexistent.log.gz";
