@@ -21,9 +21,12 @@
 //     free curve: spirals, arcs at R, and, where it meets a farther piece,
 //     an occlusion edge along the ray. Surfaces seen at grazing angles bound
 //     rho through their readings but never enlarge f.
-//   * With r > 0 the region is the annulus sector between r and rho; with
-//     r = 0 the sensor itself is a vertex and the field-of-view rays are free
-//     edges.
+//   * With r > 0 the region is the annulus sector between r and rho (so the
+//     disc around each sensing position stays out of F); with r = 0 the
+//     sensor itself is a vertex and the field-of-view rays are free edges.
+//     The field-of-view edges are no spiral sources: a surface entering the
+//     fov at a grazing angle right at its edge is not excluded (the scan
+//     says nothing there), a known limit of this construction.
 // The lower envelope of spirals is computed in ln rho by one forward and one
 // backward sweep. Free curves are polygonised with the beam bearings and at
 // most free_curve_step_rad between vertices.
