@@ -3,3 +3,4 @@
 add_subdirectory(serial)
 add_subdirectory(can)
 add_subdirectory(net)
+add_subdirectory(os)

@@ -1,7 +1,8 @@
 // LinkConfig: config/link.yaml, read and validated once at start-up (it
 // allocates and uses yaml-cpp; nothing here runs in the loop).
 //
-// Every key is required, so a typo is an error, not a silent default.
+// Every key is required and unknown keys are errors, so a typo is an error,
+// not a silent default; messages name the key and the value found.
 // Relative key_file paths are taken relative to the YAML file. The resend
 // ring sizes must fit the compile-time storage (kMaxRingRecords,
 // kMaxRingBytes) the onboard program reserves.
@@ -37,5 +38,9 @@ struct LinkConfig {
 // Returns the configuration, or nullopt with `error` naming the file, the
 // key and what is wrong.
 [[nodiscard]] std::optional<LinkConfig> load_link_config(const std::filesystem::path& path, std::string& error);
+// The same from YAML text (e.g. a section of config/robot.yaml); relative
+// key_file paths are taken relative to `base_dir`; `error` carries no file name.
+[[nodiscard]] std::optional<LinkConfig> parse_link_config(const std::string& yaml_text,
+                                                          const std::filesystem::path& base_dir, std::string& error);
 
 }  // namespace nbvscout::link

@@ -40,7 +40,8 @@ inline constexpr std::uint32_t kMotionWatchdog = 1U << 3U;
 inline constexpr std::uint32_t kResendRingFull = 1U << 4U;
 }  // namespace fault
 
-// Indices into Status::counters; the link client fills the link ones.
+// Indices into Status::counters; the link client fills the link ones. New
+// counters are only ever appended (a decoder keeps those it does not know).
 enum class StatusCounter : std::uint8_t {
   kModelsQueued = 0,
   kModelsDroppedRingFull,
@@ -56,8 +57,24 @@ enum class StatusCounter : std::uint8_t {
   kCommandsRejected,
   kConnects,
   kConnectionLosses,
+  // Filled by the onboard program (nbvscout-onboard): overruns of each task
+  // of its schedule (onboard/runtime/schedule.hpp), then its other counters.
+  kOverrunBaseControl,
+  kOverrunSickIntake,
+  kOverrunFit,
+  kOverrunSensorServer,
+  kOverrunLinkIo,
+  kOverrunStatus,
+  kScansReceived,          // decoded scans from the LMS
+  kScansDroppedQueueFull,  // scans the fit could not keep up with
+  kModelsTruncated,        // more polylines than a LocalModel holds
+  kLaserReconnects,
+  kBaseCommandTimeouts,    // the motion watchdog stopped the base
+  kBaseCommandsRefused,    // motion commands the base controller refused
+  kTimerTicksMissed,       // the loop woke too late to see a timer tick
   kCount,
 };
+static_assert(static_cast<std::size_t>(StatusCounter::kCount) <= kMaxStatusCounters);
 
 struct Status {
   double stamp_s = 0.0;

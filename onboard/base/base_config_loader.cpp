@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <sstream>
 #include <string_view>
+#include <type_traits>
 
 namespace nbvscout::base {
 
@@ -27,13 +28,80 @@ std::string check_keys(const YAML::Node& node, const std::string& where,
   return {};
 }
 
+// A value of the wrong type, reported with its key (yaml-cpp's own message
+// names only the line).
+struct KeyError : YAML::Exception {
+  using YAML::Exception::Exception;
+};
+
 template <typename T>
-void read(const YAML::Node& node, const char* key, T& value) {
-  if (node && node[key]) value = node[key].as<T>();
+void read(const YAML::Node& node, const std::string& where, const char* key, T& value) {
+  if (!node || !node[key]) return;
+  const YAML::Node v = node[key];
+  try {
+    value = v.as<T>();
+  } catch (const YAML::Exception&) {
+    const char* kind = std::is_same_v<T, bool> ? "true or false"
+                       : std::is_same_v<T, std::string> ? "text"
+                       : std::is_integral_v<T>          ? "a whole number"
+                                                        : "a number";
+    throw KeyError(v.Mark(), where + "." + key + ": expected " + kind + ", got '" +
+                                        (v.IsScalar() ? v.Scalar() : std::string("a list or map")) + "'");
+  }
 }
 
-void read_u8(const YAML::Node& node, const char* key, std::uint8_t& value) {
-  if (node && node[key]) value = static_cast<std::uint8_t>(node[key].as<unsigned>());
+void read_u8(const YAML::Node& node, const std::string& where, const char* key, std::uint8_t& value) {
+  unsigned wide = value;
+  read(node, where, key, wide);
+  if (wide > 255) throw KeyError(node[key].Mark(), where + "." + key + ": must be 0..255, got " + std::to_string(wide));
+  value = static_cast<std::uint8_t>(wide);
+}
+
+std::string text_of(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+// The values validate() found wrong, for the message.
+std::string values_of(ConfigError e, const BaseConfig& c) {
+  switch (e) {
+    case ConfigError::kNodeIds:
+      return "left " + std::to_string(c.left.node_id) + ", right " + std::to_string(c.right.node_id) + ", master " +
+             std::to_string(c.master_node_id);
+    case ConfigError::kHeartbeat:
+      return "heartbeat_period_s " + text_of(c.heartbeat_period_s) + ", heartbeat_loss_periods " +
+             std::to_string(c.heartbeat_loss_periods) + ", master_heartbeat_timeout_s " +
+             text_of(c.master_heartbeat_timeout_s);
+    case ConfigError::kSdo:
+      return text_of(c.sdo_timeout_s);
+    case ConfigError::kBoot:
+      return text_of(c.boot_timeout_s);
+    case ConfigError::kGeometry:
+      return "wheel_radius_m " + text_of(c.wheel_radius_m) + ", track_width_m " + text_of(c.track_width_m);
+    case ConfigError::kEncoder:
+      return "encoder_counts_per_rev " + text_of(c.counts_per_rev) + ", gear_ratio " + text_of(c.gear_ratio);
+    case ConfigError::kLimits:
+      return "max_linear_speed_mps " + text_of(c.max_linear_speed_mps) + ", max_angular_speed_radps " +
+             text_of(c.max_angular_speed_radps) + ", max_linear_accel_mps2 " + text_of(c.max_linear_accel_mps2) +
+             ", max_angular_accel_radps2 " + text_of(c.max_angular_accel_radps2) + ", max_wheel_speed_mps " +
+             text_of(c.max_wheel_speed_mps) + ", drives.quick_stop_decel_mps2 " + text_of(c.quick_stop_decel_mps2) +
+             ", drives.profile_accel_mps2 " + text_of(c.profile_accel_mps2);
+    case ConfigError::kLoop:
+      return "loop_rate_hz " + text_of(c.loop_rate_hz) + ", command_timeout_s " + text_of(c.command_timeout_s) +
+             ", nodata_periods " + std::to_string(c.nodata_periods);
+    case ConfigError::kFollower: {
+      const FollowerConfig& f = c.follower;
+      return "cruise_speed_mps " + text_of(f.cruise_speed_mps) + ", rotate_speed_radps " +
+             text_of(f.rotate_speed_radps) + ", position_tolerance_m " + text_of(f.position_tolerance_m) +
+             ", heading_tolerance_rad " + text_of(f.heading_tolerance_rad) + ", heading_gain_per_s " +
+             text_of(f.heading_gain_per_s) + ", cross_track_gain_per_m2 " + text_of(f.cross_track_gain_per_m2) +
+             ", realign_threshold_rad " + text_of(f.realign_threshold_rad);
+    }
+    case ConfigError::kOk:
+      break;
+  }
+  return {};
 }
 
 std::string parse(const YAML::Node& root, LoadedBaseConfig& out) {
@@ -44,8 +112,8 @@ std::string parse(const YAML::Node& root, LoadedBaseConfig& out) {
   BaseConfig& c = out.base;
   const YAML::Node can = root["can"];
   if (std::string e = check_keys(can, "can", {"backend", "interface"}); !e.empty()) return e;
-  read(can, "backend", out.can.backend);
-  read(can, "interface", out.can.interface);
+  read(can, "can", "backend", out.can.backend);
+  read(can, "can", "interface", out.can.interface);
   if (out.can.backend != "socketcan" && out.can.backend != "virtual") {
     return "can.backend must be socketcan or virtual";
   }
@@ -62,19 +130,19 @@ std::string parse(const YAML::Node& root, LoadedBaseConfig& out) {
     const YAML::Node d = drives ? drives[side] : YAML::Node{};
     if (std::string e = check_keys(d, std::string("drives.") + side, {"node_id", "inverted"}); !e.empty()) return e;
     DriveConfig& dc = std::string_view(side) == "left" ? c.left : c.right;
-    read_u8(d, "node_id", dc.node_id);
-    read(d, "inverted", dc.inverted);
+    read_u8(d, std::string("drives.") + side, "node_id", dc.node_id);
+    read(d, std::string("drives.") + side, "inverted", dc.inverted);
   }
-  read_u8(drives, "master_node_id", c.master_node_id);
-  read(drives, "master_heartbeat_timeout_s", c.master_heartbeat_timeout_s);
-  read(drives, "heartbeat_period_s", c.heartbeat_period_s);
-  read(drives, "heartbeat_loss_periods", c.heartbeat_loss_periods);
-  read(drives, "sdo_timeout_s", c.sdo_timeout_s);
-  read(drives, "sdo_retries", c.sdo_retries);
-  read(drives, "boot_timeout_s", c.boot_timeout_s);
-  read(drives, "boot_retries", c.boot_retries);
-  read(drives, "quick_stop_decel_mps2", c.quick_stop_decel_mps2);
-  read(drives, "profile_accel_mps2", c.profile_accel_mps2);
+  read_u8(drives, "drives", "master_node_id", c.master_node_id);
+  read(drives, "drives", "master_heartbeat_timeout_s", c.master_heartbeat_timeout_s);
+  read(drives, "drives", "heartbeat_period_s", c.heartbeat_period_s);
+  read(drives, "drives", "heartbeat_loss_periods", c.heartbeat_loss_periods);
+  read(drives, "drives", "sdo_timeout_s", c.sdo_timeout_s);
+  read(drives, "drives", "sdo_retries", c.sdo_retries);
+  read(drives, "drives", "boot_timeout_s", c.boot_timeout_s);
+  read(drives, "drives", "boot_retries", c.boot_retries);
+  read(drives, "drives", "quick_stop_decel_mps2", c.quick_stop_decel_mps2);
+  read(drives, "drives", "profile_accel_mps2", c.profile_accel_mps2);
 
   const YAML::Node kin = root["kinematics"];
   if (std::string e = check_keys(kin, "kinematics",
@@ -82,10 +150,10 @@ std::string parse(const YAML::Node& root, LoadedBaseConfig& out) {
       !e.empty()) {
     return e;
   }
-  read(kin, "wheel_radius_m", c.wheel_radius_m);
-  read(kin, "track_width_m", c.track_width_m);
-  read(kin, "encoder_counts_per_rev", c.counts_per_rev);
-  read(kin, "gear_ratio", c.gear_ratio);
+  read(kin, "kinematics", "wheel_radius_m", c.wheel_radius_m);
+  read(kin, "kinematics", "track_width_m", c.track_width_m);
+  read(kin, "kinematics", "encoder_counts_per_rev", c.counts_per_rev);
+  read(kin, "kinematics", "gear_ratio", c.gear_ratio);
 
   const YAML::Node lim = root["limits"];
   if (std::string e = check_keys(lim, "limits",
@@ -94,20 +162,20 @@ std::string parse(const YAML::Node& root, LoadedBaseConfig& out) {
       !e.empty()) {
     return e;
   }
-  read(lim, "max_linear_speed_mps", c.max_linear_speed_mps);
-  read(lim, "max_angular_speed_radps", c.max_angular_speed_radps);
-  read(lim, "max_linear_accel_mps2", c.max_linear_accel_mps2);
-  read(lim, "max_angular_accel_radps2", c.max_angular_accel_radps2);
-  read(lim, "max_wheel_speed_mps", c.max_wheel_speed_mps);
+  read(lim, "limits", "max_linear_speed_mps", c.max_linear_speed_mps);
+  read(lim, "limits", "max_angular_speed_radps", c.max_angular_speed_radps);
+  read(lim, "limits", "max_linear_accel_mps2", c.max_linear_accel_mps2);
+  read(lim, "limits", "max_angular_accel_radps2", c.max_angular_accel_radps2);
+  read(lim, "limits", "max_wheel_speed_mps", c.max_wheel_speed_mps);
 
   const YAML::Node ctl = root["control"];
   if (std::string e = check_keys(ctl, "control", {"loop_rate_hz", "command_timeout_s", "nodata_periods"});
       !e.empty()) {
     return e;
   }
-  read(ctl, "loop_rate_hz", c.loop_rate_hz);
-  read(ctl, "command_timeout_s", c.command_timeout_s);
-  read(ctl, "nodata_periods", c.nodata_periods);
+  read(ctl, "control", "loop_rate_hz", c.loop_rate_hz);
+  read(ctl, "control", "command_timeout_s", c.command_timeout_s);
+  read(ctl, "control", "nodata_periods", c.nodata_periods);
 
   const YAML::Node fol = root["follower"];
   if (std::string e = check_keys(fol, "follower",
@@ -118,16 +186,16 @@ std::string parse(const YAML::Node& root, LoadedBaseConfig& out) {
     return e;
   }
   FollowerConfig& f = c.follower;
-  read(fol, "cruise_speed_mps", f.cruise_speed_mps);
-  read(fol, "rotate_speed_radps", f.rotate_speed_radps);
-  read(fol, "position_tolerance_m", f.position_tolerance_m);
-  read(fol, "heading_tolerance_rad", f.heading_tolerance_rad);
-  read(fol, "heading_gain_per_s", f.heading_gain_per_s);
-  read(fol, "cross_track_gain_per_m2", f.cross_track_gain_per_m2);
-  read(fol, "realign_threshold_rad", f.realign_threshold_rad);
+  read(fol, "follower", "cruise_speed_mps", f.cruise_speed_mps);
+  read(fol, "follower", "rotate_speed_radps", f.rotate_speed_radps);
+  read(fol, "follower", "position_tolerance_m", f.position_tolerance_m);
+  read(fol, "follower", "heading_tolerance_rad", f.heading_tolerance_rad);
+  read(fol, "follower", "heading_gain_per_s", f.heading_gain_per_s);
+  read(fol, "follower", "cross_track_gain_per_m2", f.cross_track_gain_per_m2);
+  read(fol, "follower", "realign_threshold_rad", f.realign_threshold_rad);
 
   const ConfigError err = validate(c);
-  if (err != ConfigError::kOk) return std::string(describe(err));
+  if (err != ConfigError::kOk) return std::string(describe(err)) + "; got " + values_of(err, c);
   return {};
 }
 
@@ -136,6 +204,8 @@ std::string parse(const YAML::Node& root, LoadedBaseConfig& out) {
 std::string parse_base_config(const std::string& yaml_text, LoadedBaseConfig& out) {
   try {
     return parse(YAML::Load(yaml_text), out);
+  } catch (const KeyError& e) {
+    return e.msg + " (line " + std::to_string(e.mark.line + 1) + ")";
   } catch (const YAML::Exception& e) {
     return std::string("base config: ") + e.what();
   }

@@ -2,7 +2,9 @@
 // time-outs), the fitter's parameters and the sensor server's start mode.
 // Units are those the file states (seconds, metres, degrees). Run once at
 // initialisation; it allocates and reports every problem as text, never by
-// exception.
+// exception. Every message names the key (section.key) and, for a value out
+// of range, the value found; a key the schema does not know is an error (a
+// misspelt or wrongly suffixed key must not leave a default in place).
 #pragma once
 
 #include <optional>
@@ -26,6 +28,9 @@ struct SickConfig {
 
 // Reads and validates the file. nullopt with `error` set on any problem.
 [[nodiscard]] std::optional<SickConfig> load_sick_config(const std::string& path, std::string& error);
+// The same from YAML text (the file's content, or a section of a composed
+// file such as config/robot.yaml); `error` is not prefixed with a file name.
+[[nodiscard]] std::optional<SickConfig> parse_sick_config(const std::string& yaml_text, std::string& error);
 
 // Parses "continuous", "rate:N", "batch:N" or "mean:N".
 [[nodiscard]] std::optional<StartMode> parse_mode(const std::string& text);

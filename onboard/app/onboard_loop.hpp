@@ -1,0 +1,240 @@
+// OnboardLoop: nbvscout-onboard's one real-time loop. It serves the Sick
+// link, the fitter, the Sick sensor server, the base controller and the
+// radio link from one thread, by the constexpr schedule of
+// onboard/runtime/schedule.hpp, in the ros2_control life cycle:
+//
+//   configure()  once: allocates everything, sized from config/robot.yaml
+//                (the scan queue, the resend ring), reads the link key,
+//                configures and validates every state machine; touches no
+//                device.
+//   activate()   once: the signalfd (SIGINT, SIGTERM), the timerfd, the CAN
+//                bus, the first open of the serial port, then the real-time
+//                requests (affinity, mlockall, SCHED_FIFO; each refused one
+//                is reported and the loop carries on without it).
+//   read()       waits in poll(2) on the timerfd, the signalfd, the serial
+//                port, the CAN socket and the link socket (the loop's only
+//                wait), then takes timer ticks, signals and CAN frames in;
+//   update()     runs every task that is due, in table order: base control
+//                (50 Hz, the timer), Sick intake (serial readable, or every
+//                5 ms for the session's timers), fit (one queued scan per
+//                wake-up), sensor server (after a fit: LocalModels and
+//                RawScans to the link), link I/O (socket ready, or every
+//                10 ms), status (10 Hz);
+//   write()      sends the CAN frames of the control cycle.
+// Each run is stamped with CLOCK_MONOTONIC at release, start and end, and
+// counted as an overrun when it ends after release + budget; the overruns
+// go out in the robot's Status.
+//
+// Commands from the link (already authenticated and clamped by LinkClient)
+// go to the base controller (stop, waypoint path, rotate; a 360-degree view
+// is View360's four stops) and to SensorModes (speed mode, batch,
+// averaging, continuous, raw scan). The base's motion watchdog runs from the
+// link's last valid motion command: its receive time is the command's time
+// and is given to the controller as keep-alive every cycle, so the base
+// stops command_timeout_s after the last valid motion command (robot.yaml
+// makes that equal to the link's limits.motion_timeout_s). The planner must
+// therefore repeat a motion command (e.g. the rest of its path) within that
+// time; during a 360-degree view, which is the robot's own sequence, the
+// loop keeps the base alive while the link is connected. Per-waypoint and
+// turn-rate values of a command are not used: the base follows at its
+// follower's cruise and rotate speeds, which robot.yaml keeps within the
+// link's limits.
+//
+// SIGINT/SIGTERM (or request_stop()): the motors stop first. The base is
+// told to stop and the loop keeps running every task until the base stands
+// still (or runtime.stop_timeout_s passes, or a second signal comes); only
+// then does finished() turn true and the program close its devices.
+//
+// Allocation: none after activate(), and no exceptions or blocking calls in
+// read/update/write, with one exemption: when the serial device vanished
+// and reappears, reopening it allocates inside LibSerial (its pimpl and the
+// path string, hal/serial/serial_port.hpp). tests/onboard/allocation_test.cpp
+// checks this with counting allocators.
+//
+// Memory: about 400 KiB in the object (the sensor server 180 KiB, the task
+// histograms 170 KiB, the link client 38 KiB), which the caller puts on the
+// heap, plus the resend ring (link.resend_ring_models * 16 B +
+// link.resend_ring_bytes) and runtime.scan_queue scans of 1.7 KiB.
+// Per wake-up: O(descriptors + bytes read + frames) plus one fit,
+// O(n log n) typical in the beams.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "hal/can/socket_can_bus.hpp"
+#include "hal/can/virtual_can_bus.hpp"
+#include "hal/net/link_client_driver.hpp"
+#include "hal/os/poller.hpp"
+#include "hal/os/realtime_setup.hpp"
+#include "hal/os/signal_fd.hpp"
+#include "hal/os/timer_fd.hpp"
+#include "hal/serial/serial_port.hpp"
+#include "offboard_link/link_client.hpp"
+#include "offboard_link/link_key.hpp"
+#include "offboard_link/local_model.hpp"
+#include "offboard_link/raw_scan.hpp"
+#include "offboard_link/resend_ring.hpp"
+#include "offboard_link/status.hpp"
+#include "onboard/app/robot_config.hpp"
+#include "onboard/app/scan_queue_sink.hpp"
+#include "onboard/app/sensor_modes.hpp"
+#include "onboard/app/view_360.hpp"
+#include "onboard/base/base_controller.hpp"
+#include "onboard/runtime/bounded_queue.hpp"
+#include "onboard/runtime/periodic_release.hpp"
+#include "onboard/runtime/pose_history.hpp"
+#include "onboard/runtime/schedule.hpp"
+#include "onboard/runtime/task_stats.hpp"
+#include "onboard/sensor_server/sick_sensor_server.hpp"
+#include "onboard/sick/lms_driver.hpp"
+
+namespace nbvscout::app {
+
+class OnboardLoop {
+ public:
+  enum class Phase : std::uint8_t { kUnconfigured, kConfigured, kActive, kStopping, kFinished };
+
+  struct ActivateOptions {
+    bool handle_signals = true;  // SIGINT/SIGTERM through a signalfd (call before any thread starts)
+  };
+
+  struct Counters {
+    std::uint64_t wakeups = 0;
+    std::uint64_t timer_ticks = 0;
+    std::uint64_t missed_ticks = 0;  // timer expirations the loop did not see one by one
+    std::uint64_t poll_errors = 0;
+    std::uint64_t signals = 0;
+    std::uint64_t can_rx_frames = 0;
+    std::uint64_t can_rx_errors = 0;
+    std::uint64_t can_rx_budget_exhausted = 0;  // wake-ups that left CAN frames queued
+    std::uint64_t can_tx_frames = 0;
+    std::uint64_t can_tx_refused = 0;
+    std::uint64_t models_submitted = 0;
+    std::uint64_t models_dropped = 0;  // the resend ring was full
+    std::uint64_t models_rejected = 0;
+    std::uint64_t models_truncated = 0;
+    std::uint64_t raw_scans_sent = 0;
+    std::uint64_t raw_scans_dropped = 0;
+    std::uint64_t commands = 0;
+    std::uint64_t commands_refused = 0;  // by the base controller, or while stopping
+  };
+
+  explicit OnboardLoop(const RobotConfig& config);
+  ~OnboardLoop();
+  OnboardLoop(const OnboardLoop&) = delete;
+  OnboardLoop& operator=(const OnboardLoop&) = delete;
+
+  [[nodiscard]] bool configure(std::string& error);
+  [[nodiscard]] bool activate(const ActivateOptions& options, hal::os::RealtimeOutcome& realtime,
+                              std::string& error);
+
+  void read() noexcept;
+  void update() noexcept;
+  void write() noexcept;
+
+  // Starts the clean shutdown, as SIGINT/SIGTERM does.
+  void request_stop() noexcept;
+  [[nodiscard]] Phase phase() const noexcept { return phase_; }
+  [[nodiscard]] bool finished() const noexcept { return phase_ == Phase::kFinished; }
+  // The base stood still when the loop finished (false: stop_timeout_s ran out, or a second signal).
+  [[nodiscard]] bool stopped_cleanly() const noexcept { return stopped_cleanly_; }
+  [[nodiscard]] int last_signal() const noexcept { return last_signal_; }
+
+  // Starts a new measurement window for the task statistics.
+  void reset_stats() noexcept;
+  [[nodiscard]] const runtime::TaskStats& stats(runtime::Task t) const noexcept { return stats_[runtime::index(t)]; }
+  [[nodiscard]] const Counters& counters() const noexcept { return counters_; }
+  [[nodiscard]] const base::BaseController& base() const noexcept { return *controller_; }
+  [[nodiscard]] const sick::LmsDriver& sick_driver() const noexcept { return *driver_; }
+  [[nodiscard]] const sensor_server::SickSensorServer& sensor_server() const noexcept { return *server_; }
+  [[nodiscard]] const link::LinkClient& link_client() const noexcept { return *link_; }
+  [[nodiscard]] const View360& view() const noexcept { return view_; }
+  [[nodiscard]] const link::Status& status() const noexcept { return status_; }
+  [[nodiscard]] std::uint64_t scans_dropped() const noexcept { return queue_.drops(); }
+  [[nodiscard]] bool at_rest() const noexcept;
+
+ private:
+  struct Run {
+    std::int64_t release = 0;
+    std::int64_t start = 0;
+  };
+
+  [[nodiscard]] Run begin(runtime::Task t, bool event, std::int64_t event_release) noexcept;
+  void end(runtime::Task t, const Run& run) noexcept;
+  void drain_can() noexcept;
+  void on_signal(int signal_number) noexcept;
+  void run_base_control() noexcept;
+  void run_intake() noexcept;
+  void run_fit() noexcept;
+  void run_sensor_server() noexcept;
+  void run_link() noexcept;
+  void run_status() noexcept;
+  void route(const link::LinkClient::ReceivedCommand& rc) noexcept;
+  void submit(const sensor_server::ServedScan& scan) noexcept;
+  void build_status(std::int64_t now) noexcept;
+
+  RobotConfig config_;
+  Phase phase_ = Phase::kUnconfigured;
+
+  // Devices (hal/).
+  std::unique_ptr<hal::serial::SerialPort> port_;
+  std::unique_ptr<hal::SocketCanBus> socket_can_;
+  std::unique_ptr<hal::VirtualCanBus> virtual_can_;
+  hal::CanBus* bus_ = nullptr;
+  hal::os::TimerFd timer_;
+  hal::os::SignalFd signals_;
+  hal::os::Poller poller_;
+  std::size_t slot_timer_ = 0;
+  std::size_t slot_signals_ = 0;
+  std::size_t slot_serial_ = 0;
+  std::size_t slot_can_ = 0;
+  std::size_t slot_link_ = 0;
+
+  // State machines (onboard/, offboard_link/).
+  std::unique_ptr<base::BaseController> controller_;
+  std::unique_ptr<sensor_server::SickSensorServer> server_;
+  std::unique_ptr<sick::LmsScan[]> queue_storage_;
+  runtime::BoundedQueue<sick::LmsScan> queue_;
+  std::unique_ptr<ScanQueueSink> sink_;
+  std::unique_ptr<sick::LmsDriver> driver_;
+  std::unique_ptr<SensorModes> modes_;
+  View360 view_;
+  link::LinkKey key_;
+  std::unique_ptr<link::RingRecord[]> ring_records_;
+  std::unique_ptr<std::uint8_t[]> ring_bytes_;
+  std::unique_ptr<link::ResendRing> ring_;
+  std::unique_ptr<link::LinkClient> link_;
+  std::unique_ptr<net::LinkClientDriver> link_driver_;
+  std::unique_ptr<link::LocalModel> model_;
+  std::unique_ptr<link::RawScan> raw_;
+
+  // Schedule and measurements.
+  std::array<runtime::PeriodicRelease, runtime::kTaskCount> releases_{};
+  std::array<runtime::TaskStats, runtime::kTaskCount> stats_{};
+  runtime::PoseHistory poses_;
+  base::TxQueue tx_;
+  Run control_run_{};
+  bool control_pending_ = false;
+  bool fit_ran_ = false;
+  bool serial_ready_ = false;
+  bool link_ready_ = false;
+  std::int64_t now_ns_ = 0;
+  std::int64_t fit_end_ns_ = 0;
+
+  // Robot state for the Status.
+  link::Status status_{};
+  std::uint64_t served_seen_ = 0;
+  std::uint64_t watchdog_trips_seen_ = 0;
+  bool watchdog_tripped_ = false;
+  bool stopped_by_command_ = false;
+  bool raw_requested_ = false;
+  std::int64_t stop_begin_ns_ = 0;
+  bool stopped_cleanly_ = false;
+  int last_signal_ = 0;
+  Counters counters_{};
+};
+
+}  // namespace nbvscout::app

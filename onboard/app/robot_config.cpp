@@ -1,0 +1,303 @@
+#include "onboard/app/robot_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <initializer_list>
+#include <numbers>
+#include <sstream>
+#include <string_view>
+#include <type_traits>
+
+#include "hal/net/socket_address.hpp"
+#include "onboard/runtime/schedule.hpp"
+
+namespace nbvscout::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string text_of(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+// Mappings merge key by key; anything else in `over` replaces.
+void merge_into(YAML::Node target, const YAML::Node& over) {
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    YAML::Node existing = target[key];
+    if (existing && existing.IsMap() && kv.second.IsMap()) {
+      merge_into(existing, kv.second);
+    } else {
+      target[key] = YAML::Clone(kv.second);
+    }
+  }
+}
+
+struct Section {
+  std::string text;   // the merged section, for its loader
+  fs::path dir;       // where its relative paths start
+  std::string where;  // "base" or "base (config/base.yaml)", for messages
+};
+
+bool compose(const YAML::Node& root, const char* name, const fs::path& dir, Section& out, std::string& error) {
+  out.where = name;
+  out.dir = dir;
+  const YAML::Node node = root[name];
+  if (!node) {
+    error = std::string(name) + ": section missing";
+    return false;
+  }
+  if (!node.IsMap()) {
+    error = std::string(name) + ": must be a mapping (file: plus overrides, or the section inline)";
+    return false;
+  }
+  YAML::Node doc(YAML::NodeType::Map);
+  if (const YAML::Node file = node["file"]) {
+    if (!file.IsScalar() || file.Scalar().empty()) {
+      error = std::string(name) + ".file: must be a path";
+      return false;
+    }
+    fs::path p = file.Scalar();
+    if (p.is_relative()) p = dir / p;
+    try {
+      doc = YAML::LoadFile(p.string());
+    } catch (const YAML::Exception& e) {
+      error = std::string(name) + ".file: cannot read " + p.string() + ": " + e.what();
+      return false;
+    }
+    if (doc.IsNull()) doc = YAML::Node(YAML::NodeType::Map);
+    if (!doc.IsMap()) {
+      error = std::string(name) + ".file: " + p.string() + " must hold a mapping";
+      return false;
+    }
+    out.dir = p.parent_path();
+    out.where = std::string(name) + " (" + p.string() + ")";
+  }
+  YAML::Node overrides(YAML::NodeType::Map);
+  for (const auto& kv : node) {
+    if (kv.first.as<std::string>() != "file") overrides[kv.first.as<std::string>()] = kv.second;
+  }
+  merge_into(doc, overrides);
+  YAML::Emitter emitter;
+  emitter << doc;
+  out.text = emitter.c_str();
+  return true;
+}
+
+// Reads the robot file's own sections; keeps the first problem, naming the key.
+class Reader {
+ public:
+  Reader(const YAML::Node& root, const char* section, std::initializer_list<std::string_view> keys)
+      : node_(root[section]), section_(section) {
+    if (!node_) return;
+    if (!node_.IsMap()) {
+      error = section_ + ": must be a mapping";
+      return;
+    }
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      bool ok = false;
+      for (const std::string_view k : keys) ok = ok || key == k;
+      if (!ok) {
+        error = section_ + "." + key + ": unknown key";
+        return;
+      }
+    }
+  }
+
+  template <typename T>
+  void get(const char* key, T& out) {
+    if (!error.empty() || !node_ || !node_[key]) return;
+    const YAML::Node v = node_[key];
+    try {
+      out = v.as<T>();
+    } catch (const YAML::Exception&) {
+      const char* kind = std::is_same_v<T, bool> ? "true or false" : std::is_integral_v<T> ? "a whole number" : "a number";
+      error = section_ + "." + key + ": expected " + kind + ", got '" + (v.IsScalar() ? v.Scalar() : "a list or map") + "'";
+    }
+  }
+
+  void range(const char* key, double v, double lo, double hi, const char* unit, bool lo_open = false) {
+    if (!error.empty()) return;
+    if (!std::isfinite(v) || v > hi || v < lo || (lo_open && v == lo)) {
+      error = section_ + "." + key + ": must be in " + (lo_open ? "(" : "[") + text_of(lo) + ", " + text_of(hi) + "] " +
+              unit + ", got " + text_of(v);
+    }
+  }
+
+  std::string error;
+
+ private:
+  YAML::Node node_;
+  std::string section_;
+};
+
+std::string check_runtime(const YAML::Node& root, RuntimeConfig& rt) {
+  Reader r(root, "runtime",
+           {"tick_period_s", "sched_fifo", "sched_priority", "mlockall", "cpu", "scan_queue", "stop_timeout_s",
+            "view_settle_s"});
+  r.get("tick_period_s", rt.tick_period_s);
+  r.get("sched_fifo", rt.sched_fifo);
+  r.get("sched_priority", rt.sched_priority);
+  r.get("mlockall", rt.mlockall);
+  r.get("cpu", rt.cpu);
+  r.get("scan_queue", rt.scan_queue);
+  r.get("stop_timeout_s", rt.stop_timeout_s);
+  r.get("view_settle_s", rt.view_settle_s);
+  r.range("tick_period_s", rt.tick_period_s, 0.0005, 0.02, "s");
+  if (r.error.empty()) {
+    const double us = rt.tick_period_s * 1e6;
+    if (std::abs(us - std::round(us)) > 1e-6 || !runtime::tick_fits(static_cast<std::uint32_t>(std::lround(us)))) {
+      r.error = "runtime.tick_period_s: must divide every timer-released task's period (5, 10, 20, 100 ms), got " +
+                text_of(rt.tick_period_s);
+    }
+  }
+  r.range("sched_priority", rt.sched_priority, 1, 99, "");
+  r.range("cpu", rt.cpu, -1, 1023, "");
+  r.range("scan_queue", static_cast<double>(rt.scan_queue), 1, 16, "scans");
+  r.range("stop_timeout_s", rt.stop_timeout_s, 0.0, 30.0, "s", true);
+  r.range("view_settle_s", rt.view_settle_s, 0.0, 5.0, "s");
+  return r.error;
+}
+
+std::string check_sensing(const YAML::Node& root, SensingModel& s) {
+  Reader r(root, "sensing", {"min_range_m", "max_range_m", "max_incidence_rad"});
+  r.get("min_range_m", s.min_range_m);
+  r.get("max_range_m", s.max_range_m);
+  r.get("max_incidence_rad", s.max_incidence_rad);
+  r.range("min_range_m", s.min_range_m, 0.0, 80.0, "m");
+  r.range("max_range_m", s.max_range_m, s.min_range_m, 81.9, "m", true);
+  r.range("max_incidence_rad", s.max_incidence_rad, 0.0, std::numbers::pi / 2.0, "rad", true);
+  return r.error;
+}
+
+std::string check_start_mode(const sensor_server::StartMode& m) {
+  using sensor_server::Mode;
+  const unsigned v = m.value;
+  switch (m.mode) {
+    case Mode::kContinuous:
+      return {};
+    case Mode::kRate:
+      return v == 1 || v == 5 || v == 30 ? std::string() : "server.mode: rate:N takes 1, 5 or 30 scans/s, got " + std::to_string(v);
+    case Mode::kBatch:
+      return v >= 1 && v <= sensor_server::SickSensorServer::kMaxBatch
+                 ? std::string()
+                 : "server.mode: batch:N takes 1..16 scans, got " + std::to_string(v);
+    case Mode::kMean:
+      return v >= 2 && v <= 250 ? std::string() : "server.mode: mean:N takes 2..250 scans, got " + std::to_string(v);
+  }
+  return "server.mode: unknown";
+}
+
+// Checks across sections, once each has passed its own loader.
+std::string check_composition(const RobotConfig& c) {
+  const base::BaseConfig& b = c.base.base;
+  const link::CommandLimits& lim = c.link.client.limits;
+  const double control_hz = 1e6 / runtime::spec(runtime::Task::kBaseControl).period_us;
+  if (std::abs(b.loop_rate_hz - control_hz) > 1e-9) {
+    return "base.control.loop_rate_hz: must be " + text_of(control_hz) +
+           " Hz, the schedule's base-control rate, got " + text_of(b.loop_rate_hz);
+  }
+  const double motion_timeout = link::to_seconds(c.link.client.motion_timeout);
+  if (std::abs(b.command_timeout_s - motion_timeout) > 1e-9) {
+    return "base.control.command_timeout_s: must equal link limits.motion_timeout_s (" + text_of(motion_timeout) +
+           " s): both are the motion watchdog, got " + text_of(b.command_timeout_s);
+  }
+  if (b.follower.cruise_speed_mps > lim.max_speed_m_s) {
+    return "base.follower.cruise_speed_mps: must not exceed link limits.max_speed_m_s (" + text_of(lim.max_speed_m_s) +
+           " m/s), got " + text_of(b.follower.cruise_speed_mps);
+  }
+  if (b.follower.rotate_speed_radps > lim.max_turn_rate_rad_s) {
+    return "base.follower.rotate_speed_radps: must not exceed link limits.max_turn_rate_rad_s (" +
+           text_of(lim.max_turn_rate_rad_s) + " rad/s), got " + text_of(b.follower.rotate_speed_radps);
+  }
+  if (!net::SocketAddress::parse(c.link.server_host, c.link.server_port)) {
+    return "link.link.server_host: must be a numeric IPv4 or IPv6 address (no DNS on the robot), got '" +
+           c.link.server_host + "'";
+  }
+  if (const std::string e = check_start_mode(c.sick.start); !e.empty()) return "sick." + e;
+  return {};
+}
+
+}  // namespace
+
+std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& error) {
+  const std::string name = path.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(name);
+  } catch (const YAML::Exception& e) {
+    error = name + ": " + e.what();
+    return std::nullopt;
+  }
+  if (!root.IsMap()) {
+    error = name + ": must be a mapping with sick:, base:, link:, sensing: and runtime:";
+    return std::nullopt;
+  }
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (key != "sick" && key != "base" && key != "link" && key != "sensing" && key != "runtime") {
+      error = name + ": " + key + ": unknown section";
+      return std::nullopt;
+    }
+  }
+  RobotConfig c;
+  c.path = path;
+  const fs::path dir = path.parent_path();
+  std::string why;
+  Section s;
+  try {
+    if (!compose(root, "sick", dir, s, why)) {
+      error = name + ": " + why;
+      return std::nullopt;
+    }
+    auto sick = sensor_server::parse_sick_config(s.text, why);
+    if (!sick) {
+      error = name + ": " + s.where + ": " + why;
+      return std::nullopt;
+    }
+    c.sick = *sick;
+
+    if (!compose(root, "base", dir, s, why)) {
+      error = name + ": " + why;
+      return std::nullopt;
+    }
+    if (std::string e = base::parse_base_config(s.text, c.base); !e.empty()) {
+      error = name + ": " + s.where + ": " + e;
+      return std::nullopt;
+    }
+
+    if (!compose(root, "link", dir, s, why)) {
+      error = name + ": " + why;
+      return std::nullopt;
+    }
+    auto link = link::parse_link_config(s.text, s.dir, why);
+    if (!link) {
+      error = name + ": " + s.where + ": " + why;
+      return std::nullopt;
+    }
+    c.link = *link;
+    if (std::string e = check_sensing(root, c.sensing); !e.empty()) {
+      error = name + ": " + e;
+      return std::nullopt;
+    }
+    if (std::string e = check_runtime(root, c.runtime); !e.empty()) {
+      error = name + ": " + e;
+      return std::nullopt;
+    }
+  } catch (const YAML::Exception& e) {
+    error = name + ": " + e.what();
+    return std::nullopt;
+  }
+  if (std::string e = check_composition(c); !e.empty()) {
+    error = name + ": " + e;
+    return std::nullopt;
+  }
+  return c;
+}
+
+}  // namespace nbvscout::app

@@ -1,0 +1,46 @@
+// RobotConfig: config/robot.yaml, the onboard program's one configuration,
+// composed of the sections the existing loaders read (sick, base, link) and
+// its own runtime: and sensing: sections.
+//
+// Each of sick:, base: and link: is a mapping that either holds the whole
+// section inline, or names a file with `file:` (relative to robot.yaml) and
+// may override any of that file's keys beside it (mappings merge key by key,
+// anything else replaces):
+//   base:
+//     file: base.yaml
+//     can: {backend: virtual, interface: nbvscout}
+// The merged section is handed to that section's own loader
+// (parse_sick_config, parse_base_config, parse_link_config), so there is
+// one parser per section. Then the composition is checked across sections
+// (the base-control rate is the schedule's, the base's motion watchdog is
+// the link's, the follower stays inside the link's command limits, the link
+// server address is numeric). Every error is one line naming robot.yaml,
+// the section and the key, and nothing here touches a device, so the
+// program exits before opening any.
+//
+// Start-up only: it allocates and uses yaml-cpp. O(file sizes).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "offboard_link/link_config.hpp"
+#include "onboard/app/runtime_config.hpp"
+#include "onboard/base/base_config_loader.hpp"
+#include "onboard/sensor_server/sick_config.hpp"
+
+namespace nbvscout::app {
+
+struct RobotConfig {
+  std::filesystem::path path;
+  sensor_server::SickConfig sick;
+  base::LoadedBaseConfig base;
+  link::LinkConfig link;
+  RuntimeConfig runtime;
+  SensingModel sensing;
+};
+
+[[nodiscard]] std::optional<RobotConfig> load_robot_config(const std::filesystem::path& path, std::string& error);
+
+}  // namespace nbvscout::app

@@ -1,0 +1,30 @@
+// The runtime: and sensing: sections of config/robot.yaml, in SI units:
+// how the onboard loop runs (timer tick, real-time requests, queue sizes,
+// shutdown and 360-degree-view timing) and the sensing model (the paper's
+// r, R and eta; alpha comes from each scan) sent with every LocalModel.
+//
+// Memory: plain data, about 100 bytes.
+#pragma once
+
+#include <cstddef>
+
+namespace nbvscout::app {
+
+struct RuntimeConfig {
+  double tick_period_s = 0.005;  // timerfd period; divides every timer-released task's period
+  bool sched_fifo = false;       // ask for SCHED_FIFO (carries on with a warning if refused)
+  int sched_priority = 50;       // 1..99
+  bool mlockall = false;         // lock all pages (carries on with a warning if refused)
+  int cpu = -1;                  // pin the loop to this CPU, -1: any
+  std::size_t scan_queue = 4;    // scans between intake and fit, 1..16
+  double stop_timeout_s = 2.0;   // SIGINT/SIGTERM: longest wait for the base to stand still
+  double view_settle_s = 0.2;    // 360-degree view: rest before each of its four scans
+};
+
+struct SensingModel {
+  double min_range_m = 0.0;          // r: shorter returns are not trusted
+  double max_range_m = 8.0;          // R: the LMS 2xx in mm mode reaches 8.18 m
+  double max_incidence_rad = 1.0472; // eta: most grazing incidence still trusted (60 deg)
+};
+
+}  // namespace nbvscout::app

@@ -1,0 +1,27 @@
+// The onboard conversion of a served scan to what the radio link carries:
+// a LocalModel (the polylines of the local model of Gonzalez-Banos et al.
+// 1999, in the sensor frame, with the odometry pose at the scan's time and
+// the sensing model alpha, r, R, eta) and, when the base asks, a RawScan.
+// alpha is the scan's own field of view; r, R and eta come from
+// config/robot.yaml (sensing:). Small-object apexes are not produced by the
+// fitter yet, so none are sent.
+//
+// Memory: none; the caller's LocalModel (4.1 KiB) and RawScan (1.6 KiB) are
+// overwritten. O(vertices) and O(beams).
+#pragma once
+
+#include "offboard_link/local_model.hpp"
+#include "offboard_link/raw_scan.hpp"
+#include "onboard/app/runtime_config.hpp"
+#include "onboard/base/pose2d.hpp"
+#include "onboard/sensor_server/served_scan.hpp"
+
+namespace nbvscout::app {
+
+// False if some polylines did not fit the LocalModel (the rest is kept).
+[[nodiscard]] bool to_local_model(const sensor_server::ServedScan& scan, const base::Pose2D& pose,
+                                  const SensingModel& sensing, link::LocalModel& out) noexcept;
+
+void to_raw_scan(const sensor_server::ServedScan& scan, const base::Pose2D& pose, link::RawScan& out) noexcept;
+
+}  // namespace nbvscout::app
