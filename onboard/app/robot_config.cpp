@@ -124,8 +124,8 @@ class Reader {
   void range(const char* key, double v, double lo, double hi, const char* unit, bool lo_open = false) {
     if (!error.empty()) return;
     if (!std::isfinite(v) || v > hi || v < lo || (lo_open && v == lo)) {
-      error = section_ + "." + key + ": must be in " + (lo_open ? "(" : "[") + text_of(lo) + ", " + text_of(hi) + "] " +
-              unit + ", got " + text_of(v);
+      error = section_ + "." + key + ": must be in " + (lo_open ? "(" : "[") + text_of(lo) + ", " + text_of(hi) + "]" +
+              (unit[0] != '\0' ? std::string(" ") + unit : std::string()) + ", got " + text_of(v);
     }
   }
 

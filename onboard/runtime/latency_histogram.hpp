@@ -54,6 +54,7 @@ class LatencyHistogram {
     for (std::size_t i = 0; i < kBins; ++i) {
       seen += bins_[i];
       if (seen >= wanted) {
+        if (i == kBins - 1) return max_ns_;  // the overflow bin has no upper edge
         const std::int64_t edge_ns = upper_edge_us(i) * 1000;
         return edge_ns < max_ns_ ? edge_ns : max_ns_;
       }

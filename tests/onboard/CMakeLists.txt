@@ -1,0 +1,26 @@
+# The onboard program (onboard/app, onboard/runtime, hal/os): unit tests of
+# its parts, the loop against the real emulators and link (hil), the program
+# itself, its allocation check, and the deadline-timing tests (deadline).
+nbvscout_test(onboard_unit_tests
+  SOURCES hal_os_test.cpp runtime_test.cpp robot_config_test.cpp sensor_modes_test.cpp view_360_test.cpp
+          scan_to_link_test.cpp
+  DEPS nbvscout_app nbvscout_hal_os nbvscout_runtime
+  LABELS unit onboard)
+if(NOT TARGET nbvscout_lms_emulator_process)
+  return()  # onboard-only (cross) build: the rest needs the emulators
+endif()
+set(onboard_emulators
+  NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>"
+  NBVSCOUT_DRIVE_EMULATOR="$<TARGET_FILE:nbvscout-drive-emulator>"
+  NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>")
+foreach(pair "onboard_system_tests:onboard_system_test.cpp" "onboard_program_tests:onboard_program_test.cpp"
+             "onboard_allocation_tests:allocation_test.cpp")
+  string(REPLACE ":" ";" pair ${pair})
+  list(GET pair 0 t)
+  list(GET pair 1 src)
+  nbvscout_test(${t} SOURCES ${src}
+    DEPS nbvscout_app nbvscout_lms_emulator_process nbvscout_drive_emulator
+    LABELS hil onboard TIMEOUT 180)
+  target_compile_definitions(${t} PRIVATE ${onboard_emulators})
+  add_dependencies(${t} nbvscout-lms-emulator nbvscout-drive-emulator nbvscout-onboard)
+endforeach()

@@ -1,0 +1,117 @@
+// The nbvscout-onboard program itself: a configuration error is one line
+// naming the key and exit status 2 before any device is touched, and
+// SIGTERM while the base turns stops the motors before the program exits.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include "tests/onboard/onboard_rig.hpp"
+
+namespace nbvscout::onboard_test {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::uint64_t json_number(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return ~0ULL;
+  return std::stoull(json.substr(at + key.size() + 3));
+}
+
+TEST(OnboardProgram, AConfigErrorNamesTheKeyAndTouchesNoDevice) {
+  OnboardRig rig;
+  std::string error;
+  ASSERT_TRUE(rig.start({}, error)) << error;
+  // The last section read is runtime:, after every device's section.
+  const std::string bad = rig.dir() + "/bad.yaml";
+  {
+    std::ifstream in(rig.config_path());
+    std::ofstream out(bad);
+    out << in.rdbuf() << "  sched_priority: 120\n";
+  }
+  Child program;
+  ASSERT_TRUE(program.start({NBVSCOUT_ONBOARD, "--config", bad}, true));
+  const std::optional<int> status = program.wait(10.0);
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 2);
+  EXPECT_NE(program.output().find(bad + ": runtime.sched_priority: must be in [1, 99], got 120"), std::string::npos)
+      << program.output();
+  // A key file others may read is refused the same way, before any device.
+  const std::string key = rig.dir() + "/link.key";
+  ASSERT_EQ(::chmod(key.c_str(), 0644), 0);
+  Child permissive;
+  ASSERT_TRUE(permissive.start({NBVSCOUT_ONBOARD, "--config", rig.config_path()}, true));
+  ASSERT_EQ(permissive.wait(10.0).value_or(-1), 2);
+  EXPECT_NE(permissive.output().find("link.link.key_file"), std::string::npos) << permissive.output();
+  EXPECT_NE(permissive.output().find("chmod 600"), std::string::npos) << permissive.output();
+
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(rig.drives.frames_received(), 0U) << "nothing was sent on the CAN bus";
+  EXPECT_FALSE(rig.link_base.connected());
+  EXPECT_EQ(rig.link_base.counters().sessions_accepted, 0U) << "the link was never dialled";
+  const std::string lms = rig.lms.stop();
+  EXPECT_EQ(json_number(lms, "requests"), 0U) << "the LMS got no telegram: " << lms;
+}
+
+TEST(OnboardProgram, SigtermStopsTheMotorsBeforeItExits) {
+  OnboardRig rig;
+  std::string error;
+  ASSERT_TRUE(rig.start({}, error)) << error;
+  Child program;
+  ASSERT_TRUE(program.start({NBVSCOUT_ONBOARD, "--config", rig.config_path()}));
+  // Up: the base reports, and a rotation command turns the wheels.
+  const auto deadline = std::chrono::steady_clock::now() + 25s;
+  bool turning = false;
+  auto last_send = std::chrono::steady_clock::now() - 1s;
+  while (std::chrono::steady_clock::now() < deadline && !turning) {
+    if (rig.link_base.connected() && std::chrono::steady_clock::now() - last_send > 300ms) {
+      link::Command rotate;
+      rotate.kind = link::CommandKind::kRotate;
+      rotate.angle_rad = 3.0;  // repeated: each one refreshes the motion watchdog
+      rotate.rate_rad_s = 1.0;
+      rig.link_base.send(rotate);
+      last_send = std::chrono::steady_clock::now();
+    }
+    turning = std::abs(rig.drives.twist().w) > 0.5;
+    std::this_thread::sleep_for(5ms);
+    ASSERT_FALSE(program.wait(0.0).has_value()) << program.output();
+  }
+  ASSERT_TRUE(turning) << "the base never turned";
+  const auto sigterm = std::chrono::steady_clock::now();
+  program.signal(SIGTERM);
+  // Keep commanding: while it stops, motion commands are refused.
+  double w_at_exit = 1.0;
+  double stopped_after_s = -1.0;
+  std::optional<int> status;
+  while (!(status = program.wait(0.0)) && std::chrono::steady_clock::now() - sigterm < 5s) {
+    const double w = std::abs(rig.drives.twist().w);
+    if (stopped_after_s < 0.0 && w < 0.01) {
+      stopped_after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sigterm).count();
+    }
+    w_at_exit = w;
+    link::Command rotate;
+    rotate.kind = link::CommandKind::kRotate;
+    rotate.angle_rad = 3.0;
+    rotate.rate_rad_s = 1.0;
+    rig.link_base.send(rotate);
+    std::this_thread::sleep_for(2ms);
+  }
+  const double exit_after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sigterm).count();
+  ASSERT_TRUE(status.has_value()) << "still running 5 s after SIGTERM";
+  EXPECT_EQ(*status, 0) << program.output();
+  EXPECT_LT(w_at_exit, 0.01) << "the wheels still turned when the program exited";
+  EXPECT_GE(stopped_after_s, 0.0);
+  EXPECT_LE(stopped_after_s, exit_after_s);
+  EXPECT_NE(program.output().find("\"stopped_cleanly\":true"), std::string::npos) << program.output();
+  std::this_thread::sleep_for(300ms);
+  EXPECT_LT(std::abs(rig.drives.twist().w), 0.01) << "refused commands did not move it again";
+  std::printf("[ onboard ] SIGTERM: wheels at rest after %.3f s, program exited after %.3f s\n", stopped_after_s,
+              exit_after_s);
+}
+
+}  // namespace
+}  // namespace nbvscout::onboard_test
