@@ -27,6 +27,6 @@ runtime:
   sched_priority: 50
   mlockall: false
   cpu: -1
-  scan_queue: 4
+  scan_queue: 8
   stop_timeout_s: 2.0
   view_settle_s: 0.2

@@ -21,6 +21,6 @@ runtime:
   sched_priority: 80         # 1..99
   mlockall: true             # lock every page when permitted (CAP_IPC_LOCK or RLIMIT_MEMLOCK); else a warning
   cpu: -1                    # pin the loop to this CPU; -1: any
-  scan_queue: 4              # scans between the Sick intake and the fit (1..16); a full queue drops and counts
+  scan_queue: 8              # scans between the Sick intake and the fit (1..16); a full queue drops and counts
   stop_timeout_s: 2.0        # SIGINT/SIGTERM: longest wait for the base to stand still before exiting
   view_settle_s: 0.2         # 360-degree view: time at rest before each of its four scans

@@ -198,22 +198,18 @@ ReadResult SerialPort::read(std::span<std::uint8_t> out) noexcept {
   ReadResult r;
   if (!port_) return r;
   r.stamp_ns = now_ns();
-  // poll() only for a hang-up: with a wake threshold (VMIN) above what is
-  // waiting it reports no input, but FIONREAD still counts every byte.
-  pollfd p{fd_, POLLIN, 0};
-  if (::poll(&p, 1, 0) < 0 && errno != EINTR) {
-    r.status = fail(SerialStatus::kIoError);
-    return r;
-  }
+  // No poll() here: the tty's poll waits for the flip-buffer worker when
+  // less than VMIN bytes are in (n_tty_poll -> tty_buffer_flush_work), a
+  // SCHED_OTHER kernel thread a real-time caller must not wait for. A
+  // hung-up tty fails FIONREAD with EIO (its file operations are replaced
+  // by the hang-up ones), which is how a vanished device shows.
   int available = 0;
   if (::ioctl(fd_, FIONREAD, &available) != 0) {
-    const bool gone = errno == EIO || (p.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0;
-    r.status = fail(gone ? SerialStatus::kHangup : SerialStatus::kIoError);
+    r.status = fail(errno == EIO ? SerialStatus::kHangup : SerialStatus::kIoError);
     return r;
   }
   if (available <= 0) {
-    r.status = (p.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0 ? fail(SerialStatus::kHangup)
-                                                                  : SerialStatus::kNoData;
+    r.status = SerialStatus::kNoData;
     return r;
   }
   // read(2) on LibSerial's descriptor: LibSerial's Read() sleeps 100 us
@@ -241,17 +237,14 @@ SerialStatus SerialPort::write(std::span<const std::uint8_t> bytes) noexcept {
   if (!port_) return SerialStatus::kNotOpen;
   if (bytes.size() > kMaxWriteBytes) return SerialStatus::kTooLong;
   if (bytes.empty()) return SerialStatus::kOk;
-  pollfd p{fd_, POLLOUT, 0};
-  const int ready = ::poll(&p, 1, 0);
-  if (ready < 0) return errno == EINTR ? SerialStatus::kWouldBlock : fail(SerialStatus::kIoError);
-  if ((p.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0) return fail(SerialStatus::kHangup);
-  if ((p.revents & POLLOUT) == 0) return SerialStatus::kWouldBlock;
+  // No poll() (see read()): the output queue's fill level decides. A tty's
+  // output queue takes at least 2 KiB; refuse when it is nearly full so that
+  // LibSerial's write loop never has to wait. A hung-up tty fails with EIO.
   int queued = 0;
-  // A tty's output queue takes at least 2 KiB; refuse when it is nearly full
-  // so that LibSerial's write loop never has to wait.
-  if (::ioctl(fd_, TIOCOUTQ, &queued) == 0 && queued > 2048 - static_cast<int>(bytes.size())) {
-    return SerialStatus::kWouldBlock;
+  if (::ioctl(fd_, TIOCOUTQ, &queued) != 0) {
+    return fail(errno == EIO ? SerialStatus::kHangup : SerialStatus::kIoError);
   }
+  if (queued > 2048 - static_cast<int>(bytes.size())) return SerialStatus::kWouldBlock;
   write_buffer_.assign(bytes.begin(), bytes.end());
   try {
     port_->Write(write_buffer_);

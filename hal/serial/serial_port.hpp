@@ -4,13 +4,17 @@
 //
 // open() sets raw 8N1, no flow control, at 9600, 19200, 38400 or 500000
 // baud (LibSerial sets BAUD_500000 on real UARTs and on pseudo-terminals
-// alike); set_baud() changes it at run time. read() never blocks: it polls
-// the descriptor for a hang-up, reads only what FIONREAD says is there, with
-// read(2) on LibSerial's descriptor (LibSerial's Read() sleeps 100 us each
-// time the tty returns less than asked), and samples CLOCK_MONOTONIC
-// *before* the read, so the stamp is never later than the bytes' arrival. write() is bounded: at
-// most kMaxWriteBytes per call, and only when poll() says the device takes
-// output now. A vanished device (hang-up, EIO) closes the port and reports
+// alike); set_baud() changes it at run time. read() never blocks: it reads
+// only what FIONREAD says is there, with read(2) on LibSerial's descriptor
+// (LibSerial's Read() sleeps 100 us each time the tty returns less than
+// asked), and samples CLOCK_MONOTONIC *before* the read, so the stamp is
+// never later than the bytes' arrival. It does not poll(2) the tty: Linux's
+// n_tty poll waits for the tty's flip-buffer worker (a SCHED_OTHER kernel
+// thread) whenever fewer than VMIN bytes are in, which stalled a SCHED_FIFO
+// loop for up to a second under CPU load (tests/onboard/deadline_test.cpp);
+// a hang-up shows as FIONREAD failing with EIO. write() is bounded: at
+// most kMaxWriteBytes per call, and only when the output queue (TIOCOUTQ)
+// has room for it now. A vanished device (hang-up, EIO) closes the port and reports
 // kHangup; the caller reopens by path when it reappears.
 //
 // LibSerial reports errors by exception. Every call into it is wrapped
@@ -87,8 +91,9 @@ class SerialPort {
   // All of `bytes` or nothing (kWouldBlock / kTooLong).
   SerialStatus write(std::span<const std::uint8_t> bytes) noexcept;
   // Waits up to timeout_ms for input (or a hang-up). kOk when read() has
-  // something to report, kNoData on time-out. For the program's main loop,
-  // never for the state machines.
+  // something to report, kNoData on time-out. For simple programs' main
+  // loops (nbvscout-sick-stream), never for the state machines, and not for
+  // a real-time loop (poll on a tty may wait for a kernel worker, above).
   SerialStatus wait_readable(int timeout_ms) noexcept;
 
   [[nodiscard]] bool is_open() const noexcept { return fd_ >= 0; }

@@ -100,7 +100,9 @@ bool OnboardLoop::configure(std::string& error) {
   queue_ = runtime::BoundedQueue<sick::LmsScan>(std::span<sick::LmsScan>(queue_storage_.get(), config_.runtime.scan_queue));
   sink_ = std::make_unique<ScanQueueSink>(queue_);
   port_ = std::make_unique<hal::serial::SerialPort>();
-  driver_ = std::make_unique<sick::LmsDriver>(*port_, config_.sick.driver, *sink_);
+  sick::DriverConfig driver = config_.sick.driver;
+  driver.wake_threshold = false;  // the port is read on the timer, never poll()ed
+  driver_ = std::make_unique<sick::LmsDriver>(*port_, driver, *sink_);
   view_.configure(config_.runtime.view_settle_s, kScanTimeoutS);
 
   ring_records_ = std::make_unique<link::RingRecord[]>(config_.link.ring_models);
@@ -217,7 +219,6 @@ void OnboardLoop::read() noexcept {
   poller_.clear();
   (void)poller_.add(timer_.fd(), POLLIN, slot_timer_);
   (void)poller_.add(signals_.fd(), POLLIN, slot_signals_);
-  (void)poller_.add(port_->fd(), POLLIN, slot_serial_);
   (void)poller_.add(bus_->poll_fd(), POLLIN, slot_can_);
   const pollfd lp = link_driver_->poll_request();
   (void)poller_.add(lp.fd, lp.events, slot_link_);
@@ -240,7 +241,6 @@ void OnboardLoop::read() noexcept {
       on_signal(sig);
     }
   }
-  serial_ready_ = poller_.readable(slot_serial_);
   link_ready_ = poller_.revents(slot_link_) != 0;
   if (poller_.readable(slot_can_)) drain_can();
 }
@@ -286,7 +286,7 @@ void OnboardLoop::update() noexcept {
   if (phase_ != Phase::kActive && phase_ != Phase::kStopping) return;
   fit_ran_ = false;
   if (releases_[runtime::index(Task::kBaseControl)].due(now_ns_)) run_base_control();
-  if (serial_ready_ || releases_[runtime::index(Task::kSickIntake)].due(now_ns_)) run_intake();
+  if (releases_[runtime::index(Task::kSickIntake)].due(now_ns_)) run_intake();
   if (!queue_.empty()) run_fit();
   if (fit_ran_) run_sensor_server();
   if (link_ready_ || releases_[runtime::index(Task::kLinkIo)].due(now_ns_)) run_link();
@@ -331,7 +331,7 @@ void OnboardLoop::run_base_control() noexcept {
 }
 
 void OnboardLoop::run_intake() noexcept {
-  const Run r = begin(Task::kSickIntake, serial_ready_, now_ns_);
+  const Run r = begin(Task::kSickIntake, false, now_ns_);
   (void)driver_->update();
   driver_->request_output(server_->wanted_output());
   end(Task::kSickIntake, r);

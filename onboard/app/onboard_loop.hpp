@@ -11,16 +11,24 @@
 //                bus, the first open of the serial port, then the real-time
 //                requests (affinity, mlockall, SCHED_FIFO; each refused one
 //                is reported and the loop carries on without it).
-//   read()       waits in poll(2) on the timerfd, the signalfd, the serial
-//                port, the CAN socket and the link socket (the loop's only
-//                wait), then takes timer ticks, signals and CAN frames in;
+//   read()       waits in poll(2) on the timerfd, the signalfd, the CAN
+//                socket and the link socket (the loop's only wait), then
+//                takes timer ticks, signals and CAN frames in;
 //   update()     runs every task that is due, in table order: base control
-//                (50 Hz, the timer), Sick intake (serial readable, or every
-//                5 ms for the session's timers), fit (one queued scan per
-//                wake-up), sensor server (after a fit: LocalModels and
-//                RawScans to the link), link I/O (socket ready, or every
-//                10 ms), status (10 Hz);
+//                (50 Hz, the timer), Sick intake (every 5 ms), fit (one
+//                queued scan per wake-up), sensor server (after a fit:
+//                LocalModels and RawScans to the link), link I/O (socket
+//                ready, or every 10 ms), status (10 Hz);
 //   write()      sends the CAN frames of the control cycle.
+// The serial port is the one descriptor not in the poll set: Linux's tty
+// poll (n_tty_poll) waits for the tty's flip-buffer worker, a SCHED_OTHER
+// kernel thread, whenever fewer than VMIN bytes are in, and with the LMS
+// streaming under CPU load that stalled this loop, at SCHED_FIFO, for 20 ms
+// to 1 s (control start latency: worst 86-970 ms polled, 0.2 ms not; see
+// tests/onboard/deadline_test.cpp). So the intake reads the port on the
+// timer, every 5 ms (FIONREAD, then read(2) of what is there, which never
+// waits for that worker); a scan reaches the fit at most one tick after its
+// last byte, and its stamp is that read's time.
 // Each run is stamped with CLOCK_MONOTONIC at release, start and end, and
 // counted as an overrun when it ends after release + budget; the overruns
 // go out in the robot's Status.
@@ -189,7 +197,6 @@ class OnboardLoop {
   hal::os::Poller poller_;
   std::size_t slot_timer_ = 0;
   std::size_t slot_signals_ = 0;
-  std::size_t slot_serial_ = 0;
   std::size_t slot_can_ = 0;
   std::size_t slot_link_ = 0;
 
@@ -219,7 +226,6 @@ class OnboardLoop {
   Run control_run_{};
   bool control_pending_ = false;
   bool fit_ran_ = false;
-  bool serial_ready_ = false;
   bool link_ready_ = false;
   std::int64_t now_ns_ = 0;
   std::int64_t fit_end_ns_ = 0;

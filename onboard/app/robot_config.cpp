@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 #include "hal/net/socket_address.hpp"
 #include "onboard/runtime/schedule.hpp"
@@ -98,6 +99,7 @@ class Reader {
       error = section_ + ": must be a mapping";
       return;
     }
+    std::vector<std::string> seen;
     for (const auto& kv : node_) {
       const std::string key = kv.first.as<std::string>();
       bool ok = false;
@@ -106,6 +108,13 @@ class Reader {
         error = section_ + "." + key + ": unknown key";
         return;
       }
+      for (const std::string& k : seen) {
+        if (k == key) {
+          error = section_ + "." + key + ": given twice";
+          return;
+        }
+      }
+      seen.push_back(key);
     }
   }
 

@@ -16,7 +16,7 @@ struct RuntimeConfig {
   int sched_priority = 50;       // 1..99
   bool mlockall = false;         // lock all pages (carries on with a warning if refused)
   int cpu = -1;                  // pin the loop to this CPU, -1: any
-  std::size_t scan_queue = 4;    // scans between intake and fit, 1..16
+  std::size_t scan_queue = 8;    // scans between intake and fit, 1..16
   double stop_timeout_s = 2.0;   // SIGINT/SIGTERM: longest wait for the base to stand still
   double view_settle_s = 0.2;    // 360-degree view: rest before each of its four scans
 };

@@ -5,8 +5,10 @@
 //
 // A task is released either by the timer (kPeriodic: at start + k * period)
 // or by an event (kEvent: a scan queued for the fit, a fit finished for the
-// sensor server), or both (kPeriodicAndEvent: the serial port or the link
-// socket readable, and at least every period for their protocol timers).
+// sensor server), or both (kPeriodicAndEvent: the link socket readable, and
+// at least every period for its protocol timers). The Sick intake is
+// periodic only: the serial port is read on the timer, not poll()ed
+// (onboard/app/onboard_loop.hpp says why).
 // For an event task, period_us is the shortest time between two releases
 // that the loop must sustain (the LMS's fastest scan period, 75 scans/s).
 //
@@ -44,7 +46,7 @@ struct TaskSpec {
 
 inline constexpr std::array<TaskSpec, kTaskCount> kSchedule{{
     {Task::kBaseControl, "base_control", 20'000, 5'000, Trigger::kPeriodic},
-    {Task::kSickIntake, "sick_intake", 5'000, 2'000, Trigger::kPeriodicAndEvent},
+    {Task::kSickIntake, "sick_intake", 5'000, 2'000, Trigger::kPeriodic},
     {Task::kFit, "fit", 13'333, 32'000, Trigger::kEvent},
     {Task::kSensorServer, "sensor_server", 13'333, 2'000, Trigger::kEvent},
     {Task::kLinkIo, "link_io", 10'000, 5'000, Trigger::kPeriodicAndEvent},

@@ -100,7 +100,7 @@ int LmsDriver::update() noexcept {
   }
   session_.tick(now);
   run_actions(now);
-  if (port_.is_open()) {
+  if (config_.wake_threshold && port_.is_open()) {
     const std::size_t missing = framer_.bytes_to_complete();
     const auto wake = static_cast<std::uint8_t>(missing == 0 ? 1 : (missing < 255 ? missing : 255));
     if (port_.set_wake_threshold(wake) != SerialStatus::kOk) port_lost(now);

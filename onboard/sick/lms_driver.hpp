@@ -10,7 +10,8 @@
 // is under way it sets the port's wake threshold (termios VMIN) to the bytes
 // the frame still needs (at most 255), so the loop's poll wakes a few times
 // per telegram, the last time when its last byte arrives, instead of once
-// per chunk the line delivers.
+// per chunk the line delivers (unless DriverConfig::wake_threshold is off,
+// for a loop that reads the port on a timer).
 //
 // Memory: one LmsScan, the framer (about 2.5 KiB), the session and a read
 // buffer of SerialPort::kReadChunk, all inline. update() is O(bytes read) plus
@@ -35,6 +36,10 @@ struct DriverConfig {
   SessionConfig session;
   double frame_gap_s = 0.02;  // silence that abandons a partial telegram
   int max_reads_per_update = 8;
+  // Set the port's wake threshold (VMIN) for a caller that poll()s the port.
+  // A caller that reads on a timer instead (nbvscout-onboard) turns it off,
+  // so that update() never calls tcsetattr.
+  bool wake_threshold = true;
 };
 
 class LmsDriver {

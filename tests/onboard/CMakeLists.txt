@@ -24,3 +24,11 @@ foreach(pair "onboard_system_tests:onboard_system_test.cpp" "onboard_program_tes
   target_compile_definitions(${t} PRIVATE ${onboard_emulators})
   add_dependencies(${t} nbvscout-lms-emulator nbvscout-drive-emulator nbvscout-onboard)
 endforeach()
+
+# Deadline timing: the fit on every scan of the CARMEN logs, and the loop's
+# 50 Hz control cycles under a CPU hog with the emulators streaming.
+nbvscout_test(onboard_deadline_tests SOURCES deadline_test.cpp
+  DEPS nbvscout_app nbvscout_carmen nbvscout_lms_emulator_process nbvscout_drive_emulator
+  LABELS deadline onboard TIMEOUT 180)
+target_compile_definitions(onboard_deadline_tests PRIVATE ${onboard_emulators})
+add_dependencies(onboard_deadline_tests nbvscout-lms-emulator nbvscout-drive-emulator nbvscout-onboard)

@@ -31,14 +31,14 @@ TEST(OnboardProgram, AConfigErrorNamesTheKeyAndTouchesNoDevice) {
   {
     std::ifstream in(rig.config_path());
     std::ofstream out(bad);
-    out << in.rdbuf() << "  sched_priority: 120\n";
+    out << in.rdbuf() << "  view_settle_s: 9\n";
   }
   Child program;
   ASSERT_TRUE(program.start({NBVSCOUT_ONBOARD, "--config", bad}, true));
   const std::optional<int> status = program.wait(10.0);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 2);
-  EXPECT_NE(program.output().find(bad + ": runtime.sched_priority: must be in [1, 99], got 120"), std::string::npos)
+  EXPECT_NE(program.output().find(bad + ": runtime.view_settle_s: must be in [0, 5] s, got 9"), std::string::npos)
       << program.output();
   // A key file others may read is refused the same way, before any device.
   const std::string key = rig.dir() + "/link.key";

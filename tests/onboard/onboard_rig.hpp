@@ -296,6 +296,8 @@ struct RigOptions {
   std::vector<std::string> lms_args{"--room", "6x4", "--pose", "2,1.5,0.3"};
   bool drives_in_process = true;   // else the nbvscout-drive-emulator program
   std::string extra_runtime;       // YAML lines added under runtime:
+  bool sched_fifo = false;         // runtime.sched_fifo (priority 50)
+  int cpu = -1;                    // runtime.cpu
   std::string extra_sick;          // YAML lines added under sick: (beside file:)
 };
 
@@ -337,8 +339,9 @@ class OnboardRig {
         << "    interface: " << bus_ << "\n  control:\n    command_timeout_s: 1.0\n"
         << "link:\n  file: " << src << "/config/link.yaml\n  link:\n    server_host: 127.0.0.1\n"
         << "    server_port: " << link_base.port() << "\n    key_file: " << key.string() << "\n"
-        << "sensing:\n  max_range_m: 8.0\nruntime:\n  tick_period_s: 0.005\n  sched_fifo: false\n"
-        << "  mlockall: false\n" << o.extra_runtime;
+        << "sensing:\n  max_range_m: 8.0\nruntime:\n  tick_period_s: 0.005\n  sched_fifo: "
+        << (o.sched_fifo ? "true" : "false") << "\n  sched_priority: 50\n  cpu: " << o.cpu << "\n  mlockall: false\n"
+        << o.extra_runtime;
     }
     base::LoadedBaseConfig base_config;
     if (const std::string e = base::load_base_config(src + "/config/base.yaml", base_config); !e.empty()) {

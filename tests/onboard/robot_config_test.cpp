@@ -120,6 +120,7 @@ TEST_F(RobotYaml, EveryErrorNamesItsKey) {
             std::string::npos);
   EXPECT_EQ(load("", "", "", "runtime:\n  stop_timeout_ms: 2000\n"), "runtime.stop_timeout_ms: unknown key");
   EXPECT_EQ(load("", "", "", "runtime:\n  mlockall: maybe\n"), "runtime.mlockall: expected true or false, got 'maybe'");
+  EXPECT_EQ(load("", "", "", "runtime:\n  cpu: 0\n  cpu: 1\n"), "runtime.cpu: given twice");
   // Missing.
   EXPECT_NE(load("", "", "  link:\n    rx_timeout_s: ~\n", "").find("link.rx_timeout_s"), std::string::npos);
   EXPECT_NE(load("  sick:\n    device: ''\n", "", "", "").find("sick.device: required"), std::string::npos);
