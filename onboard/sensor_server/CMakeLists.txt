@@ -7,6 +7,6 @@ if(NOT NBVSCOUT_ONBOARD_ONLY)
   find_package(nlohmann_json REQUIRED)
   add_executable(nbvscout-sick-stream sick_stream_main.cpp)
   nbvscout_defaults(nbvscout-sick-stream)
-  target_link_libraries(nbvscout-sick-stream PRIVATE nbvscout_sick_config CLI11::CLI11
+  target_link_libraries(nbvscout-sick-stream PRIVATE nbvscout_sick_config nbvscout_hal_os CLI11::CLI11
                         nlohmann_json::nlohmann_json)
 endif()

@@ -7,10 +7,12 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "hal/os/signal_fd.hpp"
 #include "hal/serial/serial_port.hpp"
 #include "onboard/sensor_server/link_wait.hpp"
 #include "onboard/sensor_server/sick_config.hpp"
@@ -18,9 +20,6 @@
 #include "onboard/sick/lms_driver.hpp"
 
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT/SIGTERM only
-void on_signal(int) { g_stop = 1; }
 
 nlohmann::json to_json(const nbvscout::sensor_server::ServedScan& s, bool raw) {
   nlohmann::json polylines = nlohmann::json::array();
@@ -92,15 +91,22 @@ int main(int argc, char** argv) {
   }
   auto port = std::make_unique<nbvscout::hal::serial::SerialPort>();
   auto driver = std::make_unique<nbvscout::sick::LmsDriver>(*port, config->driver, *server);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  // SIGINT/SIGTERM through a signalfd, read once per pass of the loop.
+  nbvscout::hal::os::SignalFd signals;
+  if (signals.open({SIGINT, SIGTERM}) != nbvscout::hal::os::SignalFd::Status::kOk) {
+    std::cerr << "nbvscout-sick-stream: signalfd: " << std::strerror(signals.last_error()) << "\n";
+    return 1;
+  }
 
   const std::int64_t t0 = nbvscout::hal::serial::SerialPort::now_ns();
   driver->start();
   std::uint64_t seen = 0;
   long printed = 0;
   nbvscout::sick::LinkState last_state = driver->session().state();
-  while (g_stop == 0) {
+  bool stop = false;
+  while (!stop) {
+    int sig = 0;
+    if (signals.read(sig) == nbvscout::hal::os::SignalFd::Status::kOk && sig != 0) break;
     ss::wait_for_link(*port, 5);
     (void)driver->update();
     driver->request_output(server->wanted_output());
@@ -119,7 +125,7 @@ int main(int argc, char** argv) {
       for (const auto& s : server->batch()) batch.push_back(to_json(s, raw));
       std::cout << nlohmann::json{{"batch", std::move(batch)}}.dump() << "\n";
       printed += static_cast<long>(server->batch().size());
-      g_stop = 1;
+      stop = true;
     }
     std::cout.flush();
     if (count > 0 && printed >= count) break;

@@ -5,7 +5,7 @@ nbvscout_library(nbvscout_lms_emulator
   DEPS nbvscout_sick nbvscout_carmen nbvscout_hal_serial)
 add_executable(nbvscout-lms-emulator main.cpp)
 nbvscout_defaults(nbvscout-lms-emulator)
-target_link_libraries(nbvscout-lms-emulator PRIVATE nbvscout_lms_emulator CLI11::CLI11
+target_link_libraries(nbvscout-lms-emulator PRIVATE nbvscout_lms_emulator nbvscout_hal_os CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 # Runs the program as a child process (HIL tests, benchmarks).
 nbvscout_library(nbvscout_lms_emulator_process SOURCES emulator_process.cpp)

@@ -166,22 +166,16 @@ double LmsEmulator::step(double now_s) {
   return next;
 }
 
-void LmsEmulator::run(const volatile std::sig_atomic_t* stop, volatile std::sig_atomic_t* unplug_now) {
-  while (stop == nullptr || *stop == 0) {
-    double now = now_s();
-    if (unplug_now != nullptr && *unplug_now != 0) {
-      *unplug_now = 0;
-      unplug(now);
-    }
-    const double next = step(now);
-    now = now_s();
-    const double wait = std::clamp(next - now, 0.0, 0.01);
-    if (pty_.is_open()) {
-      (void)pty_.wait_readable(static_cast<std::int64_t>(wait * 1e9) + 1);
-    } else {
-      const timespec ts{0, static_cast<long>(wait * 1e9) + 1000};
-      ::nanosleep(&ts, nullptr);
-    }
+void LmsEmulator::run_once() {
+  double now = now_s();
+  const double next = step(now);
+  now = now_s();
+  const double wait = std::clamp(next - now, 0.0, 0.01);
+  if (pty_.is_open()) {
+    (void)pty_.wait_readable(static_cast<std::int64_t>(wait * 1e9) + 1);
+  } else {
+    const timespec ts{0, static_cast<long>(wait * 1e9) + 1000};
+    ::nanosleep(&ts, nullptr);
   }
 }
 

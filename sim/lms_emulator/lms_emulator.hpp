@@ -12,10 +12,9 @@
 // unplugs (the pty is closed and a new one linked at the same path).
 //
 // Memory: the device's queue and a write buffer (heap; simulator). step() is
-// O(bytes due); the program calls it in a loop (run()).
+// O(bytes due); the program calls run_once() in a loop.
 #pragma once
 
-#include <csignal>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -35,8 +34,9 @@ class LmsEmulator {
   // One pass at time now_s (seconds since start): receive, scan, transmit,
   // faults. Returns the time of the next thing to do.
   double step(double now_s);
-  // Loops until *stop is set; *unplug_now (if set) unplugs at once.
-  void run(const volatile std::sig_atomic_t* stop, volatile std::sig_atomic_t* unplug_now);
+  // One step, then a wait of at most 10 ms for the driver's bytes or the
+  // next thing due (the program checks its signals between two calls).
+  void run_once();
   // Closes the pty now and reopens it after replug_after_s.
   void unplug(double now_s);
 

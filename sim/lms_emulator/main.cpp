@@ -5,15 +5,19 @@
 // Prints the slave path on the first line of stdout, then runs until SIGINT
 // or SIGTERM (or --duration), and prints its counters as one JSON line.
 // SIGUSR1 unplugs the device at once (close, then reopen after --replug-after).
+// The signals arrive through a signalfd (hal/os), read between two steps.
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "hal/os/monotonic_clock.hpp"
+#include "hal/os/signal_fd.hpp"
 #include "hal/serial/pty_device.hpp"
 #include "sim/lms_emulator/carmen_scan_source.hpp"
 #include "sim/lms_emulator/lms_device.hpp"
@@ -22,11 +26,6 @@
 #include "sim/lms_emulator/rectangle_room.hpp"
 
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;    // SIGINT / SIGTERM
-volatile std::sig_atomic_t g_unplug = 0;  // SIGUSR1
-void on_stop(int) { g_stop = 1; }
-void on_unplug(int) { g_unplug = 1; }
 
 bool parse_numbers(const std::string& text, char sep, std::vector<double>& out) {
   std::stringstream in(text);
@@ -135,14 +134,26 @@ int main(int argc, char** argv) {
   em::LmsDevice device(device_options);
   em::LmsEmulator emulator(pty, device, *source, faults);
   emulator.record_trace(!trace_path.empty());
-  std::signal(SIGINT, on_stop);
-  std::signal(SIGTERM, on_stop);
-  std::signal(SIGUSR1, on_unplug);
-  if (duration > 0.0) {
-    std::signal(SIGALRM, on_stop);
-    ::alarm(static_cast<unsigned>(std::ceil(duration)));
+  nbvscout::hal::os::SignalFd signals;
+  if (signals.open({SIGINT, SIGTERM, SIGUSR1}) != nbvscout::hal::os::SignalFd::Status::kOk) {
+    std::cerr << "nbvscout-lms-emulator: signalfd: " << std::strerror(signals.last_error()) << "\n";
+    return 1;
   }
-  emulator.run(&g_stop, &g_unplug);
+  const std::int64_t end_ns =
+      duration > 0.0 ? nbvscout::hal::os::now_ns() + static_cast<std::int64_t>(duration * 1e9) : 0;
+  bool stop = false;
+  while (!stop) {
+    int sig = 0;
+    while (signals.read(sig) == nbvscout::hal::os::SignalFd::Status::kOk && sig != 0) {
+      if (sig == SIGUSR1) {
+        emulator.unplug(emulator.now_s());
+      } else {
+        stop = true;
+      }
+    }
+    if (end_ns != 0 && nbvscout::hal::os::now_ns() >= end_ns) stop = true;
+    if (!stop) emulator.run_once();
+  }
 
   if (!trace_path.empty()) {
     std::FILE* f = std::fopen(trace_path.c_str(), "w");
