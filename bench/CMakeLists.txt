@@ -34,3 +34,14 @@ target_link_libraries(link_bandwidth_bench PRIVATE nbvscout_link nbvscout_fit nb
                                                    benchmark::benchmark)
 target_include_directories(link_bandwidth_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(link_bandwidth_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_DATA_DIR}")
+
+# onboard_bench: nbvscout-onboard against the emulators: resident memory over
+# a long run (--rss_seconds, default 600) and the CPU share at 30 scans/s.
+add_executable(onboard_bench onboard_bench.cpp)
+nbvscout_defaults(onboard_bench)
+target_link_libraries(onboard_bench PRIVATE nbvscout_lms_emulator_process nbvscout_drive_emulator nbvscout_base_config
+                                            nbvscout_net benchmark::benchmark)
+target_compile_definitions(onboard_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_DATA_DIR}"
+  NBVSCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>"
+  NBVSCOUT_DRIVE_EMULATOR="$<TARGET_FILE:nbvscout-drive-emulator>" NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>")
+add_dependencies(onboard_bench nbvscout-lms-emulator nbvscout-drive-emulator nbvscout-onboard)
