@@ -24,7 +24,7 @@ void DriveEmulator::advance(std::int64_t now_ns, Frames& out) {
   constexpr std::int64_t kStepNs = 1'000'000;
   while (now_ns_ < now_ns) {
     const std::int64_t step = std::min(kStepNs, now_ns - now_ns_);
-    const double dt = static_cast<double>(step) * 1e-9;
+    const double dt = static_cast<double>(step) * 1e-9 * options_.time_scale;
     const double left_before = left_.position_counts();
     const double right_before = right_.position_counts();
     left_.advance(dt);
@@ -33,6 +33,7 @@ void DriveEmulator::advance(std::int64_t now_ns, Frames& out) {
                       (1.0 - options_.slip_left);
     const double dr = kinematics_.to_wheel(right_.position_counts() - right_before, options_.base.right.inverted) *
                       (1.0 - options_.slip_right);
+    if (sink_ != nullptr) sink_->on_wheel_travel(dl, dr, dt);
     const double ds = 0.5 * (dl + dr);
     const double dtheta = (dr - dl) / kinematics_.track();
     const double mid = truth_.theta + 0.5 * dtheta;

@@ -8,7 +8,12 @@
 // instant. The true wheel travel is the motor's travel converted with the
 // configured kinematics times (1 - slip) per wheel: slip is what makes the
 // master's odometry wrong, encoder noise what makes it noisy. The world
-// simulator reads ground_truth().
+// simulator either reads ground_truth() or takes every step's wheel travel
+// through a WheelTravelSink (set_wheel_travel_sink) and keeps its own truth.
+// time_scale > 1 runs the motion faster than the wall clock (motion seconds
+// per wall second: the motors integrate, and ramp, over scaled time) while
+// the protocol's timing (heartbeats, the master's heartbeat watch) stays on
+// the wall clock the bus runs on.
 //
 // This is simulation code: it may allocate. Complexity: O(elapsed / 1 ms) per advance.
 #pragma once
@@ -20,6 +25,7 @@
 #include "onboard/base/diff_drive_kinematics.hpp"
 #include "onboard/base/pose2d.hpp"
 #include "sim/drive_emulator/emulated_drive.hpp"
+#include "sim/drive_emulator/wheel_travel_sink.hpp"
 
 namespace nbvscout::sim {
 
@@ -29,6 +35,7 @@ struct DriveEmulatorOptions {
   double slip_right = 0.0;
   double encoder_noise_counts = 0.0;  // standard deviation, counts
   std::uint32_t seed = 1;
+  double time_scale = 1.0;            // motion seconds per wall second, > 0
 };
 
 class DriveEmulator {
@@ -43,9 +50,12 @@ class DriveEmulator {
   void advance(std::int64_t now_ns, Frames& out);
 
   [[nodiscard]] EmulatedDrive& drive(Side s) { return s == Side::kLeft ? left_ : right_; }
+  [[nodiscard]] const EmulatedDrive& drive(Side s) const { return s == Side::kLeft ? left_ : right_; }
   [[nodiscard]] const base::Pose2D& ground_truth() const { return truth_; }
   [[nodiscard]] base::Twist2D ground_truth_twist() const { return twist_; }
   void reset_ground_truth(base::Pose2D pose) { truth_ = pose; }
+  // Every later integration step's wheel travel goes to `sink` (nullptr: none).
+  void set_wheel_travel_sink(WheelTravelSink* sink) { sink_ = sink; }
 
  private:
   DriveEmulatorOptions options_;
@@ -54,6 +64,7 @@ class DriveEmulator {
   EmulatedDrive right_;
   base::Pose2D truth_{};
   base::Twist2D twist_{};
+  WheelTravelSink* sink_ = nullptr;
   std::int64_t now_ns_ = 0;
   bool started_ = false;
 };

@@ -1,0 +1,88 @@
+// RobotBody: the drive emulator's wheels moving the world's robot. Each
+// integration step's true wheel travel (sim/drive_emulator WheelTravelSink)
+// becomes the unicycle command of a differential drive,
+//   v = (left + right) / (2 dt),   omega = (right - left) / (track dt),
+// which world::DiffDriveRobot integrates as an exact arc and sweeps against
+// the walls; so the ground-truth pose comes from the world, and a wall stops
+// the robot at the contact pose. A collision event is the step on which the
+// robot comes into contact after moving freely (the steps that keep pushing
+// against the same wall are one event); take_new_collision() hands each
+// event out once, for the simulator to report it; pushing() says the last
+// step drove into the wall (the wheels are stalled), for the simulator to
+// fault the drives whenever they push.
+//
+// Memory: a few scalars. on_wheel_travel() is one DiffDriveRobot::step
+// (O(chords * capsule query)); it allocates nothing and throws nothing.
+#pragma once
+
+#include <cstdint>
+
+#include "sim/drive_emulator/wheel_travel_sink.hpp"
+#include "sim/world/diff_drive_robot.hpp"
+
+namespace nbvscout::hil {
+
+class RobotBody final : public sim::WheelTravelSink {
+ public:
+  // `robot` must outlive the body; track_m: the true distance between the wheels.
+  RobotBody(world::DiffDriveRobot& robot, double track_m) noexcept : robot_(robot), track_(track_m) {}
+
+  void on_wheel_travel(double left_m, double right_m, double dt_s) noexcept override {
+    if (left_m == 0.0 && right_m == 0.0) {
+      v_ = omega_ = 0.0;
+      pushing_ = false;
+      return;
+    }
+    const double v = 0.5 * (left_m + right_m) / dt_s;
+    const double omega = (right_m - left_m) / (track_ * dt_s);
+    switch (robot_.step(v, omega, dt_s)) {
+      case world::MoveStatus::kMoved:
+        v_ = v;
+        omega_ = omega;
+        in_contact_ = false;
+        pushing_ = false;
+        break;
+      case world::MoveStatus::kCollision:
+        v_ = omega_ = 0.0;
+        if (!in_contact_) {
+          ++collisions_;
+          pending_ = true;
+        }
+        in_contact_ = true;
+        pushing_ = true;
+        break;
+      case world::MoveStatus::kBadCommand:
+        ++bad_steps_;
+        break;
+    }
+  }
+
+  // True once for every new collision event.
+  [[nodiscard]] bool take_new_collision() noexcept {
+    const bool p = pending_;
+    pending_ = false;
+    return p;
+  }
+  [[nodiscard]] std::uint32_t collisions() const noexcept { return collisions_; }
+  // Touching a wall since the last collision (until a free move).
+  [[nodiscard]] bool in_contact() const noexcept { return in_contact_; }
+  // The last step drove into the wall.
+  [[nodiscard]] bool pushing() const noexcept { return pushing_; }
+  [[nodiscard]] std::uint64_t bad_steps() const noexcept { return bad_steps_; }
+  // The robot's true speed over the last step (m/s, rad/s of motion time); 0 against a wall.
+  [[nodiscard]] double v() const noexcept { return v_; }
+  [[nodiscard]] double omega() const noexcept { return omega_; }
+
+ private:
+  world::DiffDriveRobot& robot_;
+  double track_;
+  double v_ = 0.0;
+  double omega_ = 0.0;
+  std::uint32_t collisions_ = 0;
+  std::uint64_t bad_steps_ = 0;
+  bool in_contact_ = false;
+  bool pending_ = false;
+  bool pushing_ = false;
+};
+
+}  // namespace nbvscout::hil
