@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -21,9 +22,9 @@ using base::BaseState;
 
 class Coupled {
  public:
-  explicit Coupled(double time_scale, world::Pose2 start)
-      : plan_(world::test::room(0, 0, 6, 4)), robot_(plan_, 0.25), body_(robot_, base::BaseConfig{}.track_width_m),
-        harness_(base::BaseConfig{}, options(time_scale)) {
+  explicit Coupled(double time_scale, world::Pose2 start, const base::BaseConfig& config = {})
+      : plan_(world::test::room(0, 0, 6, 4)), robot_(plan_, 0.25), body_(robot_, config.track_width_m),
+        harness_(config, options(time_scale)) {
     EXPECT_EQ(robot_.place(start), world::PlaceStatus::kOk);
     harness_.emulator().set_wheel_travel_sink(&body_);
     harness_.start();
@@ -85,6 +86,36 @@ TEST(DriveCoupling, AWallStopsTheWorldsRobotNotTheDeadReckoning) {
   EXPECT_NEAR(c.robot().pose().x, 5.75, 1e-3);
   EXPECT_EQ(c.body().collisions(), 1U);
   EXPECT_GT(c.h().emulator().ground_truth().x, 1.0);  // the wheels' own integration: 1.2 m from 0
+}
+
+// At speed-up K the controller (config/base.yaml's limits, planned for real
+// time) brakes K times too late, so it ends a path off its goal; the world
+// and the odometry still agree, which is the simulator's part. The figures
+// are printed for choosing a demo's K.
+TEST(DriveCoupling, AtEverySpeedUpTheOdometryStaysTrueWhileTheFollowersEndErrorGrows) {
+  for (const double k : {1.0, 2.0, 3.0}) {
+    Coupled c(k, {1.0, 1.0, 0.0});
+    const std::vector<base::Waypoint> path{{3.0, 0.0}, {3.0, 2.0}, {0.5, 2.0}};
+    ASSERT_EQ(c.h().controller().command_path(path, 0.0, c.h().now()),
+              base::BaseController::CommandResult::kAccepted);
+    const double t = c.h().run(
+        60.0, [&] { c.h().controller().keep_alive(c.h().now()); },
+        [&] { return c.h().status().state == BaseState::kReady && !c.h().controller().follower().active(); });
+    c.h().run(0.5);
+    const world::Pose2 p = c.robot().pose();
+    const double yaw_error = std::remainder(p.yaw, 2 * std::numbers::pi);
+    std::printf("[ figures ] speed-up %.0f: 7.5 m path in %.1f s of controller time, ends %.3f m and %.3f rad off its goal\n", k, t,
+                std::hypot(p.x - 1.5, p.y - 3.0), yaw_error);
+    EXPECT_EQ(c.h().status().state, BaseState::kReady);
+    EXPECT_FALSE(c.h().controller().follower().active());
+    EXPECT_EQ(c.body().collisions(), 0U);
+    EXPECT_NEAR(c.h().status().pose.x + 1.0, p.x, 0.005);
+    EXPECT_NEAR(c.h().status().pose.y + 1.0, p.y, 0.005);
+    EXPECT_NEAR(std::remainder(c.h().status().pose.theta - p.yaw, 2 * std::numbers::pi), 0.0, 0.005);
+    if (k == 1.0) {
+      EXPECT_LT(std::hypot(p.x - 1.5, p.y - 3.0), 0.01);
+    }
+  }
 }
 
 }  // namespace
