@@ -22,9 +22,9 @@ using base::BaseState;
 
 class Coupled {
  public:
-  explicit Coupled(double time_scale, world::Pose2 start, const base::BaseConfig& config = {})
-      : plan_(world::test::room(0, 0, 6, 4)), robot_(plan_, 0.25), body_(robot_, config.track_width_m),
-        harness_(config, options(time_scale)) {
+  Coupled(double time_scale, world::Pose2 start, double slip_left = 0.0)
+      : plan_(world::test::room(0, 0, 6, 4)), robot_(plan_, 0.25), body_(robot_, base::BaseConfig{}.track_width_m),
+        harness_(base::BaseConfig{}, options(time_scale, slip_left)) {
     EXPECT_EQ(robot_.place(start), world::PlaceStatus::kOk);
     harness_.emulator().set_wheel_travel_sink(&body_);
     harness_.start();
@@ -36,9 +36,10 @@ class Coupled {
   const RobotBody& body() const { return body_; }
 
  private:
-  static sim::DriveEmulatorOptions options(double time_scale) {
+  static sim::DriveEmulatorOptions options(double time_scale, double slip_left) {
     sim::DriveEmulatorOptions o;
     o.time_scale = time_scale;
+    o.slip_left = slip_left;
     return o;
   }
   world::FloorPlan plan_;
@@ -86,6 +87,20 @@ TEST(DriveCoupling, AWallStopsTheWorldsRobotNotTheDeadReckoning) {
   EXPECT_NEAR(c.robot().pose().x, 5.75, 1e-3);
   EXPECT_EQ(c.body().collisions(), 1U);
   EXPECT_GT(c.h().emulator().ground_truth().x, 1.0);  // the wheels' own integration: 1.2 m from 0
+}
+
+TEST(DriveCoupling, SlipTurnsTheWorldsRobotWhileTheOdometryDrivesStraight) {
+  Coupled c(1.0, {0.5, 2.0, 0.0}, 0.1);  // the left wheel loses 10 % of its travel
+  c.h().run(2.0, [&] { (void)c.h().controller().command_velocity({0.2, 0.0}, c.h().now()); });
+  c.h().controller().command_stop();
+  c.h().run(1.0);
+  const double odom_x = c.h().status().pose.x;
+  EXPECT_GT(odom_x, 0.3);
+  EXPECT_NEAR(c.h().status().pose.theta, 0.0, 1e-6);
+  // The true left travel is 0.9 of the motor's: the robot turns left by
+  // 0.1 * travel / track.
+  EXPECT_NEAR(c.robot().pose().yaw, 0.1 * odom_x / 0.4, 0.002);
+  EXPECT_GT(c.robot().pose().y, 2.0);
 }
 
 // At speed-up K the controller (config/base.yaml's limits, planned for real
