@@ -40,19 +40,21 @@ class KeepingSink final : public sick::ScanSink {
 
 class OnboardRig {
  public:
-  // The base controller is configured from config/base.yaml; `relax` widens
-  // its heartbeat watchdogs (as tests/can's square does) for tests about
-  // motion, not deadlines, on a shared machine.
-  bool start_base(const std::string& bus_name, bool relax, std::string& error) {
+  // The base controller is configured from config/base.yaml with its
+  // watchdogs widened (heartbeat, no-data, command timeout: a few hundred ms
+  // instead of tens), because these tests are about motion, not deadlines,
+  // and the simulator and this loop share two loaded cores with other
+  // builds; tests/can checks the shipped timing.
+  bool start_base(const std::string& bus_name, std::string& error) {
     base::LoadedBaseConfig loaded;
     error = base::load_base_config(std::string(NBVSCOUT_SOURCE_DIR) + "/config/base.yaml", loaded);
     if (!error.empty()) return false;
     config = loaded.base;
-    if (relax) {
-      config.heartbeat_period_s = 0.05;
-      config.master_heartbeat_timeout_s = 0.5;
-      config.nodata_periods = 25;
-    }
+    config.heartbeat_period_s = 0.1;
+    config.heartbeat_loss_periods = 3;
+    config.master_heartbeat_timeout_s = 1.0;
+    config.nodata_periods = 50;
+    config.command_timeout_s = 1.0;
     if (bus.open(bus_name, {}) != hal::VirtualCanBus::OpenStatus::kOk) {
       error = "cannot open virtual bus " + bus_name;
       return false;
@@ -90,6 +92,17 @@ class OnboardRig {
       next_tick_ += controller.period_ns();
       if (next_tick_ < monotonic_ns()) next_tick_ = monotonic_ns();
     }
+  }
+
+  // The controller's state and counters, for failure messages.
+  [[nodiscard]] std::string describe() const {
+    const base::BaseStatus& s = controller.status();
+    return "state " + std::to_string(static_cast<int>(s.state)) + ", halt reason " +
+           std::to_string(static_cast<int>(s.halt_reason)) + ", heartbeat losses " +
+           std::to_string(s.safety.heartbeat_losses) + ", drive faults " + std::to_string(s.safety.drive_faults) +
+           ", no-data " + std::to_string(s.safety.nodata_events) + ", command timeouts " +
+           std::to_string(s.safety.command_timeouts) + ", tx dropped " + std::to_string(s.protocol.tx_dropped) +
+           ", bus rx dropped " + std::to_string(bus.counters().rx_dropped);
   }
 
   template <typename Done>

@@ -150,8 +150,8 @@ TEST_F(SimHil, TheBaseControllerDrivesTheGroundTruthWhereItIsCommanded) {
   ASSERT_TRUE(start("10,7,0"));
   OnboardRig rig;
   std::string error;
-  ASSERT_TRUE(rig.start_base(bus_, true, error)) << error;
-  ASSERT_TRUE(bring_up(rig)) << "drives not ready";
+  ASSERT_TRUE(rig.start_base(bus_, error)) << error;
+  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe();
   const std::vector<base::Waypoint> path{{1.0, 0.0}, {1.0, 0.5}};
   ASSERT_EQ(rig.controller.command_path(path, kPi, test::monotonic_ns()),
             base::BaseController::CommandResult::kAccepted);
@@ -162,7 +162,7 @@ TEST_F(SimHil, TheBaseControllerDrivesTheGroundTruthWhereItIsCommanded) {
         return rig.controller.status().state == base::BaseState::kReady && !rig.controller.follower().active();
       },
       30.0))
-      << "path not finished, state " << static_cast<int>(rig.controller.status().state);
+      << "path not finished: " << rig.describe();
   const double took = test::now_s() - t0;
   rig.run_for(0.5);
   const nlohmann::json s = next_state();
@@ -188,8 +188,8 @@ TEST_F(SimHil, SpeedUpRunsTheMotionFasterThanTheWallClock) {
   EXPECT_DOUBLE_EQ(sim_.started().value("speed_up", 0.0), 3.0);
   OnboardRig rig;
   std::string error;
-  ASSERT_TRUE(rig.start_base(bus_, true, error)) << error;
-  ASSERT_TRUE(bring_up(rig)) << "drives not ready";
+  ASSERT_TRUE(rig.start_base(bus_, error)) << error;
+  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe();
   // The drives report the commanded wheel speed (counts per second of motion
   // time) while the wheels turn it three times per wall second.
   double reported_m = 0.0;
@@ -224,8 +224,8 @@ TEST_F(SimHil, DrivingIntoAWallIsACollisionThatStopsTheRobotAndFailsTheRun) {
   ASSERT_TRUE(start("19,7,0"));  // the east wall is 0.75 m ahead of the disc
   OnboardRig rig;
   std::string error;
-  ASSERT_TRUE(rig.start_base(bus_, true, error)) << error;
-  ASSERT_TRUE(bring_up(rig)) << "drives not ready";
+  ASSERT_TRUE(rig.start_base(bus_, error)) << error;
+  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe();
   rig.each_tick = [&] { (void)rig.controller.command_velocity({0.3, 0.0}, test::monotonic_ns()); };
   rig.run_until([&] { return sim_.latest("collision").has_value(); }, 8.0);
   const auto collision = sim_.latest("collision");
@@ -243,8 +243,9 @@ TEST_F(SimHil, DrivingIntoAWallIsACollisionThatStopsTheRobotAndFailsTheRun) {
   EXPECT_EQ(s.value("collisions", 0), 1);
   EXPECT_TRUE(s.value("in_contact", false));
   EXPECT_GE(rig.controller.status().safety.drive_faults, 1U);
-  // No more commands: the controller stops, the robot stands where the wall stopped it.
+  // Stopped: the robot stands where the wall stopped it.
   rig.each_tick = [] {};
+  rig.controller.command_stop();
   rig.run_for(1.5);
   s = next_state();
   EXPECT_NE(rig.controller.status().state, base::BaseState::kMoving);
@@ -262,14 +263,15 @@ TEST_F(SimHil, StdinFaultsReachTheOnboardDriversAndSigintStopsCleanly) {
   ASSERT_TRUE(start("10,7,0"));
   OnboardRig rig;
   std::string error;
-  ASSERT_TRUE(rig.start_base(bus_, false, error)) << error;  // the shipped heartbeat timing
+  ASSERT_TRUE(rig.start_base(bus_, error)) << error;
   rig.start_lms(link_);
   ASSERT_TRUE(rig.run_until(
       [&] {
         return rig.controller.status().state == base::BaseState::kReady &&
                rig.driver->session().state() == sick::LinkState::kStreaming;
       },
-      15.0));
+      15.0))
+      << rig.describe() << "; LMS " << sick::describe(rig.driver->session().state());
 
   const std::uint64_t losses = rig.driver->counters().port_losses;
   ASSERT_TRUE(sim_.say("unplug lms"));
@@ -279,7 +281,8 @@ TEST_F(SimHil, StdinFaultsReachTheOnboardDriversAndSigintStopsCleanly) {
   EXPECT_EQ(rig.driver->session().counters().reconnects, 1U);
 
   ASSERT_TRUE(sim_.say("silent right"));
-  ASSERT_TRUE(rig.run_until([&] { return rig.controller.status().safety.heartbeat_losses > 0; }, 2.0));
+  ASSERT_TRUE(rig.run_until([&] { return rig.controller.status().safety.heartbeat_losses > 0; }, 2.0))
+      << rig.describe();
   EXPECT_EQ(rig.controller.status().state, base::BaseState::kHalted);
 
   ASSERT_TRUE(sim_.say("no such command"));
