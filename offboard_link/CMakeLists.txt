@@ -3,13 +3,12 @@
 #   nbvscout_link         wire format, payload codecs, authentication, the
 #                         client and server state machines (pure, no fd)
 #   nbvscout_link_config  config/link.yaml (start-up only; yaml-cpp)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+# libsodium and yaml-cpp as cmake/NbvscoutDeps.cmake provides them (the
+# host's packages, or the target's in cross builds).
 nbvscout_library(nbvscout_link
   SOURCES ack.cpp command.cpp command_clamp.cpp frame_codec.cpp hello.cpp link_client.cpp
           link_key.cpp link_server.cpp local_model.cpp raw_scan.cpp resend_ring.cpp status.cpp
-  DEPS PkgConfig::SODIUM)
+  DEPS nbvscout::sodium)
 if(NOT NBVSCOUT_FUZZ)
-  find_package(yaml-cpp REQUIRED)
-  nbvscout_library(nbvscout_link_config SOURCES link_config.cpp DEPS nbvscout_link yaml-cpp)
+  nbvscout_library(nbvscout_link_config SOURCES link_config.cpp DEPS nbvscout_link nbvscout::yaml-cpp)
 endif()

@@ -9,7 +9,9 @@ nbvscout_test(link_tcp_tests
   SOURCES link_tcp_test.cpp tcp_proxy.cpp
   DEPS nbvscout_link nbvscout_net
   LABELS unit link)
-nbvscout_test(link_data_tests
-  SOURCES local_model_data_test.cpp
-  DEPS nbvscout_link nbvscout_fit nbvscout_carmen
-  LABELS data link)
+if(TARGET nbvscout_carmen)  # not in onboard-only (cross) builds
+  nbvscout_test(link_data_tests
+    SOURCES local_model_data_test.cpp
+    DEPS nbvscout_link nbvscout_fit nbvscout_carmen
+    LABELS data link)
+endif()

@@ -32,3 +32,9 @@ nbvscout_test(onboard_deadline_tests SOURCES deadline_test.cpp
   LABELS deadline onboard TIMEOUT 180)
 target_compile_definitions(onboard_deadline_tests PRIVATE ${onboard_emulators})
 add_dependencies(onboard_deadline_tests nbvscout-lms-emulator nbvscout-drive-emulator nbvscout-onboard)
+# RUN_SERIAL: the load test pins a CPU hog to the second core for 20 s; other
+# timing tests must not share the machine with it.
+set(serial_script "${CMAKE_CURRENT_BINARY_DIR}/onboard_deadline_tests_serial.cmake")
+file(WRITE "${serial_script}"
+     "if(onboard_deadline_tests_TESTS)\n  set_tests_properties(\${onboard_deadline_tests_TESTS} PROPERTIES RUN_SERIAL TRUE)\nendif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${serial_script}")
