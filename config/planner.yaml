@@ -1,0 +1,39 @@
+# Next-best-view planner (offboard/nbv) and the exploration benchmark
+# (`nbvscout bench-explore --planner-config`). Units are in the key names:
+# _m metres, _rad radians (degrees in the comments), _per_m 1/metre; counts
+# are plain integers. These values are the built-in defaults as well
+# (tests/nbv/planner_config_test.cpp checks they agree). Every key is
+# optional; unknown keys are errors.
+
+sensing:                        # the planner's model of the sensor (r, R, eta); a 360 deg view
+  min_range_m: 0.0              # r
+  max_range_m: 8.0              # R (LMS 2xx mm mode)
+  max_incidence_rad: 1.4835298641951802  # eta, 85 deg
+
+candidates:
+  samples: 200                  # random positions drawn in F shrunk by the robot radius
+  seed: 1                       # sampler seed (a run is deterministic for a seed)
+  rays: 72                      # equally spaced rays of the new-space and overlap estimates (5 deg)
+  min_overlap_m: 1.0            # solid edges visible from q must exceed this for alignment
+  min_gain_m: 0.5               # a candidate must see at least this much new space (sum of ray lengths)
+  lambda_per_m: 0.1             # goodness = gain * exp(-lambda * path length)
+
+path:
+  robot_radius_m: 0.25          # F is shrunk by this for the robot's centre
+  clearance_m: 0.05             # samples and graph vertices keep this much more from F's boundary
+  simplify_m: 0.02              # shrunk F's vertices closer than this to a chord are dropped
+
+termination:
+  max_free_edge_m: 0.5          # complete when no free edge of F is longer
+
+frontier:                       # the baselines' frontiers (chains of free edges)
+  min_length_m: 0.5             # shorter frontiers are ignored (same as termination)
+  potential_scale: 3.0          # explore-lite: cost = potential_scale * distance - gain_scale * size
+  gain_scale: 1.0
+  blacklist_radius_m: 0.3       # a frontier goal this close to a past sensing position is not chosen again
+
+exploration:                    # bench-explore's loop
+  max_views: 60                 # 360 deg views before the run gives up
+  linear_speed_mps: 0.5         # simulated motion (only the path matters: no real-time pacing)
+  angular_speed_radps: 1.0
+  beams: 361                    # beams per 180 deg scan (0.5 deg)

@@ -1,0 +1,201 @@
+#include "offboard/nbv/free_space_graph.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <utility>
+
+#include "offboard/layout/millimetres.hpp"
+
+namespace nbvscout::nbv {
+
+using layout::Vec2;
+
+namespace {
+
+// -1 on the boundary, else the even-odd fill of `paths` at p (0 or 1).
+int classify(const ClipperLib::Paths& paths, Vec2 p) {
+  const ClipperLib::IntPoint ip = layout::to_mm(p);
+  int inside = 0;
+  for (const ClipperLib::Path& path : paths) {
+    const int r = ClipperLib::PointInPolygon(ip, path);
+    if (r < 0) return -1;
+    inside ^= r;
+  }
+  return inside;
+}
+
+double orient(Vec2 a, Vec2 b, Vec2 c) { return layout::cross(b - a, c - a); }
+
+bool on_segment(Vec2 a, Vec2 b, Vec2 p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+// Closed segments [a, b] and [c, d] share a point.
+bool intersects(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double d1 = orient(c, d, a);
+  const double d2 = orient(c, d, b);
+  const double d3 = orient(a, b, c);
+  const double d4 = orient(a, b, d);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  return (d1 == 0 && on_segment(c, d, a)) || (d2 == 0 && on_segment(c, d, b)) || (d3 == 0 && on_segment(a, b, c)) ||
+         (d4 == 0 && on_segment(a, b, d));
+}
+
+}  // namespace
+
+void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
+  start_ = start;
+  walls_region_ = region.shrunk(params_.robot_radius_m);
+  nodes_region_ = region.shrunk(params_.robot_radius_m + params_.clearance_m);
+  ClipperLib::CleanPolygons(nodes_region_, static_cast<double>(layout::to_mm(params_.simplify_m)));
+  std::erase_if(nodes_region_, [](const ClipperLib::Path& p) { return p.size() < 3; });
+  wa_.clear();
+  wb_.clear();
+  for (const ClipperLib::Path& p : walls_region_) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      wa_.push_back(layout::to_m(p[i]));
+      wb_.push_back(layout::to_m(p[i + 1 == p.size() ? 0 : i + 1]));
+    }
+  }
+  grid_.build(wa_, wb_);
+  Vec2 graph_start = start;
+  snap_m_ = 0.0;
+  if (!safe(start)) {
+    if (const std::optional<Vec2> g = nearest_goal(start)) {
+      graph_start = *g;
+      snap_m_ = layout::norm(*g - start);
+    }
+  }
+  nodes_.assign(1, graph_start);
+  lo_ = {1e300, 1e300};
+  hi_ = {-1e300, -1e300};
+  for (const ClipperLib::Path& p : nodes_region_) {
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 u = layout::to_m(p[(i + n - 1) % n]);
+      const Vec2 v = layout::to_m(p[i]);
+      const Vec2 w = layout::to_m(p[(i + 1) % n]);
+      lo_ = {std::min(lo_.x, v.x), std::min(lo_.y, v.y)};
+      hi_ = {std::max(hi_.x, v.x), std::max(hi_.y, v.y)};
+      // Free space on the left (outer rings counter-clockwise, holes clockwise): a right turn is reflex.
+      if (layout::cross(v - u, w - v) < 0.0) nodes_.push_back(v);
+    }
+  }
+  const std::size_t n = nodes_.size();
+  std::vector<std::vector<std::pair<std::size_t, double>>> adj(n);
+  const bool start_safe = safe(graph_start);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == 0 && !start_safe) continue;
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (!visible(nodes_[i], nodes_[j])) continue;
+      const double len = layout::norm(nodes_[j] - nodes_[i]);
+      adj[i].emplace_back(j, len);
+      adj[j].emplace_back(i, len);
+    }
+  }
+  dist_.assign(n, kUnreachable);
+  parent_.assign(n, n);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  dist_[0] = snap_m_;
+  open.emplace(snap_m_, 0);
+  while (!open.empty()) {
+    const auto [d, u] = open.top();
+    open.pop();
+    if (d > dist_[u]) continue;
+    for (const auto& [v, len] : adj[u]) {
+      if (d + len < dist_[v]) {
+        dist_[v] = d + len;
+        parent_[v] = u;
+        open.emplace(dist_[v], v);
+      }
+    }
+  }
+}
+
+bool FreeSpaceGraph::safe(Vec2 q) const { return classify(walls_region_, q) == 1; }
+
+bool FreeSpaceGraph::goal_region_contains(Vec2 q) const { return classify(nodes_region_, q) != 0; }
+
+bool FreeSpaceGraph::visible(Vec2 a, Vec2 b) {
+  bool blocked = false;
+  grid_.query({std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)},
+              [&](std::size_t i) {
+                if (!blocked && intersects(a, b, wa_[i], wb_[i])) blocked = true;
+              });
+  return !blocked;
+}
+
+std::optional<Vec2> FreeSpaceGraph::sample(std::mt19937_64& rng, std::size_t tries) const {
+  if (nodes_region_.empty()) return std::nullopt;
+  std::uniform_real_distribution<double> ux(lo_.x, hi_.x);
+  std::uniform_real_distribution<double> uy(lo_.y, hi_.y);
+  for (std::size_t k = 0; k < tries; ++k) {
+    const Vec2 q{ux(rng), uy(rng)};
+    if (classify(nodes_region_, q) == 1) return q;
+  }
+  return std::nullopt;
+}
+
+std::size_t FreeSpaceGraph::best_parent(Vec2 q, double& length) {
+  length = kUnreachable;
+  std::size_t best = nodes_.size();
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    if (dist_[i] == kUnreachable) continue;
+    const double l = dist_[i] + layout::norm(q - nodes_[i]);
+    if (l < length && visible(nodes_[i], q)) {
+      length = l;
+      best = i;
+    }
+  }
+  return best;
+}
+
+double FreeSpaceGraph::distance_to(Vec2 q) {
+  if (nodes_.empty()) return kUnreachable;
+  double length = kUnreachable;
+  static_cast<void>(best_parent(q, length));
+  return length;
+}
+
+std::vector<Vec2> FreeSpaceGraph::path_to(Vec2 q) {
+  std::vector<Vec2> out;
+  if (nodes_.empty()) return out;
+  double length = kUnreachable;
+  std::size_t v = best_parent(q, length);
+  if (v == nodes_.size()) return out;
+  out.push_back(q);
+  while (v < nodes_.size()) {
+    out.push_back(nodes_[v]);
+    v = parent_[v];
+  }
+  if (snap_m_ > 0.0) out.push_back(start_);
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+std::optional<Vec2> FreeSpaceGraph::nearest_goal(Vec2 p) const {
+  std::optional<Vec2> best;
+  double best_d = kUnreachable;
+  for (const ClipperLib::Path& path : nodes_region_) {
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const Vec2 a = layout::to_m(path[i]);
+      const Vec2 b = layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]);
+      const Vec2 e = b - a;
+      const double len2 = layout::dot(e, e);
+      const double t = len2 > 0.0 ? std::clamp(layout::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
+      const Vec2 c = a + t * e;
+      const double d = layout::norm(p - c);
+      if (d < best_d) {
+        best_d = d;
+        best = c;
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace nbvscout::nbv

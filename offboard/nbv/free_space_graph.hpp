@@ -1,0 +1,88 @@
+// FreeSpaceGraph: where the robot's centre may go in the layout's safe
+// region F, and the shortest paths there.
+//   * Walls: F shrunk by the robot radius (SafeRegion::shrunk, Clipper's
+//     offset in integer mm). A straight move is safe when it crosses no edge
+//     of this region.
+//   * Nodes: F shrunk by radius + clearance, simplified (Clipper's
+//     CleanPolygons to simplify_m). Candidate goals are drawn in it, and its
+//     reflex vertices are the nodes of a visibility graph (a shortest path
+//     among polygonal obstacles bends only at reflex vertices); as they lie
+//     strictly inside the walls' region, "no wall edge crossed" is exact.
+//   * Paths: Dijkstra over the visibility graph from the start (with the
+//     start as a node; a start that is not strictly inside the walls'
+//     region, as after an alignment error, first moves to the nearest point
+//     of the goal region); the distance to any point q is then
+//     min over nodes v seeing q of dist(v) + |v q|, or |start q| when the
+//     start sees q, and path_to(q) returns the waypoints.
+// Wall edges sit in a uniform grid (layout::SegmentGrid), so a sight test
+// visits only the edges near the segment.
+//
+// Memory: O(V^2) for V graph nodes plus O(E) wall edges. Complexity: build
+// O(E log E + V^2 * k) with k edges near a sight line; distance_to
+// O(V * k); path_to the same plus O(V).
+#pragma once
+
+#include <polyclipping/clipper.hpp>
+
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "offboard/layout/safe_region.hpp"
+#include "offboard/layout/segment_grid.hpp"
+#include "offboard/layout/vec2.hpp"
+#include "offboard/nbv/planner_params.hpp"
+
+namespace nbvscout::nbv {
+
+class FreeSpaceGraph {
+ public:
+  static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
+
+  explicit FreeSpaceGraph(const PathParams& params) : params_(params) {}
+
+  // Builds the regions and the graph, and runs Dijkstra from `start`.
+  void build(const layout::SafeRegion& region, layout::Vec2 start);
+
+  [[nodiscard]] bool empty() const noexcept { return nodes_region_.empty(); }
+  // q strictly inside the walls' region (the robot's centre may be there).
+  [[nodiscard]] bool safe(layout::Vec2 q) const;
+  // q inside the nodes' region (where goals are drawn).
+  [[nodiscard]] bool goal_region_contains(layout::Vec2 q) const;
+  // The straight move a -> b crosses no wall edge.
+  [[nodiscard]] bool visible(layout::Vec2 a, layout::Vec2 b);
+  // A uniform random point of the goal region (rejection in its bounding
+  // box, at most `tries` draws); nullopt when none was found.
+  [[nodiscard]] std::optional<layout::Vec2> sample(std::mt19937_64& rng, std::size_t tries = 1000) const;
+  // Shortest path length from the start to q (kUnreachable if none).
+  [[nodiscard]] double distance_to(layout::Vec2 q);
+  // The waypoints start, ..., q of that path (empty if none).
+  [[nodiscard]] std::vector<layout::Vec2> path_to(layout::Vec2 q);
+  // The point of the goal region's boundary nearest p, and that distance.
+  [[nodiscard]] std::optional<layout::Vec2> nearest_goal(layout::Vec2 p) const;
+
+  [[nodiscard]] std::size_t node_count() const noexcept { return nodes_.size(); }
+  [[nodiscard]] const ClipperLib::Paths& goal_region() const noexcept { return nodes_region_; }
+  [[nodiscard]] layout::Vec2 start() const noexcept { return start_; }
+
+ private:
+  [[nodiscard]] std::size_t best_parent(layout::Vec2 q, double& length);
+
+  PathParams params_;
+  ClipperLib::Paths walls_region_;
+  ClipperLib::Paths nodes_region_;
+  std::vector<layout::Vec2> wa_;
+  std::vector<layout::Vec2> wb_;
+  layout::SegmentGrid grid_{1.0};
+  std::vector<layout::Vec2> nodes_;  // nodes_[0] is the start
+  std::vector<double> dist_;
+  std::vector<std::size_t> parent_;
+  layout::Vec2 lo_;
+  layout::Vec2 hi_;
+  layout::Vec2 start_;
+  double snap_m_ = 0.0;  // a start too near the walls is first moved to the goal region's nearest point
+};
+
+}  // namespace nbvscout::nbv

@@ -1,0 +1,119 @@
+#include "offboard/nbv/frontier_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "offboard/layout/millimetres.hpp"
+
+namespace nbvscout::nbv {
+
+using layout::Vec2;
+
+namespace {
+
+struct Frontier {
+  std::vector<Vec2> points;  // the chain's vertices, in order
+  double length_m = 0.0;
+};
+
+double point_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 e = b - a;
+  const double len2 = layout::dot(e, e);
+  const double t = len2 > 0.0 ? std::clamp(layout::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
+  return layout::norm(p - (a + t * e));
+}
+
+void find_frontiers(const layout::SafeRegion& region, std::vector<Frontier>& out) {
+  for (const layout::LabelledRing& ring : region.rings) {
+    const std::size_t n = ring.size();
+    std::size_t first = n;  // a solid edge to start the walk from
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ring.labels[i] == layout::EdgeLabel::kSolid) {
+        first = i;
+        break;
+      }
+    }
+    Frontier cur;
+    const auto flush = [&] {
+      if (cur.points.size() >= 2) out.push_back(cur);
+      cur = {};
+    };
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = first == n ? k : (first + 1 + k) % n;
+      if (ring.labels[i] == layout::EdgeLabel::kFree) {
+        const Vec2 a = layout::to_m(ring.path[i]);
+        const Vec2 b = layout::to_m(ring.next(i));
+        if (cur.points.empty()) cur.points.push_back(a);
+        cur.points.push_back(b);
+        cur.length_m += layout::norm(b - a);
+      } else {
+        flush();
+      }
+    }
+    flush();
+  }
+}
+
+Vec2 midpoint(const Frontier& f) {
+  double left = 0.5 * f.length_m;
+  for (std::size_t i = 0; i + 1 < f.points.size(); ++i) {
+    const Vec2 e = f.points[i + 1] - f.points[i];
+    const double len = layout::norm(e);
+    if (left <= len && len > 0.0) return f.points[i] + (left / len) * e;
+    left -= len;
+  }
+  return f.points.back();
+}
+
+}  // namespace
+
+FrontierPlanner::FrontierPlanner(const PlannerParams& params, FrontierStrategy strategy)
+    : params_(params), strategy_(strategy), graph_(params.path) {}
+
+Plan FrontierPlanner::plan(const layout::SafeRegion& region, Vec2 position, std::span<const Vec2> visited) {
+  Plan out;
+  if (region.termination(params_.max_free_edge_m).complete) {
+    out.status = PlanStatus::kComplete;
+    return out;
+  }
+  graph_.build(region, position);
+  std::vector<Frontier> frontiers;
+  find_frontiers(region, frontiers);
+  const FrontierParams& fp = params_.frontier;
+  bool found = false;
+  for (const Frontier& f : frontiers) {
+    if (f.length_m <= fp.min_length_m) continue;
+    ++out.samples;
+    const std::optional<Vec2> goal = graph_.nearest_goal(midpoint(f));
+    if (!goal) continue;
+    const bool seen = std::any_of(visited.begin(), visited.end(), [&](Vec2 v) {
+      return layout::norm(v - *goal) < fp.blacklist_radius_m;
+    });
+    if (seen) continue;
+    const double length = graph_.distance_to(*goal);
+    if (length == FreeSpaceGraph::kUnreachable) continue;
+    ++out.kept;
+    double cost = length;
+    if (strategy_ == FrontierStrategy::kExploreLite) {
+      double d = FreeSpaceGraph::kUnreachable;
+      for (std::size_t i = 0; i + 1 < f.points.size(); ++i) {
+        d = std::min(d, point_segment(position, f.points[i], f.points[i + 1]));
+      }
+      cost = fp.potential_scale * d - fp.gain_scale * f.length_m;
+    }
+    if (!found || -cost > out.score) {
+      found = true;
+      out.score = -cost;
+      out.goal = *goal;
+      out.gain_m = f.length_m;
+      out.path_length_m = length;
+    }
+  }
+  if (!found) return out;
+  out.status = PlanStatus::kGoal;
+  out.path = graph_.path_to(out.goal);
+  return out;
+}
+
+}  // namespace nbvscout::nbv

@@ -1,0 +1,61 @@
+// NbvPlanner: the next-best-view planner of Gonzalez-Banos et al. (1999),
+// section 4. From the model built so far, M = (P, F), and the robot's
+// position it
+//   1. stops when no free edge of F is longer than max_free_edge_m (the
+//      termination test, SafeRegion::termination);
+//   2. draws `samples` random positions in F shrunk by the robot radius plus
+//      clearance (FreeSpaceGraph), as an art-gallery sampler would;
+//   3. keeps a sample q only if the solid edges of F it sees under r, R, eta
+//      exceed min_overlap_m (so alignment will work at q) and its new-space
+//      estimate exceeds min_gain_m (ViewEstimator);
+//   4. scores q by goodness = gain * exp(-lambda * L), with L the shortest
+//      path length from the robot to q inside shrunk F (visibility graph +
+//      Dijkstra), so the robot does not go back and forth between regions
+//      of similar potential;
+//   5. returns the best q and its waypoint path.
+// Candidates are scored in decreasing gain, and scoring stops when a gain
+// falls below the best goodness found (exp(-lambda L) <= 1), so the paths
+// of most candidates are never computed. The sampler is a Mersenne Twister
+// seeded once, so a run is deterministic for a seed.
+//
+// Memory: the estimator's and graph's indexes, O(E + V^2) for F's E edges
+// and V graph nodes, plus the samples. Complexity per plan: O(E log E)
+// for the indexes, the graph build (see FreeSpaceGraph), samples * rays
+// ray casts, and one distance query per candidate scored.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "offboard/layout/safe_region.hpp"
+#include "offboard/nbv/free_space_graph.hpp"
+#include "offboard/nbv/plan.hpp"
+#include "offboard/nbv/planner_params.hpp"
+#include "offboard/nbv/view_estimator.hpp"
+
+namespace nbvscout::nbv {
+
+class NbvPlanner {
+ public:
+  // `params` must have passed validate().
+  explicit NbvPlanner(const PlannerParams& params);
+
+  Plan plan(const layout::SafeRegion& region, layout::Vec2 position);
+
+  [[nodiscard]] ViewEstimator& estimator() noexcept { return estimator_; }
+  [[nodiscard]] FreeSpaceGraph& graph() noexcept { return graph_; }
+
+ private:
+  struct Candidate {
+    layout::Vec2 q;
+    ViewEstimate view;
+  };
+
+  PlannerParams params_;
+  std::mt19937_64 rng_;
+  ViewEstimator estimator_;
+  FreeSpaceGraph graph_;
+  std::vector<Candidate> candidates_;
+};
+
+}  // namespace nbvscout::nbv

@@ -1,0 +1,45 @@
+// Plan: what one planning step returns, for the NBV planner and the
+// frontier baselines alike: the next sensing position and the waypoint path
+// to it through F shrunk by the robot radius, or why there is none.
+//
+// Memory: O(waypoints). Complexity: plain aggregate.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "offboard/layout/vec2.hpp"
+
+namespace nbvscout::nbv {
+
+enum class PlanStatus : std::uint8_t {
+  kGoal,         // goal and path are set
+  kComplete,     // termination: no free edge of F is longer than the threshold
+  kNoCandidate,  // free edges remain, but no reachable sample passes the filters
+};
+
+[[nodiscard]] constexpr const char* describe(PlanStatus s) noexcept {
+  switch (s) {
+    case PlanStatus::kGoal:
+      return "goal";
+    case PlanStatus::kComplete:
+      return "complete";
+    case PlanStatus::kNoCandidate:
+      return "no-candidate";
+  }
+  return "unknown";
+}
+
+struct [[nodiscard]] Plan {
+  PlanStatus status = PlanStatus::kNoCandidate;
+  layout::Vec2 goal;
+  std::vector<layout::Vec2> path;  // from the start to the goal, in F's frame
+  double path_length_m = 0.0;
+  double gain_m = 0.0;             // new-space estimate at the goal (nbv) or frontier size (baselines)
+  double score = 0.0;              // goodness (nbv) or minus cost (baselines)
+  std::size_t samples = 0;         // candidates drawn
+  std::size_t kept = 0;            // candidates past the overlap and gain filters
+};
+
+}  // namespace nbvscout::nbv

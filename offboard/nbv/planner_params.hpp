@@ -1,0 +1,60 @@
+// The next-best-view planner's parameters (config/planner.yaml), their SI
+// units, and their one-time validation. Plain aggregates; the defaults are
+// those of config/planner.yaml.
+//
+// Memory: a few dozen scalars. Complexity: validate() O(1).
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace nbvscout::nbv {
+
+struct PlannerSensing {
+  double min_range_m = 0.0;                       // r
+  double max_range_m = 8.0;                       // R
+  double max_incidence_rad = 1.4835298641951802;  // eta, 85 deg
+};
+
+struct CandidateParams {
+  std::uint32_t samples = 200;
+  std::uint64_t seed = 1;
+  std::uint32_t rays = 72;
+  double min_overlap_m = 1.0;
+  double min_gain_m = 0.5;
+  double lambda_per_m = 0.1;
+};
+
+struct PathParams {
+  double robot_radius_m = 0.25;
+  double clearance_m = 0.05;
+  double simplify_m = 0.02;
+};
+
+struct FrontierParams {
+  double min_length_m = 0.5;
+  double potential_scale = 3.0;
+  double gain_scale = 1.0;
+  double blacklist_radius_m = 0.3;
+};
+
+struct ExplorationParams {
+  std::uint32_t max_views = 60;
+  double linear_speed_mps = 0.5;
+  double angular_speed_radps = 1.0;
+  std::uint16_t beams = 361;
+};
+
+struct PlannerParams {
+  PlannerSensing sensing;
+  CandidateParams candidates;
+  PathParams path;
+  double max_free_edge_m = 0.5;  // termination
+  FrontierParams frontier;
+  ExplorationParams exploration;
+};
+
+// Empty when valid, else what is wrong (naming the key).
+[[nodiscard]] std::string_view validate(const PlannerParams& p) noexcept;
+
+}  // namespace nbvscout::nbv

@@ -1,0 +1,75 @@
+#include "offboard/nbv/view_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "offboard/layout/millimetres.hpp"
+
+namespace nbvscout::nbv {
+
+using layout::Vec2;
+
+ViewEstimator::ViewEstimator(const PlannerSensing& sensing, std::size_t rays)
+    : sensing_(sensing), rays_(rays), cos_eta_(std::cos(sensing.max_incidence_rad)) {}
+
+void ViewEstimator::build(const layout::SafeRegion& region) {
+  a_.clear();
+  b_.clear();
+  solid_.clear();
+  for (const layout::LabelledRing& ring : region.rings) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      a_.push_back(layout::to_m(ring.path[i]));
+      b_.push_back(layout::to_m(ring.next(i)));
+      solid_.push_back(ring.labels[i] == layout::EdgeLabel::kSolid);
+    }
+  }
+  grid_.build(a_, b_);
+}
+
+ViewEstimate ViewEstimator::evaluate(Vec2 q) {
+  ViewEstimate out;
+  const double r_min = sensing_.min_range_m;
+  const double r_max = sensing_.max_range_m;
+  const double dtheta = 2.0 * std::numbers::pi / static_cast<double>(rays_);
+  for (std::size_t k = 0; k < rays_; ++k) {
+    const Vec2 d = layout::polar(1.0, dtheta * static_cast<double>(k));
+    const Vec2 end = q + r_max * d;
+    crossings_.clear();
+    grid_.query({std::min(q.x, end.x), std::min(q.y, end.y)}, {std::max(q.x, end.x), std::max(q.y, end.y)},
+                [&](std::size_t i) {
+                  const Vec2 e = b_[i] - a_[i];
+                  const double den = layout::cross(d, e);
+                  if (den == 0.0) return;
+                  const Vec2 w = a_[i] - q;
+                  const double t = layout::cross(w, e) / den;
+                  const double s = layout::cross(w, d) / den;
+                  if (t > 0.0 && t <= r_max && s >= 0.0 && s < 1.0) crossings_.push_back({t, i});
+                });
+    std::sort(crossings_.begin(), crossings_.end(), [](const Crossing& x, const Crossing& y) { return x.t < y.t; });
+    // q lies in F: every crossing toggles inside/outside; stop at the first solid edge.
+    bool inside = true;
+    double last = 0.0;
+    bool blocked = false;
+    for (const Crossing& c : crossings_) {
+      if (!inside) out.new_space_m += std::max(0.0, c.t - std::max(last, r_min));
+      last = c.t;
+      if (solid_[c.edge]) {
+        blocked = true;
+        const Vec2 e = b_[c.edge] - a_[c.edge];
+        const double len = layout::norm(e);
+        const bool front = layout::cross(e, q - a_[c.edge]) > 0.0;
+        const double cos_inc = len > 0.0 ? std::abs(layout::cross(e, d)) / len : 0.0;
+        if (front && c.t >= r_min && cos_inc >= cos_eta_ && cos_inc > 0.0) {
+          out.overlap_m += c.t * dtheta / cos_inc;
+        }
+        break;
+      }
+      inside = !inside;
+    }
+    if (!blocked && !inside) out.new_space_m += std::max(0.0, r_max - std::max(last, r_min));
+  }
+  return out;
+}
+
+}  // namespace nbvscout::nbv

@@ -1,0 +1,60 @@
+// ViewEstimator: what a 360 deg view from a candidate position q would
+// bring, by the paper's ray-cast estimates on the current safe region F
+// (Gonzalez-Banos et al. 1999, section 4):
+//   * new space: `rays` equally spaced rays from q; on each, the segment
+//     between r and R is cut at the first solid edge of F and the length of
+//     its parts outside F is added up (metres; a proxy for the unexplored
+//     area q may see through F's free edges);
+//   * overlap: the length of F's solid edges seen from q under r, R and eta,
+//     estimated from the same rays: a ray whose first solid hit lies in
+//     [r, R], on the edge's front side, at incidence <= eta, adds the wall
+//     length it stands for, d * dtheta / cos(incidence). Alignment at q needs
+//     this to exceed a threshold.
+// F's edges (metres, free space on their left, labelled solid or free) sit
+// in a uniform grid (layout::SegmentGrid); each ray visits only the edges
+// whose boxes meet its box.
+//
+// Memory: O(E) for E edges of F, plus a crossing buffer reused between calls.
+// Complexity: build O(E); evaluate O(rays * edges near the ray's box * log).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "offboard/layout/safe_region.hpp"
+#include "offboard/layout/segment_grid.hpp"
+#include "offboard/layout/vec2.hpp"
+#include "offboard/nbv/planner_params.hpp"
+
+namespace nbvscout::nbv {
+
+struct ViewEstimate {
+  double new_space_m = 0.0;  // sum over rays of their length outside F
+  double overlap_m = 0.0;    // solid edge length visible under r, R, eta
+};
+
+class ViewEstimator {
+ public:
+  ViewEstimator(const PlannerSensing& sensing, std::size_t rays);
+
+  void build(const layout::SafeRegion& region);
+  [[nodiscard]] ViewEstimate evaluate(layout::Vec2 q);
+  [[nodiscard]] std::size_t edges() const noexcept { return a_.size(); }
+
+ private:
+  struct Crossing {
+    double t = 0.0;
+    std::size_t edge = 0;
+  };
+
+  PlannerSensing sensing_;
+  std::size_t rays_;
+  double cos_eta_;
+  std::vector<layout::Vec2> a_;
+  std::vector<layout::Vec2> b_;
+  std::vector<bool> solid_;
+  layout::SegmentGrid grid_{1.0};
+  std::vector<Crossing> crossings_;
+};
+
+}  // namespace nbvscout::nbv

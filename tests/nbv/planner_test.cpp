@@ -1,0 +1,201 @@
+// The planner's parts on hand-made safe regions F (labelled rings in mm).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "offboard/layout/millimetres.hpp"
+#include "offboard/layout/safe_region.hpp"
+#include "offboard/nbv/free_space_graph.hpp"
+#include "offboard/nbv/frontier_planner.hpp"
+#include "offboard/nbv/nbv_planner.hpp"
+#include "offboard/nbv/view_estimator.hpp"
+
+namespace nbvscout::nbv {
+namespace {
+
+using layout::EdgeLabel;
+using layout::Vec2;
+constexpr EdgeLabel S = EdgeLabel::kSolid;
+constexpr EdgeLabel F = EdgeLabel::kFree;
+
+layout::LabelledRing ring(const std::vector<Vec2>& pts, const std::vector<EdgeLabel>& labels) {
+  layout::LabelledRing r;
+  for (const Vec2& p : pts) r.path.push_back(layout::to_mm(p));
+  r.labels = labels;
+  return r;
+}
+
+// The square [-h, h]^2, counter-clockwise from (h, -h): edges right, top, left, bottom.
+layout::SafeRegion square(double h, EdgeLabel right, EdgeLabel top, EdgeLabel left, EdgeLabel bottom) {
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{h, -h}, {h, h}, {-h, h}, {-h, -h}}, {right, top, left, bottom}));
+  return f;
+}
+
+PlannerSensing sensing(double r, double big_r, double eta_deg) {
+  return {r, big_r, eta_deg * std::numbers::pi / 180.0};
+}
+
+TEST(ViewEstimator, NewSpaceOfFourRaysThroughFreeEdges) {
+  // Rays at 0, 90, 180, 270 deg leave the 2 m square at 1 m; R = 3 m leaves 2 m outside each.
+  ViewEstimator est(sensing(0.0, 3.0, 85.0), 4);
+  est.build(square(1.0, F, F, F, F));
+  const ViewEstimate v = est.evaluate({0.0, 0.0});
+  EXPECT_NEAR(v.new_space_m, 8.0, 1e-9);
+  EXPECT_NEAR(v.overlap_m, 0.0, 1e-12);
+}
+
+TEST(ViewEstimator, NewSpaceCutAtSolidEdgeAndAtMinRange) {
+  // The right edge is solid: the 0 deg ray stops there. r = 1.5 m: each
+  // other ray counts only [1.5, 3] m outside.
+  ViewEstimator est(sensing(1.5, 3.0, 85.0), 4);
+  est.build(square(1.0, S, F, F, F));
+  EXPECT_NEAR(est.evaluate({0.0, 0.0}).new_space_m, 3.0 * 1.5, 1e-9);
+  // Off centre, (0.5, 0): rays leave at 0.5 (solid, cut), 1, 1.5, 1 m.
+  ViewEstimator est0(sensing(0.0, 3.0, 85.0), 4);
+  est0.build(square(1.0, S, F, F, F));
+  EXPECT_NEAR(est0.evaluate({0.5, 0.0}).new_space_m, 2.0 + 1.5 + 2.0, 1e-9);
+}
+
+TEST(ViewEstimator, OverlapIsVisibleSolidLengthUnderEta) {
+  // One solid wall x = 1 from y = -1 to 1, seen from the origin. With
+  // 4 rays only the head-on one hits: d * dtheta = pi / 2.
+  ViewEstimator coarse(sensing(0.0, 3.0, 85.0), 4);
+  coarse.build(square(1.0, S, F, F, F));
+  EXPECT_NEAR(coarse.evaluate({0.0, 0.0}).overlap_m, std::numbers::pi / 2.0, 1e-9);
+  // With fine rays the whole 2 m wall is seen (its ends at 45 deg < eta) ...
+  ViewEstimator fine(sensing(0.0, 3.0, 85.0), 3600);
+  fine.build(square(1.0, S, F, F, F));
+  EXPECT_NEAR(fine.evaluate({0.0, 0.0}).overlap_m, 2.0, 0.01);
+  // ... but with eta = 30 deg only |y| <= tan 30 deg.
+  ViewEstimator narrow(sensing(0.0, 3.0, 30.0), 3600);
+  narrow.build(square(1.0, S, F, F, F));
+  EXPECT_NEAR(narrow.evaluate({0.0, 0.0}).overlap_m, 2.0 * std::tan(std::numbers::pi / 6.0), 0.01);
+  // And beyond R it is not seen at all.
+  ViewEstimator short_range(sensing(0.0, 0.9, 85.0), 3600);
+  short_range.build(square(1.0, S, F, F, F));
+  EXPECT_NEAR(short_range.evaluate({0.0, 0.0}).overlap_m, 0.0, 1e-12);
+}
+
+TEST(NbvPlanner, OverlapFilterRejectsSamplesThatSeeNoSolidEdge) {
+  PlannerParams p;
+  p.sensing = sensing(0.0, 8.0, 85.0);
+  p.candidates.samples = 50;
+  // All free: lots of new space everywhere, but nothing to align with.
+  NbvPlanner planner(p);
+  const Plan none = planner.plan(square(2.0, F, F, F, F), {0.0, 0.0});
+  EXPECT_EQ(none.status, PlanStatus::kNoCandidate);
+  EXPECT_EQ(none.samples, 50U);
+  EXPECT_EQ(none.kept, 0U);
+  // One solid wall: samples now pass.
+  NbvPlanner planner2(p);
+  const Plan some = planner2.plan(square(2.0, S, F, F, F), {0.0, 0.0});
+  EXPECT_EQ(some.status, PlanStatus::kGoal);
+  EXPECT_GT(some.kept, 0U);
+}
+
+TEST(NbvPlanner, GoesTowardsTheOpenEndAndIsDeterministic) {
+  // Corridor [0, 8] x [0, 2], solid walls, open (free) at x = 8; robot at (1, 1).
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{0, 0}, {8, 0}, {8, 2}, {0, 2}}, {S, F, S, S}));
+  PlannerParams p;
+  p.sensing = sensing(0.0, 5.0, 85.0);
+  NbvPlanner a(p);
+  NbvPlanner b(p);
+  const Plan pa = a.plan(f, {1.0, 1.0});
+  const Plan pb = b.plan(f, {1.0, 1.0});
+  ASSERT_EQ(pa.status, PlanStatus::kGoal);
+  EXPECT_GT(pa.goal.x, 4.0);  // within R of the open end
+  EXPECT_EQ(pa.goal, pb.goal);
+  ASSERT_GE(pa.path.size(), 2U);
+  EXPECT_EQ(pa.path.front(), (Vec2{1.0, 1.0}));
+  EXPECT_EQ(pa.path.back(), pa.goal);
+  EXPECT_NEAR(pa.path_length_m, layout::norm(pa.goal - Vec2{1.0, 1.0}), 1e-9);
+  EXPECT_NEAR(pa.score, pa.gain_m * std::exp(-p.candidates.lambda_per_m * pa.path_length_m), 1e-9);
+}
+
+TEST(FreeSpaceGraph, ShortestPathGoesAroundAnObstacle) {
+  // A 10 m square with a 2 x 4 m obstacle (a clockwise hole) at the centre.
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{-5, -5}, {5, -5}, {5, 5}, {-5, 5}}, {S, S, S, S}));
+  f.rings.push_back(ring({{-1, -2}, {-1, 2}, {1, 2}, {1, -2}}, {S, S, S, S}));
+  PathParams params;  // radius 0.25 + clearance 0.05: the hole's mitred corners move to (+-1.3, +-2.3)
+  FreeSpaceGraph g(params);
+  const Vec2 start{-3.0, 0.0};
+  const Vec2 goal{3.0, 0.0};
+  g.build(f, start);
+  EXPECT_FALSE(g.visible(start, goal));
+  const double c = params.robot_radius_m + params.clearance_m;
+  const double expected = 2.0 * std::hypot(3.0 - 1.0 - c, 2.0 + c) + 2.0 * (1.0 + c);
+  EXPECT_NEAR(g.distance_to(goal), expected, 0.005);
+  const std::vector<Vec2> path = g.path_to(goal);
+  ASSERT_EQ(path.size(), 4U);
+  EXPECT_EQ(path.front(), start);
+  EXPECT_EQ(path.back(), goal);
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) EXPECT_TRUE(g.visible(path[i], path[i + 1]));
+  EXPECT_NEAR(std::abs(path[1].y), 2.0 + c, 0.005);
+  // A point inside the obstacle is unreachable.
+  EXPECT_FALSE(g.safe({0.0, 0.0}));
+  EXPECT_EQ(g.distance_to({0.0, 0.0}), FreeSpaceGraph::kUnreachable);
+}
+
+TEST(FreeSpaceGraph, SamplesLieInTheShrunkRegion) {
+  FreeSpaceGraph g(PathParams{});
+  g.build(square(1.0, S, S, S, S), {0.0, 0.0});
+  std::mt19937_64 rng(3);
+  for (int k = 0; k < 200; ++k) {
+    const std::optional<Vec2> q = g.sample(rng);
+    ASSERT_TRUE(q.has_value());
+    EXPECT_LE(std::abs(q->x), 0.7 + 1e-3);
+    EXPECT_LE(std::abs(q->y), 0.7 + 1e-3);
+  }
+  // Narrower than the robot: nowhere to go.
+  FreeSpaceGraph narrow(PathParams{});
+  narrow.build(square(0.2, S, S, S, S), {0.0, 0.0});
+  EXPECT_TRUE(narrow.empty());
+  EXPECT_FALSE(narrow.sample(rng).has_value());
+}
+
+TEST(Termination, NoFreeEdgeLongerThanTheThreshold) {
+  PlannerParams p;
+  NbvPlanner closed(p);
+  EXPECT_EQ(closed.plan(square(2.0, S, S, S, S), {0.0, 0.0}).status, PlanStatus::kComplete);
+  // A 4 m free edge remains: not complete.
+  NbvPlanner open(p);
+  EXPECT_NE(open.plan(square(2.0, F, S, S, S), {0.0, 0.0}).status, PlanStatus::kComplete);
+  // A 0.4 m doorway-sized gap of free edge is below the 0.5 m threshold.
+  layout::SafeRegion gap;
+  gap.rings.push_back(ring({{2, -2}, {2, -0.2}, {2, 0.2}, {2, 2}, {-2, 2}, {-2, -2}}, {S, F, S, S, S, S}));
+  NbvPlanner small(p);
+  EXPECT_EQ(small.plan(gap, {0.0, 0.0}).status, PlanStatus::kComplete);
+  FrontierPlanner frontier(p, FrontierStrategy::kNearest);
+  EXPECT_EQ(frontier.plan(gap, {0.0, 0.0}, {}).status, PlanStatus::kComplete);
+}
+
+TEST(FrontierPlanner, NearestAndExploreLitePickDifferentFrontiers) {
+  // Corridor [0, 12] x [0, 2]: a 2 m opening at x = 0 (near the robot) and
+  // a long free edge (8 m, the top from x = 4 to 12) farther away.
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{0, 0}, {12, 0}, {12, 2}, {4, 2}, {0, 2}}, {S, S, F, S, F}));
+  PlannerParams p;
+  const Vec2 robot{1.5, 1.0};
+  FrontierPlanner nearest(p, FrontierStrategy::kNearest);
+  const Plan n = nearest.plan(f, robot, {});
+  ASSERT_EQ(n.status, PlanStatus::kGoal);
+  EXPECT_NEAR(n.gain_m, 2.0, 1e-6);
+  EXPECT_LT(n.goal.x, 1.0);
+  FrontierPlanner lite(p, FrontierStrategy::kExploreLite);
+  const Plan l = lite.plan(f, robot, {});
+  ASSERT_EQ(l.status, PlanStatus::kGoal);
+  EXPECT_NEAR(l.gain_m, 8.0, 1e-6);  // 3 * 2.5 - 8 < 3 * 1.5 - 2
+  // Once the robot has sensed at the near goal it is blacklisted.
+  const std::vector<Vec2> visited{n.goal};
+  const Plan again = nearest.plan(f, robot, visited);
+  ASSERT_EQ(again.status, PlanStatus::kGoal);
+  EXPECT_NEAR(again.gain_m, 8.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace nbvscout::nbv
