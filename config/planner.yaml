@@ -20,7 +20,7 @@ candidates:
 
 path:
   robot_radius_m: 0.25          # F is shrunk by this for the robot's centre
-  clearance_m: 0.05             # samples and graph vertices keep this much more from F's boundary
+  clearance_m: 0.1              # samples and graph vertices keep this much more from F's boundary (paths half of it)
   simplify_m: 0.02              # shrunk F's vertices closer than this to a chord are dropped
 
 termination:

@@ -44,12 +44,53 @@ bool intersects(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
          (d4 == 0 && on_segment(a, b, d));
 }
 
+// Every chain of consecutive solid edges of F, as open paths (mm).
+ClipperLib::Paths solid_chains(const layout::SafeRegion& region) {
+  ClipperLib::Paths out;
+  for (const layout::LabelledRing& ring : region.rings) {
+    const std::size_t n = ring.size();
+    std::size_t first = 0;
+    while (first < n && ring.labels[first] == layout::EdgeLabel::kSolid) ++first;
+    ClipperLib::Path cur;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = first == n ? k : (first + k) % n;
+      if (ring.labels[i] == layout::EdgeLabel::kSolid) {
+        if (cur.empty()) cur.push_back(ring.path[i]);
+        cur.push_back(ring.next(i));
+      } else if (!cur.empty()) {
+        out.push_back(std::move(cur));
+        cur.clear();
+      }
+    }
+    if (!cur.empty()) out.push_back(std::move(cur));
+  }
+  return out;
+}
+
+// `free` minus the disc-swept band of `radius_m` around every solid chain.
+ClipperLib::Paths keep_off(const ClipperLib::Paths& free, const ClipperLib::Paths& chains, double radius_m) {
+  ClipperLib::ClipperOffset offset;
+  offset.ArcTolerance = 5.0;  // mm
+  offset.AddPaths(chains, ClipperLib::jtRound, ClipperLib::etOpenRound);
+  ClipperLib::Paths band;
+  offset.Execute(band, static_cast<double>(layout::to_mm(radius_m)));
+  ClipperLib::Clipper clip;
+  clip.AddPaths(free, ClipperLib::ptSubject, true);
+  clip.AddPaths(band, ClipperLib::ptClip, true);
+  ClipperLib::Paths out;
+  clip.Execute(ClipperLib::ctDifference, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  return out;
+}
+
 }  // namespace
 
 void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
   start_ = start;
-  walls_region_ = region.shrunk(params_.robot_radius_m);
-  nodes_region_ = region.shrunk(params_.robot_radius_m + params_.clearance_m);
+  const ClipperLib::Paths chains = solid_chains(region);
+  const double walls_m = params_.robot_radius_m + 0.5 * params_.clearance_m;
+  const double nodes_m = params_.robot_radius_m + params_.clearance_m;
+  walls_region_ = keep_off(region.shrunk(walls_m), chains, walls_m);
+  nodes_region_ = keep_off(region.shrunk(nodes_m), chains, nodes_m);
   ClipperLib::CleanPolygons(nodes_region_, static_cast<double>(layout::to_mm(params_.simplify_m)));
   std::erase_if(nodes_region_, [](const ClipperLib::Path& p) { return p.size() < 3; });
   wa_.clear();

@@ -1,9 +1,13 @@
 // FreeSpaceGraph: where the robot's centre may go in the layout's safe
 // region F, and the shortest paths there.
-//   * Walls: F shrunk by the robot radius (SafeRegion::shrunk, Clipper's
-//     offset in integer mm). A straight move is safe when it crosses no edge
-//     of this region.
-//   * Nodes: F shrunk by radius + clearance, simplified (Clipper's
+//   * Walls: F shrunk by the robot radius plus half the clearance
+//     (SafeRegion::shrunk, Clipper's offset in integer mm); the half
+//     clearance absorbs the layout's fitting and alignment errors; minus
+//     the band of the same width around every solid edge of F (Clipper's
+//     open-path offset), so that where misaligned views let F leak through
+//     a thin wall the robot still keeps off every wall it has seen. A
+//     straight move is safe when it crosses no edge of this region.
+//   * Nodes: the same with radius + clearance, simplified (Clipper's
 //     CleanPolygons to simplify_m). Candidate goals are drawn in it, and its
 //     reflex vertices are the nodes of a visibility graph (a shortest path
 //     among polygonal obstacles bends only at reflex vertices); as they lie
@@ -18,7 +22,7 @@
 // visits only the edges near the segment.
 //
 // Memory: O(V^2) for V graph nodes plus O(E) wall edges. Complexity: build
-// O(E log E + V^2 * k) with k edges near a sight line; distance_to
+// O(E log E) for the Clipper offsets and differences, plus O(V^2 * k) with k edges near a sight line; distance_to
 // O(V * k); path_to the same plus O(V).
 #pragma once
 

@@ -27,7 +27,7 @@ struct CandidateParams {
 
 struct PathParams {
   double robot_radius_m = 0.25;
-  double clearance_m = 0.05;
+  double clearance_m = 0.1;
   double simplify_m = 0.02;
 };
 

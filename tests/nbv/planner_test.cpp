@@ -121,7 +121,8 @@ TEST(FreeSpaceGraph, ShortestPathGoesAroundAnObstacle) {
   layout::SafeRegion f;
   f.rings.push_back(ring({{-5, -5}, {5, -5}, {5, 5}, {-5, 5}}, {S, S, S, S}));
   f.rings.push_back(ring({{-1, -2}, {-1, 2}, {1, 2}, {1, -2}}, {S, S, S, S}));
-  PathParams params;  // radius 0.25 + clearance 0.05: the hole's mitred corners move to (+-1.3, +-2.3)
+  // radius 0.25 + clearance: the path hugs the hole's corners at radius + clearance.
+  PathParams params;
   FreeSpaceGraph g(params);
   const Vec2 start{-3.0, 0.0};
   const Vec2 goal{3.0, 0.0};
@@ -142,15 +143,21 @@ TEST(FreeSpaceGraph, ShortestPathGoesAroundAnObstacle) {
 }
 
 TEST(FreeSpaceGraph, SamplesLieInTheShrunkRegion) {
-  FreeSpaceGraph g(PathParams{});
+  const PathParams params;
+  FreeSpaceGraph g(params);
   g.build(square(1.0, S, S, S, S), {0.0, 0.0});
+  const double h = 1.0 - params.robot_radius_m - params.clearance_m;
   std::mt19937_64 rng(3);
-  for (int k = 0; k < 200; ++k) {
+  double extent = 0.0;
+  for (int k = 0; k < 500; ++k) {
     const std::optional<Vec2> q = g.sample(rng);
     ASSERT_TRUE(q.has_value());
-    EXPECT_LE(std::abs(q->x), 0.7 + 1e-3);
-    EXPECT_LE(std::abs(q->y), 0.7 + 1e-3);
+    EXPECT_LE(std::abs(q->x), h + 1e-3);
+    EXPECT_LE(std::abs(q->y), h + 1e-3);
+    EXPECT_TRUE(g.goal_region_contains(*q));
+    extent = std::max({extent, std::abs(q->x), std::abs(q->y)});
   }
+  EXPECT_GT(extent, 0.9 * h);  // the samples fill the region
   // Narrower than the robot: nowhere to go.
   FreeSpaceGraph narrow(PathParams{});
   narrow.build(square(0.2, S, S, S, S), {0.0, 0.0});

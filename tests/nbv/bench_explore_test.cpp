@@ -1,0 +1,88 @@
+// bench-explore on the shipped office map (sim/world/maps/office.yaml): the
+// whole loop (simulated laser, fitter, layout, planner, robot) must cover
+// the reachable area without a collision, deterministically for a seed.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "offboard/cli/bench_explore_command.hpp"
+
+namespace nbvscout::cli {
+namespace {
+
+BenchExploreOptions office(const std::string& strategy) {
+  BenchExploreOptions o;
+  o.map = NBVSCOUT_SOURCE_DIR "/sim/world/maps/office.yaml";
+  o.strategy = strategy;
+  o.world_config = NBVSCOUT_SOURCE_DIR "/config/world.yaml";
+  o.layout_config = NBVSCOUT_SOURCE_DIR "/config/layout.yaml";
+  o.planner_config = NBVSCOUT_SOURCE_DIR "/config/planner.yaml";
+  o.start = "2.0,7.0,0.0";
+  o.seed = 7;
+  return o;
+}
+
+TEST(BenchExplore, NbvCoversTheOfficeWithoutCollisions) {
+  BenchExploreOptions o = office("nbv");
+  o.out = std::filesystem::temp_directory_path() / "nbvscout_bench_explore_test.json";
+  std::ostringstream log;
+  BenchExploreSummary s;
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(run_bench_explore(o, log, &s), 0) << log.str();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(seconds, 60.0);
+  EXPECT_GE(s.coverage, 0.9) << log.str();
+  EXPECT_EQ(s.collisions, 0U) << log.str();
+  ASSERT_EQ(s.curve.size(), s.views);
+  for (std::size_t i = 1; i < s.curve.size(); ++i) EXPECT_GE(s.curve[i][1], s.curve[i - 1][1]);  // path grows
+  std::ifstream in(o.out);
+  const nlohmann::json r = nlohmann::json::parse(in);
+  for (const char* key : {"map", "strategy", "views", "path_m", "coverage", "curve", "positions", "plan_ms_p95",
+                          "collisions"}) {
+    EXPECT_TRUE(r.contains(key)) << key;
+  }
+  EXPECT_EQ(r["positions"].size(), s.views);
+  EXPECT_EQ(r["strategy"], "nbv");
+  std::filesystem::remove(o.out);
+}
+
+TEST(BenchExplore, DeterministicForASeed) {
+  BenchExploreOptions o = office("nbv");
+  o.max_views = 5;
+  std::ostringstream log;
+  BenchExploreSummary a;
+  BenchExploreSummary b;
+  ASSERT_EQ(run_bench_explore(o, log, &a), 0) << log.str();
+  ASSERT_EQ(run_bench_explore(o, log, &b), 0) << log.str();
+  EXPECT_EQ(a.curve, b.curve);
+}
+
+TEST(BenchExplore, BaselinesRunWithTheSameSensor) {
+  for (const char* strategy : {"nearest-frontier", "explore-lite"}) {
+    BenchExploreOptions o = office(strategy);
+    o.max_views = 6;
+    std::ostringstream log;
+    BenchExploreSummary s;
+    EXPECT_EQ(run_bench_explore(o, log, &s), 0) << strategy << ": " << log.str();
+    EXPECT_EQ(s.collisions, 0U);
+    EXPECT_GT(s.coverage, s.curve.front()[2]) << strategy;  // moving saw more than the first view
+  }
+}
+
+TEST(BenchExplore, BadInputIsReported) {
+  BenchExploreOptions o = office("nbv");
+  o.start = "2.0;7.0";
+  std::ostringstream log;
+  EXPECT_EQ(run_bench_explore(o, log), 2);
+  EXPECT_NE(log.str().find("--start"), std::string::npos);
+  o.start = "-5.0,-5.0,0.0";  // outside the building
+  std::ostringstream log2;
+  EXPECT_EQ(run_bench_explore(o, log2), 1);
+}
+
+}  // namespace
+}  // namespace nbvscout::cli
