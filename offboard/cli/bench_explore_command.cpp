@@ -242,6 +242,8 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     const layout::Pose2 robot_estimate = estimate.compose(to_layout(wc.sensor_mount).inverse());
     visited.push_back(robot_estimate.translation());
     positions.push_back({robot.pose().x, robot.pose().y});
+    s.pose_error_max_m = std::max(s.pose_error_max_m, std::hypot(robot_estimate.x - robot.pose().x,
+                                                                  robot_estimate.y - robot.pose().y));
     const layout::SafeRegion& region = builder.model().region;
     const std::vector<world::Ring> rings = region_rings(region);
     s.coverage = truth->fraction_inside(rings);
@@ -269,7 +271,9 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
       visited.push_back(next.goal);  // a goal that could not be reached is not chosen again
       log << "nbvscout bench-explore: collision at view " << s.views << " at " << robot.pose().x << ","
           << robot.pose().y << " driving to " << next.goal.x << "," << next.goal.y << " (" << next.path.size()
-          << " waypoints)\n";
+          << " waypoints:";
+      for (const layout::Vec2& w : next.path) log << " " << w.x << "," << w.y;
+      log << ")\n";
     }
   }
   s.collisions = robot.collisions();
@@ -286,6 +290,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   report["plan_ms_p95"] = s.plan_ms_p95;
   report["collisions"] = s.collisions;
   report["stop"] = s.stop;
+  report["pose_error_max_m"] = s.pose_error_max_m;
   report["start"] = {start.x, start.y, start.yaw};
   report["max_range_m"] = wc.laser.max_range_m;
   report["incidence_rad"] = wc.laser.incidence_limit_rad;
@@ -300,7 +305,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   }
   log << "bench-explore " << report["map"].get<std::string>() << " " << o.strategy << ": " << s.views << " views, "
       << s.path_m << " m, coverage " << s.coverage << ", plan p95 " << s.plan_ms_p95 << " ms, collisions "
-      << s.collisions << ", stop " << s.stop << "\n";
+      << s.collisions << ", stop " << s.stop << ", max pose error " << s.pose_error_max_m << " m\n";
   bool io_ok = true;
   if (!o.out.empty()) {
     std::ofstream out(o.out);

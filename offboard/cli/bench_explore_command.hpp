@@ -18,7 +18,8 @@
 // The JSON report: map, strategy, views (360 deg views), path_m (odometer),
 // coverage, curve [[views, path_m, coverage], ...], positions (true x, y of
 // each view), plan_ms_p95, collisions, plus views_to_95 / path_m_to_95 (the
-// first curve point with coverage >= 0.95, null if never) and the stop reason.
+// first curve point with coverage >= 0.95, null if never), the stop reason
+// and pose_error_max_m (the layout's worst position error at a view).
 //
 // Memory: the floor plan, the layout, the planner's indexes and one record
 // per view. Complexity per view: four fits, local models, alignments and
@@ -56,6 +57,7 @@ struct BenchExploreSummary {
   double coverage = 0.0;
   double plan_ms_p95 = 0.0;
   std::uint32_t collisions = 0;
+  double pose_error_max_m = 0.0;  // largest distance between the layout's and the simulator's robot position
   std::string stop;  // why the run ended
   std::vector<std::vector<double>> curve;
 };

@@ -12,6 +12,8 @@ using layout::Vec2;
 
 namespace {
 
+constexpr std::size_t kGoalTries = 3;  // points tried on either side of a frontier's midpoint
+
 struct Frontier {
   std::vector<Vec2> points;  // the chain's vertices, in order
   double length_m = 0.0;
@@ -55,8 +57,9 @@ void find_frontiers(const layout::SafeRegion& region, std::vector<Frontier>& out
   }
 }
 
-Vec2 midpoint(const Frontier& f) {
-  double left = 0.5 * f.length_m;
+// The point at `along` metres from the chain's first vertex.
+Vec2 point_at(const Frontier& f, double along) {
+  double left = along;
   for (std::size_t i = 0; i + 1 < f.points.size(); ++i) {
     const Vec2 e = f.points[i + 1] - f.points[i];
     const double len = layout::norm(e);
@@ -85,14 +88,22 @@ Plan FrontierPlanner::plan(const layout::SafeRegion& region, Vec2 position, std:
   for (const Frontier& f : frontiers) {
     if (f.length_m <= fp.min_length_m) continue;
     ++out.samples;
-    const std::optional<Vec2> goal = graph_.nearest_goal(midpoint(f));
+    // The midpoint first, then points ever farther from it on either side.
+    std::optional<Vec2> goal;
+    double length = FreeSpaceGraph::kUnreachable;
+    for (std::size_t k = 0; k < 2 * kGoalTries + 1 && !goal; ++k) {
+      const double off = static_cast<double>((k + 1) / 2) * (k % 2 == 0 ? 1.0 : -1.0) * f.length_m /
+                         static_cast<double>(2 * kGoalTries + 2);
+      const std::optional<Vec2> g = graph_.nearest_goal(point_at(f, 0.5 * f.length_m + off));
+      if (!g) break;
+      const bool seen = std::any_of(visited.begin(), visited.end(), [&](Vec2 v) {
+        return layout::norm(v - *g) < fp.blacklist_radius_m;
+      });
+      if (seen) continue;
+      length = graph_.distance_to(*g);
+      if (length != FreeSpaceGraph::kUnreachable) goal = g;
+    }
     if (!goal) continue;
-    const bool seen = std::any_of(visited.begin(), visited.end(), [&](Vec2 v) {
-      return layout::norm(v - *goal) < fp.blacklist_radius_m;
-    });
-    if (seen) continue;
-    const double length = graph_.distance_to(*goal);
-    if (length == FreeSpaceGraph::kUnreachable) continue;
     ++out.kept;
     double cost = length;
     if (strategy_ == FrontierStrategy::kExploreLite) {

@@ -8,7 +8,9 @@
 //     length (both metres, as explore_lite's cells times the resolution).
 // A frontier is a maximal chain of consecutive free edges of one ring of F
 // longer than min_length_m; its goal is the point of the goal region (F
-// shrunk by radius + clearance) nearest the chain's midpoint by length. A
+// shrunk by radius + clearance) nearest the chain's midpoint by length, or,
+// when that is unreachable or blacklisted, nearest one of six more points
+// spread along the chain on either side. A
 // goal within blacklist_radius_m of a past sensing position is skipped (as
 // explore_lite blacklists frontiers it could not make progress on), so the
 // robot never senses twice from the same place. Termination is the same
@@ -16,7 +18,7 @@
 //
 // Memory: the graph (see FreeSpaceGraph) plus O(E) for the frontiers.
 // Complexity per plan: the graph build, O(E) to find frontiers, and one
-// nearest-goal and one distance query per frontier.
+// nearest-goal and one distance query per point tried (at most 7 per frontier).
 #pragma once
 
 #include <cstdint>

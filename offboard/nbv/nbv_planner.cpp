@@ -8,7 +8,7 @@ namespace nbvscout::nbv {
 NbvPlanner::NbvPlanner(const PlannerParams& params)
     : params_(params),
       rng_(params.candidates.seed),
-      estimator_(params.sensing, params.candidates.rays),
+      estimator_(params.sensing, params.candidates.rays, params.max_free_edge_m),
       graph_(params.path) {}
 
 Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position) {

@@ -10,18 +10,45 @@ namespace nbvscout::nbv {
 
 using layout::Vec2;
 
-ViewEstimator::ViewEstimator(const PlannerSensing& sensing, std::size_t rays)
-    : sensing_(sensing), rays_(rays), cos_eta_(std::cos(sensing.max_incidence_rad)) {}
+ViewEstimator::ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m)
+    : sensing_(sensing), rays_(rays), min_gap_m_(min_gap_m), cos_eta_(std::cos(sensing.max_incidence_rad)) {}
 
 void ViewEstimator::build(const layout::SafeRegion& region) {
   a_.clear();
   b_.clear();
   solid_.clear();
+  opaque_.clear();
   for (const layout::LabelledRing& ring : region.rings) {
-    for (std::size_t i = 0; i < ring.size(); ++i) {
+    const std::size_t base = a_.size();
+    const std::size_t n = ring.size();
+    for (std::size_t i = 0; i < n; ++i) {
       a_.push_back(layout::to_m(ring.path[i]));
       b_.push_back(layout::to_m(ring.next(i)));
       solid_.push_back(ring.labels[i] == layout::EdgeLabel::kSolid);
+      opaque_.push_back(solid_.back());
+    }
+    // Chains of free edges no longer than min_gap_m are closed for the estimate.
+    std::size_t first = 0;
+    while (first < n && ring.labels[first] == layout::EdgeLabel::kFree) ++first;
+    if (first == n) continue;
+    std::size_t k = 0;
+    while (k < n) {
+      const std::size_t i0 = (first + k) % n;
+      if (ring.labels[i0] == layout::EdgeLabel::kSolid) {
+        ++k;
+        continue;
+      }
+      double length = 0.0;
+      std::size_t m = k;
+      while (m < n && ring.labels[(first + m) % n] == layout::EdgeLabel::kFree) {
+        const std::size_t i = base + (first + m) % n;
+        length += layout::norm(b_[i] - a_[i]);
+        ++m;
+      }
+      if (length <= min_gap_m_) {
+        for (std::size_t j = k; j < m; ++j) opaque_[base + (first + j) % n] = true;
+      }
+      k = m;
     }
   }
   grid_.build(a_, b_);
@@ -54,8 +81,9 @@ ViewEstimate ViewEstimator::evaluate(Vec2 q) {
     for (const Crossing& c : crossings_) {
       if (!inside) out.new_space_m += std::max(0.0, c.t - std::max(last, r_min));
       last = c.t;
-      if (solid_[c.edge]) {
+      if (opaque_[c.edge]) {
         blocked = true;
+        if (!solid_[c.edge]) break;
         const Vec2 e = b_[c.edge] - a_[c.edge];
         const double len = layout::norm(e);
         const bool front = layout::cross(e, q - a_[c.edge]) > 0.0;

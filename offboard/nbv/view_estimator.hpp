@@ -10,6 +10,10 @@
 //     [r, R], on the edge's front side, at incidence <= eta, adds the wall
 //     length it stands for, d * dtheta / cos(incidence). Alignment at q needs
 //     this to exceed a threshold.
+// A chain of consecutive free edges no longer than a gap threshold (the
+// termination test's) blocks rays like a solid edge: the layout leaves such
+// slits between walls that are seen from both sides, and counting the space
+// behind them as new made the robot circle around them.
 // F's edges (metres, free space on their left, labelled solid or free) sit
 // in a uniform grid (layout::SegmentGrid); each ray visits only the edges
 // whose boxes meet its box.
@@ -35,7 +39,9 @@ struct ViewEstimate {
 
 class ViewEstimator {
  public:
-  ViewEstimator(const PlannerSensing& sensing, std::size_t rays);
+  // Chains of consecutive free edges no longer than `min_gap_m` count as
+  // solid for the new-space estimate (not for the overlap).
+  ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m = 0.0);
 
   void build(const layout::SafeRegion& region);
   [[nodiscard]] ViewEstimate evaluate(layout::Vec2 q);
@@ -49,10 +55,12 @@ class ViewEstimator {
 
   PlannerSensing sensing_;
   std::size_t rays_;
+  double min_gap_m_;
   double cos_eta_;
   std::vector<layout::Vec2> a_;
   std::vector<layout::Vec2> b_;
   std::vector<bool> solid_;
+  std::vector<bool> opaque_;  // solid, or part of a free chain no longer than min_gap_m
   layout::SegmentGrid grid_{1.0};
   std::vector<Crossing> crossings_;
 };

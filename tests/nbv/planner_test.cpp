@@ -59,6 +59,20 @@ TEST(ViewEstimator, NewSpaceCutAtSolidEdgeAndAtMinRange) {
   EXPECT_NEAR(est0.evaluate({0.5, 0.0}).new_space_m, 2.0 + 1.5 + 2.0, 1e-9);
 }
 
+TEST(ViewEstimator, ShortFreeGapsBlockLikeWalls) {
+  // The right wall of the 2 m square has a 0.2 m free slit at y in [-0.1, 0.1].
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{1, -1}, {1, -0.1}, {1, 0.1}, {1, 1}, {-1, 1}, {-1, -1}}, {S, F, S, S, S, S}));
+  ViewEstimator open(sensing(0.0, 3.0, 85.0), 4, 0.0);
+  open.build(f);
+  EXPECT_NEAR(open.evaluate({0.0, 0.0}).new_space_m, 2.0, 1e-9);  // the 0 deg ray leaves through it
+  ViewEstimator closed(sensing(0.0, 3.0, 85.0), 4, 0.5);
+  closed.build(f);
+  const ViewEstimate v = closed.evaluate({0.0, 0.0});
+  EXPECT_NEAR(v.new_space_m, 0.0, 1e-12);
+  EXPECT_NEAR(v.overlap_m, 3.0 * std::numbers::pi / 2.0, 1e-9);  // the three walls; a closed gap is no wall
+}
+
 TEST(ViewEstimator, OverlapIsVisibleSolidLengthUnderEta) {
   // One solid wall x = 1 from y = -1 to 1, seen from the origin. With
   // 4 rays only the head-on one hits: d * dtheta = pi / 2.
@@ -197,11 +211,17 @@ TEST(FrontierPlanner, NearestAndExploreLitePickDifferentFrontiers) {
   const Plan l = lite.plan(f, robot, {});
   ASSERT_EQ(l.status, PlanStatus::kGoal);
   EXPECT_NEAR(l.gain_m, 8.0, 1e-6);  // 3 * 2.5 - 8 < 3 * 1.5 - 2
-  // Once the robot has sensed at the near goal it is blacklisted.
-  const std::vector<Vec2> visited{n.goal};
+  // Once the robot has sensed at the near goal it is blacklisted: another
+  // point of the same frontier is tried, and when the whole frontier is
+  // covered the far one is chosen.
+  std::vector<Vec2> visited{n.goal};
   const Plan again = nearest.plan(f, robot, visited);
   ASSERT_EQ(again.status, PlanStatus::kGoal);
-  EXPECT_NEAR(again.gain_m, 8.0, 1e-6);
+  EXPECT_GE(layout::norm(again.goal - n.goal), p.frontier.blacklist_radius_m);
+  for (double y = 0.0; y <= 2.0; y += 0.1) visited.push_back({0.35, y});
+  const Plan far = nearest.plan(f, robot, visited);
+  ASSERT_EQ(far.status, PlanStatus::kGoal);
+  EXPECT_NEAR(far.gain_m, 8.0, 1e-6);
 }
 
 }  // namespace
