@@ -17,6 +17,7 @@ candidates:
   min_overlap_m: 1.0            # solid edges visible from q must exceed this for alignment
   min_gain_m: 0.5               # a candidate must see at least this much new space (sum of ray lengths)
   lambda_per_m: 0.1             # goodness = gain * exp(-lambda * path length)
+  revisit_radius_m: 0.3         # samples this close to a past sensing position or a failed goal are dropped
 
 path:
   robot_radius_m: 0.25          # F is shrunk by this for the robot's centre

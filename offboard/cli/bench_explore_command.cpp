@@ -253,7 +253,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
 
     const auto t0 = std::chrono::steady_clock::now();
     const nbv::Plan next = o.strategy == "nbv"
-                               ? nbv_planner.plan(region, robot_estimate.translation())
+                               ? nbv_planner.plan(region, robot_estimate.translation(), visited)
                                : frontier_planner.plan(region, robot_estimate.translation(), visited);
     plan_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     if (next.status != nbv::PlanStatus::kGoal) {

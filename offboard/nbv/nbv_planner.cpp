@@ -11,7 +11,7 @@ NbvPlanner::NbvPlanner(const PlannerParams& params)
       estimator_(params.sensing, params.candidates.rays, params.max_free_edge_m),
       graph_(params.path) {}
 
-Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position) {
+Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position, std::span<const layout::Vec2> avoid) {
   Plan out;
   if (region.termination(params_.max_free_edge_m).complete) {
     out.status = PlanStatus::kComplete;
@@ -25,6 +25,10 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position) {
     const std::optional<layout::Vec2> q = graph_.sample(rng_);
     if (!q) break;
     ++out.samples;
+    const bool revisit = std::any_of(avoid.begin(), avoid.end(), [&](layout::Vec2 a) {
+      return layout::norm(a - *q) < c.revisit_radius_m;
+    });
+    if (revisit) continue;
     const ViewEstimate v = estimator_.evaluate(*q);
     if (v.overlap_m > c.min_overlap_m && v.new_space_m > c.min_gain_m) candidates_.push_back({*q, v});
   }

@@ -13,6 +13,9 @@
 //      Dijkstra), so the robot does not go back and forth between regions
 //      of similar potential;
 //   5. returns the best q and its waypoint path.
+// Samples within revisit_radius_m of a past sensing position or of a goal
+// the robot failed to reach are dropped: a view from the same place adds
+// nothing, and a failed goal would be chosen again.
 // Candidates are scored in decreasing gain, and scoring stops when a gain
 // falls below the best goodness found (exp(-lambda L) <= 1), so the paths
 // of most candidates are never computed. The sampler is a Mersenne Twister
@@ -25,6 +28,7 @@
 #pragma once
 
 #include <random>
+#include <span>
 #include <vector>
 
 #include "offboard/layout/safe_region.hpp"
@@ -40,7 +44,8 @@ class NbvPlanner {
   // `params` must have passed validate().
   explicit NbvPlanner(const PlannerParams& params);
 
-  Plan plan(const layout::SafeRegion& region, layout::Vec2 position);
+  // `avoid`: past sensing positions and goals that could not be reached.
+  Plan plan(const layout::SafeRegion& region, layout::Vec2 position, std::span<const layout::Vec2> avoid = {});
 
   [[nodiscard]] ViewEstimator& estimator() noexcept { return estimator_; }
   [[nodiscard]] FreeSpaceGraph& graph() noexcept { return graph_; }

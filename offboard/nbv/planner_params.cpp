@@ -18,6 +18,7 @@ std::string_view validate(const PlannerParams& p) noexcept {
   if (!(c.min_overlap_m >= 0.0)) return "candidates.min_overlap_m must be >= 0 m";
   if (!(c.min_gain_m >= 0.0)) return "candidates.min_gain_m must be >= 0 m";
   if (!(c.lambda_per_m >= 0.0)) return "candidates.lambda_per_m must be >= 0 1/m";
+  if (!(c.revisit_radius_m >= 0.0)) return "candidates.revisit_radius_m must be >= 0 m";
   const PathParams& a = p.path;
   if (!(a.robot_radius_m > 0.0 && a.robot_radius_m < 5.0)) return "path.robot_radius_m must be in (0, 5) m";
   if (!(a.clearance_m > 0.0 && a.clearance_m < 1.0)) return "path.clearance_m must be in (0, 1) m";

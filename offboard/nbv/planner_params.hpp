@@ -23,6 +23,7 @@ struct CandidateParams {
   double min_overlap_m = 1.0;
   double min_gain_m = 0.5;
   double lambda_per_m = 0.1;
+  double revisit_radius_m = 0.3;  // samples this close to a past sensing position or a failed goal are dropped
 };
 
 struct PathParams {

@@ -20,6 +20,7 @@ TEST(PlannerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(p->candidates.min_overlap_m, d.candidates.min_overlap_m);
   EXPECT_EQ(p->candidates.min_gain_m, d.candidates.min_gain_m);
   EXPECT_EQ(p->candidates.lambda_per_m, d.candidates.lambda_per_m);
+  EXPECT_EQ(p->candidates.revisit_radius_m, d.candidates.revisit_radius_m);
   EXPECT_EQ(p->path.robot_radius_m, d.path.robot_radius_m);
   EXPECT_EQ(p->path.clearance_m, d.path.clearance_m);
   EXPECT_EQ(p->path.simplify_m, d.path.simplify_m);

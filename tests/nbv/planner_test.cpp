@@ -128,6 +128,12 @@ TEST(NbvPlanner, GoesTowardsTheOpenEndAndIsDeterministic) {
   EXPECT_EQ(pa.path.back(), pa.goal);
   EXPECT_NEAR(pa.path_length_m, layout::norm(pa.goal - Vec2{1.0, 1.0}), 1e-9);
   EXPECT_NEAR(pa.score, pa.gain_m * std::exp(-p.candidates.lambda_per_m * pa.path_length_m), 1e-9);
+  // A place already sensed from (or a failed goal) is not chosen again.
+  NbvPlanner c(p);
+  const std::vector<Vec2> avoid{pa.goal};
+  const Plan pc = c.plan(f, {1.0, 1.0}, avoid);
+  ASSERT_EQ(pc.status, PlanStatus::kGoal);
+  EXPECT_GE(layout::norm(pc.goal - pa.goal), p.candidates.revisit_radius_m);
 }
 
 TEST(FreeSpaceGraph, ShortestPathGoesAroundAnObstacle) {
