@@ -114,8 +114,8 @@ void HilSimulator::send(const sim::DriveEmulator::Frames& frames) {
 std::int64_t HilSimulator::step(std::int64_t now_ns) {
   node_->pump(now_ns);
   if (body_->take_new_collision()) {
-    collisions_.push_back(CollisionEvent{static_cast<double>(now_ns - start_ns_) * 1e-9, robot_->pose(),
-                                         body_->collisions()});
+    collisions_.push_back(
+        CollisionEvent{static_cast<double>(now_ns - start_ns_) * 1e-9, robot_->pose(), body_->collisions()});
   }
   if (body_->pushing()) {
     // The wheels are stalled against the wall: each drive that is driving

@@ -57,11 +57,11 @@ namespace nbvscout::hil {
 
 struct HilOptions {
   SimConfig config;
-  world::Pose2 start;        // the robot's pose at power-on, world frame
-  double speed_up = 1.0;     // motion seconds per wall second, (0, 100]
-  std::string link;          // path the pty's slave is linked at
-  std::string backend;       // "socketcan", "virtual", or "auto" (SocketCAN if it opens, else virtual)
-  std::string interface;     // SocketCAN interface or virtual bus name
+  world::Pose2 start;     // the robot's pose at power-on, world frame
+  double speed_up = 1.0;  // motion seconds per wall second, (0, 100]
+  std::string link;       // path the pty's slave is linked at
+  std::string backend;    // "socketcan", "virtual", or "auto" (SocketCAN if it opens, else virtual)
+  std::string interface;  // SocketCAN interface or virtual bus name
   lms_emulator::FaultOptions lms_faults;
 };
 

@@ -143,21 +143,27 @@ int main(int argc, char** argv) {
   double duration_s = 0.0;
   double replug_after_s = -1.0;
   nbvscout::lms_emulator::FaultOptions& faults = options.lms_faults;
-  app.add_option("--map", map_path, "floor plan: ROS map_server YAML or HouseExpo JSON")->required()->check(CLI::ExistingFile);
+  app.add_option("--map", map_path, "floor plan: ROS map_server YAML or HouseExpo JSON")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--start", start_text, "the robot's start pose x,y,yaw (m, m, rad), world frame")->required();
   app.add_option("--config", config_path, "simulator configuration")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--speed-up", options.speed_up, "motion runs this many times faster than the wall clock")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 100.0));
-  app.add_option("--link", options.link, "path the LMS pty is linked at (default: the onboard sick config's sick.device)");
+  app.add_option("--link", options.link,
+                 "path the LMS pty is linked at (default: the onboard sick config's sick.device)");
   app.add_option("--backend", options.backend, "CAN backend: socketcan, virtual or auto (default: the base config's)")
       ->check(CLI::IsMember({"socketcan", "virtual", "auto"}));
-  app.add_option("--interface", options.interface, "SocketCAN interface or virtual bus name (default: the base config's)");
+  app.add_option("--interface", options.interface,
+                 "SocketCAN interface or virtual bus name (default: the base config's)");
   app.add_option("--devices-out", devices_out, "write the pty link and the bus as YAML (onboard config keys) here");
   app.add_option("--duration", duration_s, "stop after this many seconds (0: until a signal or quit)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--ber", faults.bit_error_rate, "LMS wire: bit error rate, both directions")->check(CLI::Range(0.0, 0.5));
-  app.add_option("--drop", faults.drop_rate, "LMS wire: probability a byte to the host is lost")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--ber", faults.bit_error_rate, "LMS wire: bit error rate, both directions")
+      ->check(CLI::Range(0.0, 0.5));
+  app.add_option("--drop", faults.drop_rate, "LMS wire: probability a byte to the host is lost")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--stall-prob", faults.stall_probability, "LMS wire: probability it stalls before a scan")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--stall-s", faults.stall_s, "LMS wire: stall length (s)")->capture_default_str();
@@ -165,7 +171,8 @@ int main(int argc, char** argv) {
   app.add_option("--garbage-bytes", faults.garbage_bytes, "LMS wire: bytes per garbage burst")->capture_default_str();
   app.add_option("--unplug-at", faults.unplug_at_s, "LMS: unplug this long after start (s)");
   app.add_option("--unplug-every", faults.unplug_every_s, "LMS: then unplug again this often (s)");
-  app.add_option("--replug-after", replug_after_s, "LMS: an unplugged sensor is away this long (s; default lms.replug_after_s)");
+  app.add_option("--replug-after", replug_after_s,
+                 "LMS: an unplugged sensor is away this long (s; default lms.replug_after_s)");
   app.add_option("--lms-seed", faults.seed, "seed of the LMS wire fault generator")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -222,7 +229,11 @@ int main(int argc, char** argv) {
     const std::int64_t now = monotonic_ns();
     std::int64_t due = sim.step(now);
     while (const auto c = sim.take_collision()) {
-      emit({{"type", "collision"}, {"t", c->t_s}, {"x", c->pose.x}, {"y", c->pose.y}, {"yaw", c->pose.yaw},
+      emit({{"type", "collision"},
+            {"t", c->t_s},
+            {"x", c->pose.x},
+            {"y", c->pose.y},
+            {"yaw", c->pose.yaw},
             {"count", c->count}});
     }
     if (now >= next_report) {

@@ -63,7 +63,7 @@ std::optional<SimCommand> parse_sim_command(std::string_view line, std::string& 
     return c;
   }
   if (verb == "fault" || verb == "silent" || verb == "resume") {
-    c.verb = verb == "fault" ? SimCommand::Verb::kFault
+    c.verb = verb == "fault"    ? SimCommand::Verb::kFault
              : verb == "silent" ? SimCommand::Verb::kSilent
                                 : SimCommand::Verb::kResume;
     const std::string_view side = n == 2 ? w[1] : std::string_view();

@@ -41,7 +41,7 @@ struct SimConfig {
   // rest keeps BaseConfig's defaults (the drives' timing is written to them
   // over SDO by the controller).
   base::BaseConfig robot;
-  double slip_left = 0.0;             // fraction of motor travel lost at the wheel, [0, 1)
+  double slip_left = 0.0;  // fraction of motor travel lost at the wheel, [0, 1)
   double slip_right = 0.0;
   double encoder_noise_counts = 0.0;  // standard deviation, counts
   std::uint32_t drive_seed = 1;

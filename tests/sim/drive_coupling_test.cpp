@@ -23,7 +23,9 @@ using base::BaseState;
 class Coupled {
  public:
   Coupled(double time_scale, world::Pose2 start, double slip_left = 0.0)
-      : plan_(world::test::room(0, 0, 6, 4)), robot_(plan_, 0.25), body_(robot_, base::BaseConfig{}.track_width_m),
+      : plan_(world::test::room(0, 0, 6, 4)),
+        robot_(plan_, 0.25),
+        body_(robot_, base::BaseConfig{}.track_width_m),
         harness_(base::BaseConfig{}, options(time_scale, slip_left)) {
     EXPECT_EQ(robot_.place(start), world::PlaceStatus::kOk);
     harness_.emulator().set_wheel_travel_sink(&body_);
@@ -53,8 +55,9 @@ TEST(DriveCoupling, APathCommandMovesTheWorldsRobotThere) {
   const std::vector<base::Waypoint> path{{1.5, 0.0}, {1.5, 1.0}};
   ASSERT_EQ(c.h().controller().command_path(path, std::numbers::pi, c.h().now()),
             base::BaseController::CommandResult::kAccepted);
-  c.h().run(30.0, [&] { c.h().controller().keep_alive(c.h().now()); },
-            [&] { return c.h().status().state == BaseState::kReady && !c.h().controller().follower().active(); });
+  c.h().run(
+      30.0, [&] { c.h().controller().keep_alive(c.h().now()); },
+      [&] { return c.h().status().state == BaseState::kReady && !c.h().controller().follower().active(); });
   c.h().run(0.5);
   // Odometry starts at (0, 0, 0); the world's robot at (1, 1, 0).
   EXPECT_NEAR(c.robot().pose().x, 2.5, 0.02);
@@ -111,16 +114,16 @@ TEST(DriveCoupling, AtEverySpeedUpTheOdometryStaysTrueWhileTheFollowersEndErrorG
   for (const double k : {1.0, 2.0, 3.0}) {
     Coupled c(k, {1.0, 1.0, 0.0});
     const std::vector<base::Waypoint> path{{3.0, 0.0}, {3.0, 2.0}, {0.5, 2.0}};
-    ASSERT_EQ(c.h().controller().command_path(path, 0.0, c.h().now()),
-              base::BaseController::CommandResult::kAccepted);
+    ASSERT_EQ(c.h().controller().command_path(path, 0.0, c.h().now()), base::BaseController::CommandResult::kAccepted);
     const double t = c.h().run(
         60.0, [&] { c.h().controller().keep_alive(c.h().now()); },
         [&] { return c.h().status().state == BaseState::kReady && !c.h().controller().follower().active(); });
     c.h().run(0.5);
     const world::Pose2 p = c.robot().pose();
     const double yaw_error = std::remainder(p.yaw, 2 * std::numbers::pi);
-    std::printf("[ figures ] speed-up %.0f: 7.5 m path in %.1f s of controller time, ends %.3f m and %.3f rad off its goal\n", k, t,
-                std::hypot(p.x - 1.5, p.y - 3.0), yaw_error);
+    std::printf(
+        "[ figures ] speed-up %.0f: 7.5 m path in %.1f s of controller time, ends %.3f m and %.3f rad off its goal\n",
+        k, t, std::hypot(p.x - 1.5, p.y - 3.0), yaw_error);
     EXPECT_EQ(c.h().status().state, BaseState::kReady);
     EXPECT_FALSE(c.h().controller().follower().active());
     EXPECT_EQ(c.body().collisions(), 0U);

@@ -1,10 +1,11 @@
 // RobotBody: wheel travel moves the world's robot as a differential drive
 // does, and a wall stops it and is one collision event.
+#include "sim/hil/robot_body.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/hil/robot_body.hpp"
 #include "sim/world/diff_drive_robot.hpp"
 #include "tests/world/worlds.hpp"
 

@@ -1,8 +1,8 @@
 // The stdin commands of nbvscout-sim: each verb parses, bad lines are
 // refused with a message, blank lines are nothing.
-#include <gtest/gtest.h>
-
 #include "sim/hil/sim_command.hpp"
+
+#include <gtest/gtest.h>
 
 namespace nbvscout::hil {
 namespace {
@@ -17,12 +17,10 @@ TEST(SimCommand, EveryVerbParses) {
     Verb verb;
     Drives drives;
   };
-  for (const Case& c : {Case{"unplug lms", Verb::kUnplugLms, Drives::kNone},
-                        Case{"fault left", Verb::kFault, Drives::kLeft},
-                        Case{"  silent   right \r\n", Verb::kSilent, Drives::kRight},
-                        Case{"resume both", Verb::kResume, Drives::kBoth},
-                        Case{"state", Verb::kState, Drives::kNone},
-                        Case{"quit\n", Verb::kQuit, Drives::kNone}}) {
+  for (const Case& c :
+       {Case{"unplug lms", Verb::kUnplugLms, Drives::kNone}, Case{"fault left", Verb::kFault, Drives::kLeft},
+        Case{"  silent   right \r\n", Verb::kSilent, Drives::kRight}, Case{"resume both", Verb::kResume, Drives::kBoth},
+        Case{"state", Verb::kState, Drives::kNone}, Case{"quit\n", Verb::kQuit, Drives::kNone}}) {
     const auto cmd = parse_sim_command(c.line, error);
     ASSERT_TRUE(cmd) << c.line << ": " << error;
     EXPECT_EQ(cmd->verb, c.verb) << c.line;

@@ -1,5 +1,7 @@
 // config/sim.yaml: the shipped file loads, describes the robot config/base.yaml
 // expects, and a missing or bad key is an error naming it.
+#include "sim/hil/sim_config.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,7 +10,6 @@
 #include <string>
 
 #include "onboard/base/base_config_loader.hpp"
-#include "sim/hil/sim_config.hpp"
 
 namespace nbvscout::hil {
 namespace {
@@ -83,12 +84,12 @@ TEST(SimConfig, BadValuesAreRefusedWithTheirRule) {
     const char* to;
     const char* says;
   };
-  for (const Case& k : {Case{"    node_id: 2", "    node_id: 1", "node_id"},
-                        Case{"  slip_left: 0.0", "  slip_left: 1.5", "slip_left"},
-                        Case{"  power_on_baud: 9600", "  power_on_baud: 19200", "power_on_baud"},
-                        Case{"  drive_step_s: 0.001", "  drive_step_s: 0.5", "drive_step_s"},
-                        Case{"  wheel_radius_m: 0.1", "  wheel_radius_m: -0.1", "wheel_radius_m"},
-                        Case{"  replug_after_s: 0.3", "  replug_after_s: fast", "replug_after_s"}}) {
+  for (const Case& k :
+       {Case{"    node_id: 2", "    node_id: 1", "node_id"}, Case{"  slip_left: 0.0", "  slip_left: 1.5", "slip_left"},
+        Case{"  power_on_baud: 9600", "  power_on_baud: 19200", "power_on_baud"},
+        Case{"  drive_step_s: 0.001", "  drive_step_s: 0.5", "drive_step_s"},
+        Case{"  wheel_radius_m: 0.1", "  wheel_radius_m: -0.1", "wheel_radius_m"},
+        Case{"  replug_after_s: 0.3", "  replug_after_s: fast", "replug_after_s"}}) {
     const fs::path p = write(replaced(text, k.from, k.to));
     EXPECT_FALSE(load_sim_config(p, error)) << k.to;
     EXPECT_NE(error.find(k.says), std::string::npos) << k.to << ": " << error;

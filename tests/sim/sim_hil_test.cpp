@@ -38,16 +38,15 @@ const std::string kConfig = std::string(NBVSCOUT_SOURCE_DIR) + "/config/sim.yaml
 class SimHil : public ::testing::Test {
  protected:
   void SetUp() override {
-    const std::string id = std::to_string(::getpid()) + "-" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const std::string id =
+        std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
     link_ = (fs::temp_directory_path() / ("nbv-sim-" + id)).string();
-    bus_ = "sim-" + std::to_string(::getpid()) + "-" +
-           std::to_string(std::hash<std::string>{}(id) % 100000);
+    bus_ = "sim-" + std::to_string(::getpid()) + "-" + std::to_string(std::hash<std::string>{}(id) % 100000);
   }
 
   bool start(const std::string& pose, const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> args{"--map", kMap, "--start", pose, "--config", kConfig, "--link", link_,
-                                  "--backend", "virtual", "--interface", bus_};
+    std::vector<std::string> args{"--map",  kMap,  "--start",   pose,      "--config",    kConfig,
+                                  "--link", link_, "--backend", "virtual", "--interface", bus_};
     args.insert(args.end(), extra.begin(), extra.end());
     std::string error;
     const bool ok = sim_.start(NBVSCOUT_SIM, args, 20.0, error);
@@ -89,8 +88,7 @@ TEST_F(SimHil, StreamsTheWorldRayCastFromTheStartPoseAt500000Baud) {
   const double t0 = test::now_s();
   ASSERT_TRUE(rig.run_until([&] { return rig.driver->session().state() == sick::LinkState::kStreaming; }, 15.0))
       << sick::describe(rig.driver->session().state());
-  std::printf("[ figures ] nbvscout-sim LMS: power-on 9600 -> streaming at 500000 in %.3f s\n",
-              test::now_s() - t0);
+  std::printf("[ figures ] nbvscout-sim LMS: power-on 9600 -> streaming at 500000 in %.3f s\n", test::now_s() - t0);
   EXPECT_EQ(rig.driver->session().baud(), 500000U);
   rig.sink.scans.clear();
   ASSERT_TRUE(rig.run_until([&] { return rig.sink.scans.size() >= 40; }, 10.0)) << rig.sink.scans.size();
@@ -128,10 +126,11 @@ TEST_F(SimHil, StreamsTheWorldRayCastFromTheStartPoseAt500000Baud) {
   const double n = static_cast<double>(checked);
   const double mean = sum / n;
   const double sigma = std::sqrt(sum2 / n - mean * mean);
-  std::printf("[ figures ] %zu scans: %zu beams compared with the world, %zu without echo, residual mean %.4f m, "
-              "sigma %.4f m (configured %.4f); %llu CRC errors\n",
-              rig.sink.scans.size(), checked, no_return, mean, sigma, laser_params.range_sigma_m,
-              static_cast<unsigned long long>(rig.driver->framer_counters().bad_crc));
+  std::printf(
+      "[ figures ] %zu scans: %zu beams compared with the world, %zu without echo, residual mean %.4f m, "
+      "sigma %.4f m (configured %.4f); %llu CRC errors\n",
+      rig.sink.scans.size(), checked, no_return, mean, sigma, laser_params.range_sigma_m,
+      static_cast<unsigned long long>(rig.driver->framer_counters().bad_crc));
   EXPECT_EQ(mismatches, 0U);
   EXPECT_GT(checked, 40U * 150U);
   EXPECT_GT(no_return, 40U * 10U);
@@ -158,18 +157,17 @@ TEST_F(SimHil, TheBaseControllerDrivesTheGroundTruthWhereItIsCommanded) {
   rig.each_tick = [&] { rig.controller.keep_alive(test::monotonic_ns()); };
   const double t0 = test::now_s();
   ASSERT_TRUE(rig.run_until(
-      [&] {
-        return rig.controller.status().state == base::BaseState::kReady && !rig.controller.follower().active();
-      },
+      [&] { return rig.controller.status().state == base::BaseState::kReady && !rig.controller.follower().active(); },
       30.0))
       << "path not finished: " << rig.describe();
   const double took = test::now_s() - t0;
   rig.run_for(0.5);
   const nlohmann::json s = next_state();
   const base::Pose2D odom = rig.controller.status().pose;
-  std::printf("[ figures ] path (10,7) -> (11,7) -> (11,7.5), heading pi: %.1f s; truth (%.4f, %.4f, %.4f), "
-              "odometry + start (%.4f, %.4f)\n",
-              took, s.value("x", 0.0), s.value("y", 0.0), s.value("yaw", 0.0), odom.x + 10.0, odom.y + 7.0);
+  std::printf(
+      "[ figures ] path (10,7) -> (11,7) -> (11,7.5), heading pi: %.1f s; truth (%.4f, %.4f, %.4f), "
+      "odometry + start (%.4f, %.4f)\n",
+      took, s.value("x", 0.0), s.value("y", 0.0), s.value("yaw", 0.0), odom.x + 10.0, odom.y + 7.0);
   EXPECT_NEAR(s.value("x", 0.0), 11.0, 0.03);
   EXPECT_NEAR(s.value("y", 0.0), 7.5, 0.03);
   EXPECT_NEAR(std::remainder(s.value("yaw", 0.0) - kPi, 2 * kPi), 0.0, 0.03);

@@ -1,13 +1,14 @@
 // WorldLaserSource: the LMS emulator's scans are what the world's laser
 // casts from the robot's sensor pose at the time of each scan, on hand-made
 // worlds.
+#include "sim/hil/world_laser_source.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <vector>
 
-#include "sim/hil/world_laser_source.hpp"
 #include "sim/world/diff_drive_robot.hpp"
 #include "sim/world/robot_scan_source.hpp"
 #include "sim/world/simulated_laser.hpp"
@@ -133,7 +134,8 @@ TEST_F(WorldLaserSourceTest, NoiseIsTheConfiguredSigma) {
   for (int scan = 0; scan < 20; ++scan) {
     ASSERT_TRUE(source.scan_at(scan * 0.0267, kLms180, ranges));
     for (std::size_t i = 0; i < ranges.size(); ++i) {
-      const world::RayHit truth = laser.exact({2.0, 1.5, 0.3}, kLms180.angle_min + static_cast<double>(i) * kLms180.increment);
+      const world::RayHit truth =
+          laser.exact({2.0, 1.5, 0.3}, kLms180.angle_min + static_cast<double>(i) * kLms180.increment);
       if (!truth.hit || !std::isfinite(ranges[i])) continue;
       const double e = ranges[i] - truth.range;
       EXPECT_LT(std::abs(e), 0.06) << "beam " << i;  // 6 sigma
