@@ -15,7 +15,7 @@
 // sim_command.hpp. SIGINT, SIGTERM (and "quit") stop it cleanly, SIGUSR1
 // unplugs the LMS; signals arrive through a signalfd. Exit status: 0, 3 if
 // the robot collided, 2 for bad options or configuration, 1 if a device
-// cannot be opened.
+// cannot be opened or the robot does not fit at the start.
 #include <poll.h>
 #include <signal.h>
 #include <sys/signalfd.h>
@@ -174,7 +174,12 @@ int main(int argc, char** argv) {
   app.add_option("--replug-after", replug_after_s,
                  "LMS: an unplugged sensor is away this long (s; default lms.replug_after_s)");
   app.add_option("--lms-seed", faults.seed, "seed of the LMS wire fault generator")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints the help or the error
+    return code == 0 ? 0 : 2;
+  }
 
   const auto fail = [](int status, const std::string& what) {
     std::fprintf(stderr, "nbvscout-sim: %s\n", what.c_str());

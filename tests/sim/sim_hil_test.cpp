@@ -315,7 +315,7 @@ TEST_F(SimHil, QuitOnStdinAndTheDevicesFile) {
   EXPECT_FALSE(fs::exists(devices));
 }
 
-TEST_F(SimHil, AStartInsideAWallIsRefused) {
+TEST_F(SimHil, AStartInsideAWallAndBadOptionsAreRefused) {
   std::string error;
   EXPECT_FALSE(sim_.start(NBVSCOUT_SIM,
                           {"--map", kMap, "--start", "9,3,0", "--config", kConfig, "--link", link_, "--backend",
@@ -323,6 +323,8 @@ TEST_F(SimHil, AStartInsideAWallIsRefused) {
                           20.0, error));
   EXPECT_NE(error.find("exit status 1"), std::string::npos) << error;
   EXPECT_FALSE(sim_.start(NBVSCOUT_SIM, {"--map", kMap, "--start", "9,3", "--config", kConfig}, 20.0, error));
+  EXPECT_NE(error.find("exit status 2"), std::string::npos) << error;
+  EXPECT_FALSE(sim_.start(NBVSCOUT_SIM, {"--map", kMap, "--start", "10,7,0", "--speed-up", "0"}, 20.0, error));
   EXPECT_NE(error.find("exit status 2"), std::string::npos) << error;
 }
 
