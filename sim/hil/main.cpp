@@ -75,7 +75,26 @@ void emit(const json& j) {
 
 json pose_json(const nbvscout::world::Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"yaw", p.yaw}}; }
 
-json state_json(const hil::HilState& s, std::uint64_t bad_commands) {
+// How late the loop ran: the longest time between two passes, and the
+// passes that came more than kLateNs after the one before.
+struct LoopStats {
+  static constexpr std::int64_t kLateNs = 10'000'000;
+  std::int64_t last_ns = 0;
+  std::int64_t max_gap_ns = 0;
+  std::uint64_t late = 0;
+  void pass(std::int64_t now) {
+    if (last_ns != 0) {
+      max_gap_ns = std::max(max_gap_ns, now - last_ns);
+      if (now - last_ns > kLateNs) ++late;
+    }
+    last_ns = now;
+  }
+  [[nodiscard]] json to_json() const {
+    return {{"max_gap_ms", static_cast<double>(max_gap_ns) * 1e-6}, {"late_passes", late}};
+  }
+};
+
+json state_json(const hil::HilState& s, std::uint64_t bad_commands, const LoopStats& loop) {
   namespace cia402 = nbvscout::canopen::cia402;
   return {{"type", "state"},
           {"t", s.t_s},
@@ -97,7 +116,8 @@ json state_json(const hil::HilState& s, std::uint64_t bad_commands) {
           {"drives",
            {{"left", {{"state", std::string(cia402::name(s.left))}, {"silent", s.left_silent}}},
             {"right", {{"state", std::string(cia402::name(s.right))}, {"silent", s.right_silent}}}}},
-          {"bad_commands", bad_commands}};
+          {"bad_commands", bad_commands},
+          {"loop", loop.to_json()}};
 }
 
 bool write_devices(const std::filesystem::path& path, const hil::HilSimulator& sim, std::string& error) {
@@ -227,11 +247,13 @@ int main(int argc, char** argv) {
   const auto report_ns = static_cast<std::int64_t>(std::llround(config->report_period_s * 1e9));
   std::int64_t next_report = start_ns;
   std::uint64_t bad_commands = 0;
+  LoopStats loop;
   std::string input;
   bool stdin_open = true;
   std::string reason;
   while (reason.empty()) {
     const std::int64_t now = monotonic_ns();
+    loop.pass(now);
     std::int64_t due = sim.step(now);
     while (const auto c = sim.take_collision()) {
       emit({{"type", "collision"},
@@ -242,7 +264,7 @@ int main(int argc, char** argv) {
             {"count", c->count}});
     }
     if (now >= next_report) {
-      emit(state_json(sim.state(now), bad_commands));
+      emit(state_json(sim.state(now), bad_commands, loop));
       next_report += report_ns;
       if (next_report <= now) next_report = now + report_ns;
     }
@@ -294,7 +316,7 @@ int main(int argc, char** argv) {
         if (command->verb == hil::SimCommand::Verb::kQuit) {
           reason = "quit";
         } else if (command->verb == hil::SimCommand::Verb::kState) {
-          emit(state_json(sim.state(monotonic_ns()), bad_commands));
+          emit(state_json(sim.state(monotonic_ns()), bad_commands, loop));
         } else {
           sim.apply(*command, monotonic_ns());
         }
@@ -315,6 +337,7 @@ int main(int argc, char** argv) {
         {"odometer_m", s.odometer_m},
         {"collisions", s.collisions},
         {"bad_commands", bad_commands},
+        {"loop", loop.to_json()},
         {"lms",
          {{"scans_cast", s.scans_cast},
           {"scan_telegrams_sent", w.scan_telegrams_sent},

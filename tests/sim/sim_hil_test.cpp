@@ -61,6 +61,12 @@ class SimHil : public ::testing::Test {
     return s.value_or(nlohmann::json::object());
   }
 
+  // The simulator's own lateness, for failure messages.
+  std::string sim_loop() const {
+    const auto s = sim_.latest("state");
+    return s && s->contains("loop") ? "; simulator loop " + (*s)["loop"].dump() : std::string();
+  }
+
   bool bring_up(OnboardRig& rig) {
     return rig.run_until([&] { return rig.controller.status().state == base::BaseState::kReady; }, 8.0);
   }
@@ -150,7 +156,7 @@ TEST_F(SimHil, TheBaseControllerDrivesTheGroundTruthWhereItIsCommanded) {
   OnboardRig rig;
   std::string error;
   ASSERT_TRUE(rig.start_base(bus_, error)) << error;
-  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe();
+  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe() << sim_loop();
   const std::vector<base::Waypoint> path{{1.0, 0.0}, {1.0, 0.5}};
   ASSERT_EQ(rig.controller.command_path(path, kPi, test::monotonic_ns()),
             base::BaseController::CommandResult::kAccepted);
@@ -159,7 +165,7 @@ TEST_F(SimHil, TheBaseControllerDrivesTheGroundTruthWhereItIsCommanded) {
   ASSERT_TRUE(rig.run_until(
       [&] { return rig.controller.status().state == base::BaseState::kReady && !rig.controller.follower().active(); },
       30.0))
-      << "path not finished: " << rig.describe();
+      << "path not finished: " << rig.describe() << sim_loop();
   const double took = test::now_s() - t0;
   rig.run_for(0.5);
   const nlohmann::json s = next_state();
@@ -187,7 +193,7 @@ TEST_F(SimHil, SpeedUpRunsTheMotionFasterThanTheWallClock) {
   OnboardRig rig;
   std::string error;
   ASSERT_TRUE(rig.start_base(bus_, error)) << error;
-  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe();
+  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe() << sim_loop();
   // The drives report the commanded wheel speed (counts per second of motion
   // time) while the wheels turn it three times per wall second.
   double reported_m = 0.0;
@@ -223,7 +229,7 @@ TEST_F(SimHil, DrivingIntoAWallIsACollisionThatStopsTheRobotAndFailsTheRun) {
   OnboardRig rig;
   std::string error;
   ASSERT_TRUE(rig.start_base(bus_, error)) << error;
-  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe();
+  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe() << sim_loop();
   rig.each_tick = [&] { (void)rig.controller.command_velocity({0.3, 0.0}, test::monotonic_ns()); };
   rig.run_until([&] { return sim_.latest("collision").has_value(); }, 8.0);
   const auto collision = sim_.latest("collision");
@@ -269,7 +275,7 @@ TEST_F(SimHil, StdinFaultsReachTheOnboardDriversAndSigintStopsCleanly) {
                rig.driver->session().state() == sick::LinkState::kStreaming;
       },
       15.0))
-      << rig.describe() << "; LMS " << sick::describe(rig.driver->session().state());
+      << rig.describe() << sim_loop() << "; LMS " << sick::describe(rig.driver->session().state());
 
   const std::uint64_t losses = rig.driver->counters().port_losses;
   ASSERT_TRUE(sim_.say("unplug lms"));
@@ -280,7 +286,7 @@ TEST_F(SimHil, StdinFaultsReachTheOnboardDriversAndSigintStopsCleanly) {
 
   ASSERT_TRUE(sim_.say("silent right"));
   ASSERT_TRUE(rig.run_until([&] { return rig.controller.status().safety.heartbeat_losses > 0; }, 2.0))
-      << rig.describe();
+      << rig.describe() << sim_loop();
   EXPECT_EQ(rig.controller.status().state, base::BaseState::kHalted);
 
   ASSERT_TRUE(sim_.say("no such command"));
