@@ -133,7 +133,7 @@ std::int64_t HilSimulator::step(std::int64_t now_ns) {
   return std::min(lms_due, now_ns + drive_step_ns_);
 }
 
-void HilSimulator::apply(const SimCommand& command, std::int64_t) {
+void HilSimulator::apply(const SimCommand& command) {
   using Verb = SimCommand::Verb;
   if (command.verb == Verb::kUnplugLms) {
     if (lms_->plugged()) lms_->unplug(lms_->now_s());

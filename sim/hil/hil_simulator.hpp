@@ -105,7 +105,7 @@ class HilSimulator {
   // One pass; returns the CLOCK_MONOTONIC time (ns) of the next thing due.
   std::int64_t step(std::int64_t now_ns);
   // Fault injection (kState and kQuit are the caller's business).
-  void apply(const SimCommand& command, std::int64_t now_ns);
+  void apply(const SimCommand& command);
 
   [[nodiscard]] std::optional<CollisionEvent> take_collision();
   [[nodiscard]] HilState state(std::int64_t now_ns) const;
@@ -122,8 +122,6 @@ class HilSimulator {
   [[nodiscard]] const lms_emulator::LmsDevice::Counters& lms_counters() const noexcept { return device_->counters(); }
   [[nodiscard]] const hal::CanBusCounters& bus_counters() const noexcept { return bus_->counters(); }
   [[nodiscard]] const sim::EmulatorNode& node() const noexcept { return *node_; }
-  [[nodiscard]] const world::DiffDriveRobot& robot() const noexcept { return *robot_; }
-  [[nodiscard]] const RobotBody& body() const noexcept { return *body_; }
 
  private:
   [[nodiscard]] bool open_bus(const HilOptions& options, std::string& error);

@@ -288,7 +288,7 @@ int main(int argc, char** argv) {
       signalfd_siginfo info{};
       while (::read(signal_fd, &info, sizeof info) == static_cast<ssize_t>(sizeof info)) {
         if (info.ssi_signo == SIGUSR1) {
-          sim.apply({hil::SimCommand::Verb::kUnplugLms, hil::SimCommand::Drives::kNone}, monotonic_ns());
+          sim.apply({hil::SimCommand::Verb::kUnplugLms, hil::SimCommand::Drives::kNone});
         } else {
           reason = info.ssi_signo == SIGINT ? "SIGINT" : "SIGTERM";
         }
@@ -318,7 +318,7 @@ int main(int argc, char** argv) {
         } else if (command->verb == hil::SimCommand::Verb::kState) {
           emit(state_json(sim.state(monotonic_ns()), bad_commands, loop));
         } else {
-          sim.apply(*command, monotonic_ns());
+          sim.apply(*command);
         }
       }
     }
