@@ -114,8 +114,8 @@ void HilSimulator::send(const sim::DriveEmulator::Frames& frames) {
 std::int64_t HilSimulator::step(std::int64_t now_ns) {
   node_->pump(now_ns);
   if (body_->take_new_collision()) {
-    collisions_.push_back(CollisionEvent{static_cast<double>(now_ns - start_ns_) * 1e-9, robot_->pose(),
-                                         body_->collisions()});
+    collisions_.push_back(
+        CollisionEvent{static_cast<double>(now_ns - start_ns_) * 1e-9, robot_->pose(), body_->collisions()});
   }
   if (body_->pushing()) {
     // The wheels are stalled against the wall: each drive that is driving
@@ -133,7 +133,7 @@ std::int64_t HilSimulator::step(std::int64_t now_ns) {
   return std::min(lms_due, now_ns + drive_step_ns_);
 }
 
-void HilSimulator::apply(const SimCommand& command, std::int64_t) {
+void HilSimulator::apply(const SimCommand& command) {
   using Verb = SimCommand::Verb;
   if (command.verb == Verb::kUnplugLms) {
     if (lms_->plugged()) lms_->unplug(lms_->now_s());

@@ -15,7 +15,7 @@
 // sim_command.hpp. SIGINT, SIGTERM (and "quit") stop it cleanly, SIGUSR1
 // unplugs the LMS; signals arrive through a signalfd. Exit status: 0, 3 if
 // the robot collided, 2 for bad options or configuration, 1 if a device
-// cannot be opened.
+// cannot be opened or the robot does not fit at the start.
 #include <poll.h>
 #include <signal.h>
 #include <sys/signalfd.h>
@@ -75,7 +75,26 @@ void emit(const json& j) {
 
 json pose_json(const nbvscout::world::Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"yaw", p.yaw}}; }
 
-json state_json(const hil::HilState& s, std::uint64_t bad_commands) {
+// How late the loop ran: the longest time between two passes, and the
+// passes that came more than kLateNs after the one before.
+struct LoopStats {
+  static constexpr std::int64_t kLateNs = 10'000'000;
+  std::int64_t last_ns = 0;
+  std::int64_t max_gap_ns = 0;
+  std::uint64_t late = 0;
+  void pass(std::int64_t now) {
+    if (last_ns != 0) {
+      max_gap_ns = std::max(max_gap_ns, now - last_ns);
+      if (now - last_ns > kLateNs) ++late;
+    }
+    last_ns = now;
+  }
+  [[nodiscard]] json to_json() const {
+    return {{"max_gap_ms", static_cast<double>(max_gap_ns) * 1e-6}, {"late_passes", late}};
+  }
+};
+
+json state_json(const hil::HilState& s, std::uint64_t bad_commands, const LoopStats& loop) {
   namespace cia402 = nbvscout::canopen::cia402;
   return {{"type", "state"},
           {"t", s.t_s},
@@ -97,7 +116,8 @@ json state_json(const hil::HilState& s, std::uint64_t bad_commands) {
           {"drives",
            {{"left", {{"state", std::string(cia402::name(s.left))}, {"silent", s.left_silent}}},
             {"right", {{"state", std::string(cia402::name(s.right))}, {"silent", s.right_silent}}}}},
-          {"bad_commands", bad_commands}};
+          {"bad_commands", bad_commands},
+          {"loop", loop.to_json()}};
 }
 
 bool write_devices(const std::filesystem::path& path, const hil::HilSimulator& sim, std::string& error) {
@@ -143,21 +163,27 @@ int main(int argc, char** argv) {
   double duration_s = 0.0;
   double replug_after_s = -1.0;
   nbvscout::lms_emulator::FaultOptions& faults = options.lms_faults;
-  app.add_option("--map", map_path, "floor plan: ROS map_server YAML or HouseExpo JSON")->required()->check(CLI::ExistingFile);
+  app.add_option("--map", map_path, "floor plan: ROS map_server YAML or HouseExpo JSON")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--start", start_text, "the robot's start pose x,y,yaw (m, m, rad), world frame")->required();
   app.add_option("--config", config_path, "simulator configuration")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--speed-up", options.speed_up, "motion runs this many times faster than the wall clock")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 100.0));
-  app.add_option("--link", options.link, "path the LMS pty is linked at (default: the onboard sick config's sick.device)");
+  app.add_option("--link", options.link,
+                 "path the LMS pty is linked at (default: the onboard sick config's sick.device)");
   app.add_option("--backend", options.backend, "CAN backend: socketcan, virtual or auto (default: the base config's)")
       ->check(CLI::IsMember({"socketcan", "virtual", "auto"}));
-  app.add_option("--interface", options.interface, "SocketCAN interface or virtual bus name (default: the base config's)");
+  app.add_option("--interface", options.interface,
+                 "SocketCAN interface or virtual bus name (default: the base config's)");
   app.add_option("--devices-out", devices_out, "write the pty link and the bus as YAML (onboard config keys) here");
   app.add_option("--duration", duration_s, "stop after this many seconds (0: until a signal or quit)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--ber", faults.bit_error_rate, "LMS wire: bit error rate, both directions")->check(CLI::Range(0.0, 0.5));
-  app.add_option("--drop", faults.drop_rate, "LMS wire: probability a byte to the host is lost")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--ber", faults.bit_error_rate, "LMS wire: bit error rate, both directions")
+      ->check(CLI::Range(0.0, 0.5));
+  app.add_option("--drop", faults.drop_rate, "LMS wire: probability a byte to the host is lost")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--stall-prob", faults.stall_probability, "LMS wire: probability it stalls before a scan")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--stall-s", faults.stall_s, "LMS wire: stall length (s)")->capture_default_str();
@@ -165,9 +191,15 @@ int main(int argc, char** argv) {
   app.add_option("--garbage-bytes", faults.garbage_bytes, "LMS wire: bytes per garbage burst")->capture_default_str();
   app.add_option("--unplug-at", faults.unplug_at_s, "LMS: unplug this long after start (s)");
   app.add_option("--unplug-every", faults.unplug_every_s, "LMS: then unplug again this often (s)");
-  app.add_option("--replug-after", replug_after_s, "LMS: an unplugged sensor is away this long (s; default lms.replug_after_s)");
+  app.add_option("--replug-after", replug_after_s,
+                 "LMS: an unplugged sensor is away this long (s; default lms.replug_after_s)");
   app.add_option("--lms-seed", faults.seed, "seed of the LMS wire fault generator")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints the help or the error
+    return code == 0 ? 0 : 2;
+  }
 
   const auto fail = [](int status, const std::string& what) {
     std::fprintf(stderr, "nbvscout-sim: %s\n", what.c_str());
@@ -215,18 +247,24 @@ int main(int argc, char** argv) {
   const auto report_ns = static_cast<std::int64_t>(std::llround(config->report_period_s * 1e9));
   std::int64_t next_report = start_ns;
   std::uint64_t bad_commands = 0;
+  LoopStats loop;
   std::string input;
   bool stdin_open = true;
   std::string reason;
   while (reason.empty()) {
     const std::int64_t now = monotonic_ns();
+    loop.pass(now);
     std::int64_t due = sim.step(now);
     while (const auto c = sim.take_collision()) {
-      emit({{"type", "collision"}, {"t", c->t_s}, {"x", c->pose.x}, {"y", c->pose.y}, {"yaw", c->pose.yaw},
+      emit({{"type", "collision"},
+            {"t", c->t_s},
+            {"x", c->pose.x},
+            {"y", c->pose.y},
+            {"yaw", c->pose.yaw},
             {"count", c->count}});
     }
     if (now >= next_report) {
-      emit(state_json(sim.state(now), bad_commands));
+      emit(state_json(sim.state(now), bad_commands, loop));
       next_report += report_ns;
       if (next_report <= now) next_report = now + report_ns;
     }
@@ -250,7 +288,7 @@ int main(int argc, char** argv) {
       signalfd_siginfo info{};
       while (::read(signal_fd, &info, sizeof info) == static_cast<ssize_t>(sizeof info)) {
         if (info.ssi_signo == SIGUSR1) {
-          sim.apply({hil::SimCommand::Verb::kUnplugLms, hil::SimCommand::Drives::kNone}, monotonic_ns());
+          sim.apply({hil::SimCommand::Verb::kUnplugLms, hil::SimCommand::Drives::kNone});
         } else {
           reason = info.ssi_signo == SIGINT ? "SIGINT" : "SIGTERM";
         }
@@ -278,9 +316,9 @@ int main(int argc, char** argv) {
         if (command->verb == hil::SimCommand::Verb::kQuit) {
           reason = "quit";
         } else if (command->verb == hil::SimCommand::Verb::kState) {
-          emit(state_json(sim.state(monotonic_ns()), bad_commands));
+          emit(state_json(sim.state(monotonic_ns()), bad_commands, loop));
         } else {
-          sim.apply(*command, monotonic_ns());
+          sim.apply(*command);
         }
       }
     }
@@ -299,6 +337,7 @@ int main(int argc, char** argv) {
         {"odometer_m", s.odometer_m},
         {"collisions", s.collisions},
         {"bad_commands", bad_commands},
+        {"loop", loop.to_json()},
         {"lms",
          {{"scans_cast", s.scans_cast},
           {"scan_telegrams_sent", w.scan_telegrams_sent},

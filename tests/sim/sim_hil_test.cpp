@@ -38,16 +38,15 @@ const std::string kConfig = std::string(NBVSCOUT_SOURCE_DIR) + "/config/sim.yaml
 class SimHil : public ::testing::Test {
  protected:
   void SetUp() override {
-    const std::string id = std::to_string(::getpid()) + "-" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const std::string id =
+        std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
     link_ = (fs::temp_directory_path() / ("nbv-sim-" + id)).string();
-    bus_ = "sim-" + std::to_string(::getpid()) + "-" +
-           std::to_string(std::hash<std::string>{}(id) % 100000);
+    bus_ = "sim-" + std::to_string(::getpid()) + "-" + std::to_string(std::hash<std::string>{}(id) % 100000);
   }
 
   bool start(const std::string& pose, const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> args{"--map", kMap, "--start", pose, "--config", kConfig, "--link", link_,
-                                  "--backend", "virtual", "--interface", bus_};
+    std::vector<std::string> args{"--map",  kMap,  "--start",   pose,      "--config",    kConfig,
+                                  "--link", link_, "--backend", "virtual", "--interface", bus_};
     args.insert(args.end(), extra.begin(), extra.end());
     std::string error;
     const bool ok = sim_.start(NBVSCOUT_SIM, args, 20.0, error);
@@ -60,6 +59,12 @@ class SimHil : public ::testing::Test {
     const auto s = sim_.wait_for("state", timeout_s);
     EXPECT_TRUE(s) << "no state line";
     return s.value_or(nlohmann::json::object());
+  }
+
+  // The simulator's own lateness, for failure messages.
+  std::string sim_loop() const {
+    const auto s = sim_.latest("state");
+    return s && s->contains("loop") ? "; simulator loop " + (*s)["loop"].dump() : std::string();
   }
 
   bool bring_up(OnboardRig& rig) {
@@ -89,8 +94,7 @@ TEST_F(SimHil, StreamsTheWorldRayCastFromTheStartPoseAt500000Baud) {
   const double t0 = test::now_s();
   ASSERT_TRUE(rig.run_until([&] { return rig.driver->session().state() == sick::LinkState::kStreaming; }, 15.0))
       << sick::describe(rig.driver->session().state());
-  std::printf("[ figures ] nbvscout-sim LMS: power-on 9600 -> streaming at 500000 in %.3f s\n",
-              test::now_s() - t0);
+  std::printf("[ figures ] nbvscout-sim LMS: power-on 9600 -> streaming at 500000 in %.3f s\n", test::now_s() - t0);
   EXPECT_EQ(rig.driver->session().baud(), 500000U);
   rig.sink.scans.clear();
   ASSERT_TRUE(rig.run_until([&] { return rig.sink.scans.size() >= 40; }, 10.0)) << rig.sink.scans.size();
@@ -128,10 +132,11 @@ TEST_F(SimHil, StreamsTheWorldRayCastFromTheStartPoseAt500000Baud) {
   const double n = static_cast<double>(checked);
   const double mean = sum / n;
   const double sigma = std::sqrt(sum2 / n - mean * mean);
-  std::printf("[ figures ] %zu scans: %zu beams compared with the world, %zu without echo, residual mean %.4f m, "
-              "sigma %.4f m (configured %.4f); %llu CRC errors\n",
-              rig.sink.scans.size(), checked, no_return, mean, sigma, laser_params.range_sigma_m,
-              static_cast<unsigned long long>(rig.driver->framer_counters().bad_crc));
+  std::printf(
+      "[ figures ] %zu scans: %zu beams compared with the world, %zu without echo, residual mean %.4f m, "
+      "sigma %.4f m (configured %.4f); %llu CRC errors\n",
+      rig.sink.scans.size(), checked, no_return, mean, sigma, laser_params.range_sigma_m,
+      static_cast<unsigned long long>(rig.driver->framer_counters().bad_crc));
   EXPECT_EQ(mismatches, 0U);
   EXPECT_GT(checked, 40U * 150U);
   EXPECT_GT(no_return, 40U * 10U);
@@ -151,25 +156,24 @@ TEST_F(SimHil, TheBaseControllerDrivesTheGroundTruthWhereItIsCommanded) {
   OnboardRig rig;
   std::string error;
   ASSERT_TRUE(rig.start_base(bus_, error)) << error;
-  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe();
+  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe() << sim_loop();
   const std::vector<base::Waypoint> path{{1.0, 0.0}, {1.0, 0.5}};
   ASSERT_EQ(rig.controller.command_path(path, kPi, test::monotonic_ns()),
             base::BaseController::CommandResult::kAccepted);
   rig.each_tick = [&] { rig.controller.keep_alive(test::monotonic_ns()); };
   const double t0 = test::now_s();
   ASSERT_TRUE(rig.run_until(
-      [&] {
-        return rig.controller.status().state == base::BaseState::kReady && !rig.controller.follower().active();
-      },
+      [&] { return rig.controller.status().state == base::BaseState::kReady && !rig.controller.follower().active(); },
       30.0))
-      << "path not finished: " << rig.describe();
+      << "path not finished: " << rig.describe() << sim_loop();
   const double took = test::now_s() - t0;
   rig.run_for(0.5);
   const nlohmann::json s = next_state();
   const base::Pose2D odom = rig.controller.status().pose;
-  std::printf("[ figures ] path (10,7) -> (11,7) -> (11,7.5), heading pi: %.1f s; truth (%.4f, %.4f, %.4f), "
-              "odometry + start (%.4f, %.4f)\n",
-              took, s.value("x", 0.0), s.value("y", 0.0), s.value("yaw", 0.0), odom.x + 10.0, odom.y + 7.0);
+  std::printf(
+      "[ figures ] path (10,7) -> (11,7) -> (11,7.5), heading pi: %.1f s; truth (%.4f, %.4f, %.4f), "
+      "odometry + start (%.4f, %.4f)\n",
+      took, s.value("x", 0.0), s.value("y", 0.0), s.value("yaw", 0.0), odom.x + 10.0, odom.y + 7.0);
   EXPECT_NEAR(s.value("x", 0.0), 11.0, 0.03);
   EXPECT_NEAR(s.value("y", 0.0), 7.5, 0.03);
   EXPECT_NEAR(std::remainder(s.value("yaw", 0.0) - kPi, 2 * kPi), 0.0, 0.03);
@@ -189,7 +193,7 @@ TEST_F(SimHil, SpeedUpRunsTheMotionFasterThanTheWallClock) {
   OnboardRig rig;
   std::string error;
   ASSERT_TRUE(rig.start_base(bus_, error)) << error;
-  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe();
+  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe() << sim_loop();
   // The drives report the commanded wheel speed (counts per second of motion
   // time) while the wheels turn it three times per wall second.
   double reported_m = 0.0;
@@ -225,7 +229,7 @@ TEST_F(SimHil, DrivingIntoAWallIsACollisionThatStopsTheRobotAndFailsTheRun) {
   OnboardRig rig;
   std::string error;
   ASSERT_TRUE(rig.start_base(bus_, error)) << error;
-  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe();
+  ASSERT_TRUE(bring_up(rig)) << "drives not ready: " << rig.describe() << sim_loop();
   rig.each_tick = [&] { (void)rig.controller.command_velocity({0.3, 0.0}, test::monotonic_ns()); };
   rig.run_until([&] { return sim_.latest("collision").has_value(); }, 8.0);
   const auto collision = sim_.latest("collision");
@@ -271,7 +275,7 @@ TEST_F(SimHil, StdinFaultsReachTheOnboardDriversAndSigintStopsCleanly) {
                rig.driver->session().state() == sick::LinkState::kStreaming;
       },
       15.0))
-      << rig.describe() << "; LMS " << sick::describe(rig.driver->session().state());
+      << rig.describe() << sim_loop() << "; LMS " << sick::describe(rig.driver->session().state());
 
   const std::uint64_t losses = rig.driver->counters().port_losses;
   ASSERT_TRUE(sim_.say("unplug lms"));
@@ -282,7 +286,7 @@ TEST_F(SimHil, StdinFaultsReachTheOnboardDriversAndSigintStopsCleanly) {
 
   ASSERT_TRUE(sim_.say("silent right"));
   ASSERT_TRUE(rig.run_until([&] { return rig.controller.status().safety.heartbeat_losses > 0; }, 2.0))
-      << rig.describe();
+      << rig.describe() << sim_loop();
   EXPECT_EQ(rig.controller.status().state, base::BaseState::kHalted);
 
   ASSERT_TRUE(sim_.say("no such command"));
@@ -317,7 +321,7 @@ TEST_F(SimHil, QuitOnStdinAndTheDevicesFile) {
   EXPECT_FALSE(fs::exists(devices));
 }
 
-TEST_F(SimHil, AStartInsideAWallIsRefused) {
+TEST_F(SimHil, AStartInsideAWallAndBadOptionsAreRefused) {
   std::string error;
   EXPECT_FALSE(sim_.start(NBVSCOUT_SIM,
                           {"--map", kMap, "--start", "9,3,0", "--config", kConfig, "--link", link_, "--backend",
@@ -325,6 +329,8 @@ TEST_F(SimHil, AStartInsideAWallIsRefused) {
                           20.0, error));
   EXPECT_NE(error.find("exit status 1"), std::string::npos) << error;
   EXPECT_FALSE(sim_.start(NBVSCOUT_SIM, {"--map", kMap, "--start", "9,3", "--config", kConfig}, 20.0, error));
+  EXPECT_NE(error.find("exit status 2"), std::string::npos) << error;
+  EXPECT_FALSE(sim_.start(NBVSCOUT_SIM, {"--map", kMap, "--start", "10,7,0", "--speed-up", "0"}, 20.0, error));
   EXPECT_NE(error.find("exit status 2"), std::string::npos) << error;
 }
 
