@@ -4,11 +4,13 @@
 // at 500 kbaud on a pty, the drive emulator program on the virtual CAN bus,
 // and the base's end of the link over loopback TCP in this process.
 //
-// BM_OnboardRss: resident memory (VmRSS of /proc/PID/status) right after
-//   start-up, once streaming (the initialisation figure), the largest seen
-//   while streaming, and at the end; the requirement is end == initialised
-//   within one page per thread. Runs --rss_seconds=S (default 600, the
-//   10-minute check; shorter for a quick look).
+// BM_OnboardRss/1 and /0: resident memory (VmRSS of /proc/PID/status) once
+//   streaming (the initialisation figure), the largest seen while
+//   streaming, and at the end, with mlockall as robot.yaml asks (/1: every
+//   mapped page is resident from the start) and without it (/0: pages
+//   become resident as they are first touched, so growth would show). The
+//   requirement is end == initialised within one page per thread. Runs
+//   --rss_seconds=S (default 600, the 10-minute check; shorter for a look).
 // BM_OnboardCpuShare/30 and /0: the program's CPU time (user + system from
 //   /proc/PID/stat) per second of wall time, in % of one core, with the
 //   sensor server at 30 scans/s and at every scan (continuous), polylines
@@ -72,7 +74,7 @@ double proc_cpu_s(pid_t pid) {
 }
 
 // The rig and the program, streaming; false (with the reason) if it did not come up.
-bool start(OnboardRig& rig, Child& program, const std::string& mode, std::string& error) {
+bool start(OnboardRig& rig, Child& program, const std::string& mode, bool lock_memory, std::string& error) {
   RigOptions o;
   o.lms_args = {"--carmen", std::string(NBVSCOUT_DATA_DIR) + "/carmen/csail-corrected.log.gz"};
   o.drives_in_process = false;
@@ -87,7 +89,7 @@ bool start(OnboardRig& rig, Child& program, const std::string& mode, std::string
     text << in.rdbuf();
     std::string y = text.str();
     const auto at = y.find("  mlockall: false");
-    if (at != std::string::npos) y.replace(at, 17, "  mlockall: true");
+    if (at != std::string::npos && lock_memory) y.replace(at, 17, "  mlockall: true");
     std::ofstream(rig.config_path()) << y;
   }
   if (!program.start({NBVSCOUT_ONBOARD, "--config", rig.config_path()}, true)) {
@@ -112,7 +114,7 @@ void BM_OnboardRss(benchmark::State& state) {
     OnboardRig rig;
     Child program;
     std::string error;
-    if (!start(rig, program, "continuous", error)) {
+    if (!start(rig, program, "continuous", state.range(0) == 1, error)) {
       state.SkipWithError(error.c_str());
       return;
     }
@@ -141,13 +143,13 @@ void BM_OnboardRss(benchmark::State& state) {
     state.counters["threads"] = static_cast<double>(init.threads);
     state.counters["streamed_s"] = streamed_s;
     state.counters["models_per_s"] = models_per_s;
-    std::printf("[ onboard ] RSS: %ld kB once streaming, %ld kB after %.0f s (max %ld kB): growth %ld kB, "
+    std::printf("[ onboard ] RSS (%s): %ld kB once streaming, %ld kB after %.0f s (max %ld kB): growth %ld kB, "
                 "allowed +-%ld kB (%ld thread(s) x %ld kB page): %s; %.1f models/s reached the base\n",
-                init.rss_kb, end.rss_kb, streamed_s, max_kb, growth, init.threads * page_kb, init.threads, page_kb,
+                state.range(0) == 1 ? "mlockall" : "no mlockall", init.rss_kb, end.rss_kb, streamed_s, max_kb, growth, init.threads * page_kb, init.threads, page_kb,
                 within ? "within" : "NOT within", models_per_s);
   }
 }
-BENCHMARK(BM_OnboardRss)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_OnboardRss)->Arg(1)->Arg(0)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 void BM_OnboardCpuShare(benchmark::State& state) {
   const std::string mode = state.range(0) == 0 ? "continuous" : "rate:" + std::to_string(state.range(0));
@@ -155,7 +157,7 @@ void BM_OnboardCpuShare(benchmark::State& state) {
     OnboardRig rig;
     Child program;
     std::string error;
-    if (!start(rig, program, mode, error)) {
+    if (!start(rig, program, mode, true, error)) {
       state.SkipWithError(error.c_str());
       return;
     }
