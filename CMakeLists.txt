@@ -54,4 +54,8 @@ if(NOT NBVSCOUT_ONBOARD_ONLY)
 endif()
 if(NBVSCOUT_BUILD_TESTS)
   add_subdirectory(tests)
+  # Every test executable with a unit-labelled test: scripts/test builds only
+  # these in the sanitizer tree, which runs the unit label alone.
+  get_property(unit_targets GLOBAL PROPERTY NBVSCOUT_UNIT_TEST_TARGETS)
+  add_custom_target(nbvscout_unit_tests DEPENDS ${unit_targets})
 endif()

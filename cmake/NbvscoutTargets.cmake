@@ -46,6 +46,9 @@ function(nbvscout_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  if("unit" IN_LIST ARG_LABELS)
+    set_property(GLOBAL APPEND PROPERTY NBVSCOUT_UNIT_TEST_TARGETS ${name})
+  endif()
   gtest_discover_tests(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} DISCOVERY_TIMEOUT 60)
   # gtest_discover_tests loses list-valued properties (a second label would
   # become a property name), so the discovered tests are labelled by a
