@@ -56,7 +56,7 @@ std::size_t max_local_model_bytes() noexcept {
   constexpr std::size_t kVarint32 = 5;
   // Deltas are bounded by 2 x 1e6 steps: 4 varint bytes each.
   const std::size_t point = 2 * varint_bytes(zigzag_encode(-2 * kLocalLength.max_steps()));
-  return kVarint32 + kVarint64 + 3 * kVarint64 + 4 * kVarint64 + varint_bytes(kMaxPolylines) +
+  return kVarint32 + kVarint64 + 3 * kVarint64 + 4 * kVarint64 + 1 + varint_bytes(kMaxPolylines) +
          kMaxPolylines * varint_bytes(kMaxVertices) + kMaxVertices * point + varint_bytes(kMaxApexes) +
          kMaxApexes * point;
 }
@@ -71,10 +71,12 @@ EncodeResult encode_local_model(const LocalModel& m, std::span<std::uint8_t> out
     total += m.polyline_vertices[i];
   }
   if (total != m.vertex_count) return {CodecStatus::kInconsistent, 0};
+  if (m.view_stop > kMaxViewStop) return {CodecStatus::kUnencodable, 0};
 
   ByteWriter w(out);
   w.varint(m.model_seq);
   bool values_ok = put_unsigned(w, m.stamp_s, kTime) && put_pose(w, m.odometry) && put_sensor(w, m.sensor);
+  w.u8(m.view_stop);
   w.varint(m.polyline_count);
   StepPoint prev;
   std::size_t v = 0;
@@ -102,6 +104,9 @@ CodecStatus decode_local_model(std::span<const std::uint8_t> in, LocalModel& m) 
   if (!get_unsigned(r, kTime, m.stamp_s) || !get_pose(r, m.odometry) || !get_sensor(r, m.sensor)) {
     return r.ok() ? CodecStatus::kOutOfRange : reader_status(r);
   }
+  m.view_stop = r.u8();
+  if (!r.ok()) return reader_status(r);
+  if (m.view_stop > kMaxViewStop) return CodecStatus::kOutOfRange;
   const std::uint64_t polylines = r.varint();
   if (polylines > kMaxPolylines) return r.ok() ? CodecStatus::kTooMany : reader_status(r);
   m.polyline_count = static_cast<std::uint16_t>(polylines);

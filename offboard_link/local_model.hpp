@@ -7,6 +7,7 @@
 // Payload layout (field_codec.hpp, quantize.hpp):
 //   varint model_seq | varint stamp (us) | zigzag x, y (mm), theta (1e-5 rad)
 //   varint alpha, eta (1e-5 rad) and r, R (mm)
+//   u8 view_stop (0..4)
 //   varint polyline count, then per polyline: varint vertex count (>= 2),
 //     its vertices as zig-zag mm deltas (dx, dy) from the previous vertex
 //     (the first vertex of the scan from the sensor origin)
@@ -31,12 +32,14 @@ namespace nbvscout::link {
 inline constexpr std::size_t kMaxVertices = 401;  // one per beam of the largest LMS 2xx scan
 inline constexpr std::size_t kMaxPolylines = 200;
 inline constexpr std::size_t kMaxApexes = 64;
+inline constexpr std::uint8_t kMaxViewStop = 4;  // the stops of a 360-degree view
 
 struct LocalModel {
   std::uint32_t model_seq = 0;  // set by the onboard link client
   double stamp_s = 0.0;         // scan time, onboard monotonic clock (s, >= 0)
   Pose2 odometry;               // robot pose at the scan, odometry frame
   SensorParams sensor;
+  std::uint8_t view_stop = 0;  // k = 1..4: the scan of the k-th stop of a 360-degree view; 0: any other scan (streamed, batch)
   std::uint16_t polyline_count = 0;
   std::array<std::uint16_t, kMaxPolylines> polyline_vertices{};  // vertices in polyline i
   std::uint16_t vertex_count = 0;  // = sum of polyline_vertices

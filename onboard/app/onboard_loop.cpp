@@ -347,9 +347,9 @@ void OnboardLoop::run_fit() noexcept {
   fit_end_ns_ = hal::os::now_ns();
 }
 
-void OnboardLoop::submit(const sensor_server::ServedScan& scan) noexcept {
+void OnboardLoop::submit(const sensor_server::ServedScan& scan, std::uint8_t view_stop) noexcept {
   const base::Pose2D pose = poses_.at(scan.raw.stamp_ns);
-  if (!to_local_model(scan, pose, config_.sensing, *model_)) ++counters_.models_truncated;
+  if (!to_local_model(scan, pose, config_.sensing, view_stop, *model_)) ++counters_.models_truncated;
   switch (link_->submit_local_model(*model_)) {
     case link::LinkClient::Submit::kQueued:
       ++counters_.models_submitted;
@@ -376,12 +376,13 @@ void OnboardLoop::run_sensor_server() noexcept {
   const Run r = begin(Task::kSensorServer, true, fit_end_ns_);
   if (modes_->collecting() && server_->batch_ready()) {
     const std::span<const sensor_server::ServedScan> batch = server_->batch();
-    for (const sensor_server::ServedScan& s : batch) submit(s);
+    const std::uint8_t view_stop = modes_->single_pending() ? view_.scanning_stop() : std::uint8_t{0};
+    for (const sensor_server::ServedScan& s : batch) submit(s, view_stop);
     if (modes_->single_pending()) view_.scan_sent();
     modes_->batch_sent(batch.size());
   } else if (const sensor_server::ServedScan* s = server_->latest_after(served_seen_)) {
     served_seen_ = s->sequence;
-    if (modes_->streaming()) submit(*s);
+    if (modes_->streaming()) submit(*s, 0);
   }
   end(Task::kSensorServer, r);
 }

@@ -181,7 +181,7 @@ class OnboardLoop {
   void run_link() noexcept;
   void run_status() noexcept;
   void route(const link::LinkClient::ReceivedCommand& rc) noexcept;
-  void submit(const sensor_server::ServedScan& scan) noexcept;
+  void submit(const sensor_server::ServedScan& scan, std::uint8_t view_stop) noexcept;
   void build_status(std::int64_t now) noexcept;
 
   RobotConfig config_;

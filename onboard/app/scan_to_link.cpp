@@ -5,13 +5,14 @@
 namespace nbvscout::app {
 
 bool to_local_model(const sensor_server::ServedScan& scan, const base::Pose2D& pose, const SensingModel& sensing,
-                    link::LocalModel& out) noexcept {
+                    std::uint8_t view_stop, link::LocalModel& out) noexcept {
   const fit::Scan& s = scan.raw.scan;
   out.model_seq = 0;
   out.stamp_s = static_cast<double>(scan.raw.stamp_ns) * 1e-9;
   out.odometry = link::Pose2{pose.x, pose.y, pose.theta};
   out.sensor = link::SensorParams{s.count > 1 ? static_cast<double>(s.angle_increment) * (s.count - 1) : 0.0,
                                   sensing.min_range_m, sensing.max_range_m, sensing.max_incidence_rad};
+  out.view_stop = view_stop;
   out.polyline_count = 0;
   out.vertex_count = 0;
   out.apex_count = 0;

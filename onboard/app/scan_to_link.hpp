@@ -4,7 +4,8 @@
 // the sensing model alpha, r, R, eta) and, when the base asks, a RawScan.
 // alpha is the scan's own field of view; r, R and eta come from
 // config/robot.yaml (sensing:). Small-object apexes are not produced by the
-// fitter yet, so none are sent.
+// fitter yet, so none are sent. view_stop tells the base which stop of a
+// 360-degree view the scan is (1..4), 0 for any other scan.
 //
 // Memory: none; the caller's LocalModel (4.1 KiB) and RawScan (1.6 KiB) are
 // overwritten. O(vertices) and O(beams).
@@ -20,7 +21,8 @@ namespace nbvscout::app {
 
 // False if some polylines did not fit the LocalModel (the rest is kept).
 [[nodiscard]] bool to_local_model(const sensor_server::ServedScan& scan, const base::Pose2D& pose,
-                                  const SensingModel& sensing, link::LocalModel& out) noexcept;
+                                  const SensingModel& sensing, std::uint8_t view_stop,
+                                  link::LocalModel& out) noexcept;
 
 void to_raw_scan(const sensor_server::ServedScan& scan, const base::Pose2D& pose, link::RawScan& out) noexcept;
 

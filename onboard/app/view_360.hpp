@@ -57,6 +57,10 @@ class View360 {
   [[nodiscard]] bool active() const noexcept { return phase_ != Phase::kIdle; }
   [[nodiscard]] Phase phase() const noexcept { return phase_; }
   [[nodiscard]] int stop() const noexcept { return stop_; }
+  // 1..4 while the scan of that stop is awaited (LocalModel::view_stop), else 0.
+  [[nodiscard]] std::uint8_t scanning_stop() const noexcept {
+    return phase_ == Phase::kScanning ? static_cast<std::uint8_t>(stop_ + 1) : std::uint8_t{0};
+  }
   [[nodiscard]] const Counters& counters() const noexcept { return counters_; }
 
  private:

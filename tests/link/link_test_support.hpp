@@ -28,6 +28,7 @@ inline LocalModel sample_model(std::uint32_t i) {
   m.stamp_s = 100.0 + 0.033 * i;
   m.odometry = Pose2{0.1 * i, -0.05 * i, 0.01 * i - 1.0};
   m.sensor = SensorParams{3.14159, 0.05, 8.0, 1.0};
+  m.view_stop = static_cast<std::uint8_t>(i % 5);
   const float d = 0.001F * static_cast<float>(i % 50);
   const std::array<Point2f, 3> wall{Point2f{2.0F + d, -1.5F}, Point2f{2.0F + d, 1.0F}, Point2f{-0.7F, 1.25F - d}};
   const std::array<Point2f, 2> box{Point2f{0.8F, -0.4F}, Point2f{1.1F + d, -0.45F}};
@@ -47,6 +48,7 @@ inline void expect_same_model(const LocalModel& a, const LocalModel& b) {
   EXPECT_NEAR(a.sensor.min_range_m, b.sensor.min_range_m, 0.5e-3);
   EXPECT_NEAR(a.sensor.max_range_m, b.sensor.max_range_m, 0.5e-3);
   EXPECT_NEAR(a.sensor.max_incidence_rad, b.sensor.max_incidence_rad, 0.5e-5);
+  EXPECT_EQ(a.view_stop, b.view_stop);
   ASSERT_EQ(a.polyline_count, b.polyline_count);
   ASSERT_EQ(a.vertex_count, b.vertex_count);
   for (std::size_t i = 0; i < a.polyline_count; ++i) EXPECT_EQ(a.polyline_vertices[i], b.polyline_vertices[i]);

@@ -105,9 +105,9 @@ TEST(LocalModelCodec, HandLayout) {
   const EncodeResult e = encode_local_model(m, out);
   ASSERT_EQ(e.status, CodecStatus::kOk);
   out.resize(e.size);
-  // seq | stamp | pose x y theta | alpha r R eta | 1 polyline | 2 vertices |
+  // seq | stamp | pose x y theta | alpha r R eta | view stop | 1 polyline | 2 vertices |
   // (+1, -1) mm | (+128, 0) mm | 0 apexes
-  EXPECT_EQ(out, (Bytes{0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0x01, 0x02, 0x02, 0x01, 0x80, 0x02, 0x00, 0x00}));
+  EXPECT_EQ(out, (Bytes{0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0, 0x01, 0x02, 0x02, 0x01, 0x80, 0x02, 0x00, 0x00}));
 }
 
 TEST(LocalModelCodec, RoundTripAndEveryTruncation) {
@@ -135,6 +135,7 @@ TEST(LocalModelCodec, WorstCaseFitsThePayloadLimit) {
   m.stamp_s = 1.9e9;
   m.odometry = Pose2{-0.9e6, 0.9e6, -9999.0};
   m.sensor = SensorParams{9999.0, 999.0, 999.0, 9999.0};
+  m.view_stop = kMaxViewStop;
   std::array<Point2f, 2> zigzag{Point2f{-1000.0F, 1000.0F}, Point2f{1000.0F, -1000.0F}};
   while (m.add_polyline(zigzag)) {
   }
@@ -171,16 +172,38 @@ TEST(LocalModelCodec, RefusesWhatItCannotCarry) {
 }
 
 TEST(LocalModelCodec, DecoderRejectsCountsBeyondCapacityAndBadDeltas) {
-  // seq, stamp, pose, sensor, then 201 polylines: over kMaxPolylines.
-  Bytes b{0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0xC9, 0x01};
+  // seq, stamp, pose, sensor, view stop, then 201 polylines: over kMaxPolylines.
+  Bytes b{0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0, 0xC9, 0x01};
   LocalModel m;
   EXPECT_EQ(decode_local_model(b, m), CodecStatus::kTooMany);
   // One polyline of one vertex: a polyline needs two.
-  b = {0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0x01, 0x01, 0x00, 0x00, 0x00};
+  b = {0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0, 0x01, 0x01, 0x00, 0x00, 0x00};
   EXPECT_EQ(decode_local_model(b, m), CodecStatus::kInconsistent);
   // A vertex delta of +2^40 mm: far beyond the bound.
-  b = {0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0x01, 0x02, 0x80, 0x80, 0x80, 0x80, 0x80, 0x40, 0x00, 0x00, 0x00, 0x00};
+  b = {0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0, 0x01, 0x02, 0x80, 0x80, 0x80, 0x80, 0x80, 0x40, 0x00, 0x00, 0x00, 0x00};
   EXPECT_EQ(decode_local_model(b, m), CodecStatus::kOutOfRange);
+}
+
+TEST(LocalModelCodec, ViewStopIsOneByteAfterTheSensorAndAtMostFour) {
+  LocalModel m;
+  Bytes out(64);
+  for (std::uint8_t k = 0; k <= kMaxViewStop; ++k) {
+    m.view_stop = k;
+    const EncodeResult e = encode_local_model(m, out);
+    ASSERT_EQ(e.status, CodecStatus::kOk);
+    ASSERT_EQ(e.size, 12U);  // seq, stamp, 3 pose, 4 sensor, view stop, 0 polylines, 0 apexes
+    EXPECT_EQ(out[9], k);
+    LocalModel back;
+    ASSERT_EQ(decode_local_model(std::span<const std::uint8_t>(out.data(), e.size), back), CodecStatus::kOk);
+    EXPECT_EQ(back.view_stop, k);
+  }
+  m.view_stop = 5;
+  EXPECT_EQ(encode_local_model(m, out).status, CodecStatus::kUnencodable);
+  const Bytes five{0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0x05, 0x00, 0x00};
+  LocalModel back;
+  EXPECT_EQ(decode_local_model(five, back), CodecStatus::kOutOfRange);
+  const Bytes cut{0x01, 0x01, 0, 0, 0, 0, 0, 0, 0};
+  EXPECT_EQ(decode_local_model(cut, back), CodecStatus::kTruncated);
 }
 
 TEST(RawScanCodec, RoundTrip) {

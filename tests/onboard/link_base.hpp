@@ -32,6 +32,7 @@ class LinkBase {
     std::uint16_t vertices = 0;
     double fov_rad = 0.0;
     double max_range_m = 0.0;
+    std::uint8_t view_stop = 0;
   };
 
   LinkBase() : key_(parse_key()), server_(key_, link::LinkServerConfig{}, 0xBA5E), driver_(server_) {}
@@ -101,7 +102,7 @@ class LinkBase {
       }
       while (auto m = server_.pop_model()) {
         models_.push_back(Model{m->model_seq, m->stamp_s, m->odometry, m->polyline_count, m->vertex_count,
-                                m->sensor.fov_rad, m->sensor.max_range_m});
+                                m->sensor.fov_rad, m->sensor.max_range_m, m->view_stop});
       }
       while (auto s = server_.pop_status()) status_ = *s;
       while (auto a = server_.pop_command_ack()) acks_.push_back(*a);

@@ -158,7 +158,9 @@ TEST(OnboardSystem, ServesTheLinkAndCarriesOutItsCommands) {
   EXPECT_EQ(r.loop->view().counters().completed, 1U);
   const auto models = r.rig.link_base.models();
   ASSERT_EQ(models.size(), view_first + 4);
+  for (std::size_t i = 0; i < view_first; ++i) EXPECT_EQ(models[i].view_stop, 0U) << "model " << i;
   for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(models[view_first + static_cast<std::size_t>(k)].view_stop, k + 1) << "stop " << k;
     EXPECT_NEAR(models[view_first + static_cast<std::size_t>(k)].pose.theta - heading, k * std::numbers::pi / 2, 0.03)
         << "stop " << k;
   }

@@ -36,7 +36,8 @@ TEST(ScanToLink, CarriesEveryPolylineWithThePoseAndTheSensingModel) {
   auto m = std::make_unique<link::LocalModel>();
   m->apex_count = 5;  // stale content is cleared
   const SensingModel sensing{0.1, 8.0, 1.0};
-  ASSERT_TRUE(to_local_model(*s, base::Pose2D{1.0, -2.0, 0.5}, sensing, *m));
+  ASSERT_TRUE(to_local_model(*s, base::Pose2D{1.0, -2.0, 0.5}, sensing, 3, *m));
+  EXPECT_EQ(m->view_stop, 3);
   EXPECT_NEAR(m->stamp_s, 12.3456789, 1e-9);
   EXPECT_NEAR(m->odometry.x, 1.0, 1e-12);
   EXPECT_NEAR(m->odometry.theta, 0.5, 1e-12);
@@ -58,7 +59,8 @@ TEST(ScanToLink, TheLargestFitOfAnLmsScanFits) {
   const auto s = served(201, 2);
   ASSERT_EQ(s->fit.vertices.size(), fit::kMaxBeams);
   auto m = std::make_unique<link::LocalModel>();
-  EXPECT_TRUE(to_local_model(*s, {}, SensingModel{}, *m));
+  EXPECT_TRUE(to_local_model(*s, {}, SensingModel{}, 0, *m));
+  EXPECT_EQ(m->view_stop, 0);
   EXPECT_EQ(m->polyline_count, link::kMaxPolylines);
   EXPECT_EQ(m->vertex_count, 2 * link::kMaxPolylines);
   static_assert(link::kMaxVertices >= fit::kMaxBeams && link::kMaxPolylines >= fit::kMaxBeams / 2);

@@ -2,6 +2,8 @@
 // scan or a refused rotation aborts; a new view replaces one under way.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "onboard/app/view_360.hpp"
 
 namespace nbvscout::app {
@@ -16,6 +18,7 @@ TEST(View360, FourStopsEachSettledScannedAndTurned) {
   v.start(t);
   int scans = 0;
   int turns = 0;
+  std::vector<int> stops;
   bool finished = false;
   bool moving = false;
   int moving_cycles = 0;
@@ -27,9 +30,11 @@ TEST(View360, FourStopsEachSettledScannedAndTurned) {
       ++scans;
       EXPECT_EQ(v.phase(), View360::Phase::kScanning);
       EXPECT_FALSE(moving);
+      stops.push_back(v.scanning_stop());
       v.scan_sent();
     }
     if (r.rotate) {
+      EXPECT_EQ(v.scanning_stop(), 0) << "the stop's scan is sent";
       ++turns;
       EXPECT_EQ(turns, scans) << "a turn follows each scan";
       moving = true;
@@ -40,6 +45,8 @@ TEST(View360, FourStopsEachSettledScannedAndTurned) {
   EXPECT_TRUE(finished);
   EXPECT_EQ(scans, 4);
   EXPECT_EQ(turns, 4);
+  EXPECT_EQ(stops, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_EQ(v.scanning_stop(), 0);
   EXPECT_FALSE(v.active());
   EXPECT_EQ(v.counters().completed, 1U);
   EXPECT_EQ(v.counters().scans, 4U);

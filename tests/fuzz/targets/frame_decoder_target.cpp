@@ -309,6 +309,7 @@ std::vector<std::vector<std::uint8_t>> frame_decoder_seeds() {
   m.stamp_s = 12.5;
   m.odometry = link::Pose2{1.0, -2.0, 0.5};
   m.sensor = link::SensorParams{3.14, 0.05, 8.0, 1.0};
+  m.view_stop = 2;
   const std::array<link::Point2f, 3> wall{link::Point2f{2.0F, -1.0F}, link::Point2f{2.0F, 1.0F},
                                           link::Point2f{-1.0F, 1.2F}};
   (void)m.add_polyline(wall);
