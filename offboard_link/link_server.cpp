@@ -51,8 +51,12 @@ void LinkServer::on_bytes(ConnectionId id, std::span<const std::uint8_t> bytes, 
   }
   if (s.ack_models) {
     s.ack_models = false;
-    send_ack(s, Ack{MessageType::kLocalModel, last_model_seq_, AckResult::kAccepted});
+    send_ack(s, Ack{MessageType::kLocalModel, model_ack_seq(), AckResult::kAccepted});
   }
+}
+
+std::uint32_t LinkServer::model_ack_seq() const noexcept {
+  return config_.defer_model_acks ? committed_model_seq_ : last_model_seq_;
 }
 
 void LinkServer::handle_frame(ConnectionId id, Session& s, const FrameHeader& h,
@@ -161,6 +165,7 @@ void LinkServer::activate(ConnectionId id, Session& s) {
   if (robot_boot_id_ != s.robot_boot_id) {
     robot_boot_id_ = s.robot_boot_id;  // a new robot process: its model numbering restarts
     last_model_seq_ = 0;
+    committed_model_seq_ = 0;
   }
 }
 
@@ -170,15 +175,35 @@ void LinkServer::handle_model(Session& s, std::span<const std::uint8_t> payload)
     rejected(counters_.rejected_bad_payload, describe(c));
     return;
   }
-  s.ack_models = true;
   if (model.model_seq <= last_model_seq_) {
     ++counters_.models_duplicate;
+    if (model.model_seq <= model_ack_seq()) s.ack_models = true;
     return;
   }
+  if (!config_.defer_model_acks) s.ack_models = true;
   if (model.model_seq != last_model_seq_ + 1) ++counters_.model_gaps;
   last_model_seq_ = model.model_seq;
   ++counters_.models_delivered;
-  models_.push_back(model);
+  models_.push_back(Delivered{robot_boot_id_.value_or(0), model});
+}
+
+void LinkServer::commit_models(std::uint32_t model_seq) {
+  if (!robot_boot_id_ || popped_boot_id_ != *robot_boot_id_) return;
+  const std::uint32_t seq = std::min(model_seq, last_model_seq_);
+  if (seq <= committed_model_seq_) return;
+  committed_model_seq_ = seq;
+  if (!config_.defer_model_acks || !active_) return;
+  const auto it = sessions_.find(*active_);
+  if (it != sessions_.end() && !it->second.closing) {
+    send_ack(it->second, Ack{MessageType::kLocalModel, committed_model_seq_, AckResult::kAccepted});
+  }
+}
+
+void LinkServer::restore(std::uint64_t robot_boot_id, std::uint32_t last_model_seq) {
+  robot_boot_id_ = robot_boot_id;
+  popped_boot_id_ = robot_boot_id;
+  last_model_seq_ = last_model_seq;
+  committed_model_seq_ = last_model_seq;
 }
 
 void LinkServer::send(Session& s, MessageType type, std::span<const std::uint8_t> payload) {
@@ -253,7 +278,12 @@ void LinkServer::consume_tx(ConnectionId id, std::size_t n) {
   }
 }
 
-std::optional<LocalModel> LinkServer::pop_model() { return pop_front(models_); }
+std::optional<LocalModel> LinkServer::pop_model() {
+  std::optional<Delivered> d = pop_front(models_);
+  if (!d) return std::nullopt;
+  popped_boot_id_ = d->robot_boot_id;
+  return d->model;
+}
 std::optional<Status> LinkServer::pop_status() { return pop_front(statuses_); }
 std::optional<RawScan> LinkServer::pop_raw_scan() { return pop_front(raw_scans_); }
 std::optional<Ack> LinkServer::pop_command_ack() { return pop_front(command_acks_); }

@@ -16,6 +16,17 @@
 // again. Every batch of received models is acked cumulatively; every Status
 // is acked (the heartbeat).
 //
+// Durable acks (defer_model_acks): an ack tells the robot it may forget a
+// model, so a base that journals models must not ack one before it is on
+// disk. With defer_model_acks a model is not acked on receipt; the base
+// journals what pop_model returned and calls commit_models(seq), and the
+// server then acks cumulatively up to seq on the active session. A resent
+// model at or below the committed seq is a duplicate and acked again; one
+// above it that was already delivered is dropped and waits for the commit.
+// After a base restart, restore() seeds the duplicate detection with the
+// journal's last model, so the robot's resends of journaled models whose
+// ack was lost are dropped and acked, not delivered twice.
+//
 // Memory: per session a frame parser (6.2 KiB) and an outbox vector;
 // received messages queue in deques until popped. O(bytes) per call.
 #pragma once
@@ -44,6 +55,7 @@ namespace nbvscout::link {
 struct LinkServerConfig {
   Duration handshake_timeout = seconds(2.0);
   Duration rx_timeout = seconds(3.0);
+  bool defer_model_acks = false;  // true: models are acked only up to commit_models()
 };
 
 class LinkServer {
@@ -91,6 +103,19 @@ class LinkServer {
   // a stale motion command must not run after a reconnect).
   [[nodiscard]] bool send_command(Command& command);
   [[nodiscard]] std::optional<LocalModel> pop_model();
+  // With defer_model_acks: every model pop_model returned up to model_seq is
+  // durable; acks them cumulatively now on the active session (if any).
+  // Seqs beyond the last delivered are clamped to it; a commit for a robot
+  // boot that is no longer the current one is ignored (that robot process
+  // is gone, and its numbering with it). O(1).
+  void commit_models(std::uint32_t model_seq);
+  // After a base restart, before any connection: the robot boot and the last
+  // model_seq the journal holds, delivered and committed. O(1).
+  void restore(std::uint64_t robot_boot_id, std::uint32_t last_model_seq);
+  // The boot id of the robot whose models pop_model returns (of the model it
+  // returned last, or the restored one); 0 before any.
+  [[nodiscard]] std::uint64_t robot_boot_id() const noexcept { return popped_boot_id_; }
+  [[nodiscard]] std::uint32_t committed_model_seq() const noexcept { return committed_model_seq_; }
   [[nodiscard]] std::optional<Status> pop_status();
   [[nodiscard]] std::optional<RawScan> pop_raw_scan();
   [[nodiscard]] std::optional<Ack> pop_command_ack();
@@ -125,6 +150,7 @@ class LinkServer {
   void handle_model(Session& s, std::span<const std::uint8_t> payload);
   void send(Session& s, MessageType type, std::span<const std::uint8_t> payload);
   void send_ack(Session& s, const Ack& ack);
+  [[nodiscard]] std::uint32_t model_ack_seq() const noexcept;
   void close(ConnectionId id, Session& s);
 
   FrameCodec codec_;
@@ -136,8 +162,14 @@ class LinkServer {
   std::vector<ConnectionId> closes_;
   std::optional<std::uint64_t> robot_boot_id_;
   std::uint32_t last_model_seq_ = 0;
+  std::uint32_t committed_model_seq_ = 0;  // with defer_model_acks: acked up to here
+  std::uint64_t popped_boot_id_ = 0;
   std::uint32_t next_command_id_ = 1;
-  std::deque<LocalModel> models_;
+  struct Delivered {
+    std::uint64_t robot_boot_id;
+    LocalModel model;
+  };
+  std::deque<Delivered> models_;
   std::deque<Status> statuses_;
   std::deque<RawScan> raw_scans_;
   std::deque<Ack> command_acks_;

@@ -284,6 +284,7 @@ TEST_F(ClientProtocol, RejectsBadConfiguration) {
 // The base's side, with a scripted robot.
 class ServerProtocol : public ::testing::Test {
  protected:
+  explicit ServerProtocol(const LinkServerConfig& config = LinkServerConfig{}) : server_{key_, config, 0xBA5E} {}
   Bytes robot_frame(MessageType type, std::uint32_t seq, const Bytes& payload, const SessionContext& ctx,
                     const LinkKey& key) {
     Bytes f(kMaxFrameBytes);
@@ -318,8 +319,26 @@ class ServerProtocol : public ::testing::Test {
     return robot_frame(MessageType::kLocalModel, seq, payload, ctx, key_);
   }
 
+  // The model acks the server has queued on connection id (consumed).
+  std::vector<std::uint64_t> model_acks(LinkServer::ConnectionId id, LinkServer& server) {
+    std::vector<std::uint64_t> acked;
+    for (const Frame& f : parse_all(server.pending_tx(id))) {
+      Ack a;
+      EXPECT_EQ(f.header.type, static_cast<std::uint8_t>(MessageType::kAck));
+      EXPECT_EQ(decode_ack(f.payload(), a), CodecStatus::kOk);
+      EXPECT_EQ(a.acked_type, MessageType::kLocalModel);
+      acked.push_back(a.id);
+    }
+    server.consume_tx(id, server.pending_tx(id).size());
+    return acked;
+  }
+  static LinkServerConfig deferred() {
+    LinkServerConfig c;
+    c.defer_model_acks = true;
+    return c;
+  }
   LinkKey key_ = test::key_of(1);
-  LinkServer server_{key_, LinkServerConfig{}, 0xBA5E};
+  LinkServer server_;
   TimePoint now_ = TimePoint{} + 1h;
 };
 
@@ -393,6 +412,97 @@ TEST_F(ServerProtocol, NewSessionReplacesTheOldAndTimeoutsClose) {
   EXPECT_EQ(server_.take_closes(), (std::vector<LinkServer::ConnectionId>{2}));
   EXPECT_FALSE(server_.robot_connected());
   EXPECT_EQ(server_.counters().timeouts, 1U);
+}
+
+class DeferredAcks : public ServerProtocol {
+ protected:
+  DeferredAcks() : ServerProtocol(deferred()) {}
+};
+
+TEST_F(DeferredAcks, NoModelAckBeforeCommitThenCumulativeUpToTheCommit) {
+  const SessionContext ctx = open(1, 7);
+  server_.on_bytes(1, model_frame(1, 1, ctx), now_);
+  server_.on_bytes(1, model_frame(2, 2, ctx), now_);
+  server_.on_bytes(1, model_frame(3, 3, ctx), now_);
+  EXPECT_TRUE(model_acks(1, server_).empty()) << "nothing is acked before the base commits";
+  ASSERT_TRUE(server_.pop_model().has_value());
+  ASSERT_TRUE(server_.pop_model().has_value());
+  EXPECT_EQ(server_.robot_boot_id(), 7U);
+  server_.commit_models(2);
+  EXPECT_EQ(model_acks(1, server_), (std::vector<std::uint64_t>{2}));
+  EXPECT_EQ(server_.committed_model_seq(), 2U);
+  // A resend of a committed model is acked again; one delivered but not yet
+  // committed is dropped and not acked.
+  server_.on_bytes(1, model_frame(4, 2, ctx), now_);
+  EXPECT_EQ(model_acks(1, server_), (std::vector<std::uint64_t>{2}));
+  server_.on_bytes(1, model_frame(5, 3, ctx), now_);
+  EXPECT_TRUE(model_acks(1, server_).empty());
+  EXPECT_EQ(server_.counters().models_duplicate, 2U);
+  ASSERT_TRUE(server_.pop_model().has_value());
+  EXPECT_FALSE(server_.pop_model().has_value()) << "a duplicate is never delivered";
+  server_.commit_models(99);  // beyond the last delivered: clamped to 3
+  EXPECT_EQ(model_acks(1, server_), (std::vector<std::uint64_t>{3}));
+  server_.commit_models(3);  // nothing new
+  EXPECT_TRUE(model_acks(1, server_).empty());
+}
+
+TEST_F(DeferredAcks, CommitWithoutARobotAcksOnTheResendAfterReconnect) {
+  const SessionContext a = open(1, 7);
+  server_.on_bytes(1, model_frame(1, 1, a), now_);
+  ASSERT_TRUE(server_.pop_model().has_value());
+  server_.on_closed(1);
+  server_.commit_models(1);
+  const SessionContext b = open(2, 7);
+  EXPECT_TRUE(model_acks(2, server_).empty());
+  server_.on_bytes(2, model_frame(1, 1, b), now_);  // the robot resends what was never acked
+  EXPECT_EQ(model_acks(2, server_), (std::vector<std::uint64_t>{1}));
+  EXPECT_FALSE(server_.pop_model().has_value());
+}
+
+TEST_F(DeferredAcks, RestoreDropsAndAcksResendsOfJournaledModels) {
+  server_.restore(7, 5);
+  EXPECT_EQ(server_.robot_boot_id(), 7U);
+  EXPECT_EQ(server_.last_model_seq(), 5U);
+  const SessionContext ctx = open(1, 7);
+  server_.on_bytes(1, model_frame(1, 4, ctx), now_);
+  server_.on_bytes(1, model_frame(2, 5, ctx), now_);
+  EXPECT_EQ(model_acks(1, server_), (std::vector<std::uint64_t>{5, 5}));
+  EXPECT_EQ(server_.counters().models_duplicate, 2U);
+  EXPECT_FALSE(server_.pop_model().has_value());
+  server_.on_bytes(1, model_frame(3, 6, ctx), now_);
+  EXPECT_EQ(server_.counters().model_gaps, 0U) << "6 follows the restored 5";
+  EXPECT_TRUE(model_acks(1, server_).empty());
+  const std::optional<LocalModel> m = server_.pop_model();
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->model_seq, 6U);
+  server_.commit_models(6);
+  EXPECT_EQ(model_acks(1, server_), (std::vector<std::uint64_t>{6}));
+}
+
+TEST_F(DeferredAcks, ANewRobotBootAfterRestoreRestartsTheNumbering) {
+  server_.restore(7, 5);
+  const SessionContext ctx = open(1, 8);  // the robot program restarted too
+  server_.on_bytes(1, model_frame(1, 1, ctx), now_);
+  EXPECT_EQ(server_.counters().models_duplicate, 0U);
+  EXPECT_EQ(server_.last_model_seq(), 1U);
+  EXPECT_EQ(server_.robot_boot_id(), 7U) << "nothing of the new boot popped yet";
+  server_.commit_models(1);  // a commit for boot 7 does not ack boot 8's model
+  EXPECT_TRUE(model_acks(1, server_).empty());
+  const std::optional<LocalModel> m = server_.pop_model();
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->model_seq, 1U);
+  EXPECT_EQ(server_.robot_boot_id(), 8U);
+  server_.commit_models(1);
+  EXPECT_EQ(model_acks(1, server_), (std::vector<std::uint64_t>{1}));
+}
+
+TEST_F(ServerProtocol, RestoreWithoutDeferAcksOnReceiptAsBefore) {
+  server_.restore(7, 2);
+  const SessionContext ctx = open(1, 7);
+  server_.on_bytes(1, model_frame(1, 2, ctx), now_);
+  server_.on_bytes(1, model_frame(2, 3, ctx), now_);
+  EXPECT_EQ(model_acks(1, server_), (std::vector<std::uint64_t>{2, 3}));
+  EXPECT_EQ(server_.counters().models_delivered, 1U);
 }
 
 }  // namespace
