@@ -1,0 +1,3 @@
+# hal/fs: regular files for the offboard journal: an append-only file made
+# durable with fdatasync, and whole-file reads for replay.
+nbvscout_library(nbvscout_fs SOURCES file_status.cpp append_file.cpp read_whole_file.cpp)
