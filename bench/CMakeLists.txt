@@ -50,3 +50,9 @@ target_compile_definitions(onboard_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_D
   NBVSCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>"
   NBVSCOUT_DRIVE_EMULATOR="$<TARGET_FILE:nbvscout-drive-emulator>" NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>")
 add_dependencies(onboard_bench nbvscout-lms-emulator nbvscout-drive-emulator nbvscout-onboard)
+
+# journal_bench: append + fdatasync per record and replay of a long journal
+# (offboard/journal), on a real disk (--journal_dir, default the current one).
+add_executable(journal_bench journal_bench.cpp)
+nbvscout_defaults(journal_bench)
+target_link_libraries(journal_bench PRIVATE nbvscout_journal nbvscout_link benchmark::benchmark)

@@ -71,6 +71,26 @@ bool Journal::append(RecordType type, std::span<const std::uint8_t> payload, std
     error = "journal: record payload of " + std::to_string(payload.size()) + " bytes is over 16 MiB";
     return false;
   }
+  return write_scratch(1, error);
+}
+
+bool Journal::append_all(std::span<const Record> records, std::string& error) {
+  if (failed_) {
+    error = "journal " + file_.path().string() + ": an earlier append failed and could not be undone";
+    return false;
+  }
+  scratch_.clear();
+  for (const Record& r : records) {
+    if (!encode_record(static_cast<std::uint8_t>(r.type), r.payload, scratch_)) {
+      error = "journal: record payload of " + std::to_string(r.payload.size()) + " bytes is over 16 MiB";
+      return false;
+    }
+  }
+  if (records.empty()) return true;
+  return write_scratch(records.size(), error);
+}
+
+bool Journal::write_scratch(std::size_t records, std::string& error) {
   const hal::fs::FileStatus s = file_.append(scratch_);
   if (s != hal::fs::FileStatus::kOk) {
     error = "journal: " + file_.message(s);
@@ -80,7 +100,7 @@ bool Journal::append(RecordType type, std::span<const std::uint8_t> payload, std
     return false;
   }
   size_ += scratch_.size();
-  ++appended_;
+  appended_ += records;
   return true;
 }
 

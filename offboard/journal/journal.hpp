@@ -18,7 +18,8 @@
 // Offboard code: it allocates and blocks on the disk. Memory: replay holds
 // the whole file plus the replayed records (about twice the file); append
 // holds one encoded record. open() is O(file); append() is O(payload) plus
-// one fdatasync (see bench/journal_bench.cpp for the figures).
+// one fdatasync, about 5 ms on this machine's disk, so about 200 records/s
+// one by one; append_all() shares the fdatasync (bench/journal_bench.cpp).
 #pragma once
 
 #include <cstddef>
@@ -56,6 +57,9 @@ class Journal {
                                      ReplayReport& report, std::string& error);
   // Appends one record and makes it durable (fdatasync) before returning.
   [[nodiscard]] bool append(RecordType type, std::span<const std::uint8_t> payload, std::string& error);
+  // Group commit: appends all the records with one write and one fdatasync
+  // (all or none of them are kept), for models that arrived together.
+  [[nodiscard]] bool append_all(std::span<const Record> records, std::string& error);
   [[nodiscard]] std::uint64_t records_appended() const noexcept { return appended_; }
   // The file's size: the replayed bytes plus everything appended.
   [[nodiscard]] std::uint64_t bytes() const noexcept { return size_; }
@@ -64,6 +68,7 @@ class Journal {
 
  private:
   Journal(hal::fs::AppendFile file, std::uint64_t size) noexcept : file_(std::move(file)), size_(size) {}
+  [[nodiscard]] bool write_scratch(std::size_t records, std::string& error);
 
   hal::fs::AppendFile file_;
   std::uint64_t size_ = 0;

@@ -143,6 +143,26 @@ TEST(Journal, ATornLastRecordIsDroppedAtEveryCut) {
   }
 }
 
+TEST(Journal, AppendAllKeepsAGroupWithOneSync) {
+  journal_test::TempDir dir;
+  const auto path = dir / "j";
+  std::vector<Record> replayed;
+  ReplayReport report;
+  std::optional<Journal> j = open_journal(path, replayed, report);
+  ASSERT_TRUE(j);
+  write(*j, 0, 1);
+  std::vector<Record> group;
+  for (std::uint32_t i = 1; i < 4; ++i) group.push_back(Record{type_of(i), payload_of(i)});
+  std::string error;
+  ASSERT_TRUE(j->append_all(group, error)) << error;
+  ASSERT_TRUE(j->append_all({}, error)) << error;
+  EXPECT_EQ(j->records_appended(), 4U);
+  write(*j, 4, 5);
+  j.reset();
+  j = open_journal(path, replayed, report);
+  expect_records(replayed, 5);
+}
+
 TEST(Journal, AFlippedBitInTheLastRecordIsDroppedAsCorrupt) {
   journal_test::TempDir dir;
   const auto path = dir / "j";
