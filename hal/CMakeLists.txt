@@ -1,6 +1,9 @@
-# hal/ owns devices and file descriptors (serial, CAN, sockets) and nothing
+# hal/ owns devices and file descriptors (serial, CAN, sockets, files) and nothing
 # else; each device class is a subfolder with its own library.
 add_subdirectory(serial)
 add_subdirectory(can)
 add_subdirectory(net)
 add_subdirectory(os)
+if(NOT NBVSCOUT_ONBOARD_ONLY)
+  add_subdirectory(fs)  # the offboard journal's files; not on the robot PC
+endif()
