@@ -42,6 +42,7 @@ void LocalModelBuilder::build(const fit::Scan& scan, const fit::FitResult& fit, 
   const std::size_t n = std::min<std::size_t>(scan.count, fit::Scan::capacity());
   if (n < 2) return;
   const double half = 0.5 * sensing_.fov_rad;
+  flat_rad_ = std::abs(static_cast<double>(scan.angle_increment));
   std::size_t first = n;
   std::size_t last = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -268,14 +269,16 @@ void LocalModelBuilder::profile(double lo, double hi, LocalModel& out) {
   bearings_.push_back(lo);
   bearings_.push_back(hi);
   for (const Source& s : sources_) {
-    if (s.bearing > lo && s.bearing < hi) bearings_.push_back(s.bearing);
+    for (const double t : {s.bearing - flat_rad_, s.bearing, s.bearing + flat_rad_}) {
+      if (t > lo && t < hi) bearings_.push_back(t);
+    }
   }
   std::sort(bearings_.begin(), bearings_.end());
   // Unique within tolerance, then subdivide long steps.
   std::vector<double>& b = bearings_;
   std::size_t w = 0;
   for (std::size_t i = 1; i < b.size(); ++i) {
-    if (b[i] - b[w] > kBearingTol) b[++w] = b[i];
+    if (b[i] - b[w] > kWindowTol) b[++w] = b[i];
   }
   b.resize(w + 1);
   gap_.clear();
@@ -293,15 +296,17 @@ void LocalModelBuilder::profile(double lo, double hi, LocalModel& out) {
   b.swap(gap_);
   const std::size_t ns = b.size();
 
-  // Lower envelope of the spirals, in ln rho: forward and backward sweeps.
+  // Lower envelope of the spirals, in ln rho: forward and backward sweeps
+  // from each source's flat top's ends, then the flat tops themselves.
   const double k = std::tan(sensing_.max_incidence_rad);
+  const double dt = flat_rad_;
   const double inf = std::numeric_limits<double>::infinity();
   gap_.assign(ns, inf);
   double best = inf;
   std::size_t j = 0;
   for (std::size_t i = 0; i < ns; ++i) {
-    while (j < sources_.size() && sources_[j].bearing <= b[i] + kBearingTol) {
-      best = std::min(best, sources_[j].log_range - k * sources_[j].bearing);
+    while (j < sources_.size() && sources_[j].bearing + dt <= b[i] + kBearingTol) {
+      best = std::min(best, sources_[j].log_range - k * (sources_[j].bearing + dt));
       ++j;
     }
     gap_[i] = best + k * b[i];
@@ -309,13 +314,20 @@ void LocalModelBuilder::profile(double lo, double hi, LocalModel& out) {
   best = inf;
   std::ptrdiff_t jb = static_cast<std::ptrdiff_t>(sources_.size()) - 1;
   for (std::size_t ii = ns; ii-- > 0;) {
-    while (jb >= 0 && sources_[static_cast<std::size_t>(jb)].bearing >= b[ii] - kBearingTol) {
+    while (jb >= 0 && sources_[static_cast<std::size_t>(jb)].bearing - dt >= b[ii] - kBearingTol) {
       const Source& s = sources_[static_cast<std::size_t>(jb)];
-      best = std::min(best, s.log_range + k * s.bearing);
+      best = std::min(best, s.log_range + k * (s.bearing - dt));
       --jb;
     }
-    const double log_rho = std::min(gap_[ii], best - k * b[ii]);
-    gap_[ii] = std::min(sensing_.max_range_m, std::exp(std::min(log_rho, 700.0)));
+    gap_[ii] = std::min(gap_[ii], best - k * b[ii]);
+  }
+  std::size_t w0 = 0;
+  for (std::size_t i = 0; i < ns; ++i) {
+    while (w0 < sources_.size() && sources_[w0].bearing < b[i] - dt - kBearingTol) ++w0;
+    for (std::size_t q = w0; q < sources_.size() && sources_[q].bearing <= b[i] + dt + kBearingTol; ++q) {
+      gap_[i] = std::min(gap_[i], sources_[q].log_range);
+    }
+    gap_[i] = std::min(sensing_.max_range_m, std::exp(std::min(gap_[i], 700.0)));
   }
 
   // Owner of each interval: the nearest piece covering its middle, or -1.

@@ -17,7 +17,13 @@
 //     (r_j, theta_j) stays beyond the logarithmic spiral
 //     r_j exp(tan eta |beta - theta_j|), so
 //       rho(beta) = min(R, min_j r_j exp(tan eta |beta - theta_j|))
-//     over every seen point j (valid readings and piece ends). This is the
+//     over every seen point j (valid readings and piece ends), except that
+//     within one beam spacing d of theta_j the bound is flat, r_j: a surface
+//     that is seen nowhere may still pass between two beams, so the spiral
+//     starts at theta_j +- d, the next beam that saw nothing nearer:
+//       rho(beta) = min(R, min_j r_j exp(tan eta max(0, |beta - theta_j| - d))).
+//     Without the flat top, the occluding end of a wall lets f cut across
+//     the wall's corner between two beams (tests/layout ground truth). This is the
 //     free curve: spirals, arcs at R, and, where it meets a farther piece,
 //     an occlusion edge along the ray. Surfaces seen at grazing angles bound
 //     rho through their readings but never enlarge f.
@@ -90,6 +96,7 @@ class LocalModelBuilder {
 
   SensingModel sensing_;
   LocalModelParams params_;
+  double flat_rad_ = 0.0;  // beam spacing: the flat top of each spiral
   std::vector<Piece> pieces_;
   std::vector<Source> sources_;
   std::vector<double> bearings_;

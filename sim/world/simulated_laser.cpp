@@ -9,6 +9,9 @@ namespace nbvscout::world {
 namespace {
 
 constexpr float kNoReturn = std::numeric_limits<float>::quiet_NaN();
+// Scans store bearings as float: the edge beams of a 180 deg scan lie up to
+// about 5e-8 rad outside the field of view and must still be cast.
+constexpr double kFovToleranceRad = 1e-6;
 
 bool finite(const Pose2& p) noexcept { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
 
@@ -43,7 +46,7 @@ RayHit SimulatedLaser::exact(const Pose2& sensor, double bearing) const noexcept
 
 float SimulatedLaser::beam(const Pose2& sensor, double bearing) noexcept {
   ++counters_.beams;
-  if (std::abs(wrap(bearing)) > 0.5 * params_.field_of_view_rad + 1e-12) {
+  if (std::abs(wrap(bearing)) > 0.5 * params_.field_of_view_rad + kFovToleranceRad) {
     ++counters_.outside_fov;
     return kNoReturn;
   }

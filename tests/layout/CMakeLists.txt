@@ -10,3 +10,7 @@ nbvscout_test(layout_data_tests
   SOURCES layout_data_test.cpp
   DEPS nbvscout_cli_commands
   LABELS data)
+nbvscout_test(layout_ground_truth_tests
+  SOURCES ground_truth_leak_test.cpp
+  DEPS nbvscout_layout nbvscout_world nbvscout_fit
+  LABELS unit)
