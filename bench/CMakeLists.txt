@@ -50,3 +50,11 @@ target_compile_definitions(onboard_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_D
   NBVSCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>"
   NBVSCOUT_DRIVE_EMULATOR="$<TARGET_FILE:nbvscout-drive-emulator>" NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>")
 add_dependencies(onboard_bench nbvscout-lms-emulator nbvscout-drive-emulator nbvscout-onboard)
+
+# nbv_planner_bench: one NbvPlanner::plan step on a model built by bench-explore
+# (office, and hospital_section from NBVSCOUT_DATA_DIR); mean/p95/max in ms.
+add_executable(nbv_planner_bench nbv_planner_bench.cpp)
+nbvscout_defaults(nbv_planner_bench)
+target_link_libraries(nbv_planner_bench PRIVATE nbvscout_cli_commands benchmark::benchmark)
+target_compile_definitions(nbv_planner_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_DATA_DIR}"
+                                                     NBVSCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,6 +12,7 @@
 #include <ostream>
 #include <span>
 #include <sstream>
+#include <utility>
 
 #include "offboard/layout/layout_builder.hpp"
 #include "offboard/layout/layout_config.hpp"
@@ -323,9 +324,14 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
       io_ok = false;
     }
   }
-  if (summary != nullptr) *summary = s;
-  if (s.collisions > 0) return 1;
-  return io_ok ? 0 : 1;
+  const int code = s.collisions > 0 ? 1 : (io_ok ? 0 : 1);
+  if (summary != nullptr) {
+    s.region = builder.model().region;
+    s.position = estimate.compose(to_layout(wc.sensor_mount).inverse()).translation();
+    s.visited = visited;
+    *summary = std::move(s);
+  }
+  return code;
 }
 
 }  // namespace nbvscout::cli

@@ -34,6 +34,9 @@
 #include <string>
 #include <vector>
 
+#include "offboard/layout/safe_region.hpp"
+#include "offboard/layout/vec2.hpp"
+
 namespace nbvscout::cli {
 
 struct BenchExploreOptions {
@@ -60,6 +63,9 @@ struct BenchExploreSummary {
   double pose_error_max_m = 0.0;  // largest distance between the layout's and the simulator's robot position
   std::string stop;  // why the run ended
   std::vector<std::vector<double>> curve;
+  layout::SafeRegion region;           // F when the run ended (the planner's input)
+  layout::Vec2 position;               // the robot's last position estimate in F's frame
+  std::vector<layout::Vec2> visited;   // sensing positions and unreachable goals, in F's frame
 };
 
 CLI::App* add_bench_explore_command(CLI::App& app, BenchExploreOptions& options);

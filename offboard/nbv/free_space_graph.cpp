@@ -44,17 +44,19 @@ bool intersects(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
          (d4 == 0 && on_segment(a, b, d));
 }
 
-// Every chain of consecutive solid edges of F, as open paths (mm).
-ClipperLib::Paths solid_chains(const layout::SafeRegion& region) {
+// Every chain of consecutive solid edges of F for which `keep` holds, as open paths (mm).
+template <typename Keep>
+ClipperLib::Paths solid_chains(const layout::SafeRegion& region, Keep&& keep) {
   ClipperLib::Paths out;
   for (const layout::LabelledRing& ring : region.rings) {
     const std::size_t n = ring.size();
+    const auto kept = [&](std::size_t i) { return ring.labels[i] == layout::EdgeLabel::kSolid && keep(ring, i); };
     std::size_t first = 0;
-    while (first < n && ring.labels[first] == layout::EdgeLabel::kSolid) ++first;
+    while (first < n && kept(first)) ++first;
     ClipperLib::Path cur;
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t i = first == n ? k : (first + k) % n;
-      if (ring.labels[i] == layout::EdgeLabel::kSolid) {
+      if (kept(i)) {
         if (cur.empty()) cur.push_back(ring.path[i]);
         cur.push_back(ring.next(i));
       } else if (!cur.empty()) {
@@ -67,10 +69,21 @@ ClipperLib::Paths solid_chains(const layout::SafeRegion& region) {
   return out;
 }
 
+// A solid edge with F on its wall side too (1 cm beyond its midpoint): where
+// overlapping rings let F leak through a seen wall, shrinking F does not keep off it.
+bool inside_f(const layout::SafeRegion& region, const layout::LabelledRing& ring, std::size_t i) {
+  const Vec2 a = layout::to_m(ring.path[i]);
+  const Vec2 b = layout::to_m(ring.next(i));
+  const double len = layout::norm(b - a);
+  if (len <= 0.0) return false;
+  const Vec2 right{(b.y - a.y) / len, -(b.x - a.x) / len};
+  return region.contains(0.5 * (a + b) + 0.01 * right);
+}
+
 // `free` minus the disc-swept band of `radius_m` around every solid chain.
 ClipperLib::Paths keep_off(const ClipperLib::Paths& free, const ClipperLib::Paths& chains, double radius_m) {
   ClipperLib::ClipperOffset offset;
-  offset.ArcTolerance = 5.0;  // mm
+  offset.ArcTolerance = 10.0;  // mm
   offset.AddPaths(chains, ClipperLib::jtRound, ClipperLib::etOpenRound);
   ClipperLib::Paths band;
   offset.Execute(band, static_cast<double>(layout::to_mm(radius_m)));
@@ -86,11 +99,19 @@ ClipperLib::Paths keep_off(const ClipperLib::Paths& free, const ClipperLib::Path
 
 void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
   start_ = start;
-  const ClipperLib::Paths chains = solid_chains(region);
+  const ClipperLib::Paths chains = solid_chains(region, [](const layout::LabelledRing&, std::size_t) { return true; });
+  const ClipperLib::Paths leaks =
+      solid_chains(region, [&](const layout::LabelledRing& ring, std::size_t i) { return inside_f(region, ring, i); });
   const double walls_m = params_.robot_radius_m + 0.5 * params_.clearance_m;
   const double nodes_m = params_.robot_radius_m + params_.clearance_m;
-  walls_region_ = keep_off(region.shrunk(walls_m), chains, walls_m);
-  nodes_region_ = keep_off(region.shrunk(nodes_m), chains, nodes_m);
+  walls_region_ = leaks.empty() ? region.shrunk(walls_m) : keep_off(region.shrunk(walls_m), leaks, walls_m);
+  // Eroding by a then by b is eroding by a + b: the nodes' region is the walls' region shrunk by the rest.
+  nodes_region_.clear();
+  {
+    ClipperLib::ClipperOffset offset(2.0);
+    offset.AddPaths(walls_region_, ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
+    offset.Execute(nodes_region_, -static_cast<double>(layout::to_mm(nodes_m - walls_m)));
+  }
   ClipperLib::CleanPolygons(nodes_region_, static_cast<double>(layout::to_mm(params_.simplify_m)));
   std::erase_if(nodes_region_, [](const ClipperLib::Path& p) { return p.size() < 3; });
   wa_.clear();
@@ -102,15 +123,29 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
     }
   }
   grid_.build(wa_, wb_);
+  sa_.clear();
+  sb_.clear();
+  for (const ClipperLib::Path& chain : chains) {
+    for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+      sa_.push_back(layout::to_m(chain[i]));
+      sb_.push_back(layout::to_m(chain[i + 1]));
+    }
+  }
+  solid_grid_.build(sa_, sb_);
   Vec2 graph_start = start;
   snap_m_ = 0.0;
+  bool start_ok = true;
   if (!safe(start)) {
-    if (const std::optional<Vec2> g = nearest_goal(start)) {
+    if (const std::optional<Vec2> g = clear_snap(start)) {
       graph_start = *g;
       snap_m_ = layout::norm(*g - start);
+    } else {
+      start_ok = false;
     }
   }
   nodes_.assign(1, graph_start);
+  tangent_u_.assign(1, graph_start);
+  tangent_w_.assign(1, graph_start);
   lo_ = {1e300, 1e300};
   hi_ = {-1e300, -1e300};
   for (const ClipperLib::Path& p : nodes_region_) {
@@ -122,15 +157,28 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
       lo_ = {std::min(lo_.x, v.x), std::min(lo_.y, v.y)};
       hi_ = {std::max(hi_.x, v.x), std::max(hi_.y, v.y)};
       // Free space on the left (outer rings counter-clockwise, holes clockwise): a right turn is reflex.
-      if (layout::cross(v - u, w - v) < 0.0) nodes_.push_back(v);
+      if (layout::cross(v - u, w - v) < 0.0) {
+        nodes_.push_back(v);
+        tangent_u_.push_back(u);
+        tangent_w_.push_back(w);
+      }
     }
   }
   const std::size_t n = nodes_.size();
   std::vector<std::vector<std::pair<std::size_t, double>>> adj(n);
-  const bool start_safe = safe(graph_start);
+  const bool start_safe = start_ok && safe(graph_start);
+  // A shortest path bends at a reflex vertex only along a line that keeps both of its neighbours on
+  // one side (a tangent); other pairs are never tested for visibility.
+  const auto tangent = [&](std::size_t i, Vec2 x) {
+    if (i == 0) return true;
+    const double s1 = layout::cross(x - nodes_[i], tangent_u_[i] - nodes_[i]);
+    const double s2 = layout::cross(x - nodes_[i], tangent_w_[i] - nodes_[i]);
+    return s1 * s2 >= 0.0;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     if (i == 0 && !start_safe) continue;
     for (std::size_t j = i + 1; j < n; ++j) {
+      if (!tangent(i, nodes_[j]) || !tangent(j, nodes_[i])) continue;
       if (!visible(nodes_[i], nodes_[j])) continue;
       const double len = layout::norm(nodes_[j] - nodes_[i]);
       adj[i].emplace_back(j, len);
@@ -141,6 +189,7 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
   parent_.assign(n, n);
   using Item = std::pair<double, std::size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  if (!start_ok) return;  // no move out of the walls' band clears F's walls: nothing is reachable
   dist_[0] = snap_m_;
   open.emplace(snap_m_, 0);
   while (!open.empty()) {
@@ -163,11 +212,38 @@ bool FreeSpaceGraph::goal_region_contains(Vec2 q) const { return classify(nodes_
 
 bool FreeSpaceGraph::visible(Vec2 a, Vec2 b) {
   bool blocked = false;
-  grid_.query({std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)},
-              [&](std::size_t i) {
-                if (!blocked && intersects(a, b, wa_[i], wb_[i])) blocked = true;
-              });
+  grid_.walk(
+      a, b, [&](std::size_t i) { blocked = blocked || intersects(a, b, wa_[i], wb_[i]); },
+      [&](double) { return blocked; });
   return !blocked;
+}
+
+bool FreeSpaceGraph::crosses_no_solid_edge(Vec2 a, Vec2 b) {
+  bool blocked = false;
+  solid_grid_.walk(
+      a, b, [&](std::size_t i) { blocked = blocked || intersects(a, b, sa_[i], sb_[i]); },
+      [&](double) { return blocked; });
+  return !blocked;
+}
+
+std::optional<Vec2> FreeSpaceGraph::clear_snap(Vec2 p) {
+  std::vector<std::pair<double, Vec2>> points;
+  for (const ClipperLib::Path& path : nodes_region_) {
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const Vec2 a = layout::to_m(path[i]);
+      const Vec2 b = layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]);
+      const Vec2 e = b - a;
+      const double len2 = layout::dot(e, e);
+      const double t = len2 > 0.0 ? std::clamp(layout::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
+      const Vec2 c = a + t * e;
+      points.emplace_back(layout::norm(p - c), c);
+    }
+  }
+  std::sort(points.begin(), points.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [d, c] : points) {
+    if (crosses_no_solid_edge(p, c)) return c;
+  }
+  return std::nullopt;
 }
 
 std::optional<Vec2> FreeSpaceGraph::sample(std::mt19937_64& rng, std::size_t tries) const {
@@ -183,16 +259,19 @@ std::optional<Vec2> FreeSpaceGraph::sample(std::mt19937_64& rng, std::size_t tri
 
 std::size_t FreeSpaceGraph::best_parent(Vec2 q, double& length) {
   length = kUnreachable;
-  std::size_t best = nodes_.size();
+  order_.clear();
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    if (dist_[i] == kUnreachable) continue;
-    const double l = dist_[i] + layout::norm(q - nodes_[i]);
-    if (l < length && visible(nodes_[i], q)) {
+    if (dist_[i] != kUnreachable) order_.emplace_back(dist_[i] + layout::norm(q - nodes_[i]), i);
+  }
+  // dist(v) + |v q| is the path's length through v: the first v (by it) that sees q is the best.
+  std::sort(order_.begin(), order_.end());
+  for (const auto& [l, i] : order_) {
+    if (visible(nodes_[i], q)) {
       length = l;
-      best = i;
+      return i;
     }
   }
-  return best;
+  return nodes_.size();
 }
 
 double FreeSpaceGraph::distance_to(Vec2 q) {

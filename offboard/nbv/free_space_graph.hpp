@@ -32,12 +32,13 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "offboard/layout/safe_region.hpp"
-#include "offboard/layout/segment_grid.hpp"
 #include "offboard/layout/vec2.hpp"
 #include "offboard/nbv/planner_params.hpp"
+#include "offboard/nbv/ray_grid.hpp"
 
 namespace nbvscout::nbv {
 
@@ -73,14 +74,23 @@ class FreeSpaceGraph {
 
  private:
   [[nodiscard]] std::size_t best_parent(layout::Vec2 q, double& length);
+  [[nodiscard]] bool crosses_no_solid_edge(layout::Vec2 a, layout::Vec2 b);
+  // The nearest point of the goal region's boundary that p reaches in a straight line crossing no solid edge of F.
+  [[nodiscard]] std::optional<layout::Vec2> clear_snap(layout::Vec2 p);
 
   PathParams params_;
   ClipperLib::Paths walls_region_;
   ClipperLib::Paths nodes_region_;
   std::vector<layout::Vec2> wa_;
   std::vector<layout::Vec2> wb_;
-  layout::SegmentGrid grid_{1.0};
+  RayGrid grid_{0.5};
+  std::vector<layout::Vec2> sa_;  // F's solid edges
+  std::vector<layout::Vec2> sb_;
+  RayGrid solid_grid_{0.5};
   std::vector<layout::Vec2> nodes_;  // nodes_[0] is the start
+  std::vector<layout::Vec2> tangent_u_;  // each reflex node's neighbours on its ring
+  std::vector<layout::Vec2> tangent_w_;
+  std::vector<std::pair<double, std::size_t>> order_;
   std::vector<double> dist_;
   std::vector<std::size_t> parent_;
   layout::Vec2 lo_;

@@ -63,16 +63,22 @@ ViewEstimate ViewEstimator::evaluate(Vec2 q) {
     const Vec2 d = layout::polar(1.0, dtheta * static_cast<double>(k));
     const Vec2 end = q + r_max * d;
     crossings_.clear();
-    grid_.query({std::min(q.x, end.x), std::min(q.y, end.y)}, {std::max(q.x, end.x), std::max(q.y, end.y)},
-                [&](std::size_t i) {
-                  const Vec2 e = b_[i] - a_[i];
-                  const double den = layout::cross(d, e);
-                  if (den == 0.0) return;
-                  const Vec2 w = a_[i] - q;
-                  const double t = layout::cross(w, e) / den;
-                  const double s = layout::cross(w, d) / den;
-                  if (t > 0.0 && t <= r_max && s >= 0.0 && s < 1.0) crossings_.push_back({t, i});
-                });
+    double first_opaque = INFINITY;
+    grid_.walk(
+        q, end,
+        [&](std::size_t i) {
+          const Vec2 e = b_[i] - a_[i];
+          const double den = layout::cross(d, e);
+          if (den == 0.0) return;
+          const Vec2 w = a_[i] - q;
+          const double t = layout::cross(w, e) / den;
+          const double s = layout::cross(w, d) / den;
+          if (t > 0.0 && t <= r_max && s >= 0.0 && s < 1.0) {
+            crossings_.push_back({t, i});
+            if (opaque_[i]) first_opaque = std::min(first_opaque, t);
+          }
+        },
+        [&](double t_exit) { return first_opaque <= t_exit * r_max; });
     std::sort(crossings_.begin(), crossings_.end(), [](const Crossing& x, const Crossing& y) { return x.t < y.t; });
     // q lies in F: every crossing toggles inside/outside; stop at the first solid edge.
     bool inside = true;

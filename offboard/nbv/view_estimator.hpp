@@ -15,20 +15,20 @@
 // slits between walls that are seen from both sides, and counting the space
 // behind them as new made the robot circle around them.
 // F's edges (metres, free space on their left, labelled solid or free) sit
-// in a uniform grid (layout::SegmentGrid); each ray visits only the edges
-// whose boxes meet its box.
+// in a uniform grid (RayGrid); each ray walks the cells it passes through
+// and stops after the cell holding its first solid (or closed) hit.
 //
 // Memory: O(E) for E edges of F, plus a crossing buffer reused between calls.
-// Complexity: build O(E); evaluate O(rays * edges near the ray's box * log).
+// Complexity: build O(E); evaluate O(rays * (cells to the first hit + edges in them) * log).
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
 #include "offboard/layout/safe_region.hpp"
-#include "offboard/layout/segment_grid.hpp"
 #include "offboard/layout/vec2.hpp"
 #include "offboard/nbv/planner_params.hpp"
+#include "offboard/nbv/ray_grid.hpp"
 
 namespace nbvscout::nbv {
 
@@ -61,7 +61,7 @@ class ViewEstimator {
   std::vector<layout::Vec2> b_;
   std::vector<bool> solid_;
   std::vector<bool> opaque_;  // solid, or part of a free chain no longer than min_gap_m
-  layout::SegmentGrid grid_{1.0};
+  RayGrid grid_{0.5};
   std::vector<Crossing> crossings_;
 };
 
