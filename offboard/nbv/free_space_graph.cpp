@@ -44,19 +44,17 @@ bool intersects(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
          (d4 == 0 && on_segment(a, b, d));
 }
 
-// Every chain of consecutive solid edges of F for which `keep` holds, as open paths (mm).
-template <typename Keep>
-ClipperLib::Paths solid_chains(const layout::SafeRegion& region, Keep&& keep) {
+// Every chain of consecutive solid edges of F, as open paths (mm).
+ClipperLib::Paths solid_chains(const layout::SafeRegion& region) {
   ClipperLib::Paths out;
   for (const layout::LabelledRing& ring : region.rings) {
     const std::size_t n = ring.size();
-    const auto kept = [&](std::size_t i) { return ring.labels[i] == layout::EdgeLabel::kSolid && keep(ring, i); };
     std::size_t first = 0;
-    while (first < n && kept(first)) ++first;
+    while (first < n && ring.labels[first] == layout::EdgeLabel::kSolid) ++first;
     ClipperLib::Path cur;
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t i = first == n ? k : (first + k) % n;
-      if (kept(i)) {
+      if (ring.labels[i] == layout::EdgeLabel::kSolid) {
         if (cur.empty()) cur.push_back(ring.path[i]);
         cur.push_back(ring.next(i));
       } else if (!cur.empty()) {
@@ -69,15 +67,18 @@ ClipperLib::Paths solid_chains(const layout::SafeRegion& region, Keep&& keep) {
   return out;
 }
 
-// A solid edge with F on its wall side too (1 cm beyond its midpoint): where
-// overlapping rings let F leak through a seen wall, shrinking F does not keep off it.
-bool inside_f(const layout::SafeRegion& region, const layout::LabelledRing& ring, std::size_t i) {
-  const Vec2 a = layout::to_m(ring.path[i]);
-  const Vec2 b = layout::to_m(ring.next(i));
-  const double len = layout::norm(b - a);
-  if (len <= 0.0) return false;
-  const Vec2 right{(b.y - a.y) / len, -(b.x - a.x) / len};
-  return region.contains(0.5 * (a + b) + 0.01 * right);
+// The parts of `chains` (solid edges of F) lying inside F eroded by 1 cm:
+// where overlapping rings let F leak through a seen wall. Shrinking F keeps
+// off every other solid edge already, as it lies on F's boundary.
+ClipperLib::Paths leaks(const layout::SafeRegion& region, const ClipperLib::Paths& chains) {
+  ClipperLib::Clipper clip;
+  clip.AddPaths(chains, ClipperLib::ptSubject, false);
+  clip.AddPaths(region.shrunk(0.01), ClipperLib::ptClip, true);
+  ClipperLib::PolyTree tree;
+  clip.Execute(ClipperLib::ctIntersection, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  ClipperLib::Paths out;
+  ClipperLib::OpenPathsFromPolyTree(tree, out);
+  return out;
 }
 
 // `free` minus the disc-swept band of `radius_m` around every solid chain.
@@ -99,12 +100,11 @@ ClipperLib::Paths keep_off(const ClipperLib::Paths& free, const ClipperLib::Path
 
 void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
   start_ = start;
-  const ClipperLib::Paths chains = solid_chains(region, [](const layout::LabelledRing&, std::size_t) { return true; });
-  const ClipperLib::Paths leaks =
-      solid_chains(region, [&](const layout::LabelledRing& ring, std::size_t i) { return inside_f(region, ring, i); });
+  const ClipperLib::Paths chains = solid_chains(region);
+  const ClipperLib::Paths leaked = leaks(region, chains);
   const double walls_m = params_.robot_radius_m + 0.5 * params_.clearance_m;
   const double nodes_m = params_.robot_radius_m + params_.clearance_m;
-  walls_region_ = leaks.empty() ? region.shrunk(walls_m) : keep_off(region.shrunk(walls_m), leaks, walls_m);
+  walls_region_ = leaked.empty() ? region.shrunk(walls_m) : keep_off(region.shrunk(walls_m), leaked, walls_m);
   // Eroding by a then by b is eroding by a + b: the nodes' region is the walls' region shrunk by the rest.
   nodes_region_.clear();
   {

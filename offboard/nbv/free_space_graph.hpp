@@ -2,28 +2,37 @@
 // region F, and the shortest paths there.
 //   * Walls: F shrunk by the robot radius plus half the clearance
 //     (SafeRegion::shrunk, Clipper's offset in integer mm); the half
-//     clearance absorbs the layout's fitting and alignment errors; minus
-//     the band of the same width around every solid edge of F (Clipper's
-//     open-path offset), so that where misaligned views let F leak through
-//     a thin wall the robot still keeps off every wall it has seen. A
-//     straight move is safe when it crosses no edge of this region.
-//   * Nodes: the same with radius + clearance, simplified (Clipper's
-//     CleanPolygons to simplify_m). Candidate goals are drawn in it, and its
-//     reflex vertices are the nodes of a visibility graph (a shortest path
-//     among polygonal obstacles bends only at reflex vertices); as they lie
-//     strictly inside the walls' region, "no wall edge crossed" is exact.
+//     clearance absorbs the layout's fitting and alignment errors. Where
+//     misaligned views let F leak through a thin wall, a solid edge lies
+//     inside F rather than on its boundary: those parts of F's solid chains
+//     (Clipper's open-path intersection with F shrunk by 1 cm) get a band of
+//     the same width cut out (Clipper's open-path offset), so that the robot
+//     still keeps off every wall it has seen. A straight move is safe when
+//     it crosses no edge of this region.
+//   * Nodes: the walls' region shrunk by the other half clearance (eroding
+//     by a then b is eroding by a + b), simplified (Clipper's CleanPolygons
+//     to simplify_m). Candidate goals are drawn in it, and its reflex
+//     vertices are the nodes of a visibility graph (a shortest path among
+//     polygonal obstacles bends only at reflex vertices, along lines that
+//     keep both of the vertex's neighbours on one side, so only such
+//     tangent pairs are tested for visibility); as nodes lie strictly
+//     inside the walls' region, "no wall edge crossed" is exact.
 //   * Paths: Dijkstra over the visibility graph from the start (with the
-//     start as a node; a start that is not strictly inside the walls'
-//     region, as after an alignment error, first moves to the nearest point
-//     of the goal region); the distance to any point q is then
-//     min over nodes v seeing q of dist(v) + |v q|, or |start q| when the
-//     start sees q, and path_to(q) returns the waypoints.
-// Wall edges sit in a uniform grid (layout::SegmentGrid), so a sight test
-// visits only the edges near the segment.
+//     start as a node). A start that is not strictly inside the walls'
+//     region (as after an alignment error) first moves straight to the
+//     nearest point of the goal region's boundary whose move crosses no
+//     solid edge of F; when there is none, nothing is reachable. The
+//     distance to any point q is then min over nodes v seeing q of
+//     dist(v) + |v q|: nodes are tried in increasing dist(v) + |v q| and
+//     the first that sees q is the answer. path_to(q) returns the waypoints.
+// Wall edges and F's solid edges sit in uniform grids (RayGrid), so a sight
+// test walks only the cells along the segment and stops at the first wall.
 //
-// Memory: O(V^2) for V graph nodes plus O(E) wall edges. Complexity: build
-// O(E log E) for the Clipper offsets and differences, plus O(V^2 * k) with k edges near a sight line; distance_to
-// O(V * k); path_to the same plus O(V).
+// Memory: O(V + T) for V graph nodes and T tangent visible pairs, plus
+// O(E) edges. Complexity: build O(E log E) for the Clipper offsets and
+// clips, plus O(V^2) tangent tests and a sight test (O(cells along it +
+// edges in them)) per tangent pair, plus Dijkstra O(T log V); distance_to
+// O(V log V) plus a sight test per node tried; path_to the same plus O(V).
 #pragma once
 
 #include <polyclipping/clipper.hpp>

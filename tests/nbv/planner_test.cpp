@@ -162,6 +162,54 @@ TEST(FreeSpaceGraph, ShortestPathGoesAroundAnObstacle) {
   EXPECT_EQ(g.distance_to({0.0, 0.0}), FreeSpaceGraph::kUnreachable);
 }
 
+// Whether segment [a, b] crosses or touches a solid edge of f.
+bool crosses_solid(const layout::SafeRegion& f, Vec2 a, Vec2 b) {
+  const auto orient = [](Vec2 p, Vec2 q, Vec2 r) { return layout::cross(q - p, r - p); };
+  for (const layout::LabelledRing& r : f.rings) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (r.labels[i] != EdgeLabel::kSolid) continue;
+      const Vec2 c = layout::to_m(r.path[i]);
+      const Vec2 d = layout::to_m(r.next(i));
+      if (orient(a, b, c) * orient(a, b, d) <= 0.0 && orient(c, d, a) * orient(c, d, b) <= 0.0) return true;
+    }
+  }
+  return false;
+}
+
+TEST(FreeSpaceGraph, FirstMoveFromAStartTooNearAWallIsChecked) {
+  // Room [0, 4]^2 and, 0.1 m beyond its top wall, a 0.4 m pocket [0, 4] x [4.1, 4.5]
+  // (narrower than the robot: no goal region), both walled all round.
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {S, S, S, S}));
+  f.rings.push_back(ring({{0, 4.1}, {4, 4.1}, {4, 4.5}, {0, 4.5}}, {S, S, S, S}));
+  const PathParams params;
+  const Vec2 goal{2.0, 2.0};
+  // In the room 0.2 m from its top wall (closer than radius + clearance / 2): the path first
+  // moves straight down to the goal region, 0.35 m from the wall, and every move clears the walls.
+  FreeSpaceGraph near_wall(params);
+  const Vec2 start{2.0, 3.8};
+  near_wall.build(f, start);
+  EXPECT_FALSE(near_wall.safe(start));
+  const std::vector<Vec2> path = near_wall.path_to(goal);
+  ASSERT_EQ(path.size(), 3U);
+  EXPECT_EQ(path.front(), start);
+  EXPECT_NEAR(path[1].x, 2.0, 0.01);
+  EXPECT_NEAR(path[1].y, 4.0 - params.robot_radius_m - params.clearance_m, 0.01);
+  EXPECT_EQ(path.back(), goal);
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) EXPECT_FALSE(crosses_solid(f, path[i], path[i + 1]));
+  EXPECT_NEAR(near_wall.distance_to(goal), 1.8, 0.01);
+  // In the pocket: the nearest point of the goal region lies in the room, through two walls.
+  // No move out clears the walls, so nothing is reachable (it used to drive through them).
+  FreeSpaceGraph pocket(params);
+  const Vec2 trapped{2.0, 4.3};
+  pocket.build(f, trapped);
+  EXPECT_FALSE(pocket.safe(trapped));
+  ASSERT_TRUE(pocket.nearest_goal(trapped).has_value());
+  EXPECT_TRUE(crosses_solid(f, trapped, *pocket.nearest_goal(trapped)));
+  EXPECT_TRUE(pocket.path_to(goal).empty());
+  EXPECT_EQ(pocket.distance_to(goal), FreeSpaceGraph::kUnreachable);
+}
+
 TEST(FreeSpaceGraph, SamplesLieInTheShrunkRegion) {
   const PathParams params;
   FreeSpaceGraph g(params);

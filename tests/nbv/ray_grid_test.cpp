@@ -1,0 +1,88 @@
+// RayGrid's cell walk against a brute-force scan of all segments.
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "offboard/layout/vec2.hpp"
+#include "offboard/nbv/ray_grid.hpp"
+
+namespace nbvscout::nbv {
+namespace {
+
+using layout::Vec2;
+
+bool crosses(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const auto orient = [](Vec2 p, Vec2 q, Vec2 r) { return layout::cross(q - p, r - p); };
+  return orient(a, b, c) * orient(a, b, d) <= 0.0 && orient(c, d, a) * orient(c, d, b) <= 0.0;
+}
+
+TEST(RayGrid, WalkVisitsCellsInOrderAndStopsWhenDone) {
+  // Three unit-length vertical walls at x = 0.5, 2.5, 4.5 along y in [0, 1]; cells 1 m.
+  const std::vector<Vec2> a{{4.5, 0.0}, {0.5, 0.0}, {2.5, 0.0}};
+  const std::vector<Vec2> b{{4.5, 1.0}, {0.5, 1.0}, {2.5, 1.0}};
+  RayGrid grid(1.0);
+  grid.build(a, b);
+  std::vector<std::size_t> order;
+  std::vector<double> exits;
+  grid.walk({0.1, 0.5}, {4.9, 0.5}, [&](std::size_t i) { order.push_back(i); },
+            [&](double t) {
+              exits.push_back(t);
+              return false;
+            });
+  EXPECT_EQ(order, (std::vector<std::size_t>{1, 2, 0}));
+  // The grid starts at the walls' lowest x, 0.5: cells x = -1 (outside) .. 4.
+  ASSERT_EQ(exits.size(), 6U);
+  EXPECT_NEAR(exits[0], (0.5 - 0.1) / 4.8, 1e-12);
+  EXPECT_NEAR(exits[1], (1.5 - 0.1) / 4.8, 1e-12);
+  EXPECT_NEAR(exits.back(), 1.0, 1e-12);
+  order.clear();
+  grid.walk({0.1, 0.5}, {4.9, 0.5}, [&](std::size_t i) { order.push_back(i); },
+            [&](double) { return !order.empty(); });
+  EXPECT_EQ(order, (std::vector<std::size_t>{1}));  // stopped after the first wall's cell
+  // A walk from outside the grid's bounds still finds the walls it crosses.
+  order.clear();
+  grid.walk({-3.0, 0.5}, {1.0, 0.5}, [&](std::size_t i) { order.push_back(i); }, [](double) { return false; });
+  EXPECT_EQ(order, (std::vector<std::size_t>{1}));
+}
+
+TEST(RayGrid, WalkFindsEverySegmentACrossingLineMeets) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 10.0);
+  std::uniform_real_distribution<double> du(-1.0, 1.0);
+  std::vector<Vec2> a;
+  std::vector<Vec2> b;
+  for (int k = 0; k < 300; ++k) {
+    const Vec2 p{u(rng), u(rng)};
+    a.push_back(p);
+    b.push_back(p + Vec2{du(rng), du(rng)});
+  }
+  RayGrid grid(0.5);
+  grid.build(a, b);
+  std::size_t found_total = 0;
+  for (int k = 0; k < 500; ++k) {
+    const Vec2 p{u(rng), u(rng)};
+    const Vec2 q{u(rng), u(rng)};
+    std::set<std::size_t> seen;
+    std::size_t visits = 0;
+    grid.walk(p, q,
+              [&](std::size_t i) {
+                ++visits;
+                seen.insert(i);
+              },
+              [](double) { return false; });
+    EXPECT_EQ(visits, seen.size());  // once each
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (crosses(p, q, a[i], b[i])) {
+        EXPECT_TRUE(seen.count(i) == 1) << "segment " << i << " missed by walk " << k;
+        ++found_total;
+      }
+    }
+  }
+  EXPECT_GT(found_total, 500U);  // the lines did cross many segments
+}
+
+}  // namespace
+}  // namespace nbvscout::nbv
