@@ -92,7 +92,7 @@ void BM_NbvPlan(benchmark::State& state) {
 }  // namespace
 
 // {map (0 office, 1 hospital_section), views}
-BENCHMARK(BM_NbvPlan)->Args({0, 10})->Args({1, 10})->Args({1, 25})->UseManualTime()->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_NbvPlan)->Args({0, 10})->Args({1, 10})->Args({1, 25})->Args({1, 45})->UseManualTime()->Unit(benchmark::kMillisecond)
     ->Iterations(40);
 
 BENCHMARK_MAIN();

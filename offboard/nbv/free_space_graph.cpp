@@ -210,6 +210,8 @@ bool FreeSpaceGraph::safe(Vec2 q) const { return classify(walls_region_, q) == 1
 
 bool FreeSpaceGraph::goal_region_contains(Vec2 q) const { return classify(nodes_region_, q) != 0; }
 
+bool FreeSpaceGraph::goal_region_interior(Vec2 q) const { return classify(nodes_region_, q) == 1; }
+
 bool FreeSpaceGraph::visible(Vec2 a, Vec2 b) {
   bool blocked = false;
   grid_.walk(

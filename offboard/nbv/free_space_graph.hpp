@@ -65,6 +65,8 @@ class FreeSpaceGraph {
   [[nodiscard]] bool safe(layout::Vec2 q) const;
   // q inside the nodes' region (where goals are drawn).
   [[nodiscard]] bool goal_region_contains(layout::Vec2 q) const;
+  // q strictly inside it (as sample() draws).
+  [[nodiscard]] bool goal_region_interior(layout::Vec2 q) const;
   // The straight move a -> b crosses no wall edge.
   [[nodiscard]] bool visible(layout::Vec2 a, layout::Vec2 b);
   // A uniform random point of the goal region (rejection in its bounding

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <optional>
+
+#include "offboard/layout/millimetres.hpp"
 
 namespace nbvscout::nbv {
 
@@ -21,8 +25,46 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position, s
   graph_.build(region, position);
   candidates_.clear();
   const CandidateParams& c = params_.candidates;
+  // The free edges longer than the termination threshold, by cumulative length.
+  frontier_a_.clear();
+  frontier_b_.clear();
+  frontier_cum_.clear();
+  double total = 0.0;
+  for (const layout::LabelledRing& ring : region.rings) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      if (ring.labels[i] != layout::EdgeLabel::kFree) continue;
+      const layout::Vec2 a = layout::to_m(ring.path[i]);
+      const layout::Vec2 b = layout::to_m(ring.next(i));
+      const double len = layout::norm(b - a);
+      if (len <= params_.max_free_edge_m) continue;
+      total += len;
+      frontier_a_.push_back(a);
+      frontier_b_.push_back(b);
+      frontier_cum_.push_back(total);
+    }
+  }
+  // Every other sample lies within R / 2 of a point drawn uniformly on those edges (up to 50 tries),
+  // so that the places that still see unexplored space are drawn however large F has grown.
+  const double near_m = 0.5 * params_.sensing.max_range_m;
+  const auto near_frontier = [&]() -> std::optional<layout::Vec2> {
+    std::uniform_real_distribution<double> along(0.0, total);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int t = 0; t < 50; ++t) {
+      const double s = along(rng_);
+      const std::size_t e = static_cast<std::size_t>(
+          std::lower_bound(frontier_cum_.begin(), frontier_cum_.end(), s) - frontier_cum_.begin());
+      const std::size_t i = std::min(e, frontier_cum_.size() - 1);
+      const layout::Vec2 p = frontier_a_[i] + unit(rng_) * (frontier_b_[i] - frontier_a_[i]);
+      const double r = near_m * std::sqrt(unit(rng_));
+      const layout::Vec2 q = p + layout::polar(r, 2.0 * std::numbers::pi * unit(rng_));
+      if (graph_.goal_region_interior(q)) return q;
+    }
+    return std::nullopt;
+  };
   for (std::uint32_t k = 0; k < c.samples; ++k) {
-    const std::optional<layout::Vec2> q = graph_.sample(rng_);
+    std::optional<layout::Vec2> q;
+    if (k % 2 == 1 && total > 0.0) q = near_frontier();
+    if (!q) q = graph_.sample(rng_);
     if (!q) break;
     ++out.samples;
     const bool revisit = std::any_of(avoid.begin(), avoid.end(), [&](layout::Vec2 a) {
@@ -34,14 +76,14 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position, s
   }
   out.kept = candidates_.size();
   std::sort(candidates_.begin(), candidates_.end(),
-            [](const Candidate& a, const Candidate& b) { return a.view.new_space_m > b.view.new_space_m; });
+            [](const Candidate& a, const Candidate& b) { return a.view.new_area_m2 > b.view.new_area_m2; });
   const Candidate* best = nullptr;
   double best_length = 0.0;
   for (const Candidate& cand : candidates_) {
-    if (best != nullptr && cand.view.new_space_m <= out.score) break;
+    if (best != nullptr && cand.view.new_area_m2 <= out.score) break;
     const double length = graph_.distance_to(cand.q);
     if (length == FreeSpaceGraph::kUnreachable) continue;
-    const double goodness = cand.view.new_space_m * std::exp(-c.lambda_per_m * length);
+    const double goodness = cand.view.new_area_m2 * std::exp(-c.lambda_per_m * length);
     if (best == nullptr || goodness > out.score) {
       best = &cand;
       best_length = length;
@@ -52,6 +94,7 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position, s
   out.status = PlanStatus::kGoal;
   out.goal = best->q;
   out.gain_m = best->view.new_space_m;
+  out.gain_m2 = best->view.new_area_m2;
   out.path_length_m = best_length;
   out.path = graph_.path_to(best->q);
   return out;

@@ -4,11 +4,16 @@
 //   1. stops when no free edge of F is longer than max_free_edge_m (the
 //      termination test, SafeRegion::termination);
 //   2. draws `samples` random positions in F shrunk by the robot radius plus
-//      clearance (FreeSpaceGraph), as an art-gallery sampler would;
+//      clearance (FreeSpaceGraph), as an art-gallery sampler would: half
+//      uniformly in it, half within R / 2 of a point drawn uniformly along
+//      the free edges still open (so a large, mostly explored F still
+//      yields samples that see its few open frontiers);
 //   3. keeps a sample q only if the solid edges of F it sees under r, R, eta
 //      exceed min_overlap_m (so alignment will work at q) and its new-space
-//      estimate exceeds min_gain_m (ViewEstimator);
-//   4. scores q by goodness = gain * exp(-lambda * L), with L the shortest
+//      estimate (summed ray length) exceeds min_gain_m (ViewEstimator);
+//   4. scores q by goodness = A * exp(-lambda * L), with A the unexplored
+//      area its rays' sectors see beyond F (coverage counts area, so area
+//      rather than the paper's summed ray length), L the shortest
 //      path length from the robot to q inside shrunk F (visibility graph +
 //      Dijkstra), so the robot does not go back and forth between regions
 //      of similar potential;
@@ -16,7 +21,7 @@
 // Samples within revisit_radius_m of a past sensing position or of a goal
 // the robot failed to reach are dropped: a view from the same place adds
 // nothing, and a failed goal would be chosen again.
-// Candidates are scored in decreasing gain, and scoring stops when a gain
+// Candidates are scored in decreasing area, and scoring stops when an area
 // falls below the best goodness found (exp(-lambda L) <= 1), so the paths
 // of most candidates are never computed. The sampler is a Mersenne Twister
 // seeded once, so a run is deterministic for a seed.
@@ -61,6 +66,9 @@ class NbvPlanner {
   ViewEstimator estimator_;
   FreeSpaceGraph graph_;
   std::vector<Candidate> candidates_;
+  std::vector<layout::Vec2> frontier_a_;  // free edges longer than the termination threshold
+  std::vector<layout::Vec2> frontier_b_;
+  std::vector<double> frontier_cum_;      // their cumulative length
 };
 
 }  // namespace nbvscout::nbv

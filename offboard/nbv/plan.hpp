@@ -37,6 +37,7 @@ struct [[nodiscard]] Plan {
   std::vector<layout::Vec2> path;  // from the start to the goal, in F's frame
   double path_length_m = 0.0;
   double gain_m = 0.0;             // new-space estimate at the goal (nbv) or frontier size (baselines)
+  double gain_m2 = 0.0;            // new-area estimate at the goal (nbv only)
   double score = 0.0;              // goodness (nbv) or minus cost (baselines)
   std::size_t samples = 0;         // candidates drawn
   std::size_t kept = 0;            // candidates past the overlap and gain filters

@@ -80,12 +80,18 @@ ViewEstimate ViewEstimator::evaluate(Vec2 q) {
         },
         [&](double t_exit) { return first_opaque <= t_exit * r_max; });
     std::sort(crossings_.begin(), crossings_.end(), [](const Crossing& x, const Crossing& y) { return x.t < y.t; });
+    // The part [t0, t1] of the ray outside F: its length, and its sector's area.
+    const auto add = [&](double t0, double t1) {
+      if (t1 <= t0) return;
+      out.new_space_m += t1 - t0;
+      out.new_area_m2 += 0.5 * dtheta * (t1 * t1 - t0 * t0);
+    };
     // q lies in F: every crossing toggles inside/outside; stop at the first solid edge.
     bool inside = true;
     double last = 0.0;
     bool blocked = false;
     for (const Crossing& c : crossings_) {
-      if (!inside) out.new_space_m += std::max(0.0, c.t - std::max(last, r_min));
+      if (!inside) add(std::max(last, r_min), c.t);
       last = c.t;
       if (opaque_[c.edge]) {
         blocked = true;
@@ -101,7 +107,7 @@ ViewEstimate ViewEstimator::evaluate(Vec2 q) {
       }
       inside = !inside;
     }
-    if (!blocked && !inside) out.new_space_m += std::max(0.0, r_max - std::max(last, r_min));
+    if (!blocked && !inside) add(std::max(last, r_min), r_max);
   }
   return out;
 }

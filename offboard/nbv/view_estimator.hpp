@@ -3,8 +3,10 @@
 // (Gonzalez-Banos et al. 1999, section 4):
 //   * new space: `rays` equally spaced rays from q; on each, the segment
 //     between r and R is cut at the first solid edge of F and the length of
-//     its parts outside F is added up (metres; a proxy for the unexplored
-//     area q may see through F's free edges);
+//     its parts outside F is added up (metres), and so is the area of the
+//     ray's sector (width 2 pi / rays) over those parts, dtheta / 2 *
+//     (t1^2 - t0^2): the unexplored area q may see through F's free edges,
+//     which is what coverage counts (far space weighs more than near);
 //   * overlap: the length of F's solid edges seen from q under r, R and eta,
 //     estimated from the same rays: a ray whose first solid hit lies in
 //     [r, R], on the edge's front side, at incidence <= eta, adds the wall
@@ -33,7 +35,8 @@
 namespace nbvscout::nbv {
 
 struct ViewEstimate {
-  double new_space_m = 0.0;  // sum over rays of their length outside F
+  double new_space_m = 0.0;   // sum over rays of their length outside F
+  double new_area_m2 = 0.0;   // sum over rays of their sector's area outside F (dtheta / 2 * (t1^2 - t0^2))
   double overlap_m = 0.0;    // solid edge length visible under r, R, eta
 };
 

@@ -44,6 +44,8 @@ TEST(ViewEstimator, NewSpaceOfFourRaysThroughFreeEdges) {
   est.build(square(1.0, F, F, F, F));
   const ViewEstimate v = est.evaluate({0.0, 0.0});
   EXPECT_NEAR(v.new_space_m, 8.0, 1e-9);
+  // Each ray's quarter sector from 1 to 3 m: (pi / 2) / 2 * (3^2 - 1^2) = 2 pi.
+  EXPECT_NEAR(v.new_area_m2, 4.0 * 2.0 * std::numbers::pi, 1e-9);
   EXPECT_NEAR(v.overlap_m, 0.0, 1e-12);
 }
 
@@ -53,6 +55,7 @@ TEST(ViewEstimator, NewSpaceCutAtSolidEdgeAndAtMinRange) {
   ViewEstimator est(sensing(1.5, 3.0, 85.0), 4);
   est.build(square(1.0, S, F, F, F));
   EXPECT_NEAR(est.evaluate({0.0, 0.0}).new_space_m, 3.0 * 1.5, 1e-9);
+  EXPECT_NEAR(est.evaluate({0.0, 0.0}).new_area_m2, 3.0 * std::numbers::pi / 4.0 * (9.0 - 2.25), 1e-9);
   // Off centre, (0.5, 0): rays leave at 0.5 (solid, cut), 1, 1.5, 1 m.
   ViewEstimator est0(sensing(0.0, 3.0, 85.0), 4);
   est0.build(square(1.0, S, F, F, F));
@@ -127,13 +130,30 @@ TEST(NbvPlanner, GoesTowardsTheOpenEndAndIsDeterministic) {
   EXPECT_EQ(pa.path.front(), (Vec2{1.0, 1.0}));
   EXPECT_EQ(pa.path.back(), pa.goal);
   EXPECT_NEAR(pa.path_length_m, layout::norm(pa.goal - Vec2{1.0, 1.0}), 1e-9);
-  EXPECT_NEAR(pa.score, pa.gain_m * std::exp(-p.candidates.lambda_per_m * pa.path_length_m), 1e-9);
+  EXPECT_NEAR(pa.score, pa.gain_m2 * std::exp(-p.candidates.lambda_per_m * pa.path_length_m), 1e-9);
   // A place already sensed from (or a failed goal) is not chosen again.
   NbvPlanner c(p);
   const std::vector<Vec2> avoid{pa.goal};
   const Plan pc = c.plan(f, {1.0, 1.0}, avoid);
   ASSERT_EQ(pc.status, PlanStatus::kGoal);
   EXPECT_GE(layout::norm(pc.goal - pa.goal), p.candidates.revisit_radius_m);
+}
+
+TEST(NbvPlanner, SamplesFindTheOneOpenWindowOfALargeRegion) {
+  // A 60 m square hall, walled but for a 1 m window in its right wall at y in [0, 1];
+  // robot at the left. With R = 5 m only ~1 % of the hall sees the window, so 20
+  // uniform samples would mostly miss it; half the samples are drawn near free edges.
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{30, -30}, {30, 0}, {30, 1}, {30, 30}, {-30, 30}, {-30, -30}}, {S, F, S, S, S, S}));
+  PlannerParams p;
+  p.sensing = sensing(0.0, 5.0, 85.0);
+  p.candidates.samples = 20;
+  NbvPlanner planner(p);
+  const Plan plan = planner.plan(f, {-25.0, 0.0});
+  ASSERT_EQ(plan.status, PlanStatus::kGoal);
+  EXPECT_LT(layout::norm(plan.goal - Vec2{30.0, 0.5}), 5.0);
+  EXPECT_GT(plan.gain_m2, 0.0);
+  EXPECT_GE(plan.kept, 5U);
 }
 
 TEST(FreeSpaceGraph, ShortestPathGoesAroundAnObstacle) {
