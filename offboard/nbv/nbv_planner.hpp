@@ -26,10 +26,11 @@
 // of most candidates are never computed. The sampler is a Mersenne Twister
 // seeded once, so a run is deterministic for a seed.
 //
-// Memory: the estimator's and graph's indexes, O(E + V^2) for F's E edges
-// and V graph nodes, plus the samples. Complexity per plan: O(E log E)
-// for the indexes, the graph build (see FreeSpaceGraph), samples * rays
-// ray casts, and one distance query per candidate scored.
+// Memory: the estimator's and graph's indexes (see them), O(E) for F's E
+// edges and the open free edges, plus the samples. Complexity per plan:
+// O(E log E) for the indexes, the graph build (see FreeSpaceGraph),
+// samples * rays ray casts, at most 50 point-in-region tests per
+// near-frontier sample, and one distance query per candidate scored.
 #pragma once
 
 #include <random>
