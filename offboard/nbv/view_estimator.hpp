@@ -3,8 +3,10 @@
 // (Gonzalez-Banos et al. 1999, section 4):
 //   * new space: `rays` equally spaced rays from q; on each, the segment
 //     between r and R is cut at the first solid edge of F and the length of
-//     its parts outside F is added up (metres; a proxy for the unexplored
-//     area q may see through F's free edges);
+//     its parts outside F is added up (metres), and so is the area of the
+//     ray's sector (width 2 pi / rays) over those parts, dtheta / 2 *
+//     (t1^2 - t0^2): the unexplored area q may see through F's free edges,
+//     which is what coverage counts (far space weighs more than near);
 //   * overlap: the length of F's solid edges seen from q under r, R and eta,
 //     estimated from the same rays: a ray whose first solid hit lies in
 //     [r, R], on the edge's front side, at incidence <= eta, adds the wall
@@ -15,25 +17,26 @@
 // slits between walls that are seen from both sides, and counting the space
 // behind them as new made the robot circle around them.
 // F's edges (metres, free space on their left, labelled solid or free) sit
-// in a uniform grid (layout::SegmentGrid); each ray visits only the edges
-// whose boxes meet its box.
+// in a uniform grid (RayGrid); each ray walks the cells it passes through
+// and stops after the cell holding its first solid (or closed) hit.
 //
 // Memory: O(E) for E edges of F, plus a crossing buffer reused between calls.
-// Complexity: build O(E); evaluate O(rays * edges near the ray's box * log).
+// Complexity: build O(E); evaluate O(rays * (cells to the first hit + edges in them) * log).
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
 #include "offboard/layout/safe_region.hpp"
-#include "offboard/layout/segment_grid.hpp"
 #include "offboard/layout/vec2.hpp"
 #include "offboard/nbv/planner_params.hpp"
+#include "offboard/nbv/ray_grid.hpp"
 
 namespace nbvscout::nbv {
 
 struct ViewEstimate {
-  double new_space_m = 0.0;  // sum over rays of their length outside F
+  double new_space_m = 0.0;   // sum over rays of their length outside F
+  double new_area_m2 = 0.0;   // sum over rays of their sector's area outside F (dtheta / 2 * (t1^2 - t0^2))
   double overlap_m = 0.0;    // solid edge length visible under r, R, eta
 };
 
@@ -61,7 +64,7 @@ class ViewEstimator {
   std::vector<layout::Vec2> b_;
   std::vector<bool> solid_;
   std::vector<bool> opaque_;  // solid, or part of a free chain no longer than min_gap_m
-  layout::SegmentGrid grid_{1.0};
+  RayGrid grid_{0.5};
   std::vector<Crossing> crossings_;
 };
 

@@ -44,6 +44,8 @@ TEST(ViewEstimator, NewSpaceOfFourRaysThroughFreeEdges) {
   est.build(square(1.0, F, F, F, F));
   const ViewEstimate v = est.evaluate({0.0, 0.0});
   EXPECT_NEAR(v.new_space_m, 8.0, 1e-9);
+  // Each ray's quarter sector from 1 to 3 m: (pi / 2) / 2 * (3^2 - 1^2) = 2 pi.
+  EXPECT_NEAR(v.new_area_m2, 4.0 * 2.0 * std::numbers::pi, 1e-9);
   EXPECT_NEAR(v.overlap_m, 0.0, 1e-12);
 }
 
@@ -53,6 +55,7 @@ TEST(ViewEstimator, NewSpaceCutAtSolidEdgeAndAtMinRange) {
   ViewEstimator est(sensing(1.5, 3.0, 85.0), 4);
   est.build(square(1.0, S, F, F, F));
   EXPECT_NEAR(est.evaluate({0.0, 0.0}).new_space_m, 3.0 * 1.5, 1e-9);
+  EXPECT_NEAR(est.evaluate({0.0, 0.0}).new_area_m2, 3.0 * std::numbers::pi / 4.0 * (9.0 - 2.25), 1e-9);
   // Off centre, (0.5, 0): rays leave at 0.5 (solid, cut), 1, 1.5, 1 m.
   ViewEstimator est0(sensing(0.0, 3.0, 85.0), 4);
   est0.build(square(1.0, S, F, F, F));
@@ -127,13 +130,30 @@ TEST(NbvPlanner, GoesTowardsTheOpenEndAndIsDeterministic) {
   EXPECT_EQ(pa.path.front(), (Vec2{1.0, 1.0}));
   EXPECT_EQ(pa.path.back(), pa.goal);
   EXPECT_NEAR(pa.path_length_m, layout::norm(pa.goal - Vec2{1.0, 1.0}), 1e-9);
-  EXPECT_NEAR(pa.score, pa.gain_m * std::exp(-p.candidates.lambda_per_m * pa.path_length_m), 1e-9);
+  EXPECT_NEAR(pa.score, pa.gain_m2 * std::exp(-p.candidates.lambda_per_m * pa.path_length_m), 1e-9);
   // A place already sensed from (or a failed goal) is not chosen again.
   NbvPlanner c(p);
   const std::vector<Vec2> avoid{pa.goal};
   const Plan pc = c.plan(f, {1.0, 1.0}, avoid);
   ASSERT_EQ(pc.status, PlanStatus::kGoal);
   EXPECT_GE(layout::norm(pc.goal - pa.goal), p.candidates.revisit_radius_m);
+}
+
+TEST(NbvPlanner, SamplesFindTheOneOpenWindowOfALargeRegion) {
+  // A 60 m square hall, walled but for a 1 m window in its right wall at y in [0, 1];
+  // robot at the left. With R = 5 m only ~1 % of the hall sees the window, so 20
+  // uniform samples would mostly miss it; half the samples are drawn near free edges.
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{30, -30}, {30, 0}, {30, 1}, {30, 30}, {-30, 30}, {-30, -30}}, {S, F, S, S, S, S}));
+  PlannerParams p;
+  p.sensing = sensing(0.0, 5.0, 85.0);
+  p.candidates.samples = 20;
+  NbvPlanner planner(p);
+  const Plan plan = planner.plan(f, {-25.0, 0.0});
+  ASSERT_EQ(plan.status, PlanStatus::kGoal);
+  EXPECT_LT(layout::norm(plan.goal - Vec2{30.0, 0.5}), 5.0);
+  EXPECT_GT(plan.gain_m2, 0.0);
+  EXPECT_GE(plan.kept, 5U);
 }
 
 TEST(FreeSpaceGraph, ShortestPathGoesAroundAnObstacle) {
@@ -160,6 +180,54 @@ TEST(FreeSpaceGraph, ShortestPathGoesAroundAnObstacle) {
   // A point inside the obstacle is unreachable.
   EXPECT_FALSE(g.safe({0.0, 0.0}));
   EXPECT_EQ(g.distance_to({0.0, 0.0}), FreeSpaceGraph::kUnreachable);
+}
+
+// Whether segment [a, b] crosses or touches a solid edge of f.
+bool crosses_solid(const layout::SafeRegion& f, Vec2 a, Vec2 b) {
+  const auto orient = [](Vec2 p, Vec2 q, Vec2 r) { return layout::cross(q - p, r - p); };
+  for (const layout::LabelledRing& r : f.rings) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (r.labels[i] != EdgeLabel::kSolid) continue;
+      const Vec2 c = layout::to_m(r.path[i]);
+      const Vec2 d = layout::to_m(r.next(i));
+      if (orient(a, b, c) * orient(a, b, d) <= 0.0 && orient(c, d, a) * orient(c, d, b) <= 0.0) return true;
+    }
+  }
+  return false;
+}
+
+TEST(FreeSpaceGraph, FirstMoveFromAStartTooNearAWallIsChecked) {
+  // Room [0, 4]^2 and, 0.1 m beyond its top wall, a 0.4 m pocket [0, 4] x [4.1, 4.5]
+  // (narrower than the robot: no goal region), both walled all round.
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {S, S, S, S}));
+  f.rings.push_back(ring({{0, 4.1}, {4, 4.1}, {4, 4.5}, {0, 4.5}}, {S, S, S, S}));
+  const PathParams params;
+  const Vec2 goal{2.0, 2.0};
+  // In the room 0.2 m from its top wall (closer than radius + clearance / 2): the path first
+  // moves straight down to the goal region, 0.35 m from the wall, and every move clears the walls.
+  FreeSpaceGraph near_wall(params);
+  const Vec2 start{2.0, 3.8};
+  near_wall.build(f, start);
+  EXPECT_FALSE(near_wall.safe(start));
+  const std::vector<Vec2> path = near_wall.path_to(goal);
+  ASSERT_EQ(path.size(), 3U);
+  EXPECT_EQ(path.front(), start);
+  EXPECT_NEAR(path[1].x, 2.0, 0.01);
+  EXPECT_NEAR(path[1].y, 4.0 - params.robot_radius_m - params.clearance_m, 0.01);
+  EXPECT_EQ(path.back(), goal);
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) EXPECT_FALSE(crosses_solid(f, path[i], path[i + 1]));
+  EXPECT_NEAR(near_wall.distance_to(goal), 1.8, 0.01);
+  // In the pocket: the nearest point of the goal region lies in the room, through two walls.
+  // No move out clears the walls, so nothing is reachable (it used to drive through them).
+  FreeSpaceGraph pocket(params);
+  const Vec2 trapped{2.0, 4.3};
+  pocket.build(f, trapped);
+  EXPECT_FALSE(pocket.safe(trapped));
+  ASSERT_TRUE(pocket.nearest_goal(trapped).has_value());
+  EXPECT_TRUE(crosses_solid(f, trapped, *pocket.nearest_goal(trapped)));
+  EXPECT_TRUE(pocket.path_to(goal).empty());
+  EXPECT_EQ(pocket.distance_to(goal), FreeSpaceGraph::kUnreachable);
 }
 
 TEST(FreeSpaceGraph, SamplesLieInTheShrunkRegion) {
