@@ -1,0 +1,52 @@
+// MonitorView: what the navigation monitor shows besides the layout model
+// itself: the robot, its trail, the planner's candidates and choice, the
+// exploration's figures and the session's phase. The NBV session fills one
+// and hands it to MonitorHub::publish with the model; every position is in
+// the layout's world frame (REP-103, metres, radians counter-clockwise).
+//
+// Memory: O(trail + sensing + path + candidates + scan). A plain aggregate.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "offboard/layout/pose2.hpp"
+#include "offboard/layout/vec2.hpp"
+
+namespace nbvscout::monitor {
+
+// One sampled NBV candidate with its scores (gain: the estimated new area
+// it would see, m^2; goodness: gain discounted by the path to it, the
+// planner's ranking value).
+struct ScoredCandidate {
+  double x = 0.0;
+  double y = 0.0;
+  double gain = 0.0;
+  double goodness = 0.0;
+};
+
+struct MonitorView {
+  layout::Pose2 robot;                          // latest robot pose
+  std::vector<layout::Vec2> trail;              // robot positions so far
+  std::vector<layout::Vec2> sensing_positions;  // where the 360 deg views were taken
+  std::vector<layout::Vec2> planned_path;       // current planned path, robot to goal
+  std::optional<layout::Vec2> goal;             // chosen next sensing position
+  std::vector<ScoredCandidate> candidates;
+  std::size_t views = 0;                        // sensing operations merged
+  double path_m = 0.0;                          // path length driven so far
+  std::optional<double> coverage;               // fraction 0..1 of the true free area, when ground truth is known
+  std::size_t free_edges_left = 0;              // free edges longer than the termination threshold
+  double longest_free_edge_m = 0.0;
+  // One of: waiting-for-robot, sensing, planning, driving, paused, complete, stopped.
+  std::string phase = "waiting-for-robot";
+  bool paused = false;
+  bool continuous = false;                      // laser in continuous mode
+  bool robot_connected = false;
+  std::string message;                          // last event worth a line in the status bar
+  // Latest continuous-mode scan as polylines in the world frame (none: empty).
+  std::vector<std::vector<layout::Vec2>> scan;
+};
+
+}  // namespace nbvscout::monitor
