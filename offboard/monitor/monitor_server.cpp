@@ -1,6 +1,7 @@
 #include "offboard/monitor/monitor_server.hpp"
 
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <chrono>
 #include <cmath>
@@ -64,6 +65,13 @@ bool MonitorServer::start(std::string& error) {
   const std::size_t threads = config_.threads;
   server_->new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   server_->set_payload_max_length(64 * 1024);
+  // cpp-httplib's default sets SO_REUSEPORT, with which a second monitor on
+  // the same port would share it silently; SO_REUSEADDR alone still allows a
+  // restart while old connections linger in TIME_WAIT.
+  server_->set_socket_options([](socket_t sock) {
+    int yes = 1;
+    (void)::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+  });
   install_routes();
   if (config_.port == 0) {
     const int p = server_->bind_to_any_port(config_.host);
