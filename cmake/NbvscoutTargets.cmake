@@ -28,7 +28,7 @@ endfunction()
 # real-time system tests) hold the CTest resource lock "realtime", so CTest
 # never runs two of them at once on the two cores: each gets a core while
 # the plain unit tests fill the other.
-set(NBVSCOUT_REALTIME_LABELS hil deadline e2e fuzz realtime)
+set(NBVSCOUT_REALTIME_LABELS hil deadline e2e fuzz realtime browser)
 
 # nbvscout_test(NAME SOURCES... [DEPS ...] [LABELS ...]) — one GoogleTest binary,
 # each TEST registered with CTest under the given labels.

@@ -1,0 +1,265 @@
+// The navigation monitor in a real headless Chromium, driven through
+// chromedriver's WebDriver API: the page loads and draws the published
+// model, follows the robot, and turns clicks and buttons into requests.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "offboard/monitor/monitor_server.hpp"
+#include "tests/browser/chromedriver_process.hpp"
+#include "tests/browser/temp_dir.hpp"
+#include "tests/browser/webdriver.hpp"
+#include "tests/monitor/session_player.hpp"
+#include "tests/monitor/tiny_model.hpp"
+
+namespace nbvscout::browser_test {
+namespace {
+
+using namespace std::chrono_literals;
+using nlohmann::json;
+using monitor::RequestAnswer;
+using monitor::RequestKind;
+using monitor::UserRequest;
+
+const std::filesystem::path kChromium = "/usr/bin/chromium";
+const std::filesystem::path kChromeDriver = "/usr/bin/chromedriver";
+
+RequestAnswer room_rule(const UserRequest& r) {
+  if (r.kind == RequestKind::kGoTo) {
+    if (r.goal.x > 0.0 && r.goal.x < 4.0 && r.goal.y > 0.0 && r.goal.y < 3.0) return {true, "going there"};
+    return {false, "outside the safe region"};
+  }
+  return {true, std::string(monitor::to_string(r.kind)) + " accepted"};
+}
+
+monitor::MonitorView start_view() {
+  monitor::MonitorView v;
+  v.robot = {1.0, 1.5, 0.0};
+  v.trail = {{0.5, 1.5}, {1.0, 1.5}};
+  v.sensing_positions = {{0.5, 1.5}};
+  v.candidates = {{2.5, 1.0, 3.0, 0.9}, {3.0, 2.5, 1.0, 0.2}};
+  v.goal = layout::Vec2{2.5, 1.0};
+  v.planned_path = {{1.0, 1.5}, {2.5, 1.0}};
+  v.views = 1;
+  v.path_m = 0.5;
+  v.free_edges_left = 1;
+  v.longest_free_edge_m = 3.0;
+  v.phase = "planning";
+  v.robot_connected = true;
+  return v;
+}
+
+class MonitorBrowserTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(kChromium)) GTEST_SKIP() << kChromium << " is missing (apt-get install chromium)";
+    if (!std::filesystem::exists(kChromeDriver)) {
+      GTEST_SKIP() << kChromeDriver << " is missing (apt-get install chromium-driver)";
+    }
+    monitor::MonitorConfig config;
+    config.port = 0;
+    config.answer_timeout_s = 2.0;
+    config.keepalive_s = 1.0;
+    server_ = std::make_unique<monitor::MonitorServer>(hub_, config);
+    std::string error;
+    ASSERT_TRUE(server_->start(error)) << error;
+    view_ = start_view();
+    hub_.publish(model_, view_);
+    session_ = std::make_unique<monitor::test::SessionPlayer>(hub_, room_rule);
+
+    profile_ = std::make_unique<TempDir>("nbvscout-chromium-");
+    ASSERT_TRUE(profile_->ok());
+    ASSERT_TRUE(driver_.start(profile_->path() / "chromedriver.log", 15s, error)) << error;
+    web_ = std::make_unique<WebDriver>(driver_.port());
+    ChromiumOptions options;
+    options.binary = kChromium;
+    options.user_data_dir = profile_->path() / "profile";
+    ASSERT_TRUE(web_->new_session(options, error)) << error;
+    ASSERT_TRUE(web_->navigate(server_->url(), error)) << error;
+    ASSERT_TRUE(web_->wait_until("return document.body.dataset.seq === '1';", 10s, error)) << error;
+  }
+
+  void TearDown() override {
+    web_.reset();  // ends the session: Chromium quits
+    driver_.stop();
+    session_.reset();
+    if (server_) server_->stop();
+  }
+
+  // Viewport point of world point (x, y): through the map group's matrix.
+  [[nodiscard]] std::pair<double, double> screen_of(double x, double y) {
+    std::string error;
+    const auto v = web_->execute(
+        "const m = document.getElementById('world').getScreenCTM();"
+        "const p = new DOMPoint(arguments[0], arguments[1]).matrixTransform(m); return [p.x, p.y];",
+        error, json::array({x, y}));
+    EXPECT_TRUE(v && v->is_array()) << error;
+    if (!v || !v->is_array()) return {0.0, 0.0};
+    return {(*v)[0].get<double>(), (*v)[1].get<double>()};
+  }
+
+  [[nodiscard]] json run(const std::string& script) {
+    std::string error;
+    const auto v = web_->execute(script, error);
+    EXPECT_TRUE(v.has_value()) << error;
+    return v ? *v : json();
+  }
+
+  void save_screenshot(const std::string& name) {
+    const std::filesystem::path png = std::filesystem::path(NBVSCOUT_BROWSER_OUT_DIR) / (name + ".png");
+    std::string error;
+    ASSERT_TRUE(web_->screenshot(png, error)) << error;
+    EXPECT_GT(std::filesystem::file_size(png), 1000U);
+    std::cout << "screenshot: " << png.string() << "\n";
+  }
+
+  layout::LayoutModel model_ = monitor::test::tiny_model();
+  monitor::MonitorView view_;
+  monitor::MonitorHub hub_;
+  std::unique_ptr<monitor::MonitorServer> server_;
+  std::unique_ptr<monitor::test::SessionPlayer> session_;
+  std::unique_ptr<TempDir> profile_;
+  ChromeDriverProcess driver_{kChromeDriver};
+  std::unique_ptr<WebDriver> web_;
+};
+
+TEST_F(MonitorBrowserTest, PageLoadsAndDrawsTheModel) {
+  // The room's ring "SSSF" from (0,0): one solid run (0,0)-(4,0)-(4,3)-(0,3)
+  // and one free edge (0,3)-(0,0).
+  const json solid = run(
+      "return Array.from(document.querySelectorAll('#region polyline.edge.solid')).map(e => e.getAttribute('points'));");
+  ASSERT_EQ(solid.size(), 1U);
+  EXPECT_EQ(solid[0], "0,0 4,0 4,3 0,3");
+  const json free = run(
+      "return Array.from(document.querySelectorAll('#region polyline.edge.free')).map(e => e.getAttribute('points'));");
+  ASSERT_EQ(free.size(), 1U);
+  EXPECT_EQ(free[0], "0,3 0,0");
+  EXPECT_EQ(run("return document.querySelectorAll('#region path.region-fill').length;"), 1);
+  EXPECT_EQ(run("return document.querySelectorAll('#objects circle.small-object').length;"), 1);
+  EXPECT_EQ(run("return document.querySelectorAll('#objects polyline.transient').length;"), 1);
+  EXPECT_EQ(run("return document.querySelectorAll('#candidates circle').length;"), 2);
+  EXPECT_EQ(run("return document.querySelectorAll('#sensing circle').length;"), 1);
+  EXPECT_EQ(run("return document.getElementById('goal').getAttribute('visibility');"), "visible");
+  EXPECT_EQ(run("return document.getElementById('phase').textContent;"), "planning");
+  EXPECT_EQ(run("return document.getElementById('free-edges').textContent;"), "1 (longest 3.00 m)");
+  EXPECT_EQ(run("return document.getElementById('connection').textContent;"), "connected");
+  // y up: the room's top wall (y = 3) is drawn above its bottom wall (y = 0).
+  const auto top = screen_of(2.0, 3.0);
+  const auto bottom = screen_of(2.0, 0.0);
+  EXPECT_LT(top.second, bottom.second);
+  // 1 unit = 1 m, viewBox fitted: the room fills most of the map.
+  const json box = run("const r = document.getElementById('map').getBoundingClientRect(); return [r.width, r.height];");
+  const double room_px = bottom.second - top.second;
+  EXPECT_GT(room_px, 0.4 * box[1].get<double>());
+  save_screenshot("monitor_page");
+}
+
+TEST_F(MonitorBrowserTest, RobotMarkerFollowsPublishedPose) {
+  const auto before = run("const r = document.querySelector('#robot circle').getBoundingClientRect();"
+                          "return [r.x + r.width / 2, r.y + r.height / 2];");
+  view_.robot = {3.0, 2.0, 1.0};
+  view_.trail.push_back({3.0, 2.0});
+  view_.phase = "driving";
+  hub_.publish(model_, view_);
+  std::string error;
+  ASSERT_TRUE(web_->wait_until("return document.getElementById('robot').dataset.x === '3';", 5s, error)) << error;
+  const auto after = run("const r = document.querySelector('#robot circle').getBoundingClientRect();"
+                         "return [r.x + r.width / 2, r.y + r.height / 2];");
+  const auto expected = screen_of(3.0, 2.0);
+  EXPECT_NEAR(after[0].get<double>(), expected.first, 2.0);
+  EXPECT_NEAR(after[1].get<double>(), expected.second, 2.0);
+  EXPECT_GT(after[0].get<double>(), before[0].get<double>() + 10.0);  // moved right (x grew)
+  EXPECT_LT(after[1].get<double>(), before[1].get<double>() - 10.0);  // and up (y grew)
+  EXPECT_EQ(run("return document.getElementById('phase').textContent;"), "driving");
+}
+
+TEST_F(MonitorBrowserTest, ClickOnTheMapSendsGoTo) {
+  const auto [px, py] = screen_of(2.5, 1.0);
+  std::string error;
+  ASSERT_TRUE(web_->click_at(px, py, error)) << error;
+  ASSERT_TRUE(session_->wait_for(1, 5s));
+  const UserRequest r = session_->seen().at(0);
+  EXPECT_EQ(r.kind, RequestKind::kGoTo);
+  EXPECT_NEAR(r.goal.x, 2.5, 0.1);
+  EXPECT_NEAR(r.goal.y, 1.0, 0.1);
+  ASSERT_TRUE(web_->wait_until("const a = document.getElementById('answer');"
+                               "return a.textContent === 'going there' && a.className === 'accepted';",
+                               5s, error))
+      << error;
+}
+
+TEST_F(MonitorBrowserTest, RefusedClickShowsTheRefusal) {
+  const auto [px, py] = screen_of(-0.5, 1.5);  // left of the room, inside the map's margin
+  std::string error;
+  ASSERT_TRUE(web_->click_at(px, py, error)) << error;
+  ASSERT_TRUE(session_->wait_for(1, 5s));
+  const UserRequest r = session_->seen().at(0);
+  EXPECT_NEAR(r.goal.x, -0.5, 0.1);
+  EXPECT_NEAR(r.goal.y, 1.5, 0.1);
+  ASSERT_TRUE(web_->wait_until("const a = document.getElementById('answer');"
+                               "return a.textContent === 'outside the safe region' && a.className === 'refused';",
+                               5s, error))
+      << error;
+  save_screenshot("monitor_refused");
+}
+
+TEST_F(MonitorBrowserTest, ButtonsSendPauseResumeNextAndContinuous) {
+  std::string error;
+  const auto pause = web_->find_element("#btn-pause", error);
+  ASSERT_TRUE(pause) << error;
+  ASSERT_TRUE(web_->click(*pause, error)) << error;
+  ASSERT_TRUE(session_->wait_for(1, 5s));
+  EXPECT_EQ(session_->seen().at(0).kind, RequestKind::kPause);
+  // The session pauses: the button turns into Resume, which sends kResume.
+  view_.paused = true;
+  view_.phase = "paused";
+  hub_.publish(model_, view_);
+  ASSERT_TRUE(web_->wait_until("return document.getElementById('btn-pause').textContent === 'Resume';", 5s, error))
+      << error;
+  ASSERT_TRUE(web_->click(*pause, error)) << error;
+  ASSERT_TRUE(session_->wait_for(2, 5s));
+  EXPECT_EQ(session_->seen().at(1).kind, RequestKind::kResume);
+
+  const auto next = web_->find_element("#btn-next", error);
+  ASSERT_TRUE(next) << error;
+  ASSERT_TRUE(web_->click(*next, error)) << error;
+  ASSERT_TRUE(session_->wait_for(3, 5s));
+  EXPECT_EQ(session_->seen().at(2).kind, RequestKind::kPlanNext);
+
+  const auto continuous = web_->find_element("#btn-continuous", error);
+  ASSERT_TRUE(continuous) << error;
+  ASSERT_TRUE(web_->click(*continuous, error)) << error;
+  ASSERT_TRUE(session_->wait_for(4, 5s));
+  EXPECT_EQ(session_->seen().at(3).kind, RequestKind::kContinuous);
+  EXPECT_TRUE(session_->seen().at(3).on);
+  ASSERT_TRUE(web_->wait_until("return document.getElementById('answer').textContent === 'continuous accepted';", 5s,
+                               error))
+      << error;
+}
+
+TEST_F(MonitorBrowserTest, StatusShowsADroppedStreamAndReconnects) {
+  const std::uint16_t port = server_->port();
+  server_->stop();
+  std::string error;
+  ASSERT_TRUE(web_->wait_until("return document.getElementById('connection').textContent !== 'connected';", 10s,
+                               error))
+      << error;
+  monitor::MonitorConfig config;
+  config.port = port;
+  config.keepalive_s = 1.0;
+  server_ = std::make_unique<monitor::MonitorServer>(hub_, config);
+  ASSERT_TRUE(server_->start(error)) << error;
+  view_.phase = "sensing";
+  hub_.publish(model_, view_);
+  ASSERT_TRUE(web_->wait_until("return document.getElementById('connection').textContent === 'connected' &&"
+                               " document.getElementById('phase').textContent === 'sensing';",
+                               15s, error))
+      << error;
+}
+
+}  // namespace
+}  // namespace nbvscout::browser_test
