@@ -27,7 +27,8 @@ endfunction()
 # Tests that measure real time (labels hil, deadline, e2e, fuzz, and the
 # real-time system tests) hold the CTest resource lock "realtime", so CTest
 # never runs two of them at once on the two cores: each gets a core while
-# the plain unit tests fill the other.
+# the plain unit tests fill the other. The browser tests (headless Chromium)
+# hold it too: Chromium's bursts would take both cores from a timed test.
 set(NBVSCOUT_REALTIME_LABELS hil deadline e2e fuzz realtime browser)
 
 # nbvscout_test(NAME SOURCES... [DEPS ...] [LABELS ...]) — one GoogleTest binary,
