@@ -197,7 +197,13 @@ TEST_F(MonitorServerTest, EventStreamDeliversPublishedStates) {
   reader.join();
   EXPECT_TRUE(got_published);
   EXPECT_NE(buffer.find("event: state\ndata: {"), std::string::npos);
-  EXPECT_GE(hub_.counters().events_sent, 2U);
+  // The server counts an event after its write returns, which may be after
+  // the client has read it.
+  const auto counted = std::chrono::steady_clock::now() + 5s;
+  while (hub_.counters().events_sent < 2 && std::chrono::steady_clock::now() < counted) {
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_EQ(hub_.counters().events_sent, 2U);
 }
 
 TEST_F(MonitorServerTest, StopEndsAnOpenEventStream) {
