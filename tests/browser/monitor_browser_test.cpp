@@ -50,6 +50,9 @@ monitor::MonitorView start_view() {
   v.longest_free_edge_m = 3.0;
   v.phase = "planning";
   v.robot_connected = true;
+  v.coverage = 0.5;
+  v.continuous = true;
+  v.scan = {{{1.0, 2.8}, {2.0, 2.9}, {3.0, 2.8}}};
   return v;
 }
 
@@ -147,6 +150,10 @@ TEST_F(MonitorBrowserTest, PageLoadsAndDrawsTheModel) {
   EXPECT_EQ(run("return document.getElementById('phase').textContent;"), "planning");
   EXPECT_EQ(run("return document.getElementById('free-edges').textContent;"), "1 (longest 3.00 m)");
   EXPECT_EQ(run("return document.getElementById('connection').textContent;"), "connected");
+  EXPECT_EQ(run("return document.getElementById('coverage').textContent;"), "50.0 %");
+  EXPECT_EQ(run("return Array.from(document.querySelectorAll('#scan polyline.scan')).map(e => e.getAttribute('points'));"),
+            json::array({"1,2.8 2,2.9 3,2.8"}));
+  EXPECT_EQ(run("return document.getElementById('btn-continuous').textContent;"), "Continuous off");
   // y up: the room's top wall (y = 3) is drawn above its bottom wall (y = 0).
   const auto top = screen_of(2.0, 3.0);
   const auto bottom = screen_of(2.0, 0.0);
@@ -235,7 +242,7 @@ TEST_F(MonitorBrowserTest, ButtonsSendPauseResumeNextAndContinuous) {
   ASSERT_TRUE(web_->click(*continuous, error)) << error;
   ASSERT_TRUE(session_->wait_for(4, 5s));
   EXPECT_EQ(session_->seen().at(3).kind, RequestKind::kContinuous);
-  EXPECT_TRUE(session_->seen().at(3).on);
+  EXPECT_FALSE(session_->seen().at(3).on);  // it was on: the button turns it off
   ASSERT_TRUE(web_->wait_until("return document.getElementById('answer').textContent === 'continuous accepted';", 5s,
                                error))
       << error;

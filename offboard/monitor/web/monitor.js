@@ -132,7 +132,7 @@
 
   function showAnswer(accepted, message) {
     answerBox.textContent = message;
-    answerBox.className = accepted ? 'accepted' : 'refused';
+    answerBox.className = accepted === null ? 'pending' : (accepted ? 'accepted' : 'refused');
   }
 
   function post(path, body) {
@@ -153,7 +153,7 @@
     if (!m) return;
     const p = new DOMPoint(ev.clientX, ev.clientY).matrixTransform(m.inverse());
     const x = Math.round(p.x * 1000) / 1000, y = Math.round(p.y * 1000) / 1000;
-    showAnswer(true, 'asking to go to (' + x.toFixed(2) + ', ' + y.toFixed(2) + ') ...');
+    showAnswer(null, 'asking to go to (' + x.toFixed(2) + ', ' + y.toFixed(2) + ') ...');
     post('api/goal', {x: x, y: y});
   });
 
