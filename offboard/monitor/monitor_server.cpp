@@ -111,7 +111,13 @@ void MonitorServer::stop() {
 
 void MonitorServer::install_routes() {
   for (const WebAsset& asset : web_assets()) {
-    server_->Get(std::string(asset.path), [asset](const httplib::Request&, httplib::Response& res) {
+    // cpp-httplib's patterns are regular expressions: the dots are literal.
+    std::string pattern;
+    for (const char ch : asset.path) {
+      if (ch == '.') pattern += '\\';
+      pattern += ch;
+    }
+    server_->Get(pattern, [asset](const httplib::Request&, httplib::Response& res) {
       res.set_header("Cache-Control", "no-cache");
       res.set_content(asset.body.data(), asset.body.size(), std::string(asset.content_type).c_str());
     });

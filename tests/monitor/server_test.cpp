@@ -72,6 +72,9 @@ TEST_F(MonitorServerTest, ServesThePageAndItsAssets) {
   const auto missing = c.Get("/nothing-here");
   ASSERT_TRUE(missing);
   EXPECT_EQ(missing->status, 404);
+  const auto not_a_dot = c.Get("/monitorXjs");
+  ASSERT_TRUE(not_a_dot);
+  EXPECT_EQ(not_a_dot->status, 404);
 }
 
 TEST_F(MonitorServerTest, StateIsTheLatestPublished) {
