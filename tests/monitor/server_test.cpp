@@ -209,6 +209,43 @@ TEST_F(MonitorServerTest, EventStreamDeliversPublishedStates) {
   EXPECT_EQ(hub_.counters().events_sent, 2U);
 }
 
+TEST_F(MonitorServerTest, EventStreamAfterABurstEndsWithTheNewestInOrder) {
+  std::atomic<bool> connected{false};
+  std::string buffer;
+  std::thread reader([&] {
+    auto c = client_for(server_);
+    (void)c.Get("/events", [&](const char* data, std::size_t n) {
+      connected = true;
+      buffer.append(data, n);
+      return buffer.find("\"seq\":300,") == std::string::npos;
+    });
+  });
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (!connected && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(5ms);
+  ASSERT_TRUE(connected);
+  const layout::LayoutModel model = test::tiny_model();
+  MonitorView v;
+  for (int i = 1; i <= 300; ++i) {
+    v.views = static_cast<std::size_t>(i);
+    hub_.publish(model, v);
+  }
+  reader.join();
+  EXPECT_NE(buffer.find("\"seq\":300,"), std::string::npos);
+  // Never more events than states and sequence numbers only grow (that a
+  // slow stream skips states is shown on the hub itself, where it is
+  // deterministic: MonitorHub.StreamsAreCoalescedToTheNewestState).
+  std::size_t events = 0;
+  long long last = -1;
+  for (std::size_t at = buffer.find("\"seq\":"); at != std::string::npos; at = buffer.find("\"seq\":", at + 1)) {
+    const long long seq = std::stoll(buffer.substr(at + 6));
+    EXPECT_GT(seq, last);
+    last = seq;
+    ++events;
+  }
+  EXPECT_LE(events, 301U);
+  EXPECT_LE(hub_.counters().events_sent, 301U);
+}
+
 TEST_F(MonitorServerTest, StopEndsAnOpenEventStream) {
   std::atomic<bool> connected{false};
   std::thread reader([&] {
