@@ -42,8 +42,8 @@ class MonitorHub {
   void publish(const layout::LayoutModel& model, const MonitorView& view);
   [[nodiscard]] std::optional<UserRequest> pop_request();
   // Answers request `id`; an answer to a request nobody waits for any more
-  // is dropped (and returns false).
-  bool answer(std::uint64_t id, bool accepted, std::string message);
+  // is dropped and returns false (worth a log line: the user was told "no answer").
+  [[nodiscard]] bool answer(std::uint64_t id, bool accepted, std::string message);
 
   // --- the HTTP threads ---
   // The latest state document and its sequence number (0 before the first
