@@ -19,6 +19,7 @@ local_model:
   small_object_min_depth_m: 0.3
   small_object_search_beams: 3
   small_object_join_m: 0.1
+  clear_radius_m: 0.2          # nothing nearer the laser (the robot's footprint): f's bound at fov edges that saw nothing
 
 alignment:
   recent_views: 3              # reference: polylines of the last merged views ...

@@ -30,6 +30,7 @@ std::string_view validate(const LayoutParams& p) noexcept {
       !positive(l.small_object_join_m)) {
     return "local.small_object_* distances must be > 0";
   }
+  if (!positive(l.clear_radius_m)) return "local.clear_radius_m must be > 0";
   const AlignParams& a = p.align;
   if (a.recent_views == 0) return "align.recent_views must be > 0";
   if (a.samples == 0 || a.max_hypotheses == 0) return "align.samples and max_hypotheses must be > 0";

@@ -46,6 +46,11 @@ struct LocalModelParams {
   // Two consecutive readings belong to one small-object run when closer than
   // this (m) or 2.5 beam spacings at their range, whichever is larger.
   double small_object_join_m = 0.1;
+  // Nothing lies nearer the sensor than this (m): the robot's own footprint
+  // around the laser. Where a field-of-view edge beam saw nothing, a wall
+  // seen nowhere may cross the edge ray at any range beyond it and enter the
+  // field of view at a grazing angle, so f's spiral bound starts there.
+  double clear_radius_m = 0.2;
 };
 
 struct AlignParams {

@@ -67,6 +67,12 @@ void LocalModelBuilder::build(const fit::Scan& scan, const fit::FitResult& fit, 
       sources_.push_back(Source{scan.bearing(i), std::log(static_cast<double>(scan.range[i]))});
     }
   }
+  // A field-of-view edge beam that saw nothing: a wall may cross that ray
+  // anywhere beyond the robot's clear radius and run into the fov grazing.
+  const double clear_log = std::log(std::max(sensing_.min_range_m, params_.clear_radius_m));
+  for (const std::size_t edge : {first, last}) {
+    if (!scan.valid(edge)) sources_.push_back(Source{scan.bearing(edge), clear_log});
+  }
   for (const Piece& p : pieces_) {
     sources_.push_back(Source{p.t0, std::log(norm(p.p0))});
     sources_.push_back(Source{p.t1, std::log(norm(p.p1))});

@@ -30,9 +30,11 @@
 //   * With r > 0 the region is the annulus sector between r and rho (so the
 //     disc around each sensing position stays out of F); with r = 0 the
 //     sensor itself is a vertex and the field-of-view rays are free edges.
-//     The field-of-view edges are no spiral sources: a surface entering the
-//     fov at a grazing angle right at its edge is not excluded (the scan
-//     says nothing there), a known limit of this construction.
+//     A field-of-view edge beam that saw nothing (no return, or a grazing
+//     one dropped) says nothing about its ray: a wall may cross it at any
+//     range and run into the fov at more than eta, seen by no beam. So such
+//     an edge is a spiral source at max(r, clear_radius_m), the robot's own
+//     footprint around the laser; a 360 deg view's other scans see there.
 // The lower envelope of spirals is computed in ln rho by one forward and one
 // backward sweep. Free curves are polygonised with the beam bearings and at
 // most free_curve_step_rad between vertices.

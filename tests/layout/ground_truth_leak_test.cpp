@@ -2,23 +2,19 @@
 // ground truth: no unseen obstacle lies inside f. The shipped office map is
 // scanned at many positions with the simulated LMS (grazing returns dropped,
 // range noise), each scan is fitted and turned into a local model at the
-// sensor's true pose, and no wall of the plan may cross f shrunk by a few
-// centimetres (the range noise and the fit's error) -- for a single 180 deg
-// scan under the default sensor (R = 8 m, eta = 85 deg).
-//
-// The bound is a rate, not zero, and that is a known gap: a few local models
-// (under 1 %) still let f cut a wall's corner by more than the tolerance
-// where the fitted polyline and the free curve meet; before the spiral's
-// flat top and the laser's edge-beam fix it was over 4 %. Under the paper's
-// Figure 9 sensor (R = 2.75 m, eta = 50 deg) about 7 % of single scans leak
-// through their field-of-view edges: a wall entering the fov at the edge at
-// more than eta is seen nowhere in that scan, and only a local model built
-// from the four scans of a 360 deg view at once (no fov edges) bounds it.
+// sensor's true pose, and no wall of the plan may lie inside f shrunk by
+// kTolerance (range noise and the fit's error) -- for every single 180 deg
+// scan, and for the union of the four scans of each 360 deg view, under the
+// default sensor (R = 8 m, eta = 85 deg) and the paper's Figure 9 sensor
+// (R = 2.75 m, eta = 50 deg). Not one local model may leak.
 #include <gtest/gtest.h>
 
 #include <polyclipping/clipper.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -71,29 +67,37 @@ class GroundTruth : public ::testing::TestWithParam<Sensor> {
     return m;
   }
 
-  // Walls of the plan that cross `ring` shrunk by kTolerance: a description, or "".
-  std::string leaks(const ClipperLib::Path& ring) const {
-    ClipperLib::ClipperOffset offset;
-    offset.AddPath(ring, ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
-    ClipperLib::Paths inner;
-    offset.Execute(inner, -kTolerance * kMillimetresPerMetre);
-    std::ostringstream out;
+  // The deepest wall point of the plan inside `ring` (its distance to the
+  // boundary, 0 if none), and where it is. Exact point-in-ring and point-to-edge
+  // distances (an offset of the ring would be no judge: Clipper's miter
+  // offset of a ring with a 180 deg needle can add a lobe outside it).
+  double deepest_wall(const ClipperLib::Path& ring, world::Vec2 sensor, world::Vec2& where) const {
+    double deepest = 0.0;
+    const auto m = [](const ClipperLib::IntPoint& q) {
+      return world::Vec2{static_cast<double>(q.X) / kMillimetresPerMetre, static_cast<double>(q.Y) / kMillimetresPerMetre};
+    };
     for (const world::Segment& w : plan_->walls()) {
       const double len = world::norm(w.b - w.a);
       const auto steps = static_cast<int>(std::ceil(len / 0.01));
       for (int k = 0; k <= steps; ++k) {
         const world::Vec2 p = w.a + (static_cast<double>(k) / std::max(steps, 1)) * (w.b - w.a);
-        int inside = 0;
-        for (const ClipperLib::Path& path : inner) {
-          if (ClipperLib::PointInPolygon(to_mm(Vec2{p.x, p.y}), path) == 1) inside ^= 1;
+        if (world::norm(p - sensor) > params_.sensing.max_range_m) continue;  // f lies within R
+        if (ClipperLib::PointInPolygon(to_mm(Vec2{p.x, p.y}), ring) != 1) continue;
+        double depth = std::numeric_limits<double>::max();
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+          const world::Vec2 a = m(ring[i]);
+          const world::Vec2 d = m(ring[(i + 1) % ring.size()]) - a;
+          const double l2 = world::dot(d, d);
+          const double t = l2 > 0.0 ? std::clamp(world::dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
+          depth = std::min(depth, world::norm(p - (a + t * d)));
         }
-        if (inside != 0) {
-          out << " wall point (" << p.x << ", " << p.y << ")";
-          return out.str();
+        if (depth > deepest) {
+          deepest = depth;
+          where = p;
         }
       }
     }
-    return "";
+    return deepest;
   }
 
   std::optional<world::FloorPlan> plan_;
@@ -112,6 +116,7 @@ TEST_P(GroundTruth, NoWallInsideTheLocalSafeRegion) {
   std::uniform_real_distribution<double> uyaw(-std::numbers::pi, std::numbers::pi);
   int positions = 0;
   int leaky = 0;
+  double deepest = 0.0;
   std::ostringstream report;
   while (positions < kPositions) {
     const world::Vec2 c{ux(rng), uy(rng)};
@@ -122,18 +127,26 @@ TEST_P(GroundTruth, NoWallInsideTheLocalSafeRegion) {
       const world::Pose2 sensor{c.x, c.y, yaw + 0.5 * std::numbers::pi * k};
       const LocalModel m = scan_at(laser, sensor);
       if (m.empty()) continue;
-      const std::string leak = leaks(to_world_ring(m, Pose2{sensor.x, sensor.y, sensor.yaw}).path);
-      if (!leak.empty()) {
+      world::Vec2 where;
+      const double depth = deepest_wall(to_world_ring(m, Pose2{sensor.x, sensor.y, sensor.yaw}).path, c, where);
+      deepest = std::max(deepest, depth);
+      if (depth > kTolerance) {
         ++leaky;
-        if (leaky <= 5) report << "\n  sensor (" << sensor.x << ", " << sensor.y << ", " << sensor.yaw << "):" << leak;
+        if (leaky <= 5) {
+          report << "\n  sensor (" << sensor.x << ", " << sensor.y << ", " << sensor.yaw << "): wall point (" << where.x
+                 << ", " << where.y << ") " << depth << " m inside";
+        }
       }
     }
   }
-  EXPECT_LE(leaky, kPositions * 4 / 100) << "local models with a wall inside f (of " << 4 * kPositions << "):" << report.str();
+  std::printf("deepest wall point inside a local f: %.4f m (tolerance %.2f m)\n", deepest, kTolerance);
+  EXPECT_EQ(leaky, 0) << "local models with a wall inside f by more than " << kTolerance << " m (of " << 4 * kPositions
+                      << "):" << report.str();
 }
 
 INSTANTIATE_TEST_SUITE_P(Sensors, GroundTruth,
-                         ::testing::Values(Sensor{8.0, 85.0 * std::numbers::pi / 180.0}));
+                         ::testing::Values(Sensor{8.0, 85.0 * std::numbers::pi / 180.0},
+                                           Sensor{2.75, 50.0 * std::numbers::pi / 180.0}));
 
 }  // namespace
 }  // namespace nbvscout::layout

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "offboard/layout/safe_region.hpp"
@@ -108,7 +109,22 @@ TEST(LocalModel, MaximalRangeCutsWallsAndBoundsTheRegion) {
   far.walls.push_back({{9.0, -20.0}, {9.0, 20.0}});
   const LocalModel mf = test::local_model(far, Pose2{}, params_with(70.0, 8.0));
   EXPECT_TRUE(edges(mf, EdgeLabel::kSolid).empty());
-  EXPECT_NEAR(as_region(mf).area_m2(), 0.5 * std::numbers::pi * 64.0, 0.5);
+  // The fov edge beams saw nothing either, so from each edge f grows from the
+  // clear radius c along the spiral c exp(tan(eta) (|beta - edge| - d)), d
+  // the beam spacing (1 deg), up to R: area = integral of rho^2 / 2.
+  const LayoutParams p70 = params_with(70.0, 8.0);
+  const double c = p70.local.clear_radius_m;
+  const double k = std::tan(70.0 * kDegree);
+  double area = 0.0;
+  constexpr int kSteps = 20000;
+  for (int i = 0; i < kSteps; ++i) {
+    const double beta = -0.5 * std::numbers::pi + std::numbers::pi * (i + 0.5) / kSteps;
+    const double from_edge = 0.5 * std::numbers::pi - std::abs(beta);
+    const double rho = std::min(8.0, c * std::exp(k * std::max(0.0, from_edge - kDegree)));
+    area += 0.5 * rho * rho * std::numbers::pi / kSteps;
+  }
+  EXPECT_NEAR(as_region(mf).area_m2(), area, 0.02 * area);
+  EXPECT_LT(area, 0.5 * std::numbers::pi * 64.0);
 }
 
 TEST(LocalModel, MinimalRangeExcludesTheNearDisc) {
@@ -142,7 +158,8 @@ TEST(LocalModel, OcclusionLeavesTheShadowOutAndAddsFreeRays) {
     const Vec2 d = e.b - e.a;
     const Vec2 mid = 0.5 * (e.a + e.b);
     const bool fov_ray = norm(e.a) < 1e-6 || norm(e.b) < 1e-6;
-    if (!fov_ray && norm(d) > 2.5 && std::abs(cross(d, mid)) < 0.05 * norm(d) * norm(mid)) ++radial;
+    const bool behind_box = std::abs(bearing(mid)) < 0.3;  // not the spirals from the fov edges, which saw nothing
+    if (!fov_ray && behind_box && norm(d) > 2.5 && std::abs(cross(d, mid)) < 0.05 * norm(d) * norm(mid)) ++radial;
   }
   EXPECT_EQ(radial, 2);
   // The box's face is solid, the wall's visible parts are solid.
@@ -189,6 +206,45 @@ TEST(LocalModel, FieldOfViewLimitsTheRegion) {
       EXPECT_LE(std::abs(bearing(v)), 50.0 * kDegree + 1e-6);
     }
   }
+}
+
+// A wall that crosses the right fov edge ray 0.3 m out, 10 deg off that ray
+// (incidence 80 deg there and more beyond), runs into the field of view
+// seen by no beam: every beam that would meet it is dropped, as the LMS
+// drops returns beyond eta = 50 deg. f must not reach it; the clear radius
+// (0.2 m) is where f's bound starts at that edge.
+TEST(LocalModel, WallEnteringUnseenAtTheFovEdgeStaysOutside) {
+  Scene s;
+  s.box({-3.0, -3.0}, {3.0, 3.0});
+  const Vec2 entry{0.0, -0.3};
+  const Vec2 along{std::sin(10.0 * kDegree), -std::cos(10.0 * kDegree)};
+  s.walls.push_back({entry - 0.05 * along, entry + 2.6 * along});
+  const LayoutParams p = params_with(50.0, 2.75);
+  fit::Scan scan = test::cast(s, Pose2{}, test::ScanSpec{361, 180.0 * kDegree, 8.0, 0.0});
+  std::size_t dropped = 0;
+  for (std::size_t i = 0; i < scan.count; ++i) {
+    const Vec2 q = polar(static_cast<double>(scan.range[i]), scan.bearing(i));
+    if (scan.valid(i) && std::abs(cross(q - entry, along)) < 1e-6) {
+      scan.range[i] = std::nanf("");
+      ++dropped;
+    }
+  }
+  ASSERT_TRUE(!scan.valid(0)) << "the edge beam meets the wall";
+  ASSERT_GT(dropped, 5U);
+  auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
+  auto fitted = std::make_unique<fit::FitResult>();
+  fitter->fit(scan, *fitted);
+  LocalModel m;
+  LocalModelBuilder(p.sensing, p.local).build(scan, *fitted, m);
+  ASSERT_FALSE(m.empty());
+  const SafeRegion f = as_region(m);
+  for (double t = 0.0; t <= 2.6; t += 0.01) {
+    const Vec2 w = entry + t * along;
+    // 2 mm off the wall on the field of view's side.
+    EXPECT_FALSE(f.contains(w + 0.002 * Vec2{-along.y, along.x})) << "wall at " << t << " m";
+  }
+  EXPECT_TRUE(f.contains({1.0, 0.0}));
+  EXPECT_TRUE(f.contains({1.5, 0.5}));
 }
 
 TEST(LocalModel, RegionIsCounterClockwiseWithOneLabelPerEdge) {
