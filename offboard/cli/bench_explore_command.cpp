@@ -99,6 +99,7 @@ CLI::App* add_bench_explore_command(CLI::App& app, BenchExploreOptions& o) {
   cmd->add_option("--max-range-m", o.max_range_m, "R for the laser, the layout and the planner (m)");
   cmd->add_option("--incidence-rad", o.incidence_rad, "eta for the laser, the layout and the planner (rad)");
   cmd->add_option("--max-views", o.max_views, "stop after this many 360 deg views");
+  cmd->add_flag("--per-scan", o.per_scan, "a local model per scan, not one per 360 deg view");
   return cmd;
 }
 
@@ -197,8 +198,19 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   }
   world::SimulatedLaser laser(plan->index(), wc.laser);
   auto fitter = std::make_unique<fit::ScanFitter>(lc.fit);
-  auto fitted = std::make_unique<fit::FitResult>();
-  auto scan = std::make_unique<fit::Scan>();
+  // The four scans of a 360 deg view and their fits, built into one local model.
+  std::array<std::unique_ptr<fit::Scan>, 4> view_scans;
+  std::array<std::unique_ptr<fit::FitResult>, 4> view_fits;
+  std::array<const fit::Scan*, 4> scan_ptrs{};
+  std::array<const fit::FitResult*, 4> fit_ptrs{};
+  for (std::size_t k = 0; k < 4; ++k) {
+    view_scans[k] = std::make_unique<fit::Scan>();
+    view_fits[k] = std::make_unique<fit::FitResult>();
+    scan_ptrs[k] = view_scans[k].get();
+    fit_ptrs[k] = view_fits[k].get();
+  }
+  std::array<layout::Pose2, 4> view_odometry;
+  std::array<layout::Pose2, 4> in_view;
   layout::LocalModelBuilder local_builder(lc.layout.sensing, lc.layout.local);
   layout::LayoutBuilder builder(lc.layout);
   layout::LocalModel local;
@@ -208,10 +220,11 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   nbv::FrontierPlanner frontier_planner(pp, fs);
 
   const std::uint16_t beams = pp.exploration.beams;
-  scan->count = beams;
-  scan->angle_min = static_cast<float>(-0.5 * wc.laser.field_of_view_rad);
-  scan->angle_increment = static_cast<float>(wc.laser.field_of_view_rad / static_cast<double>(beams - 1));
-  const std::span<float> ranges(scan->range.data(), beams);
+  for (const std::unique_ptr<fit::Scan>& scan : view_scans) {
+    scan->count = beams;
+    scan->angle_min = static_cast<float>(-0.5 * wc.laser.field_of_view_rad);
+    scan->angle_increment = static_cast<float>(wc.laser.field_of_view_rad / static_cast<double>(beams - 1));
+  }
 
   BenchExploreSummary s;
   nlohmann::json positions = nlohmann::json::array();
@@ -222,20 +235,31 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   double stamp = 0.0;
   s.stop = "max-views";
   for (;;) {
-    for (int k = 0; k < 4; ++k) {
+    for (std::size_t k = 0; k < 4; ++k) {
       if (k > 0) {
         const double quarter = 0.5 * std::numbers::pi;
         static_cast<void>(robot.step(0.0, pp.exploration.angular_speed_radps, quarter / pp.exploration.angular_speed_radps));
       }
       const world::Pose2 sensor = world::compose(robot.pose(), wc.sensor_mount);
-      laser.cast_regular(sensor, scan->angle_min, scan->angle_increment, ranges);
-      scan->stamp_s = stamp;
+      fit::Scan& scan = *view_scans[k];
+      laser.cast_regular(sensor, scan.angle_min, scan.angle_increment, std::span<float>(scan.range.data(), beams));
+      scan.stamp_s = stamp;
       stamp += 1.0;
-      fitter->fit(*scan, *fitted);
-      local_builder.build(*scan, *fitted, local);
-      odometry = to_layout(sensor);
-      const layout::StepReport r = builder.add(local, odometry);
-      estimate = r.alignment.pose;
+      fitter->fit(scan, *view_fits[k]);
+      view_odometry[k] = to_layout(sensor);
+      in_view[k] = view_odometry[0].between(view_odometry[k]);
+    }
+    // One local model for the whole view; scan by scan if the scans do not
+    // make one (a laser mounted off the turning axis, r > 0).
+    if (!o.per_scan && local_builder.build_view(scan_ptrs, fit_ptrs, in_view, local)) {
+      odometry = view_odometry[0];
+      estimate = builder.add(local, odometry).alignment.pose;
+    } else {
+      for (std::size_t k = 0; k < 4; ++k) {
+        local_builder.build(*view_scans[k], *view_fits[k], local);
+        odometry = view_odometry[k];
+        estimate = builder.add(local, odometry).alignment.pose;
+      }
     }
     ++s.views;
     // The robot's centre in F's frame: the sensor estimate composed with the mount's inverse.

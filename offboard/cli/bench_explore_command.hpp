@@ -2,9 +2,12 @@
 // fast mode (no real-time pacing). A disc robot (DiffDriveRobot, collisions
 // checked and counted) carries the simulated LMS (SimulatedLaser); at every
 // sensing position it takes a 360 deg view, four 180 deg scans 90 deg apart
-// (turning in place), and each scan goes through the onboard fitter, becomes
-// a local model and is aligned and merged by the layout (LayoutBuilder) with
-// the simulator's odometry as the prior, as the real system does. Then the
+// (turning in place); each scan goes through the onboard fitter, and the four
+// become one local model of the view (LocalModelBuilder::build_view: no fov
+// edge bounds it, so only what the view saw is merged), aligned and merged
+// by the layout (LayoutBuilder) with the simulator's odometry as the prior.
+// With --per-scan (or when the scans make no view) each scan is a local
+// model aligned and merged in turn, as the first version did. Then the
 // strategy plans the next position on F (NbvPlanner, or FrontierPlanner for
 // nearest-frontier and explore-lite), the plan's waypoints are carried from
 // F's frame into the odometry frame by the current alignment, and the robot
@@ -49,6 +52,7 @@ struct BenchExploreOptions {
   std::optional<double> max_range_m;     // overrides R of the laser, layout and planner
   std::optional<double> incidence_rad;   // overrides eta of the laser, layout and planner
   std::optional<std::uint32_t> max_views;
+  bool per_scan = false;                 // merge each scan of a view on its own
 };
 
 struct BenchExploreSummary {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace nbvscout::layout {
 
@@ -11,6 +12,8 @@ namespace {
 constexpr double kBearingTol = 1e-9;
 constexpr double kPointTol = 1e-7;
 constexpr double kWindowTol = 1e-6;  // bearings are stored as float
+constexpr double kPositionTol = 1e-3;  // m: the scans of a view share the sensor's position
+constexpr double kCoverTol = 1e-3;     // rad: a fov edge must lie this far inside another scan's fov
 
 Vec2 beam_point(const fit::Scan& scan, std::size_t i) {
   return polar(static_cast<double>(scan.range[i]), scan.bearing(i));
@@ -30,6 +33,28 @@ double ray_range(Vec2 p0, Vec2 p1, double beta) {
 LocalModelBuilder::LocalModelBuilder(const SensingModel& sensing, const LocalModelParams& params)
     : sensing_(sensing), params_(params) {}
 
+bool LocalModelBuilder::window(const fit::Scan& scan, std::size_t& first, std::size_t& last) const {
+  const std::size_t n = std::min<std::size_t>(scan.count, fit::Scan::capacity());
+  const double half = 0.5 * sensing_.fov_rad;
+  first = n;
+  last = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double b = scan.bearing(i);
+    if (b < -half - kWindowTol || b > half + kWindowTol) continue;
+    first = std::min(first, i);
+    last = i;
+  }
+  return n >= 2 && first < last;
+}
+
+void LocalModelBuilder::add_scan_sources(const fit::Scan& scan, std::size_t first, std::size_t last, double rotation) {
+  for (std::size_t i = first; i <= last; ++i) {
+    if (scan.valid(i) && scan.range[i] > 0.0F) {
+      sources_.push_back(Source{wrap_angle(scan.bearing(i) + rotation), std::log(static_cast<double>(scan.range[i]))});
+    }
+  }
+}
+
 void LocalModelBuilder::build(const fit::Scan& scan, const fit::FitResult& fit, LocalModel& out) {
   out.segments.clear();
   out.points.clear();
@@ -39,34 +64,21 @@ void LocalModelBuilder::build(const fit::Scan& scan, const fit::FitResult& fit, 
   out.stamp_s = scan.stamp_s;
   out.valid_beams = 0;
   pieces_.clear();
-  const std::size_t n = std::min<std::size_t>(scan.count, fit::Scan::capacity());
-  if (n < 2) return;
-  const double half = 0.5 * sensing_.fov_rad;
-  flat_rad_ = std::abs(static_cast<double>(scan.angle_increment));
-  std::size_t first = n;
+  std::size_t first = 0;
   std::size_t last = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double b = scan.bearing(i);
-    if (b < -half - kWindowTol || b > half + kWindowTol) continue;
-    first = std::min(first, i);
-    last = i;
-  }
-  if (first >= last) return;
+  if (!window(scan, first, last)) return;
+  flat_rad_ = std::abs(static_cast<double>(scan.angle_increment));
   std::uint16_t valid = 0;
   for (std::size_t i = first; i <= last; ++i) {
     if (scan.valid(i)) ++valid;
   }
   out.valid_beams = valid;
-  small_beam_.assign(n, 0);
+  small_beam_.assign(scan.count, 0);
   find_small_objects(scan, first, last, out);
-  add_segments(scan, fit, first, last, out);
+  add_segments(scan, fit, first, last, scan.bearing(first), scan.bearing(last), out);
   if (valid < params_.min_valid_beams) return;
   sources_.clear();
-  for (std::size_t i = first; i <= last; ++i) {
-    if (scan.valid(i) && scan.range[i] > 0.0F) {
-      sources_.push_back(Source{scan.bearing(i), std::log(static_cast<double>(scan.range[i]))});
-    }
-  }
+  add_scan_sources(scan, first, last, 0.0);
   // A field-of-view edge beam that saw nothing: a wall may cross that ray
   // anywhere beyond the robot's clear radius and run into the fov grazing.
   const double clear_log = std::log(std::max(sensing_.min_range_m, params_.clear_radius_m));
@@ -80,7 +92,116 @@ void LocalModelBuilder::build(const fit::Scan& scan, const fit::FitResult& fit, 
   std::sort(sources_.begin(), sources_.end(),
             [](const Source& a, const Source& b) { return a.bearing < b.bearing; });
   std::sort(pieces_.begin(), pieces_.end(), [](const Piece& a, const Piece& b) { return a.t0 < b.t0; });
-  profile(scan.bearing(first), scan.bearing(last), out);
+  profile(scan.bearing(first), scan.bearing(last), false, out);
+}
+
+bool LocalModelBuilder::build_view(std::span<const fit::Scan* const> scans, std::span<const fit::FitResult* const> fits,
+                                   std::span<const Pose2> poses, LocalModel& out) {
+  out.segments.clear();
+  out.points.clear();
+  out.region.clear();
+  out.labels.clear();
+  out.small_objects.clear();
+  out.valid_beams = 0;
+  pieces_.clear();
+  sources_.clear();
+  const std::size_t k = scans.size();
+  if (k == 0 || fits.size() != k || poses.size() != k || sensing_.min_range_m > 0.0) return false;
+  out.stamp_s = scans[0]->stamp_s;
+  // Every fov edge strictly inside another scan's field of view, and one position.
+  const double half = 0.5 * sensing_.fov_rad;
+  for (std::size_t a = 0; a < k; ++a) {
+    if (norm(poses[a].translation() - poses[0].translation()) > kPositionTol) return false;
+    for (const double edge : {poses[a].theta - half, poses[a].theta + half}) {
+      bool covered = false;
+      for (std::size_t b = 0; b < k && !covered; ++b) {
+        covered = b != a && std::abs(wrap_angle(edge - poses[b].theta)) < half - kCoverTol;
+      }
+      if (!covered) return false;
+    }
+  }
+  std::uint32_t valid = 0;
+  flat_rad_ = 0.0;
+  std::uint16_t polylines = 0;
+  for (std::size_t a = 0; a < k; ++a) {
+    const fit::Scan& scan = *scans[a];
+    std::size_t first = 0;
+    std::size_t last = 0;
+    if (!window(scan, first, last)) continue;
+    flat_rad_ = std::max(flat_rad_, std::abs(static_cast<double>(scan.angle_increment)));
+    for (std::size_t i = first; i <= last; ++i) {
+      if (scan.valid(i)) ++valid;
+    }
+    const std::size_t seg0 = out.segments.size();
+    const std::size_t pt0 = out.points.size();
+    const std::size_t obj0 = out.small_objects.size();
+    const std::size_t piece0 = pieces_.size();
+    small_beam_.assign(scan.count, 0);
+    find_small_objects(scan, first, last, out);
+    // Scan a's pieces only where it looks nearest its centre (half way to
+    // the next scan's heading on either side, and two beams more), so that
+    // two noisy fits of one wall do not take turns along f's boundary.
+    double cw = 2.0 * std::numbers::pi;
+    double ccw = 2.0 * std::numbers::pi;
+    for (std::size_t b = 0; b < k; ++b) {
+      if (b == a) continue;
+      double d = wrap_angle(poses[b].theta - poses[a].theta);
+      if (d <= 0.0) d += 2.0 * std::numbers::pi;
+      ccw = std::min(ccw, d);
+      cw = std::min(cw, 2.0 * std::numbers::pi - d);
+    }
+    const double margin = 2.0 * std::abs(static_cast<double>(scan.angle_increment));
+    add_segments(scan, *fits[a], first, last, std::max(scan.bearing(first), -0.5 * cw - margin),
+                 std::min(scan.bearing(last), 0.5 * ccw + margin), out);
+    add_scan_sources(scan, first, last, poses[a].theta);
+    const Pose2 turn{0.0, 0.0, poses[a].theta};
+    for (std::size_t i = seg0; i < out.segments.size(); ++i) {
+      LocalSegment& sg = out.segments[i];
+      sg.a = turn.apply(sg.a);
+      sg.b = turn.apply(sg.b);
+      sg.polyline = static_cast<std::uint16_t>(sg.polyline + polylines);
+    }
+    for (std::size_t i = pt0; i < out.points.size(); ++i) {
+      out.points[i].p = turn.apply(out.points[i].p);
+      out.points[i].tangent = turn.rotate(out.points[i].tangent);
+    }
+    for (std::size_t i = obj0; i < out.small_objects.size(); ++i) {
+      out.small_objects[i].centre = turn.apply(out.small_objects[i].centre);
+    }
+    polylines = static_cast<std::uint16_t>(polylines + fits[a]->polylines.size());
+    // Pieces into the view frame; one that crosses the bearing +-pi is cut there.
+    const std::size_t piece_end = pieces_.size();
+    for (std::size_t i = piece0; i < piece_end; ++i) {
+      Piece& p = pieces_[i];
+      p.p0 = turn.apply(p.p0);
+      p.p1 = turn.apply(p.p1);
+      p.t0 = bearing(p.p0);
+      p.t1 = bearing(p.p1);
+      if (p.t1 >= p.t0) continue;
+      const Vec2 seam = polar(ray_range(p.p0, p.p1, std::numbers::pi), std::numbers::pi);
+      const Piece after{seam, p.p1, -std::numbers::pi, p.t1};
+      p.p1 = seam;
+      p.t1 = std::numbers::pi;
+      pieces_.push_back(after);
+    }
+  }
+  out.valid_beams = static_cast<std::uint16_t>(std::min<std::uint32_t>(valid, UINT16_MAX));
+  if (valid < params_.min_valid_beams) return true;
+  for (const Piece& p : pieces_) {
+    sources_.push_back(Source{p.t0, std::log(norm(p.p0))});
+    sources_.push_back(Source{p.t1, std::log(norm(p.p1))});
+  }
+  // The spirals wrap round: each source also one turn before and after.
+  const std::size_t n = sources_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    sources_.push_back(Source{sources_[i].bearing - 2.0 * std::numbers::pi, sources_[i].log_range});
+    sources_.push_back(Source{sources_[i].bearing + 2.0 * std::numbers::pi, sources_[i].log_range});
+  }
+  std::sort(sources_.begin(), sources_.end(),
+            [](const Source& a, const Source& b) { return a.bearing < b.bearing; });
+  std::sort(pieces_.begin(), pieces_.end(), [](const Piece& a, const Piece& b) { return a.t0 < b.t0; });
+  profile(-std::numbers::pi, std::numbers::pi, true, out);
+  return true;
 }
 
 void LocalModelBuilder::find_small_objects(const fit::Scan& scan, std::size_t first, std::size_t last,
@@ -162,9 +283,7 @@ bool LocalModelBuilder::real_end(const fit::Scan& scan, std::size_t beam, int st
 }
 
 void LocalModelBuilder::add_segments(const fit::Scan& scan, const fit::FitResult& fit, std::size_t first,
-                                     std::size_t last, LocalModel& out) {
-  const double lo = scan.bearing(first);
-  const double hi = scan.bearing(last);
+                                     std::size_t last, double lo, double hi, LocalModel& out) {
   for (std::size_t k = 0; k < fit.polylines.size(); ++k) {
     const fit::Polyline& pl = fit.polylines[k];
     if (pl.vertex_count < 2 || pl.last_beam < first || pl.first_beam > last) continue;
@@ -269,7 +388,7 @@ void LocalModelBuilder::add_pieces(Vec2 a, Vec2 b, double lo, double hi) {
   }
 }
 
-void LocalModelBuilder::profile(double lo, double hi, LocalModel& out) {
+void LocalModelBuilder::profile(double lo, double hi, bool full_circle, LocalModel& out) {
   const double step = params_.free_curve_step_rad;
   bearings_.clear();
   bearings_.push_back(lo);
@@ -359,7 +478,7 @@ void LocalModelBuilder::profile(double lo, double hi, LocalModel& out) {
     ring.push_back(q);
     incoming_.push_back(in);
   };
-  if (r_min <= 0.0) push(Vec2{0.0, 0.0}, EdgeLabel::kFree);
+  if (r_min <= 0.0 && !full_circle) push(Vec2{0.0, 0.0}, EdgeLabel::kFree);
   for (std::size_t i = 0; i + 1 < ns; ++i) {
     const int o = owner_[i];
     double ra = gap_[i];

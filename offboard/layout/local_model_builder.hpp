@@ -39,6 +39,19 @@
 // backward sweep. Free curves are polygonised with the beam bearings and at
 // most free_curve_step_rad between vertices.
 //
+// A 360 deg view (the paper's four scans 90 deg apart at one position) is
+// best built as one local model, build_view(): every scan's readings, piece
+// ends and pieces are carried into the view frame (the first scan's) and one
+// profile runs round the full circle, its spirals wrapping at +-pi (a scan's
+// solid pieces are kept only where it is the scan looking most nearly
+// straight ahead, so overlapping fits do not alternate). Then no
+// scan's field-of-view edge bounds f -- another scan looks along it -- and
+// only the union of what the view saw is merged. The scans must share the
+// sensor's position (they turn in place) and their fields of view must cover
+// the circle, each edge strictly inside another scan's field of view; r must
+// be 0 (f would be an annulus, a ring with a hole). build_view() says false
+// otherwise, and the caller builds the scans one by one.
+//
 // Small objects are runs of readings no wider than small_object_max_size_m
 // whose valid neighbours are farther by small_object_min_depth_m: they are
 // the apexes of narrow inward spikes of f. Their polylines are kept in p but
@@ -53,17 +66,20 @@
 // Polylines are trusted as the fitter made them (vertices in increasing
 // bearing); the field of view is centred on the sensor's x axis.
 //
-// Memory: vectors sized by the scan, reused between calls (no allocation in
-// steady state beyond the output's vectors). Complexity: O((n + s) log(n + s)) for n beams and s polyline
-// segments (the sort of bearings), plus O(n * s) worst case to find the
-// nearest piece of each profile interval.
+// Memory: vectors sized by the scan (the view), reused between calls (no
+// allocation in steady state beyond the output's vectors). Complexity of
+// build() and build_view(): O((n + s) log(n + s)) for n beams and s polyline
+// segments in all (the sort of bearings), plus O(n * s) worst case to find
+// the nearest piece of each profile interval.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "offboard/layout/layout_params.hpp"
 #include "offboard/layout/local_model.hpp"
+#include "offboard/layout/pose2.hpp"
 #include "onboard/fit/scan.hpp"
 #include "onboard/fit/scan_fitter.hpp"
 
@@ -75,6 +91,12 @@ class LocalModelBuilder {
   LocalModelBuilder(const SensingModel& sensing, const LocalModelParams& params);
 
   void build(const fit::Scan& scan, const fit::FitResult& fit, LocalModel& out);
+
+  // One local model, in the frame of scans[0], from the scans of a view
+  // taken at `poses[k]` (scan k's sensor pose in that frame). False, with
+  // `out` emptied, when the scans do not make a full view (see above).
+  [[nodiscard]] bool build_view(std::span<const fit::Scan* const> scans, std::span<const fit::FitResult* const> fits,
+                                std::span<const Pose2> poses, LocalModel& out);
 
  private:
   struct Piece {
@@ -88,11 +110,15 @@ class LocalModelBuilder {
     double log_range = 0.0;
   };
 
+  // The beams of `scan` inside the field of view, [first, last]; false if fewer than two.
+  [[nodiscard]] bool window(const fit::Scan& scan, std::size_t& first, std::size_t& last) const;
+  void add_scan_sources(const fit::Scan& scan, std::size_t first, std::size_t last, double rotation);
   void find_small_objects(const fit::Scan& scan, std::size_t first, std::size_t last, LocalModel& out);
-  void add_segments(const fit::Scan& scan, const fit::FitResult& fit, std::size_t first, std::size_t last,
+  // Segments of p and points for beams [first, last]; solid pieces only within bearings [lo, hi].
+  void add_segments(const fit::Scan& scan, const fit::FitResult& fit, std::size_t first, std::size_t last, double lo, double hi,
                     LocalModel& out);
   void add_pieces(Vec2 a, Vec2 b, double lo, double hi);
-  void profile(double lo, double hi, LocalModel& out);
+  void profile(double lo, double hi, bool full_circle, LocalModel& out);
   [[nodiscard]] bool real_end(const fit::Scan& scan, std::size_t beam, int step, std::size_t first,
                               std::size_t last, Vec2 end, Vec2 along, double& half_gap) const;
 

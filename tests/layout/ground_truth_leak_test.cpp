@@ -12,6 +12,7 @@
 #include <polyclipping/clipper.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -52,18 +53,20 @@ class GroundTruth : public ::testing::TestWithParam<Sensor> {
     params_.sensing.max_range_m = GetParam().max_range_m;
     params_.sensing.max_incidence_rad = GetParam().eta_rad;
     ASSERT_TRUE(validate(params_).empty());
+    builder_ = LocalModelBuilder(params_.sensing, params_.local);
   }
 
-  // Builds the local model of one scan at `sensor` (true pose).
-  LocalModel scan_at(world::SimulatedLaser& laser, const world::Pose2& sensor) {
+  // Scan k of a view at `sensor` (true pose), fitted, and its local model.
+  LocalModel scan_at(world::SimulatedLaser& laser, const world::Pose2& sensor, std::size_t k) {
     constexpr std::uint16_t kBeams = 361;
-    scan_->count = kBeams;
-    scan_->angle_min = static_cast<float>(-0.5 * std::numbers::pi);
-    scan_->angle_increment = static_cast<float>(std::numbers::pi / (kBeams - 1));
-    laser.cast_regular(sensor, scan_->angle_min, scan_->angle_increment, std::span<float>(scan_->range.data(), kBeams));
-    fitter_->fit(*scan_, *fit_);
+    fit::Scan& scan = *scans_[k];
+    scan.count = kBeams;
+    scan.angle_min = static_cast<float>(-0.5 * std::numbers::pi);
+    scan.angle_increment = static_cast<float>(std::numbers::pi / (kBeams - 1));
+    laser.cast_regular(sensor, scan.angle_min, scan.angle_increment, std::span<float>(scan.range.data(), kBeams));
+    fitter_->fit(scan, *fits_[k]);
     LocalModel m;
-    LocalModelBuilder(params_.sensing, params_.local).build(*scan_, *fit_, m);
+    builder_.build(scan, *fits_[k], m);
     return m;
   }
 
@@ -103,8 +106,11 @@ class GroundTruth : public ::testing::TestWithParam<Sensor> {
   std::optional<world::FloorPlan> plan_;
   world::LaserParams laser_params_;
   LayoutParams params_;
-  std::unique_ptr<fit::Scan> scan_ = std::make_unique<fit::Scan>();
-  std::unique_ptr<fit::FitResult> fit_ = std::make_unique<fit::FitResult>();
+  std::array<std::unique_ptr<fit::Scan>, 4> scans_{std::make_unique<fit::Scan>(), std::make_unique<fit::Scan>(),
+                                                   std::make_unique<fit::Scan>(), std::make_unique<fit::Scan>()};
+  std::array<std::unique_ptr<fit::FitResult>, 4> fits_{std::make_unique<fit::FitResult>(), std::make_unique<fit::FitResult>(),
+                                                       std::make_unique<fit::FitResult>(), std::make_unique<fit::FitResult>()};
+  LocalModelBuilder builder_{params_.sensing, params_.local};
   std::unique_ptr<fit::ScanFitter> fitter_ = std::make_unique<fit::ScanFitter>(fit::FitParams{});
 };
 
@@ -116,32 +122,60 @@ TEST_P(GroundTruth, NoWallInsideTheLocalSafeRegion) {
   std::uniform_real_distribution<double> uyaw(-std::numbers::pi, std::numbers::pi);
   int positions = 0;
   int leaky = 0;
+  int leaky_views = 0;
+  int views = 0;
   double deepest = 0.0;
+  double deepest_view = 0.0;
+  double union_mm2 = 0.0;
+  double view_mm2 = 0.0;
   std::ostringstream report;
+  const auto check = [&](const LocalModel& m, const world::Pose2& sensor, world::Vec2 c, int& count, double& worst) {
+    if (m.empty()) return;
+    world::Vec2 where;
+    const double depth = deepest_wall(to_world_ring(m, Pose2{sensor.x, sensor.y, sensor.yaw}).path, c, where);
+    worst = std::max(worst, depth);
+    if (depth > kTolerance && ++count <= 5) {
+      report << "\n  sensor (" << sensor.x << ", " << sensor.y << ", " << sensor.yaw << "): wall point (" << where.x
+             << ", " << where.y << ") " << depth << " m inside";
+    }
+  };
   while (positions < kPositions) {
     const world::Vec2 c{ux(rng), uy(rng)};
     if (!plan_->is_free(c) || plan_->index().touches(c, c, 0.25)) continue;
     ++positions;
     const double yaw = uyaw(rng);
-    for (int k = 0; k < 4; ++k) {
-      const world::Pose2 sensor{c.x, c.y, yaw + 0.5 * std::numbers::pi * k};
-      const LocalModel m = scan_at(laser, sensor);
-      if (m.empty()) continue;
-      world::Vec2 where;
-      const double depth = deepest_wall(to_world_ring(m, Pose2{sensor.x, sensor.y, sensor.yaw}).path, c, where);
-      deepest = std::max(deepest, depth);
-      if (depth > kTolerance) {
-        ++leaky;
-        if (leaky <= 5) {
-          report << "\n  sensor (" << sensor.x << ", " << sensor.y << ", " << sensor.yaw << "): wall point (" << where.x
-                 << ", " << where.y << ") " << depth << " m inside";
-        }
-      }
+    std::array<Pose2, 4> in_view{};
+    ClipperLib::Clipper scans_union;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const world::Pose2 sensor{c.x, c.y, yaw + 0.5 * std::numbers::pi * static_cast<double>(k)};
+      const LocalModel m = scan_at(laser, sensor, k);
+      check(m, sensor, c, leaky, deepest);
+      if (!m.empty()) scans_union.AddPath(to_world_ring(m, Pose2{sensor.x, sensor.y, sensor.yaw}).path, ClipperLib::ptSubject, true);
+      in_view[k] = Pose2{0.0, 0.0, 0.5 * std::numbers::pi * static_cast<double>(k)};
     }
+    const std::array<const fit::Scan*, 4> scans{scans_[0].get(), scans_[1].get(), scans_[2].get(), scans_[3].get()};
+    const std::array<const fit::FitResult*, 4> fits{fits_[0].get(), fits_[1].get(), fits_[2].get(), fits_[3].get()};
+    LocalModel view;
+    ASSERT_TRUE(builder_.build_view(scans, fits, in_view, view));
+    ++views;
+    check(view, world::Pose2{c.x, c.y, yaw}, c, leaky_views, deepest_view);
+    ClipperLib::Paths u;
+    scans_union.Execute(ClipperLib::ctUnion, u, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    for (const ClipperLib::Path& path : u) union_mm2 += ClipperLib::Area(path);
+    if (!view.empty()) view_mm2 += ClipperLib::Area(to_world_ring(view, Pose2{c.x, c.y, yaw}).path);
   }
-  std::printf("deepest wall point inside a local f: %.4f m (tolerance %.2f m)\n", deepest, kTolerance);
-  EXPECT_EQ(leaky, 0) << "local models with a wall inside f by more than " << kTolerance << " m (of " << 4 * kPositions
-                      << "):" << report.str();
+  // One profile round the view keeps nearly all of the union of its scans' f
+  // (every reading bounds the whole circle, so it may be a little tighter
+  // where scans overlap) and far more where the scans' fov edges saw nothing.
+  std::printf("mean safe area per view: %.2f m2 (union of its four scans' f: %.2f m2)\n",
+              view_mm2 / views / 1e6, union_mm2 / views / 1e6);
+  EXPECT_GE(view_mm2, 0.98 * union_mm2);
+  std::printf("deepest wall point inside f: %.4f m in a scan's, %.4f m in a view's (tolerance %.2f m)\n", deepest,
+              deepest_view, kTolerance);
+  EXPECT_EQ(leaky, 0) << "scans' local models with a wall inside f by more than " << kTolerance << " m (of "
+                      << 4 * kPositions << "):" << report.str();
+  EXPECT_EQ(leaky_views, 0) << "views' local models with a wall inside f by more than " << kTolerance << " m (of "
+                            << views << "):" << report.str();
 }
 
 INSTANTIATE_TEST_SUITE_P(Sensors, GroundTruth,

@@ -2,7 +2,9 @@
 // field of view and small objects.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <span>
 #include <memory>
 #include <numbers>
 
@@ -245,6 +247,54 @@ TEST(LocalModel, WallEnteringUnseenAtTheFovEdgeStaysOutside) {
   }
   EXPECT_TRUE(f.contains({1.0, 0.0}));
   EXPECT_TRUE(f.contains({1.5, 0.5}));
+}
+
+// The four scans of a 360 deg view in a 6 m x 4 m room, built as one local
+// model: one ring round the sensor (no vertex at it), all of the room's
+// walls solid, its whole area safe; behind every scan is what the next saw.
+TEST(LocalModel, FourScansOfAViewMakeOneRegionRoundTheSensor) {
+  Scene s;
+  s.box({-2.5, -1.5}, {3.5, 2.5});
+  const LayoutParams p = params_with(70.0);
+  std::array<fit::Scan, 4> scans;
+  std::array<std::unique_ptr<fit::FitResult>, 4> fits;
+  std::array<const fit::Scan*, 4> scan_ptrs{};
+  std::array<const fit::FitResult*, 4> fit_ptrs{};
+  std::array<Pose2, 4> poses{};
+  auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
+  for (std::size_t k = 0; k < 4; ++k) {
+    poses[k] = Pose2{0.0, 0.0, 0.3 + 0.5 * std::numbers::pi * static_cast<double>(k)};
+    scans[k] = test::cast(s, poses[k]);
+    fits[k] = std::make_unique<fit::FitResult>();
+    fitter->fit(scans[k], *fits[k]);
+    scan_ptrs[k] = &scans[k];
+    fit_ptrs[k] = fits[k].get();
+  }
+  // The view frame is scan 0's.
+  std::array<Pose2, 4> in_view{};
+  for (std::size_t k = 0; k < 4; ++k) in_view[k] = poses[0].between(poses[k]);
+  LocalModelBuilder builder(p.sensing, p.local);
+  LocalModel m;
+  ASSERT_TRUE(builder.build_view(scan_ptrs, fit_ptrs, in_view, m));
+  ASSERT_FALSE(m.empty());
+  for (const Vec2& v : m.region) EXPECT_GT(norm(v), 1.0);
+  const SafeRegion f = as_region(m);
+  const Pose2 to_view = poses[0].inverse();
+  EXPECT_NEAR(f.area_m2(), 24.0, 0.3);
+  for (const Vec2 q : {Vec2{-2.3, -1.3}, Vec2{3.3, 2.3}, Vec2{-2.3, 2.3}, Vec2{3.3, -1.3}, Vec2{0.0, -1.0}}) {
+    EXPECT_TRUE(f.contains(to_view.apply(q))) << q.x << ", " << q.y;
+  }
+  EXPECT_FALSE(f.contains(to_view.apply({-2.7, 0.0})));
+  double solid = 0.0;
+  for (const Edge& e : edges(m, EdgeLabel::kSolid)) solid += norm(e.b - e.a);
+  EXPECT_NEAR(solid, 20.0, 0.3);
+  // Scans that leave a gap (three of them), or that were not taken at one
+  // position, make no view.
+  EXPECT_FALSE(builder.build_view(std::span(scan_ptrs).first(3), std::span(fit_ptrs).first(3),
+                                  std::span(in_view).first(3), m));
+  EXPECT_TRUE(m.empty());
+  in_view[2].x = 0.05;
+  EXPECT_FALSE(builder.build_view(scan_ptrs, fit_ptrs, in_view, m));
 }
 
 TEST(LocalModel, RegionIsCounterClockwiseWithOneLabelPerEdge) {
