@@ -4,7 +4,8 @@
 // range noise), each scan is fitted and turned into a local model at the
 // sensor's true pose, and no wall of the plan may lie inside f shrunk by
 // kTolerance (range noise and the fit's error) -- for every single 180 deg
-// scan, and for the union of the four scans of each 360 deg view, under the
+// scan (LocalModelBuilder::build), and for the one local model of the four
+// scans of each 360 deg view (build_view), under the
 // default sensor (R = 8 m, eta = 85 deg) and the paper's Figure 9 sensor
 // (R = 2.75 m, eta = 50 deg). Not one local model may leak.
 #include <gtest/gtest.h>
