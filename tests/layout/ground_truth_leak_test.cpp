@@ -2,23 +2,21 @@
 // ground truth: no unseen obstacle lies inside f. The shipped office map is
 // scanned at many positions with the simulated LMS (grazing returns dropped,
 // range noise), each scan is fitted and turned into a local model at the
-// sensor's true pose, and no wall of the plan may cross f shrunk by a few
-// centimetres (the range noise and the fit's error) -- for a single 180 deg
-// scan under the default sensor (R = 8 m, eta = 85 deg).
-//
-// The bound is a rate, not zero, and that is a known gap: a few local models
-// (under 1 %) still let f cut a wall's corner by more than the tolerance
-// where the fitted polyline and the free curve meet; before the spiral's
-// flat top and the laser's edge-beam fix it was over 4 %. Under the paper's
-// Figure 9 sensor (R = 2.75 m, eta = 50 deg) about 7 % of single scans leak
-// through their field-of-view edges: a wall entering the fov at the edge at
-// more than eta is seen nowhere in that scan, and only a local model built
-// from the four scans of a 360 deg view at once (no fov edges) bounds it.
+// sensor's true pose, and no wall of the plan may lie inside f shrunk by
+// kTolerance (range noise and the fit's error) -- for every single 180 deg
+// scan (LocalModelBuilder::build), and for the one local model of the four
+// scans of each 360 deg view (build_view), under the
+// default sensor (R = 8 m, eta = 85 deg) and the paper's Figure 9 sensor
+// (R = 2.75 m, eta = 50 deg). Not one local model may leak.
 #include <gtest/gtest.h>
 
 #include <polyclipping/clipper.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -56,51 +54,64 @@ class GroundTruth : public ::testing::TestWithParam<Sensor> {
     params_.sensing.max_range_m = GetParam().max_range_m;
     params_.sensing.max_incidence_rad = GetParam().eta_rad;
     ASSERT_TRUE(validate(params_).empty());
+    builder_ = LocalModelBuilder(params_.sensing, params_.local);
   }
 
-  // Builds the local model of one scan at `sensor` (true pose).
-  LocalModel scan_at(world::SimulatedLaser& laser, const world::Pose2& sensor) {
+  // Scan k of a view at `sensor` (true pose), fitted, and its local model.
+  LocalModel scan_at(world::SimulatedLaser& laser, const world::Pose2& sensor, std::size_t k) {
     constexpr std::uint16_t kBeams = 361;
-    scan_->count = kBeams;
-    scan_->angle_min = static_cast<float>(-0.5 * std::numbers::pi);
-    scan_->angle_increment = static_cast<float>(std::numbers::pi / (kBeams - 1));
-    laser.cast_regular(sensor, scan_->angle_min, scan_->angle_increment, std::span<float>(scan_->range.data(), kBeams));
-    fitter_->fit(*scan_, *fit_);
+    fit::Scan& scan = *scans_[k];
+    scan.count = kBeams;
+    scan.angle_min = static_cast<float>(-0.5 * std::numbers::pi);
+    scan.angle_increment = static_cast<float>(std::numbers::pi / (kBeams - 1));
+    laser.cast_regular(sensor, scan.angle_min, scan.angle_increment, std::span<float>(scan.range.data(), kBeams));
+    fitter_->fit(scan, *fits_[k]);
     LocalModel m;
-    LocalModelBuilder(params_.sensing, params_.local).build(*scan_, *fit_, m);
+    builder_.build(scan, *fits_[k], m);
     return m;
   }
 
-  // Walls of the plan that cross `ring` shrunk by kTolerance: a description, or "".
-  std::string leaks(const ClipperLib::Path& ring) const {
-    ClipperLib::ClipperOffset offset;
-    offset.AddPath(ring, ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
-    ClipperLib::Paths inner;
-    offset.Execute(inner, -kTolerance * kMillimetresPerMetre);
-    std::ostringstream out;
+  // The deepest wall point of the plan inside `ring` (its distance to the
+  // boundary, 0 if none), and where it is. Exact point-in-ring and point-to-edge
+  // distances (an offset of the ring would be no judge: Clipper's miter
+  // offset of a ring with a 180 deg needle can add a lobe outside it).
+  double deepest_wall(const ClipperLib::Path& ring, world::Vec2 sensor, world::Vec2& where) const {
+    double deepest = 0.0;
+    const auto m = [](const ClipperLib::IntPoint& q) {
+      return world::Vec2{static_cast<double>(q.X) / kMillimetresPerMetre, static_cast<double>(q.Y) / kMillimetresPerMetre};
+    };
     for (const world::Segment& w : plan_->walls()) {
       const double len = world::norm(w.b - w.a);
       const auto steps = static_cast<int>(std::ceil(len / 0.01));
       for (int k = 0; k <= steps; ++k) {
         const world::Vec2 p = w.a + (static_cast<double>(k) / std::max(steps, 1)) * (w.b - w.a);
-        int inside = 0;
-        for (const ClipperLib::Path& path : inner) {
-          if (ClipperLib::PointInPolygon(to_mm(Vec2{p.x, p.y}), path) == 1) inside ^= 1;
+        if (world::norm(p - sensor) > params_.sensing.max_range_m) continue;  // f lies within R
+        if (ClipperLib::PointInPolygon(to_mm(Vec2{p.x, p.y}), ring) != 1) continue;
+        double depth = std::numeric_limits<double>::max();
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+          const world::Vec2 a = m(ring[i]);
+          const world::Vec2 d = m(ring[(i + 1) % ring.size()]) - a;
+          const double l2 = world::dot(d, d);
+          const double t = l2 > 0.0 ? std::clamp(world::dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
+          depth = std::min(depth, world::norm(p - (a + t * d)));
         }
-        if (inside != 0) {
-          out << " wall point (" << p.x << ", " << p.y << ")";
-          return out.str();
+        if (depth > deepest) {
+          deepest = depth;
+          where = p;
         }
       }
     }
-    return "";
+    return deepest;
   }
 
   std::optional<world::FloorPlan> plan_;
   world::LaserParams laser_params_;
   LayoutParams params_;
-  std::unique_ptr<fit::Scan> scan_ = std::make_unique<fit::Scan>();
-  std::unique_ptr<fit::FitResult> fit_ = std::make_unique<fit::FitResult>();
+  std::array<std::unique_ptr<fit::Scan>, 4> scans_{std::make_unique<fit::Scan>(), std::make_unique<fit::Scan>(),
+                                                   std::make_unique<fit::Scan>(), std::make_unique<fit::Scan>()};
+  std::array<std::unique_ptr<fit::FitResult>, 4> fits_{std::make_unique<fit::FitResult>(), std::make_unique<fit::FitResult>(),
+                                                       std::make_unique<fit::FitResult>(), std::make_unique<fit::FitResult>()};
+  LocalModelBuilder builder_{params_.sensing, params_.local};
   std::unique_ptr<fit::ScanFitter> fitter_ = std::make_unique<fit::ScanFitter>(fit::FitParams{});
 };
 
@@ -112,28 +123,65 @@ TEST_P(GroundTruth, NoWallInsideTheLocalSafeRegion) {
   std::uniform_real_distribution<double> uyaw(-std::numbers::pi, std::numbers::pi);
   int positions = 0;
   int leaky = 0;
+  int leaky_views = 0;
+  int views = 0;
+  double deepest = 0.0;
+  double deepest_view = 0.0;
+  double union_mm2 = 0.0;
+  double view_mm2 = 0.0;
   std::ostringstream report;
+  const auto check = [&](const LocalModel& m, const world::Pose2& sensor, world::Vec2 c, int& count, double& worst) {
+    if (m.empty()) return;
+    world::Vec2 where;
+    const double depth = deepest_wall(to_world_ring(m, Pose2{sensor.x, sensor.y, sensor.yaw}).path, c, where);
+    worst = std::max(worst, depth);
+    if (depth > kTolerance && ++count <= 5) {
+      report << "\n  sensor (" << sensor.x << ", " << sensor.y << ", " << sensor.yaw << "): wall point (" << where.x
+             << ", " << where.y << ") " << depth << " m inside";
+    }
+  };
   while (positions < kPositions) {
     const world::Vec2 c{ux(rng), uy(rng)};
     if (!plan_->is_free(c) || plan_->index().touches(c, c, 0.25)) continue;
     ++positions;
     const double yaw = uyaw(rng);
-    for (int k = 0; k < 4; ++k) {
-      const world::Pose2 sensor{c.x, c.y, yaw + 0.5 * std::numbers::pi * k};
-      const LocalModel m = scan_at(laser, sensor);
-      if (m.empty()) continue;
-      const std::string leak = leaks(to_world_ring(m, Pose2{sensor.x, sensor.y, sensor.yaw}).path);
-      if (!leak.empty()) {
-        ++leaky;
-        if (leaky <= 5) report << "\n  sensor (" << sensor.x << ", " << sensor.y << ", " << sensor.yaw << "):" << leak;
-      }
+    std::array<Pose2, 4> in_view{};
+    ClipperLib::Clipper scans_union;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const world::Pose2 sensor{c.x, c.y, yaw + 0.5 * std::numbers::pi * static_cast<double>(k)};
+      const LocalModel m = scan_at(laser, sensor, k);
+      check(m, sensor, c, leaky, deepest);
+      if (!m.empty()) scans_union.AddPath(to_world_ring(m, Pose2{sensor.x, sensor.y, sensor.yaw}).path, ClipperLib::ptSubject, true);
+      in_view[k] = Pose2{0.0, 0.0, 0.5 * std::numbers::pi * static_cast<double>(k)};
     }
+    const std::array<const fit::Scan*, 4> scans{scans_[0].get(), scans_[1].get(), scans_[2].get(), scans_[3].get()};
+    const std::array<const fit::FitResult*, 4> fits{fits_[0].get(), fits_[1].get(), fits_[2].get(), fits_[3].get()};
+    LocalModel view;
+    ASSERT_TRUE(builder_.build_view(scans, fits, in_view, view));
+    ++views;
+    check(view, world::Pose2{c.x, c.y, yaw}, c, leaky_views, deepest_view);
+    ClipperLib::Paths u;
+    scans_union.Execute(ClipperLib::ctUnion, u, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    for (const ClipperLib::Path& path : u) union_mm2 += ClipperLib::Area(path);
+    if (!view.empty()) view_mm2 += ClipperLib::Area(to_world_ring(view, Pose2{c.x, c.y, yaw}).path);
   }
-  EXPECT_LE(leaky, kPositions * 4 / 100) << "local models with a wall inside f (of " << 4 * kPositions << "):" << report.str();
+  // One profile round the view keeps nearly all of the union of its scans' f
+  // (every reading bounds the whole circle, so it may be a little tighter
+  // where scans overlap) and far more where the scans' fov edges saw nothing.
+  std::printf("mean safe area per view: %.2f m2 (union of its four scans' f: %.2f m2)\n",
+              view_mm2 / views / 1e6, union_mm2 / views / 1e6);
+  EXPECT_GE(view_mm2, 0.98 * union_mm2);
+  std::printf("deepest wall point inside f: %.4f m in a scan's, %.4f m in a view's (tolerance %.2f m)\n", deepest,
+              deepest_view, kTolerance);
+  EXPECT_EQ(leaky, 0) << "scans' local models with a wall inside f by more than " << kTolerance << " m (of "
+                      << 4 * kPositions << "):" << report.str();
+  EXPECT_EQ(leaky_views, 0) << "views' local models with a wall inside f by more than " << kTolerance << " m (of "
+                            << views << "):" << report.str();
 }
 
 INSTANTIATE_TEST_SUITE_P(Sensors, GroundTruth,
-                         ::testing::Values(Sensor{8.0, 85.0 * std::numbers::pi / 180.0}));
+                         ::testing::Values(Sensor{8.0, 85.0 * std::numbers::pi / 180.0},
+                                           Sensor{2.75, 50.0 * std::numbers::pi / 180.0}));
 
 }  // namespace
 }  // namespace nbvscout::layout
