@@ -13,6 +13,7 @@ NbvPlanner::NbvPlanner(const PlannerParams& params)
 
 Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position, std::span<const layout::Vec2> avoid) {
   Plan out;
+  scored_.clear();
   if (region.termination(params_.max_free_edge_m).complete) {
     out.status = PlanStatus::kComplete;
     return out;
@@ -42,6 +43,7 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position, s
     const double length = graph_.distance_to(cand.q);
     if (length == FreeSpaceGraph::kUnreachable) continue;
     const double goodness = cand.view.new_space_m * std::exp(-c.lambda_per_m * length);
+    scored_.push_back({cand.q, cand.view.new_space_m, goodness});
     if (best == nullptr || goodness > out.score) {
       best = &cand;
       best_length = length;

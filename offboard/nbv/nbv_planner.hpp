@@ -21,6 +21,9 @@
 // of most candidates are never computed. The sampler is a Mersenne Twister
 // seeded once, so a run is deterministic for a seed.
 //
+// scored() keeps, for a monitor, the candidates of the last plan whose
+// goodness was computed (position, gain, goodness).
+//
 // Memory: the estimator's and graph's indexes, O(E + V^2) for F's E edges
 // and V graph nodes, plus the samples. Complexity per plan: O(E log E)
 // for the indexes, the graph build (see FreeSpaceGraph), samples * rays
@@ -39,6 +42,12 @@
 
 namespace nbvscout::nbv {
 
+struct ScoredCandidate {
+  layout::Vec2 q;
+  double gain_m = 0.0;    // new-space estimate
+  double goodness = 0.0;  // gain * exp(-lambda * path length)
+};
+
 class NbvPlanner {
  public:
   // `params` must have passed validate().
@@ -47,6 +56,7 @@ class NbvPlanner {
   // `avoid`: past sensing positions and goals that could not be reached.
   Plan plan(const layout::SafeRegion& region, layout::Vec2 position, std::span<const layout::Vec2> avoid = {});
 
+  [[nodiscard]] const std::vector<ScoredCandidate>& scored() const noexcept { return scored_; }
   [[nodiscard]] ViewEstimator& estimator() noexcept { return estimator_; }
   [[nodiscard]] FreeSpaceGraph& graph() noexcept { return graph_; }
 
@@ -61,6 +71,7 @@ class NbvPlanner {
   ViewEstimator estimator_;
   FreeSpaceGraph graph_;
   std::vector<Candidate> candidates_;
+  std::vector<ScoredCandidate> scored_;
 };
 
 }  // namespace nbvscout::nbv

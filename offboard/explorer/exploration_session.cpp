@@ -1,0 +1,447 @@
+#include "offboard/explorer/exploration_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace nbvscout::explorer {
+
+const char* describe(Phase p) noexcept {
+  switch (p) {
+    case Phase::kWaitingForRobot:
+      return "waiting-for-robot";
+    case Phase::kSensing:
+      return "sensing";
+    case Phase::kPlanning:
+      return "planning";
+    case Phase::kDriving:
+      return "driving";
+    case Phase::kPaused:
+      return "paused";
+    case Phase::kComplete:
+      return "complete";
+    case Phase::kStopped:
+      return "stopped";
+  }
+  return "unknown";
+}
+
+ExplorationSession::ExplorationSession(const ExplorerParams& params, const layout::LayoutParams& layout,
+                                       const nbv::PlannerParams& planner)
+    : params_(params), planner_params_(planner), builder_(layout), planner_(planner) {}
+
+Phase ExplorationSession::phase() const noexcept {
+  if (paused_ && !finished()) return Phase::kPaused;
+  if (!connected_ && !finished()) return Phase::kWaitingForRobot;
+  return phase_;
+}
+
+layout::Pose2 ExplorationSession::sensor_pose(const layout::Pose2& robot) const noexcept {
+  return robot.compose(params_.sensor_mount);
+}
+
+layout::Pose2 ExplorationSession::to_odometry() const noexcept {
+  if (!have_frame_) return {};
+  return odom_sensor_.compose(estimate_.inverse());
+}
+
+layout::Pose2 ExplorationSession::robot_pose() const noexcept {
+  if (have_status_) return to_odometry().inverse().compose(status_odom_);
+  return estimate_.compose(params_.sensor_mount.inverse());
+}
+
+layout::Vec2 ExplorationSession::robot_position() const noexcept { return robot_pose().translation(); }
+
+std::vector<layout::Vec2> ExplorationSession::path() const {
+  std::vector<layout::Vec2> out;
+  const layout::Pose2 back = to_odometry().inverse();
+  for (const layout::Vec2& w : path_odom_) out.push_back(back.apply(w));
+  return out;
+}
+
+void ExplorationSession::emit(Output& out, const link::Command& c) const {
+  if (connected_) out.commands.push_back(c);
+}
+
+void ExplorationSession::command(Output& out, link::CommandKind kind) const {
+  link::Command c;
+  c.kind = kind;
+  if (kind == link::CommandKind::kView360) c.rate_rad_s = params_.view_rate_rad_s;
+  emit(out, c);
+}
+
+void ExplorationSession::on_connected(double t, Output& out) {
+  connected_ = true;
+  link::Command c;
+  c.kind = link::CommandKind::kSetContinuous;
+  c.continuous = continuous_;
+  emit(out, c);
+  if (continuous_) {
+    link::Command s;
+    s.kind = link::CommandKind::kSetSpeedMode;
+    s.scans_per_s = 5;
+    emit(out, s);
+  }
+  if (finished()) {
+    command(out, link::CommandKind::kStop);
+    return;
+  }
+  if (phase_ == Phase::kWaitingForRobot) phase_ = resume_phase_;
+  resume(t, out);
+}
+
+void ExplorationSession::on_disconnected(double, Output&) { connected_ = false; }
+
+void ExplorationSession::resume(double t, Output& out) {
+  if (paused_) {
+    command(out, link::CommandKind::kStop);
+    return;
+  }
+  switch (phase_) {
+    case Phase::kSensing:
+      enter_sensing(t, out);
+      break;
+    case Phase::kPlanning:
+      plan(t, robot_position(), out);
+      break;
+    case Phase::kDriving:
+      goal_started_t_ = t;
+      path_sent_t_ = t;
+      if (!path_pending_) send_path(t, out);
+      break;
+    default:
+      break;
+  }
+}
+
+void ExplorationSession::enter_sensing(double t, Output& out) {
+  phase_ = Phase::kSensing;
+  stops_ = 0;
+  view_started_t_ = t;
+  goal_.reset();
+  path_odom_.clear();
+  if (!paused_) command(out, link::CommandKind::kView360);
+}
+
+void ExplorationSession::on_model(double t, const ModelEvent& m, Output& out) {
+  if (m.local == nullptr) return;
+  const layout::Pose2 sensor_odom = sensor_pose(m.odometry);
+  if (m.view_stop == 0) {
+    ++models_streamed_;
+    stream_ = *m.local;
+    stream_pose_ = to_odometry().inverse().compose(sensor_odom);
+    return;
+  }
+  const layout::Pose2 prior = have_frame_ ? estimate_.compose(odom_sensor_.between(sensor_odom)) : sensor_odom;
+  const layout::StepReport r = builder_.add_at(*m.local, prior, have_frame_);
+  have_frame_ = true;
+  estimate_ = r.alignment.pose;
+  odom_sensor_ = sensor_odom;
+  if (r.merged) ++models_merged_;
+  SessionRecord rec;
+  rec.kind = SessionRecordKind::kModel;
+  rec.model_seq = m.model_seq;
+  rec.view_stop = m.view_stop;
+  rec.estimate = estimate_;
+  rec.merged = r.merged;
+  rec.reliable = r.alignment.reliable;
+  out.records.push_back(rec);
+  if (!r.alignment.reliable) message_ = "view stop " + std::to_string(m.view_stop) + ": alignment unreliable";
+  if (phase_ != Phase::kSensing || m.view_stop > 4) return;
+  stops_ = static_cast<std::uint8_t>(stops_ | (1U << (m.view_stop - 1U)));
+  if (m.view_stop == 4) view_done(t, out);
+}
+
+void ExplorationSession::view_done(double t, Output& out) {
+  ++views_;
+  const layout::Vec2 at = estimate_.compose(params_.sensor_mount.inverse()).translation();
+  visited_.push_back(at);
+  avoid_.push_back(at);
+  SessionRecord rec;
+  rec.kind = SessionRecordKind::kViewDone;
+  rec.point = at;
+  rec.views = views_;
+  rec.path_m = path_m_;
+  out.records.push_back(rec);
+  const layout::TerminationReport term = builder_.model().region.termination(planner_params_.max_free_edge_m);
+  out.views_done.push_back(ViewDone{views_, at, path_m_, term.free_edges_over, term.longest_free_edge_m});
+  phase_ = Phase::kPlanning;
+  plan(t, at, out);
+}
+
+void ExplorationSession::plan(double t, layout::Vec2 from, Output& out) {
+  phase_ = Phase::kPlanning;
+  if (views_ >= params_.max_views) {
+    complete("max-views", out);
+    return;
+  }
+  const nbv::Plan p = planner_.plan(builder_.model().region, from, avoid_);
+  if (p.status == nbv::PlanStatus::kComplete) {
+    complete("complete", out);
+    return;
+  }
+  if (p.status != nbv::PlanStatus::kGoal) {
+    complete(nbv::describe(p.status), out);
+    return;
+  }
+  start_goal(t, p.goal, p.path, false, out);
+}
+
+void ExplorationSession::start_goal(double t, layout::Vec2 goal, const std::vector<layout::Vec2>& path, bool user,
+                                    Output& out) {
+  SessionRecord rec;
+  rec.kind = SessionRecordKind::kGoal;
+  rec.point = goal;
+  rec.user = user;
+  out.records.push_back(rec);
+  phase_ = Phase::kDriving;
+  goal_ = goal;
+  const layout::Pose2 to = to_odometry();
+  goal_odom_ = to.apply(goal);
+  path_odom_.clear();
+  for (std::size_t i = 1; i < path.size(); ++i) path_odom_.push_back(to.apply(path[i]));
+  if (path_odom_.empty()) path_odom_.push_back(goal_odom_);
+  path_pending_ = false;
+  goal_started_t_ = t;
+  path_sent_t_ = t;
+  message_ = user ? "driving to the user's goal" : "driving to the next best view";
+  send_path(t, out);
+}
+
+void ExplorationSession::send_path(double t, Output& out) {
+  last_send_t_ = t;
+  if (paused_ || path_odom_.empty()) return;
+  if (have_status_) {
+    const layout::Vec2 at = status_odom_.translation();
+    while (path_odom_.size() > 1 && layout::norm(path_odom_.front() - at) < params_.waypoint_pass_m) {
+      path_odom_.erase(path_odom_.begin());
+    }
+  }
+  link::Command c;
+  c.kind = link::CommandKind::kWaypointPath;
+  const std::size_t n = std::min(path_odom_.size(), link::kMaxWaypoints);
+  for (std::size_t i = 0; i < n; ++i) {
+    c.waypoints[i] = link::Waypoint{path_odom_[i].x, path_odom_[i].y, params_.cruise_speed_m_s};
+  }
+  c.waypoint_count = static_cast<std::uint8_t>(n);
+  emit(out, c);
+}
+
+void ExplorationSession::fail_goal(double t, const std::string& why, Output& out) {
+  if (goal_) {
+    SessionRecord rec;
+    rec.kind = SessionRecordKind::kGoalFailed;
+    rec.point = *goal_;
+    rec.reason = why;
+    out.records.push_back(rec);
+    failed_.push_back(*goal_);
+    avoid_.push_back(*goal_);
+  }
+  message_ = "goal given up: " + why;
+  goal_.reset();
+  path_odom_.clear();
+  command(out, link::CommandKind::kStop);
+  plan(t, robot_position(), out);
+}
+
+void ExplorationSession::complete(const std::string& reason, Output& out) {
+  phase_ = Phase::kComplete;
+  stop_reason_ = reason;
+  message_ = "exploration ended: " + reason;
+  goal_.reset();
+  path_odom_.clear();
+  SessionRecord rec;
+  rec.kind = SessionRecordKind::kComplete;
+  rec.reason = reason;
+  out.records.push_back(rec);
+  command(out, link::CommandKind::kStop);
+}
+
+void ExplorationSession::stop(Output& out) {
+  const bool was_connected = connected_;
+  connected_ = true;  // kStop goes out if the link can take it at all
+  command(out, link::CommandKind::kStop);
+  connected_ = was_connected;
+  if (!finished()) {
+    phase_ = Phase::kStopped;
+    stop_reason_ = "stopped";
+  }
+}
+
+void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) {
+  if (have_status_) path_m_ += layout::norm(s.odometry.translation() - status_odom_.translation());
+  status_odom_ = s.odometry;
+  have_status_ = true;
+  if (phase_ != Phase::kDriving || paused_ || !connected_ || !goal_) return;
+  if (path_pending_) {
+    nbv::FreeSpaceGraph& graph = planner_.graph();
+    graph.build(builder_.model().region, robot_position());
+    const std::vector<layout::Vec2> p = graph.path_to(*goal_);
+    if (p.empty()) {
+      fail_goal(t, "no path from where the robot is", out);
+      return;
+    }
+    const layout::Vec2 g = *goal_;
+    const layout::Pose2 to = to_odometry();
+    goal_odom_ = to.apply(g);
+    path_odom_.clear();
+    for (std::size_t i = 1; i < p.size(); ++i) path_odom_.push_back(to.apply(p[i]));
+    if (path_odom_.empty()) path_odom_.push_back(goal_odom_);
+    path_pending_ = false;
+    send_path(t, out);
+  }
+  if (layout::norm(s.odometry.translation() - goal_odom_) < params_.arrival_tolerance_m) {
+    SessionRecord rec;
+    rec.kind = SessionRecordKind::kArrived;
+    rec.point = *goal_;
+    out.records.push_back(rec);
+    enter_sensing(t, out);
+    return;
+  }
+  if ((s.state == link::RobotState::kStopped || s.state == link::RobotState::kFault) &&
+      t - path_sent_t_ >= params_.stop_grace_s) {
+    fail_goal(t, s.state == link::RobotState::kFault ? "the robot reported a fault" : "the robot stopped", out);
+  }
+}
+
+void ExplorationSession::on_tick(double t, Output& out) {
+  if (paused_ || !connected_ || finished()) return;
+  if (phase_ == Phase::kDriving && !path_pending_) {
+    if (t - goal_started_t_ > params_.goal_timeout_s) {
+      fail_goal(t, "timeout", out);
+      return;
+    }
+    if (t - last_send_t_ >= params_.resend_period_s) send_path(t, out);
+  } else if (phase_ == Phase::kSensing && t - view_started_t_ > params_.view_timeout_s) {
+    message_ = "the 360 deg view did not finish: sent again";
+    enter_sensing(t, out);
+  }
+}
+
+void ExplorationSession::on_request(double t, const Request& r, Output& out) {
+  const auto answer = [&](bool ok, std::string text) {
+    out.answers.push_back(Answer{r.id, ok, text});
+    message_ = std::move(text);
+  };
+  if (finished()) {
+    answer(false, std::string("the exploration has ended (") + stop_reason_ + ")");
+    return;
+  }
+  switch (r.kind) {
+    case RequestKind::kPause:
+      if (paused_) {
+        answer(false, "already paused");
+        return;
+      }
+      paused_ = true;
+      command(out, link::CommandKind::kStop);
+      answer(true, "paused");
+      return;
+    case RequestKind::kResume:
+      if (!paused_) {
+        answer(false, "not paused");
+        return;
+      }
+      paused_ = false;
+      answer(true, "resumed");
+      if (connected_ && phase_ != Phase::kWaitingForRobot) resume(t, out);
+      return;
+    case RequestKind::kContinuous: {
+      continuous_ = r.on;
+      link::Command c;
+      c.kind = link::CommandKind::kSetContinuous;
+      c.continuous = r.on;
+      emit(out, c);
+      if (r.on) {
+        link::Command s;
+        s.kind = link::CommandKind::kSetSpeedMode;
+        s.scans_per_s = 5;
+        emit(out, s);
+      }
+      answer(true, r.on ? "continuous mode on (5 scans/s)" : "continuous mode off");
+      return;
+    }
+    case RequestKind::kPlanNext:
+    case RequestKind::kGoTo:
+      break;
+  }
+  if (!have_frame_ || phase_ == Phase::kWaitingForRobot) {
+    answer(false, "no model yet");
+    return;
+  }
+  if (phase_ == Phase::kSensing) {
+    answer(false, "a 360 deg view is in progress");
+    return;
+  }
+  if (r.kind == RequestKind::kPlanNext) {
+    plan(t, robot_position(), out);
+    answer(phase_ == Phase::kDriving, phase_ == Phase::kDriving ? "next best view chosen" : "exploration ended: " + stop_reason_);
+    return;
+  }
+  nbv::FreeSpaceGraph& graph = planner_.graph();
+  graph.build(builder_.model().region, robot_position());
+  if (!graph.safe(r.goal)) {
+    answer(false, "refused: the position is outside the safe region shrunk by the robot radius");
+    return;
+  }
+  const std::vector<layout::Vec2> p = graph.path_to(r.goal);
+  if (p.empty()) {
+    answer(false, "refused: no path to the position inside the safe region");
+    return;
+  }
+  start_goal(t, r.goal, p, true, out);
+  answer(true, "driving to the chosen position");
+}
+
+void ExplorationSession::replay_model(const ModelEvent& m, const SessionRecord& r) {
+  if (m.local == nullptr || m.view_stop == 0) return;
+  layout::LocalModel empty;
+  empty.stamp_s = m.local->stamp_s;
+  static_cast<void>(builder_.add_at(r.merged ? *m.local : empty, r.estimate, false));
+  layout::LayoutModel& model = builder_.model();
+  if (!model.path.empty()) model.path.back().reliable = r.reliable;
+  have_frame_ = true;
+  estimate_ = r.estimate;
+  odom_sensor_ = sensor_pose(m.odometry);
+  if (r.merged) ++models_merged_;
+  if (m.view_stop <= 4) stops_ = static_cast<std::uint8_t>(stops_ | (1U << (m.view_stop - 1U)));
+}
+
+void ExplorationSession::replay_record(const SessionRecord& r) {
+  switch (r.kind) {
+    case SessionRecordKind::kModel:
+      break;
+    case SessionRecordKind::kGoal:
+      goal_ = r.point;
+      path_odom_.clear();
+      path_pending_ = true;
+      resume_phase_ = Phase::kDriving;
+      break;
+    case SessionRecordKind::kGoalFailed:
+      failed_.push_back(r.point);
+      avoid_.push_back(r.point);
+      goal_.reset();
+      path_pending_ = false;
+      resume_phase_ = Phase::kPlanning;
+      break;
+    case SessionRecordKind::kArrived:
+      goal_.reset();
+      path_pending_ = false;
+      stops_ = 0;
+      resume_phase_ = Phase::kSensing;
+      break;
+    case SessionRecordKind::kViewDone:
+      views_ = r.views;
+      path_m_ = r.path_m;
+      visited_.push_back(r.point);
+      avoid_.push_back(r.point);
+      stops_ = 0;
+      resume_phase_ = Phase::kPlanning;
+      break;
+    case SessionRecordKind::kComplete:
+      phase_ = Phase::kComplete;
+      stop_reason_ = r.reason;
+      break;
+  }
+}
+
+}  // namespace nbvscout::explorer

@@ -1,0 +1,155 @@
+// ExplorationSession: the offboard NBV process's exploration loop
+// (Gonzalez-Banos et al. 1999, sections 3-5) as a pure state machine. It is
+// fed timestamped events (robot connected or gone, a LocalModel, a Status,
+// a user request, time passing) and returns the commands to send, the
+// records to journal and the answers to the user; it touches no descriptor.
+//
+//   WaitingForRobot -> Sensing: View360 sent; each of its four view-stop
+//     models is pre-aligned by odometry (the last estimate composed with the
+//     odometry increment since its model), aligned and merged
+//     (LayoutBuilder::add_at), and its estimate kept;
+//   -> Planning: NbvPlanner on F from the robot's estimated position,
+//     avoiding past sensing positions and failed goals; the termination
+//     test, no candidate or max_views ends in Complete (kStop sent);
+//   -> Driving: the waypoint path is carried from F's frame into the
+//     robot's odometry frame by T = odometry(sensor) * estimate(sensor)^-1
+//     of the latest aligned model, so every path command carries the
+//     computed transform back to the robot: the robot never learns its
+//     corrected pose, it is sent targets already corrected. The remaining
+//     path (waypoints not yet passed) is re-sent every resend_period_s
+//     (the robot's motion watchdog stops the base 1 s after the last
+//     motion command). Arrival is the Status odometry within
+//     arrival_tolerance_m of the goal; the goal is given up (recorded,
+//     avoided, and a new plan made) after goal_timeout_s, or when the robot
+//     reports kStopped / kFault stop_grace_s after the path was sent;
+//   -> Sensing ... Complete, or Stopped (stop()).
+// Pause holds the robot (kStop) without leaving the phase; resume re-issues
+// the phase's command. Commands are never queued while the robot is gone;
+// on reconnect the phase resumes: the path is sent again, or View360 if the
+// view was incomplete (the stops already merged stay merged). Streamed
+// models (view_stop 0, continuous mode) are kept for display only.
+// Restart: replay_model()/replay_record() rebuild the layout and the
+// session from the journal (each model merged at its journaled estimate
+// without alignment, so the model is the same), then the phase resumes at
+// the first connection.
+//
+// Memory: the layout model and planner indexes (see LayoutBuilder,
+// NbvPlanner) plus O(views + waypoints). Complexity: on_model one
+// LayoutBuilder step; a plan one NbvPlanner::plan; the rest O(waypoints).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "offboard/explorer/explorer_params.hpp"
+#include "offboard/explorer/session_types.hpp"
+#include "offboard/layout/layout_builder.hpp"
+#include "offboard/layout/layout_params.hpp"
+#include "offboard/nbv/nbv_planner.hpp"
+#include "offboard/nbv/planner_params.hpp"
+
+namespace nbvscout::explorer {
+
+class ExplorationSession {
+ public:
+  // Every parameter set must have passed its validate().
+  ExplorationSession(const ExplorerParams& params, const layout::LayoutParams& layout, const nbv::PlannerParams& planner);
+
+  void on_connected(double t, Output& out);
+  void on_disconnected(double t, Output& out);
+  void on_model(double t, const ModelEvent& model, Output& out);
+  void on_status(double t, const StatusEvent& status, Output& out);
+  void on_request(double t, const Request& request, Output& out);
+  void on_tick(double t, Output& out);
+  // SIGINT / SIGTERM: kStop, then Stopped.
+  void stop(Output& out);
+
+  // Journal replay, in journal order, before the first connection.
+  void replay_model(const ModelEvent& model, const SessionRecord& record);
+  void replay_record(const SessionRecord& record);
+
+  [[nodiscard]] Phase phase() const noexcept;
+  [[nodiscard]] Phase underlying_phase() const noexcept { return phase_; }
+  [[nodiscard]] bool paused() const noexcept { return paused_; }
+  [[nodiscard]] bool continuous() const noexcept { return continuous_; }
+  [[nodiscard]] bool connected() const noexcept { return connected_; }
+  [[nodiscard]] bool finished() const noexcept { return phase_ == Phase::kComplete || phase_ == Phase::kStopped; }
+  [[nodiscard]] const std::string& stop_reason() const noexcept { return stop_reason_; }
+  [[nodiscard]] const std::string& message() const noexcept { return message_; }
+  [[nodiscard]] std::uint32_t views() const noexcept { return views_; }
+  [[nodiscard]] double path_m() const noexcept { return path_m_; }
+  [[nodiscard]] const layout::LayoutModel& model() const noexcept { return builder_.model(); }
+  [[nodiscard]] const std::vector<layout::Vec2>& visited() const noexcept { return visited_; }
+  [[nodiscard]] const std::vector<layout::Vec2>& failed_goals() const noexcept { return failed_; }
+  [[nodiscard]] const std::optional<layout::Vec2>& goal() const noexcept { return goal_; }
+  // The remaining path in F's frame.
+  [[nodiscard]] std::vector<layout::Vec2> path() const;
+  [[nodiscard]] const std::vector<nbv::ScoredCandidate>& candidates() const noexcept { return planner_.scored(); }
+  // The robot (centre and heading) in F's frame, from the latest Status.
+  [[nodiscard]] layout::Pose2 robot_pose() const noexcept;
+  // F's frame to the odometry frame (identity before the first model).
+  [[nodiscard]] layout::Pose2 to_odometry() const noexcept;
+  [[nodiscard]] std::uint64_t models_merged() const noexcept { return models_merged_; }
+  [[nodiscard]] std::uint64_t models_streamed() const noexcept { return models_streamed_; }
+  // The latest streamed scan's local model and its sensor pose in F's frame.
+  [[nodiscard]] const layout::LocalModel& stream_model() const noexcept { return stream_; }
+  [[nodiscard]] const layout::Pose2& stream_pose() const noexcept { return stream_pose_; }
+
+ private:
+  void emit(Output& out, const link::Command& c) const;
+  void command(Output& out, link::CommandKind kind) const;
+  void enter_sensing(double t, Output& out);
+  void view_done(double t, Output& out);
+  void plan(double t, layout::Vec2 from, Output& out);
+  void start_goal(double t, layout::Vec2 goal, const std::vector<layout::Vec2>& path, bool user, Output& out);
+  void send_path(double t, Output& out);
+  void fail_goal(double t, const std::string& why, Output& out);
+  void complete(const std::string& reason, Output& out);
+  void resume(double t, Output& out);
+  [[nodiscard]] layout::Vec2 robot_position() const noexcept;
+  [[nodiscard]] layout::Pose2 sensor_pose(const layout::Pose2& robot) const noexcept;
+
+  ExplorerParams params_;
+  nbv::PlannerParams planner_params_;
+  layout::LayoutBuilder builder_;
+  nbv::NbvPlanner planner_;
+
+  Phase phase_ = Phase::kWaitingForRobot;
+  Phase resume_phase_ = Phase::kSensing;  // what the first connection starts
+  bool paused_ = false;
+  bool continuous_ = false;
+  bool connected_ = false;
+  std::string stop_reason_;
+  std::string message_;
+
+  bool have_frame_ = false;
+  layout::Pose2 estimate_;     // sensor, F's frame, of the latest view-stop model
+  layout::Pose2 odom_sensor_;  // the same sensor pose, odometry frame
+  bool have_status_ = false;
+  layout::Pose2 status_odom_;  // robot, odometry frame
+
+  std::uint32_t views_ = 0;
+  double path_m_ = 0.0;
+  std::uint8_t stops_ = 0;     // bit k: stop k+1 of the current view merged
+  double view_started_t_ = 0.0;
+  std::vector<layout::Vec2> visited_;
+  std::vector<layout::Vec2> failed_;
+  std::vector<layout::Vec2> avoid_;
+
+  std::optional<layout::Vec2> goal_;   // F's frame
+  layout::Vec2 goal_odom_;
+  std::vector<layout::Vec2> path_odom_;  // remaining waypoints, odometry frame
+  bool path_pending_ = false;  // a goal restored from the journal: its path is made at the first Status
+  double goal_started_t_ = 0.0;
+  double path_sent_t_ = 0.0;
+  double last_send_t_ = 0.0;
+
+  std::uint64_t models_merged_ = 0;
+  std::uint64_t models_streamed_ = 0;
+  layout::LocalModel stream_;
+  layout::Pose2 stream_pose_;
+};
+
+}  // namespace nbvscout::explorer

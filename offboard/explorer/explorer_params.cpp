@@ -1,0 +1,27 @@
+#include "offboard/explorer/explorer_params.hpp"
+
+#include <cmath>
+
+namespace nbvscout::explorer {
+
+std::string_view validate(const ExplorerParams& p) noexcept {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(p.resend_period_s)) return "explorer.resend_period_s must be > 0";
+  if (!positive(p.arrival_tolerance_m)) return "explorer.arrival_tolerance_m must be > 0";
+  if (!positive(p.waypoint_pass_m)) return "explorer.waypoint_pass_m must be > 0";
+  if (!positive(p.goal_timeout_s)) return "explorer.goal_timeout_s must be > 0";
+  if (!positive(p.stop_grace_s)) return "explorer.stop_grace_s must be > 0";
+  if (!positive(p.view_timeout_s)) return "explorer.view_timeout_s must be > 0";
+  if (!positive(p.view_rate_rad_s)) return "explorer.view_rate_rad_s must be > 0";
+  if (!positive(p.cruise_speed_m_s)) return "explorer.cruise_speed_m_s must be > 0";
+  if (p.max_views == 0) return "explorer.max_views must be >= 1";
+  if (!positive(p.beam_increment_rad) || p.beam_increment_rad > 0.1) {
+    return "explorer.beam_increment_rad must be in (0, 0.1]";
+  }
+  if (!std::isfinite(p.sensor_mount.x) || !std::isfinite(p.sensor_mount.y) || !std::isfinite(p.sensor_mount.theta)) {
+    return "explorer.sensor_mount must be finite";
+  }
+  return {};
+}
+
+}  // namespace nbvscout::explorer

@@ -1,0 +1,33 @@
+// ExplorerParams: how the offboard NBV process drives the robot through an
+// exploration (ExplorationSession), from config/offboard.yaml's
+// `explorer:` section (units in the key names). validate() names the first
+// bad value.
+//
+// Memory: a plain aggregate. Complexity: validate() O(1).
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "offboard/layout/pose2.hpp"
+
+namespace nbvscout::explorer {
+
+struct ExplorerParams {
+  double resend_period_s = 0.4;       // the remaining path is sent again this often (< the robot's 1 s watchdog)
+  double arrival_tolerance_m = 0.15;  // at the goal when the odometry is this close to it
+  double waypoint_pass_m = 0.15;      // a waypoint this close to the odometry is passed (left out of resends)
+  double goal_timeout_s = 60.0;       // a goal not reached in this time is given up (failed)
+  double stop_grace_s = 2.0;          // kStopped / kFault this long after a path was sent fails the goal
+  double view_timeout_s = 40.0;       // a 360 deg view not finished in this time is sent again
+  double view_rate_rad_s = 0.8;       // turn rate asked for between the view's scans
+  double cruise_speed_m_s = 0.3;      // per-waypoint speed sent with the path
+  std::uint32_t max_views = 60;       // stop after this many 360 deg views
+  double beam_increment_rad = 0.008726646259971648;  // bearings at which received polylines are cast (0.5 deg)
+  layout::Pose2 sensor_mount;         // the laser's pose on the base, robot frame (m, rad)
+};
+
+// Empty when valid, else what is wrong.
+[[nodiscard]] std::string_view validate(const ExplorerParams& p) noexcept;
+
+}  // namespace nbvscout::explorer

@@ -1,0 +1,45 @@
+// LinkModelAdapter: a LocalModel as the robot sends it over the link (its
+// fitted polylines, the odometry pose and the sensing model alpha, r, R,
+// eta) to the layout's local model m = (p, f) of Gonzalez-Banos et al.
+// (1999), section 3. The robot does not send f (offboard_link/local_model.hpp),
+// so the base rebuilds it with the same LocalModelBuilder the offline tools
+// use: the polylines are cast at regularly spaced bearings across alpha
+// (beam_increment_rad) to give the readings a scan would have had on them,
+// beams that meet no polyline within [r, R) carry no reading, and each
+// polyline covers the beams between its end bearings. Readings the robot's
+// fitter left out of every polyline are not sent and so bound nothing here:
+// f may reach farther past a gap than the robot's own scan would allow,
+// within the spiral bound the builder draws from the neighbouring readings.
+// Apexes are not used: the builder finds small objects in the readings.
+//
+// Memory: a fit::Scan and fit::FitResult (about 10 KiB) and the builder's
+// vectors, reused. Complexity: O(beams * segments) ray casts per model plus
+// LocalModelBuilder::build.
+#pragma once
+
+#include <memory>
+
+#include "offboard/layout/layout_params.hpp"
+#include "offboard/layout/local_model.hpp"
+#include "offboard_link/local_model.hpp"
+#include "onboard/fit/scan.hpp"
+#include "onboard/fit/scan_fitter.hpp"
+
+namespace nbvscout::explorer {
+
+class LinkModelAdapter {
+ public:
+  // `beam_increment_rad` > 0; at most fit::kMaxBeams beams are cast.
+  LinkModelAdapter(const layout::LocalModelParams& params, double beam_increment_rad);
+
+  // False (and `out` empty) when the model's sensing parameters are not usable.
+  [[nodiscard]] bool convert(const link::LocalModel& in, layout::LocalModel& out);
+
+ private:
+  layout::LocalModelParams params_;
+  double increment_;
+  std::unique_ptr<fit::Scan> scan_;
+  std::unique_ptr<fit::FitResult> fit_;
+};
+
+}  // namespace nbvscout::explorer

@@ -1,0 +1,50 @@
+// SessionRecord: what ExplorationSession asks to be journaled (as the
+// journal's kSession records) so that a restarted process resumes exactly:
+//   kModel       a view-stop LocalModel was processed: its model_seq, view
+//                stop, the sensor pose estimate it was merged at (the
+//                computed transform) and whether it was merged;
+//   kGoal        the next sensing position chosen (F's frame) and whether
+//                the user chose it;
+//   kGoalFailed  that goal was given up (timeout, or the robot stopped);
+//   kArrived     the robot reached the goal; a 360 deg view follows;
+//   kViewDone    the 360 deg view at `point` is finished (views = count,
+//                path_m = the odometry path length so far);
+//   kComplete    the exploration ended (`reason`).
+// The payload is a small JSON object (nlohmann::json): the journal is
+// append-only and read once at start-up, so a readable, extensible
+// encoding costs nothing that matters.
+//
+// Memory: a plain value (one string). encode/decode are O(payload).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "offboard/layout/pose2.hpp"
+
+namespace nbvscout::explorer {
+
+enum class SessionRecordKind : std::uint8_t { kModel, kGoal, kGoalFailed, kArrived, kViewDone, kComplete };
+
+struct SessionRecord {
+  SessionRecordKind kind = SessionRecordKind::kModel;
+  std::uint32_t model_seq = 0;    // kModel
+  std::uint8_t view_stop = 0;     // kModel
+  layout::Pose2 estimate;         // kModel: sensor pose in F's frame
+  bool merged = false;            // kModel
+  bool reliable = false;          // kModel: the alignment was reliable
+  layout::Vec2 point;             // kGoal, kGoalFailed, kArrived, kViewDone (robot centre, F's frame)
+  bool user = false;              // kGoal
+  std::uint32_t views = 0;        // kViewDone
+  double path_m = 0.0;            // kViewDone: odometry path length so far
+  std::string reason;             // kGoalFailed, kComplete
+};
+
+[[nodiscard]] std::vector<std::uint8_t> encode_session_record(const SessionRecord& r);
+// nullopt with `error` when the bytes are not a session record.
+[[nodiscard]] std::optional<SessionRecord> decode_session_record(std::span<const std::uint8_t> bytes, std::string& error);
+
+}  // namespace nbvscout::explorer
