@@ -146,7 +146,10 @@ void ExplorationSession::on_model(double t, const ModelEvent& m, Output& out) {
   rec.reliable = r.alignment.reliable;
   out.records.push_back(rec);
   if (!r.alignment.reliable) message_ = "view stop " + std::to_string(m.view_stop) + ": alignment unreliable";
-  if (phase_ != Phase::kSensing || m.view_stop > 4) return;
+  // Before the first connection only replay's left-over model arrives here:
+  // it belongs to the view the journal was taking.
+  const bool sensing = phase_ == Phase::kSensing || (phase_ == Phase::kWaitingForRobot && resume_phase_ == Phase::kSensing);
+  if (!sensing || m.view_stop > 4) return;
   stops_ = static_cast<std::uint8_t>(stops_ | (1U << (m.view_stop - 1U)));
   if (m.view_stop == 4) view_done(t, out);
 }

@@ -1,0 +1,43 @@
+# nbvscout-nbv, the offboard NBV process (offboard/nbv_app): what it serves,
+# how it explores, where it journals and writes. Units are in the key names:
+# seconds (_s), metres (_m), metres per second (_m_s), radians (_rad),
+# rad/s (_rad_s); counts are plain integers.
+#
+# link:, layout: and planner: each name a section file (relative to this
+# file) and may override any of its keys beside `file:`; mappings merge key
+# by key (as config/robot.yaml does for the onboard program).
+link:
+  file: link.yaml              # listen_host, server_port, key_file, timeouts
+  link:
+    listen_host: 127.0.0.1     # loopback here; the base's radio address on the real robot
+layout:
+  file: layout.yaml            # alignment, merging, termination (each LocalModel brings its own r, R, eta)
+  sensing:
+    max_range_m: 8.0           # R of the LMS 2xx in mm mode (config/robot.yaml sensing:)
+    max_incidence_rad: 1.0471975511965976  # eta, 60 deg (config/robot.yaml sensing:)
+planner:
+  file: planner.yaml           # the NBV planner: samples, gain, path, termination
+  exploration:
+    max_views: 40              # 360 deg views before the run gives up (--max-views overrides)
+explorer:                      # offboard/explorer/explorer_params.hpp
+  resend_period_s: 0.4         # the remaining path is sent again this often (the robot's watchdog: 1 s)
+  arrival_tolerance_m: 0.15    # at the goal when the robot's odometry is this close
+  waypoint_pass_m: 0.15        # a waypoint this close is passed and left out of resends
+  goal_timeout_s: 60.0         # a goal not reached in this time is given up and avoided
+  stop_grace_s: 2.0            # kStopped/kFault this long after a path was sent fails the goal
+  view_timeout_s: 40.0         # a 360 deg view not finished in this time is asked for again
+  view_rate_rad_s: 0.8         # turn rate between the view's scans
+  cruise_speed_m_s: 0.3        # sent with each waypoint (the robot clamps it to its limits)
+  beam_increment_rad: 0.008726646259971648  # 0.5 deg: bearings at which received polylines are cast
+  sensor_mount:                # the laser's pose on the base, robot frame (config/sim.yaml robot.sensor_mount)
+    x_m: 0.0
+    y_m: 0.0
+    yaw_rad: 0.0
+journal:
+  path: /tmp/nbvscout-nbv.journal  # write-ahead log of every LocalModel and session event (--journal overrides)
+output:
+  dir: /tmp/nbvscout-out       # layout.json, layout.svg, report.json at the end (--out overrides)
+  loop_period_s: 0.01          # longest wait for the link in one pass of the loop
+monitor:                       # offboard/monitor/monitor_config.hpp (--monitor-port overrides port)
+  host: 127.0.0.1
+  port: 8080

@@ -1,0 +1,466 @@
+#include "offboard/nbv_app/nbv_process.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "hal/net/key_file.hpp"
+#include "hal/net/link_server_driver.hpp"
+#include "hal/net/socket_address.hpp"
+#include "offboard/explorer/model_record.hpp"
+#include "offboard/explorer/session_record.hpp"
+#include "offboard/layout/millimetres.hpp"
+#include "offboard/layout/model_json.hpp"
+#include "offboard/layout/model_svg.hpp"
+#include "sim/world/floor_plan.hpp"
+#include "sim/world/world_config.hpp"
+
+namespace nbvscout::nbv_app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using explorer::SessionRecord;
+using explorer::SessionRecordKind;
+
+std::optional<layout::Pose2> parse_pose(const std::string& text) {
+  std::array<double, 3> v{};
+  std::istringstream in(text);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!(in >> v[i])) return std::nullopt;
+    if (i < 2 && in.get() != ',') return std::nullopt;
+  }
+  if (in.peek() != std::char_traits<char>::eof()) return std::nullopt;
+  return layout::Pose2{v[0], v[1], v[2]};
+}
+
+explorer::Request to_request(const monitor::UserRequest& u) {
+  explorer::Request r;
+  r.id = u.id;
+  r.goal = u.goal;
+  r.on = u.on;
+  switch (u.kind) {
+    case monitor::RequestKind::kPlanNext:
+      r.kind = explorer::RequestKind::kPlanNext;
+      break;
+    case monitor::RequestKind::kGoTo:
+      r.kind = explorer::RequestKind::kGoTo;
+      break;
+    case monitor::RequestKind::kPause:
+      r.kind = explorer::RequestKind::kPause;
+      break;
+    case monitor::RequestKind::kResume:
+      r.kind = explorer::RequestKind::kResume;
+      break;
+    case monitor::RequestKind::kContinuous:
+      r.kind = explorer::RequestKind::kContinuous;
+      break;
+  }
+  return r;
+}
+
+layout::Pose2 to_layout(const link::Pose2& p) { return {p.x, p.y, p.theta}; }
+
+}  // namespace
+
+NbvProcess::NbvProcess() = default;
+NbvProcess::~NbvProcess() {
+  if (monitor_) monitor_->stop();
+}
+
+double NbvProcess::now() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+
+std::optional<int> NbvProcess::setup(const NbvOptions& o) {
+  t0_ = Clock::now();
+  std::string error;
+  std::optional<OffboardConfig> c = load_offboard_config(o.config, error);
+  if (!c) {
+    spdlog::error("{}", error);
+    return 2;
+  }
+  config_ = *c;
+  if (o.max_views) config_.explorer.max_views = *o.max_views;
+  if (o.monitor_port) config_.monitor.port = *o.monitor_port;
+  if (const std::string_view e = explorer::validate(config_.explorer); !e.empty()) {
+    spdlog::error("{}", e);
+    return 2;
+  }
+  journal_path_ = o.journal.empty() ? config_.journal_path : o.journal;
+  out_dir_ = o.out.empty() ? config_.output_dir : o.out;
+
+  if (!o.ground_truth.empty()) {
+    const std::optional<layout::Pose2> s = parse_pose(o.start);
+    if (!s) {
+      spdlog::error("--start must be x,y,yaw with --ground-truth (got '{}')", o.start);
+      return 2;
+    }
+    start_ = *s;
+    world::WorldConfig wc;
+    std::optional<world::FloorPlan> plan = world::FloorPlan::load(o.ground_truth, wc.map, error);
+    if (!plan) {
+      spdlog::error("{}", error);
+      return 2;
+    }
+    truth_ = world::ReachableArea::compute(*plan, {start_.x, start_.y}, config_.planner.path.robot_radius_m, error);
+    if (!truth_) {
+      spdlog::error("{}", error);
+      return 2;
+    }
+  }
+
+  session_ = std::make_unique<explorer::ExplorationSession>(config_.explorer, config_.layout.layout, config_.planner);
+  adapter_ = std::make_unique<explorer::LinkModelAdapter>(config_.layout.layout.local, config_.explorer.beam_increment_rad);
+  link::LinkKey key;
+  std::string message;
+  if (net::load_key_file(config_.link.key_file, key, message) != net::KeyFileError::kOk) {
+    spdlog::error("{}", message);
+    return 2;
+  }
+  link::LinkServerConfig sc = config_.link.server;
+  sc.defer_model_acks = true;
+  std::uint64_t boot = 0;
+  {
+    std::FILE* f = std::fopen("/dev/urandom", "rb");
+    if (f == nullptr || std::fread(&boot, sizeof boot, 1, f) != 1) boot = static_cast<std::uint64_t>(t0_.time_since_epoch().count());
+    if (f != nullptr) std::fclose(f);
+  }
+  server_ = std::make_unique<link::LinkServer>(key, sc, boot);
+  if (!replay(error)) {
+    spdlog::error("journal {}: {}", journal_path_.string(), error);
+    return 1;
+  }
+  if (signals_.open({SIGINT, SIGTERM}) != hal::os::SignalFd::Status::kOk) {
+    spdlog::error("cannot open a signalfd: {}", std::strerror(signals_.last_error()));
+    return 1;
+  }
+  const std::uint16_t port = o.link_port ? *o.link_port : config_.link.server_port;
+  const std::optional<net::SocketAddress> address = net::SocketAddress::parse(config_.link.listen_host, port);
+  if (!address) {
+    spdlog::error("link.listen_host '{}' is not a numeric address", config_.link.listen_host);
+    return 2;
+  }
+  driver_ = std::make_unique<net::LinkServerDriver>(*server_);
+  if (driver_->listen(*address) != net::NetStatus::kOk) {
+    spdlog::error("cannot listen on {}:{}: {}", config_.link.listen_host, port, std::strerror(driver_->last_error()));
+    return 1;
+  }
+  std::printf("nbvscout-nbv: link listening on %s:%u\n", config_.link.listen_host.c_str(), driver_->port());
+  hub_ = std::make_unique<monitor::MonitorHub>(config_.monitor.max_pending_requests);
+  if (!o.no_monitor) {
+    monitor_ = std::make_unique<monitor::MonitorServer>(*hub_, config_.monitor);
+    if (!monitor_->start(error)) {
+      spdlog::error("monitor: {}", error);
+      return 1;
+    }
+    std::printf("nbvscout-nbv: monitor at %s\n", monitor_->url().c_str());
+  }
+  std::fflush(stdout);
+  return std::nullopt;
+}
+
+bool NbvProcess::replay(std::string& error) {
+  std::vector<journal::Record> records;
+  journal::ReplayReport report;
+  journal_ = journal::Journal::open(journal_path_, records, report, error);
+  if (!journal_) return false;
+  if (!report.tail_error.empty()) {
+    spdlog::warn("journal: dropped a torn tail of {} bytes ({})", report.dropped_tail_bytes, report.tail_error);
+  }
+  auto pending = std::make_unique<link::LocalModel>();
+  bool have_pending = false;
+  std::uint64_t pending_boot = 0;
+  for (const journal::Record& r : records) {
+    if (r.type == journal::RecordType::kLocalModel) {
+      if (!explorer::decode_model_record(r.payload, pending_boot, *pending, error)) return false;
+      have_pending = true;
+      ++models_replayed_;
+      last_model_seq_ = pending->model_seq;
+      last_boot_id_ = pending_boot;
+      journaled_seqs_.push_back(pending->model_seq);
+      if (!adapter_->convert(*pending, local_)) local_ = layout::LocalModel{};
+      continue;
+    }
+    const std::optional<SessionRecord> s = explorer::decode_session_record(r.payload, error);
+    if (!s) return false;
+    ++session_replayed_;
+    if (s->kind == SessionRecordKind::kModel) {
+      if (!have_pending || s->model_seq != pending->model_seq) {
+        error = "session record for model " + std::to_string(s->model_seq) + " without its model";
+        return false;
+      }
+      session_->replay_model(
+          explorer::ModelEvent{pending->model_seq, pending->view_stop, to_layout(pending->odometry), &local_}, *s);
+      have_pending = false;
+    } else {
+      session_->replay_record(*s);
+    }
+  }
+  if (have_pending && pending->view_stop != 0) {
+    // Journaled (and maybe acked) but never processed: process it now.
+    explorer::Output out;
+    session_->on_model(0.0, explorer::ModelEvent{pending->model_seq, pending->view_stop, to_layout(pending->odometry), &local_},
+                       out);
+    ++models_reprocessed_;
+    handle(out, true);
+  }
+  if (models_replayed_ > 0) {
+    server_->restore(last_boot_id_, last_model_seq_);
+    spdlog::info("journal: replayed {} models and {} session records ({} views, last model {}), {} re-processed",
+                 models_replayed_, session_replayed_, session_->views(), last_model_seq_, models_reprocessed_);
+  }
+  return true;
+}
+
+bool NbvProcess::journal_session(const SessionRecord& r) {
+  if (journal_failed_) return false;
+  const std::vector<std::uint8_t> bytes = explorer::encode_session_record(r);
+  std::string error;
+  if (!journal_->append(journal::RecordType::kSession, bytes, error)) {
+    spdlog::error("journal: {}", error);
+    journal_failed_ = true;
+    return false;
+  }
+  return true;
+}
+
+bool NbvProcess::take_model(const link::LocalModel& received, double t) {
+  ++models_received_;
+  const std::uint64_t boot = server_->robot_boot_id();
+  std::vector<std::uint8_t> bytes;
+  std::string error;
+  auto model = std::make_unique<link::LocalModel>();
+  std::uint64_t boot_back = 0;
+  if (!explorer::encode_model_record(boot, received, bytes, error) ||
+      !explorer::decode_model_record(bytes, boot_back, *model, error)) {
+    ++models_bad_;
+    spdlog::warn("model {}: {} (left out)", received.model_seq, error);
+    server_->commit_models(received.model_seq);
+    return true;
+  }
+  if (journal_failed_ || !journal_->append(journal::RecordType::kLocalModel, bytes, error)) {
+    if (!journal_failed_) spdlog::error("journal: {}; models are no longer acked", error);
+    journal_failed_ = true;
+    return false;
+  }
+  journaled_seqs_.push_back(model->model_seq);
+  last_model_seq_ = model->model_seq;
+  explorer::Output out;
+  if (model->view_stop != 0) {
+    if (!adapter_->convert(*model, local_)) {
+      ++models_bad_;
+      spdlog::warn("model {}: its sensing model is not usable (left out)", model->model_seq);
+      server_->commit_models(model->model_seq);
+      return true;
+    }
+  } else if (!adapter_->convert(*model, local_)) {
+    local_ = layout::LocalModel{};
+  }
+  session_->on_model(t, explorer::ModelEvent{model->model_seq, model->view_stop, to_layout(model->odometry), &local_}, out);
+  // The session's records for this model go to the journal before the ack.
+  for (const SessionRecord& r : out.records) {
+    if (!journal_session(r)) return false;
+  }
+  out.records.clear();
+  server_->commit_models(model->model_seq);
+  handle(out, true);
+  return true;
+}
+
+void NbvProcess::handle(explorer::Output& out, bool journal_records) {
+  if (journal_records) {
+    for (const SessionRecord& r : out.records) static_cast<void>(journal_session(r));
+  }
+  for (link::Command& c : out.commands) {
+    if (!server_->send_command(c)) spdlog::debug("no robot connected: {} not sent", link::describe(c.kind));
+  }
+  for (const explorer::Answer& a : out.answers) {
+    static_cast<void>(hub_->answer(a.id, a.accepted, a.message));
+    spdlog::info("request {}: {} ({})", a.id, a.accepted ? "accepted" : "refused", a.message);
+  }
+  for (const explorer::ViewDone& v : out.views_done) progress(v);
+  out.clear();
+}
+
+std::optional<double> NbvProcess::coverage() const {
+  if (!truth_) return std::nullopt;
+  std::vector<world::Ring> rings;
+  for (const layout::LabelledRing& ring : session_->model().region.rings) {
+    world::Ring r;
+    for (const ClipperLib::IntPoint& p : ring.path) {
+      const layout::Vec2 w = start_.apply({layout::to_m(p.X), layout::to_m(p.Y)});
+      r.push_back({w.x, w.y});
+    }
+    rings.push_back(std::move(r));
+  }
+  return truth_->fraction_inside(rings);
+}
+
+void NbvProcess::progress(const explorer::ViewDone& v) {
+  const std::optional<double> cov = coverage();
+  std::printf("nbvscout-nbv: view %u path_m %.2f coverage %s free_edges_left %zu longest_free_edge_m %.2f\n", v.views,
+              v.path_m, cov ? std::to_string(*cov).c_str() : "unknown", v.free_edges_over, v.longest_free_edge_m);
+  std::fflush(stdout);
+}
+
+void NbvProcess::publish() {
+  monitor::MonitorView v;
+  v.robot = session_->robot_pose();
+  v.trail = trail_;
+  v.sensing_positions = session_->visited();
+  v.planned_path = session_->path();
+  if (!v.planned_path.empty()) v.planned_path.insert(v.planned_path.begin(), v.robot.translation());
+  v.goal = session_->goal();
+  for (const nbv::ScoredCandidate& c : session_->candidates()) v.candidates.push_back({c.q.x, c.q.y, c.gain_m, c.goodness});
+  v.views = session_->views();
+  v.path_m = session_->path_m();
+  v.coverage = coverage();
+  const layout::TerminationReport term = session_->model().region.termination(config_.planner.max_free_edge_m);
+  v.free_edges_left = term.free_edges_over;
+  v.longest_free_edge_m = term.longest_free_edge_m;
+  v.phase = explorer::describe(session_->phase());
+  v.paused = session_->paused();
+  v.continuous = session_->continuous();
+  v.robot_connected = server_->robot_connected();
+  v.message = session_->message();
+  if (session_->continuous() && !session_->stream_model().segments.empty()) {
+    const layout::Pose2& p = session_->stream_pose();
+    for (const layout::LocalSegment& s : session_->stream_model().segments) v.scan.push_back({p.apply(s.a), p.apply(s.b)});
+  }
+  hub_->publish(session_->model(), v);
+}
+
+void NbvProcess::flush_link(double seconds) {
+  const Clock::time_point end = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  while (Clock::now() < end) {
+    driver_->run_once(std::chrono::milliseconds(10), link::LinkClock::now());
+    while (server_->pop_command_ack()) {
+    }
+  }
+}
+
+int NbvProcess::run() {
+  const auto period = std::chrono::milliseconds(static_cast<int>(config_.loop_period_s * 1e3 + 0.5));
+  std::string ended;
+  int status = 0;
+  explorer::Output out;
+  while (ended.empty()) {
+    driver_->run_once(period, link::LinkClock::now());
+    const double t = now();
+    int sig = 0;
+    if (signals_.read(sig) == hal::os::SignalFd::Status::kOk && sig != 0) {
+      spdlog::info("signal {}: stopping the robot", sig);
+      session_->stop(out);
+      handle(out, true);
+      ended = "signal";
+      break;
+    }
+    if (server_->robot_connected() != connected_) {
+      connected_ = server_->robot_connected();
+      spdlog::info("robot {}", connected_ ? "connected" : "disconnected");
+      if (connected_) {
+        session_->on_connected(t, out);
+      } else {
+        session_->on_disconnected(t, out);
+      }
+      handle(out, true);
+    }
+    while (const std::optional<link::LocalModel> m = server_->pop_model()) {
+      if (!take_model(*m, t)) {
+        session_->stop(out);
+        handle(out, false);
+        ended = "journal-failed";
+        status = 1;
+        break;
+      }
+    }
+    while (const std::optional<link::Status> s = server_->pop_status()) {
+      max_acked_seen_ = std::max<std::uint64_t>(max_acked_seen_, s->get(link::StatusCounter::kModelsAcked));
+      session_->on_status(t, explorer::StatusEvent{to_layout(s->odometry), s->state, s->faults}, out);
+      handle(out, true);
+      const layout::Vec2 p = session_->robot_pose().translation();
+      if (trail_.empty() || layout::norm(trail_.back() - p) > 0.05) trail_.push_back(p);
+    }
+    while (server_->pop_command_ack()) {
+    }
+    while (const std::optional<monitor::UserRequest> u = hub_->pop_request()) {
+      session_->on_request(t, to_request(*u), out);
+      handle(out, true);
+    }
+    session_->on_tick(t, out);
+    handle(out, true);
+    if (t - last_publish_ >= 0.2) {
+      publish();
+      last_publish_ = t;
+    }
+    if (session_->finished() && ended.empty()) ended = session_->stop_reason();
+  }
+  flush_link(0.3);
+  publish();
+  if (!write_outputs(ended)) status = status == 0 ? 1 : status;
+  spdlog::info("done: {} ({} views, {:.2f} m)", ended, session_->views(), session_->path_m());
+  return status;
+}
+
+bool NbvProcess::write_outputs(const std::string& ended) {
+  std::error_code ec;
+  fs::create_directories(out_dir_, ec);
+  bool ok = true;
+  {
+    std::ofstream f(out_dir_ / "layout.json");
+    layout::write_model_json(session_->model(), f);
+    ok = ok && static_cast<bool>(f);
+  }
+  {
+    std::ofstream f(out_dir_ / "layout.svg");
+    layout::write_svg(session_->model(), f);
+    ok = ok && static_cast<bool>(f);
+  }
+  const link::LinkServer::Counters& lc = server_->counters();
+  nlohmann::json r;
+  r["ended"] = ended;
+  r["views"] = session_->views();
+  r["path_m"] = session_->path_m();
+  const std::optional<double> cov = coverage();
+  r["coverage"] = cov ? nlohmann::json(*cov) : nlohmann::json(nullptr);
+  r["wall_time_s"] = now();
+  r["collisions"] = nullptr;  // unknown here: the simulator reports them
+  r["failed_goals"] = session_->failed_goals().size();
+  r["models_received"] = models_received_;
+  r["models_duplicate"] = lc.models_duplicate;
+  r["model_gaps"] = lc.model_gaps;
+  r["models_merged"] = session_->models_merged();
+  r["models_streamed"] = session_->models_streamed();
+  r["models_bad"] = models_bad_;
+  r["models_replayed"] = models_replayed_;
+  r["models_reprocessed"] = models_reprocessed_;
+  r["last_model_seq"] = last_model_seq_;
+  r["journaled_model_seqs"] = journaled_seqs_;
+  r["robot_models_acked_max"] = max_acked_seen_;
+  r["journal_records"] = journal_->records_appended();
+  r["journal_bytes"] = journal_->bytes();
+  r["session_records_replayed"] = session_replayed_;
+  const layout::TerminationReport term = session_->model().region.termination(config_.planner.max_free_edge_m);
+  r["free_edges_left"] = term.free_edges_over;
+  r["longest_free_edge_m"] = term.longest_free_edge_m;
+  {
+    std::ofstream f(out_dir_ / "report.json");
+    f << r.dump(1) << "\n";
+    ok = ok && static_cast<bool>(f);
+  }
+  if (!ok) spdlog::error("cannot write the outputs into {}", out_dir_.string());
+  std::printf("nbvscout-nbv: done %s views %u path_m %.2f coverage %s wall_time_s %.1f out %s\n", ended.c_str(),
+              session_->views(), session_->path_m(), cov ? std::to_string(*cov).c_str() : "unknown", now(),
+              out_dir_.string().c_str());
+  std::fflush(stdout);
+  return ok;
+}
+
+}  // namespace nbvscout::nbv_app

@@ -1,0 +1,37 @@
+// OffboardConfig: config/offboard.yaml, the offboard NBV process's
+// configuration, read and validated once at start-up. The link:, layout:
+// and planner: sections each name a section file (relative to the YAML
+// file) with `file:` and may override any of its keys; mappings merge key
+// by key, then the section's own loader (link_config, layout_config,
+// planner_config) checks it, so its messages name the key. explorer:,
+// journal:, output: and monitor: are read here; unknown keys are errors.
+//
+// Memory: the returned struct. load is O(file sizes).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "offboard/explorer/explorer_params.hpp"
+#include "offboard/layout/layout_config.hpp"
+#include "offboard/monitor/monitor_config.hpp"
+#include "offboard/nbv/planner_params.hpp"
+#include "offboard_link/link_config.hpp"
+
+namespace nbvscout::nbv_app {
+
+struct OffboardConfig {
+  link::LinkConfig link;
+  layout::LayoutConfig layout;
+  nbv::PlannerParams planner;
+  explorer::ExplorerParams explorer;
+  monitor::MonitorConfig monitor;
+  std::filesystem::path journal_path;
+  std::filesystem::path output_dir;
+  double loop_period_s = 0.01;
+};
+
+[[nodiscard]] std::optional<OffboardConfig> load_offboard_config(const std::filesystem::path& path, std::string& error);
+
+}  // namespace nbvscout::nbv_app
