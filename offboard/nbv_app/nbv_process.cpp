@@ -435,6 +435,12 @@ bool NbvProcess::write_outputs(const std::string& ended) {
   r["failed_goals"] = session_->failed_goals().size();
   r["models_received"] = models_received_;
   r["models_duplicate"] = lc.models_duplicate;
+  r["link"] = {{"sessions_activated", lc.sessions_activated}, {"frames_received", lc.frames_received},
+               {"models_delivered", lc.models_delivered}, {"statuses", lc.statuses},
+               {"rejected_bad_tag", lc.rejected_bad_tag}, {"rejected_bad_payload", lc.rejected_bad_payload},
+               {"rejected_old_sequence", lc.rejected_old_sequence}, {"protocol_errors", lc.protocol_errors},
+               {"commands_sent", lc.commands_sent}, {"command_acks", lc.command_acks}, {"timeouts", lc.timeouts},
+               {"last_rejection", std::string(server_->last_rejection())}};
   r["model_gaps"] = lc.model_gaps;
   r["models_merged"] = session_->models_merged();
   r["models_streamed"] = session_->models_streamed();
