@@ -3,3 +3,14 @@ nbvscout_test(explorer_unit_tests
   SOURCES exploration_session_test.cpp link_model_adapter_test.cpp
   DEPS nbvscout_explorer nbvscout_fit
   LABELS unit explorer)
+# The real nbvscout-nbv against the real simulator and nbvscout-onboard (e2e).
+if(TARGET nbvscout-nbv AND TARGET nbvscout-sim AND TARGET nbvscout-onboard)
+  nbvscout_test(explorer_process_tests SOURCES nbv_process_test.cpp
+    DEPS nbvscout_explorer nlohmann_json::nlohmann_json
+    LABELS e2e explorer TIMEOUT 240)
+  target_compile_definitions(explorer_process_tests PRIVATE
+    NBVSCOUT_SIM="$<TARGET_FILE:nbvscout-sim>"
+    NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>"
+    NBVSCOUT_NBV="$<TARGET_FILE:nbvscout-nbv>")
+  add_dependencies(explorer_process_tests nbvscout-sim nbvscout-onboard nbvscout-nbv)
+endif()
