@@ -6,7 +6,7 @@ nbvscout_test(explorer_unit_tests
 # The real nbvscout-nbv against the real simulator and nbvscout-onboard (e2e).
 if(TARGET nbvscout-nbv AND TARGET nbvscout-sim AND TARGET nbvscout-onboard)
   nbvscout_test(explorer_process_tests SOURCES nbv_process_test.cpp
-    DEPS nbvscout_explorer nlohmann_json::nlohmann_json
+    DEPS nbvscout_explorer nbvscout_monitor nlohmann_json::nlohmann_json
     LABELS e2e explorer TIMEOUT 240)
   target_compile_definitions(explorer_process_tests PRIVATE
     NBVSCOUT_SIM="$<TARGET_FILE:nbvscout-sim>"

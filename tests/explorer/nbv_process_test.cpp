@@ -5,6 +5,7 @@
 // coverage the ground truth gives and no collision; then killed (SIGKILL)
 // in the middle of a run and restarted on its journal.
 #include <gtest/gtest.h>
+#include <httplib.h>
 #include <nlohmann/json.hpp>
 
 #include <sys/stat.h>
@@ -146,6 +147,36 @@ TEST_F(NbvProcessTest, ExploresTheTwoRoomsToCompletion) {
   const std::uint16_t port = start_nbv(nbv_, 0);
   ASSERT_NE(port, 0U) << nbv_.output();
   start_onboard(port);
+  // The monitor's hooks reach the session: its state, a refused goal, pause and resume.
+  std::smatch m;
+  const std::string head = nbv_.output();
+  ASSERT_TRUE(std::regex_search(head, m, std::regex("monitor at http://127\\.0\\.0\\.1:([0-9]+)/"))) << head;
+  httplib::Client monitor("127.0.0.1", std::stoi(m[1].str()));
+  monitor.set_read_timeout(5, 0);
+  ASSERT_TRUE(wait_for(nbv_, "nbvscout-nbv: view 1 ", 90.0)) << nbv_.output();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const httplib::Result state = monitor.Get("/api/state");
+  ASSERT_TRUE(state) << "monitor unreachable";
+  const nlohmann::json st = nlohmann::json::parse(state->body, nullptr, false);
+  ASSERT_TRUE(st.is_object()) << state->body;
+  EXPECT_GE(st["views"].get<int>(), 1);
+  EXPECT_TRUE(st["robot_connected"].get<bool>());
+  EXPECT_FALSE(st["region"].empty());
+  EXPECT_TRUE(st["coverage"].is_number());
+  const httplib::Result refused = monitor.Post("/api/goal", R"({"x": 40.0, "y": -30.0})", "application/json");
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->status, 409) << refused->body;
+  EXPECT_NE(refused->body.find("outside"), std::string::npos) << refused->body;
+  const httplib::Result paused = monitor.Post("/api/pause", "", "application/json");
+  ASSERT_TRUE(paused);
+  EXPECT_EQ(paused->status, 200) << paused->body;
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const httplib::Result during = monitor.Get("/api/state");
+  ASSERT_TRUE(during);
+  EXPECT_EQ(nlohmann::json::parse(during->body, nullptr, false)["phase"], "paused") << during->body;
+  const httplib::Result resumed = monitor.Post("/api/resume", "", "application/json");
+  ASSERT_TRUE(resumed);
+  EXPECT_EQ(resumed->status, 200) << resumed->body;
   const int status = wait_exit(nbv_, 150.0);
   ASSERT_EQ(status, 0) << nbv_.output() << onboard_.output();
   const nlohmann::json r = report();
