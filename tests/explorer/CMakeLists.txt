@@ -3,6 +3,9 @@ nbvscout_test(explorer_unit_tests
   SOURCES exploration_session_test.cpp link_model_adapter_test.cpp
   DEPS nbvscout_explorer nbvscout_fit
   LABELS unit explorer)
+if(TARGET nbvscout_nbv_app)
+  nbvscout_test(explorer_config_tests SOURCES offboard_config_test.cpp DEPS nbvscout_nbv_app LABELS unit explorer)
+endif()
 # The real nbvscout-nbv against the real simulator and nbvscout-onboard (e2e).
 if(TARGET nbvscout-nbv AND TARGET nbvscout-sim AND TARGET nbvscout-onboard)
   nbvscout_test(explorer_process_tests SOURCES nbv_process_test.cpp

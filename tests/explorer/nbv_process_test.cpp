@@ -260,4 +260,29 @@ TEST_F(NbvProcessTest, KilledMidRunRestartsOnItsJournalAndLosesNoAckedModel) {
   EXPECT_EQ(count(sim_.output(), "\"type\":\"collision\""), 0U);
 }
 
+TEST_F(NbvProcessTest, SigintAndSigtermEndTheRunWithItsOutputs) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    Child nbv;
+    ASSERT_NE(start_nbv(nbv, 0), 0U) << nbv.output();
+    nbv.signal(sig);
+    ASSERT_EQ(wait_exit(nbv, 10.0), 0) << nbv.output();
+    const nlohmann::json r = report();
+    ASSERT_TRUE(r.is_object());
+    EXPECT_EQ(r["ended"], "signal");
+    EXPECT_EQ(r["views"], 0);
+    fs::remove_all(dir_ / "out");
+  }
+}
+
+TEST_F(NbvProcessTest, ABadConfigIsRefusedWithTheKey) {
+  {
+    std::ofstream f(dir_ / "offboard.yaml", std::ios::app);
+    f << "explorer_typo: 1\n";
+  }
+  Child nbv;
+  ASSERT_TRUE(nbv.start({NBVSCOUT_NBV, "--config", (dir_ / "offboard.yaml").string()}, true));
+  EXPECT_EQ(wait_exit(nbv, 10.0), 2);
+  EXPECT_NE(nbv.output().find("explorer_typo: unknown key"), std::string::npos) << nbv.output();
+}
+
 }  // namespace

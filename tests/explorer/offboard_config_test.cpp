@@ -1,0 +1,67 @@
+#include "offboard/nbv_app/offboard_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace nbvscout::nbv_app {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kConfig = fs::path(NBVSCOUT_SOURCE_DIR) / "config";
+
+TEST(OffboardConfig, TheShippedFileLoads) {
+  std::string error;
+  const std::optional<OffboardConfig> c = load_offboard_config(kConfig / "offboard.yaml", error);
+  ASSERT_TRUE(c.has_value()) << error;
+  EXPECT_EQ(c->link.listen_host, "127.0.0.1");  // the override beside link.file
+  EXPECT_EQ(c->link.server_port, 47800);        // from link.yaml
+  EXPECT_NEAR(c->layout.layout.sensing.max_range_m, 8.0, 1e-12);
+  EXPECT_NEAR(c->layout.layout.sensing.max_incidence_rad, 1.0471975511965976, 1e-15);
+  EXPECT_EQ(c->explorer.max_views, 40U);  // planner.exploration.max_views
+  EXPECT_NEAR(c->explorer.resend_period_s, 0.4, 1e-12);
+  EXPECT_EQ(c->journal_path, fs::path("/tmp/nbvscout-nbv.journal"));
+  EXPECT_EQ(c->monitor.port, 8080);
+}
+
+class BadConfig : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/nbv-config-XXXXXX";
+    ASSERT_NE(::mkdtemp(tmpl), nullptr);
+    dir_ = tmpl;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string load(const std::string& extra_explorer, const std::string& tail = "") {
+    std::ofstream f(dir_ / "offboard.yaml");
+    f << "link:\n  file: " << (kConfig / "link.yaml").string() << "\n"
+      << "layout:\n  file: " << (kConfig / "layout.yaml").string() << "\n"
+      << "planner:\n  file: " << (kConfig / "planner.yaml").string() << "\n"
+      << "explorer:\n" << extra_explorer << "journal:\n  path: j.log\noutput:\n  dir: out\n" << tail;
+    f.close();
+    std::string error;
+    const std::optional<OffboardConfig> c = load_offboard_config(dir_ / "offboard.yaml", error);
+    if (c) {
+      EXPECT_EQ(c->journal_path, dir_ / "j.log");  // relative to the file
+      return "";
+    }
+    return error;
+  }
+  fs::path dir_;
+};
+
+TEST_F(BadConfig, ErrorsNameTheKey) {
+  EXPECT_EQ(load("  resend_period_s: 0.3\n"), "");
+  EXPECT_NE(load("  resend_period: 0.3\n").find("explorer.resend_period: unknown key"), std::string::npos);
+  EXPECT_NE(load("  resend_period_s: fast\n").find("explorer.resend_period_s"), std::string::npos);
+  EXPECT_NE(load("  resend_period_s: -1\n").find("explorer.resend_period_s must be > 0"), std::string::npos);
+  EXPECT_NE(load("  sensor_mount:\n    z_m: 1\n").find("explorer.sensor_mount.z_m: unknown key"), std::string::npos);
+  EXPECT_NE(load("  goal_timeout_s: 10\n", "extra: 1\n").find("extra: unknown key"), std::string::npos);
+  EXPECT_NE(load("  goal_timeout_s: 10\n", "monitor:\n  port: many\n").find("monitor"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace nbvscout::nbv_app
