@@ -264,9 +264,14 @@ bool NbvProcess::take_model(const link::LocalModel& received, double t) {
     local_ = layout::LocalModel{};
   }
   session_->on_model(t, explorer::ModelEvent{model->model_seq, model->view_stop, to_layout(model->odometry), &local_}, out);
-  // The session's records for this model go to the journal before the ack.
-  for (const SessionRecord& r : out.records) {
-    if (!journal_session(r)) return false;
+  // The session's records for this model go to the journal (one group
+  // commit) before the ack and before any command they lead to.
+  std::vector<journal::Record> group;
+  for (const SessionRecord& r : out.records) group.push_back({journal::RecordType::kSession, explorer::encode_session_record(r)});
+  if (!group.empty() && !journal_->append_all(group, error)) {
+    spdlog::error("journal: {}; models are no longer acked", error);
+    journal_failed_ = true;
+    return false;
   }
   out.records.clear();
   server_->commit_models(model->model_seq);
