@@ -228,6 +228,28 @@ TEST(ExplorationSession, ReconnectResendsAnIncompleteViewAndKeepsItsStops) {
   EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 1U);
 }
 
+TEST(ExplorationSession, PlanNextIsRefusedDuringAViewAndReplansWhileDriving) {
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  s.on_connected(0.0, out);
+  rig.view(s, out, 2);
+  out.clear();
+  s.on_request(rig.t, Request{5, RequestKind::kPlanNext, {}, false}, out);
+  ASSERT_EQ(out.answers.size(), 1U);
+  EXPECT_FALSE(out.answers[0].accepted);
+  EXPECT_TRUE(out.commands.empty());
+  rig.view(s, out, 2, 3);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  out.clear();
+  s.on_request(rig.t + 1.0, Request{6, RequestKind::kPlanNext, {}, false}, out);
+  ASSERT_EQ(out.answers.size(), 1U);
+  EXPECT_TRUE(out.answers[0].accepted) << out.answers[0].message;
+  EXPECT_EQ(count_records(out, SessionRecordKind::kGoal), 1U);
+  EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 1U);
+  EXPECT_EQ(s.phase(), Phase::kDriving);
+}
+
 TEST(ExplorationSession, MaxViewsCompletesAndStopsTheRobot) {
   Rig rig;
   rig.params.max_views = 1;
