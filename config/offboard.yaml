@@ -23,7 +23,7 @@ explorer:                      # offboard/explorer/explorer_params.hpp
   resend_period_s: 0.4         # the remaining path is sent again this often (the robot's watchdog: 1 s)
   arrival_tolerance_m: 0.15    # at the goal when the robot's odometry is this close
   waypoint_pass_m: 0.15        # a waypoint this close is passed and left out of resends
-  goal_timeout_s: 60.0         # a goal not reached in this time is given up and avoided
+  goal_timeout_s: 30.0         # a goal not reached in this time plus twice its path at cruise_speed_m_s is given up and avoided
   stop_grace_s: 2.0            # kStopped/kFault this long after a path was sent fails the goal
   view_timeout_s: 40.0         # a 360 deg view not finished in this time is asked for again
   view_rate_rad_s: 0.8         # turn rate between the view's scans

@@ -203,11 +203,22 @@ void ExplorationSession::start_goal(double t, layout::Vec2 goal, const std::vect
   path_odom_.clear();
   for (std::size_t i = 1; i < path.size(); ++i) path_odom_.push_back(to.apply(path[i]));
   if (path_odom_.empty()) path_odom_.push_back(goal_odom_);
+  set_budget();
   path_pending_ = false;
   goal_started_t_ = t;
   path_sent_t_ = t;
   message_ = user ? "driving to the user's goal" : "driving to the next best view";
   send_path(t, out);
+}
+
+void ExplorationSession::set_budget() {
+  double length = 0.0;
+  layout::Vec2 from = have_status_ ? status_odom_.translation() : path_odom_.front();
+  for (const layout::Vec2& w : path_odom_) {
+    length += layout::norm(w - from);
+    from = w;
+  }
+  goal_budget_s_ = params_.goal_timeout_s + 2.0 * length / params_.cruise_speed_m_s;
 }
 
 void ExplorationSession::send_path(double t, Output& out) {
@@ -289,6 +300,7 @@ void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) 
     path_odom_.clear();
     for (std::size_t i = 1; i < p.size(); ++i) path_odom_.push_back(to.apply(p[i]));
     if (path_odom_.empty()) path_odom_.push_back(goal_odom_);
+    set_budget();
     path_pending_ = false;
     send_path(t, out);
   }
@@ -309,7 +321,7 @@ void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) 
 void ExplorationSession::on_tick(double t, Output& out) {
   if (paused_ || !connected_ || finished()) return;
   if (phase_ == Phase::kDriving && !path_pending_) {
-    if (t - goal_started_t_ > params_.goal_timeout_s) {
+    if (t - goal_started_t_ > goal_budget_s_) {
       fail_goal(t, "timeout", out);
       return;
     }

@@ -20,7 +20,8 @@
 //     (the robot's motion watchdog stops the base 1 s after the last
 //     motion command). Arrival is the Status odometry within
 //     arrival_tolerance_m of the goal; the goal is given up (recorded,
-//     avoided, and a new plan made) after goal_timeout_s, or when the robot
+//     avoided, and a new plan made) after goal_timeout_s plus twice the
+//     path's length at cruise_speed_m_s, or when the robot
 //     reports kStopped / kFault stop_grace_s after the path was sent;
 //   -> Sensing ... Complete, or Stopped (stop()).
 // Pause holds the robot (kStop) without leaving the phase; resume re-issues
@@ -105,6 +106,7 @@ class ExplorationSession {
   void plan(double t, layout::Vec2 from, Output& out);
   void start_goal(double t, layout::Vec2 goal, const std::vector<layout::Vec2>& path, bool user, Output& out);
   void send_path(double t, Output& out);
+  void set_budget();
   void fail_goal(double t, const std::string& why, Output& out);
   void complete(const std::string& reason, Output& out);
   void resume(double t, Output& out);
@@ -143,6 +145,7 @@ class ExplorationSession {
   std::vector<layout::Vec2> path_odom_;  // remaining waypoints, odometry frame
   bool path_pending_ = false;  // a goal restored from the journal: its path is made at the first Status
   double goal_started_t_ = 0.0;
+  double goal_budget_s_ = 0.0;  // goal_timeout_s plus twice the path's length at cruise speed
   double path_sent_t_ = 0.0;
   double last_send_t_ = 0.0;
 

@@ -17,7 +17,7 @@ struct ExplorerParams {
   double resend_period_s = 0.4;       // the remaining path is sent again this often (< the robot's 1 s watchdog)
   double arrival_tolerance_m = 0.15;  // at the goal when the odometry is this close to it
   double waypoint_pass_m = 0.15;      // a waypoint this close to the odometry is passed (left out of resends)
-  double goal_timeout_s = 60.0;       // a goal not reached in this time is given up (failed)
+  double goal_timeout_s = 30.0;       // a goal not reached in this time, plus twice the path at cruise speed, is given up
   double stop_grace_s = 2.0;          // kStopped / kFault this long after a path was sent fails the goal
   double view_timeout_s = 40.0;       // a 360 deg view not finished in this time is sent again
   double view_rate_rad_s = 0.8;       // turn rate asked for between the view's scans

@@ -123,7 +123,11 @@ TEST(ExplorationSession, GoalTimeoutAndRobotStopFailTheGoal) {
   ASSERT_EQ(s.phase(), Phase::kDriving);
   const layout::Vec2 g1 = *s.goal();
   out.clear();
+  // The time allowed is the timeout plus twice the path's length at cruise speed (> 1 m here).
   s.on_tick(rig.t + 10.5, out);
+  EXPECT_EQ(count_records(out, SessionRecordKind::kGoalFailed), 0U);
+  out.clear();
+  s.on_tick(rig.t + 10.5 + 2.0 * 20.0 / rig.params.cruise_speed_m_s, out);
   EXPECT_EQ(count_records(out, SessionRecordKind::kGoalFailed), 1U);
   EXPECT_EQ(count_of(out, CommandKind::kStop), 1U);
   ASSERT_EQ(s.failed_goals().size(), 1U);
@@ -132,7 +136,7 @@ TEST(ExplorationSession, GoalTimeoutAndRobotStopFailTheGoal) {
   const layout::Vec2 g2 = *s.goal();
   EXPECT_GE(layout::norm(g2 - g1), rig.planner.candidates.revisit_radius_m);
   // kStopped right after the path was sent is the previous motion's state: kept.
-  const double t1 = rig.t + 10.5;
+  const double t1 = rig.t + 10.5 + 2.0 * 20.0 / rig.params.cruise_speed_m_s;
   out.clear();
   s.on_status(t1 + 0.5, rig.status(link::RobotState::kStopped), out);
   EXPECT_EQ(count_records(out, SessionRecordKind::kGoalFailed), 0U);
