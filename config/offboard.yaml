@@ -17,6 +17,8 @@ layout:
     max_incidence_rad: 1.0471975511965976  # eta, 60 deg (config/robot.yaml sensing:)
 planner:
   file: planner.yaml           # the NBV planner: samples, gain, path, termination
+  path:
+    clearance_m: 0.2           # paths keep radius + 0.1 m from F: misaligned views push F's walls outwards
   exploration:
     max_views: 40              # 360 deg views before the run gives up (--max-views overrides)
 explorer:                      # offboard/explorer/explorer_params.hpp
@@ -24,6 +26,7 @@ explorer:                      # offboard/explorer/explorer_params.hpp
   arrival_tolerance_m: 0.15    # at the goal when the robot's odometry is this close
   waypoint_pass_m: 0.15        # a waypoint this close is passed and left out of resends
   goal_timeout_s: 30.0         # a goal not reached in this time plus twice its path at cruise_speed_m_s is given up and avoided
+  max_failed_in_row: 5         # this many goals given up in a row end the run ("stuck")
   stop_grace_s: 2.0            # kStopped/kFault this long after a path was sent fails the goal
   view_timeout_s: 40.0         # a 360 deg view not finished in this time is asked for again
   view_rate_rad_s: 0.8         # turn rate between the view's scans

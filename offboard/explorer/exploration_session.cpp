@@ -101,7 +101,7 @@ void ExplorationSession::resume(double t, Output& out) {
       enter_sensing(t, out);
       break;
     case Phase::kPlanning:
-      plan(t, robot_position(), out);
+      if (!robot_fault_) plan(t, robot_position(), out);
       break;
     case Phase::kDriving:
       goal_started_t_ = t;
@@ -254,7 +254,12 @@ void ExplorationSession::fail_goal(double t, const std::string& why, Output& out
   goal_.reset();
   path_odom_.clear();
   command(out, link::CommandKind::kStop);
-  plan(t, robot_position(), out);
+  if (++failed_in_row_ >= params_.max_failed_in_row) {
+    complete("stuck: " + std::to_string(failed_in_row_) + " goals given up in a row", out);
+    return;
+  }
+  phase_ = Phase::kPlanning;
+  if (!robot_fault_) plan(t, robot_position(), out);
 }
 
 void ExplorationSession::complete(const std::string& reason, Output& out) {
@@ -285,6 +290,11 @@ void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) 
   if (have_status_) path_m_ += layout::norm(s.odometry.translation() - status_odom_.translation());
   status_odom_ = s.odometry;
   have_status_ = true;
+  robot_fault_ = s.state == link::RobotState::kFault;
+  if (phase_ == Phase::kPlanning && !robot_fault_ && !paused_ && connected_) {
+    plan(t, robot_position(), out);  // a fault held the plan back
+    return;
+  }
   if (phase_ != Phase::kDriving || paused_ || !connected_ || !goal_) return;
   if (path_pending_) {
     nbv::FreeSpaceGraph& graph = planner_.graph();
@@ -305,6 +315,7 @@ void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) 
     send_path(t, out);
   }
   if (layout::norm(s.odometry.translation() - goal_odom_) < params_.arrival_tolerance_m) {
+    failed_in_row_ = 0;
     SessionRecord rec;
     rec.kind = SessionRecordKind::kArrived;
     rec.point = *goal_;
@@ -436,9 +447,11 @@ void ExplorationSession::replay_record(const SessionRecord& r) {
       avoid_.push_back(r.point);
       goal_.reset();
       path_pending_ = false;
+      ++failed_in_row_;
       resume_phase_ = Phase::kPlanning;
       break;
     case SessionRecordKind::kArrived:
+      failed_in_row_ = 0;
       goal_.reset();
       path_pending_ = false;
       stops_ = 0;

@@ -24,6 +24,9 @@
 //     path's length at cruise_speed_m_s, or when the robot
 //     reports kStopped / kFault stop_grace_s after the path was sent;
 //   -> Sensing ... Complete, or Stopped (stop()).
+// While the robot reports kFault (e.g. its drives faulted on a wall) no new
+// goal is planned; planning resumes when the fault clears. max_failed_in_row
+// goals given up in a row end the run as "stuck".
 // Pause holds the robot (kStop) without leaving the phase; resume re-issues
 // the phase's command. Commands are never queued while the robot is gone;
 // on reconnect the phase resumes: the path is sent again, or View360 if the
@@ -140,6 +143,8 @@ class ExplorationSession {
   std::vector<layout::Vec2> failed_;
   std::vector<layout::Vec2> avoid_;
 
+  bool robot_fault_ = false;         // the latest Status said kFault
+  std::uint32_t failed_in_row_ = 0;
   std::optional<layout::Vec2> goal_;   // F's frame
   layout::Vec2 goal_odom_;
   std::vector<layout::Vec2> path_odom_;  // remaining waypoints, odometry frame

@@ -15,6 +15,7 @@ std::string_view validate(const ExplorerParams& p) noexcept {
   if (!positive(p.view_rate_rad_s)) return "explorer.view_rate_rad_s must be > 0";
   if (!positive(p.cruise_speed_m_s)) return "explorer.cruise_speed_m_s must be > 0";
   if (p.max_views == 0) return "explorer.max_views must be >= 1";
+  if (p.max_failed_in_row == 0) return "explorer.max_failed_in_row must be >= 1";
   if (!positive(p.beam_increment_rad) || p.beam_increment_rad > 0.1) {
     return "explorer.beam_increment_rad must be in (0, 0.1]";
   }

@@ -23,6 +23,7 @@ struct ExplorerParams {
   double view_rate_rad_s = 0.8;       // turn rate asked for between the view's scans
   double cruise_speed_m_s = 0.3;      // per-waypoint speed sent with the path
   std::uint32_t max_views = 60;       // stop after this many 360 deg views
+  std::uint32_t max_failed_in_row = 5;  // this many goals given up in a row ends the run ("stuck")
   double beam_increment_rad = 0.008726646259971648;  // bearings at which received polylines are cast (0.5 deg)
   layout::Pose2 sensor_mount;         // the laser's pose on the base, robot frame (m, rad)
 };

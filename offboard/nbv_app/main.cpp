@@ -2,6 +2,7 @@
 // link, explores with the NBV planner, journals, serves the monitor, writes
 // the layout and the report.
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "offboard/nbv_app/nbv_process.hpp"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   if (max_views > 0) o.max_views = max_views;
   if (monitor_port >= 0) o.monitor_port = static_cast<std::uint16_t>(monitor_port);
   if (link_port >= 0) o.link_port = static_cast<std::uint16_t>(link_port);
+  spdlog::set_default_logger(spdlog::stderr_color_mt("nbvscout-nbv"));  // stdout carries the progress lines
   spdlog::set_pattern("%H:%M:%S.%e nbvscout-nbv %l: %v");
   nbvscout::nbv_app::NbvProcess process;
   if (const std::optional<int> failed = process.setup(o)) return *failed;

@@ -401,6 +401,10 @@ int NbvProcess::run() {
     }
     session_->on_tick(t, out);
     handle(out, true);
+    if (session_->message() != last_message_) {
+      last_message_ = session_->message();
+      spdlog::info("{}: {}", explorer::describe(session_->phase()), last_message_);
+    }
     if (t - last_publish_ >= 0.2) {
       publish();
       last_publish_ = t;

@@ -101,6 +101,7 @@ class NbvProcess {
   bool connected_ = false;
   bool journal_failed_ = false;
   std::vector<layout::Vec2> trail_;
+  std::string last_message_;
   layout::LocalModel local_;
 
   std::uint64_t models_received_ = 0;

@@ -93,7 +93,8 @@ bool read_explorer(const YAML::Node& n, explorer::ExplorerParams& p, std::string
   if (!n) return true;
   if (!only_keys(n, w,
                  {"resend_period_s", "arrival_tolerance_m", "waypoint_pass_m", "goal_timeout_s", "stop_grace_s",
-                  "view_timeout_s", "view_rate_rad_s", "cruise_speed_m_s", "beam_increment_rad", "sensor_mount"},
+                  "view_timeout_s", "view_rate_rad_s", "cruise_speed_m_s", "beam_increment_rad", "max_failed_in_row",
+                  "sensor_mount"},
                  error)) {
     return false;
   }
@@ -103,7 +104,8 @@ bool read_explorer(const YAML::Node& n, explorer::ExplorerParams& p, std::string
             get(n, w, "stop_grace_s", p.stop_grace_s, error) && get(n, w, "view_timeout_s", p.view_timeout_s, error) &&
             get(n, w, "view_rate_rad_s", p.view_rate_rad_s, error) &&
             get(n, w, "cruise_speed_m_s", p.cruise_speed_m_s, error) &&
-            get(n, w, "beam_increment_rad", p.beam_increment_rad, error);
+            get(n, w, "beam_increment_rad", p.beam_increment_rad, error) &&
+            get(n, w, "max_failed_in_row", p.max_failed_in_row, error);
   if (ok && n["sensor_mount"]) {
     const YAML::Node m = n["sensor_mount"];
     ok = only_keys(m, "explorer.sensor_mount", {"x_m", "y_m", "yaw_rad"}, error) &&

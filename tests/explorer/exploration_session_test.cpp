@@ -254,6 +254,35 @@ TEST(ExplorationSession, PlanNextIsRefusedDuringAViewAndReplansWhileDriving) {
   EXPECT_EQ(s.phase(), Phase::kDriving);
 }
 
+TEST(ExplorationSession, AFaultHoldsPlanningAndRepeatedFailuresEndTheRun) {
+  Rig rig;
+  rig.params.max_failed_in_row = 3;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, s, out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  out.clear();
+  const double t1 = rig.t + rig.params.stop_grace_s + 0.1;
+  s.on_status(t1, rig.status(link::RobotState::kFault), out);
+  EXPECT_EQ(count_records(out, SessionRecordKind::kGoalFailed), 1U);
+  EXPECT_EQ(s.phase(), Phase::kPlanning);  // no new goal while the robot is faulted
+  EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 0U);
+  s.on_status(t1 + 1.0, rig.status(link::RobotState::kFault), out);
+  EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 0U);
+  s.on_status(t1 + 2.0, rig.status(link::RobotState::kIdle), out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 1U);
+  // Two more goals given up in a row: the run ends, the robot is stopped.
+  double t = t1 + 2.0;
+  for (int k = 0; k < 2 && s.phase() == Phase::kDriving; ++k) {
+    t += 1000.0;
+    s.on_tick(t, out);
+  }
+  EXPECT_EQ(s.phase(), Phase::kComplete);
+  EXPECT_NE(s.stop_reason().find("stuck"), std::string::npos) << s.stop_reason();
+  EXPECT_EQ(out.commands.back().kind, CommandKind::kStop);
+}
+
 TEST(ExplorationSession, MaxViewsCompletesAndStopsTheRobot) {
   Rig rig;
   rig.params.max_views = 1;

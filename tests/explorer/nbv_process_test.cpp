@@ -53,7 +53,7 @@ class NbvProcessTest : public ::testing::Test {
         << (dir_ / "link.key").string() << "\n"
         << "layout:\n  file: " << kSrc << "/config/layout.yaml\n  sensing:\n    max_range_m: 8.0\n"
         << "    max_incidence_rad: 1.0471975511965976\n"
-        << "planner:\n  file: " << kSrc << "/config/planner.yaml\n"
+        << "planner:\n  file: " << kSrc << "/config/planner.yaml\n  path:\n    clearance_m: 0.2\n"
         << "explorer:\n  goal_timeout_s: 40.0\n"
         << "journal:\n  path: " << (dir_ / "journal").string() << "\n"
         << "output:\n  dir: " << (dir_ / "out").string() << "\n"
