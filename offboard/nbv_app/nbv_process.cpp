@@ -280,8 +280,13 @@ bool NbvProcess::take_model(const link::LocalModel& received, double t) {
 }
 
 void NbvProcess::handle(explorer::Output& out, bool journal_records) {
-  if (journal_records) {
-    for (const SessionRecord& r : out.records) static_cast<void>(journal_session(r));
+  for (const SessionRecord& r : out.records) {
+    if (journal_records) static_cast<void>(journal_session(r));
+    if (r.kind == SessionRecordKind::kGoalFailed) {
+      spdlog::warn("goal ({:.2f}, {:.2f}) given up: {}", r.point.x, r.point.y, r.reason);
+    } else if (r.kind == SessionRecordKind::kComplete) {
+      spdlog::info("exploration ended: {}", r.reason);
+    }
   }
   for (link::Command& c : out.commands) {
     if (!server_->send_command(c)) spdlog::debug("no robot connected: {} not sent", link::describe(c.kind));
