@@ -1,5 +1,7 @@
 add_subdirectory(layout)
 add_subdirectory(nbv)
+add_subdirectory(explorer)
 add_subdirectory(cli)
 add_subdirectory(journal)
 add_subdirectory(monitor)
+add_subdirectory(nbv_app)

@@ -26,6 +26,9 @@
 // of most candidates are never computed. The sampler is a Mersenne Twister
 // seeded once, so a run is deterministic for a seed.
 //
+// scored() keeps, for a monitor, the candidates of the last plan whose
+// goodness was computed (position, gain, goodness).
+//
 // Memory: the estimator's and graph's indexes (see them), O(E) for F's E
 // edges and the open free edges, plus the samples. Complexity per plan:
 // O(E log E) for the indexes, the graph build (see FreeSpaceGraph),
@@ -45,6 +48,12 @@
 
 namespace nbvscout::nbv {
 
+struct ScoredCandidate {
+  layout::Vec2 q;
+  double gain_m2 = 0.0;   // new-area estimate (m^2)
+  double goodness = 0.0;  // gain_m2 * exp(-lambda * path length)
+};
+
 class NbvPlanner {
  public:
   // `params` must have passed validate().
@@ -53,6 +62,7 @@ class NbvPlanner {
   // `avoid`: past sensing positions and goals that could not be reached.
   Plan plan(const layout::SafeRegion& region, layout::Vec2 position, std::span<const layout::Vec2> avoid = {});
 
+  [[nodiscard]] const std::vector<ScoredCandidate>& scored() const noexcept { return scored_; }
   [[nodiscard]] ViewEstimator& estimator() noexcept { return estimator_; }
   [[nodiscard]] FreeSpaceGraph& graph() noexcept { return graph_; }
 
@@ -70,6 +80,7 @@ class NbvPlanner {
   std::vector<layout::Vec2> frontier_a_;  // free edges longer than the termination threshold
   std::vector<layout::Vec2> frontier_b_;
   std::vector<double> frontier_cum_;      // their cumulative length
+  std::vector<ScoredCandidate> scored_;
 };
 
 }  // namespace nbvscout::nbv
