@@ -1,17 +1,32 @@
 // The layout command on real SICK logs (Radish, CARMEN format), with the
 // logs' raw ODOM lines as the prior and their corrected poses as the
 // reference for the per-step relative pose error. Skipped when the data
-// folder is absent.
+// folder is absent. The bounds are the measured figures with a margin of
+// about 10-15 % (the spread over aligner seeds is about 3 %), so a
+// regression fails.
+//
+// The corrected poses are a reference, not the truth: they came from a
+// 30-particle grid SLAM (the logs' NEFF lines) over the same scans. To tell
+// the estimate's error from the reference's, ConsecutiveScanResidual checks
+// both pose sets against the raw beams themselves: scan i's beam ends,
+// carried into scan i-1's frame by a pose set's step, against lines through
+// scan i-1's beam ends.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "offboard/cli/layout_command.hpp"
 #include "offboard/layout/model_json.hpp"
+#include "offboard/layout/pose2.hpp"
+#include "offboard/layout/vec2.hpp"
 
 namespace nbvscout::cli {
 namespace {
@@ -38,6 +53,100 @@ LayoutSummary run(const std::string& name, std::size_t limit, LayoutOptions o = 
   return s;
 }
 
+// Beam ends of a record in the sensor frame (NaN for no return or beyond 8 m).
+std::vector<layout::Vec2> beam_ends(const carmen::LaserRecord& r) {
+  const carmen::ScanGeometry g = carmen::geometry_for(r.ranges.size(), carmen::BearingConvention::kStartAtMinus90);
+  std::vector<layout::Vec2> out;
+  for (std::size_t i = 0; i < r.ranges.size(); ++i) {
+    const double range = r.ranges[i];
+    const double b = g.angle_min + static_cast<double>(i) * g.angle_increment;
+    if (range > 0.05 && range < 8.0) {
+      out.push_back({range * std::cos(b), range * std::sin(b)});
+    } else {
+      out.push_back({std::numeric_limits<double>::quiet_NaN(), 0.0});
+    }
+  }
+  return out;
+}
+
+// RMS of the point-to-line residuals under 10 cm of `cur`'s beam ends carried
+// by `step` into `prev`'s frame, each against the line through the beam ends
+// two beams either side of its nearest beam end in `prev` (within 30 cm);
+// NaN when fewer than 20 points pair.
+double step_residual(const std::vector<layout::Vec2>& prev, const std::vector<layout::Vec2>& cur,
+                     const layout::Pose2& step) {
+  const layout::PoseTrig t(step);
+  double sq = 0.0;
+  std::size_t n = 0;
+  std::size_t paired = 0;
+  for (const layout::Vec2& p : cur) {
+    if (std::isnan(p.x)) continue;
+    const layout::Vec2 q = t.apply(p);
+    std::size_t best = prev.size();
+    double best_d2 = 0.09;
+    for (std::size_t j = 0; j < prev.size(); ++j) {
+      if (std::isnan(prev[j].x)) continue;
+      const double d2 = layout::dot(prev[j] - q, prev[j] - q);
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = j;
+      }
+    }
+    if (best < 2 || best + 2 >= prev.size()) continue;
+    const layout::Vec2 a = prev[best - 2];
+    const layout::Vec2 b = prev[best + 2];
+    if (std::isnan(a.x) || std::isnan(b.x)) continue;
+    const double len = layout::norm(b - a);
+    if (len < 0.02 || len > 0.4) continue;
+    ++paired;
+    const double d = std::abs(layout::cross(b - a, q - a)) / len;
+    if (d >= 0.1) continue;
+    sq += d * d;
+    ++n;
+  }
+  return paired >= 20 && n > 0 ? std::sqrt(sq / static_cast<double>(n)) : std::numeric_limits<double>::quiet_NaN();
+}
+
+// Medians over the steps of step_residual under the estimate's steps (read
+// back from the TUM file) and under the corrected poses' steps.
+void consecutive_residuals(const std::string& name, const std::filesystem::path& tum, double& estimate,
+                           double& corrected) {
+  std::string error;
+  const std::optional<carmen::Log> data = carmen::read_log(log_path(name), error);
+  ASSERT_TRUE(data) << error;
+  std::vector<layout::Pose2> est;
+  std::ifstream in(tum);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    double t, x, y, z, qx, qy, qz, qw;
+    ASSERT_TRUE(f >> t >> x >> y >> z >> qx >> qy >> qz >> qw) << line;
+    est.push_back({x, y, 2.0 * std::atan2(qz, qw)});
+  }
+  ASSERT_EQ(est.size(), data->scans.size());
+  std::vector<double> re;
+  std::vector<double> rc;
+  std::vector<layout::Vec2> prev = beam_ends(data->scans[0]);
+  for (std::size_t i = 1; i < est.size(); ++i) {
+    const std::vector<layout::Vec2> cur = beam_ends(data->scans[i]);
+    const carmen::Pose2& g0 = data->scans[i - 1].pose;
+    const carmen::Pose2& g1 = data->scans[i].pose;
+    const layout::Pose2 g = layout::Pose2{g0.x, g0.y, g0.theta}.between(layout::Pose2{g1.x, g1.y, g1.theta});
+    const double e = step_residual(prev, cur, est[i - 1].between(est[i]));
+    const double c = step_residual(prev, cur, g);
+    if (!std::isnan(e) && !std::isnan(c)) {
+      re.push_back(e);
+      rc.push_back(c);
+    }
+    prev = cur;
+  }
+  ASSERT_GT(re.size(), est.size() / 2);
+  estimate = layout::error_stats(re).median;
+  corrected = layout::error_stats(rc).median;
+  std::cout << name << ": consecutive-scan residual (median over " << re.size() << " steps): estimate "
+            << estimate * 100.0 << " cm, corrected poses " << corrected * 100.0 << " cm\n";
+}
+
 #define REQUIRE_LOG(name)                                                              \
   if (!std::filesystem::exists(log_path(name))) {                                      \
     GTEST_SKIP() << log_path(name) << " not found (set NBVSCOUT_DATA_DIR to the data)"; \
@@ -45,6 +154,8 @@ LayoutSummary run(const std::string& name, std::size_t limit, LayoutOptions o = 
 
 // The targets: median per-step error at most 3 cm and 1 deg, and
 // under a third of raw odometry's. The whole log (910 scans, a few seconds).
+// Measured (seeds 1-3): translation median 2.30-2.38 cm, p95 9.5-9.6 cm;
+// rotation median 0.33-0.34 deg, p95 1.36-1.47 deg.
 TEST(LayoutData, IntelMeetsTheRelativePoseErrorTargets) {
   REQUIRE_LOG("intel");
   LayoutOptions o;
@@ -53,8 +164,10 @@ TEST(LayoutData, IntelMeetsTheRelativePoseErrorTargets) {
   o.trajectory = scratch("intel.tum");
   const LayoutSummary s = run("intel", 0, o);
   EXPECT_EQ(s.scans, 910U);
-  EXPECT_LE(s.estimate.translation_m.median, 0.03);
-  EXPECT_LE(s.estimate.rotation_rad.median, 1.0 * kDeg);
+  EXPECT_LE(s.estimate.translation_m.median, 0.026);
+  EXPECT_LE(s.estimate.rotation_rad.median, 0.4 * kDeg);
+  EXPECT_LE(s.estimate.translation_m.p95, 0.11);
+  EXPECT_LE(s.estimate.rotation_rad.p95, 1.7 * kDeg);
   EXPECT_LT(s.estimate.translation_m.median, s.odometry.translation_m.median / 3.0);
   EXPECT_LT(s.estimate.rotation_rad.median, s.odometry.rotation_rad.median / 3.0);
   EXPECT_LT(s.unreliable, s.scans / 20);
@@ -78,26 +191,54 @@ TEST(LayoutData, IntelMeetsTheRelativePoseErrorTargets) {
   EXPECT_EQ(m.path.size(), s.scans);
   EXPECT_EQ(m.region.edge_count(), s.edges);
   EXPECT_GT(std::filesystem::file_size(o.svg), 10000U);
+  // The estimate explains consecutive raw scans better than the corrected
+  // poses do (measured 1.96 against 2.50 cm).
+  double estimate = 0.0;
+  double corrected = 0.0;
+  consecutive_residuals("intel", o.trajectory, estimate, corrected);
+  EXPECT_LT(estimate, 0.9 * corrected);
 }
 
-// aces: the rotation targets hold; the translation target does not (about
-// 3.6 cm against 2.4 cm, a third of odometry's 7.2 cm: most of its steps run
-// along featureless corridors, where the along component is odometry's).
-// This checks what holds, and that the estimate still halves odometry's error.
+// aces, the whole log (440 scans): the rotation targets hold; the 3 cm
+// translation target does not. Measured (seeds 1-4): translation median
+// 3.65-3.72 cm, p95 15.9-18.8 cm (odometry 7.22 / 24.96 cm); rotation median
+// 0.25-0.27 deg, p95 1.10-1.24 deg (odometry 1.26 / 9.13 deg). No aligner
+// setting tried (reference views, tolerances, odometry weight, point
+// refinement, bearing convention) moved the median out of 3.45-4.1 cm, and
+// no laser offset explains it (a fitted one is under 5 mm). Its ranges are
+// quantised to 5 cm, and the corrected poses, from a grid SLAM on those same
+// ranges, are not better than the estimate at explaining consecutive scans
+// (measured 3.22 cm for the estimate against 3.35 cm for them): the
+// per-step figure here is bounded by the reference as much as by the
+// estimate. This checks the measured figures, and that residual ordering.
 TEST(LayoutData, AcesMeetsTheRotationTargetsAndHalvesOdometrysTranslationError) {
   REQUIRE_LOG("aces");
-  const LayoutSummary s = run("aces", 300);
-  EXPECT_LE(s.estimate.rotation_rad.median, 1.0 * kDeg);
+  LayoutOptions o;
+  o.trajectory = scratch("aces.tum");
+  const LayoutSummary s = run("aces", 0, o);
+  EXPECT_EQ(s.scans, 440U);
+  EXPECT_LE(s.estimate.translation_m.median, 0.041);
+  EXPECT_LE(s.estimate.translation_m.p95, 0.21);
+  EXPECT_LE(s.estimate.rotation_rad.median, 0.3 * kDeg);
+  EXPECT_LE(s.estimate.rotation_rad.p95, 1.4 * kDeg);
+  EXPECT_LT(s.estimate.translation_m.median, s.odometry.translation_m.median / 1.75);
   EXPECT_LT(s.estimate.rotation_rad.median, s.odometry.rotation_rad.median / 3.0);
-  EXPECT_LT(s.estimate.translation_m.median, s.odometry.translation_m.median / 1.5);
+  double estimate = 0.0;
+  double corrected = 0.0;
+  consecutive_residuals("aces", o.trajectory, estimate, corrected);
+  EXPECT_LE(estimate, corrected);
 }
 
 // csail: 361 beams, odometry paired by file order (its timestamps repeat).
+// The first 150 scans; measured translation median 2.41 cm, rotation median
+// 0.31 deg (odometry 14.7 cm, 5.6 deg).
 TEST(LayoutData, CsailPairsByFileOrderAndBeatsOdometry) {
   REQUIRE_LOG("csail");
   const LayoutSummary s = run("csail", 150);
   EXPECT_EQ(s.scans, 150U);
   EXPECT_EQ(s.odometry_missing, 0U);
+  EXPECT_LE(s.estimate.translation_m.median, 0.028);
+  EXPECT_LE(s.estimate.rotation_rad.median, 0.36 * kDeg);
   EXPECT_LT(s.estimate.translation_m.median, s.odometry.translation_m.median / 3.0);
   EXPECT_LT(s.estimate.rotation_rad.median, s.odometry.rotation_rad.median / 3.0);
 }
