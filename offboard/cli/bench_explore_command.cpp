@@ -179,7 +179,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     }
     start = *s;
   } else {
-    const std::optional<world::Vec2> s = world::suggest_start(*plan, wc.robot_radius_m);
+    const std::optional<world::Vec2> s = world::suggest_start(*plan, wc.robot_radius_m, 0.5 * wc.laser.max_range_m);
     if (!s) {
       log << "nbvscout bench-explore: the robot fits nowhere in " << o.map.string() << "\n";
       return 1;

@@ -108,7 +108,7 @@ double ReachableArea::fraction_inside(std::span<const Ring> polygons, PolygonFil
   return std::clamp(area_inside_m2(polygons, fill) / area_m2_, 0.0, 1.0);
 }
 
-std::optional<Vec2> suggest_start(const FloorPlan& plan, double robot_radius_m) {
+std::optional<Vec2> suggest_start(const FloorPlan& plan, double robot_radius_m, double max_clearance_m) {
   // An eroded component that reached the box lies the radius away from it.
   const double margin = robot_radius_m + 0.005;
   const ClipperLib::cInt lo_x = to_clipper_units(plan.min_corner().x + margin);
@@ -152,10 +152,20 @@ std::optional<Vec2> suggest_start(const FloorPlan& plan, double robot_radius_m) 
       deepest = e;
     }
   }
+  // Deeper than the sensor can see: the chosen component (already the
+  // radius from the walls) eroded to max_clearance_m from the walls instead,
+  // whose vertices lie that far from the nearest wall.
+  const double cap = std::max(0.0, max_clearance_m - robot_radius_m);
+  const bool capped = lo > cap;
+  if (capped) deepest = offset(chosen, -cap);
   const auto deep = components(deepest);
   const ClipperLib::Paths* best = &deep.front();
   for (const auto& c : deep) {
     if (area(c) > area(*best)) best = &c;
+  }
+  if (capped) {
+    return Vec2{static_cast<double>(best->front().front().X) / kClipperUnitsPerMetre,
+                static_cast<double>(best->front().front().Y) / kClipperUnitsPerMetre};
   }
   // The vertex mean of the last non-empty erosion, or its first vertex if
   // that mean falls outside it.

@@ -22,6 +22,7 @@
 #include <polyclipping/clipper.hpp>
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -60,7 +61,10 @@ class ReachableArea {
 // clearance in the largest free component that does not touch the plan's
 // bounding box (so not the outside of a building drawn on white), or in the
 // largest component if all touch it. Clearance found to 1 cm by bisection
-// on the erosion depth. nullopt when the disc fits nowhere.
-[[nodiscard]] std::optional<Vec2> suggest_start(const FloorPlan& plan, double robot_radius_m);
+// on the erosion depth, and capped at max_clearance_m (a start farther than
+// the sensor's range from every wall sees nothing): beyond the cap, a vertex
+// of the erosion by max_clearance_m. nullopt when the disc fits nowhere.
+[[nodiscard]] std::optional<Vec2> suggest_start(const FloorPlan& plan, double robot_radius_m,
+                                                double max_clearance_m = std::numeric_limits<double>::infinity());
 
 }  // namespace nbvscout::world

@@ -105,6 +105,16 @@ TEST_F(TwoRooms, SuggestedStartHasTheLargestClearance) {
   EXPECT_NEAR(start->y, 1.5, 0.05);
 }
 
+TEST_F(TwoRooms, SuggestedStartIsCappedAtTheGivenClearance) {
+  // Each room's centre has 1.5 m of clearance; capped at 0.8 m the start is
+  // a point of the rooms exactly 0.8 m from the nearest wall.
+  const auto start = suggest_start(plan, 0.3, 0.8);
+  ASSERT_TRUE(start);
+  EXPECT_TRUE(plan.is_free(*start));
+  EXPECT_FALSE(plan.index().touches(*start, *start, 0.78));
+  EXPECT_TRUE(plan.index().touches(*start, *start, 0.82));
+}
+
 TEST(ReachableArea, IslandsAndNestedFreeSpace) {
   // A 10 x 10 room with a 2 x 2 pillar, and inside the pillar a 1 x 1 free
   // pocket that nothing reaches.
