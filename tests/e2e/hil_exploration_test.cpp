@@ -1,0 +1,165 @@
+// The end-to-end HIL test of issue 9 (item 5): the real nbvscout-sim (world,
+// LMS emulator on a real pty, drives on the virtual CAN bus), the real
+// nbvscout-onboard and the real nbvscout-nbv over the authenticated TCP link
+// on loopback explore the two-room floor plan to the termination test. The
+// run must cover at least 95 % of the reachable floor, never collide, and
+// put every solid edge of the final layout within 5 cm of the true walls.
+// The second run puts the radio (a TcpProxy in this process) between robot
+// and base, black-holes it for 10 s, and SIGKILLs nbvscout-nbv at another
+// moment and restarts it on its journal: the same coverage, no collision,
+// the same wall accuracy, and no acked local model lost.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "offboard/layout/model_json.hpp"
+#include "sim/world/floor_plan.hpp"
+#include "tests/e2e/hil_rig.hpp"
+#include "tests/e2e/proxy_thread.hpp"
+#include "tests/e2e/wall_deviation.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using nbvscout::e2e_test::HilRig;
+using nbvscout::e2e_test::ProxyThread;
+namespace fs = std::filesystem;
+
+const std::string kMap = std::string(NBVSCOUT_SOURCE_DIR) + "/sim/world/maps/two_rooms.yaml";
+const nbvscout::world::Pose2 kStart{1.5, 1.75, 0.0};
+constexpr double kWallTolerance_m = 0.05;
+
+class HilExplorationTest : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(rig_.ok()); }
+  void TearDown() override {
+    if (::testing::Test::HasFailure()) {
+      rig_.keep_dir();
+      std::cout << "kept " << rig_.dir() << "\n";
+    }
+    rig_.stop_all();
+  }
+
+  // The final layout against the floor plan's walls.
+  void expect_walls_within_tolerance() {
+    std::string error;
+    const std::optional<nbvscout::world::FloorPlan> plan =
+        nbvscout::world::FloorPlan::load(kMap, nbvscout::world::MapLoadParams{}, error);
+    ASSERT_TRUE(plan) << error;
+    std::ifstream in(rig_.dir() / "out" / "layout.json");
+    nbvscout::layout::LayoutModel model;
+    ASSERT_TRUE(nbvscout::layout::read_model_json(in, model, error)) << error;
+    double wall_length_m = 0.0;
+    for (const nbvscout::world::Segment& w : plan->walls()) wall_length_m += nbvscout::world::norm(w.b - w.a);
+    const nbvscout::e2e_test::WallDeviation deviation(*plan, rig_.start(), 0.02);
+    const nbvscout::e2e_test::WallDeviationResult r = deviation.measure(model, kWallTolerance_m);
+    std::cout << "walls: " << r.samples << " samples every 0.02 m on " << r.solid_length_m
+              << " m of solid edges (true walls " << wall_length_m << " m); largest distance " << r.max_m
+              << " m at (" << r.worst.x << ", " << r.worst.y << "); beyond " << kWallTolerance_m << " m: " << r.beyond_m
+              << " m\n";
+    EXPECT_LE(r.max_m, kWallTolerance_m) << "at (" << r.worst.x << ", " << r.worst.y << ")";
+    // The walls must be there to be checked: most of the true walls are solid edges.
+    EXPECT_GE(r.solid_length_m, 0.8 * wall_length_m);
+    EXPECT_GE(r.samples, 100U);
+  }
+
+  void expect_complete_report(const nlohmann::json& r) {
+    ASSERT_TRUE(r.is_object()) << "no report.json";
+    EXPECT_EQ(r["ended"], "complete");
+    ASSERT_TRUE(r["coverage"].is_number());
+    EXPECT_GE(r["coverage"].get<double>(), 0.95);
+    EXPECT_GE(r["views"].get<int>(), 2);
+    EXPECT_EQ(r["models_bad"], 0);
+    std::cout << "report: views " << r["views"] << " path_m " << r["path_m"] << " coverage " << r["coverage"]
+              << " wall_time_s " << r["wall_time_s"] << "\n";
+  }
+
+  void expect_no_collision() {
+    const std::optional<int> sim_status = rig_.stop_robot();
+    EXPECT_EQ(HilRig::count_type(rig_.sim().output(), "collision"), 0U);
+    EXPECT_EQ(sim_status.value_or(-1), 0) << "nbvscout-sim exits 3 after a collision";
+  }
+
+  static std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+    return n;
+  }
+
+  HilRig rig_{kMap, kStart};
+};
+
+TEST_F(HilExplorationTest, ExploresTheTwoRoomsWithTheWallsWithin5cm) {
+  std::string error;
+  ASSERT_TRUE(rig_.start_sim(error)) << error;
+  ASSERT_TRUE(rig_.start_nbv(rig_.nbv(), 0, error)) << error;
+  ASSERT_TRUE(rig_.start_onboard(rig_.link_port(), error)) << error;
+  ASSERT_EQ(rig_.wait_exit(rig_.nbv(), 150s).value_or(-1), 0) << rig_.nbv().output();
+  expect_complete_report(rig_.report());
+  expect_no_collision();
+  expect_walls_within_tolerance();
+}
+
+TEST_F(HilExplorationTest, SurvivesATenSecondRadioDropAndAnOffboardKillLosingNoModel) {
+  std::string error;
+  ASSERT_TRUE(rig_.start_sim(error)) << error;
+  ASSERT_TRUE(rig_.start_nbv(rig_.nbv(), 0, error)) << error;
+  const std::uint16_t port = rig_.link_port();
+  ProxyThread radio(port);
+  ASSERT_TRUE(rig_.start_onboard(radio.port(), error)) << error;
+  // The radio drops for 10 s during the first 360 deg view, once its first
+  // local model is in the journal: the robot's resend ring must carry the
+  // rest of the view across.
+  const auto first_model = std::chrono::steady_clock::now() + 60s;
+  while (std::chrono::steady_clock::now() < first_model &&
+         (!fs::exists(rig_.dir() / "journal") || fs::file_size(rig_.dir() / "journal") == 0)) {
+    rig_.pump_for(20ms);
+  }
+  ASSERT_GT(fs::file_size(rig_.dir() / "journal"), 0U) << rig_.nbv().output();
+  radio.set_mode(ProxyThread::Mode::kBlackhole);
+  rig_.pump_for(10s);
+  radio.set_mode(ProxyThread::Mode::kForward);
+  // The offboard process is killed while the robot drives to the second view.
+  ASSERT_TRUE(rig_.wait_for(rig_.nbv(), "nbvscout-nbv: view 1 ", 90s)) << rig_.nbv().output();
+  rig_.pump_for(1500ms);
+  // The drop was a real one: the base's link timed out and the robot came back.
+  const std::string before_kill = rig_.nbv().output();
+  EXPECT_GE(count(before_kill, "robot disconnected"), 1U) << before_kill;
+  EXPECT_GE(count(before_kill, "robot connected"), 2U) << before_kill;
+  rig_.nbv().signal(SIGKILL);
+  ASSERT_EQ(rig_.wait_exit(rig_.nbv(), 5s).value_or(-1), 128 + SIGKILL);
+  EXPECT_FALSE(fs::exists(rig_.dir() / "out" / "report.json"));
+  rig_.pump_for(2s);
+  HilRig::Child second;
+  ASSERT_TRUE(rig_.start_nbv(second, port, error)) << error;
+  const std::optional<int> status = rig_.wait_exit(second, 150s);
+  ASSERT_EQ(status.value_or(-1), 0) << second.output();
+  const nlohmann::json r = rig_.report();
+  expect_complete_report(r);
+  expect_no_collision();
+  expect_walls_within_tolerance();
+  // No local model lost: every model the robot numbered is in the journal,
+  // in order, once; what the robot had acked is all there.
+  const std::vector<std::uint32_t> seqs = r["journaled_model_seqs"].get<std::vector<std::uint32_t>>();
+  ASSERT_FALSE(seqs.empty());
+  for (std::size_t i = 0; i < seqs.size(); ++i) ASSERT_EQ(seqs[i], i + 1) << "at " << i;
+  EXPECT_EQ(r["model_gaps"], 0);
+  EXPECT_GE(r["models_replayed"].get<std::uint64_t>(), 4U);  // at least the first view
+  EXPECT_EQ(r["link"]["models_delivered"].get<std::uint64_t>() + r["models_replayed"].get<std::uint64_t>(),
+            seqs.size());
+  const nlohmann::json onboard = rig_.onboard_report();
+  ASSERT_TRUE(onboard.is_object()) << rig_.onboard().output();
+  std::cout << "robot: models_submitted " << onboard["models_submitted"] << " models_acked "
+            << onboard["models_acked"] << "; journal " << seqs.size() << " models, replayed "
+            << r["models_replayed"] << ", duplicates dropped " << r["models_duplicate"] << "\n";
+  EXPECT_LE(onboard["models_acked"].get<std::uint64_t>(), seqs.size());
+  EXPECT_LE(r["robot_models_acked_max"].get<std::uint64_t>(), seqs.size());
+  // ... and every model it made reached the journal.
+  EXPECT_EQ(onboard["models_submitted"].get<std::uint64_t>(), seqs.size());
+}
+
+}  // namespace

@@ -1,0 +1,96 @@
+// HilRig: the whole system of a hardware-in-the-loop run, as the e2e and
+// full-system browser tests start it: nbvscout-sim (world, LMS emulator on
+// a real pty, drives on the virtual CAN bus), nbvscout-onboard and
+// nbvscout-nbv over the authenticated TCP link on loopback, on one floor
+// plan, in a fresh temporary directory (key, configs, journal, outputs).
+// The onboard program's link may point at any port (a TcpProxy in front of
+// nbvscout-nbv). stop_all() ends every child (SIGINT, then SIGKILL) and the
+// destructor removes the directory unless keep_dir() was asked for (a
+// failed test keeps it for a look). The virtual CAN bus is a name private
+// to this rig's pid and lives only in its two processes.
+//
+// Test tooling. Memory: the children's captured stdout. Complexity: pump()
+// reads what the children wrote so far; the waits poll every 20 ms.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "sim/world/geometry.hpp"
+#include "tests/onboard/child_process.hpp"
+
+namespace nbvscout::e2e_test {
+
+class HilRig {
+ public:
+  using Child = onboard_test::Child;
+
+  // `map`: a ROS map_server YAML; `start`: the robot's power-on pose in it.
+  HilRig(std::string map, world::Pose2 start);
+  ~HilRig();
+  HilRig(const HilRig&) = delete;
+  HilRig& operator=(const HilRig&) = delete;
+
+  [[nodiscard]] bool ok() const { return !dir_.empty(); }
+  [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
+  [[nodiscard]] const std::string& map() const { return map_; }
+  [[nodiscard]] world::Pose2 start() const { return start_; }
+  void keep_dir() { keep_ = true; }
+
+  // Each returns false (with the child's output in `error`) when the child
+  // did not come up in time.
+  [[nodiscard]] bool start_sim(std::string& error);
+  // nbvscout-nbv on link port `port` (0: any); link_port() then tells it.
+  [[nodiscard]] bool start_nbv(Child& nbv, std::uint16_t port, std::string& error);
+  [[nodiscard]] bool start_onboard(std::uint16_t server_port, std::string& error);
+
+  Child& sim() { return sim_; }
+  Child& onboard() { return onboard_; }
+  Child& nbv() { return nbv_; }
+  [[nodiscard]] std::uint16_t link_port() const { return link_port_; }
+  // The monitor URL nbvscout-nbv `nbv` printed, empty if none yet.
+  [[nodiscard]] static std::string monitor_url(Child& nbv);
+
+  void pump();
+  void pump_for(std::chrono::milliseconds d);
+  // Waits, pumping, until `text` appears in `c`'s output at or after `from`.
+  [[nodiscard]] bool wait_for(Child& c, const std::string& text, std::chrono::milliseconds timeout,
+                              std::size_t from = 0);
+  // Waits for `c` to exit: its status, or nullopt on timeout.
+  [[nodiscard]] std::optional<int> wait_exit(Child& c, std::chrono::milliseconds timeout);
+
+  // The simulator's latest ground-truth `state` line, if any.
+  [[nodiscard]] std::optional<nlohmann::json> latest_sim_state();
+  // A map-frame pose in the layout's frame (the odometry frame at power-on,
+  // whose origin is the start pose), and back.
+  [[nodiscard]] world::Vec2 map_to_layout(world::Vec2 p) const;
+  [[nodiscard]] world::Vec2 layout_to_map(world::Vec2 p) const;
+  // Lines of `c`'s output whose JSON has "type": `type`.
+  [[nodiscard]] static std::size_t count_type(const std::string& out, const std::string& type);
+  [[nodiscard]] nlohmann::json report() const;
+  // The onboard program's exit report (its last JSON line), after it stopped.
+  [[nodiscard]] nlohmann::json onboard_report();
+
+  // Ends the robot side (onboard, then sim) with SIGINT; returns the sim's
+  // exit status (3 after a collision).
+  std::optional<int> stop_robot();
+  void stop_all();
+
+ private:
+  std::string map_;
+  world::Pose2 start_;
+  std::filesystem::path dir_;
+  std::string bus_;
+  bool keep_ = false;
+  std::uint16_t link_port_ = 0;
+  Child sim_;
+  Child onboard_;
+  Child nbv_;
+};
+
+}  // namespace nbvscout::e2e_test
