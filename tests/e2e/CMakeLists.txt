@@ -15,3 +15,13 @@ nbvscout_test(e2e_hil_tests
   SOURCES hil_exploration_test.cpp
   DEPS nbvscout_e2e_rig nbvscout_test_tcp_proxy
   LABELS e2e TIMEOUT 200)
+
+if(TARGET nbvscout_webdriver_client)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(E2E_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  nbvscout_test(e2e_browser_tests
+    SOURCES system_browser_test.cpp
+    DEPS nbvscout_e2e_rig nbvscout_webdriver_client PkgConfig::E2E_HTTPLIB
+    LABELS e2e browser TIMEOUT 150)
+  target_compile_definitions(e2e_browser_tests PRIVATE NBVSCOUT_BROWSER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+endif()
