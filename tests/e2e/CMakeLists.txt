@@ -25,3 +25,5 @@ if(TARGET nbvscout_webdriver_client)
     LABELS e2e browser TIMEOUT 150)
   target_compile_definitions(e2e_browser_tests PRIVATE NBVSCOUT_BROWSER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 endif()
+
+nbvscout_test(e2e_tooling_tests SOURCES wall_deviation_test.cpp DEPS nbvscout_e2e_rig LABELS unit e2e)
