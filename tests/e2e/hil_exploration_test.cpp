@@ -37,11 +37,8 @@ class HilExplorationTest : public ::testing::Test {
  protected:
   void SetUp() override { ASSERT_TRUE(rig_.ok()); }
   void TearDown() override {
-    if (::testing::Test::HasFailure()) {
-      rig_.keep_dir();
-      std::cout << "kept " << rig_.dir() << "\n";
-    }
     rig_.stop_all();
+    if (::testing::Test::HasFailure()) rig_.print_tails(std::cout);
   }
 
   // The final layout against the floor plan's walls.

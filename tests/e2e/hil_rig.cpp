@@ -50,7 +50,7 @@ HilRig::HilRig(std::string map, world::Pose2 start) : map_(std::move(map)), star
 
 HilRig::~HilRig() {
   stop_all();
-  if (!dir_.empty() && !keep_) {
+  if (!dir_.empty()) {
     std::error_code ec;
     fs::remove_all(dir_, ec);
   }
@@ -207,6 +207,12 @@ std::optional<int> HilRig::stop_robot() {
   onboard_.stop(SIGINT);
   sim_.stop(SIGINT);
   return sim_.wait(0.0);
+}
+
+void HilRig::print_tails(std::ostream& out, std::size_t bytes) {
+  const auto tail = [bytes](const std::string& s) { return s.size() > bytes ? s.substr(s.size() - bytes) : s; };
+  out << "--- nbvscout-sim\n" << tail(sim_.output()) << "\n--- nbvscout-onboard\n" << tail(onboard_.output())
+      << "\n--- nbvscout-nbv\n" << tail(nbv_.output()) << "\n";
 }
 
 void HilRig::stop_all() {

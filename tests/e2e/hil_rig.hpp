@@ -5,9 +5,9 @@
 // plan, in a fresh temporary directory (key, configs, journal, outputs).
 // The onboard program's link may point at any port (a TcpProxy in front of
 // nbvscout-nbv). stop_all() ends every child (SIGINT, then SIGKILL) and the
-// destructor removes the directory unless keep_dir() was asked for (a
-// failed test keeps it for a look). The virtual CAN bus is a name private
-// to this rig's pid and lives only in its two processes.
+// destructor removes the directory, also after a failure (print_tails()
+// shows what the children said). The virtual CAN bus is an abstract socket
+// name private to this rig, gone with its two processes.
 //
 // Test tooling. Memory: the children's captured stdout. Complexity: pump()
 // reads what the children wrote so far; the waits poll every 20 ms.
@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <ostream>
 #include <optional>
 #include <string>
 
@@ -40,7 +41,8 @@ class HilRig {
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
   [[nodiscard]] const std::string& map() const { return map_; }
   [[nodiscard]] world::Pose2 start() const { return start_; }
-  void keep_dir() { keep_ = true; }
+  // The last `bytes` of each child's output, for a failed test's log.
+  void print_tails(std::ostream& out, std::size_t bytes = 3000);
 
   // Each returns false (with the child's output in `error`) when the child
   // did not come up in time.
@@ -86,7 +88,6 @@ class HilRig {
   world::Pose2 start_;
   std::filesystem::path dir_;
   std::string bus_;
-  bool keep_ = false;
   std::uint16_t link_port_ = 0;
   Child sim_;
   Child onboard_;

@@ -93,14 +93,16 @@ class SystemBrowserTest : public ::testing::Test {
     ASSERT_TRUE(web_->navigate(url_, error)) << error;
   }
   void TearDown() override {
+    if (::testing::Test::HasFailure() && web_) {
+      const fs::path png = fs::path(NBVSCOUT_BROWSER_OUT_DIR) / "system_monitor_failure.png";
+      std::string error;
+      if (web_->screenshot(png, error)) std::cout << "screenshot at the failure: " << png.string() << "\n";
+    }
     web_.reset();
     driver_.stop();
     profile_.reset();
-    if (::testing::Test::HasFailure()) {
-      rig_.keep_dir();
-      std::cout << "kept " << rig_.dir() << "\n";
-    }
     rig_.stop_all();
+    if (::testing::Test::HasFailure()) rig_.print_tails(std::cout);
   }
 
   json run(const std::string& script, const json& args = json::array()) {
