@@ -71,6 +71,13 @@ KeyFileError load_key_file(const std::filesystem::path& path, link::LinkKey& key
     message = "link key file " + path.string() + " must hold exactly 64 hex digits (32 bytes)";
     return KeyFileError::kBadFormat;
   }
+  if (sodium_is_zero(key.bytes().data(), key.bytes().size()) != 0) {
+    message = "link key file " + path.string() +
+              " holds an all zero key, which anyone can guess: make a random one with "
+              "(umask 077; head -c 32 /dev/urandom | od -An -tx1 | tr -d ' \\n' > " +
+              path.string() + ")";
+    return KeyFileError::kAllZero;
+  }
   return KeyFileError::kOk;
 }
 

@@ -2,11 +2,12 @@
 // trailing whitespace, readable by its owner only.
 //
 // Both programs read it once at start-up and refuse to start when it is
-// missing, not a regular file, malformed, or accessible to group or others
+// missing, not a regular file, malformed, accessible to group or others
 // (any of the mode bits 077, as ssh does for private keys): a key others can
-// read lets anyone in radio range command the robot. The file is opened
-// once and checked with fstat on that descriptor, so the mode checked is
-// the mode of the bytes read.
+// read lets anyone in radio range command the robot; or all zero (a
+// placeholder or a file filled from /dev/zero, a key anyone can guess).
+// The file is opened once and checked with fstat on that descriptor, so
+// the mode checked is the mode of the bytes read.
 //
 // Memory: a 256-byte read buffer, wiped after use. O(file size <= 256).
 #pragma once
@@ -21,7 +22,7 @@
 namespace nbvscout::net {
 
 enum class [[nodiscard]] KeyFileError : std::uint8_t {
-  kOk, kCannotOpen, kNotRegularFile, kTooPermissive, kReadError, kBadFormat,
+  kOk, kCannotOpen, kNotRegularFile, kTooPermissive, kReadError, kBadFormat, kAllZero,
 };
 
 // Loads the key into `key`. On failure `message` names the file and the fix.

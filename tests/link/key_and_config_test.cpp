@@ -72,6 +72,23 @@ TEST(KeyFile, RefusesMissingMalformedAndNonRegularFiles) {
   EXPECT_EQ(net::load_key_file(dir.path() / "d.key", key, message), net::KeyFileError::kNotRegularFile);
 }
 
+// issue 13: a key of 64 zeros parses, but it is no secret (a placeholder
+// left in place, or a file filled from /dev/zero): both programs refuse it.
+TEST(KeyFile, RefusesAnAllZeroKey) {
+  TempDir dir;
+  const fs::path p = dir.write("zero.key", std::string(64, '0') + "\n", kOwnerRw);
+  link::LinkKey key;
+  std::string message;
+  EXPECT_EQ(net::load_key_file(p, key, message), net::KeyFileError::kAllZero);
+  EXPECT_NE(message.find(p.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("all zero"), std::string::npos) << message;
+  EXPECT_NE(message.find("/dev/urandom"), std::string::npos) << message;
+  // One non-zero bit makes it a key like any other.
+  EXPECT_EQ(net::load_key_file(dir.write("one.key", std::string(63, '0') + "1", kOwnerRw), key, message),
+            net::KeyFileError::kOk)
+      << message;
+}
+
 TEST(LinkConfig, TheShippedFileLoads) {
   std::string error;
   const std::optional<link::LinkConfig> c =
