@@ -80,7 +80,7 @@ bool start(OnboardRig& rig, Child& program, const std::string& mode, bool lock_m
   o.drives_in_process = false;
   o.sched_fifo = true;
   o.extra_sick = "  server:\n    mode: " + mode + "\n";
-  o.extra_runtime = "  scan_queue: 8\n";
+  o.scan_queue = 8;
   if (!rig.start(o, error)) return false;
   // As the robot runs: lock memory when permitted.
   {

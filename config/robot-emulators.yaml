@@ -30,3 +30,4 @@ runtime:
   scan_queue: 8
   stop_timeout_s: 2.0
   view_settle_s: 0.2
+  lock_dir: /run/lock

@@ -3,6 +3,7 @@
 #
 # sick:, base: and link: each name a section file (relative to this file)
 # and may override any of its keys beside `file:`; mappings merge key by key.
+# Every section is required, and every key of sensing: and runtime:.
 sick:
   file: sick.yaml            # the LMS link, the fitter, the sensor server's start mode
 base:
@@ -24,3 +25,4 @@ runtime:
   scan_queue: 8              # scans between the Sick intake and the fit (1..16); a full queue drops and counts
   stop_timeout_s: 2.0        # SIGINT/SIGTERM: longest wait for the base to stand still before exiting
   view_settle_s: 0.2         # 360-degree view: time at rest before each of its four scans
+  lock_dir: /run/lock        # lock files of the serial device (UUCP LCK..name) and the CAN node set

@@ -89,12 +89,16 @@ bool compose(const YAML::Node& root, const char* name, const fs::path& dir, Sect
   return true;
 }
 
-// Reads the robot file's own sections; keeps the first problem, naming the key.
+// Reads the robot file's own sections; keeps the first problem, naming the
+// key. The section and each of its keys are required, as in link:.
 class Reader {
  public:
   Reader(const YAML::Node& root, const char* section, std::initializer_list<std::string_view> keys)
       : node_(root[section]), section_(section) {
-    if (!node_) return;
+    if (!node_) {
+      error = section_ + ": section missing";
+      return;
+    }
     if (!node_.IsMap()) {
       error = section_ + ": must be a mapping";
       return;
@@ -120,12 +124,19 @@ class Reader {
 
   template <typename T>
   void get(const char* key, T& out) {
-    if (!error.empty() || !node_ || !node_[key]) return;
+    if (!error.empty()) return;
     const YAML::Node v = node_[key];
+    if (!v || v.IsNull()) {
+      error = section_ + "." + key + ": missing";
+      return;
+    }
     try {
       out = v.as<T>();
     } catch (const YAML::Exception&) {
-      const char* kind = std::is_same_v<T, bool> ? "true or false" : std::is_integral_v<T> ? "a whole number" : "a number";
+      const char* kind = std::is_same_v<T, bool>          ? "true or false"
+                         : std::is_same_v<T, std::string> ? "a path"
+                         : std::is_integral_v<T>          ? "a whole number"
+                                                          : "a number";
       error = section_ + "." + key + ": expected " + kind + ", got '" + (v.IsScalar() ? v.Scalar() : "a list or map") + "'";
     }
   }
@@ -148,7 +159,7 @@ class Reader {
 std::string check_runtime(const YAML::Node& root, RuntimeConfig& rt) {
   Reader r(root, "runtime",
            {"tick_period_s", "sched_fifo", "sched_priority", "mlockall", "cpu", "scan_queue", "stop_timeout_s",
-            "view_settle_s"});
+            "view_settle_s", "lock_dir"});
   r.get("tick_period_s", rt.tick_period_s);
   r.get("sched_fifo", rt.sched_fifo);
   r.get("sched_priority", rt.sched_priority);
@@ -157,6 +168,14 @@ std::string check_runtime(const YAML::Node& root, RuntimeConfig& rt) {
   r.get("scan_queue", rt.scan_queue);
   r.get("stop_timeout_s", rt.stop_timeout_s);
   r.get("view_settle_s", rt.view_settle_s);
+  std::string lock_dir;
+  r.get("lock_dir", lock_dir);
+  if (r.error.empty()) {
+    rt.lock_dir = lock_dir;
+    if (!rt.lock_dir.is_absolute()) {
+      r.error = "runtime.lock_dir: must be an absolute directory path, got '" + lock_dir + "'";
+    }
+  }
   r.range("tick_period_s", rt.tick_period_s, 0.0005, 0.02, "s");
   if (r.error.empty()) {
     const double us = rt.tick_period_s * 1e6;

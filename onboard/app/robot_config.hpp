@@ -1,6 +1,8 @@
 // RobotConfig: config/robot.yaml, the onboard program's one configuration,
 // composed of the sections the existing loaders read (sick, base, link) and
-// its own runtime: and sensing: sections.
+// its own runtime: and sensing: sections. Every section is required, and so
+// is every key of runtime: and sensing: (as every key of link: is): a robot
+// must not run on defaults nobody wrote down.
 //
 // Each of sick:, base: and link: is a mapping that either holds the whole
 // section inline, or names a file with `file:` (relative to robot.yaml) and

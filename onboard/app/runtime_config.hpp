@@ -2,11 +2,14 @@
 // how the onboard loop runs (timer tick, real-time requests, queue sizes,
 // shutdown and 360-degree-view timing) and the sensing model (the paper's
 // r, R and eta; alpha comes from each scan) sent with every LocalModel.
+// robot.yaml must give every key (robot_config.hpp); the initial values
+// here are for code that builds a configuration itself (tests).
 //
-// Memory: plain data, about 100 bytes.
+// Memory: plain data, about 100 bytes plus the lock directory's path.
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 
 namespace nbvscout::app {
 
@@ -19,6 +22,7 @@ struct RuntimeConfig {
   std::size_t scan_queue = 8;    // scans between intake and fit, 1..16
   double stop_timeout_s = 2.0;   // SIGINT/SIGTERM: longest wait for the base to stand still
   double view_settle_s = 0.2;    // 360-degree view: rest before each of its four scans
+  std::filesystem::path lock_dir = "/run/lock";  // the serial device's and the CAN node set's lock files
 };
 
 struct SensingModel {

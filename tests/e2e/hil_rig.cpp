@@ -103,7 +103,7 @@ bool HilRig::start_onboard(std::uint16_t server_port, std::string& error) {
     << server_port << "\n    key_file: " << (dir_ / "link.key").string() << "\n"
     << "sensing:\n  min_range_m: 0.0\n  max_range_m: 8.0\n  max_incidence_rad: 1.0471975511965976\n"
     << "runtime:\n  tick_period_s: 0.005\n  sched_fifo: false\n  sched_priority: 50\n  mlockall: false\n  cpu: -1\n"
-    << "  scan_queue: 8\n  stop_timeout_s: 2.0\n  view_settle_s: 0.2\n";
+    << "  scan_queue: 8\n  stop_timeout_s: 2.0\n  view_settle_s: 0.2\n  lock_dir: " << dir_.string() << "\n";
   r.close();
   if (!onboard_.start({NBVSCOUT_ONBOARD, "--config", (dir_ / "robot.yaml").string()}, false)) {
     error = "nbvscout-onboard did not start";

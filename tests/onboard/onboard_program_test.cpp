@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <thread>
 
 #include "tests/onboard/onboard_rig.hpp"
@@ -30,8 +32,11 @@ TEST(OnboardProgram, AConfigErrorNamesTheKeyAndTouchesNoDevice) {
   const std::string bad = rig.dir() + "/bad.yaml";
   {
     std::ifstream in(rig.config_path());
-    std::ofstream out(bad);
-    out << in.rdbuf() << "  view_settle_s: 9\n";
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string good = "  view_settle_s: 0.2\n";
+    ASSERT_NE(text.find(good), std::string::npos);
+    text.replace(text.find(good), good.size(), "  view_settle_s: 9\n");
+    std::ofstream(bad) << text;
   }
   Child program;
   ASSERT_TRUE(program.start({NBVSCOUT_ONBOARD, "--config", bad}, true));

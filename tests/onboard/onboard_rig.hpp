@@ -5,8 +5,8 @@
 // must see the ground truth), and the base's end of the radio link
 // (link::LinkServer over real loopback TCP, on a thread). It writes a
 // robot.yaml that composes the shipped config/ files with the rig's device
-// paths, bus name, port and key file, so the loop reads its configuration
-// as the program does. Test tooling: allocates freely, on its own threads.
+// paths, bus name, port, key file and lock directory (the rig's temporary
+// directory), so the loop reads its configuration as the program does. Test tooling: allocates freely, on its own threads.
 #pragma once
 
 #include <sys/stat.h>
@@ -32,7 +32,8 @@ namespace fs = std::filesystem;
 struct RigOptions {
   std::vector<std::string> lms_args{"--room", "6x4", "--pose", "2,1.5,0.3"};
   bool drives_in_process = true;   // else the nbvscout-drive-emulator program
-  std::string extra_runtime;       // YAML lines added under runtime:
+  std::string extra_runtime;       // YAML lines added under runtime: (keys the rig does not write)
+  std::size_t scan_queue = 8;      // runtime.scan_queue
   bool sched_fifo = false;         // runtime.sched_fifo (priority 50)
   int cpu = -1;                    // runtime.cpu
   std::string extra_sick;          // YAML lines added under sick: (beside file:)
@@ -76,8 +77,10 @@ class OnboardRig {
         << "    interface: " << bus_ << "\n  control:\n    command_timeout_s: 1.0\n"
         << "link:\n  file: " << src << "/config/link.yaml\n  link:\n    server_host: 127.0.0.1\n"
         << "    server_port: " << link_base.port() << "\n    key_file: " << key.string() << "\n"
-        << "sensing:\n  max_range_m: 8.0\nruntime:\n  tick_period_s: 0.005\n  sched_fifo: "
-        << (o.sched_fifo ? "true" : "false") << "\n  sched_priority: 50\n  cpu: " << o.cpu << "\n  mlockall: false\n"
+        << "sensing:\n  min_range_m: 0.0\n  max_range_m: 8.0\n  max_incidence_rad: 1.0471975511965976\n"
+        << "runtime:\n  tick_period_s: 0.005\n  sched_fifo: " << (o.sched_fifo ? "true" : "false")
+        << "\n  sched_priority: 50\n  cpu: " << o.cpu << "\n  mlockall: false\n  scan_queue: " << o.scan_queue
+        << "\n  stop_timeout_s: 2.0\n  view_settle_s: 0.2\n  lock_dir: " << dir_ << "\n"
         << o.extra_runtime;
     }
     base::LoadedBaseConfig base_config;

@@ -6,6 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "onboard/app/robot_config.hpp"
 
@@ -15,6 +18,43 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kConfig = fs::path(NBVSCOUT_SOURCE_DIR) / "config";
+
+// robot.yaml's own sections, complete: every key of sensing: and runtime:.
+const std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> kOwnSections = {
+    {"sensing", {{"min_range_m", "0.0"}, {"max_range_m", "8.0"}, {"max_incidence_rad", "1.0471975511965976"}}},
+    {"runtime",
+     {{"tick_period_s", "0.005"},
+      {"sched_fifo", "false"},
+      {"sched_priority", "50"},
+      {"mlockall", "false"},
+      {"cpu", "-1"},
+      {"scan_queue", "8"},
+      {"stop_timeout_s", "2.0"},
+      {"view_settle_s", "0.2"},
+      {"lock_dir", "/run/lock"}}},
+};
+
+// Both sections, with section.key set to `value` (raw YAML text), or left
+// out when `value` is empty; a section named `drop_section` is left out.
+std::string own_sections(const std::string& section = "", const std::string& key = "", const std::string& value = "x",
+                         const std::string& drop_section = "") {
+  std::string out;
+  for (const auto& [name, keys] : kOwnSections) {
+    if (name == drop_section) continue;
+    out += name + ":\n";
+    bool found = false;
+    for (const auto& [k, v] : keys) {
+      if (name == section && k == key) {
+        found = true;
+        if (!value.empty()) out += "  " + k + ": " + value + "\n";
+      } else {
+        out += "  " + k + ": " + v + "\n";
+      }
+    }
+    if (name == section && !found) out += "  " + key + ": " + value + "\n";
+  }
+  return out;
+}
 
 class RobotYaml : public ::testing::Test {
  protected:
@@ -26,7 +66,8 @@ class RobotYaml : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   // A robot.yaml that composes the shipped files, with `extra` appended
-  // under the given sections (YAML text, already indented).
+  // under the given sections (YAML text, already indented), and `tail`
+  // (default: own_sections()) as its sensing: and runtime:.
   std::string load(const std::string& sick_extra, const std::string& base_extra, const std::string& link_extra,
                    const std::string& tail, std::optional<RobotConfig>* out = nullptr) {
     const fs::path p = dir_ / "robot.yaml";
@@ -34,7 +75,8 @@ class RobotYaml : public ::testing::Test {
       std::ofstream y(p);
       y << "sick:\n  file: " << (kConfig / "sick.yaml").string() << "\n" << sick_extra
         << "base:\n  file: " << (kConfig / "base.yaml").string() << "\n  control:\n    command_timeout_s: 1.0\n"
-        << base_extra << "link:\n  file: " << (kConfig / "link.yaml").string() << "\n" << link_extra << tail;
+        << base_extra << "link:\n  file: " << (kConfig / "link.yaml").string() << "\n" << link_extra
+        << (tail.empty() ? own_sections() : tail);
     }
     std::string error;
     auto c = load_robot_config(p, error);
@@ -76,7 +118,7 @@ TEST_F(RobotYaml, OverridesMergeIntoTheNamedFile) {
   std::optional<RobotConfig> c;
   ASSERT_EQ(load("  sick:\n    device: /dev/ttyS3\n  server:\n    mode: rate:5\n",
                  "  kinematics:\n    wheel_radius_m: 0.08\n", "  link:\n    server_port: 5000\n",
-                 "runtime:\n  cpu: 1\n  scan_queue: 8\n", &c),
+                 own_sections("runtime", "cpu", "1"), &c),
             "");
   ASSERT_TRUE(c);
   EXPECT_EQ(c->sick.driver.device, "/dev/ttyS3");
@@ -104,11 +146,11 @@ TEST_F(RobotYaml, EveryErrorNamesItsKey) {
             std::string::npos);
   EXPECT_NE(load("", "", "  limits:\n    max_speed_m_s: 9\n", "").find("limits.max_speed_m_s must be in (0, 5] m/s, got 9"),
             std::string::npos);
-  EXPECT_EQ(load("", "", "", "runtime:\n  sched_priority: 120\n"),
+  EXPECT_EQ(load("", "", "", own_sections("runtime", "sched_priority", "120")),
             "runtime.sched_priority: must be in [1, 99], got 120");
-  EXPECT_EQ(load("", "", "", "runtime:\n  tick_period_s: 0.003\n"),
+  EXPECT_EQ(load("", "", "", own_sections("runtime", "tick_period_s", "0.003")),
             "runtime.tick_period_s: must divide every timer-released task's period (5, 10, 20, 100 ms), got 0.003");
-  EXPECT_EQ(load("", "", "", "sensing:\n  max_incidence_rad: 2\n"),
+  EXPECT_EQ(load("", "", "", own_sections("sensing", "max_incidence_rad", "2")),
             "sensing.max_incidence_rad: must be in (0, 1.5708] rad, got 2");
   // A wrong unit: a key with another unit's suffix is unknown, a value with a unit is not a number.
   EXPECT_NE(load("", "  kinematics:\n    wheel_radius_mm: 100\n", "", "").find("unknown key kinematics.wheel_radius_mm"),
@@ -118,13 +160,36 @@ TEST_F(RobotYaml, EveryErrorNamesItsKey) {
   EXPECT_NE(load("", "  kinematics:\n    wheel_radius_m: 10cm\n", "", "")
                 .find("kinematics.wheel_radius_m: expected a number, got '10cm'"),
             std::string::npos);
-  EXPECT_EQ(load("", "", "", "runtime:\n  stop_timeout_ms: 2000\n"), "runtime.stop_timeout_ms: unknown key");
-  EXPECT_EQ(load("", "", "", "runtime:\n  mlockall: maybe\n"), "runtime.mlockall: expected true or false, got 'maybe'");
-  EXPECT_EQ(load("", "", "", "runtime:\n  cpu: 0\n  cpu: 1\n"), "runtime.cpu: given twice");
+  EXPECT_EQ(load("", "", "", own_sections("runtime", "stop_timeout_ms", "2000")), "runtime.stop_timeout_ms: unknown key");
+  EXPECT_EQ(load("", "", "", own_sections("runtime", "mlockall", "maybe")), "runtime.mlockall: expected true or false, got 'maybe'");
+  EXPECT_EQ(load("", "", "", own_sections("runtime", "cpu", "0\n  cpu: 1")), "runtime.cpu: given twice");
   // Missing.
   EXPECT_NE(load("", "", "  link:\n    rx_timeout_s: ~\n", "").find("link.rx_timeout_s"), std::string::npos);
   EXPECT_NE(load("  sick:\n    device: ''\n", "", "", "").find("sick.device: required"), std::string::npos);
-  EXPECT_NE(load("", "", "", "gripper:\n  force_n: 3\n").find("gripper: unknown section"), std::string::npos);
+  EXPECT_NE(load("", "", "", own_sections() + "gripper:\n  force_n: 3\n").find("gripper: unknown section"), std::string::npos);
+}
+
+// issue 13: a missing runtime: (or sensing:) section was silently defaulted,
+// while a missing link: was an error. Now all five sections, and every key
+// of robot.yaml's own two, are required, as every key of link: is: a robot
+// must not run on defaults nobody wrote down.
+TEST_F(RobotYaml, EverySectionAndKeyIsRequired) {
+  EXPECT_EQ(load("", "", "", own_sections("", "", "x", "runtime")), "runtime: section missing");
+  EXPECT_EQ(load("", "", "", own_sections("", "", "x", "sensing")), "sensing: section missing");
+  EXPECT_EQ(load("", "", "", own_sections("runtime", "view_settle_s", "")), "runtime.view_settle_s: missing");
+  EXPECT_EQ(load("", "", "", own_sections("runtime", "lock_dir", "")), "runtime.lock_dir: missing");
+  EXPECT_EQ(load("", "", "", own_sections("sensing", "min_range_m", "")), "sensing.min_range_m: missing");
+  EXPECT_EQ(load("", "", "", own_sections("runtime", "lock_dir", "run/lock")),
+            "runtime.lock_dir: must be an absolute directory path, got 'run/lock'");
+  // The same as a missing link: section.
+  const fs::path p = dir_ / "robot.yaml";
+  {
+    std::ofstream(p) << "sick:\n  file: " << (kConfig / "sick.yaml").string() << "\nbase:\n  file: "
+                     << (kConfig / "base.yaml").string() << "\n" << own_sections();
+  }
+  std::string error;
+  EXPECT_FALSE(load_robot_config(p, error));
+  EXPECT_EQ(error, p.string() + ": link: section missing");
 }
 
 TEST_F(RobotYaml, TheSectionsMustAgree) {
