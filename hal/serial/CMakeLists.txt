@@ -1,2 +1,2 @@
-nbvscout_library(nbvscout_hal_serial SOURCES serial_port.cpp pty_device.cpp
+nbvscout_library(nbvscout_hal_serial SOURCES serial_port.cpp pty_device.cpp uucp_lock.cpp
   DEPS nbvscout::libserial util)

@@ -100,6 +100,12 @@ SerialStatus SerialPort::open(std::string_view path, std::uint32_t baud) {
   try {
     port_->Open(path_);
     fd_ = port_->GetFileDescriptor();
+    // Exclusive: further open(2)s of the tty fail with EBUSY (except with
+    // CAP_SYS_ADMIN), whatever path they take to it; close() clears it.
+    if (::ioctl(fd_, TIOCEXCL) != 0) {
+      close();
+      return SerialStatus::kOpenFailed;
+    }
     port_->SetBaudRate(rate);
     port_->SetCharacterSize(LibSerial::CharacterSize::CHAR_SIZE_8);
     port_->SetParity(LibSerial::Parity::PARITY_NONE);
@@ -130,6 +136,9 @@ void SerialPort::close() noexcept {
   }
   int spare_master = -1;
   if (fd_ >= 0) {
+    // A pseudo-terminal keeps TIOCEXCL after its slave is closed while the
+    // master is open, which would refuse this process's own reopen.
+    (void)::ioctl(fd_, TIOCNXCL);
     termios probe{};
     if (::tcgetattr(fd_, &probe) != 0) spare_master = swap_in_spare_tty(fd_);
   }

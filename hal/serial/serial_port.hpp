@@ -4,7 +4,11 @@
 //
 // open() sets raw 8N1, no flow control, at 9600, 19200, 38400 or 500000
 // baud (LibSerial sets BAUD_500000 on real UARTs and on pseudo-terminals
-// alike); set_baud() changes it at run time. read() never blocks: it reads
+// alike), and TIOCEXCL (LibSerial's Open() sets it too): while the port is
+// open no other process opens the tty (EBUSY; CAP_SYS_ADMIN bypasses it),
+// which with the lock file (uucp_lock.hpp) keeps a second program off the
+// device. close() clears it first (TIOCNXCL): a pseudo-terminal keeps the
+// flag while its master is open, which refused the reopen after a close. set_baud() changes it at run time. read() never blocks: it reads
 // only what FIONREAD says is there, with read(2) on LibSerial's descriptor
 // (LibSerial's Read() sleeps 100 us each time the tty returns less than
 // asked), and samples CLOCK_MONOTONIC *before* the read, so the stamp is

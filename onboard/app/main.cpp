@@ -4,8 +4,9 @@
 //   nbvscout-onboard --config config/robot.yaml [--duration S]
 //
 // A configuration error is one line on stderr naming the key, and exit
-// status 2, before any device is opened. Refused real-time requests are
-// warnings. SIGINT/SIGTERM (or --duration) stop the motors first, then the
+// status 2, before any device is opened; so is a device whose lock another
+// process holds (another nbvscout-onboard on the same robot), naming its
+// PID. Refused real-time requests are warnings. SIGINT/SIGTERM (or --duration) stop the motors first, then the
 // program exits 0, printing its counters and each task's timing as one JSON
 // line on stdout (exit 1 if the base did not stand still in time).
 #include <cerrno>
@@ -119,7 +120,7 @@ int main(int argc, char** argv) {
   nbvscout::hal::os::RealtimeOutcome rt;
   if (!loop->activate({}, rt, error)) {
     std::fprintf(stderr, "nbvscout-onboard: %s\n", error.c_str());
-    return 1;
+    return loop->device_locked() ? 2 : 1;
   }
   warn("CPU affinity (runtime.cpu)", rt.affinity, rt.affinity_errno);
   warn("mlockall (runtime.mlockall)", rt.lock_memory, rt.lock_errno);

@@ -137,7 +137,45 @@ bool OnboardLoop::activate(const ActivateOptions& options, hal::os::RealtimeOutc
     error = std::string("timerfd: ") + std::strerror(timer_.last_error());
     return false;
   }
+  // One program per robot: the serial device's lock file and the CAN node
+  // set's lock, before any device is opened or the link dialled.
+  const std::filesystem::path& lock_dir = config_.runtime.lock_dir;
+  const std::string& device = config_.sick.driver.device;
   const std::string& interface = config_.base.can.interface;
+  switch (serial_lock_.acquire(lock_dir, device)) {
+    case hal::serial::UucpLock::Status::kOk:
+      break;
+    case hal::serial::UucpLock::Status::kHeld:
+      device_locked_ = true;
+      error = "serial device " + device + " is in use by PID " + std::to_string(serial_lock_.holder_pid()) +
+              " (lock file " + serial_lock_.path().string() + "): is another nbvscout-onboard running?";
+      return false;
+    case hal::serial::UucpLock::Status::kUnreadable:
+      device_locked_ = true;
+      error = "serial device " + device + ": the lock file " + serial_lock_.path().string() +
+              " holds no PID; remove it if no program uses the device";
+      return false;
+    case hal::serial::UucpLock::Status::kError:
+      error = "serial device " + device + ": cannot write its lock file " + serial_lock_.path().string() + ": " +
+              std::strerror(serial_lock_.last_error()) + " (runtime.lock_dir)";
+      return false;
+  }
+  const std::array<std::uint8_t, 2> nodes{config_.base.base.left.node_id, config_.base.base.right.node_id};
+  switch (can_lock_.acquire(lock_dir, interface, nodes)) {
+    case hal::CanNodeLock::Status::kOk:
+      break;
+    case hal::CanNodeLock::Status::kHeld:
+      device_locked_ = true;
+      error = "CAN interface " + interface + " nodes " + std::to_string(nodes[0]) + " and " +
+              std::to_string(nodes[1]) + " are driven by " +
+              (can_lock_.holder_pid() > 0 ? "PID " + std::to_string(can_lock_.holder_pid()) : "another process") +
+              " (lock file " + can_lock_.path().string() + "): is another nbvscout-onboard running?";
+      return false;
+    case hal::CanNodeLock::Status::kError:
+      error = "CAN interface " + interface + ": cannot take its lock file " + can_lock_.path().string() + ": " +
+              std::strerror(can_lock_.last_error()) + " (runtime.lock_dir)";
+      return false;
+  }
   if (socket_can_) {
     if (const auto s = socket_can_->open(interface, {}); s != hal::SocketCanBus::OpenStatus::kOk) {
       error = "CAN interface " + interface + ": " + hal::describe(s);

@@ -7,10 +7,15 @@
 //                (the scan queue, the resend ring), reads the link key,
 //                configures and validates every state machine; touches no
 //                device.
-//   activate()   once: the signalfd (SIGINT, SIGTERM), the timerfd, the CAN
-//                bus, the first open of the serial port, then the real-time
-//                requests (affinity, mlockall, SCHED_FIFO; each refused one
-//                is reported and the loop carries on without it).
+//   activate()   once: the signalfd (SIGINT, SIGTERM), the timerfd, the
+//                device locks (the serial device's UUCP lock file and the
+//                CAN interface and node set's flock in runtime.lock_dir;
+//                one taken is device_locked(), naming the holder's PID), the
+//                CAN bus, the first open of the serial port (TIOCEXCL), then
+//                the real-time requests (affinity, mlockall, SCHED_FIFO; each
+//                refused one is reported and the loop carries on without it).
+//                The locks are held until the loop is destroyed, across any
+//                reopen of a vanished serial device.
 //   read()       waits in poll(2) on the timerfd, the signalfd, the CAN
 //                socket and the link socket (the loop's only wait), then
 //                takes timer ticks, signals and CAN frames in;
@@ -72,6 +77,7 @@
 #include <memory>
 #include <string>
 
+#include "hal/can/can_node_lock.hpp"
 #include "hal/can/socket_can_bus.hpp"
 #include "hal/can/virtual_can_bus.hpp"
 #include "hal/net/link_client_driver.hpp"
@@ -80,6 +86,7 @@
 #include "hal/os/signal_fd.hpp"
 #include "hal/os/timer_fd.hpp"
 #include "hal/serial/serial_port.hpp"
+#include "hal/serial/uucp_lock.hpp"
 #include "offboard_link/link_client.hpp"
 #include "offboard_link/link_key.hpp"
 #include "offboard_link/local_model.hpp"
@@ -149,6 +156,8 @@ class OnboardLoop {
   [[nodiscard]] bool finished() const noexcept { return phase_ == Phase::kFinished; }
   // The base stood still when the loop finished (false: stop_timeout_s ran out, or a second signal).
   [[nodiscard]] bool stopped_cleanly() const noexcept { return stopped_cleanly_; }
+  // activate() failed because another process holds a device's lock.
+  [[nodiscard]] bool device_locked() const noexcept { return device_locked_; }
   [[nodiscard]] int last_signal() const noexcept { return last_signal_; }
 
   // Starts a new measurement window for the task statistics.
@@ -187,7 +196,10 @@ class OnboardLoop {
   RobotConfig config_;
   Phase phase_ = Phase::kUnconfigured;
 
-  // Devices (hal/).
+  // Devices (hal/). The locks are declared first, so they go last.
+  hal::serial::UucpLock serial_lock_;
+  hal::CanNodeLock can_lock_;
+  bool device_locked_ = false;
   std::unique_ptr<hal::serial::SerialPort> port_;
   std::unique_ptr<hal::SocketCanBus> socket_can_;
   std::unique_ptr<hal::VirtualCanBus> virtual_can_;

@@ -62,6 +62,44 @@ TEST(OnboardProgram, AConfigErrorNamesTheKeyAndTouchesNoDevice) {
   EXPECT_EQ(json_number(lms, "requests"), 0U) << "the LMS got no telegram: " << lms;
 }
 
+// issue 13: two programs with the same robot.yaml took the link, the drives
+// and the LMS from each other. The second now finds the serial device's
+// lock file and the CAN node set's lock taken and exits 2 naming the
+// first's PID, before it touches a device or dials the link.
+TEST(OnboardProgram, ASecondInstanceExits2NamingTheFirst) {
+  OnboardRig rig;
+  std::string error;
+  ASSERT_TRUE(rig.start({}, error)) << error;
+  Child first;
+  ASSERT_TRUE(first.start({NBVSCOUT_ONBOARD, "--config", rig.config_path()}, true));
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (!rig.link_base.connected() && std::chrono::steady_clock::now() < deadline) {
+    ASSERT_FALSE(first.wait(0.0).has_value()) << first.output();
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_TRUE(rig.link_base.connected()) << "the first program never connected: " << first.output();
+  const std::uint64_t sessions = rig.link_base.counters().sessions_accepted;
+  Child second;
+  ASSERT_TRUE(second.start({NBVSCOUT_ONBOARD, "--config", rig.config_path()}, true));
+  const std::optional<int> status = second.wait(10.0);
+  ASSERT_TRUE(status.has_value()) << "the second program kept running";
+  EXPECT_EQ(*status, 2) << second.output();
+  const std::string pid = "PID " + std::to_string(first.pid());
+  EXPECT_NE(second.output().find(pid), std::string::npos) << second.output();
+  EXPECT_NE(second.output().find(rig.dir()), std::string::npos) << "names the lock file: " << second.output();
+  std::this_thread::sleep_for(500ms);
+  EXPECT_FALSE(first.wait(0.0).has_value()) << "the first program goes on";
+  EXPECT_TRUE(rig.link_base.connected());
+  EXPECT_EQ(rig.link_base.counters().sessions_accepted, sessions) << "the second never dialled the link";
+  first.signal(SIGTERM);
+  EXPECT_EQ(first.wait(10.0).value_or(-1), 0) << first.output();
+  // A clean exit removes its lock files.
+  for (const auto& entry : fs::directory_iterator(rig.dir())) {
+    EXPECT_EQ(entry.path().filename().string().find("LCK.."), std::string::npos) << entry.path();
+    EXPECT_EQ(entry.path().filename().string().find(".lock"), std::string::npos) << entry.path();
+  }
+}
+
 TEST(OnboardProgram, SigtermStopsTheMotorsBeforeItExits) {
   OnboardRig rig;
   std::string error;
