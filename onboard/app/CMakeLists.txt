@@ -2,7 +2,8 @@
 # real-time loop (OnboardLoop) and what it adds between the parts (sensor
 # modes, the 360-degree view, scans to link messages).
 nbvscout_library(nbvscout_app
-  SOURCES robot_config.cpp sensor_modes.cpp view_360.cpp scan_to_link.cpp onboard_loop.cpp
+  SOURCES robot_config.cpp sensor_modes.cpp view_360.cpp scan_to_link.cpp event_log.cpp health_log.cpp
+          onboard_loop.cpp
   DEPS nbvscout_sick_config nbvscout_sick_driver nbvscout_sensor_server nbvscout_base_config nbvscout_base
        nbvscout_hal_can nbvscout_hal_os nbvscout_net nbvscout_link nbvscout_link_config nbvscout_runtime
        nbvscout::sodium)

@@ -139,6 +139,12 @@ int main(int argc, char** argv) {
       loop->request_stop();
     }
   }
+  // The log lines the loop had no chance to write (the loop is over: waiting is fine now).
+  for (nbvscout::app::EventLog& log = loop->log(); !log.empty();) {
+    const auto line = log.front();
+    std::fwrite(line.data(), 1, line.size(), stderr);
+    log.consume(line.size());
+  }
   print_report(*loop);
   std::fprintf(stderr, "nbvscout-onboard: %s\n",
                loop->stopped_cleanly() ? "base at rest, exiting" : "base not confirmed at rest, exiting");

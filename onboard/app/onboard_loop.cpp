@@ -7,6 +7,8 @@
 #include <csignal>
 #include <cstring>
 
+#include <unistd.h>
+
 #include "hal/net/key_file.hpp"
 #include "hal/net/socket_address.hpp"
 #include "hal/os/monotonic_clock.hpp"
@@ -118,6 +120,15 @@ bool OnboardLoop::configure(std::string& error) {
     return false;
   }
   link_driver_ = std::make_unique<net::LinkClientDriver>(*server, *link_);
+  HealthLog::Settings hs;
+  hs.connect_timeout_s = link::to_seconds(config_.link.client.connect_timeout);
+  hs.handshake_timeout_s = link::to_seconds(config_.link.client.handshake_timeout);
+  hs.rx_timeout_s = link::to_seconds(config_.link.client.rx_timeout);
+  hs.reopen_interval_s = config_.sick.driver.session.reopen_interval_s;
+  hs.nodata_periods = config_.sick.driver.session.nodata_periods;
+  hs.fault_retry_s = config_.sick.driver.session.fault_retry_s;
+  const std::string base_address = config_.link.server_host + ":" + std::to_string(config_.link.server_port);
+  health_.configure(base_address, config_.sick.driver.device, hs);
   model_ = std::make_unique<link::LocalModel>();
   raw_ = std::make_unique<link::RawScan>();
   phase_ = Phase::kConfigured;
@@ -186,10 +197,14 @@ bool OnboardLoop::activate(const ActivateOptions& options, hal::os::RealtimeOutc
     return false;
   }
 
+  // Log lines from here on go out through a descriptor that never blocks.
+  (void)log_out_.open(STDERR_FILENO);
+
   // The LMS session's first action opens the serial port (LibSerial
   // allocates then), so it runs here, in the initialisation.
   driver_->start();
   (void)driver_->update();
+  health_.on_sensor(*driver_, log_);
 
   hal::os::RealtimeRequest rt;
   rt.sched_fifo = config_.runtime.sched_fifo;
@@ -339,6 +354,7 @@ void OnboardLoop::run_base_control() noexcept {
   if (view_.active() && link_->state() == link::LinkClient::State::kConnected) controller_->keep_alive(now);
   controller_->update(now);
   const base::BaseStatus& s = controller_->status();
+  health_.on_drives(s, log_);
   poses_.add(now, s.pose);
   if (s.safety.command_timeouts != watchdog_trips_seen_) {
     watchdog_trips_seen_ = s.safety.command_timeouts;
@@ -371,6 +387,7 @@ void OnboardLoop::run_base_control() noexcept {
 void OnboardLoop::run_intake() noexcept {
   const Run r = begin(Task::kSickIntake, false, now_ns_);
   (void)driver_->update();
+  health_.on_sensor(*driver_, log_);
   driver_->request_output(server_->wanted_output());
   end(Task::kSickIntake, r);
 }
@@ -482,6 +499,7 @@ void OnboardLoop::route(const link::LinkClient::ReceivedCommand& rc) noexcept {
 void OnboardLoop::run_link() noexcept {
   const Run r = begin(Task::kLinkIo, link_ready_, now_ns_);
   link_driver_->service(to_time_point(r.start));
+  health_.on_link(*link_, *link_driver_, log_);
   link::LinkClient::ReceivedCommand rc;
   while (link_->pop_command(rc)) route(rc);
   end(Task::kLinkIo, r);
@@ -538,7 +556,17 @@ void OnboardLoop::run_status() noexcept {
   const Run r = begin(Task::kStatus, false, now_ns_);
   build_status(r.start);
   link_->set_status(status_);
+  drain_log();
   end(Task::kStatus, r);
+}
+
+void OnboardLoop::drain_log() noexcept {
+  // Bounded: each pass writes a line or a part of one, or stops.
+  for (std::size_t i = 0; i < 2 * EventLog::kLines && !log_.empty(); ++i) {
+    const std::size_t n = log_out_.write(log_.front());
+    if (n == 0) return;  // the output would block: the rest waits for the next status run
+    log_.consume(n);
+  }
 }
 
 // --- write -----------------------------------------------------------------

@@ -38,6 +38,13 @@
 // counted as an overrun when it ends after release + budget; the overruns
 // go out in the robot's Status.
 //
+// State changes of the link (authenticated, refused and why, lost), the LMS
+// (streaming, lost and why) and the drives (operational, fault, halted) are
+// logged once each with their reason (HealthLog) into a fixed ring of lines
+// (EventLog), which the status task writes to stderr through a descriptor
+// that never blocks (hal/os/nonblocking_output.hpp); a line that does not
+// fit waits for the next run.
+//
 // Commands from the link (already authenticated and clamped by LinkClient)
 // go to the base controller (stop, waypoint path, rotate; a 360-degree view
 // is View360's four stops) and to SensorModes (speed mode, batch,
@@ -81,6 +88,7 @@
 #include "hal/can/socket_can_bus.hpp"
 #include "hal/can/virtual_can_bus.hpp"
 #include "hal/net/link_client_driver.hpp"
+#include "hal/os/nonblocking_output.hpp"
 #include "hal/os/poller.hpp"
 #include "hal/os/realtime_setup.hpp"
 #include "hal/os/signal_fd.hpp"
@@ -93,6 +101,8 @@
 #include "offboard_link/raw_scan.hpp"
 #include "offboard_link/resend_ring.hpp"
 #include "offboard_link/status.hpp"
+#include "onboard/app/event_log.hpp"
+#include "onboard/app/health_log.hpp"
 #include "onboard/app/robot_config.hpp"
 #include "onboard/app/scan_queue_sink.hpp"
 #include "onboard/app/sensor_modes.hpp"
@@ -169,6 +179,8 @@ class OnboardLoop {
   [[nodiscard]] const sensor_server::SickSensorServer& sensor_server() const noexcept { return *server_; }
   [[nodiscard]] const link::LinkClient& link_client() const noexcept { return *link_; }
   [[nodiscard]] const View360& view() const noexcept { return view_; }
+  // State changes with their reasons (HealthLog), not yet written out.
+  [[nodiscard]] EventLog& log() noexcept { return log_; }
   [[nodiscard]] const link::Status& status() const noexcept { return status_; }
   [[nodiscard]] std::uint64_t scans_dropped() const noexcept { return queue_.drops(); }
   [[nodiscard]] bool at_rest() const noexcept;
@@ -192,6 +204,7 @@ class OnboardLoop {
   void route(const link::LinkClient::ReceivedCommand& rc) noexcept;
   void submit(const sensor_server::ServedScan& scan, std::uint8_t view_stop) noexcept;
   void build_status(std::int64_t now) noexcept;
+  void drain_log() noexcept;
 
   RobotConfig config_;
   Phase phase_ = Phase::kUnconfigured;
@@ -241,6 +254,11 @@ class OnboardLoop {
   bool link_ready_ = false;
   std::int64_t now_ns_ = 0;
   std::int64_t fit_end_ns_ = 0;
+
+  // State changes on stderr, each once (the status task writes them).
+  EventLog log_;
+  HealthLog health_;
+  hal::os::NonBlockingOutput log_out_;
 
   // Robot state for the Status.
   link::Status status_{};

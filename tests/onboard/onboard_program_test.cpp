@@ -100,6 +100,77 @@ TEST(OnboardProgram, ASecondInstanceExits2NamingTheFirst) {
   }
 }
 
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// issue 13: a wrong link key, a missing LMS and missing drives produced no
+// message at all. Each is now one line with its reason, however often the
+// program retries in the meantime.
+TEST(OnboardProgram, AWrongKeyNoLmsAndNoDrivesAreEachSaidOnce) {
+  OnboardRig rig;
+  std::string error;
+  ASSERT_TRUE(rig.start({}, error)) << error;
+  (void)rig.lms.stop();
+  rig.drives.stop();
+  {
+    std::ofstream(rig.dir() + "/link.key") << std::string(63, '7') << "1\n";  // not the base's key
+  }
+  Child program;
+  ASSERT_TRUE(program.start({NBVSCOUT_ONBOARD, "--config", rig.config_path(), "--duration", "8"}, true));
+  ASSERT_TRUE(program.wait(30.0).has_value()) << program.output();
+  const std::string& out = program.output();
+  EXPECT_GE(rig.link_base.counters().handshake_failures, 3U) << "the robot kept retrying";
+  EXPECT_EQ(count(out, "link: refused: the base at 127.0.0.1:"), 1U) << out;
+  EXPECT_EQ(count(out, "most likely a wrong key"), 1U) << out;
+  EXPECT_EQ(count(out, "link: authenticated"), 0U) << out;
+  EXPECT_EQ(count(out, "LMS: cannot open " + rig.dir() + "/lms"), 1U) << out;
+  EXPECT_EQ(count(out, "LMS: "), 1U) << out;
+  EXPECT_EQ(count(out, "drives: fault: bring-up failed, node 1 not answering, node 2 not answering"), 1U) << out;
+  EXPECT_EQ(count(out, "drives: "), 1U) << out;
+}
+
+// ... and the way back up, then the simulator dying: each change one line.
+TEST(OnboardProgram, UpThenTheSimulatorDiesEachChangeSaidOnce) {
+  OnboardRig rig;
+  std::string error;
+  RigOptions o;
+  o.drives_in_process = false;  // the drive emulator program, killed below
+  ASSERT_TRUE(rig.start(o, error)) << error;
+  Child program;
+  ASSERT_TRUE(program.start({NBVSCOUT_ONBOARD, "--config", rig.config_path()}, true));
+  const auto up = [&] {
+    const std::string& out = program.output();
+    return count(out, "link: authenticated") > 0 && count(out, "LMS: streaming") > 0 &&
+           count(out, "drives: operational") > 0;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + 25s;
+  while (!up() && std::chrono::steady_clock::now() < deadline) {
+    ASSERT_FALSE(program.wait(0.0).has_value()) << program.output();
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_TRUE(up()) << program.output();
+  std::this_thread::sleep_for(2s);
+  (void)rig.lms.stop();
+  rig.drive_program.stop(SIGKILL);
+  std::this_thread::sleep_for(3s);
+  rig.link_base.stop();
+  std::this_thread::sleep_for(std::chrono::duration<double>(3.0 + 1.5));  // rx_timeout_s, and a status run
+  program.signal(SIGTERM);
+  ASSERT_TRUE(program.wait(10.0).has_value()) << program.output();
+  const std::string& out = program.output();
+  EXPECT_EQ(count(out, "link: authenticated with the base at 127.0.0.1:"), 1U) << out;
+  EXPECT_EQ(count(out, "LMS: streaming on " + rig.dir() + "/lms at 500000 baud"), 1U) << out;
+  EXPECT_EQ(count(out, "drives: operational (nodes 1 and 2)"), 1U) << out;
+  EXPECT_EQ(count(out, "LMS: lost: " + rig.dir() + "/lms vanished"), 1U) << out;
+  EXPECT_EQ(count(out, "LMS: "), 2U) << out;
+  EXPECT_EQ(count(out, "drives: halted: a drive's heartbeat was lost"), 1U) << out;
+  EXPECT_EQ(count(out, "link: lost: "), 1U) << out;
+  EXPECT_LE(count(out, "link: "), 3U) << "lost, then at most one line for the failing reconnects: " << out;
+}
+
 TEST(OnboardProgram, SigtermStopsTheMotorsBeforeItExits) {
   OnboardRig rig;
   std::string error;
