@@ -4,8 +4,9 @@
 // while the real loop runs for seconds against the real LMS emulator on a
 // pty, the drive emulator on the virtual CAN bus and the base's end of the
 // link over loopback TCP, through commands of every kind, an LMS output-mode
-// change (serial writes) and a link cut and reconnect. The threads of the
-// rig allocate freely; they are not counted.
+// change (serial writes) and a link cut and reconnect (each logged, and the
+// lines written to stderr by the loop). The threads of the rig allocate
+// freely; they are not counted.
 //
 // Exempt, as hal/serial/serial_port.hpp and onboard_loop.hpp say: reopening
 // a serial device that vanished (LibSerial allocates its object and the
@@ -150,6 +151,7 @@ TEST(OnboardAllocations, NoneAfterInitialisation) {
   const std::uint64_t models_before = loop->counters().models_submitted;
   const std::uint64_t connects_before = loop->link_client().counters().connects;
   const double theta_before = loop->base().status().pose.theta;
+  const std::uint64_t log_lines_before = loop->log().added();
   bool mean_seen = false;
   bool turned = false;
 
@@ -181,6 +183,8 @@ TEST(OnboardAllocations, NoneAfterInitialisation) {
   EXPECT_GT(loop->counters().models_submitted - models_before, 100U);
   EXPECT_EQ(loop->counters().commands, plan.size() - 1);
   EXPECT_GE(loop->link_client().counters().connects, connects_before + 1) << "the link came back after the cut";
+  EXPECT_GE(loop->log().added() - log_lines_before, 2U) << "the cut and the reconnect were logged (HealthLog)";
+  EXPECT_TRUE(loop->log().empty()) << "and written out by the status task";
   EXPECT_TRUE(mean_seen) << "the LMS switched to mean values (serial writes)";
   EXPECT_TRUE(turned);
   EXPECT_GE(rig.link_base.raw_scans(), 1U);
