@@ -46,6 +46,7 @@ void LinkServer::on_bytes(ConnectionId id, std::span<const std::uint8_t> bytes, 
   if (h != HeaderStatus::kOk) {
     rejected(counters_.rejected_bad_header, describe(h));
     if (h == HeaderStatus::kUnknownVersion) ++counters_.rejected_unknown_version;
+    if (s.phase == Session::Phase::kAwaitHello) session_events_.push_back({id, false, std::string(describe(h)), 0});
     close(id, s);
     return;
   }
@@ -63,7 +64,12 @@ void LinkServer::handle_frame(ConnectionId id, Session& s, const FrameHeader& h,
                               std::span<const std::uint8_t> frame, TimePoint now) {
   ++counters_.frames_received;
   if (s.phase == Session::Phase::kAwaitHello) {
-    if (!handle_hello(s, h, frame)) close(id, s);
+    if (handle_hello(s, h, frame)) {
+      session_events_.push_back({id, true, {}, s.robot_boot_id});
+    } else {
+      session_events_.push_back({id, false, std::string(last_rejection_), 0});
+      close(id, s);
+    }
     return;
   }
   if (!codec_.verify(Direction::kRobotToBase, s.context, frame)) {
@@ -139,7 +145,8 @@ bool LinkServer::handle_hello(Session& s, const FrameHeader& h, std::span<const 
     return false;
   }
   if (!codec_.verify(Direction::kRobotToBase, SessionContext{hello.nonce, {}}, frame)) {
-    rejected(counters_.rejected_bad_tag, "robot Hello tag does not verify (wrong key?)");
+    rejected(counters_.rejected_bad_tag,
+             "the tag check of the robot's Hello failed: most likely a wrong key (the two ends' link.key_file differ)");
     ++counters_.handshake_failures;
     return false;
   }
@@ -249,9 +256,18 @@ void LinkServer::tick(TimePoint now) {
   for (auto& [id, s] : sessions_) {
     if (!s.closing && now >= s.deadline) {
       ++counters_.timeouts;
+      if (s.phase == Session::Phase::kAwaitHello) {
+        session_events_.push_back({id, false, "no Hello from the robot within handshake_timeout_s", 0});
+      }
       close(id, s);
     }
   }
+}
+
+std::vector<LinkServer::SessionEvent> LinkServer::take_session_events() {
+  std::vector<SessionEvent> out;
+  out.swap(session_events_);
+  return out;
 }
 
 std::vector<LinkServer::ConnectionId> LinkServer::take_closes() {

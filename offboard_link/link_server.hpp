@@ -8,6 +8,8 @@
 // previous active session is then closed (after a radio drop the robot
 // reconnects while the old TCP connection may still look alive here).
 // Frames with a bad tag or an old sequence number are counted and dropped.
+// How each connection's handshake ended (authenticated, or refused and why)
+// is queued for the process to log (take_session_events).
 //
 // Duplicates: the robot resends every unacknowledged model after a
 // reconnect, so the base may see a model twice. Models are delivered in
@@ -38,6 +40,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -124,6 +127,16 @@ class LinkServer {
   [[nodiscard]] const Counters& counters() const noexcept { return counters_; }
   // Why the most recent frame was rejected ("none" before any).
   [[nodiscard]] std::string_view last_rejection() const noexcept { return last_rejection_; }
+
+  // How each connection's handshake ended, in order, each once: for the
+  // NBV process to log (a refusal otherwise shows only in the counters).
+  struct SessionEvent {
+    ConnectionId id = 0;
+    bool authenticated = false;
+    std::string reason;              // why it was refused
+    std::uint64_t robot_boot_id = 0; // the robot's boot, when authenticated
+  };
+  [[nodiscard]] std::vector<SessionEvent> take_session_events();
   [[nodiscard]] bool crypto_ready() const noexcept { return crypto_ready_; }
 
  private:
@@ -176,6 +189,7 @@ class LinkServer {
   std::vector<std::uint8_t> scratch_;
   Counters counters_{};
   std::string_view last_rejection_ = "none";
+  std::vector<SessionEvent> session_events_;
 };
 
 }  // namespace nbvscout::link

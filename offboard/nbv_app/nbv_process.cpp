@@ -361,8 +361,14 @@ int NbvProcess::run() {
   std::string ended;
   int status = 0;
   explorer::Output out;
+  std::string refused;  // the last refusal logged: repeats of it are not logged again
   while (ended.empty()) {
     driver_->run_once(period, link::LinkClock::now());
+    for (const link::LinkServer::SessionEvent& e : server_->take_session_events()) {
+      if (e.authenticated) spdlog::info("link: robot authenticated (connection {}, boot {:016x})", e.id, e.robot_boot_id);
+      if (!e.authenticated && e.reason != refused) spdlog::warn("link: refused a robot (connection {}): {}", e.id, e.reason);
+      refused = e.authenticated ? std::string() : e.reason;
+    }
     const double t = now();
     int sig = 0;
     if (signals_.read(sig) == hal::os::SignalFd::Status::kOk && sig != 0) {

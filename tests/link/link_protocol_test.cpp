@@ -398,6 +398,40 @@ TEST_F(ServerProtocol, RejectsForgeriesReplaysAndWrongTypes) {
   EXPECT_TRUE(server_.pending_tx(3).empty());  // it got no Hello back
 }
 
+// issue 13: the base said nothing when it refused a robot (the reason only
+// reached report.json at exit). Each connection's outcome is now an event
+// the NBV process logs: authenticated (with the robot's boot), or refused
+// with the reason: a wrong key, no Hello in time, a broken header.
+TEST_F(ServerProtocol, EachConnectionIsAuthenticatedOrRefusedWithItsReason) {
+  (void)open(1, 42);
+  server_.on_accepted(2, now_);
+  Hello h;
+  h.nonce.fill(7);
+  Bytes payload(24);
+  ASSERT_EQ(encode_hello(h, payload).status, CodecStatus::kOk);
+  server_.on_bytes(2, robot_frame(MessageType::kHello, 0, payload, SessionContext{h.nonce, {}}, test::key_of(5)), now_);
+  server_.on_accepted(3, now_);
+  server_.on_accepted(4, now_);
+  server_.on_bytes(4, Bytes(kHeaderBytes, 0xEE), now_);
+  now_ += LinkServerConfig{}.handshake_timeout;
+  server_.tick(now_);
+  const std::vector<LinkServer::SessionEvent> events = server_.take_session_events();
+  ASSERT_EQ(events.size(), 4U);
+  EXPECT_EQ(events[0].id, 1U);
+  EXPECT_TRUE(events[0].authenticated);
+  EXPECT_EQ(events[0].robot_boot_id, 42U);
+  EXPECT_EQ(events[1].id, 2U);
+  EXPECT_FALSE(events[1].authenticated);
+  EXPECT_NE(events[1].reason.find("wrong key"), std::string::npos) << events[1].reason;
+  EXPECT_EQ(events[2].id, 4U);
+  EXPECT_FALSE(events[2].authenticated);
+  EXPECT_FALSE(events[2].reason.empty());
+  EXPECT_EQ(events[3].id, 3U);
+  EXPECT_FALSE(events[3].authenticated);
+  EXPECT_NE(events[3].reason.find("no Hello"), std::string::npos) << events[3].reason;
+  EXPECT_TRUE(server_.take_session_events().empty()) << "each once";
+}
+
 TEST_F(ServerProtocol, NewSessionReplacesTheOldAndTimeoutsClose) {
   const SessionContext a = open(1);
   server_.on_bytes(1, model_frame(1, 1, a), now_);

@@ -12,7 +12,8 @@ endif()
 set(onboard_emulators
   NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>"
   NBVSCOUT_DRIVE_EMULATOR="$<TARGET_FILE:nbvscout-drive-emulator>"
-  NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>")
+  NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>"
+  NBVSCOUT_NBV="$<TARGET_FILE:nbvscout-nbv>")
 foreach(pair "onboard_system_tests:onboard_system_test.cpp" "onboard_program_tests:onboard_program_test.cpp"
              "onboard_allocation_tests:allocation_test.cpp")
   string(REPLACE ":" ";" pair ${pair})
@@ -22,7 +23,7 @@ foreach(pair "onboard_system_tests:onboard_system_test.cpp" "onboard_program_tes
     DEPS nbvscout_app nbvscout_lms_emulator_process nbvscout_drive_emulator
     LABELS hil onboard TIMEOUT 180)
   target_compile_definitions(${t} PRIVATE ${onboard_emulators})
-  add_dependencies(${t} nbvscout-lms-emulator nbvscout-drive-emulator nbvscout-onboard)
+  add_dependencies(${t} nbvscout-lms-emulator nbvscout-drive-emulator nbvscout-onboard nbvscout-nbv)
 endforeach()
 
 # Deadline timing: the fit on every scan of the CARMEN logs, and the loop's

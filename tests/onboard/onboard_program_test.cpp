@@ -132,6 +132,64 @@ TEST(OnboardProgram, AWrongKeyNoLmsAndNoDrivesAreEachSaidOnce) {
   EXPECT_EQ(count(out, "drives: "), 1U) << out;
 }
 
+// The same wrong key seen from both ends: the NBV process refuses each
+// connection and says so, once per reason, and so does the robot.
+TEST(OnboardProgram, BothEndsSayOnceThatTheKeysDiffer) {
+  OnboardRig rig;
+  std::string error;
+  ASSERT_TRUE(rig.start({}, error)) << error;
+  const std::string src = NBVSCOUT_SOURCE_DIR;
+  const std::string base_key = rig.dir() + "/base.key";
+  {
+    std::ofstream(base_key) << std::string(63, '5') << "a\n";
+  }
+  ASSERT_EQ(::chmod(base_key.c_str(), 0600), 0);
+  const std::string offboard = rig.dir() + "/offboard.yaml";
+  {
+    std::ofstream(offboard) << "link:\n  file: " << src << "/config/link.yaml\n  link:\n    listen_host: 127.0.0.1\n"
+                            << "    key_file: " << base_key << "\n"
+                            << "layout:\n  file: " << src << "/config/layout.yaml\n"
+                            << "planner:\n  file: " << src << "/config/planner.yaml\n"
+                            << "journal:\n  path: " << rig.dir() << "/journal\n"
+                            << "output:\n  dir: " << rig.dir() << "/out\n";
+  }
+  Child nbv;
+  ASSERT_TRUE(nbv.start({NBVSCOUT_NBV, "--config", offboard, "--link-port", "0", "--no-monitor"}, true));
+  const std::string listening = "link listening on 127.0.0.1:";
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (nbv.output().find(listening) == std::string::npos && std::chrono::steady_clock::now() < deadline) {
+    ASSERT_FALSE(nbv.wait(0.0).has_value()) << nbv.output();
+    std::this_thread::sleep_for(20ms);
+  }
+  const std::size_t at = nbv.output().find(listening);
+  ASSERT_NE(at, std::string::npos) << nbv.output();
+  const int port = std::stoi(nbv.output().substr(at + listening.size()));
+  // The rig's robot.yaml, dialling the NBV process instead of the rig's base.
+  std::string robot;
+  {
+    std::ifstream in(rig.config_path());
+    robot.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::string rig_port = "server_port: " + std::to_string(rig.link_base.port());
+  ASSERT_NE(robot.find(rig_port), std::string::npos);
+  robot.replace(robot.find(rig_port), rig_port.size(), "server_port: " + std::to_string(port));
+  std::ofstream(rig.dir() + "/robot-nbv.yaml") << robot;
+  Child program;
+  ASSERT_TRUE(program.start({NBVSCOUT_ONBOARD, "--config", rig.dir() + "/robot-nbv.yaml", "--duration", "6"}, true));
+  ASSERT_TRUE(program.wait(30.0).has_value()) << program.output();
+  nbv.signal(SIGTERM);
+  ASSERT_TRUE(nbv.wait(20.0).has_value()) << nbv.output();
+  const std::string& base_out = nbv.output();
+  EXPECT_EQ(count(base_out, "link: refused a robot (connection 1): the tag check of the robot's Hello failed: most "
+                            "likely a wrong key"),
+            1U)
+      << base_out;
+  EXPECT_EQ(count(base_out, "link: refused a robot"), 1U) << "repeats are not logged again: " << base_out;
+  EXPECT_EQ(count(base_out, "link: robot authenticated"), 0U) << base_out;
+  EXPECT_EQ(count(program.output(), "link: refused: "), 1U) << program.output();
+  EXPECT_EQ(count(program.output(), "most likely a wrong key"), 1U) << program.output();
+}
+
 // ... and the way back up, then the simulator dying: each change one line.
 TEST(OnboardProgram, UpThenTheSimulatorDiesEachChangeSaidOnce) {
   OnboardRig rig;
