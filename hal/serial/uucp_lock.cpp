@@ -6,6 +6,8 @@
 
 #include <array>
 #include <cerrno>
+#include <cstdio>
+#include <string_view>
 
 #include "hal/os/pid_text.hpp"
 
@@ -22,6 +24,28 @@ pid_t read_pid(const std::filesystem::path& path) noexcept {
   ::close(fd);
   if (n <= 0) return 0;
   return os::parse_pid(std::string_view(text.data(), static_cast<std::size_t>(n)));
+}
+
+// True while process `pid` runs: kill(pid, 0) succeeds (or fails with
+// EPERM: another user's) and /proc does not show it as a zombie, which has
+// ended but is not yet reaped by its parent (a supervisor that restarts the
+// program after SIGKILL may reap it only later).
+bool running(pid_t pid) noexcept {
+  if (::kill(pid, 0) != 0 && errno != EPERM) return false;
+  std::array<char, 32> path{};
+  std::snprintf(path.data(), path.size(), "/proc/%d/stat", static_cast<int>(pid));
+  const int fd = ::open(path.data(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return true;  // no /proc: trust kill()
+  std::array<char, 512> stat{};
+  const ssize_t n = ::read(fd, stat.data(), stat.size() - 1);
+  ::close(fd);
+  if (n <= 0) return true;
+  // "pid (comm) S ...": the state follows the last ')'.
+  const std::string_view text(stat.data(), static_cast<std::size_t>(n));
+  const std::size_t close_paren = text.rfind(')');
+  if (close_paren == std::string_view::npos || close_paren + 2 >= text.size()) return true;
+  const char state = text[close_paren + 2];
+  return state != 'Z' && state != 'X';
 }
 
 }  // namespace
@@ -84,7 +108,7 @@ UucpLock::Status UucpLock::acquire(const std::filesystem::path& lock_dir, std::s
     }
     // Our own PID in a lock we do not hold: an earlier process's, since
     // this one has not taken it.
-    if (pid != self && (::kill(pid, 0) == 0 || errno == EPERM)) {
+    if (pid != self && running(pid)) {
       holder_ = pid;
       result = Status::kHeld;
       break;

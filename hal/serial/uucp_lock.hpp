@@ -8,8 +8,9 @@
 // acquire() writes the PID to a temporary file in the lock directory and
 // link(2)s it to the lock's name, so the lock appears whole or not at all,
 // and link() fails if it exists. An existing lock whose PID is alive
-// (kill(pid, 0) succeeds or fails with EPERM) is held: kHeld with that PID.
-// One whose process is gone (ESRCH) is stale, left by a crash or SIGKILL:
+// (kill(pid, 0) succeeds or fails with EPERM, and /proc/PID/stat does not
+// show a zombie) is held: kHeld with that PID. One whose process is gone
+// (ESRCH, or a zombie not yet reaped) is stale, left by a crash or SIGKILL:
 // it is removed and the link tried again. So a robot program that was
 // killed starts again without help, and a second one refuses. A lock file
 // that holds no PID is not ours to remove: kUnreadable. Two programs that

@@ -122,6 +122,26 @@ TEST_F(LockDir, UucpLockOfADeadProcessIsTakenOver) {
   EXPECT_EQ(lock.acquire(dir_, "/dev/ttyS7"), UucpLock::Status::kOk);
 }
 
+// A program killed by SIGKILL whose parent has not reaped it yet is a
+// zombie: kill(pid, 0) still succeeds, but it holds nothing any more.
+TEST_F(LockDir, UucpLockOfAZombieIsTakenOver) {
+  const pid_t zombie = ::fork();
+  if (zombie == 0) ::_exit(0);
+  ASSERT_GT(zombie, 0);
+  // Until it is a zombie (not reaped: no waitpid yet).
+  for (int i = 0; i < 200 && text_of("/proc/" + std::to_string(zombie) + "/stat").find(") Z") == std::string::npos;
+       ++i) {
+    ::usleep(5000);
+  }
+  ASSERT_EQ(::kill(zombie, 0), 0) << "still there, as a zombie";
+  std::ofstream(dir_ / "LCK..ttyS7") << pid_text(zombie);
+  UucpLock lock;
+  EXPECT_EQ(lock.acquire(dir_, "/dev/ttyS7"), UucpLock::Status::kOk);
+  EXPECT_EQ(lock.stale_pid(), zombie);
+  int st = 0;
+  ::waitpid(zombie, &st, 0);
+}
+
 TEST_F(LockDir, UucpLockLeavesAFileWithoutAPidAlone) {
   std::ofstream(dir_ / "LCK..ttyS7") << "not a pid\n";
   UucpLock lock;
