@@ -11,6 +11,7 @@
 #include <string>
 #include <thread>
 
+#include "hal/serial/uucp_lock.hpp"
 #include "tests/onboard/onboard_rig.hpp"
 
 namespace nbvscout::onboard_test {
@@ -98,6 +99,37 @@ TEST(OnboardProgram, ASecondInstanceExits2NamingTheFirst) {
     EXPECT_EQ(entry.path().filename().string().find("LCK.."), std::string::npos) << entry.path();
     EXPECT_EQ(entry.path().filename().string().find(".lock"), std::string::npos) << entry.path();
   }
+}
+
+// A program killed with SIGKILL leaves its lock file behind; the next one
+// takes it over (even before the killed one is reaped) and runs.
+TEST(OnboardProgram, AKilledInstanceIsReplacedWithoutHelp) {
+  OnboardRig rig;
+  std::string error;
+  ASSERT_TRUE(rig.start({}, error)) << error;
+  Child first;
+  ASSERT_TRUE(first.start({NBVSCOUT_ONBOARD, "--config", rig.config_path()}, true));
+  auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (!rig.link_base.connected() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_TRUE(rig.link_base.connected()) << first.output();
+  const std::uint64_t sessions = rig.link_base.counters().sessions_activated;
+  first.signal(SIGKILL);  // not reaped yet: a zombie until first.wait()
+  std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(fs::exists(fs::path(rig.dir()) / hal::serial::UucpLock::lock_name(rig.dir() + "/lms")))
+      << "the killed program's lock file is left";
+  Child second;
+  ASSERT_TRUE(second.start({NBVSCOUT_ONBOARD, "--config", rig.config_path()}, true));
+  deadline = std::chrono::steady_clock::now() + 20s;
+  while (rig.link_base.counters().sessions_activated == sessions && std::chrono::steady_clock::now() < deadline) {
+    ASSERT_FALSE(second.wait(0.0).has_value()) << second.output();
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_GT(rig.link_base.counters().sessions_activated, sessions) << second.output();
+  EXPECT_TRUE(first.wait(1.0).has_value());
+  second.signal(SIGTERM);
+  EXPECT_EQ(second.wait(10.0).value_or(-1), 0) << second.output();
 }
 
 std::size_t count(const std::string& text, const std::string& what) {
