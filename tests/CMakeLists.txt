@@ -35,3 +35,6 @@ endif()
 if(TARGET nbvscout-nbv AND TARGET nbvscout-sim AND TARGET nbvscout-onboard)
   add_subdirectory(e2e)
 endif()
+if(NOT NBVSCOUT_ONBOARD_ONLY)
+  add_subdirectory(scripts)  # the project's bash scripts, tested on the host
+endif()

@@ -13,5 +13,9 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 # NBVSCOUT_UNDER_QEMU_USER lets the one test that needs a 500000 baud tty skip
 # with its reason: qemu-user cannot set that rate.
-set(CMAKE_CROSSCOMPILING_EMULATOR env NBVSCOUT_UNDER_QEMU_USER=1 qemu-aarch64-static -L /usr/aarch64-linux-gnu)
+# NBVSCOUT_CROSS_RUNNER "native" (probed by scripts/lib/cross-runner) is an
+# aarch64 host, where the tests run directly.
+if(NOT NBVSCOUT_CROSS_RUNNER STREQUAL "native")
+  set(CMAKE_CROSSCOMPILING_EMULATOR env NBVSCOUT_UNDER_QEMU_USER=1 qemu-aarch64-static -L /usr/aarch64-linux-gnu)
+endif()
 set(NBVSCOUT_TARGET_LIBDIR /usr/lib/aarch64-linux-gnu)

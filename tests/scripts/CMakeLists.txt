@@ -1,0 +1,5 @@
+# Tests of the project's scripts (bash), run by CTest like the C++ suites.
+add_test(NAME CrossRunner.ProbesNativeOrQemu
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cross_runner_test.sh
+                 ${PROJECT_SOURCE_DIR}/scripts/lib/cross-runner)
+set_tests_properties(CrossRunner.ProbesNativeOrQemu PROPERTIES LABELS "unit;scripts")
