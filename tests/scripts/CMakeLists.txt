@@ -3,3 +3,6 @@ add_test(NAME CrossRunner.ProbesNativeOrQemu
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cross_runner_test.sh
                  ${PROJECT_SOURCE_DIR}/scripts/lib/cross-runner)
 set_tests_properties(CrossRunner.ProbesNativeOrQemu PROPERTIES LABELS "unit;scripts")
+add_test(NAME CheckLayers.FailsOnAPlantedUpwardDependency
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(CheckLayers.FailsOnAPlantedUpwardDependency PROPERTIES LABELS "unit;scripts")

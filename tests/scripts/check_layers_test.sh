@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# scripts/check-layers on temporary copies of the source tree: the tree as it
+# is passes; an upward #include planted in hal/ fails, naming the edge; a
+# planted CMake link from hal/ to the explorer fails; a tree in which a known
+# violation has gone away fails until KNOWN is shortened (the list only
+# shrinks); a sim/ include from the NBV process's code is refused.
+set -euo pipefail
+src=${1:?usage: check_layers_test.sh SOURCE_DIR}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+copy() {  # copy NAME: a fresh copy of the source tree without build trees
+  mkdir -p "$work/$1"
+  (cd "$src" && find . -path ./build -prune -o -path ./.git -prune -o -path '*/node_modules' -prune -o -type f -print0 |
+    cpio -0pdm --quiet "$work/$1")
+  echo "$work/$1"
+}
+check() {  # check EXPECTED_STATUS TREE PATTERN WHAT
+  local status=0 out
+  out=$(python3 "$2/scripts/check-layers" "$2" 2>&1) || status=$?
+  if [ "$status" -ne "$1" ]; then echo "FAIL: $4: exit $status, expected $1"; echo "$out"; fails=$((fails + 1)); return; fi
+  if [ -n "$3" ] && ! grep -q -- "$3" <<<"$out"; then echo "FAIL: $4: no line matching '$3'"; echo "$out"; fails=$((fails + 1)); return; fi
+  echo "ok: $4"
+}
+clean=$(copy clean)
+check 0 "$clean" "0 new, 0 stale" "the tree as it is passes"
+
+up=$(copy upward)
+printf '#include "onboard/app/onboard_loop.hpp"\n' >> "$up/hal/os/poller.cpp"
+check 1 "$up" "VIOLATION: hal/os may not depend on onboard/app" "an upward include in hal/ fails"
+
+link=$(copy link)
+printf 'target_link_libraries(nbvscout_hal_os PUBLIC nbvscout_explorer)\n' >> "$link/hal/os/CMakeLists.txt"
+check 1 "$link" "VIOLATION: hal/os may not depend on offboard/explorer" "an upward CMake link fails"
+
+sim=$(copy sim)
+printf '#include "sim/world/floor_plan.hpp"\n' >> "$sim/offboard/explorer/exploration_session.cpp"
+check 1 "$sim" "VIOLATION: offboard/explorer may not depend on sim/world" "production code may not use sim/"
+
+gone=$(copy gone)
+sed -i '/#include "onboard\/canopen\/can_frame.hpp"/d' "$gone"/hal/can/*.hpp "$gone"/hal/can/*.cpp
+sed -i "s/nbvscout_canopen//" "$gone/hal/can/CMakeLists.txt"
+check 1 "$gone" "STALE: hal/can -> onboard/canopen" "a known violation that has gone must leave KNOWN"
+
+if [ "$fails" -ne 0 ]; then echo "$fails check(s) failed"; exit 1; fi
+echo "all check-layers checks passed"
