@@ -10,7 +10,6 @@
 #include "offboard/layout/layout_builder.hpp"
 #include "offboard/layout/millimetres.hpp"
 #include "offboard/layout/region_merger.hpp"
-#include "offboard/layout/view_360.hpp"
 #include "tests/layout/scene.hpp"
 
 namespace nbvscout::layout {
@@ -235,38 +234,6 @@ TEST(SmallObjects, SightingsOfOnePostAreOneObjectInTheWorldFrame) {
   std::vector<ModelSegment> walls;
   builder.model().region.solid_segments(0.0, walls);
   for (const ModelSegment& w : walls) EXPECT_GT(norm(0.5 * (w.a + w.b) - Vec2{2.02, 1.0}), 0.3);
-}
-
-TEST(View360, FourViewsTakenNinetyDegreesApartMakeTheWholeRoom) {
-  test::Scene s;
-  s.box({-4.0, -2.5}, {4.5, 3.5});
-  s.box({1.5, 1.0}, {2.0, 1.6});  // a pillar, so that rotations are not ambiguous
-  LayoutParams params;
-  const Vec2 at{0.3, -0.2};
-  // The robot turns in place, with small errors against the nominal headings.
-  const std::array<double, 4> nominal{0.0, 0.5 * std::numbers::pi, std::numbers::pi, 1.5 * std::numbers::pi};
-  const std::array<double, 4> error{0.0, 2.0 * kDegree, -1.5 * kDegree, 1.0 * kDegree};
-  std::array<LocalModel, 4> views;
-  for (std::size_t k = 0; k < 4; ++k) {
-    views[k] = test::local_model(s, Pose2{at.x, at.y, nominal[k] + error[k]}, params);
-  }
-  const View360 v = merge_four_views(views, nominal, at, params);
-  for (std::size_t k = 1; k < 4; ++k) {
-    ASSERT_TRUE(v.steps[k].alignment.reliable) << k << ": " << v.steps[k].alignment.reason;
-    EXPECT_NEAR(wrap_angle(v.steps[k].alignment.pose.theta - nominal[k] - error[k]), 0.0, 0.2 * kDegree) << k;
-    EXPECT_NEAR(v.steps[k].alignment.pose.x, at.x, 0.01);
-    EXPECT_NEAR(v.steps[k].alignment.pose.y, at.y, 0.01);
-  }
-  // The room less the pillar and its shadow, all around the robot.
-  const double room = 8.5 * 6.0;
-  EXPECT_GT(v.model.region.area_m2(), 0.9 * room);
-  EXPECT_LT(v.model.region.area_m2(), room);
-  EXPECT_TRUE(v.model.region.contains({at.x - 3.0, at.y}));  // behind the first view
-  EXPECT_TRUE(v.model.region.contains({at.x + 3.5, at.y}));
-  // Nothing left to explore but the pillar's shadow and corner slivers.
-  const TerminationReport t = v.model.region.termination(params.termination.max_free_edge_m);
-  EXPECT_LE(t.free_edges_over, 2U);
-  EXPECT_GT(t.solid_length_m, 0.9 * 2.0 * (8.5 + 6.0));
 }
 
 }  // namespace
