@@ -16,6 +16,10 @@ std::size_t encode_status_request(std::span<std::uint8_t> out) noexcept {
   return request(command::kStatus, {}, out);
 }
 
+std::size_t encode_error_request(std::span<std::uint8_t> out) noexcept {
+  return request(command::kErrors, {}, out);
+}
+
 std::size_t encode_type_request(std::span<std::uint8_t> out) noexcept {
   return request(command::kType, {}, out);
 }
@@ -34,6 +38,23 @@ std::size_t encode_installation_mode(std::span<std::uint8_t> out) noexcept {
 std::size_t encode_mean_values_mode(std::uint8_t scans, std::span<std::uint8_t> out) noexcept {
   if (scans < 2 || scans > 250) return 0;
   const std::array<std::uint8_t, 2> data{mode::kMeanValues, scans};
+  return request(command::kOperatingMode, data, out);
+}
+
+std::size_t encode_subrange_mode(std::uint16_t start, std::uint16_t stop, std::span<std::uint8_t> out) noexcept {
+  if (start == 0 || stop < start) return 0;
+  const std::array<std::uint8_t, 5> data{mode::kSubrange, static_cast<std::uint8_t>(start & 0xFFU),
+                                         static_cast<std::uint8_t>(start >> 8U), static_cast<std::uint8_t>(stop & 0xFFU),
+                                         static_cast<std::uint8_t>(stop >> 8U)};
+  return request(command::kOperatingMode, data, out);
+}
+
+std::size_t encode_mean_subrange_mode(std::uint8_t scans, std::uint16_t start, std::uint16_t stop,
+                                      std::span<std::uint8_t> out) noexcept {
+  if (scans < 2 || scans > 250 || start == 0 || stop < start) return 0;
+  const std::array<std::uint8_t, 6> data{mode::kMeanSubrange, scans,
+                                         static_cast<std::uint8_t>(start & 0xFFU), static_cast<std::uint8_t>(start >> 8U),
+                                         static_cast<std::uint8_t>(stop & 0xFFU), static_cast<std::uint8_t>(stop >> 8U)};
   return request(command::kOperatingMode, data, out);
 }
 

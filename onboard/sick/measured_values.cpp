@@ -9,11 +9,20 @@ DecodeStatus decode_measured_values(const TelegramView& telegram, MeasuredValues
   std::size_t pos = 0;
   const auto data = telegram.data;
   header = MeasuredValuesHeader{};
-  if (telegram.command == reply::kMeanMeasuredValues) {
+  const std::uint8_t c = telegram.command;
+  if (c != reply::kMeasuredValues && c != reply::kMeanMeasuredValues && c != reply::kSubrangeValues &&
+      c != reply::kMeanSubrangeValues) {
+    return DecodeStatus::kNotMeasuredValues;
+  }
+  if (c == reply::kMeanMeasuredValues || c == reply::kMeanSubrangeValues) {
     if (data.empty()) return DecodeStatus::kTooShort;
     header.averaged_scans = data[pos++];
-  } else if (telegram.command != reply::kMeasuredValues) {
-    return DecodeStatus::kNotMeasuredValues;
+  }
+  if (c == reply::kSubrangeValues || c == reply::kMeanSubrangeValues) {
+    if (data.size() < pos + 4) return DecodeStatus::kTooShort;
+    header.first_beam = static_cast<std::uint16_t>(data[pos] | (data[pos + 1] << 8U));
+    header.last_beam = static_cast<std::uint16_t>(data[pos + 2] | (data[pos + 3] << 8U));
+    pos += 4;
   }
   if (data.size() < pos + 2) return DecodeStatus::kTooShort;
   const auto word = static_cast<std::uint16_t>(data[pos] | (data[pos + 1] << 8U));
@@ -35,6 +44,14 @@ DecodeStatus decode_measured_values(const TelegramView& telegram, MeasuredValues
     ranges_m[i] = (range == 0 || range >= kFirstErrorCode)
                       ? std::numeric_limits<float>::quiet_NaN()
                       : static_cast<float>(range) * scale;
+  }
+  const std::size_t trailer = data.size() - pos;
+  if (trailer == 3) {
+    header.has_indices = true;
+    header.scan_index = data[pos];
+    header.telegram_index = data[pos + 1];
+  } else if (trailer != 1) {
+    return DecodeStatus::kBadTrailer;
   }
   header.status = data.back();
   return DecodeStatus::kOk;

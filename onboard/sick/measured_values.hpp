@@ -1,15 +1,26 @@
-// Decoder for the LMS 2xx measured-values replies 0xB0 (single scans and
-// continuous output) and 0xB6 (mean of n scans, computed by the sensor).
+// Decoder for the LMS 2xx measured-values telegrams: 0xB0 (single scans and
+// continuous output), 0xB6 (mean of n scans, computed by the sensor), 0xB7
+// (the values of a subrange) and 0xBF (the mean of n scans of a subrange).
 //
-// Data layout after the command byte:
-//   count word (u16 LE): bits 0-9 the number of values, bits 11-12 the
-//     partial-scan index, bit 13 "partial scan", bits 14-15 the units
-//     (00 cm, 01 mm, 10 dm);
-//   for 0xB6 only: the number of averaged scans (1 byte) precedes the count;
+// Data layout after the command byte ([ST] sicktoolbox
+// _parseSickScanProfileB0 / B6 / B7 / BF; [TL] Table 7-25, as lms_status.hpp
+// names the sources):
+//   0xB6 and 0xBF only: the number of averaged scans n (1 byte);
+//   0xB7 and 0xBF only: the subrange's first and last beam (u16 LE each,
+//     1-based);
+//   count word (u16 LE): bits 0-9 the number of values, bit 10 reserved,
+//     bits 11-12 the partial-scan index (which quarter-degree offset of an
+//     interlaced scan), bit 13 "partial scan", bits 14-15 the units (00 cm,
+//     01 mm; 10 dm here, 11 invalid);
 //   count x u16 LE values: bits 0-12 the range in the 8/80 m mode, bits 13-15
 //     field flags (A, B, dazzle/C);
-//   an optional telegram index (2 bytes) in real-time index modes;
-//   the sensor's status byte (always last).
+//   only with real-time indices configured (configuration byte 4 bit 1):
+//     the scan index (1 byte) and the telegram index (1 byte), each counting
+//     modulo 256 ([ST] reads them in this order; [TL] Table 7-25 adds 2
+//     bytes, so the largest telegram is 814 bytes);
+//   the sensor's status byte (always last; lms_status.hpp decodes it).
+// So the bytes after the values are exactly 1 (status) or 3 (indices and
+// status); anything else does not decode.
 // Range codes 0x1FF7..0x1FFF are the sensor's error codes (no echo, dazzle,
 // overflow, ...) and 0 is "too close": they all decode as invalid beams.
 //
@@ -28,10 +39,11 @@ enum class Units : std::uint8_t { kCentimetres = 0, kMillimetres = 1, kDecimetre
 
 enum class [[nodiscard]] DecodeStatus : std::uint8_t {
   kOk,
-  kNotMeasuredValues,  // command is neither 0xB0 nor 0xB6
+  kNotMeasuredValues,  // command is not 0xB0, 0xB6, 0xB7 or 0xBF
   kTooShort,           // data shorter than the count word says
   kTooManyValues,      // more values than the output span holds
   kBadUnits,           // units field 0b11
+  kBadTrailer,         // neither 1 nor 3 bytes after the values
 };
 
 struct MeasuredValuesHeader {
@@ -39,7 +51,12 @@ struct MeasuredValuesHeader {
   Units units = Units::kCentimetres;
   bool partial = false;
   std::uint8_t partial_index = 0;
-  std::uint8_t averaged_scans = 1;  // n for 0xB6, 1 for 0xB0
+  std::uint8_t averaged_scans = 1;  // n for 0xB6 / 0xBF, 1 otherwise
+  std::uint16_t first_beam = 0;     // 0xB7 / 0xBF: the subrange's first beam (1-based), else 0
+  std::uint16_t last_beam = 0;      // 0xB7 / 0xBF: its last beam, else 0
+  bool has_indices = false;         // real-time indices were sent
+  std::uint8_t scan_index = 0;
+  std::uint8_t telegram_index = 0;
   std::uint8_t status = 0;          // the sensor's status byte
 };
 

@@ -35,6 +35,7 @@ namespace command {
 inline constexpr std::uint8_t kOperatingMode = 0x20;
 inline constexpr std::uint8_t kRequestMeasuredValues = 0x30;
 inline constexpr std::uint8_t kStatus = 0x31;
+inline constexpr std::uint8_t kErrors = 0x32;
 inline constexpr std::uint8_t kType = 0x3A;
 inline constexpr std::uint8_t kVariant = 0x3B;
 inline constexpr std::uint8_t kReadConfiguration = 0x74;
@@ -47,6 +48,8 @@ inline constexpr std::uint8_t kInstallation = 0x00;  // followed by "SICK_LMS"
 inline constexpr std::uint8_t kContinuous = 0x24;
 inline constexpr std::uint8_t kStopStreaming = 0x25;
 inline constexpr std::uint8_t kMeanValues = 0x26;  // followed by n, replies 0xB6
+inline constexpr std::uint8_t kSubrange = 0x27;    // followed by start, stop (u16), replies 0xB7
+inline constexpr std::uint8_t kMeanSubrange = 0x28;  // followed by n, start, stop, replies 0xBF
 inline constexpr std::uint8_t kBaud38400 = 0x40;
 inline constexpr std::uint8_t kBaud9600 = 0x42;
 inline constexpr std::uint8_t kBaud500000 = 0x48;
@@ -56,6 +59,8 @@ inline constexpr std::uint8_t kBaud500000 = 0x48;
 namespace reply {
 inline constexpr std::uint8_t kMeasuredValues = 0xB0;
 inline constexpr std::uint8_t kMeanMeasuredValues = 0xB6;
+inline constexpr std::uint8_t kSubrangeValues = 0xB7;
+inline constexpr std::uint8_t kMeanSubrangeValues = 0xBF;
 }  // namespace reply
 
 // A decoded telegram. `data` is everything after the command byte and before

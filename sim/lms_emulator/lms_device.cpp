@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "onboard/sick/lms_commands.hpp"
+#include "onboard/sick/lms_status.hpp"
 #include "onboard/sick/measured_values.hpp"
 #include "onboard/sick/telegram.hpp"
 
@@ -12,7 +13,14 @@ namespace nbvscout::lms_emulator {
 
 namespace {
 
-constexpr std::uint8_t kStatusByte = 0x10;  // the sensor's status: ok
+// Placeholder error pair for DeviceOptions::device_error; the meaning of
+// the type and number bytes is not documented in the sources used.
+constexpr std::uint8_t kErrorType = 0x04;
+constexpr std::uint8_t kErrorNumber = 0x01;
+
+void copy_chars(std::array<char, sick::kVersionChars>& to, const char* from) noexcept {
+  for (std::size_t i = 0; i < to.size(); ++i) to[i] = from[i];
+}
 
 std::uint16_t encode_range(float r, bool mm) noexcept {
   constexpr std::uint16_t kOverflow = 0x1FFF;
@@ -31,7 +39,8 @@ LmsDevice::LmsDevice(const DeviceOptions& options)
       baud_(options.initial_baud),
       angle_deg_(options.angle_deg),
       resolution_cdeg_(options.resolution_cdeg),
-      streaming_(options.initially_streaming) {
+      streaming_(options.initially_streaming),
+      op_mode_(options.initially_streaming ? sick::mode::kContinuous : sick::mode::kStopStreaming) {
   config_.fill(0);
   config_[0] = 0x00;  // blanking
   config_[2] = 0x46;  // sensitivity, as shipped
@@ -53,8 +62,9 @@ double LmsDevice::scan_period_s() const noexcept {
 void LmsDevice::reply(std::uint8_t command, std::span<const std::uint8_t> data, double not_before_s) {
   std::array<std::uint8_t, sick::kMaxTelegramBytes> buffer{};
   std::vector<std::uint8_t> payload(data.begin(), data.end());
-  payload.push_back(kStatusByte);
-  const std::size_t n = sick::encode_telegram(sick::kLmsToHost, command, payload, buffer);
+  payload.push_back(options_.status_byte);
+  const auto address = static_cast<std::uint8_t>(sick::kLmsToHost | options_.address);
+  const std::size_t n = sick::encode_telegram(address, command, payload, buffer);
   queue_.push_back(WireSegment{std::vector<std::uint8_t>(buffer.begin(), buffer.begin() + static_cast<long>(n)),
                                baud_, not_before_s, false});
 }
@@ -80,16 +90,15 @@ void LmsDevice::handle(const sick::TelegramView& t, double now_s) {
   ++counters_.requests;
   const std::uint8_t r = static_cast<std::uint8_t>(t.command | sick::kReplyBit);
   switch (t.command) {
-    case sick::command::kStatus: {
+    case sick::command::kStatus:
       ack(now_s);
-      std::array<std::uint8_t, sick::kStatusReplyData> status{};
-      const char version[] = "V02.10 ";
-      std::memcpy(status.data(), version, 7);
-      status[7] = streaming_ ? sick::mode::kContinuous : sick::mode::kStopStreaming;
-      status[8] = kStatusByte;
-      const char product[] = "LMS200 ";
-      std::memcpy(status.data() + 9, product, 7);
-      reply(r, status, now_s);
+      status_reply(r, now_s);
+      return;
+    case sick::command::kErrors: {
+      ack(now_s);
+      std::vector<std::uint8_t> errors;
+      if (options_.device_error) errors = {kErrorType, kErrorNumber};
+      reply(r, errors, now_s);
       return;
     }
     case sick::command::kType: {
@@ -113,6 +122,8 @@ void LmsDevice::handle(const sick::TelegramView& t, double now_s) {
                       (angle == 100 && (res == 25 || res == 50 || res == 100));
       if (ok && (angle != angle_deg_ || res != resolution_cdeg_)) {
         streaming_ = false;  // the LMS stops sending when the variant changes mid-stream
+        op_mode_ = sick::mode::kStopStreaming;
+        first_beam_ = last_beam_ = 0;
         angle_deg_ = angle;
         resolution_cdeg_ = res;
       }
@@ -168,6 +179,7 @@ void LmsDevice::mode_change(std::span<const std::uint8_t> data, double now_s) {
       if (password) {
         installation_ = true;
         streaming_ = false;
+        op_mode_ = m;
       } else {
         result = 0x02;
       }
@@ -177,21 +189,48 @@ void LmsDevice::mode_change(std::span<const std::uint8_t> data, double now_s) {
       installation_ = false;
       streaming_ = true;
       mean_of_ = 0;
+      first_beam_ = last_beam_ = 0;
+      op_mode_ = m;
       break;
     case sick::mode::kStopStreaming:
       installation_ = false;
       streaming_ = false;
+      op_mode_ = m;
       break;
     case sick::mode::kMeanValues:
-      if (data.size() == 2 && data[1] >= 2 && data[1] <= 250) {
+    case sick::mode::kMeanSubrange: {
+      const bool sub = m == sick::mode::kMeanSubrange;
+      const std::size_t need = sub ? 6 : 2;
+      const std::uint16_t first = sub && data.size() == need ? static_cast<std::uint16_t>(data[2] | (data[3] << 8U)) : 0;
+      const std::uint16_t last = sub && data.size() == need ? static_cast<std::uint16_t>(data[4] | (data[5] << 8U)) : 0;
+      if (data.size() == need && data[1] >= 2 && data[1] <= 250 && (!sub || subrange_ok(first, last))) {
         installation_ = false;
         streaming_ = true;
         mean_of_ = data[1];
         mean_count_ = 0;
+        first_beam_ = first;
+        last_beam_ = last;
+        op_mode_ = m;
       } else {
         result = 0x01;
       }
       break;
+    }
+    case sick::mode::kSubrange: {
+      const std::uint16_t first = data.size() == 5 ? static_cast<std::uint16_t>(data[1] | (data[2] << 8U)) : 0;
+      const std::uint16_t last = data.size() == 5 ? static_cast<std::uint16_t>(data[3] | (data[4] << 8U)) : 0;
+      if (subrange_ok(first, last)) {
+        installation_ = false;
+        streaming_ = true;
+        mean_of_ = 0;
+        first_beam_ = first;
+        last_beam_ = last;
+        op_mode_ = m;
+      } else {
+        result = 0x01;
+      }
+      break;
+    }
     case sick::mode::kBaud9600:
     case sick::mode::kBaud38400:
     case sick::mode::kBaud500000:
@@ -217,22 +256,55 @@ void LmsDevice::on_wire_idle(double now_s) {
   ++counters_.scan_telegrams;
 }
 
+bool LmsDevice::subrange_ok(std::uint16_t first, std::uint16_t last) const noexcept {
+  return first >= 1 && first <= last && last <= beams();
+}
+
+void LmsDevice::status_reply(std::uint8_t r, double now_s) {
+  sick::LmsStatus st;
+  copy_chars(st.software_version, "V02.30 ");
+  copy_chars(st.prom_version, "X01.27 ");
+  st.operating_mode = op_mode_;
+  st.device_status = options_.device_error ? 0x01 : 0x00;
+  st.variant = 0x00;  // standard LMS 2xx type 6
+  st.measuring_mode = config_[sick::kConfigMeasuringModeOffset];
+  st.angle_deg = angle_deg_;
+  st.resolution_cdeg = resolution_cdeg_;
+  st.baud_word = sick::status_baud_word(baud_);
+  st.address = options_.address;
+  st.units = config_[sick::kConfigUnitsOffset];
+  std::array<std::uint8_t, sick::kStatusReplyData> block{};
+  (void)sick::encode_status_block(st, block);
+  reply(r, block, now_s);
+}
+
 void LmsDevice::send_scan(std::span<const float> ranges_m, std::uint8_t averaged, double now_s) {
   bool busy = false;
   for (const WireSegment& s : queue_) busy = busy || s.scan;
   const bool mm = millimetres();
+  const bool sub = first_beam_ != 0 && last_beam_ <= ranges_m.size();
+  if (sub) ranges_m = ranges_m.subspan(first_beam_ - 1U, static_cast<std::size_t>(last_beam_ - first_beam_) + 1U);
   std::vector<std::uint8_t> data;
-  data.reserve(4 + 2 * ranges_m.size());
-  if (averaged > 1) data.push_back(averaged);
-  const auto count = static_cast<std::uint16_t>(ranges_m.size() | ((mm ? 1U : 0U) << 14U));
-  data.push_back(static_cast<std::uint8_t>(count & 0xFFU));
-  data.push_back(static_cast<std::uint8_t>(count >> 8U));
-  for (const float r : ranges_m) {
-    const std::uint16_t v = encode_range(r, mm);
+  data.reserve(10 + 2 * ranges_m.size());
+  const auto put16 = [&data](std::uint16_t v) {
     data.push_back(static_cast<std::uint8_t>(v & 0xFFU));
     data.push_back(static_cast<std::uint8_t>(v >> 8U));
+  };
+  if (averaged > 1) data.push_back(averaged);
+  if (sub) {
+    put16(first_beam_);
+    put16(last_beam_);
   }
-  const std::uint8_t cmd = averaged > 1 ? sick::reply::kMeanMeasuredValues : sick::reply::kMeasuredValues;
+  put16(static_cast<std::uint16_t>(ranges_m.size() | ((mm ? 1U : 0U) << 14U)));
+  for (const float r : ranges_m) put16(encode_range(r, mm));
+  if ((config_[sick::kConfigAvailabilityOffset] & sick::kAvailabilityRealTimeIndices) != 0) {
+    data.push_back(scan_index_);
+    data.push_back(telegram_index_);
+  }
+  ++scan_index_;
+  ++telegram_index_;
+  std::uint8_t cmd = averaged > 1 ? sick::reply::kMeanMeasuredValues : sick::reply::kMeasuredValues;
+  if (sub) cmd = averaged > 1 ? sick::reply::kMeanSubrangeValues : sick::reply::kSubrangeValues;
   reply(cmd, data, now_s);
   queue_.back().scan = true;
   if (!busy) {

@@ -3,14 +3,24 @@
 // uses); ACK/NAK bytes and reply telegrams come out as wire segments, each
 // tagged with the baud rate it is sent at and the earliest time it may go.
 //
-// It answers what the telegram listing documents (lms_commands.hpp): 0x31
-// status, 0x3A type, 0x3B variant (and stops streaming when the variant
-// changes mid-stream), 0x74/0x77 configuration (0x77 only in installation
-// mode, answered after the EEPROM write delay), and the 0x20 modes:
+// It answers with the layouts onboard/sick writes down with their sources
+// (lms_commands.hpp, lms_status.hpp, measured_values.hpp): 0x31 the full
+// status block, consistent with the current operating mode, variant, units,
+// measuring mode, baud rate and address; 0x32 the error list (empty unless
+// DeviceOptions::device_error, which also sets the status block's device
+// status); 0x3A type; 0x3B variant (and stops streaming when the variant
+// changes mid-stream); 0x74/0x77 configuration (0x77 only in installation
+// mode, answered after the EEPROM write delay); and the 0x20 modes:
 // installation with the "SICK_LMS" password, continuous 0xB0 output, stop,
-// mean values (0xB6, the mean of n scans), and 9600/38400/500000 baud, which
-// are answered at the old rate and take effect for everything after the
-// reply. A valid request is preceded by ACK; a request with a bad CRC or an
+// mean values (0xB6, the mean of n scans), the subrange 0x27 (0xB7) and the
+// mean subrange 0x28 (0xBF), and 9600/38400/500000 baud, which are answered
+// at the old rate and take effect for everything after the reply. Every
+// reply ends in the status byte a sound LMS 200 sends (0x10, or
+// DeviceOptions::status_byte); with real-time indices configured
+// (configuration byte 4 bit 1) scan telegrams carry a scan and a telegram
+// index before it. A full 0.25 deg scan is sent once per four mirror turns
+// (the sensor interlaces four 1 deg scans); its partial scans (mode 0x2A)
+// are not emulated. A valid request is preceded by ACK; a request with a bad CRC or an
 // unknown command gets NAK. Power-on state: 9600 baud, not streaming,
 // 180 deg at 0.5 deg, cm units; DeviceOptions can start it "still switched"
 // from an earlier run (another rate, already streaming).
@@ -48,6 +58,9 @@ struct DeviceOptions {
   std::uint16_t angle_deg = 180;
   std::uint16_t resolution_cdeg = 50;
   double eeprom_write_s = 0.1;
+  bool device_error = false;        // a sensor that reports a device error (status block, 0x32 list)
+  std::uint8_t status_byte = 0x10;  // the status byte ending every reply (0x10: sound)
+  std::uint8_t address = 0;         // the sensor's address (status block byte 119)
 };
 
 class LmsDevice {
@@ -98,6 +111,8 @@ class LmsDevice {
   void nak(double now_s);
   void mode_change(std::span<const std::uint8_t> data, double now_s);
   void send_scan(std::span<const float> ranges_m, std::uint8_t averaged, double now_s);
+  void status_reply(std::uint8_t r, double now_s);
+  [[nodiscard]] bool subrange_ok(std::uint16_t first, std::uint16_t last) const noexcept;
 
   DeviceOptions options_;
   sick::TelegramFramer framer_;
@@ -109,7 +124,12 @@ class LmsDevice {
   std::uint16_t resolution_cdeg_;
   bool streaming_;
   bool installation_ = false;
+  std::uint8_t op_mode_ = 0x25;  // the 0x20 mode byte in force
   std::uint8_t mean_of_ = 0;
+  std::uint16_t first_beam_ = 0;  // subrange (1-based), 0 = the whole scan
+  std::uint16_t last_beam_ = 0;
+  std::uint8_t scan_index_ = 0;
+  std::uint8_t telegram_index_ = 0;
   std::vector<double> mean_sum_;
   std::vector<std::uint16_t> mean_valid_;
   std::uint8_t mean_count_ = 0;

@@ -191,5 +191,155 @@ TEST(LmsDevice, StreamsScansInTheConfiguredUnitsAndMeansOfN) {
   EXPECT_NEAR(out[10], 2.5, 1e-6);
 }
 
+// Sends a raw request telegram (command + data) to the device.
+void request(LmsDevice& d, std::vector<std::uint8_t> cmd_and_data, double t = 0.0) {
+  std::array<std::uint8_t, sick::kMaxTelegramBytes> buf{};
+  const std::size_t n = sick::encode_telegram(
+      sick::kHostToLms, cmd_and_data[0],
+      std::span<const std::uint8_t>(cmd_and_data.data() + 1, cmd_and_data.size() - 1), buf);
+  d.receive(std::span<const std::uint8_t>(buf.data(), n), t);
+}
+
+std::uint16_t u16_at(const std::vector<std::uint8_t>& v, std::size_t i) {
+  return static_cast<std::uint16_t>(v[i] | (v[i + 1] << 8U));
+}
+
+// Offsets of the 0xB1 reply as sicktoolbox's SickLMS2xx::_getSickStatus reads
+// them (payload offsets, the reply code 0xB1 being payload byte 0; here
+// data = payload - 1): operating mode 8, device status 9, variant 18,
+// measuring mode 102, scan angle 107-108, resolution 109-110, address 120,
+// units 122. Length: 152 status bytes + the status byte (SICK telegram
+// listing 8007954, Table 7-34, as the nbvscout notes on it quote).
+TEST(LmsDevice, StatusBlockCarriesTheVariantUnitsModeAndAddressAtTheReferenceOffsets) {
+  LmsDevice d{DeviceOptions{}};
+  request(d, {0x31});
+  auto r = replies(d);
+  ASSERT_EQ(r.size(), 2U);
+  ASSERT_EQ(r[1].command, 0xB1);
+  ASSERT_EQ(r[1].data.size(), 153U);
+  const auto& s = r[1].data;
+  EXPECT_EQ(s[9 - 1], 0) << "device status must read OK";
+  EXPECT_EQ(s[8 - 1], 0x25) << "operating mode: monitoring, values on request";
+  EXPECT_EQ(u16_at(s, 107 - 1), 180);
+  EXPECT_EQ(u16_at(s, 109 - 1), 50);
+  EXPECT_EQ(s[122 - 1], 0) << "cm at power-on";
+  EXPECT_EQ(s[120 - 1], 0) << "address";
+  EXPECT_EQ(s.back(), 0x10);
+  // Change variant and units; the block follows.
+  request(d, {0x3B, 100, 0, 25, 0});
+  request(d, {0x20, 0x00, 'S', 'I', 'C', 'K', '_', 'L', 'M', 'S'});
+  (void)replies(d);
+  request(d, {0x74});
+  r = replies(d);
+  ASSERT_EQ(r[1].data.size(), sick::kConfigBytes + 1);
+  std::array<std::uint8_t, 1 + sick::kConfigBytes> write{0x77};
+  std::copy(r[1].data.begin(), r[1].data.end() - 1, write.begin() + 1);
+  write[1 + 6] = 1;  // mm
+  request(d, std::vector<std::uint8_t>(write.begin(), write.end()));
+  (void)replies(d);
+  request(d, {0x31});
+  r = replies(d);
+  ASSERT_EQ(r[1].data.size(), 153U);
+  EXPECT_EQ(u16_at(r[1].data, 107 - 1), 100);
+  EXPECT_EQ(u16_at(r[1].data, 109 - 1), 25);
+  EXPECT_EQ(r[1].data[122 - 1], 1) << "mm after the 0x77 write";
+  EXPECT_EQ(r[1].data[8 - 1], 0x00) << "installation mode";
+}
+
+// 0x32 -> 0xB2: pairs of (error type, error number), then the status byte
+// (sicktoolbox SickLMS2xx::_getSickErrors: (payload length - 2) / 2 errors).
+// sicktoolbox probes the baud rate with this request.
+TEST(LmsDevice, AnswersTheErrorRequestWithAnEmptyListWhenHealthyAndTheErrorsWhenNot) {
+  LmsDevice healthy{DeviceOptions{}};
+  request(healthy, {0x32});
+  auto r = replies(healthy);
+  ASSERT_EQ(r.size(), 2U);
+  EXPECT_TRUE(r[0].ack);
+  EXPECT_EQ(r[1].command, 0xB2);
+  EXPECT_EQ(r[1].data, (std::vector<std::uint8_t>{0x10}));
+  DeviceOptions o;
+  o.device_error = true;
+  LmsDevice broken{o};
+  request(broken, {0x32});
+  r = replies(broken);
+  ASSERT_EQ(r.size(), 2U);
+  ASSERT_EQ(r[1].data.size(), 3U);
+  EXPECT_NE(r[1].data[0], 0);
+  request(broken, {0x31});
+  r = replies(broken);
+  EXPECT_NE(r[1].data[9 - 1], 0) << "the status block reports the error too";
+}
+
+// 0x20 0x27 start stop (u16 each, 1-based beam indices) streams 0xB7:
+// start, stop, count word, values, status. 0x20 0x28 n start stop streams
+// 0xBF: n, start, stop, count word, values, status (sicktoolbox
+// _switchSickOperatingMode and _parseSickScanProfileB7 / BF).
+TEST(LmsDevice, StreamsSubrangesAndMeanSubranges) {
+  LmsDevice d{DeviceOptions{}};
+  request(d, {0x20, 0x27, 11, 0, 21, 0});
+  auto r = replies(d);
+  ASSERT_EQ(r.size(), 2U);
+  EXPECT_EQ(r[1].command, 0xA0);
+  EXPECT_EQ(r[1].data, (std::vector<std::uint8_t>{0x00, 0x10}));
+  std::vector<float> ranges(d.beams());
+  for (std::size_t i = 0; i < ranges.size(); ++i) ranges[i] = 1.0F + 0.01F * static_cast<float>(i);
+  d.on_scan(ranges, 0.0);
+  r = replies(d);
+  ASSERT_EQ(r.size(), 1U);
+  ASSERT_EQ(r[0].command, 0xB7);
+  ASSERT_EQ(r[0].data.size(), 4U + 2U + 2U * 11U + 1U);
+  EXPECT_EQ(u16_at(r[0].data, 0), 11);
+  EXPECT_EQ(u16_at(r[0].data, 2), 21);
+  EXPECT_EQ(u16_at(r[0].data, 4) & 0x3FFU, 11);
+  EXPECT_EQ(u16_at(r[0].data, 6), 110) << "beam 11 (index 10) at 1.10 m in cm";
+  request(d, {0x20, 0x28, 2, 1, 0, 5, 0});
+  r = replies(d);
+  EXPECT_EQ(r[1].data[0], 0x00);
+  d.on_scan(ranges, 0.0);
+  d.on_scan(ranges, 0.1);
+  r = replies(d);
+  ASSERT_EQ(r.size(), 1U);
+  ASSERT_EQ(r[0].command, 0xBF);
+  ASSERT_EQ(r[0].data.size(), 1U + 4U + 2U + 2U * 5U + 1U);
+  EXPECT_EQ(r[0].data[0], 2);
+  EXPECT_EQ(u16_at(r[0].data, 1), 1);
+  EXPECT_EQ(u16_at(r[0].data, 3), 5);
+  EXPECT_EQ(u16_at(r[0].data, 5) & 0x3FFU, 5);
+  request(d, {0x20, 0x27, 0, 0, 5, 0});  // beam indices start at 1
+  r = replies(d);
+  EXPECT_NE(r[1].data[0], 0x00);
+}
+
+// With real-time indices configured (configuration byte 4, availability,
+// bit 1: sicktoolbox SICK_FLAG_AVAILABILITY_REAL_TIME_INDICES = 0x02), a
+// scan telegram carries a scan index and a telegram index byte between the
+// values and the status byte (sicktoolbox _parseSickScanProfileB0).
+TEST(LmsDevice, AddsRealTimeIndicesBeforeTheStatusByteWhenConfigured) {
+  LmsDevice d{DeviceOptions{}};
+  request(d, {0x20, 0x00, 'S', 'I', 'C', 'K', '_', 'L', 'M', 'S'});
+  request(d, {0x74});
+  auto r = replies(d);
+  ASSERT_EQ(r.size(), 4U);
+  ASSERT_EQ(r[3].data.size(), sick::kConfigBytes + 1);
+  std::array<std::uint8_t, 1 + sick::kConfigBytes> write{0x77};
+  std::copy(r[3].data.begin(), r[3].data.end() - 1, write.begin() + 1);
+  write[1 + 4] |= 0x02U;
+  request(d, std::vector<std::uint8_t>(write.begin(), write.end()));
+  request(d, {0x20, 0x24});
+  (void)replies(d);
+  std::vector<float> ranges(d.beams(), 2.0F);
+  d.on_scan(ranges, 0.0);
+  r = replies(d);
+  d.on_scan(ranges, 0.1);
+  auto r2 = replies(d);
+  ASSERT_EQ(r.size(), 1U);
+  ASSERT_EQ(r[0].data.size(), 2U + 2U * 361U + 2U + 1U);
+  ASSERT_EQ(r2[0].data.size(), r[0].data.size());
+  const std::size_t idx = 2U + 2U * 361U;
+  EXPECT_EQ(static_cast<std::uint8_t>(r2[0].data[idx] - r[0].data[idx]), 1) << "scan index counts scans";
+  EXPECT_EQ(static_cast<std::uint8_t>(r2[0].data[idx + 1] - r[0].data[idx + 1]), 1);
+  EXPECT_EQ(r[0].data.back(), 0x10);
+}
+
 }  // namespace
 }  // namespace nbvscout::lms_emulator
