@@ -57,16 +57,27 @@ void LmsDriver::handle(TelegramFramer::Event event, const TelegramView& view) no
   const double now = seconds(read_stamp_ns_);
   if (!session_.on_event(event, view, now)) return;
   fit::Scan& s = scan_.scan;
-  if (decode_measured_values(view, scan_.header, std::span<float>(s.range)) != DecodeStatus::kOk ||
-      scan_.header.count < 2 || scan_.header.partial) {
+  const MeasuredValuesHeader& h = scan_.header;
+  const SessionConfig& c = config_.session;
+  const std::size_t full = session_.beams();
+  if (decode_measured_values(view, scan_.header, std::span<float>(s.range)) != DecodeStatus::kOk) {
     ++counters_.decode_errors;
     return;
   }
-  const SessionConfig& c = config_.session;
+  // A full scan has every beam of the variant; a subrange the beams it names.
+  const bool sub = h.first_beam != 0;
+  const bool sub_ok = !sub || (h.first_beam <= h.last_beam && h.last_beam <= full);
+  const std::size_t expected = sub ? static_cast<std::size_t>(h.last_beam) + 1U - h.first_beam : full;
+  if (!sub_ok || h.count < 1 || h.partial || h.count != expected) {
+    ++counters_.decode_errors;
+    return;
+  }
   const double fov = static_cast<double>(c.angle_deg) * std::numbers::pi / 180.0;
-  s.count = scan_.header.count;
-  s.angle_min = static_cast<float>(-0.5 * fov);
-  s.angle_increment = static_cast<float>(fov / static_cast<double>(s.count - 1));
+  const double increment = static_cast<double>(c.resolution_cdeg) * std::numbers::pi / 18000.0;
+  const double first = sub ? static_cast<double>(h.first_beam - 1U) : 0.0;
+  s.count = h.count;
+  s.angle_min = static_cast<float>(-0.5 * fov + first * increment);
+  s.angle_increment = static_cast<float>(increment);
   s.stamp_s = now;
   scan_.stamp_ns = read_stamp_ns_;
   ++scan_.sequence;

@@ -34,6 +34,10 @@ const char* describe(LinkState s) noexcept {
       return "installation";
     case LinkState::kWritingConfig:
       return "writing-config";
+    case LinkState::kReadingErrors:
+      return "reading-errors";
+    case LinkState::kVerifying:
+      return "verifying";
     case LinkState::kSwitchingBaud:
       return "switching-baud";
     case LinkState::kBaudSettle:
@@ -46,6 +50,28 @@ const char* describe(LinkState s) noexcept {
       return "no-data";
     case LinkState::kFault:
       return "fault";
+  }
+  return "unknown";
+}
+
+const char* describe(Refusal r) noexcept {
+  switch (r) {
+    case Refusal::kNone:
+      return "none";
+    case Refusal::kDeviceError:
+      return "the LMS reports a device error in its status (0x31 reply, device status byte not 0); "
+             "its 0x32 error list is in the start-up log";
+    case Refusal::kStatusMismatch:
+      return "after configuring, the LMS status disagrees with what was set "
+             "(device status, scan angle, resolution or units)";
+    case Refusal::kBadStatusBlock:
+      return "the LMS status reply (0xB1) is not 152 bytes and a status byte";
+    case Refusal::kModeRefused:
+      return "the LMS refused an operating mode change (0x20)";
+    case Refusal::kVariantRefused:
+      return "the LMS refused the variant (0x3B scan angle and resolution)";
+    case Refusal::kConfigRefused:
+      return "the LMS refused the configuration write (0x77, units)";
   }
   return "unknown";
 }
@@ -92,6 +118,27 @@ double LmsSession::scan_period_s() const noexcept {
   if (config_.resolution_cdeg == 25) period *= 4.0;
   if (active_mode_.mean_of > 1) period *= active_mode_.mean_of;
   return period;
+}
+
+std::size_t LmsSession::beams() const noexcept {
+  return static_cast<std::size_t>(config_.angle_deg) * 100U / config_.resolution_cdeg + 1U;
+}
+
+OutputMode LmsSession::sanitised(OutputMode mode) const noexcept {
+  if (mode.mean_of == 1) mode.mean_of = 0;
+  if (mode.first_beam == 0 || mode.last_beam < mode.first_beam || mode.last_beam > beams()) {
+    mode.first_beam = 0;
+    mode.last_beam = 0;
+  }
+  return mode;
+}
+
+std::size_t LmsSession::encode_output(OutputMode m) noexcept {
+  if (m.subrange()) {
+    return m.mean_of > 1 ? encode_mean_subrange_mode(m.mean_of, m.first_beam, m.last_beam, scratch_)
+                         : encode_subrange_mode(m.first_beam, m.last_beam, scratch_);
+  }
+  return m.mean_of > 1 ? encode_mean_values_mode(m.mean_of, scratch_) : encode_mode(mode::kContinuous, scratch_);
 }
 
 void LmsSession::build_probe_order(std::uint32_t first) noexcept {
@@ -204,8 +251,9 @@ void LmsSession::restart_sequence(double now) noexcept {
   begin_probe(0, now);
 }
 
-void LmsSession::enter_fault(double now) noexcept {
+void LmsSession::enter_fault(Refusal why, double now) noexcept {
   ++counters_.refusals;
+  refusal_ = why;
   pending_.active = false;
   state_ = LinkState::kFault;
   timer_ = now + config_.fault_retry_s;
@@ -242,11 +290,18 @@ bool LmsSession::on_event(TelegramFramer::Event event, const TelegramView& teleg
       break;
   }
   if ((telegram.address & kLmsToHost) == 0) return false;  // our own echo, if any
-  const bool scan_telegram = telegram.command == reply::kMeasuredValues ||
-                             telegram.command == reply::kMeanMeasuredValues;
+  if (!telegram.data.empty()) {
+    health_.last_status_byte = telegram.data.back();
+    if (!status_byte_healthy(health_.last_status_byte)) ++health_.unhealthy_telegrams;
+  }
+  const std::uint8_t c = telegram.command;
+  const bool scan_telegram = c == reply::kMeasuredValues || c == reply::kMeanMeasuredValues ||
+                             c == reply::kSubrangeValues || c == reply::kMeanSubrangeValues;
   if (scan_telegram) {
     if (!streaming()) return false;  // leftovers of an earlier stream during start-up
-    const bool expected_kind = (active_mode_.mean_of > 1) == (telegram.command == reply::kMeanMeasuredValues);
+    const bool mean = c == reply::kMeanMeasuredValues || c == reply::kMeanSubrangeValues;
+    const bool sub = c == reply::kSubrangeValues || c == reply::kMeanSubrangeValues;
+    const bool expected_kind = (active_mode_.mean_of > 1) == mean && active_mode_.subrange() == sub;
     if (!expected_kind && !mode_change_pending_) {
       ++counters_.unexpected;
       return false;
@@ -270,8 +325,42 @@ void LmsSession::on_reply(const TelegramView& telegram, double now) noexcept {
   switch (state_) {
     case LinkState::kProbing: {
       last_good_baud_ = baud_;
+      have_status_ = decode_status_block(data, status_);
+      if (!have_status_) {
+        enter_fault(Refusal::kBadStatusBlock, now);
+        return;
+      }
+      const std::size_t n = encode_error_request(scratch_);
+      send(LinkState::kReadingErrors, n, reply::kErrors, 2 * kMaxLoggedErrors, config_.reply_timeout_s, now);
+      return;
+    }
+    case LinkState::kReadingErrors: {
+      const int listed = decode_errors(data, errors_);
+      error_count_ = listed < 0 ? 0 : static_cast<std::size_t>(listed);
+      if (status_.device_status != 0) {
+        enter_fault(Refusal::kDeviceError, now);
+        return;
+      }
       const std::size_t n = encode_type_request(scratch_);
       send(LinkState::kIdentifying, n, reply::kType, kTypeReplyData, config_.reply_timeout_s, now);
+      return;
+    }
+    case LinkState::kVerifying: {
+      have_status_ = decode_status_block(data, status_);
+      if (!have_status_) {
+        enter_fault(Refusal::kBadStatusBlock, now);
+        return;
+      }
+      if (status_.device_status != 0) {
+        enter_fault(Refusal::kDeviceError, now);
+        return;
+      }
+      if (status_.angle_deg != config_.angle_deg || status_.resolution_cdeg != config_.resolution_cdeg ||
+          status_.units != kConfigUnitsMillimetres) {
+        enter_fault(Refusal::kStatusMismatch, now);
+        return;
+      }
+      after_configuration(now);
       return;
     }
     case LinkState::kIdentifying: {
@@ -281,7 +370,7 @@ void LmsSession::on_reply(const TelegramView& telegram, double now) noexcept {
     }
     case LinkState::kStopping: {
       if (data.empty() || data[0] != kModeChangeDone) {
-        enter_fault(now);
+        enter_fault(Refusal::kModeRefused, now);
         return;
       }
       active_mode_ = OutputMode{};
@@ -294,7 +383,7 @@ void LmsSession::on_reply(const TelegramView& telegram, double now) noexcept {
                       (data[1] | (data[2] << 8U)) == config_.angle_deg &&
                       (data[3] | (data[4] << 8U)) == config_.resolution_cdeg;
       if (!ok) {
-        enter_fault(now);
+        enter_fault(Refusal::kVariantRefused, now);
         return;
       }
       const std::size_t n = encode_read_configuration(scratch_);
@@ -308,7 +397,7 @@ void LmsSession::on_reply(const TelegramView& telegram, double now) noexcept {
       }
       for (std::size_t i = 0; i < kConfigBytes; ++i) configuration_[i] = data[i];
       if (configuration_[kConfigUnitsOffset] == kConfigUnitsMillimetres) {
-        after_configuration(now);
+        verify(now);
         return;
       }
       const std::size_t n = encode_installation_mode(scratch_);
@@ -317,7 +406,7 @@ void LmsSession::on_reply(const TelegramView& telegram, double now) noexcept {
     }
     case LinkState::kInstallation: {
       if (data.empty() || data[0] != kModeChangeDone) {
-        enter_fault(now);
+        enter_fault(Refusal::kModeRefused, now);
         return;
       }
       configuration_[kConfigUnitsOffset] = kConfigUnitsMillimetres;
@@ -329,15 +418,15 @@ void LmsSession::on_reply(const TelegramView& telegram, double now) noexcept {
     case LinkState::kWritingConfig: {
       if (data.size() < 1 + kConfigBytes || data[0] != 0x01 ||
           data[1 + kConfigUnitsOffset] != kConfigUnitsMillimetres) {
-        enter_fault(now);
+        enter_fault(Refusal::kConfigRefused, now);
         return;
       }
-      after_configuration(now);
+      verify(now);
       return;
     }
     case LinkState::kSwitchingBaud: {
       if (data.empty() || data[0] != kModeChangeDone) {
-        enter_fault(now);
+        enter_fault(Refusal::kModeRefused, now);
         return;
       }
       state_ = LinkState::kBaudSettle;
@@ -346,12 +435,13 @@ void LmsSession::on_reply(const TelegramView& telegram, double now) noexcept {
     }
     case LinkState::kStartingStream: {
       if (data.empty() || data[0] != kModeChangeDone) {
-        enter_fault(now);
+        enter_fault(Refusal::kModeRefused, now);
         return;
       }
       active_mode_ = switching_to_;
       state_ = LinkState::kStreaming;
       configured_ = true;
+      refusal_ = Refusal::kNone;
       last_scan_ = now;
       return;
     }
@@ -373,6 +463,11 @@ void LmsSession::on_reply(const TelegramView& telegram, double now) noexcept {
   }
 }
 
+void LmsSession::verify(double now) noexcept {
+  const std::size_t n = encode_status_request(scratch_);
+  send(LinkState::kVerifying, n, reply::kStatus, kStatusReplyData, config_.reply_timeout_s, now);
+}
+
 void LmsSession::after_configuration(double now) noexcept {
   if (baud_ == config_.target_baud) {
     start_stream(now);
@@ -384,8 +479,7 @@ void LmsSession::after_configuration(double now) noexcept {
 
 void LmsSession::start_stream(double now) noexcept {
   switching_to_ = wanted_mode_;
-  const std::size_t n = wanted_mode_.mean_of > 1 ? encode_mean_values_mode(wanted_mode_.mean_of, scratch_)
-                                                 : encode_mode(mode::kContinuous, scratch_);
+  const std::size_t n = encode_output(wanted_mode_);
   send(LinkState::kStartingStream, n, reply::kModeChange, 1, config_.reply_timeout_s, now);
 }
 
@@ -393,15 +487,11 @@ void LmsSession::send_mode_change(double now) noexcept {
   switching_to_ = wanted_mode_;
   mode_change_pending_ = true;
   const LinkState keep = state_;
-  const std::size_t n = wanted_mode_.mean_of > 1 ? encode_mean_values_mode(wanted_mode_.mean_of, scratch_)
-                                                 : encode_mode(mode::kContinuous, scratch_);
+  const std::size_t n = encode_output(wanted_mode_);
   send(keep, n, reply::kModeChange, 1, config_.reply_timeout_s, now);
 }
 
-void LmsSession::request_output(OutputMode mode) noexcept {
-  if (mode.mean_of == 1) mode.mean_of = 0;
-  wanted_mode_ = mode;
-}
+void LmsSession::request_output(OutputMode mode) noexcept { wanted_mode_ = sanitised(mode); }
 
 void LmsSession::tick(double now) noexcept {
   switch (state_) {

@@ -8,13 +8,20 @@
 // it is a scan to hand out. The sequence follows the sensor's real start-up:
 //
 //   probe 0x31 at 9600 (power-on), else 500000, else 38400 (the LMS may
-//   still be switched from an earlier run) -> 0x3A type -> 0x20 0x25 stop
-//   (the LMS stops streaming if the variant changes mid-stream) -> 0x3B
-//   variant -> 0x74 read configuration; if the units are not mm:
-//   0x20 0x00 "SICK_LMS" installation mode, 0x77 the same block with mm
-//   -> 0x20 0x48 (reply 0xA0 0x00 at the old rate), wait baud_settle_s,
-//   set the port to 500000 -> 0x20 0x24 continuous (or 0x20 0x26 n mean
-//   values) -> Streaming.
+//   still be switched from an earlier run) -> 0x32 errors: the sensor's
+//   error list is kept (the start-up log, errors()); a status block whose
+//   device status is not 0 is refused (Fault, Refusal::kDeviceError) -> 0x3A
+//   type -> 0x20 0x25 stop (the LMS stops streaming if the variant changes
+//   mid-stream) -> 0x3B variant -> 0x74 read configuration; if the units
+//   are not mm: 0x20 0x00 "SICK_LMS" installation mode, 0x77 the same block
+//   with mm -> 0x31 again: device status, scan angle, resolution and units
+//   must be what was set (else Fault, Refusal::kStatusMismatch) -> 0x20 0x48
+//   (reply 0xA0 0x00 at the old rate), wait baud_settle_s, set the port to
+//   500000 -> 0x20 0x24 continuous (or 0x20 0x26 n mean values, 0x20 0x27
+//   a subrange, 0x20 0x28 n a mean subrange) -> Streaming.
+// The status byte ending every telegram (lms_status.hpp) is the sensor's
+// health: health() keeps the last one and counts those that are not
+// healthy (warning or worse, implausible values, pollution).
 //
 // Each request waits for its reply for reply_timeout_s plus twice the wire
 // time of request and reply at the current rate; a NAK or time-out resends
@@ -26,18 +33,21 @@
 // the last rate that worked. A refusal by the sensor (variant, password,
 // configuration) enters Fault, which restarts after fault_retry_s.
 //
-// Memory: one pending request (kMaxRequestBytes) and a queue of kMaxActions
-// actions, inline; about 400 bytes. Every call is O(1) (O(data) to copy a
+// Memory: one pending request (kMaxRequestBytes), a queue of kMaxActions
+// actions, the last status block and kMaxLoggedErrors errors, inline; about
+// 500 bytes. Every call is O(1) (O(data) to copy a
 // configuration block); nothing allocates, nothing throws.
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "onboard/common/static_vector.hpp"
 #include "onboard/sick/lms_commands.hpp"
 #include "onboard/sick/lms_configuration.hpp"
+#include "onboard/sick/lms_status.hpp"
 #include "onboard/sick/telegram.hpp"
 #include "onboard/sick/telegram_framer.hpp"
 
@@ -53,13 +63,27 @@ enum class LinkState : std::uint8_t {
   kReadingConfig,   // 0x74
   kInstallation,    // 0x20 0x00 SICK_LMS
   kWritingConfig,   // 0x77
+  kReadingErrors,   // 0x32 after the probe
+  kVerifying,       // 0x31 after the configuration
   kSwitchingBaud,   // 0x20 0x48, waiting for 0xA0
   kBaudSettle,      // waiting for the new rate to take effect
   kStartingStream,  // 0x20 0x24 or 0x20 0x26 n
   kStreaming,
   kNoData,  // streaming, but no valid telegram for nodata_periods scan periods
-  kFault,   // the sensor refused the configuration
+  kFault,   // the sensor refused the configuration or reported an error
 };
+
+// Why the session entered Fault.
+enum class Refusal : std::uint8_t {
+  kNone,
+  kDeviceError,     // the status block's device status is not 0
+  kStatusMismatch,  // after configuring, the status block disagrees with what was set
+  kBadStatusBlock,  // a 0xB1 reply that is not 152 bytes + status
+  kModeRefused,     // a 0x20 mode change was refused
+  kVariantRefused,  // 0x3B was refused or echoed another variant
+  kConfigRefused,   // 0x77 was refused or did not take the units
+};
+[[nodiscard]] const char* describe(Refusal r) noexcept;
 
 [[nodiscard]] const char* describe(LinkState s) noexcept;
 
@@ -82,10 +106,23 @@ enum class [[nodiscard]] SessionConfigError : std::uint8_t { kOk, kBaud, kVarian
 [[nodiscard]] SessionConfigError validate(const SessionConfig& c) noexcept;
 [[nodiscard]] const char* describe(SessionConfigError e) noexcept;
 
-// What the LMS streams: every scan (0xB0) or the mean of n scans (0xB6).
+// What the LMS streams: every scan (0xB0) or the mean of n scans (0xB6),
+// of the whole scan or of the beams first_beam..last_beam (1-based; 0xB7,
+// or 0xBF for a mean). A subrange outside the variant's beams asks for the
+// whole scan.
 struct OutputMode {
   std::uint8_t mean_of = 0;  // 0 = continuous, 2..250 = mean values
+  std::uint16_t first_beam = 0;  // 0 = the whole scan
+  std::uint16_t last_beam = 0;
   [[nodiscard]] bool operator==(const OutputMode&) const = default;
+  [[nodiscard]] bool subrange() const noexcept { return first_beam != 0; }
+};
+
+// The sensor's health as its telegrams report it.
+struct SensorHealth {
+  std::uint8_t last_status_byte = kStatusByteOk;  // of the last telegram from the LMS
+  std::uint64_t unhealthy_telegrams = 0;          // telegrams whose status byte was not healthy
+  [[nodiscard]] bool healthy() const noexcept { return status_byte_healthy(last_status_byte); }
 };
 
 struct Action {
@@ -98,6 +135,7 @@ struct Action {
 class LmsSession {
  public:
   static constexpr std::size_t kMaxActions = 4;
+  static constexpr std::size_t kMaxLoggedErrors = 8;
 
   struct Counters {
     std::uint64_t scans = 0;         // scan telegrams handed to the driver
@@ -147,6 +185,20 @@ class LmsSession {
   [[nodiscard]] const LmsConfiguration& sensor_configuration() const noexcept { return configuration_; }
   // Seconds between two scan telegrams in the active output mode.
   [[nodiscard]] double scan_period_s() const noexcept;
+  // Beams of a full scan of the configured variant.
+  [[nodiscard]] std::size_t beams() const noexcept;
+  // The last status block read (probe or verification) and whether one was.
+  [[nodiscard]] const LmsStatus& sensor_status() const noexcept { return status_; }
+  [[nodiscard]] bool have_sensor_status() const noexcept { return have_status_; }
+  // The start-up error log: the errors the sensor listed in its last 0xB2
+  // reply (error_count() of them; at most kMaxLoggedErrors are kept).
+  [[nodiscard]] std::span<const LmsError> errors() const noexcept {
+    return std::span<const LmsError>(errors_.data(), error_count_ < kMaxLoggedErrors ? error_count_ : kMaxLoggedErrors);
+  }
+  [[nodiscard]] std::size_t error_count() const noexcept { return error_count_; }
+  // Why the session is (or last was) in Fault.
+  [[nodiscard]] Refusal refusal() const noexcept { return refusal_; }
+  [[nodiscard]] const SensorHealth& health() const noexcept { return health_; }
 
  private:
   struct Pending {
@@ -167,8 +219,11 @@ class LmsSession {
   void request_failed(double now) noexcept;
   void on_reply(const TelegramView& telegram, double now) noexcept;
   void after_configuration(double now) noexcept;
+  void verify(double now) noexcept;
   void start_stream(double now) noexcept;
-  void enter_fault(double now) noexcept;
+  void enter_fault(Refusal why, double now) noexcept;
+  [[nodiscard]] OutputMode sanitised(OutputMode mode) const noexcept;
+  [[nodiscard]] std::size_t encode_output(OutputMode mode) noexcept;
   void send_mode_change(double now) noexcept;
   void build_probe_order(std::uint32_t first) noexcept;
 
@@ -193,6 +248,12 @@ class LmsSession {
   double timer_ = 0.0;       // settle / reopen / restart deadline
   double last_scan_ = 0.0;   // time of the last valid scan telegram
   Counters counters_{};
+  LmsStatus status_{};
+  bool have_status_ = false;
+  std::array<LmsError, kMaxLoggedErrors> errors_{};
+  std::size_t error_count_ = 0;
+  Refusal refusal_ = Refusal::kNone;
+  SensorHealth health_{};
 };
 
 }  // namespace nbvscout::sick

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "onboard/sick/lms_session.hpp"
+#include "onboard/sick/lms_status.hpp"
 
 namespace nbvscout::sick {
 namespace {
@@ -21,8 +23,8 @@ struct Harness {
     while (session.next_action(a)) out.push_back(a);
     return out;
   }
-  bool reply(std::uint8_t command, std::vector<std::uint8_t> data) {
-    data.push_back(0x10);  // status byte
+  bool reply(std::uint8_t command, std::vector<std::uint8_t> data, std::uint8_t status_byte = 0x10) {
+    data.push_back(status_byte);
     const TelegramView v{kLmsToHost, command, std::span<const std::uint8_t>(data)};
     return session.on_event(TelegramFramer::Event::kTelegram, v, t);
   }
@@ -43,6 +45,30 @@ std::vector<std::uint8_t> config_block(std::uint8_t units) {
   return c;
 }
 
+// A status block as lms_status.hpp lays it out (offsets checked against
+// sicktoolbox in tests/sick/lms_layouts_test.cpp).
+std::vector<std::uint8_t> status_block(std::uint16_t angle, std::uint16_t res, std::uint8_t units,
+                                       std::uint8_t device_status = 0) {
+  LmsStatus st;
+  st.operating_mode = mode::kStopStreaming;
+  st.device_status = device_status;
+  st.angle_deg = angle;
+  st.resolution_cdeg = res;
+  st.units = units;
+  std::vector<std::uint8_t> b(kStatusReplyData);
+  EXPECT_TRUE(encode_status_block(st, b));
+  return b;
+}
+
+// Answers the probe (0x31) and the error request that follows (0x32, no
+// errors); the 0x3A request is then pending.
+void answer_probe(Harness& h, std::vector<std::uint8_t> errors = {}) {
+  EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 50, kConfigUnitsCentimetres)));
+  EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kErrors}));
+  EXPECT_EQ(h.session.state(), LinkState::kReadingErrors);
+  EXPECT_FALSE(h.reply(reply::kErrors, std::move(errors)));
+}
+
 // From power-on at 9600 to streaming at 500000, checking each request.
 void start_to_streaming(Harness& h) {
   h.session.start(h.t);
@@ -53,7 +79,7 @@ void start_to_streaming(Harness& h) {
   h.session.on_port_opened(h.t);
   EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kStatus}));
   EXPECT_EQ(h.session.state(), LinkState::kProbing);
-  EXPECT_FALSE(h.reply(reply::kStatus, std::vector<std::uint8_t>(kStatusReplyData, 0)));
+  answer_probe(h);
   EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kType}));
   EXPECT_FALSE(h.reply(reply::kType, std::vector<std::uint8_t>(kTypeReplyData, ' ')));
   EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kOperatingMode, mode::kStopStreaming}));
@@ -73,6 +99,10 @@ void start_to_streaming(Harness& h) {
   std::vector<std::uint8_t> written{1};
   written.insert(written.end(), mm.begin(), mm.end());
   EXPECT_FALSE(h.reply(reply::kConfigurationWritten, written));
+  // The status again: what was set must be what the sensor reports.
+  EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kStatus}));
+  EXPECT_EQ(h.session.state(), LinkState::kVerifying);
+  EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 50, kConfigUnitsMillimetres)));
   EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kOperatingMode, mode::kBaud500000}));
   EXPECT_FALSE(h.reply(reply::kModeChange, {kModeChangeDone}));
   EXPECT_EQ(h.session.state(), LinkState::kBaudSettle);
@@ -115,7 +145,7 @@ TEST(LmsSession, ProbesTheNextRateWhenNothingAnswersAndSkipsWhatIsAlreadySet) {
   EXPECT_EQ(next[0].baud, 500000U);
   EXPECT_EQ(next[1].bytes[4], command::kStatus);
   EXPECT_EQ(h.session.counters().timeouts, 1U);
-  EXPECT_FALSE(h.reply(reply::kStatus, std::vector<std::uint8_t>(kStatusReplyData, 0)));
+  answer_probe(h);
   (void)h.sent();
   EXPECT_FALSE(h.reply(reply::kType, std::vector<std::uint8_t>(kTypeReplyData, ' ')));
   (void)h.sent();
@@ -126,6 +156,8 @@ TEST(LmsSession, ProbesTheNextRateWhenNothingAnswersAndSkipsWhatIsAlreadySet) {
   // Units already mm: no installation mode, no EEPROM write; already at
   // 500000: no baud switch. Straight to continuous output.
   EXPECT_FALSE(h.reply(reply::kConfiguration, config_block(kConfigUnitsMillimetres)));
+  EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kStatus}));
+  EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 50, kConfigUnitsMillimetres)));
   EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kOperatingMode, mode::kContinuous}));
   EXPECT_FALSE(h.reply(reply::kModeChange, {kModeChangeDone}));
   EXPECT_EQ(h.session.state(), LinkState::kStreaming);
@@ -137,7 +169,7 @@ TEST(LmsSession, NakResendsThenRestartsTheSequence) {
   (void)h.drain();
   h.session.on_port_opened(h.t);
   (void)h.drain();
-  EXPECT_FALSE(h.reply(reply::kStatus, std::vector<std::uint8_t>(kStatusReplyData, 0)));
+  answer_probe(h);
   const auto type_request = h.drain();
   ASSERT_EQ(type_request.size(), 1U);
   for (int i = 0; i < 2; ++i) {
@@ -186,7 +218,7 @@ TEST(LmsSession, RefusedVariantIsAFaultThatRetriesLater) {
   (void)h.drain();
   h.session.on_port_opened(h.t);
   (void)h.drain();
-  EXPECT_FALSE(h.reply(reply::kStatus, std::vector<std::uint8_t>(kStatusReplyData, 0)));
+  answer_probe(h);
   (void)h.drain();
   EXPECT_FALSE(h.reply(reply::kType, std::vector<std::uint8_t>(kTypeReplyData, ' ')));
   (void)h.drain();
@@ -235,6 +267,80 @@ TEST(LmsSession, SwitchesToMeanValuesWhileStreaming) {
   EXPECT_TRUE(h.reply(reply::kMeanMeasuredValues, {5, 0x69, 0x41}));
   EXPECT_FALSE(h.reply(reply::kMeasuredValues, {0x69, 0x41}));
   EXPECT_EQ(h.session.counters().unexpected, 1U);
+}
+
+TEST(LmsSession, RefusesASensorWhoseStatusReportsADeviceErrorAndKeepsItsErrorList) {
+  Harness h;
+  h.session.start(h.t);
+  (void)h.drain();
+  h.session.on_port_opened(h.t);
+  (void)h.drain();
+  EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 50, kConfigUnitsCentimetres, 0x01)));
+  EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kErrors}));
+  EXPECT_FALSE(h.reply(reply::kErrors, {0x04, 0x01, 0x03, 0x07}));
+  EXPECT_EQ(h.session.state(), LinkState::kFault);
+  EXPECT_EQ(h.session.refusal(), Refusal::kDeviceError);
+  EXPECT_NE(std::string(describe(h.session.refusal())).find("device error"), std::string::npos);
+  ASSERT_EQ(h.session.error_count(), 2U);
+  ASSERT_EQ(h.session.errors().size(), 2U);
+  EXPECT_EQ(h.session.errors()[1].type, 0x03);
+  EXPECT_EQ(h.session.errors()[1].number, 0x07);
+  EXPECT_TRUE(h.drain().empty());  // nothing more is sent to a broken sensor
+}
+
+TEST(LmsSession, RefusesWhenTheStatusAfterConfiguringDisagreesWithWhatWasSet) {
+  Harness h;
+  h.session.start(h.t);
+  (void)h.drain();
+  h.session.on_port_opened(h.t);
+  (void)h.drain();
+  answer_probe(h);
+  (void)h.sent();
+  EXPECT_FALSE(h.reply(reply::kType, std::vector<std::uint8_t>(kTypeReplyData, ' ')));
+  (void)h.sent();
+  EXPECT_FALSE(h.reply(reply::kModeChange, {kModeChangeDone}));
+  (void)h.sent();
+  EXPECT_FALSE(h.reply(reply::kVariant, {1, 180, 0, 50, 0}));
+  (void)h.sent();
+  EXPECT_FALSE(h.reply(reply::kConfiguration, config_block(kConfigUnitsMillimetres)));
+  EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kStatus}));
+  EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 100, kConfigUnitsMillimetres)));  // 1 deg, not 0.5
+  EXPECT_EQ(h.session.state(), LinkState::kFault);
+  EXPECT_EQ(h.session.refusal(), Refusal::kStatusMismatch);
+  EXPECT_EQ(h.session.sensor_status().resolution_cdeg, 100);
+}
+
+TEST(LmsSession, TheTrailingStatusByteIsTheSensorsHealth) {
+  Harness h;
+  start_to_streaming(h);
+  EXPECT_TRUE(h.session.health().healthy());
+  EXPECT_EQ(h.session.health().unhealthy_telegrams, 0U);
+  EXPECT_TRUE(h.reply(reply::kMeasuredValues, {0x69, 0x41}, 0x90));  // pollution
+  EXPECT_FALSE(h.session.health().healthy());
+  EXPECT_EQ(h.session.health().last_status_byte, 0x90);
+  EXPECT_TRUE(h.reply(reply::kMeasuredValues, {0x69, 0x41}, 0x12));  // warning
+  EXPECT_EQ(h.session.health().unhealthy_telegrams, 2U);
+  EXPECT_TRUE(h.reply(reply::kMeasuredValues, {0x69, 0x41}, 0x10));
+  EXPECT_TRUE(h.session.health().healthy());
+}
+
+TEST(LmsSession, StreamsASubrangeAndAMeanSubrange) {
+  Harness h;
+  start_to_streaming(h);
+  h.session.request_output(OutputMode{0, 11, 21});
+  h.session.tick(h.t);
+  EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kOperatingMode, mode::kSubrange, 11, 0, 21, 0}));
+  EXPECT_FALSE(h.reply(reply::kModeChange, {kModeChangeDone}));
+  EXPECT_TRUE(h.reply(reply::kSubrangeValues, {11, 0, 21, 0, 11, 0x40}));
+  EXPECT_FALSE(h.reply(reply::kMeasuredValues, {0x69, 0x41}));
+  h.session.request_output(OutputMode{4, 1, 361});
+  h.session.tick(h.t);
+  EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kOperatingMode, mode::kMeanSubrange, 4, 1, 0, 0x69, 1}));
+  EXPECT_FALSE(h.reply(reply::kModeChange, {kModeChangeDone}));
+  EXPECT_TRUE(h.reply(reply::kMeanSubrangeValues, {4, 1, 0, 0x69, 1, 0x69, 0x41}));
+  h.session.request_output(OutputMode{0, 300, 362});  // beyond the 361 beams: the whole scan
+  h.session.tick(h.t);
+  EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kOperatingMode, mode::kContinuous}));
 }
 
 TEST(LmsSession, ScanTelegramsDuringStartUpAreNotHandedOut) {
