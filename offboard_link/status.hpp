@@ -38,6 +38,9 @@ inline constexpr std::uint32_t kLaserReconnecting = 1U << 1U;
 inline constexpr std::uint32_t kBaseFault = 1U << 2U;
 inline constexpr std::uint32_t kMotionWatchdog = 1U << 3U;
 inline constexpr std::uint32_t kResendRingFull = 1U << 4U;
+// The LMS's own status byte (the last byte of its telegrams) reports a
+// warning or worse, implausible measured values or pollution.
+inline constexpr std::uint32_t kLaserUnhealthy = 1U << 5U;
 }  // namespace fault
 
 // Indices into Status::counters; the link client fills the link ones. New

@@ -474,6 +474,7 @@ void OnboardLoop::build_status(std::int64_t now) noexcept {
   const sick::LinkState ls = driver_->session().state();
   if (ls == sick::LinkState::kNoData) faults |= link::fault::kLaserNoData;
   if (ls == sick::LinkState::kReconnecting || ls == sick::LinkState::kFault) faults |= link::fault::kLaserReconnecting;
+  if (!driver_->session().health().healthy()) faults |= link::fault::kLaserUnhealthy;
   if (b.state == base::BaseState::kHalted || b.state == base::BaseState::kFault || b.state == base::BaseState::kBusOff ||
       b.state == base::BaseState::kReconnecting || b.state == base::BaseState::kNoData) {
     faults |= link::fault::kBaseFault;

@@ -81,6 +81,9 @@ int main(int argc, char** argv) {
   app.add_flag("--streaming", device_options.initially_streaming, "start already streaming (an earlier run)");
   app.add_option("--resolution", resolution_deg, "initial beam spacing (deg): 0.5 or 1")->capture_default_str();
   app.add_option("--eeprom-s", device_options.eeprom_write_s, "0x77 reply delay (s)")->capture_default_str();
+  app.add_flag("--device-error", device_options.device_error, "report a device error (0x31 status, 0x32 list)");
+  app.add_option("--status-byte", device_options.status_byte, "status byte ending every reply (0x10: sound)")
+      ->capture_default_str();
   app.add_option("--ber", faults.bit_error_rate, "bit error rate, both directions")->check(CLI::Range(0.0, 0.5));
   app.add_option("--drop", faults.drop_rate, "probability a byte to the host is lost")->check(CLI::Range(0.0, 1.0));
   app.add_option("--stall-prob", faults.stall_probability, "probability the wire stalls before a scan")

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,7 +38,10 @@ class CheckingSink final : public sick::ScanSink {
 
   void on_scan(const sick::LmsScan& s) noexcept override {
     ++scans;
-    if (s.scan.count != expected_for_.size()) expected(s.scan.count);
+    if (s.scan.count != expected_for_.size() || s.scan.angle_min != angle_min_ ||
+        s.scan.angle_increment != increment_) {
+      expected(s.scan.count, s.scan.angle_min, s.scan.angle_increment);
+    }
     bool bad = false;
     for (std::size_t i = 0; i < s.scan.count; ++i) {
       const float e = expected_for_[i];
@@ -46,24 +50,36 @@ class CheckingSink final : public sick::ScanSink {
     }
     if (bad) ++mismatches;
     last_stamp_ns = s.stamp_ns;
+    last_header = s.header;
     server_.on_scan(s);
   }
 
   std::uint64_t scans = 0;
   std::uint64_t mismatches = 0;
   std::int64_t last_stamp_ns = 0;
+  sick::MeasuredValuesHeader last_header{};
 
  private:
-  void expected(std::size_t beams) noexcept {
+  // The room as the emulator casts it along the bearings the driver gave
+  // the scan (so a subrange or a wrong angle shows as mismatches).
+  void expected(std::size_t beams, float angle_min, float increment) noexcept {
+    angle_min_ = angle_min;
+    increment_ = increment;
     const lms_emulator::RectangleRoom room(kRoomW, kRoomD);
     lms_emulator::RaycastScanSource source(room, kPose, 50.0);
     expected_for_.assign(beams, 0.0F);
-    (void)source.scan_at(0.0, {-std::numbers::pi / 2, std::numbers::pi / static_cast<double>(beams - 1), beams},
-                         expected_for_);
+    // Back to the exact bearings in double: resolution in 1/100 deg and the
+    // first beam's index from the right edge (-pi/2) of the 180 deg scan.
+    const double cdeg = std::numbers::pi / 18000.0;
+    const double inc = std::round(static_cast<double>(increment) / cdeg) * cdeg;
+    const double first = std::round((static_cast<double>(angle_min) + std::numbers::pi / 2) / inc);
+    (void)source.scan_at(0.0, {-std::numbers::pi / 2 + first * inc, inc, beams}, expected_for_);
     for (float& r : expected_for_) r = std::round(r * 1000.0F) / 1000.0F;
   }
   sensor_server::SickSensorServer& server_;
   std::vector<float> expected_for_;
+  float angle_min_ = 0.0F;
+  float increment_ = 0.0F;
 };
 
 class Link {
@@ -90,7 +106,22 @@ class Link {
   void step() {
     sensor_server::wait_for_link(port, 2);
     (void)driver->update();
-    driver->request_output(server->wanted_output());
+    driver->request_output(forced_output ? *forced_output : server->wanted_output());
+  }
+
+  // Stops the driver and closes the port, as a process that exits does.
+  void stop_driver() {
+    driver.reset();
+    port.close();
+  }
+  // A fresh driver (new session, nothing remembered) on the same device.
+  void fresh_driver(std::uint16_t resolution_cdeg) {
+    stop_driver();
+    sick::DriverConfig config;
+    config.device = link_;
+    config.session.resolution_cdeg = resolution_cdeg;
+    driver = std::make_unique<sick::LmsDriver>(port, config, *sink);
+    driver->start();
   }
 
   template <typename Done>
@@ -113,6 +144,7 @@ class Link {
   std::unique_ptr<sensor_server::SickSensorServer> server;
   std::unique_ptr<CheckingSink> sink;
   std::unique_ptr<sick::LmsDriver> driver;
+  std::optional<sick::OutputMode> forced_output;  // else what the sensor server asks for
 
  private:
   std::string link_;

@@ -2,10 +2,12 @@
 // baud, with real LibSerial; no mock serial anywhere. Timing assertions
 // state only the requirement, with the margins a shared machine needs.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <string>
 
 #include "onboard/sick/telegram_framer.hpp"
 #include "tests/sick_link/hil_link.hpp"
@@ -265,6 +267,112 @@ TEST(SickLinkHil, EmulatorPacesBytesAsTheWireCarriesThem) {
   const WireRate fast = measure_wire("500000", 1.5);
   std::printf("[ figures ] 500000 baud: one telegram every %.2f ms (2 / 75 s = 26.67)\n", fast.telegram_period_ms);
   EXPECT_NEAR(fast.telegram_period_ms, 2000.0 / 75.0, 0.05 * 2000.0 / 75.0);
+}
+
+// The status, error, units and subrange round trips on a real pty: the
+// driver reads the sensor's status block (what it set must be what the
+// sensor reports), its empty error list, the mm units it wrote over the
+// power-on cm, and streams a subrange and a mean subrange whose beams the
+// CheckingSink compares with the room along the bearings the driver gave.
+TEST(SickLinkHil, StatusErrorsUnitsAndSubrangesRoundTrip) {
+  Link link;
+  std::string error;
+  ASSERT_TRUE(link.start({}, 50, error)) << error;  // power-on: 9600, cm
+  ASSERT_TRUE(link.run_until([&] { return link.driver->session().streaming(); }, 15.0))
+      << "state " << sick::describe(link.driver->session().state());
+  const sick::LmsSession& s = link.driver->session();
+  ASSERT_TRUE(s.have_sensor_status());
+  EXPECT_EQ(s.sensor_status().device_status, 0);
+  EXPECT_EQ(s.sensor_status().angle_deg, 180);
+  EXPECT_EQ(s.sensor_status().resolution_cdeg, 50);
+  EXPECT_EQ(s.sensor_status().units, sick::kConfigUnitsMillimetres);
+  EXPECT_EQ(s.error_count(), 0U);
+  EXPECT_EQ(s.refusal(), sick::Refusal::kNone);
+  ASSERT_TRUE(link.run_until([&] { return link.sink->scans >= 20; }, 10.0));
+  EXPECT_EQ(link.sink->last_header.units, sick::Units::kMillimetres);
+  EXPECT_TRUE(s.health().healthy());
+  struct Case {
+    sick::OutputMode mode;
+    std::size_t beams;
+  };
+  for (const Case c : {Case{{0, 91, 271}, 181}, Case{{4, 91, 271}, 181}, Case{{0, 1, 361}, 361}, Case{{}, 361}}) {
+    SCOPED_TRACE(testing::Message() << "mean of " << int{c.mode.mean_of} << ", beams " << c.mode.first_beam
+                                    << ".." << c.mode.last_beam);
+    link.forced_output = c.mode;
+    ASSERT_TRUE(link.run_until([&] { return s.output_mode() == c.mode; }, 5.0));
+    const std::uint64_t before = link.sink->scans;
+    ASSERT_TRUE(link.run_until(
+        [&] { return link.sink->scans >= before + 5 && link.sink->last_header.count == c.beams; }, 10.0));
+    EXPECT_EQ(link.sink->last_header.first_beam, c.mode.first_beam);
+    EXPECT_EQ(link.sink->last_header.averaged_scans, c.mode.mean_of > 1 ? c.mode.mean_of : 1);
+  }
+  EXPECT_EQ(link.sink->mismatches, 0U);
+  EXPECT_EQ(link.driver->counters().decode_errors, 0U);
+}
+
+// A sensor whose status block reports a device error is refused with a
+// clear message; its 0x32 error list is in the start-up log; nothing streams.
+TEST(SickLinkHil, RefusesASensorWhoseStatusReportsAnError) {
+  Link link;
+  std::string error;
+  ASSERT_TRUE(link.start({"--device-error"}, 50, error)) << error;
+  ASSERT_TRUE(link.run_until([&] { return link.driver->session().state() == LinkState::kFault; }, 10.0))
+      << "state " << sick::describe(link.driver->session().state());
+  const sick::LmsSession& s = link.driver->session();
+  EXPECT_EQ(s.refusal(), sick::Refusal::kDeviceError);
+  const std::string message = sick::describe(s.refusal());
+  std::printf("[ figures ] refusal: %s; %zu error(s) logged, first type 0x%02X number 0x%02X\n", message.c_str(),
+              s.error_count(), s.errors().empty() ? 0U : s.errors()[0].type,
+              s.errors().empty() ? 0U : s.errors()[0].number);
+  EXPECT_NE(message.find("device error"), std::string::npos);
+  EXPECT_EQ(s.error_count(), 1U);
+  link.run_for(0.5);
+  EXPECT_EQ(link.sink->scans, 0U);
+  EXPECT_EQ(s.counters().refusals, 1U);
+}
+
+// A real LMS keeps power and its 500 kbaud when its cable is pulled; a
+// driver that starts fresh after the replug must still find it: 9600 goes
+// unanswered, 500000 answers.
+TEST(SickLinkHil, AFreshDriverFindsASensorLeftAt500000AfterAReplug) {
+  Link link;
+  std::string error;
+  ASSERT_TRUE(link.start({"--replug-after", "0.3"}, 50, error)) << error;
+  ASSERT_TRUE(link.run_until([&] { return link.sink->scans >= 10; }, 15.0));
+  link.stop_driver();
+  ASSERT_TRUE(link.emulator.unplug());
+  ::usleep(600000);  // the device is back after 0.3 s, still at 500000
+  const std::uint64_t before = link.sink->scans;
+  const double t0 = Link::now_s();
+  link.fresh_driver(50);
+  ASSERT_TRUE(link.run_until([&] { return link.sink->scans > before; }, 10.0))
+      << "state " << sick::describe(link.driver->session().state());
+  std::printf("[ figures ] fresh driver streaming %.3f s after start (probe 9600, then 500000)\n",
+              Link::now_s() - t0);
+  EXPECT_EQ(link.driver->session().baud(), 500000U);
+  // The 9600 probe went unanswered: it timed out, or a stray 0x15 in the
+  // 500 kbaud stream (garbage at 9600) read as its NAK and moved it on.
+  const auto& c = link.driver->session().counters();
+  EXPECT_GE(c.timeouts + c.naks, 1U);
+  EXPECT_EQ(c.reconnects, 0U);
+  const std::string stats = link.emulator.stop();
+  EXPECT_EQ(json_counter(stats, "baud_changes"), 1U);  // the first driver's switch only
+  EXPECT_EQ(json_counter(stats, "config_writes"), 1U);  // units already mm for the second
+  EXPECT_EQ(link.sink->mismatches, 0U);
+}
+
+// The status byte ending each telegram is the sensor's health: an LMS that
+// reports pollution (0x90) still streams, and the driver says it is unhealthy.
+TEST(SickLinkHil, TheTrailingStatusByteIsReportedAsHealth) {
+  Link link;
+  std::string error;
+  ASSERT_TRUE(link.start({"--status-byte", "144"}, 100, error)) << error;
+  ASSERT_TRUE(link.run_until([&] { return link.sink->scans >= 10; }, 15.0));
+  const sick::SensorHealth& h = link.driver->session().health();
+  EXPECT_FALSE(h.healthy());
+  EXPECT_EQ(h.last_status_byte, 0x90);
+  EXPECT_GE(h.unhealthy_telegrams, 10U);
+  EXPECT_EQ(link.sink->last_header.status, 0x90);
 }
 
 }  // namespace
