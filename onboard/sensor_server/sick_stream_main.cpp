@@ -114,6 +114,17 @@ int main(int argc, char** argv) {
       last_state = driver->session().state();
       std::cerr << "nbvscout-sick-stream: link " << nbvscout::sick::describe(last_state) << " at "
                 << driver->session().baud() << " baud\n";
+      const auto& session = driver->session();
+      if (last_state == nbvscout::sick::LinkState::kFault) {
+        std::cerr << "nbvscout-sick-stream: refused: " << nbvscout::sick::describe(session.refusal()) << "\n";
+      }
+      if (last_state == nbvscout::sick::LinkState::kIdentifying || last_state == nbvscout::sick::LinkState::kFault) {
+        std::cerr << "nbvscout-sick-stream: the LMS lists " << session.error_count() << " error(s)";
+        for (const auto& e : session.errors()) {
+          std::cerr << " (type " << int{e.type} << ", number " << int{e.number} << ")";
+        }
+        std::cerr << "\n";
+      }
     }
     if (const ss::ServedScan* s = server->latest_after(seen)) {
       seen = s->sequence;
