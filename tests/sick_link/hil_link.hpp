@@ -85,7 +85,8 @@ class CheckingSink final : public sick::ScanSink {
 class Link {
  public:
   // Starts the emulator (ray-cast room, plus `args`) and the driver.
-  bool start(const std::vector<std::string>& args, std::uint16_t resolution_cdeg, std::string& error) {
+  bool start(const std::vector<std::string>& args, std::uint16_t resolution_cdeg, std::string& error,
+             std::uint16_t angle_deg = 180) {
     link_ = (std::filesystem::temp_directory_path() /
              ("nbv-lms-" + std::to_string(::getpid()) + "-" + std::to_string(++instances_)))
                 .string();
@@ -97,6 +98,7 @@ class Link {
     sick::DriverConfig config;
     config.device = link_;
     config.session.resolution_cdeg = resolution_cdeg;
+    config.session.angle_deg = angle_deg;
     driver = std::make_unique<sick::LmsDriver>(port, config, *sink);
     driver->start();
     return true;

@@ -375,5 +375,27 @@ TEST(SickLinkHil, TheTrailingStatusByteIsReportedAsHealth) {
   EXPECT_EQ(link.sink->last_header.status, 0x90);
 }
 
+// The 100 deg variant at 0.25 deg: 401 beams from -50 to +50 deg, a full
+// scan once per four mirror turns (the LMS interlaces four 1 deg scans
+// offset by 0.25 deg), 75/4 = 18.75 scans/s; the status reports the variant.
+TEST(SickLinkHil, TheQuarterDegreeVariantStreamsFullInterlacedScansAtAQuarterOfTheMirrorRate) {
+  Link link;
+  std::string error;
+  ASSERT_TRUE(link.start({}, 25, error, 100)) << error;
+  ASSERT_TRUE(link.run_until([&] { return link.sink->scans >= 5; }, 15.0))
+      << "state " << sick::describe(link.driver->session().state());
+  EXPECT_EQ(link.driver->session().sensor_status().angle_deg, 100);
+  EXPECT_EQ(link.driver->session().sensor_status().resolution_cdeg, 25);
+  EXPECT_EQ(link.sink->last_header.count, 401);
+  const std::uint64_t n0 = link.sink->scans;
+  const std::int64_t t0 = link.sink->last_stamp_ns;
+  ASSERT_TRUE(link.run_until([&] { return link.sink->scans >= n0 + 56; }, 10.0));
+  const double rate = static_cast<double>(link.sink->scans - n0) /
+                      (static_cast<double>(link.sink->last_stamp_ns - t0) * 1e-9);
+  std::printf("[ figures ] 100 deg at 0.25 deg: %.2f scans/s of 401 beams\n", rate);
+  EXPECT_NEAR(rate, 75.0 / 4.0, 0.1 * 75.0 / 4.0);
+  EXPECT_EQ(link.sink->mismatches, 0U);
+}
+
 }  // namespace
 }  // namespace nbvscout::hil
