@@ -183,8 +183,7 @@ void HealthLog::on_sensor(const sick::LmsDriver& driver, EventLog& log) noexcept
               settings_.nodata_periods);
       return;
     case SensorReason::kFault:
-      log.add("nbvscout-onboard: LMS: refused the configuration (variant, password or EEPROM write); retrying in "
-              "%.0f s",
+      log.add("nbvscout-onboard: LMS: fault: %s; retrying in %.0f s", sick::describe(s.refusal()),
               settings_.fault_retry_s);
       return;
     case SensorReason::kNone:

@@ -7,8 +7,8 @@
 //           protocol error); cannot connect (errno, time-out); lost (no
 //           authenticated frame in rx_timeout_s, connection closed);
 //   LMS     streaming; cannot open the device; the device vanished; no
-//           answer at any probed rate; no scan telegram (NoData); refused
-//           the configuration (Fault);
+//           answer at any probed rate; no scan telegram (NoData); a fault
+//           (the sensor refused the configuration or reports an error);
 //   drives  operational; bring-up failed (which nodes, SDO counters);
 //           halted (heartbeat loss, drive fault, bus-off, no data);
 //           bus-off; no process data; waiting for heartbeats.
