@@ -1,16 +1,22 @@
 // hal/os: the timerfd keeps its grid and reports missed periods, the
 // signalfd turns a signal into a readable descriptor and restores the mask,
 // the poller ignores absent descriptors, the real-time set-up reports what
-// it could not do.
+// it could not do, and the log output never waits on a full pipe or socket.
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <sched.h>
+#include <fcntl.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
+#include <cstdlib>
+#include <string>
 #include <csignal>
 
 #include "hal/os/monotonic_clock.hpp"
+#include "hal/os/nonblocking_output.hpp"
 #include "hal/os/poller.hpp"
 #include "hal/os/realtime_setup.hpp"
 #include "hal/os/signal_fd.hpp"
@@ -126,6 +132,63 @@ TEST(RealtimeSetup, DoesOnlyWhatIsAskedAndReportsRefusals) {
   EXPECT_EQ(f.sched_errno, EINVAL);
   EXPECT_EQ(current_policy(), SCHED_OTHER);
   EXPECT_STREQ(describe(RealtimeResult::kRefused), "refused");
+}
+
+// Writes until the output takes nothing more; the bytes written. It must
+// never wait: a full pipe or socket makes write() return 0.
+std::size_t fill(NonBlockingOutput& out) {
+  const std::array<char, 1024> chunk{};
+  std::size_t total = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const std::size_t n = out.write(chunk);
+    if (n == 0) return total;
+    total += n;
+  }
+  return total;
+}
+
+TEST(NonBlockingOutput, AFullPipeOrSocketNeverBlocksAndTheSharedFlagsStay) {
+  int p[2];
+  ASSERT_EQ(::pipe(p), 0);
+  NonBlockingOutput pipe_out;
+  ASSERT_TRUE(pipe_out.open(p[1]));
+  EXPECT_EQ(pipe_out.kind(), NonBlockingOutput::Kind::kReopened);
+  EXPECT_EQ(pipe_out.write(std::string_view("line\n")), 5U);
+  std::array<char, 16> got{};
+  ASSERT_EQ(::read(p[0], got.data(), got.size()), 5);
+  EXPECT_EQ(std::string(got.data(), 5), "line\n");
+  const std::int64_t t0 = now_ns();
+  EXPECT_GE(fill(pipe_out), 4096U) << "it wrote until the pipe was full";
+  EXPECT_EQ(pipe_out.write(std::string_view("more\n")), 0U) << "full: nothing, at once";
+  EXPECT_LT(now_ns() - t0, 2'000'000'000) << "no wait";
+  EXPECT_EQ(::fcntl(p[1], F_GETFL) & O_NONBLOCK, 0) << "the shared descriptor stays blocking";
+  ::close(p[0]);
+  ::close(p[1]);
+
+  int sv[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
+  NonBlockingOutput socket_out;
+  ASSERT_TRUE(socket_out.open(sv[0]));
+  EXPECT_EQ(socket_out.kind(), NonBlockingOutput::Kind::kSocket);
+  EXPECT_GT(fill(socket_out), 0U);
+  EXPECT_EQ(socket_out.write(std::string_view("more\n")), 0U);
+  EXPECT_EQ(::fcntl(sv[0], F_GETFL) & O_NONBLOCK, 0);
+  ::close(sv[0]);
+  ::close(sv[1]);
+
+  char name[] = "/tmp/nbv-log-XXXXXX";
+  const int f = ::mkstemp(name);
+  ASSERT_GE(f, 0);
+  NonBlockingOutput file_out;
+  ASSERT_TRUE(file_out.open(f));
+  EXPECT_EQ(file_out.kind(), NonBlockingOutput::Kind::kFile);
+  EXPECT_EQ(file_out.write(std::string_view("a\n")), 2U);
+  EXPECT_EQ(::lseek(f, 0, SEEK_CUR), 2) << "the file's own offset moves on";
+  ::close(f);
+  ::unlink(name);
+  NonBlockingOutput closed;
+  EXPECT_FALSE(closed.open(-1));
+  EXPECT_EQ(closed.write(std::string_view("x")), 0U);
 }
 
 }  // namespace
