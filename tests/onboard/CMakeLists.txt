@@ -3,7 +3,7 @@
 # itself, its allocation check, and the deadline-timing tests (deadline).
 nbvscout_test(onboard_unit_tests
   SOURCES hal_os_test.cpp runtime_test.cpp robot_config_test.cpp sensor_modes_test.cpp view_360_test.cpp
-          scan_to_link_test.cpp device_lock_test.cpp
+          scan_to_link_test.cpp device_lock_test.cpp event_log_test.cpp
   DEPS nbvscout_app nbvscout_hal_os nbvscout_runtime nbvscout_hal_serial nbvscout_hal_can
   LABELS unit onboard)
 if(NOT TARGET nbvscout_lms_emulator_process)
