@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <pty.h>
+#include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <string_view>
 
 namespace nbvscout::hal::serial {
 
@@ -34,15 +36,64 @@ std::uint32_t speed_to_baud(speed_t s) noexcept {
   }
 }
 
+// The target of the symbolic link at `path`, or empty if it is none.
+std::string link_target(const std::string& path) {
+  std::array<char, 4096> target{};
+  const ssize_t n = ::readlink(path.c_str(), target.data(), target.size() - 1);
+  return n > 0 ? std::string(target.data(), static_cast<std::size_t>(n)) : std::string();
+}
+
+// A pty slave's path: "/dev/pts/" and digits.
+bool is_pty_slave_path(const std::string& target) {
+  constexpr std::string_view kPts = "/dev/pts/";
+  if (target.size() <= kPts.size() || target.compare(0, kPts.size(), kPts) != 0) return false;
+  for (std::size_t i = kPts.size(); i < target.size(); ++i) {
+    if (target[i] < '0' || target[i] > '9') return false;
+  }
+  return true;
+}
+
+// True if nothing is at `path` or it is a symlink to a pty slave.
+bool replaceable(const std::string& path, std::string& error) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT) return true;
+    error = "cannot use " + path + ": " + std::strerror(errno);
+    return false;
+  }
+  std::string what;
+  if (S_ISLNK(st.st_mode)) {
+    const std::string target = link_target(path);
+    if (is_pty_slave_path(target)) return true;
+    what = "a symlink to " + target + ", not to a pty";
+  } else if (S_ISREG(st.st_mode)) {
+    what = "a regular file";
+  } else if (S_ISDIR(st.st_mode)) {
+    what = "a directory";
+  } else {
+    what = "not a symlink";
+  }
+  error = "refusing to replace " + path + ": it is " + what +
+          " (only a missing path or a symlink to a /dev/pts/N pty, as an earlier run leaves, is replaced)";
+  return false;
+}
+
 }  // namespace
 
 PtyDevice::~PtyDevice() {
   close();
-  if (!link_path_.empty()) ::unlink(link_path_.c_str());
+  if (!link_path_.empty() && !slave_path_.empty() && link_target(link_path_) == slave_path_) {
+    ::unlink(link_path_.c_str());
+  }
+}
+
+bool PtyDevice::link_path_usable(const std::string& link_path, std::string& error) {
+  return link_path.empty() || (replaceable(link_path, error) && replaceable(link_path + ".tmp", error));
 }
 
 bool PtyDevice::open(const std::string& link_path, std::string& error) {
   close();
+  if (!link_path_usable(link_path, error)) return false;
   termios raw{};
   ::cfmakeraw(&raw);
   ::cfsetspeed(&raw, B9600);

@@ -8,6 +8,12 @@
 // is pointed at the slave with an atomic symlink-and-rename, so a driver
 // configured with a fixed path finds the device again after unplug(), which
 // closes both ends (the driver's descriptor hangs up) and opens a new pair.
+// The link path (and its temporary name, link + ".tmp") is only ever
+// replaced when nothing is there or it is a symbolic link whose target is
+// a pty slave, /dev/pts/N (what this class, or an earlier run killed before
+// it could clean up, leaves); anything else (a regular file, a directory, a
+// symlink elsewhere) is the user's and is refused. At close the link is
+// removed only if it still points at this pair's slave.
 // slave_baud() reads the baud rate the driver last set on the slave (the
 // master's TCGETS reports the slave's termios on Linux), which lets an
 // emulator garble bytes when the two ends disagree, as a real wire would.
@@ -31,8 +37,11 @@ class PtyDevice {
   PtyDevice& operator=(const PtyDevice&) = delete;
 
   // Opens a pair; if link_path is not empty, points it at the slave.
-  // Returns false with `error` set on failure.
+  // Returns false with `error` set on failure (a refused link path too).
   [[nodiscard]] bool open(const std::string& link_path, std::string& error);
+  // True if open() may put its link at `link_path` (see above); otherwise
+  // false with `error` saying what is there. For checking options early.
+  [[nodiscard]] static bool link_path_usable(const std::string& link_path, std::string& error);
   void close() noexcept;
   // Closes the pair and opens a new one (new slave path, same link).
   [[nodiscard]] bool unplug_and_replug(std::string& error);

@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "hal/serial/pty_device.hpp"
 #include "onboard/base/base_config_loader.hpp"
 #include "onboard/sensor_server/sick_config.hpp"
 #include "sim/hil/hil_simulator.hpp"
@@ -216,6 +217,7 @@ int main(int argc, char** argv) {
     if (!sick) return fail(2, error);
     options.link = sick->driver.device;
   }
+  if (!nbvscout::hal::serial::PtyDevice::link_path_usable(options.link, error)) return fail(2, "--link: " + error);
   if (options.backend.empty() || options.interface.empty()) {
     nbvscout::base::LoadedBaseConfig base;
     if (error = nbvscout::base::load_base_config(config->base_config.string(), base); !error.empty()) {

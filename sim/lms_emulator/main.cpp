@@ -124,8 +124,12 @@ int main(int argc, char** argv) {
     source = std::make_unique<em::RaycastScanSource>(*world, em::Pose2d{pose[0], pose[1], pose[2]}, max_range);
   }
 
-  nbvscout::hal::serial::PtyDevice pty;
   std::string error;
+  if (!nbvscout::hal::serial::PtyDevice::link_path_usable(link, error)) {
+    std::cerr << "nbvscout-lms-emulator: --link: " << error << "\n";
+    return 2;
+  }
+  nbvscout::hal::serial::PtyDevice pty;
   if (!pty.open(link, error)) {
     std::cerr << "nbvscout-lms-emulator: " << error << "\n";
     return 1;

@@ -11,3 +11,13 @@ nbvscout_test(sim_hil_tests
   LABELS hil TIMEOUT 120)
 target_compile_definitions(sim_hil_tests PRIVATE NBVSCOUT_SIM="$<TARGET_FILE:nbvscout-sim>")
 add_dependencies(sim_hil_tests nbvscout-sim)
+# The programs fed hostile inputs (floor plans, --link paths), as processes.
+if(TARGET nbvscout AND TARGET nbvscout-lms-emulator)
+  nbvscout_test(sim_program_inputs_tests SOURCES program_inputs_test.cpp LABELS unit TIMEOUT 120)
+  target_compile_definitions(sim_program_inputs_tests PRIVATE
+    NBVSCOUT_SIM="$<TARGET_FILE:nbvscout-sim>"
+    NBVSCOUT_CLI="$<TARGET_FILE:nbvscout>"
+    NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>")
+  target_include_directories(sim_program_inputs_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(sim_program_inputs_tests nbvscout-sim nbvscout nbvscout-lms-emulator)
+endif()
