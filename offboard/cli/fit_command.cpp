@@ -60,8 +60,13 @@ CLI::App* add_fit_command(CLI::App& app, FitOptions& options) {
       ->check(CLI::Range(2, 400));
   const std::map<std::string, carmen::BearingConvention> conventions{
       {"start", carmen::BearingConvention::kStartAtMinus90}, {"centred", carmen::BearingConvention::kCentred}};
+  // IsMember (a transform, so it runs first) checks and names the words; the
+  // transformer then maps them to the enum (its own description and errors
+  // would print the enum's bytes).
   cmd->add_option("--bearing", options.convention, "bearing convention for 180/360-beam logs")
-      ->transform(CLI::CheckedTransformer(conventions, CLI::ignore_case))
+      ->transform(CLI::CheckedTransformer(conventions, CLI::ignore_case).description(""))
+      ->transform(CLI::IsMember(std::vector<std::string>{"start", "centred"}, CLI::ignore_case))
+      ->type_name("TEXT")
       ->default_str("start");
   return cmd;
 }

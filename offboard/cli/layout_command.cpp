@@ -111,14 +111,21 @@ CLI::App* add_layout_command(CLI::App& app, LayoutOptions& options) {
                   "per-step CSV: alignment figures, timings, and the step's error against the corrected poses");
   const std::map<std::string, carmen::BearingConvention> conventions{
       {"start", carmen::BearingConvention::kStartAtMinus90}, {"centred", carmen::BearingConvention::kCentred}};
+  // IsMember (a transform, so it runs first) checks and names the words; the
+  // transformer then maps them to the enum (its own description and errors
+  // would print the enum's bytes).
   cmd->add_option("--bearing", options.convention, "bearing convention for 180/360-beam logs (see `fit --help`)")
-      ->transform(CLI::CheckedTransformer(conventions, CLI::ignore_case))
+      ->transform(CLI::CheckedTransformer(conventions, CLI::ignore_case).description(""))
+      ->transform(CLI::IsMember(std::vector<std::string>{"start", "centred"}, CLI::ignore_case))
+      ->type_name("TEXT")
       ->default_str("start");
   const std::map<std::string, OdometryPairing> pairings{{"auto", OdometryPairing::kAuto},
                                                         {"timestamp", OdometryPairing::kTimestamp},
                                                         {"order", OdometryPairing::kFileOrder}};
   cmd->add_option("--pair", options.pairing, "scan-to-ODOM pairing: auto, timestamp or order (file order)")
-      ->transform(CLI::CheckedTransformer(pairings, CLI::ignore_case))
+      ->transform(CLI::CheckedTransformer(pairings, CLI::ignore_case).description(""))
+      ->transform(CLI::IsMember(std::vector<std::string>{"auto", "timestamp", "order"}, CLI::ignore_case))
+      ->type_name("TEXT")
       ->default_str("auto");
   cmd->add_option("--max-range", options.max_range_m, "readings at or beyond this are no return, metres")
       ->capture_default_str()

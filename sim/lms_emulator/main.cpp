@@ -67,13 +67,22 @@ int main(int argc, char** argv) {
   app.add_option("--link", link, "symlink pointing at the slave (kept across unplugs)");
   const std::map<std::string, em::ReplayClock> clocks{{"sensor", em::ReplayClock::kSensorRate},
                                                       {"recorded", em::ReplayClock::kRecorded}};
+  // IsMember (a transform, so it runs first) checks and names the words; the
+  // transformer then maps them to the enum (its own description and errors
+  // would print the enum's bytes).
   app.add_option("--clock", clock, "CARMEN replay: next scan every sensor period, or as recorded")
-      ->transform(CLI::CheckedTransformer(clocks, CLI::ignore_case));
+      ->transform(CLI::CheckedTransformer(clocks, CLI::ignore_case).description(""))
+      ->transform(CLI::IsMember(std::vector<std::string>{"sensor", "recorded"}, CLI::ignore_case))
+      ->type_name("TEXT")
+      ->default_str("sensor");
   const std::map<std::string, nbvscout::carmen::BearingConvention> conventions{
       {"start", nbvscout::carmen::BearingConvention::kStartAtMinus90},
       {"centred", nbvscout::carmen::BearingConvention::kCentred}};
   app.add_option("--bearing", convention, "bearing convention of 180/360-beam logs")
-      ->transform(CLI::CheckedTransformer(conventions, CLI::ignore_case));
+      ->transform(CLI::CheckedTransformer(conventions, CLI::ignore_case).description(""))
+      ->transform(CLI::IsMember(std::vector<std::string>{"start", "centred"}, CLI::ignore_case))
+      ->type_name("TEXT")
+      ->default_str("start");
   app.add_option("--max-range", max_range, "readings at or beyond this are no echo (m)")->capture_default_str();
   app.add_option("--baud", device_options.initial_baud, "rate at start (9600 = power-on)")
       ->capture_default_str()
@@ -95,7 +104,11 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "stop after this long (s, 0: until a signal)");
   app.add_option("--trace", trace_path,
                  "at exit, write 'telegram last_byte_ns' (CLOCK_MONOTONIC) per scan telegram sent");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // prints the help or the error
+  }
 
   if (resolution_deg != 0.5 && resolution_deg != 1.0) {
     std::cerr << "nbvscout-lms-emulator: --resolution must be 0.5 or 1\n";

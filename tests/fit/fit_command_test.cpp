@@ -99,6 +99,38 @@ TEST_F(FitCommand, HelpStatesTheBearingConvention) {
   EXPECT_NE(r.output.find("centred"), std::string::npos);
 }
 
+// The choices of an option are printed as the words a user types (issue 13:
+// CLI11's map transformers printed "{centred->\x01,start->\x00} OR {...}").
+bool prints_only_words(const std::string& help, std::string& why) {
+  for (const char c : help) {
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\n') {
+      why = "a control character " + std::to_string(static_cast<int>(c));
+      return false;
+    }
+  }
+  if (help.find("->") != std::string::npos) {
+    why = "a '->' mapping";
+    return false;
+  }
+  return true;
+}
+
+TEST_F(FitCommand, HelpListsTheChoicesAsWords) {
+  for (const std::string command : {"fit", "layout"}) {
+    const CliRun r = run_cli(command + " --help");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.output.find("{start,centred}"), std::string::npos) << r.output;
+    std::string why;
+    EXPECT_TRUE(prints_only_words(r.output, why)) << command << " --help prints " << why << ":\n" << r.output;
+  }
+  EXPECT_NE(run_cli("layout --help").output.find("{auto,timestamp,order}"), std::string::npos);
+  const CliRun bad = run_cli("fit --carmen " + log_.string() + " --out /dev/null --bearing sideways");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.output.find("{start,centred}"), std::string::npos) << bad.output;
+  std::string why;
+  EXPECT_TRUE(prints_only_words(bad.output, why)) << "the error prints " << why << ":\n" << bad.output;
+}
+
 TEST_F(FitCommand, RejectsOutOfRangeEpsilonAndMissingFile) {
   EXPECT_NE(run_cli("fit --carmen " + log_.string() + " --epsilon 5 --out /dev/null").status, 0);
   const CliRun missing = run_cli("fit --carmen /nonexistent.log.gz --out /dev/null");

@@ -241,5 +241,14 @@ TEST(ProgramInputs, ALinkReplacedByTheUserDuringTheRunIsLeftAtExit) {
   }
 }
 
+TEST(ProgramInputs, EmulatorHelpListsTheChoicesAsWords) {
+  TempDir dir;
+  const ProgramRun run = run_program({NBVSCOUT_LMS_EMULATOR, "--help"}, dir / "out.txt");
+  EXPECT_EQ(run.exit_status, 0) << run.describe();
+  EXPECT_NE(run.output.find("{start,centred}"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("{sensor,recorded}"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("->"), std::string::npos) << run.output;
+}
+
 }  // namespace
 }  // namespace nbvscout::test
