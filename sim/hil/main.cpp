@@ -14,8 +14,10 @@
 // and "stopped" with the counters at exit. stdin takes the commands of
 // sim_command.hpp. SIGINT, SIGTERM (and "quit") stop it cleanly, SIGUSR1
 // unplugs the LMS; signals arrive through a signalfd. Exit status: 0, 3 if
-// the robot collided, 2 for bad options or configuration, 1 if a device
-// cannot be opened or the robot does not fit at the start.
+// the robot collided, 2 for bad options or configuration (a --link path that
+// is not an earlier run's pty link, a floor plan that cannot be used), 1 if
+// a device cannot be opened, the robot does not fit at the start, or an
+// unexpected error.
 #include <poll.h>
 #include <signal.h>
 #include <sys/signalfd.h>
@@ -25,6 +27,8 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <new>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -143,9 +147,8 @@ bool write_devices(const std::filesystem::path& path, const hil::HilSimulator& s
   return true;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The program; main() adds the last-resort catch.
+int run(int argc, char** argv) {
   // Signals are taken synchronously through a signalfd; block them first so
   // one arriving during start-up waits for the loop. SIGPIPE is blocked so a
   // closed stdout is a failed write, not the end of the process.
@@ -362,4 +365,20 @@ int main(int argc, char** argv) {
   if (!devices_out.empty()) std::filesystem::remove(devices_out, ignored);
   ::close(signal_fd);
   return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // No input may end the program by an exception (the inputs are checked
+  // where they are read; this is the last resort): exit 1 with its message,
+  // after the unwinding has closed the devices and removed the pty link.
+  try {
+    return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("nbvscout-sim: out of memory\n", stderr);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "nbvscout-sim: %s\n", e.what());
+  }
+  return 1;
 }

@@ -3,14 +3,21 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <fstream>
+#include <cstdio>
+
+#include "sim/world/map_file.hpp"
 
 namespace nbvscout::world {
 
-OccupancyGrid rasterize_contour(const Ring& contour, double resolution) {
-  Vec2 lo{1e300, 1e300};
-  Vec2 hi{-1e300, -1e300};
+std::optional<OccupancyGrid> rasterize_contour(const Ring& contour, double resolution, std::string& error) {
+  if (!(resolution > 0.0) || !std::isfinite(resolution) || contour.empty()) {
+    error = "HouseExpo raster resolution must be positive metres and the contour not empty";
+    return std::nullopt;
+  }
+  Vec2 lo{contour.front()};
+  Vec2 hi{contour.front()};
   for (const Vec2& p : contour) {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
@@ -18,8 +25,21 @@ OccupancyGrid rasterize_contour(const Ring& contour, double resolution) {
   constexpr int kMargin = 2;
   const Pose2 origin{(std::floor(lo.x / resolution) - kMargin) * resolution,
                      (std::floor(lo.y / resolution) - kMargin) * resolution, 0.0};
-  const int width = static_cast<int>(std::ceil((hi.x - origin.x) / resolution)) + kMargin;
-  const int height = static_cast<int>(std::ceil((hi.y - origin.y) / resolution)) + kMargin;
+  // The size in doubles first: a contour far out (1e308) makes them inf,
+  // which no int holds, and a large one more cells than memory does.
+  const double columns = std::ceil((hi.x - origin.x) / resolution) + kMargin;
+  const double rows = std::ceil((hi.y - origin.y) / resolution) + kMargin;
+  if (!(columns <= kMaxGridSide && rows <= kMaxGridSide && columns * rows <= static_cast<double>(kMaxGridCells))) {
+    std::array<char, 256> text{};
+    std::snprintf(text.data(), text.size(),
+                  "the contour spans %.6g x %.6g m: at %g m that is %.6g x %.6g cells, over the limit of %d a side "
+                  "and %zu cells",
+                  hi.x - lo.x, hi.y - lo.y, resolution, columns, rows, kMaxGridSide, kMaxGridCells);
+    error = text.data();
+    return std::nullopt;
+  }
+  const int width = static_cast<int>(columns);
+  const int height = static_cast<int>(rows);
   OccupancyGrid grid(width, height, resolution, origin);
   std::vector<double> crossings;
   const std::size_t n = contour.size();
@@ -44,12 +64,9 @@ OccupancyGrid rasterize_contour(const Ring& contour, double resolution) {
 }
 
 std::optional<Ring> read_houseexpo_contour(const std::filesystem::path& path, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = "cannot open HouseExpo file " + path.string();
-    return std::nullopt;
-  }
-  const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+  const std::optional<std::string> text = read_map_file(path, "HouseExpo file", error);
+  if (!text) return std::nullopt;
+  const nlohmann::json doc = nlohmann::json::parse(*text, nullptr, false);
   if (doc.is_discarded() || !doc.is_object()) {
     error = path.string() + ": not a JSON object";
     return std::nullopt;
@@ -88,7 +105,9 @@ std::optional<OccupancyGrid> load_houseexpo(const std::filesystem::path& path, d
   }
   const auto contour = read_houseexpo_contour(path, error);
   if (!contour) return std::nullopt;
-  return rasterize_contour(*contour, resolution);
+  auto grid = rasterize_contour(*contour, resolution, error);
+  if (!grid) error = path.string() + ": " + error;
+  return grid;
 }
 
 }  // namespace nbvscout::world

@@ -19,8 +19,11 @@
 namespace nbvscout::world {
 
 // The free cells of `contour` on a grid of `resolution` metres with two cells
-// of obstacle margin around its bounding box.
-[[nodiscard]] OccupancyGrid rasterize_contour(const Ring& contour, double resolution);
+// of obstacle margin around its bounding box; nullopt with `error` set when
+// that grid would exceed kMaxGridSide a side or kMaxGridCells (checked
+// before it is allocated).
+[[nodiscard]] std::optional<OccupancyGrid> rasterize_contour(const Ring& contour, double resolution,
+                                                             std::string& error);
 
 [[nodiscard]] std::optional<Ring> read_houseexpo_contour(const std::filesystem::path& path, std::string& error);
 

@@ -3,23 +3,36 @@
 #include <png.h>
 
 #include <cctype>
-#include <fstream>
-#include <iterator>
+
+#include "sim/world/map_file.hpp"
+#include "sim/world/occupancy_grid.hpp"
 
 namespace nbvscout::world {
 
 namespace {
 
-std::optional<Image> read_png(const std::filesystem::path& path, std::string& error) {
+std::optional<Image> read_png(const std::string& data, const std::filesystem::path& path, std::string& error) {
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
-  if (png_image_begin_read_from_file(&png, path.c_str()) == 0) {
+  if (png_image_begin_read_from_memory(&png, data.data(), data.size()) == 0) {
     error = path.string() + ": " + png.message;
     return std::nullopt;
   }
   const bool color = (png.format & PNG_FORMAT_FLAG_COLOR) != 0;
   const bool alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
   png.format = color ? (alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB) : (alpha ? PNG_FORMAT_GA : PNG_FORMAT_GRAY);
+  if (png.width < 1 || png.height < 1 || png.width > kMaxGridSide || png.height > kMaxGridSide) {
+    error = path.string() + ": PNG of " + std::to_string(png.width) + " x " + std::to_string(png.height) +
+            " pixels (width and height 1..65535 expected)";
+    png_image_free(&png);
+    return std::nullopt;
+  }
+  if (std::size_t{png.width} * std::size_t{png.height} > kMaxGridCells) {
+    error = path.string() + ": PNG of " + std::to_string(png.width) + " x " + std::to_string(png.height) +
+            " pixels, over the limit of " + std::to_string(kMaxGridCells) + " pixels";
+    png_image_free(&png);
+    return std::nullopt;
+  }
   Image image;
   image.width = static_cast<int>(png.width);
   image.height = static_cast<int>(png.height);
@@ -73,25 +86,39 @@ std::optional<Image> read_pgm(const std::string& data, const std::filesystem::pa
   const auto w = header.number();
   const auto h = header.number();
   const auto maxval = header.number();
-  if (!w || !h || !maxval || *w <= 0 || *h <= 0 || *maxval <= 0 || *maxval > 65535 || *w > 100000 || *h > 100000) {
-    error = path.string() + ": bad PGM header (width, height and maxval 1..65535 expected)";
+  if (!w || !h || !maxval || *w <= 0 || *h <= 0 || *maxval <= 0 || *maxval > 65535 || *w > kMaxGridSide ||
+      *h > kMaxGridSide) {
+    const auto shown = [](const std::optional<long>& v) { return v ? std::to_string(*v) : std::string("?"); };
+    error = path.string() + ": bad PGM header: " + shown(w) + " x " + shown(h) + ", maxval " + shown(maxval) +
+            " (width, height and maxval 1..65535 expected)";
+    return std::nullopt;
+  }
+  const std::size_t count = static_cast<std::size_t>(*w) * static_cast<std::size_t>(*h);
+  // The header is checked against the file before anything is allocated: a
+  // binary raster needs 1 or 2 bytes a pixel, a text one a digit and a
+  // separator a pixel (the last one's separator may be missing).
+  if (binary) header.skip(1);  // the single white-space byte after maxval
+  const std::size_t have = data.size() > header.pos() ? data.size() - header.pos() : 0;
+  const std::size_t bytes = *maxval > 255 ? 2 : 1;
+  const std::size_t need = binary ? count * bytes : 2 * count - 1;
+  if (have < need) {
+    error = path.string() + ": PGM raster truncated: the header says " + std::to_string(*w) + " x " +
+            std::to_string(*h) + " pixels, " + (binary ? "" : "at least ") + std::to_string(need) +
+            " bytes, and the file holds " + std::to_string(have);
+    return std::nullopt;
+  }
+  if (count > kMaxGridCells) {
+    error = path.string() + ": PGM of " + std::to_string(*w) + " x " + std::to_string(*h) +
+            " pixels, over the limit of " + std::to_string(kMaxGridCells) + " pixels";
     return std::nullopt;
   }
   Image image;
   image.width = static_cast<int>(*w);
   image.height = static_cast<int>(*h);
   image.channels = 1;
-  const std::size_t count = static_cast<std::size_t>(*w) * static_cast<std::size_t>(*h);
   image.pixels.resize(count);
   const auto scale = [&](long v) { return static_cast<std::uint8_t>((v * 255 + *maxval / 2) / *maxval); };
   if (binary) {
-    header.skip(1);  // the single white-space byte after maxval
-    const std::size_t bytes = *maxval > 255 ? 2 : 1;
-    if (data.size() < header.pos() + count * bytes) {
-      error = path.string() + ": PGM raster truncated (" + std::to_string(data.size() - header.pos()) + " of " +
-              std::to_string(count * bytes) + " bytes)";
-      return std::nullopt;
-    }
     const auto* raster = reinterpret_cast<const unsigned char*>(data.data() + header.pos());
     for (std::size_t i = 0; i < count; ++i) {
       const long v = bytes == 2 ? (long{raster[2 * i]} << 8) | raster[2 * i + 1] : long{raster[i]};
@@ -117,14 +144,11 @@ std::optional<Image> read_pgm(const std::string& data, const std::filesystem::pa
 }  // namespace
 
 std::optional<Image> read_image(const std::filesystem::path& path, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot open image " + path.string();
-    return std::nullopt;
-  }
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::optional<std::string> file = read_map_file(path, "image", error);
+  if (!file) return std::nullopt;
+  const std::string& data = *file;
   if (data.size() >= 8 && png_sig_cmp(reinterpret_cast<png_const_bytep>(data.data()), 0, 8) == 0) {
-    return read_png(path, error);
+    return read_png(data, path, error);
   }
   if (data.size() >= 3 && data[0] == 'P' && (data[1] == '5' || data[1] == '2')) return read_pgm(data, path, error);
   error = path.string() + ": neither PNG nor PGM (P5/P2)";

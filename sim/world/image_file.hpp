@@ -4,6 +4,10 @@
 // told apart by their first bytes. Pixels keep their channels (1 grey, 2 grey
 // + alpha, 3 RGB, 4 RGBA) because map_server averages them itself.
 //
+// Sizes are checked before anything is allocated for the pixels: 1..65535 a
+// side and at most kMaxGridCells (occupancy_grid.hpp) pixels, and a PGM's
+// header against the bytes its file holds.
+//
 // Tool-side code: it allocates width * height * channels bytes and reads the
 // file once, O(pixels). Errors are returned, never thrown.
 #pragma once
@@ -29,8 +33,8 @@ struct Image {
   }
 };
 
-// nullopt with `error` set when the file is missing, truncated, or neither
-// PNG nor PGM.
+// nullopt with `error` set when the file is missing, not a regular file,
+// truncated, too large, or neither PNG nor PGM.
 [[nodiscard]] std::optional<Image> read_image(const std::filesystem::path& path, std::string& error);
 
 }  // namespace nbvscout::world

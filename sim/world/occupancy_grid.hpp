@@ -20,6 +20,12 @@ namespace nbvscout::world {
 
 enum class Cell : std::uint8_t { kFree, kOccupied, kUnknown };
 
+// The largest grid (and map bitmap) a map file may make: 65535 cells a side
+// and 2^26 cells in all (64 MiB of cells, 8192 x 8192; the largest shared map
+// is 1000 x 898), checked before anything is allocated for it.
+inline constexpr int kMaxGridSide = 65535;
+inline constexpr std::size_t kMaxGridCells = std::size_t{1} << 26;
+
 class OccupancyGrid {
  public:
   OccupancyGrid() = default;

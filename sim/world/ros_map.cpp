@@ -4,9 +4,19 @@
 
 #include <cmath>
 
+#include "sim/world/map_file.hpp"
+
 namespace nbvscout::world {
 
 namespace {
+
+// Beyond these the map's millimetre geometry (Clipper integers, the ray
+// caster's doubles) loses the walls: 0.1 mm to 100 m a pixel, and an origin
+// within 1000 km, with at most 65535 pixels a side, keep every coordinate
+// within 7.6e6 m.
+constexpr double kMinResolutionM = 1e-4;
+constexpr double kMaxResolutionM = 100.0;
+constexpr double kMaxOriginM = 1e6;
 
 template <typename T>
 bool get(const YAML::Node& doc, const char* key, T& out, const std::filesystem::path& path, std::string& error) {
@@ -27,9 +37,11 @@ bool get(const YAML::Node& doc, const char* key, T& out, const std::filesystem::
 }  // namespace
 
 std::optional<RosMapInfo> read_ros_map_yaml(const std::filesystem::path& yaml_path, std::string& error) {
+  const std::optional<std::string> text = read_map_file(yaml_path, "map", error);
+  if (!text) return std::nullopt;
   YAML::Node doc;
   try {
-    doc = YAML::LoadFile(yaml_path.string());
+    doc = YAML::Load(*text);
   } catch (const YAML::Exception& e) {
     error = yaml_path.string() + ": " + e.what();
     return std::nullopt;
@@ -48,12 +60,13 @@ std::optional<RosMapInfo> read_ros_map_yaml(const std::filesystem::path& yaml_pa
       !get(doc, "free_thresh", info.free_thresh, yaml_path, error)) {
     return std::nullopt;
   }
-  if (origin.size() != 3 || !std::isfinite(origin[0]) || !std::isfinite(origin[1]) || !std::isfinite(origin[2])) {
-    error = yaml_path.string() + ": field 'origin' must be [x, y, yaw] (metres, metres, radians)";
+  if (origin.size() != 3 || !(std::abs(origin[0]) <= kMaxOriginM) || !(std::abs(origin[1]) <= kMaxOriginM) ||
+      !std::isfinite(origin[2])) {
+    error = yaml_path.string() + ": field 'origin' must be [x, y, yaw] (metres, metres, radians), x and y within 1e6 m";
     return std::nullopt;
   }
-  if (!(info.resolution > 0.0) || !std::isfinite(info.resolution)) {
-    error = yaml_path.string() + ": field 'resolution' must be a positive number of metres per pixel";
+  if (!(info.resolution >= kMinResolutionM && info.resolution <= kMaxResolutionM)) {
+    error = yaml_path.string() + ": field 'resolution' must be in [0.0001, 100] metres per pixel";
     return std::nullopt;
   }
   if (!(info.free_thresh >= 0.0 && info.free_thresh <= info.occupied_thresh && info.occupied_thresh <= 1.0)) {

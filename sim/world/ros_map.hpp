@@ -10,7 +10,9 @@
 //     the lower-left pixel's lower-left corner (metres, radians); the image
 //     path is relative to the YAML file's folder.
 // Every field map_server requires is required here; a missing or malformed
-// one is an error naming the field.
+// one is an error naming the field. A resolution outside [0.0001, 100] m per
+// pixel, or an origin beyond 1e6 m, is an error too (the geometry would not
+// survive it), and so is a file that is not a regular file.
 //
 // Tool-side code: allocates the image and the grid, O(pixels).
 #pragma once

@@ -216,6 +216,95 @@ TEST(HouseExpo, ContourRasterisedAndTraced) {
   }
 }
 
+// Issue 13: hostile map files are errors that say what is wrong, checked
+// before anything is allocated for them, never exceptions. (The programs'
+// side, under an address-space limit: tests/sim/program_inputs_test.cpp.)
+TEST(HostileMaps, ImageSidesOver65535AreRefusedAsTheMessageSays) {
+  TempDir dir;
+  std::string error;
+  write_file(dir / "wide.pgm", "P5\n65536 1\n255\n" + std::string(65536, '\xff'));
+  EXPECT_FALSE(read_image(dir / "wide.pgm", error)) << "65536 pixels wide";
+  EXPECT_NE(error.find("1..65535"), std::string::npos) << error;
+  write_file(dir / "ok.pgm", "P5\n65535 1\n255\n" + std::string(65535, '\xff'));
+  EXPECT_TRUE(read_image(dir / "ok.pgm", error)) << error;
+  ASSERT_TRUE(write_png(dir / "wide.png", 70000, 1, PNG_FORMAT_GRAY, std::vector<std::uint8_t>(70000, 255)));
+  error.clear();
+  EXPECT_FALSE(read_image(dir / "wide.png", error)) << "70000 pixels wide";
+  EXPECT_NE(error.find("1..65535"), std::string::npos) << error;
+}
+
+TEST(HostileMaps, ARasterTheFileCannotHoldIsTruncatedAndAPixelCapHolds) {
+  TempDir dir;
+  std::string error;
+  // Small enough to be harmless if it were allocated, far more than 40 bytes hold.
+  std::string text = "P2\n3000 3000\n255\n1 2 3";
+  write_file(dir / "t.pgm", text);
+  EXPECT_FALSE(read_image(dir / "t.pgm", error));
+  EXPECT_NE(error.find("truncated"), std::string::npos) << error;
+  // Within every limit, but 25 MB more than the file holds.
+  std::string header = "P5\n5000 5000\n255\n";
+  write_file(dir / "big.pgm", header + std::string(1024, '\0'));
+  EXPECT_FALSE(read_image(dir / "big.pgm", error));
+  EXPECT_NE(error.find("truncated"), std::string::npos) << error;
+  // A PNG holds many pixels in few bytes: the cap of 2^26 pixels bounds it.
+  ASSERT_TRUE(write_png(dir / "many.png", 8193, 8192, PNG_FORMAT_GRAY,
+                        std::vector<std::uint8_t>(std::size_t{8193} * 8192, 255)));
+  EXPECT_LT(fs::file_size(dir / "many.png"), 1U << 20);
+  EXPECT_FALSE(read_image(dir / "many.png", error));
+  EXPECT_NE(error.find("67108864"), std::string::npos) << error;
+}
+
+TEST(HostileMaps, ADirectoryIsNotAnImageOrAMap) {
+  TempDir dir;
+  fs::create_directory(dir / "folder");
+  std::string error;
+  EXPECT_NO_THROW(EXPECT_FALSE(read_image(dir / "folder", error)));
+  EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
+  write_file(dir / "m.yaml", yaml("folder"));
+  error.clear();
+  EXPECT_NO_THROW(EXPECT_FALSE(load_ros_map(dir / "m.yaml", error)));
+  EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
+  fs::create_directory(dir / "d.json");
+  error.clear();
+  EXPECT_NO_THROW(EXPECT_FALSE(load_houseexpo(dir / "d.json", 0.05, error)));
+  EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
+  fs::create_directory(dir / "d.yaml");
+  error.clear();
+  EXPECT_NO_THROW(EXPECT_FALSE(load_ros_map(dir / "d.yaml", error)));
+  EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
+}
+
+TEST(HostileMaps, AResolutionOutOfRangeIsABadResolution) {
+  TempDir dir;
+  write_file(dir / "i.pgm", "P5 2 2 255\n\xff\xff\xff\xff");
+  std::string error;
+  for (const std::string res : {"1e30", "1e-9", "1000", "-0.1", "0"}) {
+    write_file(dir / "m.yaml", "image: i.pgm\nresolution: " + res +
+                                   "\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
+    error.clear();
+    EXPECT_FALSE(read_ros_map_yaml(dir / "m.yaml", error)) << res;
+    EXPECT_NE(error.find("'resolution' must be in [0.0001, 100]"), std::string::npos) << res << ": " << error;
+  }
+  write_file(dir / "far.yaml",
+             "image: i.pgm\nresolution: 0.1\norigin: [1e300, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
+  EXPECT_FALSE(read_ros_map_yaml(dir / "far.yaml", error));
+  EXPECT_NE(error.find("'origin'"), std::string::npos) << error;
+}
+
+TEST(HostileMaps, ContoursWhoseRasterIsTooLargeAreRefusedBeforeRasterising) {
+  TempDir dir;
+  std::string error;
+  for (const std::string far : {"1e308", "1e6", "700"}) {
+    write_file(dir / "far.json", "{\"verts\": [[0, 0], [" + far + ", 0], [" + far + ", " + far + "], [0, " + far + "]]}");
+    error.clear();
+    EXPECT_NO_THROW(EXPECT_FALSE(load_houseexpo(dir / "far.json", 0.01, error)) << far);
+    EXPECT_NE(error.find("cells"), std::string::npos) << far << ": " << error;
+    EXPECT_NE(error.find("far.json"), std::string::npos) << error;
+  }
+  write_file(dir / "near.json", R"({"verts": [[0, 0], [600, 0], [600, 1], [0, 1]]})");
+  EXPECT_TRUE(load_houseexpo(dir / "near.json", 0.01, error)) << error;
+}
+
 OccupancyGrid blank(int w, int h, double res) {
   OccupancyGrid g(w, h, res, {0.0, 0.0, 0.0});
   for (int y = 0; y < h; ++y) {
