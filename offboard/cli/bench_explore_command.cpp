@@ -14,6 +14,7 @@
 #include <sstream>
 #include <utility>
 
+#include "offboard/cli/same_file_guard.hpp"
 #include "offboard/layout/layout_builder.hpp"
 #include "offboard/layout/layout_config.hpp"
 #include "offboard/layout/local_model_builder.hpp"
@@ -105,6 +106,15 @@ CLI::App* add_bench_explore_command(CLI::App& app, BenchExploreOptions& o) {
 }
 
 int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExploreSummary* summary) {
+  if (const std::string e = output_overwrites_input({{"--map", o.map},
+                                                     {"--world-config", o.world_config},
+                                                     {"--layout-config", o.layout_config},
+                                                     {"--planner-config", o.planner_config}},
+                                                    {{"--out", o.out}, {"--svg", o.svg}});
+      !e.empty()) {
+    log << "nbvscout bench-explore: " << e << "\n";
+    return 2;
+  }
   std::string error;
   world::WorldConfig wc;
   if (!o.world_config.empty()) {

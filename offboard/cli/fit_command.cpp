@@ -9,6 +9,7 @@
 #include <ostream>
 #include <vector>
 
+#include "offboard/cli/same_file_guard.hpp"
 #include "onboard/fit/scan_fitter.hpp"
 
 namespace nbvscout::cli {
@@ -76,6 +77,11 @@ int run_fit(const FitOptions& options, std::ostream& log) {
     log << "nbvscout fit: " << fit::describe(e) << "\n";
     return 2;
   }
+  if (const std::string e = output_overwrites_input({{"--carmen", options.carmen}}, {{"--out", options.out}});
+      !e.empty()) {
+    log << "nbvscout fit: " << e << "\n";
+    return 2;
+  }
   std::string error;
   const std::optional<carmen::Log> data = carmen::read_log(options.carmen, error);
   if (!data) {
@@ -84,6 +90,10 @@ int run_fit(const FitOptions& options, std::ostream& log) {
   }
   for (const carmen::ParseError& e : data->errors) {
     log << options.carmen.string() << ":" << e.line << ": " << e.message << "\n";
+  }
+  if (data->scans.empty()) {
+    log << "nbvscout fit: " << carmen::describe_no_scans(*data, options.carmen) << "\n";
+    return 3;
   }
   std::ofstream out(options.out);
   if (!out) {
@@ -126,7 +136,7 @@ int run_fit(const FitOptions& options, std::ostream& log) {
   const auto per_scan = [n](std::size_t total) { return static_cast<double>(total) / static_cast<double>(n); };
   std::sort(micros.begin(), micros.end());
   log << "nbvscout fit: " << n << " scans fitted, " << skipped << " skipped, " << data->errors.size()
-      << " bad lines\n";
+      << " bad lines (" << carmen::describe_dropped(*data) << ")\n";
   if (n > 0) {
     log << "  vertices/scan " << per_scan(vertices) << ", polylines/scan " << per_scan(polylines)
         << ", discarded "

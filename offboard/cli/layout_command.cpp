@@ -10,6 +10,7 @@
 #include <ostream>
 #include <vector>
 
+#include "offboard/cli/same_file_guard.hpp"
 #include "offboard/layout/layout_builder.hpp"
 #include "offboard/layout/layout_config.hpp"
 #include "offboard/layout/local_model_builder.hpp"
@@ -138,6 +139,16 @@ CLI::App* add_layout_command(CLI::App& app, LayoutOptions& options) {
 }
 
 int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* summary_out) {
+  if (const std::string e = output_overwrites_input({{"--carmen", options.carmen}, {"--config", options.config}},
+                                                    {{"--out", options.out},
+                                                     {"--svg", options.svg},
+                                                     {"--trajectory", options.trajectory},
+                                                     {"--groundtruth", options.groundtruth},
+                                                     {"--steps", options.steps}});
+      !e.empty()) {
+    log << "nbvscout layout: " << e << "\n";
+    return 2;
+  }
   layout::LayoutConfig config;
   if (!options.config.empty()) {
     std::string error;
@@ -162,6 +173,10 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
     return 1;
   }
   for (const carmen::ParseError& e : data->errors) log << options.carmen.string() << ":" << e.line << ": " << e.message << "\n";
+  if (data->scans.empty()) {
+    log << "nbvscout layout: " << carmen::describe_no_scans(*data, options.carmen) << "\n";
+    return 3;
+  }
   const PairedOdometry odometry = pair_odometry(*data, options.pairing);
 
   auto fitter = std::make_unique<fit::ScanFitter>(config.fit);
@@ -280,7 +295,8 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
   log << "nbvscout layout: " << options.carmen.filename().string() << ": " << s.scans << " scans (odometry paired by "
       << describe(odometry.used) << ", " << s.odometry_missing << " without), " << s.merged << " merged, "
       << s.unreliable << " unreliable alignments (" << (config.layout.align.merge_unreliable ? "merged" : "not merged")
-      << ", flagged in the path), " << s.skipped << " skipped\n";
+      << ", flagged in the path), " << s.skipped << " skipped, " << data->errors.size() << " bad lines ("
+      << carmen::describe_dropped(*data) << ")\n";
   for (const auto& [reason, count] : reasons) log << "  unreliable: " << count << " x " << reason << "\n";
   log << "  parallel case: " << s.parallel_endpoints << " steps fixed by endpoints, " << s.parallel_odometry
       << " by odometry; mean alignment RMS " << s.mean_rms_m * 100.0 << " cm\n";

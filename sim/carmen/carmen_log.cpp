@@ -53,6 +53,13 @@ class LineParser {
     }
     return true;
   }
+  // Any token (the host name).
+  bool field(const char* name) {
+    if (!tokens_.next()) return fail(std::string("missing field '") + name + "'");
+    return true;
+  }
+  // True if the line has nothing left.
+  bool at_end() { return !tokens_.next(); }
   bool pose(const char* x, const char* y, const char* theta, Pose2& out) {
     return number(x, out.x) && number(y, out.y) && number(theta, out.theta);
   }
@@ -70,6 +77,67 @@ class LineParser {
 
 constexpr std::size_t kMaxLoggedBeams = 1081;
 
+// Number of white-space separated fields in `text`.
+std::size_t count_fields(std::string_view text) {
+  Tokens t(text);
+  while (t.next()) {
+  }
+  return t.index();
+}
+
+// The FLASER fields after its ranges: x y theta odom_x odom_y odom_theta
+// timestamp host logger_timestamp.
+constexpr std::size_t kFlaserTrailingFields = 9;
+
+bool parse_flaser(LineParser& p, std::string_view text, std::size_t line_number, Log& log) {
+  LaserRecord rec;
+  rec.line = line_number;
+  double n = 0.0;
+  if (!p.number("num_readings", n)) return false;
+  if (n < 1.0 || n > static_cast<double>(kMaxLoggedBeams) || n != std::floor(n)) {
+    return p.fail("num_readings " + std::to_string(n) + " is not a beam count in 1.." +
+                  std::to_string(kMaxLoggedBeams));
+  }
+  const auto count = static_cast<std::size_t>(n);
+  rec.ranges.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    double r = 0.0;
+    const std::string field = "range[" + std::to_string(i) + "]";
+    if (!p.number(field.c_str(), r)) return false;
+    rec.ranges[i] = static_cast<float>(r);
+  }
+  double logger_timestamp = 0.0;
+  if (!p.pose("x", "y", "theta", rec.pose) || !p.pose("odom_x", "odom_y", "odom_theta", rec.odom) ||
+      !p.number("timestamp", rec.timestamp) || !p.field("host") || !p.number("logger_timestamp", logger_timestamp)) {
+    return false;
+  }
+  if (!p.at_end()) {
+    return p.fail("FLASER declares " + std::to_string(count) + " readings, so " + std::to_string(count) + " + " +
+                  std::to_string(kFlaserTrailingFields) + " fields must follow the count, but the line has " +
+                  std::to_string(count_fields(text) - 2));
+  }
+  log.scans.push_back(std::move(rec));
+  return true;
+}
+
+bool parse_odom(LineParser& p, std::string_view text, std::size_t line_number, Log& log) {
+  OdomRecord rec;
+  rec.line = line_number;
+  double accel = 0.0;
+  double logger_timestamp = 0.0;
+  if (!p.pose("x", "y", "theta", rec.pose) || !p.number("tv", rec.tv) || !p.number("rv", rec.rv) ||
+      !p.number("accel", accel) || !p.number("timestamp", rec.timestamp) || !p.field("host") ||
+      !p.number("logger_timestamp", logger_timestamp)) {
+    return false;
+  }
+  if (!p.at_end()) {
+    return p.fail("ODOM must have 9 fields (x y theta tv rv accel timestamp host logger_timestamp), the line has " +
+                  std::to_string(count_fields(text) - 1));
+  }
+  log.odometry.push_back(rec);
+  return true;
+}
+
 }  // namespace
 
 void parse_line(std::string_view text, std::size_t line_number, Log& log) {
@@ -77,37 +145,9 @@ void parse_line(std::string_view text, std::size_t line_number, Log& log) {
   const auto type = p.tokens().next();
   if (!type || type->front() == '#') return;
   if (*type == "FLASER") {
-    LaserRecord rec;
-    rec.line = line_number;
-    double n = 0.0;
-    if (!p.number("num_readings", n)) return;
-    if (n < 1.0 || n > static_cast<double>(kMaxLoggedBeams) || n != std::floor(n)) {
-      p.fail("num_readings " + std::to_string(n) + " is not a beam count in 1.." +
-             std::to_string(kMaxLoggedBeams));
-      return;
-    }
-    const auto count = static_cast<std::size_t>(n);
-    rec.ranges.resize(count);
-    for (std::size_t i = 0; i < count; ++i) {
-      double r = 0.0;
-      const std::string field = "range[" + std::to_string(i) + "]";
-      if (!p.number(field.c_str(), r)) return;
-      rec.ranges[i] = static_cast<float>(r);
-    }
-    if (!p.pose("x", "y", "theta", rec.pose) || !p.pose("odom_x", "odom_y", "odom_theta", rec.odom) ||
-        !p.number("timestamp", rec.timestamp)) {
-      return;
-    }
-    log.scans.push_back(std::move(rec));
+    if (!parse_flaser(p, text, line_number, log)) ++log.dropped_scans;
   } else if (*type == "ODOM") {
-    OdomRecord rec;
-    rec.line = line_number;
-    double accel = 0.0;
-    if (!p.pose("x", "y", "theta", rec.pose) || !p.number("tv", rec.tv) || !p.number("rv", rec.rv) ||
-        !p.number("accel", accel) || !p.number("timestamp", rec.timestamp)) {
-      return;
-    }
-    log.odometry.push_back(rec);
+    if (!parse_odom(p, text, line_number, log)) ++log.dropped_odometry;
   }
 }
 
@@ -141,6 +181,17 @@ std::optional<Log> read_log(const std::filesystem::path& path, std::string& erro
   log.lines = number;
   if (failed) log.errors.push_back(ParseError{number + 1, "read error: " + error});
   return log;
+}
+
+std::string describe_dropped(const Log& log) {
+  return std::to_string(log.dropped_scans) + (log.dropped_scans == 1 ? " scan" : " scans") + " dropped, " +
+         std::to_string(log.dropped_odometry) + (log.dropped_odometry == 1 ? " odometry line" : " odometry lines") +
+         " dropped";
+}
+
+std::string describe_no_scans(const Log& log, const std::filesystem::path& path) {
+  return path.string() + ": no FLASER scans in " + std::to_string(log.lines) + " lines (" +
+         std::to_string(log.errors.size()) + " bad)";
 }
 
 ScanGeometry geometry_for(std::size_t beams, BearingConvention convention) noexcept {

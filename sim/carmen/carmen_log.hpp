@@ -6,7 +6,10 @@
 // is the SLAM-corrected pose (ground truth) and ODOM lines carry the robot's
 // own odometry. Other message types (PARAM, NEFF, SYNC, ...) and comments
 // are skipped. A malformed line is reported with its line number and the
-// rest of the log is still read.
+// rest of the log is still read; a FLASER or ODOM line must have exactly the
+// fields above (for FLASER: n + 9 after the count n), so a line whose
+// declared count disagrees with its values is a bad line, not a scan with
+// ranges taken for its pose. Rejected FLASER and ODOM lines are counted.
 //
 // This is a tool-side reader (it allocates); scans reach the onboard fitter
 // through to_scan(), which fills the fixed-capacity fit::Scan.
@@ -56,6 +59,8 @@ struct Log {
   std::vector<OdomRecord> odometry;
   std::vector<ParseError> errors;
   std::size_t lines = 0;
+  std::size_t dropped_scans = 0;     // FLASER lines in `errors`
+  std::size_t dropped_odometry = 0;  // ODOM lines in `errors`
 };
 
 // Appends what `text` (one line, without its newline) holds to `log`.
@@ -64,6 +69,12 @@ void parse_line(std::string_view text, std::size_t line_number, Log& log);
 // Reads a whole log. Returns nullopt, with `error` set, only if the file
 // cannot be opened or read; malformed lines land in Log::errors.
 [[nodiscard]] std::optional<Log> read_log(const std::filesystem::path& path, std::string& error);
+
+// What the bad lines cost: "1 scan dropped, 0 odometry lines dropped".
+[[nodiscard]] std::string describe_dropped(const Log& log);
+// Why a log without scans is of no use (an empty or 0-byte log is an error,
+// not "0 scans fitted"): "<path>: no FLASER scans in 0 lines (0 bad)".
+[[nodiscard]] std::string describe_no_scans(const Log& log, const std::filesystem::path& path);
 
 // Bearing of beam i for logs with n beams over 180 deg. For n = 181 or 361
 // beam i is at -90 deg + i * 180 deg / (n - 1). For n = 180 or 360 the CARMEN

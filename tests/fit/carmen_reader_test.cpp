@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <sstream>
+#include <string>
 
 #include "sim/carmen/carmen_log.hpp"
 
@@ -63,6 +65,50 @@ TEST(CarmenParse, BadLinesNameTheirLineAndField) {
   EXPECT_EQ(log.errors[3].line, 15U);
   EXPECT_NE(log.errors[3].message.find("theta"), std::string::npos) << log.errors[3].message;
   EXPECT_TRUE(log.scans.empty());
+}
+
+// Issue 13: a line is checked against its declared count, so a FLASER that
+// declares 5 readings but carries 180 is not read as 5 beams with the rest
+// taken as its pose and time.
+std::string flaser(int declared, int values, const std::string& tail = " 0 0 0 0 0 0 5.0 host 5.0") {
+  std::ostringstream line;
+  line << "FLASER " << declared;
+  for (int i = 0; i < values; ++i) line << ' ' << 1.0 + 0.01 * i;
+  line << tail;
+  return line.str();
+}
+
+TEST(CarmenParse, AFieldCountThatDisagreesWithTheDeclaredCountIsABadLine) {
+  Log log;
+  parse_line(flaser(5, 180), 21, log);
+  ASSERT_EQ(log.errors.size(), 1U);
+  EXPECT_EQ(log.errors[0].line, 21U);
+  EXPECT_NE(log.errors[0].message.find("declares 5 readings"), std::string::npos) << log.errors[0].message;
+  EXPECT_NE(log.errors[0].message.find("189"), std::string::npos) << log.errors[0].message;
+  EXPECT_TRUE(log.scans.empty());
+  EXPECT_EQ(log.dropped_scans, 1U);
+  parse_line(flaser(180, 180), 22, log);
+  EXPECT_EQ(log.scans.size(), 1U) << "the same values with the right count are a scan";
+  EXPECT_EQ(log.errors.size(), 1U);
+}
+
+TEST(CarmenParse, TheTrailingFieldsAreRequiredToo) {
+  Log log;
+  parse_line(flaser(3, 3, " 0 0 0 0 0 0 5.0"), 1, log);          // no host, no logger_timestamp
+  parse_line(flaser(3, 3, " 0 0 0 0 0 0 5.0 host"), 2, log);     // no logger_timestamp
+  parse_line(flaser(3, 3, " 0 0 0 0 0 0 5.0 host 5.0 7"), 3, log);  // one field too many
+  parse_line("ODOM 1 2 0.5 0.3 0.1 0 101.25", 4, log);
+  parse_line("ODOM 1 2 0.5 0.3 0.1 0 101.25 host 101.3 9", 5, log);
+  ASSERT_EQ(log.errors.size(), 5U);
+  EXPECT_NE(log.errors[0].message.find("'host'"), std::string::npos) << log.errors[0].message;
+  EXPECT_NE(log.errors[1].message.find("'logger_timestamp'"), std::string::npos) << log.errors[1].message;
+  EXPECT_NE(log.errors[2].message.find("declares 3 readings"), std::string::npos) << log.errors[2].message;
+  EXPECT_NE(log.errors[3].message.find("'host'"), std::string::npos) << log.errors[3].message;
+  EXPECT_NE(log.errors[4].message.find("9 fields"), std::string::npos) << log.errors[4].message;
+  EXPECT_TRUE(log.scans.empty());
+  EXPECT_TRUE(log.odometry.empty());
+  EXPECT_EQ(log.dropped_scans, 3U);
+  EXPECT_EQ(log.dropped_odometry, 2U);
 }
 
 TEST(CarmenRead, GzipLogWithABadLineKeepsTheOtherScans) {

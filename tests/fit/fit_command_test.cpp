@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
@@ -129,6 +130,89 @@ TEST_F(FitCommand, HelpListsTheChoicesAsWords) {
   EXPECT_NE(bad.output.find("{start,centred}"), std::string::npos) << bad.output;
   std::string why;
   EXPECT_TRUE(prints_only_words(bad.output, why)) << "the error prints " << why << ":\n" << bad.output;
+}
+
+TEST_F(FitCommand, AScanWhoseCountDisagreesIsDroppedAndCounted) {
+  // Declares 5 readings and carries 181: before issue 13 it became a 5-beam scan.
+  std::string bad = wall_scan_line(1.5);
+  bad.replace(0, 10, "FLASER 5");
+  const auto path = dir_ / "miscount.log";
+  std::ofstream(path) << wall_scan_line(1.0) << bad << wall_scan_line(2.0);
+  const auto out = dir_ / "fit.jsonl";
+  const CliRun r = run_cli("fit --carmen " + path.string() + " --out " + out.string());
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("miscount.log:2: FLASER declares 5 readings"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 scans fitted"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 scan dropped"), std::string::npos) << r.output;
+}
+
+TEST_F(FitCommand, AnEmptyLogIsAnError) {
+  const auto empty = dir_ / "empty.log";
+  std::ofstream{empty};
+  const auto comments = dir_ / "comments.log.gz";
+  gzFile f = gzopen(comments.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  const std::string text = "# no scans here\nPARAM robot_use_laser on 1 b21 1\n";
+  gzwrite(f, text.data(), static_cast<unsigned>(text.size()));
+  gzclose(f);
+  for (const auto& log : {empty, comments}) {
+    const CliRun r = run_cli("fit --carmen " + log.string() + " --out " + (dir_ / "fit.jsonl").string());
+    EXPECT_EQ(r.status, 3) << log << "\n" << r.output;
+    EXPECT_NE(r.output.find("no FLASER scans"), std::string::npos) << r.output;
+    const CliRun l = run_cli("layout --carmen " + log.string());
+    EXPECT_EQ(l.status, 3) << log << "\n" << l.output;
+    EXPECT_NE(l.output.find("no FLASER scans"), std::string::npos) << l.output;
+  }
+}
+
+std::string read_all(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Issue 13: `fit --out` naming the input log overwrote it. Every output
+// option of every command that reads files is checked against its inputs,
+// by device and inode, so another path, a symlink or a hard link is caught.
+TEST_F(FitCommand, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
+  const std::string original = read_all(log_);
+  const auto hard = dir_ / "hard.log.gz";
+  std::filesystem::create_hard_link(log_, hard);
+  const auto soft = dir_ / "soft.log.gz";
+  std::filesystem::create_symlink(log_, soft);
+  const std::string dotted = (dir_ / "." / log_.filename()).string();
+  for (const std::string& out : {log_.string(), hard.string(), soft.string(), dotted}) {
+    const CliRun r = run_cli("fit --carmen " + log_.string() + " --out " + out);
+    EXPECT_EQ(r.status, 2) << out << "\n" << r.output;
+    EXPECT_NE(r.output.find("--out is the same file as --carmen"), std::string::npos) << r.output;
+    EXPECT_EQ(read_all(log_), original) << "the log must be left as it was";
+  }
+  for (const std::string option : {"--out", "--svg", "--trajectory", "--groundtruth", "--steps"}) {
+    const CliRun r = run_cli("layout --carmen " + log_.string() + " " + option + " " + hard.string());
+    EXPECT_EQ(r.status, 2) << option << "\n" << r.output;
+    EXPECT_NE(r.output.find(option + " is the same file as --carmen"), std::string::npos) << r.output;
+    EXPECT_EQ(read_all(log_), original) << "layout " << option << " must leave the log as it was";
+  }
+  const auto config = dir_ / "layout.yaml";
+  std::filesystem::copy_file(NBVSCOUT_SOURCE_DIR "/config/layout.yaml", config);
+  const std::string config_text = read_all(config);
+  const CliRun c = run_cli("layout --carmen " + log_.string() + " --config " + config.string() + " --svg " +
+                           config.string());
+  EXPECT_EQ(c.status, 2) << c.output;
+  EXPECT_NE(c.output.find("--svg is the same file as --config"), std::string::npos) << c.output;
+  EXPECT_EQ(read_all(config), config_text);
+}
+
+TEST_F(FitCommand, BenchExploreOutputsThatAreInputsAreRefused) {
+  const auto map = dir_ / "two_rooms.yaml";
+  std::filesystem::copy_file(NBVSCOUT_SOURCE_DIR "/sim/world/maps/two_rooms.yaml", map);
+  std::filesystem::copy_file(NBVSCOUT_SOURCE_DIR "/sim/world/maps/two_rooms.pgm", dir_ / "two_rooms.pgm");
+  const std::string text = read_all(map);
+  for (const std::string option : {"--out", "--svg"}) {
+    const CliRun r = run_cli("bench-explore --map " + map.string() + " --max-views 1 " + option + " " + map.string());
+    EXPECT_EQ(r.status, 2) << option << "\n" << r.output;
+    EXPECT_NE(r.output.find(option + " is the same file as --map"), std::string::npos) << r.output;
+    EXPECT_EQ(read_all(map), text);
+  }
 }
 
 TEST_F(FitCommand, RejectsOutOfRangeEpsilonAndMissingFile) {
