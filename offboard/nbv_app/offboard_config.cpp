@@ -25,10 +25,12 @@ void merge_into(YAML::Node target, const YAML::Node& over) {
   }
 }
 
-// The section `name`: its file merged with its overrides, as YAML text; `dir` where its relative paths start.
+// The section `name`: its file merged with its overrides, as YAML text; `dir` where its relative paths start;
+// `where` names it in messages, with its file as robot_config does: "planner (config/planner.yaml)".
 bool compose(const YAML::Node& root, const char* name, const fs::path& base, std::string& text, fs::path& dir,
-             std::string& error) {
+             std::string& where, std::string& error) {
   dir = base;
+  where = name;
   const YAML::Node node = root[name];
   if (!node || !node.IsMap()) {
     error = std::string(name) + ": section missing or not a mapping";
@@ -36,7 +38,11 @@ bool compose(const YAML::Node& root, const char* name, const fs::path& base, std
   }
   YAML::Node doc(YAML::NodeType::Map);
   if (const YAML::Node file = node["file"]) {
-    fs::path p = file.as<std::string>();
+    if (!file.IsScalar() || file.Scalar().empty()) {
+      error = std::string(name) + ".file: must be a path";
+      return false;
+    }
+    fs::path p = file.Scalar();
     if (p.is_relative()) p = base / p;
     try {
       doc = YAML::LoadFile(p.string());
@@ -50,6 +56,7 @@ bool compose(const YAML::Node& root, const char* name, const fs::path& base, std
       return false;
     }
     dir = p.parent_path();
+    where = std::string(name) + " (" + p.string() + ")";
   }
   YAML::Node overrides(YAML::NodeType::Map);
   for (const auto& kv : node) {
@@ -138,17 +145,18 @@ std::optional<OffboardConfig> load_offboard_config(const fs::path& path, std::st
   OffboardConfig c;
   std::string text;
   fs::path dir;
-  if (!compose(root, "link", base, text, dir, error)) return fail(error);
+  std::string where;
+  if (!compose(root, "link", base, text, dir, where, error)) return fail(error);
   std::optional<link::LinkConfig> lc = link::parse_link_config(text, dir, error);
-  if (!lc) return fail("link: " + error);
+  if (!lc) return fail(where + ": " + error);
   c.link = *lc;
-  if (!compose(root, "layout", base, text, dir, error)) return fail(error);
+  if (!compose(root, "layout", base, text, dir, where, error)) return fail(error);
   std::optional<layout::LayoutConfig> yc = layout::parse_layout_config(text, error);
-  if (!yc) return fail("layout: " + error);
+  if (!yc) return fail(where + ": " + error);
   c.layout = *yc;
-  if (!compose(root, "planner", base, text, dir, error)) return fail(error);
+  if (!compose(root, "planner", base, text, dir, where, error)) return fail(error);
   std::optional<nbv::PlannerParams> pc = nbv::parse_planner_config(text, error);
-  if (!pc) return fail("planner: " + error);
+  if (!pc) return fail(where + ": " + error);
   c.planner = *pc;
   c.explorer.max_views = c.planner.exploration.max_views;
   if (!read_explorer(root["explorer"], c.explorer, error)) return fail(error);

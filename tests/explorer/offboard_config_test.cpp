@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 namespace nbvscout::nbv_app {
 namespace {
@@ -61,6 +63,41 @@ TEST_F(BadConfig, ErrorsNameTheKey) {
   EXPECT_NE(load("  sensor_mount:\n    z_m: 1\n").find("explorer.sensor_mount.z_m: unknown key"), std::string::npos);
   EXPECT_NE(load("  goal_timeout_s: 10\n", "extra: 1\n").find("extra: unknown key"), std::string::npos);
   EXPECT_NE(load("  goal_timeout_s: 10\n", "monitor:\n  port: many\n").find("monitor"), std::string::npos);
+}
+
+// Issue 13: a mistake in an included section file is named with that file,
+// as robot_config does ("robot.yaml: base (config/base.yaml): ...").
+TEST_F(BadConfig, ErrorsNameTheIncludedFileTheKeySitsIn) {
+  const auto copy_with = [&](const char* name, const std::string& from, const std::string& to) {
+    std::ifstream in(kConfig / name);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    std::ofstream(dir_ / name) << text;
+  };
+  const struct {
+    const char* name;
+    std::string from;
+    std::string to;
+  } cases[] = {{"planner.yaml", "max_views: 60", "max_views: many"},
+               {"layout.yaml", "max_range_m: 12.0", "max_range_m: -3"},
+               {"link.yaml", "server_port: 47800", "server_port: 0"}};
+  for (const auto& c : cases) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    for (const char* name : {"planner.yaml", "layout.yaml", "link.yaml"}) fs::copy_file(kConfig / name, dir_ / name);
+    copy_with(c.name, c.from, c.to);
+    std::ofstream(dir_ / "offboard.yaml") << "link:\n  file: link.yaml\nlayout:\n  file: layout.yaml\n"
+                                          << "planner:\n  file: planner.yaml\njournal:\n  path: j.log\n"
+                                          << "output:\n  dir: out\n";
+    std::string error;
+    EXPECT_FALSE(load_offboard_config(dir_ / "offboard.yaml", error)) << c.name;
+    const std::string section = std::string(c.name).substr(0, std::string(c.name).find('.'));
+    const std::string expected =
+        (dir_ / "offboard.yaml").string() + ": " + section + " (" + (dir_ / c.name).string() + "): ";
+    EXPECT_EQ(error.rfind(expected, 0), 0U) << "expected it to start with '" << expected << "', got: " << error;
+  }
 }
 
 }  // namespace
