@@ -65,6 +65,13 @@ TEST_F(BadConfig, ErrorsNameTheKey) {
   EXPECT_NE(load("  goal_timeout_s: 10\n", "monitor:\n  port: many\n").find("monitor"), std::string::npos);
 }
 
+TEST_F(BadConfig, AFileThatIsNotAPathIsAnError) {
+  std::ofstream(dir_ / "offboard.yaml") << "link:\n  file: [a, b]\n";
+  std::string error;
+  EXPECT_NO_THROW(EXPECT_FALSE(load_offboard_config(dir_ / "offboard.yaml", error)));
+  EXPECT_NE(error.find("link.file: must be a path"), std::string::npos) << error;
+}
+
 // Issue 13: a mistake in an included section file is named with that file,
 // as robot_config does ("robot.yaml: base (config/base.yaml): ...").
 TEST_F(BadConfig, ErrorsNameTheIncludedFileTheKeySitsIn) {
