@@ -28,10 +28,10 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <new>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
