@@ -4,6 +4,7 @@
 
 #include <array>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <numbers>
 
@@ -76,6 +77,8 @@ class LineParser {
 };
 
 constexpr std::size_t kMaxLoggedBeams = 1081;
+// 1081 readings are about 10 kB of text; a longer line is not a log line.
+constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 
 // Number of white-space separated fields in `text`.
 std::size_t count_fields(std::string_view text) {
@@ -161,17 +164,26 @@ std::optional<Log> read_log(const std::filesystem::path& path, std::string& erro
   std::string line;
   std::array<char, 1 << 16> chunk{};
   std::size_t number = 0;
+  bool overlong = false;  // the current line passed kMaxLineBytes: its rest is skipped
   while (true) {
     const char* got = gzgets(file, chunk.data(), static_cast<int>(chunk.size()));
     if (got == nullptr) break;
-    line.append(got);
-    if (line.empty() || line.back() != '\n') {
-      if (gzeof(file) == 0) continue;  // a line longer than the chunk: keep reading
-    } else {
-      line.pop_back();
+    if (!overlong) line.append(got);
+    if (line.size() > kMaxLineBytes) {
+      overlong = true;
+      line.clear();
     }
-    parse_line(line, ++number, log);
+    const bool ended = std::strchr(got, '\n') != nullptr;
+    if (!ended && gzeof(file) == 0) continue;  // a line longer than the chunk: keep reading
+    ++number;
+    if (overlong) {
+      log.errors.push_back(ParseError{number, "line longer than " + std::to_string(kMaxLineBytes) + " bytes"});
+    } else {
+      if (!line.empty() && line.back() == '\n') line.pop_back();
+      parse_line(line, number, log);
+    }
     line.clear();
+    overlong = false;
   }
   int code = Z_OK;
   const char* message = gzerror(file, &code);

@@ -9,7 +9,9 @@
 // rest of the log is still read; a FLASER or ODOM line must have exactly the
 // fields above (for FLASER: n + 9 after the count n), so a line whose
 // declared count disagrees with its values is a bad line, not a scan with
-// ranges taken for its pose. Rejected FLASER and ODOM lines are counted.
+// ranges taken for its pose. Rejected FLASER and ODOM lines are counted. A
+// line over 1 MiB (a 1081-reading scan is about 10 kB) is a bad line whose
+// rest is skipped, so no input grows the line buffer without bound.
 //
 // This is a tool-side reader (it allocates); scans reach the onboard fitter
 // through to_scan(), which fills the fixed-capacity fit::Scan.

@@ -127,6 +127,22 @@ TEST(CarmenRead, GzipLogWithABadLineKeepsTheOtherScans) {
   std::filesystem::remove(path);
 }
 
+TEST(CarmenRead, AnOverlongLineIsABadLineNotAnAllocation) {
+  // A log's longest line is about 10 kB (1081 readings); one that never
+  // ends would grow the line buffer without bound.
+  const auto path = write_gz("nbvscout_reader_long.log.gz", std::string(3 << 20, '7') + "\n" +
+                                                               "FLASER 2 1 2 0 0 0 0 0 0 1.0 h 1\n");
+  std::string error;
+  const auto log = read_log(path, error);
+  ASSERT_TRUE(log) << error;
+  ASSERT_EQ(log->errors.size(), 1U);
+  EXPECT_EQ(log->errors[0].line, 1U);
+  EXPECT_NE(log->errors[0].message.find("longer than"), std::string::npos) << log->errors[0].message;
+  ASSERT_EQ(log->scans.size(), 1U);
+  EXPECT_EQ(log->scans[0].line, 2U);
+  std::filesystem::remove(path);
+}
+
 TEST(CarmenRead, MissingFileIsAClearError) {
   std::string error;
   EXPECT_FALSE(read_log("/nonexistent/nbvscout.log.gz", error));
