@@ -146,6 +146,27 @@ TEST_F(FitCommand, AScanWhoseCountDisagreesIsDroppedAndCounted) {
   EXPECT_NE(r.output.find("1 scan dropped"), std::string::npos) << r.output;
 }
 
+TEST_F(FitCommand, AMiscountedScanDoesNotChangeHowLayoutPairsOdometry) {
+  // Scans whose ODOM lines carry their timestamps (as in intel): paired by
+  // timestamp. Before issue 13 the miscounted line became a scan stamped
+  // with one of its ranges, which no ODOM line has, so the whole log was
+  // paired by file order instead.
+  std::string bad = wall_scan_line(1.5);
+  bad.replace(0, 10, "FLASER 5");
+  std::ostringstream text;
+  for (int i = 1; i <= 4; ++i) {
+    text << "ODOM 0 0 0 0 0 0 " << i << " host " << i << "\n" << wall_scan_line(i);
+    if (i == 2) text << bad;
+  }
+  const auto path = dir_ / "paired.log";
+  std::ofstream(path) << text.str();
+  const CliRun r = run_cli("layout --carmen " + path.string());
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("paired.log:5: FLASER declares 5 readings"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("4 scans (odometry paired by timestamp, 0 without)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 scan dropped"), std::string::npos) << r.output;
+}
+
 TEST_F(FitCommand, AnEmptyLogIsAnError) {
   const auto empty = dir_ / "empty.log";
   std::ofstream{empty};
