@@ -14,8 +14,10 @@
 // and "stopped" with the counters at exit. stdin takes the commands of
 // sim_command.hpp. SIGINT, SIGTERM (and "quit") stop it cleanly, SIGUSR1
 // unplugs the LMS; signals arrive through a signalfd. Exit status: 0, 3 if
-// the robot collided, 2 for bad options or configuration, 1 if a device
-// cannot be opened or the robot does not fit at the start.
+// the robot collided, 2 for bad options or configuration (a --link path that
+// is not an earlier run's pty link, a floor plan that cannot be used), 1 if
+// a device cannot be opened, the robot does not fit at the start, or an
+// unexpected error.
 #include <poll.h>
 #include <signal.h>
 #include <sys/signalfd.h>
@@ -25,14 +27,17 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "hal/serial/pty_device.hpp"
 #include "onboard/base/base_config_loader.hpp"
 #include "onboard/sensor_server/sick_config.hpp"
 #include "sim/hil/hil_simulator.hpp"
@@ -142,9 +147,8 @@ bool write_devices(const std::filesystem::path& path, const hil::HilSimulator& s
   return true;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The program; main() adds the last-resort catch.
+int run(int argc, char** argv) {
   // Signals are taken synchronously through a signalfd; block them first so
   // one arriving during start-up waits for the loop. SIGPIPE is blocked so a
   // closed stdout is a failed write, not the end of the process.
@@ -216,6 +220,7 @@ int main(int argc, char** argv) {
     if (!sick) return fail(2, error);
     options.link = sick->driver.device;
   }
+  if (!nbvscout::hal::serial::PtyDevice::link_path_usable(options.link, error)) return fail(2, "--link: " + error);
   if (options.backend.empty() || options.interface.empty()) {
     nbvscout::base::LoadedBaseConfig base;
     if (error = nbvscout::base::load_base_config(config->base_config.string(), base); !error.empty()) {
@@ -360,4 +365,20 @@ int main(int argc, char** argv) {
   if (!devices_out.empty()) std::filesystem::remove(devices_out, ignored);
   ::close(signal_fd);
   return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // No input may end the program by an exception (the inputs are checked
+  // where they are read; this is the last resort): exit 1 with its message,
+  // after the unwinding has closed the devices and removed the pty link.
+  try {
+    return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("nbvscout-sim: out of memory\n", stderr);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "nbvscout-sim: %s\n", e.what());
+  }
+  return 1;
 }
