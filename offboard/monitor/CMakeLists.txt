@@ -26,6 +26,8 @@ nbvscout_library(nbvscout_monitor
     state_json.cpp
     monitor_hub.cpp
     monitor_config.cpp
+    access_policy.cpp
+    queue_wait_pool.cpp
     monitor_server.cpp
     ${web_cpp}
-  DEPS nbvscout_layout PkgConfig::HTTPLIB nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
+  DEPS nbvscout_layout PkgConfig::HTTPLIB nlohmann_json::nlohmann_json yaml-cpp nbvscout::sodium Threads::Threads)

@@ -2,7 +2,7 @@
 // for tests: connected event-stream clients, events sent, requests and how
 // they ended, and bad input refused before it reached the session.
 //
-// Memory: seven integers. A plain aggregate.
+// Memory: nine integers. A plain aggregate.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +17,8 @@ struct MonitorCounters {
   std::uint64_t refused = 0;        // requests the session answered "no"
   std::uint64_t unanswered = 0;     // requests that timed out or found the queue full
   std::uint64_t bad_requests = 0;   // malformed HTTP requests (400)
+  std::uint64_t forbidden = 0;      // refused by the access policy (401, 403, 415)
+  std::uint64_t expired = 0;        // requests past their deadline before they reached the session (503)
 };
 
 }  // namespace nbvscout::monitor

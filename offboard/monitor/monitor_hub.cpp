@@ -123,6 +123,16 @@ void MonitorHub::bad_request() {
   ++counters_.bad_requests;
 }
 
+void MonitorHub::forbidden_request() {
+  const std::lock_guard lock(mutex_);
+  ++counters_.forbidden;
+}
+
+void MonitorHub::expired_request() {
+  const std::lock_guard lock(mutex_);
+  ++counters_.expired;
+}
+
 MonitorCounters MonitorHub::counters() const {
   const std::lock_guard lock(mutex_);
   return counters_;

@@ -67,6 +67,8 @@ class MonitorHub {
   void stream_closed();
   void event_sent();
   void bad_request();
+  void forbidden_request();
+  void expired_request();
   [[nodiscard]] MonitorCounters counters() const;
 
  private:

@@ -3,11 +3,14 @@
 // model, follows the robot, and turns clicks and buttons into requests.
 #include <gtest/gtest.h>
 
+#include <httplib.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "offboard/monitor/monitor_server.hpp"
 #include "tests/browser/chromedriver_process.hpp"
@@ -246,6 +249,96 @@ TEST_F(MonitorBrowserTest, ButtonsSendPauseResumeNextAndContinuous) {
   ASSERT_TRUE(web_->wait_until("return document.getElementById('answer').textContent === 'continuous accepted';", 5s,
                                error))
       << error;
+}
+
+// Issue 13, item 3: a page from another origin (a second server on another
+// loopback port, the kind of page an operator might open in the same
+// browser, which then holds the monitor's session cookie) tries every
+// request a page can make without the monitor's consent. Each is refused,
+// and nothing reaches the session.
+std::string attacker_page(const std::string& monitor) {
+  return R"(<!DOCTYPE html><html><head><meta charset="utf-8"><title>elsewhere</title></head><body>
+<iframe name="sink1" id="sink1"></iframe><iframe name="sink2" id="sink2"></iframe>
+<form id="json-form" method="post" enctype="text/plain" target="sink1" action=")" +
+         monitor + R"(/api/goal"><input type="hidden" name='{"x":-1.0,"y":-0.2,"pad":"' value='"}'></form>
+<form id="pause-form" method="post" target="sink2" action=")" +
+         monitor + R"(/api/pause"><input type="hidden" name="a" value="b"></form>
+<script>
+'use strict';
+const M = ')" + monitor + R"(';
+const results = {};
+async function attempt(name, f) {
+  try { results[name] = String(await f()); } catch (e) { results[name] = 'blocked: ' + e.message; }
+}
+function submitted(form, frame) {
+  return new Promise(done => {
+    document.getElementById(frame).onload = () => done('loaded');
+    document.getElementById(form).submit();
+    setTimeout(() => done('timeout'), 3000);
+  });
+}
+(async () => {
+  const goal = '{"x":-1.0,"y":-0.2}';
+  for (const p of ['goal', 'pause', 'resume', 'next', 'continuous']) {
+    await attempt('no-cors POST /api/' + p, () => fetch(M + '/api/' + p, {method: 'POST', mode: 'no-cors',
+        credentials: 'include', headers: {'Content-Type': 'text/plain'}, body: p === 'goal' ? goal : '{"on":true}'})
+        .then(r => r.type));
+  }
+  await attempt('cors JSON POST /api/goal', () => fetch(M + '/api/goal', {method: 'POST', credentials: 'include',
+      headers: {'Content-Type': 'application/json'}, body: goal}).then(r => r.status));
+  await attempt('GET /api/state', () => fetch(M + '/api/state', {credentials: 'include'}).then(r => r.text()));
+  await attempt('no-cors GET /api/state', () => fetch(M + '/api/state', {mode: 'no-cors', credentials: 'include'})
+      .then(r => r.type));
+  await attempt('EventSource /events', () => new Promise(done => {
+    const es = new EventSource(M + '/events', {withCredentials: true});
+    es.addEventListener('state', ev => { es.close(); done('state: ' + ev.data.length + ' bytes'); });
+    es.onerror = () => { es.close(); done('blocked: error event'); };
+  }));
+  await attempt('form POST /api/goal (text/plain JSON)', () => submitted('json-form', 'sink1'));
+  await attempt('form POST /api/pause', () => submitted('pause-form', 'sink2'));
+  document.body.dataset.results = JSON.stringify(results);
+})();
+</script></body></html>)";
+}
+
+TEST_F(MonitorBrowserTest, APageFromAnotherOriginCannotDriveTheRobotOrReadItsState) {
+  // The operator's page is open (SetUp): the browser holds the monitor's cookie.
+  const std::string monitor = "http://127.0.0.1:" + std::to_string(server_->port());
+  httplib::Server elsewhere;
+  const std::string page = attacker_page(monitor);
+  elsewhere.Get("/", [&page](const httplib::Request&, httplib::Response& res) {
+    res.set_content(page, "text/html; charset=utf-8");
+  });
+  const int port = elsewhere.bind_to_any_port("127.0.0.1");
+  ASSERT_GT(port, 0);
+  std::thread serving([&] { elsewhere.listen_after_bind(); });
+  struct StopOnExit {
+    httplib::Server& server;
+    std::thread& thread;
+    ~StopOnExit() {
+      while (!server.is_running() && thread.joinable()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      server.stop();
+      thread.join();
+    }
+  } stop_on_exit{elsewhere, serving};
+  const std::string url = "http://127.0.0.1:" + std::to_string(port) + "/";
+  ASSERT_NE(url.substr(0, url.size() - 1), monitor);
+  std::string error;
+  ASSERT_TRUE(web_->navigate(url, error)) << error;
+  ASSERT_TRUE(web_->wait_until("return document.body.dataset.results !== undefined;", 30s, error)) << error;
+  const json results = json::parse(run("return document.body.dataset.results;").get<std::string>());
+  std::cout << "from " << url << ":\n";
+  for (const auto& [name, outcome] : results.items()) std::cout << "  " << name << ": " << outcome << "\n";
+  // The page never got the state.
+  EXPECT_EQ(results["GET /api/state"].get<std::string>().find("\"region\""), std::string::npos);
+  EXPECT_EQ(results["EventSource /events"].get<std::string>().find("state:"), std::string::npos);
+  // Nothing reached the session: the robot does not move.
+  std::this_thread::sleep_for(500ms);
+  EXPECT_TRUE(session_->seen().empty()) << session_->seen().size() << " requests reached the session, the first "
+                                        << monitor::to_string(session_->seen().at(0).kind);
+  EXPECT_FALSE(hub_.pop_request().has_value());
+  // The server refused them (the cross-origin requests the browser sent at all).
+  EXPECT_GE(hub_.counters().forbidden, 8U);
 }
 
 TEST_F(MonitorBrowserTest, StatusShowsADroppedStreamAndReconnects) {

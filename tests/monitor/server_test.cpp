@@ -46,9 +46,11 @@ class MonitorServerTest : public ::testing::Test {
   MonitorServer server_{hub_, test_config()};
 };
 
-// The client needs the port, known only after start(): made per test.
+// The client needs the port and the token, known only after start(): made
+// per test. It is a script: the token goes in the Authorization header.
 httplib::Client client_for(const MonitorServer& s) {
   httplib::Client c("127.0.0.1", s.port());
+  c.set_default_headers({{"Authorization", "token " + s.token()}});
   c.set_read_timeout(5, 0);
   c.set_connection_timeout(2, 0);
   return c;
