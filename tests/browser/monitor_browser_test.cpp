@@ -338,6 +338,7 @@ TEST_F(MonitorBrowserTest, APageFromAnotherOriginCannotDriveTheRobotOrReadItsSta
                                         << monitor::to_string(session_->seen().at(0).kind);
   EXPECT_FALSE(hub_.pop_request().has_value());
   // The server refused them (the cross-origin requests the browser sent at all).
+  std::cout << "refused by the monitor: " << hub_.counters().forbidden << " requests\n";
   EXPECT_GE(hub_.counters().forbidden, 8U);
 }
 
@@ -348,9 +349,20 @@ TEST_F(MonitorBrowserTest, StatusShowsADroppedStreamAndReconnects) {
   ASSERT_TRUE(web_->wait_until("return document.getElementById('connection').textContent !== 'connected';", 10s,
                                error))
       << error;
+  const std::string token = server_->token();
   monitor::MonitorConfig config;
   config.port = port;
   config.keepalive_s = 1.0;
+  // Restarted with a new token: the page's session is not this run's, and it says so.
+  server_ = std::make_unique<monitor::MonitorServer>(hub_, config);
+  ASSERT_TRUE(server_->start(error)) << error;
+  ASSERT_NE(server_->token(), token);
+  ASSERT_TRUE(web_->wait_until("return document.getElementById('connection').textContent.includes('session cookie');",
+                               15s, error))
+      << error << " " << run("return document.getElementById('connection').textContent;");
+  server_->stop();
+  // Restarted with the same (fixed) token: the page reconnects by itself.
+  config.token = token;
   server_ = std::make_unique<monitor::MonitorServer>(hub_, config);
   ASSERT_TRUE(server_->start(error)) << error;
   view_.phase = "sensing";

@@ -165,7 +165,13 @@
     });
     es.addEventListener('error', () => {
       if (es.readyState === EventSource.CLOSED) {
-        setConnection(false, 'disconnected, retrying');
+        // Refused (401/403: this page's session is not the running monitor's,
+        // e.g. after a restart with a new token; 503: too many pages open)?
+        fetch('api/state', {cache: 'no-store'})
+          .then(r => r.status === 401 || r.status === 403
+            ? r.json().then(j => setConnection(false, j.message + ' (retrying)'))
+            : setConnection(false, r.status === 503 ? 'too many monitor pages open, retrying' : 'disconnected, retrying'))
+          .catch(() => setConnection(false, 'disconnected, retrying'));
         setTimeout(connect, 2000);
       } else {
         setConnection(false, 'reconnecting');
