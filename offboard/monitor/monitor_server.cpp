@@ -174,7 +174,9 @@ bool MonitorServer::start(std::string& error) {
   }
   std::vector<std::string> names = config_.allowed_hosts;
   names.push_back(config_.host);
-  policy_.emplace(config_.token, port_, tls_, names);
+  // A restart of this server keeps its token, so its open pages stay signed in.
+  std::string token = config_.token.empty() && policy_ ? policy_->token() : config_.token;
+  policy_.emplace(std::move(token), port_, tls_, names);
   if (!is_loopback(config_.host) && !tls_) {
     warnings_.push_back("the monitor listens on " + config_.host + ":" + std::to_string(port_) +
                         ", beyond loopback, without TLS: its token and session cookie cross the network in clear "

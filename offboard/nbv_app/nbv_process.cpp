@@ -161,6 +161,7 @@ std::optional<int> NbvProcess::setup(const NbvOptions& o) {
       return 1;
     }
     std::printf("nbvscout-nbv: monitor at %s\n", monitor_->url().c_str());
+    for (const std::string& w : monitor_->warnings()) spdlog::warn("monitor: {}", w);
   }
   std::fflush(stdout);
   return std::nullopt;

@@ -115,7 +115,8 @@ bool HilRig::start_onboard(std::uint16_t server_port, std::string& error) {
 std::string HilRig::monitor_url(Child& nbv) {
   std::smatch m;
   const std::string out = nbv.output();
-  if (!std::regex_search(out, m, std::regex("monitor at (http://127\\.0\\.0\\.1:[0-9]+/)"))) return {};
+  const std::regex url("monitor at (http://127\\.0\\.0\\.1:[0-9]+/\\?token=[0-9a-fA-F]+)");
+  if (!std::regex_search(out, m, url)) return {};
   return m[1].str();
 }
 

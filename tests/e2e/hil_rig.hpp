@@ -55,7 +55,7 @@ class HilRig {
   Child& onboard() { return onboard_; }
   Child& nbv() { return nbv_; }
   [[nodiscard]] std::uint16_t link_port() const { return link_port_; }
-  // The monitor URL nbvscout-nbv `nbv` printed, empty if none yet.
+  // The monitor URL nbvscout-nbv `nbv` printed (with its ?token=), empty if none yet.
   [[nodiscard]] static std::string monitor_url(Child& nbv);
 
   void pump();

@@ -147,12 +147,13 @@ class SystemBrowserTest : public ::testing::Test {
   json api_state() {
     const std::smatch m = [&] {
       std::smatch r;
-      std::regex_search(url_, r, std::regex("http://127\\.0\\.0\\.1:([0-9]+)/"));
+      std::regex_search(url_, r, std::regex("http://127\\.0\\.0\\.1:([0-9]+)/\\?token=([0-9a-fA-F]+)"));
       return r;
     }();
+    if (m.size() < 3) return json();
     httplib::Client c("127.0.0.1", std::stoi(m[1].str()));
     c.set_read_timeout(5, 0);
-    const httplib::Result r = c.Get("/api/state");
+    const httplib::Result r = c.Get("/api/state", httplib::Headers{{"Authorization", "token " + m[2].str()}});
     if (!r) return json();
     return json::parse(r->body, nullptr, false);
   }

@@ -150,8 +150,10 @@ TEST_F(NbvProcessTest, ExploresTheTwoRoomsToCompletion) {
   // The monitor's hooks reach the session: its state, a refused goal, pause and resume.
   std::smatch m;
   const std::string head = nbv_.output();
-  ASSERT_TRUE(std::regex_search(head, m, std::regex("monitor at http://127\\.0\\.0\\.1:([0-9]+)/"))) << head;
+  ASSERT_TRUE(std::regex_search(head, m, std::regex("monitor at http://127\\.0\\.0\\.1:([0-9]+)/\\?token=([0-9a-f]+)")))
+      << head;
   httplib::Client monitor("127.0.0.1", std::stoi(m[1].str()));
+  monitor.set_default_headers({{"Authorization", "token " + m[2].str()}});  // a script: the token in a header
   monitor.set_read_timeout(5, 0);
   ASSERT_TRUE(wait_for(nbv_, "nbvscout-nbv: view 1 ", 90.0)) << nbv_.output();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
