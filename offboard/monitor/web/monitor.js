@@ -135,11 +135,20 @@
     answerBox.className = accepted === null ? 'pending' : (accepted ? 'accepted' : 'refused');
   }
 
+  // A request waits WAIT_S at most: the server is told (Prefer: wait), so it
+  // drops the request rather than act on it after that; the page gives up
+  // 2 s later (network margin) and says so.
+  const WAIT_S = 10;
   function post(path, body) {
-    const init = {method: 'POST', headers: {'Content-Type': 'application/json'}, body: body ? JSON.stringify(body) : '{}'};
+    const abort = new AbortController();
+    const timer = setTimeout(() => abort.abort(), (WAIT_S + 2) * 1000);
+    const init = {method: 'POST', headers: {'Content-Type': 'application/json', 'Prefer': 'wait=' + WAIT_S},
+                  body: body ? JSON.stringify(body) : '{}', signal: abort.signal};
     return fetch(path, init)
       .then(r => r.json().then(j => showAnswer(r.status === 200 && j.accepted, j.message || ('HTTP ' + r.status))))
-      .catch(e => showAnswer(false, 'no connection to the monitor (' + e.message + ')'));
+      .catch(e => showAnswer(false, e.name === 'AbortError' ? 'no answer from the monitor in ' + (WAIT_S + 2) + ' s'
+                                                           : 'no connection to the monitor (' + e.message + ')'))
+      .finally(() => clearTimeout(timer));
   }
 
   document.getElementById('btn-next').addEventListener('click', () => post('api/next'));
