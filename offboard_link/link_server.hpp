@@ -115,6 +115,10 @@ class LinkServer {
   // The boot id of the robot whose models pop_model returns (of the model it
   // returned last, or the restored one); 0 before any.
   [[nodiscard]] std::uint64_t robot_boot_id() const noexcept { return popped_boot_id_; }
+  // The boot id (Hello) of the robot on the active session; 0 when none is active.
+  [[nodiscard]] std::uint64_t active_robot_boot_id() const noexcept {
+    return active_ ? robot_boot_id_.value_or(0) : 0;
+  }
   [[nodiscard]] std::uint32_t committed_model_seq() const noexcept { return committed_model_seq_; }
   [[nodiscard]] std::optional<Status> pop_status();
   [[nodiscard]] std::optional<RawScan> pop_raw_scan();

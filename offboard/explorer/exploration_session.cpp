@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace nbvscout::explorer {
 
@@ -15,6 +16,8 @@ const char* describe(Phase p) noexcept {
       return "planning";
     case Phase::kDriving:
       return "driving";
+    case Phase::kRelocalising:
+      return "relocalising";
     case Phase::kPaused:
       return "paused";
     case Phase::kComplete:
@@ -25,9 +28,38 @@ const char* describe(Phase p) noexcept {
   return "unknown";
 }
 
+namespace {
+
+// The layout's alignment parameters opened up for a search with no
+// odometry prior: any heading, the window around the last known pose, no
+// pull towards the prior, and many more hypotheses.
+layout::AlignParams relocalisation_params(const layout::AlignParams& base, const ExplorerParams& p) {
+  layout::AlignParams a = base;
+  a.rotation_gate_rad = std::numbers::pi;
+  a.translation_gate_m = p.relocalise_window_m;
+  a.prior_weight_m = 0.0;
+  a.samples = std::max<std::uint32_t>(a.samples, 400);
+  a.single_segments = std::max<std::uint32_t>(a.single_segments, 8);
+  a.max_hypotheses = std::max<std::uint32_t>(a.max_hypotheses, 20000);
+  a.keep_hypotheses = std::max<std::uint16_t>(a.keep_hypotheses, 24);
+  return a;
+}
+
+constexpr std::size_t kRelocalisationViews = 16;  // merged views nearest the last known pose
+
+}  // namespace
+
 ExplorationSession::ExplorationSession(const ExplorerParams& params, const layout::LayoutParams& layout,
                                        const nbv::PlannerParams& planner)
-    : params_(params), planner_params_(planner), builder_(layout), planner_(planner) {}
+    : params_(params),
+      planner_params_(planner),
+      builder_(layout),
+      planner_(planner),
+      relocaliser_(relocalisation_params(layout.align, params)) {}
+
+bool ExplorationSession::relocalising() const noexcept {
+  return phase_ == Phase::kRelocalising || (phase_ == Phase::kWaitingForRobot && resume_phase_ == Phase::kRelocalising);
+}
 
 Phase ExplorationSession::phase() const noexcept {
   if (paused_ && !finished()) return Phase::kPaused;
@@ -45,6 +77,7 @@ layout::Pose2 ExplorationSession::to_odometry() const noexcept {
 }
 
 layout::Pose2 ExplorationSession::robot_pose() const noexcept {
+  if (relocalising()) return reloc_from_;
   if (have_status_) return to_odometry().inverse().compose(status_odom_);
   return estimate_.compose(params_.sensor_mount.inverse());
 }
@@ -69,8 +102,9 @@ void ExplorationSession::command(Output& out, link::CommandKind kind) const {
   emit(out, c);
 }
 
-void ExplorationSession::on_connected(double t, Output& out) {
+void ExplorationSession::on_connected(double t, std::uint64_t robot_boot_id, Output& out) {
   connected_ = true;
+  if (robot_boot_id != 0 && robot_boot_id != boot_) robot_boot(robot_boot_id, out);
   link::Command c;
   c.kind = link::CommandKind::kSetContinuous;
   c.continuous = continuous_;
@@ -91,6 +125,41 @@ void ExplorationSession::on_connected(double t, Output& out) {
 
 void ExplorationSession::on_disconnected(double, Output&) { connected_ = false; }
 
+void ExplorationSession::robot_boot(std::uint64_t boot, Output& out) {
+  // The first boot only names the frame; a later one voids it, and the
+  // robot must be found again if there is a layout to find it in.
+  const bool relocalise = boot_ != 0 && have_frame_ && !finished();
+  SessionRecord rec;
+  rec.kind = SessionRecordKind::kRobotBoot;
+  rec.robot_boot_id = boot;
+  rec.relocalise = relocalise;
+  rec.pose = robot_pose();  // from the old frame's last Status, before it is voided
+  out.records.push_back(rec);
+  ++robot_boots_;
+  const bool first = boot_ == 0;
+  boot_ = boot;
+  if (first) return;
+  have_status_ = false;
+  path_odom_.clear();
+  if (!relocalise) return;
+  const Phase before = phase_ == Phase::kWaitingForRobot ? resume_phase_ : phase_;
+  if (before != Phase::kRelocalising) {
+    reloc_from_ = rec.pose;
+    reloc_resume_ = before;
+  }
+  reloc_failed_views_ = 0;
+  held_.clear();
+  phase_ = Phase::kRelocalising;
+  message_ = "the robot restarted (new boot): relocalising before any motion";
+}
+
+void ExplorationSession::start_relocalisation_view(double t, Output& out) {
+  phase_ = Phase::kRelocalising;
+  held_.clear();
+  view_started_t_ = t;
+  if (!paused_) command(out, link::CommandKind::kView360);
+}
+
 void ExplorationSession::resume(double t, Output& out) {
   if (paused_) {
     command(out, link::CommandKind::kStop);
@@ -108,6 +177,9 @@ void ExplorationSession::resume(double t, Output& out) {
       path_sent_t_ = t;
       if (!path_pending_) send_path(t, out);
       break;
+    case Phase::kRelocalising:
+      start_relocalisation_view(t, out);
+      break;
     default:
       break;
   }
@@ -124,18 +196,39 @@ void ExplorationSession::enter_sensing(double t, Output& out) {
 
 void ExplorationSession::on_model(double t, const ModelEvent& m, Output& out) {
   if (m.local == nullptr) return;
+  if (m.robot_boot_id != 0 && boot_ != 0 && m.robot_boot_id != boot_) {
+    message_ = "model " + std::to_string(m.model_seq) + " of an earlier robot boot left out";
+    return;
+  }
   const layout::Pose2 sensor_odom = sensor_pose(m.odometry);
   if (m.view_stop == 0) {
     ++models_streamed_;
+    if (relocalising()) return;  // no frame to show it in yet
     stream_ = *m.local;
     stream_pose_ = to_odometry().inverse().compose(sensor_odom);
     return;
   }
+  if (relocalising()) {
+    if (m.view_stop > 4) return;
+    held_.push_back(HeldStop{m.model_seq, m.view_stop, m.odometry, *m.local});
+    if (m.view_stop == 4) relocalise(t, out);
+    return;
+  }
   const layout::Pose2 prior = have_frame_ ? estimate_.compose(odom_sensor_.between(sensor_odom)) : sensor_odom;
-  const layout::StepReport r = builder_.add_at(*m.local, prior, have_frame_);
+  merge_stop(m, prior, have_frame_, out);
+  // Before the first connection only replay's left-over model arrives here:
+  // it belongs to the view the journal was taking.
+  const bool sensing = phase_ == Phase::kSensing || (phase_ == Phase::kWaitingForRobot && resume_phase_ == Phase::kSensing);
+  if (!sensing || m.view_stop > 4) return;
+  stops_ = static_cast<std::uint8_t>(stops_ | (1U << (m.view_stop - 1U)));
+  if (m.view_stop == 4) view_done(t, out);
+}
+
+void ExplorationSession::merge_stop(const ModelEvent& m, const layout::Pose2& prior, bool align, Output& out) {
+  const layout::StepReport r = builder_.add_at(*m.local, prior, align);
   have_frame_ = true;
   estimate_ = r.alignment.pose;
-  odom_sensor_ = sensor_odom;
+  odom_sensor_ = sensor_pose(m.odometry);
   if (r.merged) ++models_merged_;
   SessionRecord rec;
   rec.kind = SessionRecordKind::kModel;
@@ -146,12 +239,104 @@ void ExplorationSession::on_model(double t, const ModelEvent& m, Output& out) {
   rec.reliable = r.alignment.reliable;
   out.records.push_back(rec);
   if (!r.alignment.reliable) message_ = "view stop " + std::to_string(m.view_stop) + ": alignment unreliable";
-  // Before the first connection only replay's left-over model arrives here:
-  // it belongs to the view the journal was taking.
-  const bool sensing = phase_ == Phase::kSensing || (phase_ == Phase::kWaitingForRobot && resume_phase_ == Phase::kSensing);
-  if (!sensing || m.view_stop > 4) return;
-  stops_ = static_cast<std::uint8_t>(stops_ | (1U << (m.view_stop - 1U)));
-  if (m.view_stop == 4) view_done(t, out);
+}
+
+void ExplorationSession::relocalise(double t, Output& out) {
+  // The held stops as one 360 deg local model in the first stop's sensor frame.
+  const layout::Pose2 s1 = sensor_pose(held_.front().odometry);
+  layout::LocalModel view;
+  view.stamp_s = held_.back().local.stamp_s;
+  for (const HeldStop& h : held_) {
+    const layout::Pose2 rel = s1.between(sensor_pose(h.odometry));
+    for (layout::LocalSegment seg : h.local.segments) {
+      seg.a = rel.apply(seg.a);
+      seg.b = rel.apply(seg.b);
+      view.segments.push_back(seg);
+    }
+    for (layout::SurfacePoint p : h.local.points) {
+      p.p = rel.apply(p.p);
+      p.tangent = rel.rotate(p.tangent);
+      view.points.push_back(p);
+    }
+  }
+  // The reference: the merged views nearest the last known pose.
+  const std::vector<layout::MergedView>& views = builder_.model().views;
+  std::vector<std::pair<double, std::size_t>> nearest;
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    nearest.emplace_back(layout::norm(views[i].pose.translation() - reloc_from_.translation()), i);
+  }
+  const std::size_t n = std::min(kRelocalisationViews, nearest.size());
+  std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(n), nearest.end());
+  reference_.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    const layout::MergedView& v = views[nearest[k].second];
+    for (const layout::LocalSegment& seg : v.segments) {
+      reference_.push_back(layout::ModelSegment{v.pose.apply(seg.a), v.pose.apply(seg.b), seg.a_real_end,
+                                                seg.b_real_end, seg.a_half_gap_m, seg.b_half_gap_m});
+    }
+  }
+  relocaliser_.set_model(reference_);
+  // The search's centre: the robot where it was last known, since the new
+  // odometry frame's origin is where the robot stood at power-on.
+  const layout::AlignmentResult a = relocaliser_.align(view, reloc_from_.compose(s1));
+  const bool ok = a.reliable && a.quality >= params_.relocalise_min_quality;
+  if (!ok) {
+    ++relocalisation_failures_;
+    ++reloc_failed_views_;
+    const std::string why = a.reliable ? "quality below explorer.relocalise_min_quality" : std::string(a.reason);
+    SessionRecord rec;
+    rec.kind = SessionRecordKind::kRelocalisationFailed;
+    rec.count = relocalisation_failures_;
+    rec.quality = a.quality;
+    rec.reason = why;
+    out.records.push_back(rec);
+    held_.clear();
+    if (reloc_failed_views_ >= params_.relocalise_attempts) {
+      complete("relocalisation failed: " + std::to_string(reloc_failed_views_) + " views did not align (" + why + ")",
+               out);
+      return;
+    }
+    message_ = "relocalisation failed (" + why + ", quality " + std::to_string(a.quality) + "): another 360 deg view";
+    start_relocalisation_view(t, out);
+    return;
+  }
+  // Found: each stop merged from the pose found (and aligned once more).
+  const std::vector<HeldStop> stops = std::move(held_);
+  held_.clear();
+  for (const HeldStop& h : stops) {
+    const layout::Pose2 prior = a.pose.compose(s1.between(sensor_pose(h.odometry)));
+    merge_stop(ModelEvent{h.model_seq, h.view_stop, h.odometry, &h.local, boot_}, prior, true, out);
+  }
+  ++relocalisations_;
+  reloc_failed_views_ = 0;
+  const layout::Vec2 at = estimate_.compose(params_.sensor_mount.inverse()).translation();
+  SessionRecord rec;
+  rec.kind = SessionRecordKind::kRelocalised;
+  rec.count = relocalisations_;
+  rec.point = at;
+  rec.quality = a.quality;
+  out.records.push_back(rec);
+  message_ = "relocalised after the robot restarted (quality " + std::to_string(a.quality) + ")";
+  const Phase resume = reloc_resume_;
+  switch (resume) {
+    case Phase::kSensing:
+      phase_ = Phase::kSensing;
+      view_done(t, out);  // the relocalisation view is this position's view
+      return;
+    case Phase::kDriving:
+      if (goal_) {
+        phase_ = Phase::kDriving;
+        path_pending_ = true;  // a new path from where the robot is, at its first Status
+        goal_started_t_ = t;
+        path_sent_t_ = t;
+        return;
+      }
+      break;
+    default:
+      break;
+  }
+  phase_ = Phase::kPlanning;
+  if (!robot_fault_ && !paused_) plan(t, robot_position(), out);
 }
 
 void ExplorationSession::view_done(double t, Output& out) {
@@ -165,6 +350,7 @@ void ExplorationSession::view_done(double t, Output& out) {
   rec.views = views_;
   rec.path_m = path_m_;
   out.records.push_back(rec);
+  path_recorded_m_ = path_m_;
   const layout::TerminationReport term = builder_.model().region.termination(planner_params_.max_free_edge_m);
   out.views_done.push_back(ViewDone{views_, at, path_m_, term.free_edges_over, term.longest_free_edge_m});
   phase_ = Phase::kPlanning;
@@ -290,6 +476,15 @@ void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) 
   if (have_status_) path_m_ += layout::norm(s.odometry.translation() - status_odom_.translation());
   status_odom_ = s.odometry;
   have_status_ = true;
+  if (path_m_ - path_recorded_m_ >= params_.path_record_m) {
+    SessionRecord rec;
+    rec.kind = SessionRecordKind::kPath;
+    rec.path_m = path_m_;
+    rec.robot_boot_id = boot_;
+    rec.pose = status_odom_;
+    out.records.push_back(rec);
+    path_recorded_m_ = path_m_;
+  }
   robot_fault_ = s.state == link::RobotState::kFault;
   if (phase_ == Phase::kPlanning && !robot_fault_ && !paused_ && connected_) {
     plan(t, robot_position(), out);  // a fault held the plan back
@@ -340,6 +535,9 @@ void ExplorationSession::on_tick(double t, Output& out) {
   } else if (phase_ == Phase::kSensing && t - view_started_t_ > params_.view_timeout_s) {
     message_ = "the 360 deg view did not finish: sent again";
     enter_sensing(t, out);
+  } else if (phase_ == Phase::kRelocalising && t - view_started_t_ > params_.view_timeout_s) {
+    message_ = "the relocalisation view did not finish: sent again";
+    start_relocalisation_view(t, out);
   }
 }
 
@@ -398,6 +596,10 @@ void ExplorationSession::on_request(double t, const Request& r, Output& out) {
     answer(false, "a 360 deg view is in progress");
     return;
   }
+  if (phase_ == Phase::kRelocalising) {
+    answer(false, "the robot restarted: relocalising, no motion until it is found in the layout");
+    return;
+  }
   if (r.kind == RequestKind::kPlanNext) {
     plan(t, robot_position(), out);
     answer(phase_ == Phase::kDriving, phase_ == Phase::kDriving ? "next best view chosen" : "exploration ended: " + stop_reason_);
@@ -420,6 +622,7 @@ void ExplorationSession::on_request(double t, const Request& r, Output& out) {
 
 void ExplorationSession::replay_model(const ModelEvent& m, const SessionRecord& r) {
   if (m.local == nullptr || m.view_stop == 0) return;
+  if (m.robot_boot_id != 0) boot_ = m.robot_boot_id;
   layout::LocalModel empty;
   empty.stamp_s = m.local->stamp_s;
   static_cast<void>(builder_.add_at(r.merged ? *m.local : empty, r.estimate, false));
@@ -460,6 +663,7 @@ void ExplorationSession::replay_record(const SessionRecord& r) {
     case SessionRecordKind::kViewDone:
       views_ = r.views;
       path_m_ = r.path_m;
+      path_recorded_m_ = r.path_m;
       visited_.push_back(r.point);
       avoid_.push_back(r.point);
       stops_ = 0;
@@ -468,6 +672,42 @@ void ExplorationSession::replay_record(const SessionRecord& r) {
     case SessionRecordKind::kComplete:
       phase_ = Phase::kComplete;
       stop_reason_ = r.reason;
+      break;
+    case SessionRecordKind::kRobotBoot:
+      ++robot_boots_;
+      boot_ = r.robot_boot_id;
+      have_status_ = false;
+      if (r.relocalise) {
+        if (resume_phase_ != Phase::kRelocalising) {
+          reloc_from_ = r.pose;
+          reloc_resume_ = resume_phase_;
+        }
+        reloc_failed_views_ = 0;
+        held_.clear();
+        resume_phase_ = Phase::kRelocalising;
+      }
+      break;
+    case SessionRecordKind::kRelocalised:
+      relocalisations_ = r.count;
+      reloc_failed_views_ = 0;
+      held_.clear();
+      // As relocalise(): a goal goes on (its path made at the first Status),
+      // anything else plans (after the kViewDone that follows for a view).
+      resume_phase_ = reloc_resume_ == Phase::kDriving && goal_ ? Phase::kDriving : Phase::kPlanning;
+      if (resume_phase_ == Phase::kDriving) path_pending_ = true;
+      break;
+    case SessionRecordKind::kRelocalisationFailed:
+      relocalisation_failures_ = r.count;
+      ++reloc_failed_views_;
+      held_.clear();
+      break;
+    case SessionRecordKind::kPath:
+      path_m_ = r.path_m;
+      path_recorded_m_ = r.path_m;
+      if (r.robot_boot_id == boot_) {
+        status_odom_ = r.pose;
+        have_status_ = true;
+      }
       break;
   }
 }

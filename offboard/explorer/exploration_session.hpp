@@ -32,6 +32,26 @@
 // on reconnect the phase resumes: the path is sent again, or View360 if the
 // view was incomplete (the stops already merged stay merged). Streamed
 // models (view_stop 0, continuous mode) are kept for display only.
+// New robot boot: on_connected() carries the robot's boot identity from
+// the link's Hello. A boot other than the one whose odometry the session
+// holds means the robot program restarted and its odometry frame began
+// again at (0, 0, 0) wherever the robot stood, so every odometry-frame
+// value held (the transform, the path, the last Status) is void:
+//   -> Relocalising: no motion command is sent; View360 is. Its four stops
+//     are held, not merged; when the fourth arrives they are put together
+//     (by the new odometry's increments) into one 360 deg local model and
+//     aligned by the layout's ModelAligner with no odometry prior (any
+//     heading, relocalise_window_m around the last known pose, prior weight
+//     zero, many more hypotheses) against the views merged nearest the last
+//     known pose. Reliable and at least relocalise_min_quality: each stop is
+//     merged (aligned once more from that pose), the transform to the new
+//     odometry frame follows from them, kRelocalised is journaled and the
+//     phase the reboot interrupted goes on (a view counts as done; a goal
+//     gets a new path from where the robot is). Otherwise the view is
+//     dropped, kRelocalisationFailed journaled and a new view taken, still
+//     without motion; relocalise_attempts failures end the run.
+// Path length: path_m sums the Status odometry's increments within one
+// boot, and is journaled (kPath) every path_record_m.
 // Restart: replay_model()/replay_record() rebuild the layout and the
 // session from the journal (each model merged at its journaled estimate
 // without alignment, so the model is the same), then the phase resumes at
@@ -51,6 +71,7 @@
 #include "offboard/explorer/session_types.hpp"
 #include "offboard/layout/layout_builder.hpp"
 #include "offboard/layout/layout_params.hpp"
+#include "offboard/layout/model_aligner.hpp"
 #include "offboard/nbv/nbv_planner.hpp"
 #include "offboard/nbv/planner_params.hpp"
 
@@ -61,7 +82,9 @@ class ExplorationSession {
   // Every parameter set must have passed its validate().
   ExplorationSession(const ExplorerParams& params, const layout::LayoutParams& layout, const nbv::PlannerParams& planner);
 
-  void on_connected(double t, Output& out);
+  // `robot_boot_id` is the connected robot's boot identity (0: unknown, taken as the same boot).
+  void on_connected(double t, std::uint64_t robot_boot_id, Output& out);
+  void on_connected(double t, Output& out) { on_connected(t, 0, out); }
   void on_disconnected(double t, Output& out);
   void on_model(double t, const ModelEvent& model, Output& out);
   void on_status(double t, const StatusEvent& status, Output& out);
@@ -96,6 +119,12 @@ class ExplorationSession {
   // F's frame to the odometry frame (identity before the first model).
   [[nodiscard]] layout::Pose2 to_odometry() const noexcept;
   [[nodiscard]] std::uint64_t models_merged() const noexcept { return models_merged_; }
+  [[nodiscard]] bool relocalising() const noexcept;
+  [[nodiscard]] std::uint32_t relocalisations() const noexcept { return relocalisations_; }
+  [[nodiscard]] std::uint32_t relocalisation_failures() const noexcept { return relocalisation_failures_; }
+  // Distinct robot boots seen (connections and journal).
+  [[nodiscard]] std::uint32_t robot_boots() const noexcept { return robot_boots_; }
+  [[nodiscard]] std::uint64_t robot_boot_id() const noexcept { return boot_; }
   [[nodiscard]] std::uint64_t models_streamed() const noexcept { return models_streamed_; }
   // The latest streamed scan's local model and its sensor pose in F's frame.
   [[nodiscard]] const layout::LocalModel& stream_model() const noexcept { return stream_; }
@@ -113,6 +142,10 @@ class ExplorationSession {
   void fail_goal(double t, const std::string& why, Output& out);
   void complete(const std::string& reason, Output& out);
   void resume(double t, Output& out);
+  void robot_boot(std::uint64_t boot, Output& out);
+  void start_relocalisation_view(double t, Output& out);
+  void relocalise(double t, Output& out);
+  void merge_stop(const ModelEvent& m, const layout::Pose2& prior, bool align, Output& out);
   [[nodiscard]] layout::Vec2 robot_position() const noexcept;
   [[nodiscard]] layout::Pose2 sensor_pose(const layout::Pose2& robot) const noexcept;
 
@@ -153,6 +186,25 @@ class ExplorationSession {
   double goal_budget_s_ = 0.0;  // goal_timeout_s plus twice the path's length at cruise speed
   double path_sent_t_ = 0.0;
   double last_send_t_ = 0.0;
+
+  // Relocalisation after a new robot boot.
+  struct HeldStop {
+    std::uint32_t model_seq = 0;
+    std::uint8_t view_stop = 0;
+    layout::Pose2 odometry;  // robot, the new boot's odometry frame
+    layout::LocalModel local;
+  };
+  layout::ModelAligner relocaliser_;
+  std::vector<layout::ModelSegment> reference_;
+  std::vector<HeldStop> held_;        // the relocalisation view's stops so far
+  layout::Pose2 reloc_from_;          // the last known robot pose, F's frame
+  Phase reloc_resume_ = Phase::kSensing;  // what the reboot interrupted
+  std::uint32_t reloc_failed_views_ = 0;  // of the current relocalisation
+  std::uint32_t relocalisations_ = 0;
+  std::uint32_t relocalisation_failures_ = 0;
+  std::uint32_t robot_boots_ = 0;
+  std::uint64_t boot_ = 0;            // the boot whose odometry frame the session holds; 0: none yet
+  double path_recorded_m_ = 0.0;      // path_m at the last kPath / kViewDone record
 
   std::uint64_t models_merged_ = 0;
   std::uint64_t models_streamed_ = 0;

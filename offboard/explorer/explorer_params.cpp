@@ -16,6 +16,14 @@ std::string_view validate(const ExplorerParams& p) noexcept {
   if (!positive(p.cruise_speed_m_s)) return "explorer.cruise_speed_m_s must be > 0";
   if (p.max_views == 0) return "explorer.max_views must be >= 1";
   if (p.max_failed_in_row == 0) return "explorer.max_failed_in_row must be >= 1";
+  if (!positive(p.relocalise_window_m) || p.relocalise_window_m > 10.0) {
+    return "explorer.relocalise_window_m must be in (0, 10]";
+  }
+  if (!positive(p.relocalise_min_quality) || p.relocalise_min_quality > 1.0) {
+    return "explorer.relocalise_min_quality must be in (0, 1]";
+  }
+  if (p.relocalise_attempts == 0) return "explorer.relocalise_attempts must be >= 1";
+  if (!positive(p.path_record_m)) return "explorer.path_record_m must be > 0";
   if (!positive(p.beam_increment_rad) || p.beam_increment_rad > 0.1) {
     return "explorer.beam_increment_rad must be in (0, 0.1]";
   }

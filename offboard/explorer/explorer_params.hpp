@@ -24,6 +24,15 @@ struct ExplorerParams {
   double cruise_speed_m_s = 0.3;      // per-waypoint speed sent with the path
   std::uint32_t max_views = 60;       // stop after this many 360 deg views
   std::uint32_t max_failed_in_row = 5;  // this many goals given up in a row ends the run ("stuck")
+  // A new robot boot (its odometry frame restarted): a 360 deg view is
+  // aligned with no odometry prior, any heading, within relocalise_window_m
+  // of the last known pose, against the views merged nearest it; it is
+  // accepted when reliable and matching at least relocalise_min_quality of
+  // its usable length. relocalise_attempts views failing that end the run.
+  double relocalise_window_m = 1.5;
+  double relocalise_min_quality = 0.4;
+  std::uint32_t relocalise_attempts = 3;
+  double path_record_m = 0.2;         // path_m is journaled each time it grows this much
   double beam_increment_rad = 0.008726646259971648;  // bearings at which received polylines are cast (0.5 deg)
   layout::Pose2 sensor_mount;         // the laser's pose on the base, robot frame (m, rad)
 };

@@ -9,7 +9,34 @@ namespace nbvscout::explorer {
 
 namespace {
 
-constexpr std::array<std::string_view, 6> kNames = {"model", "goal", "goal_failed", "arrived", "view_done", "complete"};
+constexpr std::array<std::string_view, 10> kNames = {"model",     "goal",        "goal_failed",
+                                                     "arrived",   "view_done",   "complete",
+                                                     "robot_boot", "relocalised", "relocalisation_failed",
+                                                     "path"};
+
+// A u64 boot id as 16 hex digits: JSON numbers are read back as doubles.
+std::string boot_text(std::uint64_t boot) {
+  std::string out(16, '0');
+  for (std::size_t i = 0; i < 16; ++i) out[15 - i] = "0123456789abcdef"[(boot >> (4U * i)) & 0xFU];
+  return out;
+}
+
+bool parse_boot(const std::string& text, std::uint64_t& boot) {
+  if (text.size() != 16) return false;
+  boot = 0;
+  for (const char c : text) {
+    std::uint64_t d = 0;
+    if (c >= '0' && c <= '9') {
+      d = static_cast<std::uint64_t>(c - '0');
+    } else if (c >= 'a' && c <= 'f') {
+      d = static_cast<std::uint64_t>(c - 'a' + 10);
+    } else {
+      return false;
+    }
+    boot = (boot << 4U) | d;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -42,6 +69,26 @@ std::vector<std::uint8_t> encode_session_record(const SessionRecord& r) {
       break;
     case SessionRecordKind::kComplete:
       j["reason"] = r.reason;
+      break;
+    case SessionRecordKind::kRobotBoot:
+      j["boot"] = boot_text(r.robot_boot_id);
+      j["relocalise"] = r.relocalise;
+      j["pose"] = {r.pose.x, r.pose.y, r.pose.theta};
+      break;
+    case SessionRecordKind::kRelocalised:
+      j["count"] = r.count;
+      j["point"] = {r.point.x, r.point.y};
+      j["quality"] = r.quality;
+      break;
+    case SessionRecordKind::kRelocalisationFailed:
+      j["count"] = r.count;
+      j["quality"] = r.quality;
+      j["reason"] = r.reason;
+      break;
+    case SessionRecordKind::kPath:
+      j["path_m"] = r.path_m;
+      j["boot"] = boot_text(r.robot_boot_id);
+      j["pose"] = {r.pose.x, r.pose.y, r.pose.theta};
       break;
   }
   const std::string text = j.dump();
@@ -86,7 +133,18 @@ std::optional<SessionRecord> decode_session_record(std::span<const std::uint8_t>
     out = j[key].get<std::string>();
     return true;
   };
+  const auto boot = [&](std::uint64_t& out) {
+    std::string t;
+    return text("boot", t) && parse_boot(t, out);
+  };
+  const auto pose3 = [&](const char* key, layout::Pose2& out) {
+    std::array<double, 3> v{};
+    if (!array(key, 3, v.data())) return false;
+    out = layout::Pose2{v[0], v[1], v[2]};
+    return true;
+  };
   bool ok = true;
+  double count = 0.0;
   double seq = 0.0;
   double stop = 0.0;
   double views = 0.0;
@@ -116,7 +174,20 @@ std::optional<SessionRecord> decode_session_record(std::span<const std::uint8_t>
     case SessionRecordKind::kComplete:
       ok = text("reason", r.reason);
       break;
+    case SessionRecordKind::kRobotBoot:
+      ok = boot(r.robot_boot_id) && flag("relocalise", r.relocalise) && pose3("pose", r.pose);
+      break;
+    case SessionRecordKind::kRelocalised:
+      ok = number("count", count) && array("point", 2, point.data()) && number("quality", r.quality);
+      break;
+    case SessionRecordKind::kRelocalisationFailed:
+      ok = number("count", count) && number("quality", r.quality) && text("reason", r.reason);
+      break;
+    case SessionRecordKind::kPath:
+      ok = number("path_m", r.path_m) && boot(r.robot_boot_id) && pose3("pose", r.pose);
+      break;
   }
+  r.count = static_cast<std::uint32_t>(count);
   r.point = layout::Vec2{point[0], point[1]};
   if (!ok) {
     error = "session record '" + kind + "': a field is missing or has the wrong type";

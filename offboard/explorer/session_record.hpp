@@ -9,7 +9,22 @@
 //   kArrived     the robot reached the goal; a 360 deg view follows;
 //   kViewDone    the 360 deg view at `point` is finished (views = count,
 //                path_m = the odometry path length so far);
-//   kComplete    the exploration ended (`reason`).
+//   kComplete    the exploration ended (`reason`);
+//   kRobotBoot   the robot connected with a new boot identity
+//                (`robot_boot_id`): its odometry frame starts again at its
+//                pose at power-on; `relocalise` says the session must find
+//                the robot in the layout again, `pose` the last known robot
+//                pose in F's frame;
+//   kRelocalised a 360 deg view of the new boot was aligned to the layout
+//                (written after that view's kModel records): `count` so
+//                far, `point` the robot centre, `quality` the matched
+//                fraction;
+//   kRelocalisationFailed  such a view did not align well enough (`count`
+//                failures so far, `quality`, `reason`);
+//   kPath        the odometry path length so far (`path_m`), written every
+//                ExplorerParams::path_record_m, with the robot's odometry
+//                `pose` under `robot_boot_id`, so that a restarted process
+//                reports the whole path.
 // The payload is a small JSON object (nlohmann::json): the journal is
 // append-only and read once at start-up, so a readable, extensible
 // encoding costs nothing that matters.
@@ -27,7 +42,18 @@
 
 namespace nbvscout::explorer {
 
-enum class SessionRecordKind : std::uint8_t { kModel, kGoal, kGoalFailed, kArrived, kViewDone, kComplete };
+enum class SessionRecordKind : std::uint8_t {
+  kModel,
+  kGoal,
+  kGoalFailed,
+  kArrived,
+  kViewDone,
+  kComplete,
+  kRobotBoot,
+  kRelocalised,
+  kRelocalisationFailed,
+  kPath,
+};
 
 struct SessionRecord {
   SessionRecordKind kind = SessionRecordKind::kModel;
@@ -36,11 +62,16 @@ struct SessionRecord {
   layout::Pose2 estimate;         // kModel: sensor pose in F's frame
   bool merged = false;            // kModel
   bool reliable = false;          // kModel: the alignment was reliable
-  layout::Vec2 point;             // kGoal, kGoalFailed, kArrived, kViewDone (robot centre, F's frame)
+  layout::Vec2 point;             // kGoal, kGoalFailed, kArrived, kViewDone, kRelocalised (robot centre, F's frame)
   bool user = false;              // kGoal
   std::uint32_t views = 0;        // kViewDone
-  double path_m = 0.0;            // kViewDone: odometry path length so far
-  std::string reason;             // kGoalFailed, kComplete
+  double path_m = 0.0;            // kViewDone, kPath: odometry path length so far
+  std::string reason;             // kGoalFailed, kComplete, kRelocalisationFailed
+  std::uint64_t robot_boot_id = 0;  // kRobotBoot, kPath
+  bool relocalise = false;        // kRobotBoot
+  layout::Pose2 pose;             // kRobotBoot: last known robot pose (F); kPath: robot pose (odometry frame)
+  std::uint32_t count = 0;        // kRelocalised, kRelocalisationFailed
+  double quality = 0.0;           // kRelocalised, kRelocalisationFailed
 };
 
 [[nodiscard]] std::vector<std::uint8_t> encode_session_record(const SessionRecord& r);

@@ -17,7 +17,16 @@
 
 namespace nbvscout::explorer {
 
-enum class Phase : std::uint8_t { kWaitingForRobot, kSensing, kPlanning, kDriving, kPaused, kComplete, kStopped };
+enum class Phase : std::uint8_t {
+  kWaitingForRobot,
+  kSensing,
+  kPlanning,
+  kDriving,
+  kRelocalising,  // a new robot boot: no motion until a 360 deg view is aligned to the layout
+  kPaused,
+  kComplete,
+  kStopped,
+};
 
 [[nodiscard]] const char* describe(Phase p) noexcept;
 
@@ -28,6 +37,7 @@ struct ModelEvent {
   std::uint8_t view_stop = 0;  // 1..4: a stop of a 360 deg view; 0: streamed (display only)
   layout::Pose2 odometry;      // the robot's pose at the scan, odometry frame
   const layout::LocalModel* local = nullptr;
+  std::uint64_t robot_boot_id = 0;  // the robot boot that numbered it (Hello); 0: unknown
 };
 
 struct StatusEvent {

@@ -1,11 +1,30 @@
 #include "offboard/journal/journal.hpp"
 
 #include <cerrno>
+#include <cstring>
 
 #include "hal/fs/read_whole_file.hpp"
 #include "offboard/journal/journal_record.hpp"
 
 namespace nbvscout::journal {
+
+namespace {
+
+// Every error names the journal's path once, first: "journal PATH: what".
+std::string failure(const std::filesystem::path& path, std::string_view what) {
+  return "journal " + path.string() + ": " + std::string(what);
+}
+
+std::string file_failure(const std::filesystem::path& path, hal::fs::FileStatus s, int error_number) {
+  std::string what(hal::fs::describe(s));
+  if (error_number != 0) {
+    what += ": ";
+    what += std::strerror(error_number);
+  }
+  return failure(path, what);
+}
+
+}  // namespace
 
 bool known_record_type(std::uint8_t type) noexcept {
   return type == static_cast<std::uint8_t>(RecordType::kLocalModel) ||
@@ -18,35 +37,35 @@ std::optional<Journal> Journal::open(const std::filesystem::path& path, std::vec
   report = ReplayReport{};
   hal::fs::AppendFile file;
   if (const hal::fs::FileStatus s = file.open(path); s != hal::fs::FileStatus::kOk) {
-    error = "journal: " + file.message(s);
+    error = file_failure(path, s, file.last_error());
     return std::nullopt;
   }
   std::vector<std::uint8_t> bytes;
   int read_errno = 0;
   if (const hal::fs::FileStatus s = hal::fs::read_whole_file(path, bytes, read_errno);
       s != hal::fs::FileStatus::kOk) {
-    error = "journal: " + hal::fs::describe(s, path.string(), read_errno);
+    error = file_failure(path, s, read_errno);
     return std::nullopt;
   }
   std::vector<RawRecord> raw;
   const DecodeReport d = decode_records(bytes, raw);
   for (const RawRecord& r : raw) {
     if (!known_record_type(r.type)) {
-      error = "journal " + path.string() + ": record at offset " + std::to_string(r.offset) + " has unknown type " +
-              std::to_string(r.type) + " (written by a newer build?); not opened";
+      error = failure(path, "record at offset " + std::to_string(r.offset) + " has unknown type " +
+                                std::to_string(r.type) + " (written by a newer build?); not opened");
       return std::nullopt;
     }
   }
   if (d.error != RecordError::kNone) {
     const std::size_t next = find_intact_record(bytes, d.error_offset + 1);
     if (next < bytes.size()) {
-      error = "journal " + path.string() + ": " + std::string(describe(d.error)) + " at offset " +
-              std::to_string(d.error_offset) + ", but an intact record follows at offset " + std::to_string(next) +
-              ": damage inside the journal, not a torn tail; not opened, nothing truncated";
+      error = failure(path, std::string(describe(d.error)) + " at offset " + std::to_string(d.error_offset) +
+                                ", but an intact record follows at offset " + std::to_string(next) +
+                                ": damage inside the journal, not a torn tail; not opened, nothing truncated");
       return std::nullopt;
     }
     if (const hal::fs::FileStatus s = file.truncate(d.intact_bytes); s != hal::fs::FileStatus::kOk) {
-      error = "journal: " + file.message(s);
+      error = file_failure(path, s, file.last_error());
       return std::nullopt;
     }
     report.dropped_tail_bytes = bytes.size() - d.intact_bytes;
@@ -63,12 +82,12 @@ std::optional<Journal> Journal::open(const std::filesystem::path& path, std::vec
 
 bool Journal::append(RecordType type, std::span<const std::uint8_t> payload, std::string& error) {
   if (failed_) {
-    error = "journal " + file_.path().string() + ": an earlier append failed and could not be undone";
+    error = failure(file_.path(), "an earlier append failed and could not be undone");
     return false;
   }
   scratch_.clear();
   if (!encode_record(static_cast<std::uint8_t>(type), payload, scratch_)) {
-    error = "journal: record payload of " + std::to_string(payload.size()) + " bytes is over 16 MiB";
+    error = failure(file_.path(), "record payload of " + std::to_string(payload.size()) + " bytes is over 16 MiB");
     return false;
   }
   return write_scratch(1, error);
@@ -76,13 +95,13 @@ bool Journal::append(RecordType type, std::span<const std::uint8_t> payload, std
 
 bool Journal::append_all(std::span<const Record> records, std::string& error) {
   if (failed_) {
-    error = "journal " + file_.path().string() + ": an earlier append failed and could not be undone";
+    error = failure(file_.path(), "an earlier append failed and could not be undone");
     return false;
   }
   scratch_.clear();
   for (const Record& r : records) {
     if (!encode_record(static_cast<std::uint8_t>(r.type), r.payload, scratch_)) {
-      error = "journal: record payload of " + std::to_string(r.payload.size()) + " bytes is over 16 MiB";
+      error = failure(file_.path(), "record payload of " + std::to_string(r.payload.size()) + " bytes is over 16 MiB");
       return false;
     }
   }
@@ -93,7 +112,7 @@ bool Journal::append_all(std::span<const Record> records, std::string& error) {
 bool Journal::write_scratch(std::size_t records, std::string& error) {
   const hal::fs::FileStatus s = file_.append(scratch_);
   if (s != hal::fs::FileStatus::kOk) {
-    error = "journal: " + file_.message(s);
+    error = file_failure(file_.path(), s, file_.last_error());
     // Remove whatever part of the record reached the file, so the next
     // append does not follow a torn record.
     if (file_.truncate(size_) != hal::fs::FileStatus::kOk) failed_ = true;

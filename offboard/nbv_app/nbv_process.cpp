@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <csignal>
@@ -134,7 +135,7 @@ std::optional<int> NbvProcess::setup(const NbvOptions& o) {
   }
   server_ = std::make_unique<link::LinkServer>(key, sc, boot);
   if (!replay(error)) {
-    spdlog::error("journal {}: {}", journal_path_.string(), error);
+    spdlog::error("{}", error);  // names the journal's path once
     return 1;
   }
   if (signals_.open({SIGINT, SIGTERM}) != hal::os::SignalFd::Status::kOk) {
@@ -169,45 +170,67 @@ std::optional<int> NbvProcess::setup(const NbvOptions& o) {
 bool NbvProcess::replay(std::string& error) {
   std::vector<journal::Record> records;
   journal::ReplayReport report;
-  journal_ = journal::Journal::open(journal_path_, records, report, error);
+  journal_ = journal::Journal::open(journal_path_, records, report, error);  // its errors name the path
   if (!journal_) return false;
   if (!report.tail_error.empty()) {
     spdlog::warn("journal: dropped a torn tail of {} bytes ({})", report.dropped_tail_bytes, report.tail_error);
   }
-  auto pending = std::make_unique<link::LocalModel>();
-  bool have_pending = false;
-  std::uint64_t pending_boot = 0;
+  // The models since the last session record that is not a kModel one:
+  // a kModel record takes its model from here (a relocalisation view's
+  // records follow its fourth model); any other record means the session
+  // had handled every model before it; what is left at the end was
+  // journaled (maybe acked) but never handled.
+  struct Pending {
+    std::uint64_t boot = 0;
+    std::unique_ptr<link::LocalModel> model;
+    layout::LocalModel local;
+  };
+  std::vector<Pending> pending;
+  const auto event = [](const Pending& p) {
+    return explorer::ModelEvent{p.model->model_seq, p.model->view_stop, to_layout(p.model->odometry), &p.local, p.boot};
+  };
   for (const journal::Record& r : records) {
     if (r.type == journal::RecordType::kLocalModel) {
-      if (!explorer::decode_model_record(r.payload, pending_boot, *pending, error)) return false;
-      have_pending = true;
+      Pending p;
+      p.model = std::make_unique<link::LocalModel>();
+      if (!explorer::decode_model_record(r.payload, p.boot, *p.model, error)) {
+        error = "journal " + journal_path_.string() + ": " + error;
+        return false;
+      }
       ++models_replayed_;
-      last_model_seq_ = pending->model_seq;
-      last_boot_id_ = pending_boot;
-      journaled_seqs_.push_back(pending->model_seq);
-      if (!adapter_->convert(*pending, local_)) local_ = layout::LocalModel{};
+      last_model_seq_ = p.model->model_seq;
+      last_boot_id_ = p.boot;
+      journaled_seqs_.push_back(p.model->model_seq);
+      if (!adapter_->convert(*p.model, p.local)) p.local = layout::LocalModel{};
+      pending.push_back(std::move(p));
       continue;
     }
     const std::optional<SessionRecord> s = explorer::decode_session_record(r.payload, error);
-    if (!s) return false;
+    if (!s) {
+      error = "journal " + journal_path_.string() + ": " + error;
+      return false;
+    }
     ++session_replayed_;
     if (s->kind == SessionRecordKind::kModel) {
-      if (!have_pending || s->model_seq != pending->model_seq) {
-        error = "session record for model " + std::to_string(s->model_seq) + " without its model";
+      const auto it = std::find_if(pending.begin(), pending.end(),
+                                   [&](const Pending& p) { return p.model->model_seq == s->model_seq; });
+      if (it == pending.end()) {
+        error = "journal " + journal_path_.string() + ": session record for model " + std::to_string(s->model_seq) +
+                " without its model";
         return false;
       }
-      session_->replay_model(
-          explorer::ModelEvent{pending->model_seq, pending->view_stop, to_layout(pending->odometry), &local_}, *s);
-      have_pending = false;
+      session_->replay_model(event(*it), *s);
+      pending.erase(it);
     } else {
       session_->replay_record(*s);
+      pending.clear();
     }
   }
-  if (have_pending && pending->view_stop != 0) {
+  for (const Pending& p : pending) {
+    if (p.model->view_stop == 0) continue;
     // Journaled (and maybe acked) but never processed: process it now.
     explorer::Output out;
-    session_->on_model(0.0, explorer::ModelEvent{pending->model_seq, pending->view_stop, to_layout(pending->odometry), &local_},
-                       out);
+    session_->on_model(0.0, event(p), out);
     ++models_reprocessed_;
     handle(out, true);
   }
@@ -224,7 +247,7 @@ bool NbvProcess::journal_session(const SessionRecord& r) {
   const std::vector<std::uint8_t> bytes = explorer::encode_session_record(r);
   std::string error;
   if (!journal_->append(journal::RecordType::kSession, bytes, error)) {
-    spdlog::error("journal: {}", error);
+    spdlog::error("{}", error);
     journal_failed_ = true;
     return false;
   }
@@ -246,7 +269,7 @@ bool NbvProcess::take_model(const link::LocalModel& received, double t) {
     return true;
   }
   if (journal_failed_ || !journal_->append(journal::RecordType::kLocalModel, bytes, error)) {
-    if (!journal_failed_) spdlog::error("journal: {}; models are no longer acked", error);
+    if (!journal_failed_) spdlog::error("{}; models are no longer acked", error);
     journal_failed_ = true;
     return false;
   }
@@ -263,13 +286,14 @@ bool NbvProcess::take_model(const link::LocalModel& received, double t) {
   } else if (!adapter_->convert(*model, local_)) {
     local_ = layout::LocalModel{};
   }
-  session_->on_model(t, explorer::ModelEvent{model->model_seq, model->view_stop, to_layout(model->odometry), &local_}, out);
+  session_->on_model(
+      t, explorer::ModelEvent{model->model_seq, model->view_stop, to_layout(model->odometry), &local_, boot}, out);
   // The session's records for this model go to the journal (one group
   // commit) before the ack and before any command they lead to.
   std::vector<journal::Record> group;
   for (const SessionRecord& r : out.records) group.push_back({journal::RecordType::kSession, explorer::encode_session_record(r)});
   if (!group.empty() && !journal_->append_all(group, error)) {
-    spdlog::error("journal: {}; models are no longer acked", error);
+    spdlog::error("{}; models are no longer acked", error);
     journal_failed_ = true;
     return false;
   }
@@ -372,14 +396,22 @@ int NbvProcess::run() {
       ended = "signal";
       break;
     }
-    if (server_->robot_connected() != connected_) {
-      connected_ = server_->robot_connected();
-      spdlog::info("robot {}", connected_ ? "connected" : "disconnected");
-      if (connected_) {
-        session_->on_connected(t, out);
-      } else {
-        session_->on_disconnected(t, out);
-      }
+    // A new robot boot may take the link over without a gap (the new
+    // session replaces the old one): that is a disconnect and a connect.
+    const bool connected = server_->robot_connected();
+    const std::uint64_t boot = server_->active_robot_boot_id();
+    if (connected_ && (!connected || boot != connected_boot_)) {
+      connected_ = false;
+      spdlog::info("robot disconnected");
+      session_->on_disconnected(t, out);
+      handle(out, true);
+    }
+    if (connected && !connected_) {
+      connected_ = true;
+      connected_boot_ = boot;
+      const bool new_boot = session_->robot_boot_id() != 0 && boot != session_->robot_boot_id();
+      spdlog::info("robot connected (boot {:016x}{})", boot, new_boot ? ": a new boot, its odometry restarted" : "");
+      session_->on_connected(t, boot, out);
       handle(out, true);
     }
     while (const std::optional<link::LocalModel> m = server_->pop_model()) {
@@ -447,6 +479,9 @@ bool NbvProcess::write_outputs(const std::string& ended) {
   r["wall_time_s"] = now();
   r["collisions"] = nullptr;  // unknown here: the simulator reports them
   r["failed_goals"] = session_->failed_goals().size();
+  r["robot_boots"] = session_->robot_boots();
+  r["relocalisations"] = session_->relocalisations();
+  r["relocalisation_failures"] = session_->relocalisation_failures();
   r["models_received"] = models_received_;
   r["models_duplicate"] = lc.models_duplicate;
   r["link"] = {{"sessions_activated", lc.sessions_activated}, {"frames_received", lc.frames_received},

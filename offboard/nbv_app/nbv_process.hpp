@@ -99,6 +99,7 @@ class NbvProcess {
   Clock::time_point t0_;
   double last_publish_ = -1.0;
   bool connected_ = false;
+  std::uint64_t connected_boot_ = 0;  // the robot boot of the connection the session was told of
   bool journal_failed_ = false;
   std::vector<layout::Vec2> trail_;
   std::string last_message_;

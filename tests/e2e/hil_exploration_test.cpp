@@ -8,6 +8,11 @@
 // and base, black-holes it for 10 s, and SIGKILLs nbvscout-nbv at another
 // moment and restarts it on its journal: the same coverage, no collision,
 // the same wall accuracy, and no acked local model lost.
+// The third SIGKILLs the robot program (nbvscout-onboard) while the robot
+// drives and starts it again: its odometry frame restarts at (0, 0, 0), so
+// nbv must detect the new boot, hold the robot until a new 360 deg view is
+// aligned to the layout, and go on: no collision, the run completes, the
+// relocalisation is counted, and no model of either boot is lost.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -157,6 +162,58 @@ TEST_F(HilExplorationTest, SurvivesATenSecondRadioDropAndAnOffboardKillLosingNoM
   EXPECT_LE(r["robot_models_acked_max"].get<std::uint64_t>(), seqs.size());
   // ... and every model it made reached the journal.
   EXPECT_EQ(onboard["models_submitted"].get<std::uint64_t>(), seqs.size());
+}
+
+TEST_F(HilExplorationTest, ARobotProgramRestartMidDriveIsRelocalisedWithoutCollision) {
+  std::string error;
+  ASSERT_TRUE(rig_.start_sim(error)) << error;
+  ASSERT_TRUE(rig_.start_nbv(rig_.nbv(), 0, error)) << error;
+  ASSERT_TRUE(rig_.start_onboard(rig_.link_port(), error)) << error;
+  ASSERT_TRUE(rig_.wait_for(rig_.nbv(), "nbvscout-nbv: view 1 ", 90s)) << rig_.nbv().output();
+  // Kill it once the robot is driving towards the second view, 1 m on (far
+  // enough from the odometry origin for a wrong frame to reach a wall).
+  const std::optional<nlohmann::json> at_view = rig_.latest_sim_state();
+  ASSERT_TRUE(at_view) << rig_.sim().output();
+  const double odometer_at_view = (*at_view)["odometer_m"].get<double>();
+  bool driving = false;
+  for (const auto end = std::chrono::steady_clock::now() + 30s; !driving && std::chrono::steady_clock::now() < end;) {
+    rig_.pump_for(20ms);
+    const std::optional<nlohmann::json> s = rig_.latest_sim_state();
+    driving = s && (*s)["odometer_m"].get<double>() > odometer_at_view + 1.0 && std::abs((*s)["v"].get<double>()) > 0.05;
+  }
+  ASSERT_TRUE(driving) << "the robot did not drive after the first view";
+  ASSERT_EQ(rig_.kill_onboard().value_or(-1), 128 + SIGKILL);
+  rig_.pump_for(1s);
+  ASSERT_TRUE(rig_.start_onboard(rig_.link_port(), error)) << error;
+  const std::optional<int> status = rig_.wait_exit(rig_.nbv(), 180s);
+  ASSERT_EQ(status.value_or(-1), 0) << rig_.nbv().output();
+  const nlohmann::json r = rig_.report();
+  expect_complete_report(r);
+  expect_no_collision();
+  expect_walls_within_tolerance();  // a wrong relocalisation would misplace the walls after it
+  ASSERT_TRUE(r["relocalisations"].is_number()) << r.dump();
+  EXPECT_GE(r["relocalisations"].get<int>(), 1);
+  EXPECT_EQ(r["robot_boots"], 2);
+  // No model lost: the journal holds the first boot's models 1..N1, then the
+  // new boot's 1..N2 (not dropped as duplicates of the old numbering).
+  const std::vector<std::uint32_t> seqs = r["journaled_model_seqs"].get<std::vector<std::uint32_t>>();
+  std::size_t restart = 0;
+  for (std::size_t i = 1; i < seqs.size(); ++i) {
+    if (seqs[i] <= seqs[i - 1]) {
+      ASSERT_EQ(restart, 0U) << "the numbering restarts more than once, at " << i;
+      restart = i;
+    }
+  }
+  ASSERT_GT(restart, 4U) << "no model of the new boot in the journal";
+  for (std::size_t i = 0; i < restart; ++i) ASSERT_EQ(seqs[i], i + 1) << "at " << i;
+  for (std::size_t i = restart; i < seqs.size(); ++i) ASSERT_EQ(seqs[i], i - restart + 1) << "at " << i;
+  EXPECT_EQ(r["model_gaps"], 0);
+  const nlohmann::json onboard = rig_.onboard_report();
+  ASSERT_TRUE(onboard.is_object()) << rig_.onboard().output();
+  std::cout << "robot restart: first boot " << restart << " models, second boot " << seqs.size() - restart
+            << " models (submitted " << onboard["models_submitted"] << "), relocalisations " << r["relocalisations"]
+            << ", failures " << r["relocalisation_failures"] << "\n";
+  EXPECT_EQ(onboard["models_submitted"].get<std::uint64_t>(), seqs.size() - restart);
 }
 
 }  // namespace

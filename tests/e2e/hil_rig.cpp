@@ -112,6 +112,13 @@ bool HilRig::start_onboard(std::uint16_t server_port, std::string& error) {
   return true;
 }
 
+std::optional<int> HilRig::kill_onboard() {
+  onboard_.signal(SIGKILL);
+  const std::optional<int> status = onboard_.wait(5.0);
+  onboard_.stop(SIGKILL);  // closes its pipes; output() keeps what it wrote
+  return status;
+}
+
 std::string HilRig::monitor_url(Child& nbv) {
   std::smatch m;
   const std::string out = nbv.output();

@@ -50,6 +50,9 @@ class HilRig {
   // nbvscout-nbv on link port `port` (0: any); link_port() then tells it.
   [[nodiscard]] bool start_nbv(Child& nbv, std::uint16_t port, std::string& error);
   [[nodiscard]] bool start_onboard(std::uint16_t server_port, std::string& error);
+  // SIGKILLs nbvscout-onboard and reaps it (its output so far is kept);
+  // start_onboard() then starts a new one: a new robot boot. Its exit status.
+  std::optional<int> kill_onboard();
 
   Child& sim() { return sim_; }
   Child& onboard() { return onboard_; }

@@ -65,6 +65,7 @@ struct Rig {
   layout::Pose2 truth{2.0, 1.5, 0.0};   // robot, world frame
   layout::Pose2 drift;                  // odometry = drift * truth
   std::uint32_t seq = 0;
+  std::uint64_t boot = 0;               // the robot boot its models carry (0: unknown)
   std::deque<layout::LocalModel> locals;  // keeps the ModelEvents' models alive
   // What the process journals, in order: each received model, then the
   // session records of every call.
@@ -94,7 +95,7 @@ struct Rig {
     locals.emplace_back();
     if (!adapter.convert(lm, locals.back())) locals.back() = layout::LocalModel{};
     journal.push_back(Entry{true, lm, {}});
-    return ModelEvent{lm.model_seq, stop, odometry(), &locals.back()};
+    return ModelEvent{lm.model_seq, stop, odometry(), &locals.back(), boot};
   }
 
   // Feeds one model and journals what the session asks to journal.
@@ -116,18 +117,28 @@ struct Rig {
   }
 
   // Replays the journal into a fresh session.
+  // As the process does: a kModel record takes its model from those since
+  // the last other record (a relocalisation view's records follow its
+  // fourth model).
   void replay(ExplorationSession& s) const {
     LinkModelAdapter adapter(layout.local, params.beam_increment_rad);
-    layout::LocalModel local;
-    link::Pose2 od;
+    std::deque<std::pair<const link::LocalModel*, layout::LocalModel>> pending;
     for (const Entry& e : journal) {
       if (e.is_model) {
-        if (!adapter.convert(e.model, local)) local = layout::LocalModel{};
-        od = e.model.odometry;
+        pending.emplace_back(&e.model, layout::LocalModel{});
+        if (!adapter.convert(e.model, pending.back().second)) pending.back().second = layout::LocalModel{};
       } else if (e.record.kind == SessionRecordKind::kModel) {
-        s.replay_model(ModelEvent{e.record.model_seq, e.record.view_stop, {od.x, od.y, od.theta}, &local}, e.record);
+        for (auto it = pending.begin(); it != pending.end(); ++it) {
+          if (it->first->model_seq != e.record.model_seq) continue;
+          const link::Pose2 od = it->first->odometry;
+          s.replay_model(ModelEvent{e.record.model_seq, e.record.view_stop, {od.x, od.y, od.theta}, &it->second, boot},
+                         e.record);
+          pending.erase(it);
+          break;
+        }
       } else {
         s.replay_record(e.record);
+        pending.clear();
       }
     }
   }
