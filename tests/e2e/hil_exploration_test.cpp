@@ -204,7 +204,8 @@ TEST_F(HilExplorationTest, ARobotProgramRestartMidDriveIsRelocalisedWithoutColli
       restart = i;
     }
   }
-  ASSERT_GT(restart, 4U) << "no model of the new boot in the journal";
+  ASSERT_GE(restart, 4U) << "not even the first view before the restart";
+  ASSERT_GE(seqs.size() - restart, 4U) << "not even the relocalisation view of the new boot in the journal";
   for (std::size_t i = 0; i < restart; ++i) ASSERT_EQ(seqs[i], i + 1) << "at " << i;
   for (std::size_t i = restart; i < seqs.size(); ++i) ASSERT_EQ(seqs[i], i - restart + 1) << "at " << i;
   EXPECT_EQ(r["model_gaps"], 0);

@@ -258,6 +258,28 @@ TEST_F(NbvProcessTest, KilledMidRunRestartsOnItsJournalAndLosesNoAckedModel) {
   EXPECT_GE(r["robot_models_acked_max"].get<std::uint64_t>(), seqs.size() - 4);
   pump();
   EXPECT_EQ(count(sim_.output(), "\"type\":\"collision\""), 0U);
+  // path_m is journaled: the restarted process reports the whole path the
+  // robot drove, as the simulator's odometer measured it (issue 13).
+  onboard_.stop(SIGINT);
+  sim_.stop(SIGINT);
+  const std::string& so = sim_.output();
+  const std::size_t at = so.rfind("{\"type\":\"stopped\"");
+  ASSERT_NE(at, std::string::npos) << so.substr(so.size() > 2000 ? so.size() - 2000 : 0);
+  const nlohmann::json stopped = nlohmann::json::parse(so.substr(at, so.find('\n', at) - at), nullptr, false);
+  ASSERT_TRUE(stopped.is_object());
+  const double odometer = stopped["odometer_m"].get<double>();
+  std::printf("path_m %.2f against the simulator's odometer %.2f m\n", r["path_m"].get<double>(), odometer);
+  EXPECT_NEAR(r["path_m"].get<double>(), odometer, 0.1 * odometer);
+}
+
+TEST_F(NbvProcessTest, AJournalErrorNamesItsPathOnce) {
+  fs::create_directory(dir_ / "journal");  // not a file: the journal cannot be opened
+  Child nbv;
+  ASSERT_TRUE(nbv.start({NBVSCOUT_NBV, "--config", (dir_ / "offboard.yaml").string(), "--no-monitor"}, true));
+  EXPECT_EQ(wait_exit(nbv, 10.0), 1);
+  const std::string out = nbv.output();
+  EXPECT_EQ(count(out, (dir_ / "journal").string()), 1U) << out;
+  EXPECT_NE(out.find("journal " + (dir_ / "journal").string() + ": cannot open"), std::string::npos) << out;
 }
 
 TEST_F(NbvProcessTest, SigintAndSigtermEndTheRunWithItsOutputs) {

@@ -235,6 +235,49 @@ TEST(Journal, OpenFailsWithTheReason) {
   EXPECT_NE(error.find("No such file or directory"), std::string::npos) << error;
 }
 
+// Issue 13: the process printed "journal X: journal X: ...". Every error
+// of the journal names its path once, at the front, so its callers add none.
+TEST(Journal, EveryErrorNamesThePathOnceAtTheFront) {
+  journal_test::TempDir dir;
+  const auto once_at_front = [](const std::string& error, const std::filesystem::path& p) {
+    const std::string head = "journal " + p.string() + ": ";
+    std::size_t n = 0;
+    for (std::size_t at = error.find(p.string()); at != std::string::npos; at = error.find(p.string(), at + 1)) ++n;
+    EXPECT_EQ(error.rfind(head, 0), 0U) << error;
+    EXPECT_EQ(n, 1U) << error;
+  };
+  std::vector<Record> replayed;
+  ReplayReport report;
+  std::string error;
+  // A directory, and a path whose directory is missing.
+  std::filesystem::create_directory(dir / "adir");
+  EXPECT_FALSE(Journal::open(dir / "adir", replayed, report, error).has_value());
+  once_at_front(error, dir / "adir");
+  error.clear();
+  EXPECT_FALSE(Journal::open(dir / "no" / "j", replayed, report, error).has_value());
+  once_at_front(error, dir / "no" / "j");
+  // Damage in the middle.
+  const auto damaged = dir / "damaged";
+  {
+    std::optional<Journal> j = open_journal(damaged, replayed, report);
+    ASSERT_TRUE(j);
+    write(*j, 0, 3);
+  }
+  Bytes b = file_bytes(damaged);
+  b[record_bytes(payload_of(0).size()) + kRecordHeaderBytes + 1] ^= 0x10U;
+  put_file(damaged, b);
+  error.clear();
+  EXPECT_FALSE(Journal::open(damaged, replayed, report, error).has_value());
+  once_at_front(error, damaged);
+  // A record too long to append.
+  const auto path = dir / "j";
+  std::optional<Journal> j = open_journal(path, replayed, report);
+  ASSERT_TRUE(j);
+  error.clear();
+  EXPECT_FALSE(j->append(RecordType::kSession, Bytes(kMaxRecordPayloadBytes + 1), error));
+  once_at_front(error, path);
+}
+
 TEST(Journal, AFailedAppendLeavesNoTornRecord) {
   journal_test::TempDir dir;
   const auto path = dir / "j";
