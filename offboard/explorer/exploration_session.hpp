@@ -58,8 +58,11 @@
 // the first connection.
 //
 // Memory: the layout model and planner indexes (see LayoutBuilder,
-// NbvPlanner) plus O(views + waypoints). Complexity: on_model one
-// LayoutBuilder step; a plan one NbvPlanner::plan; the rest O(waypoints).
+// NbvPlanner) plus O(views + waypoints); while relocalising, the held
+// stops (four local models) and the reference segments of 16 views.
+// Complexity: on_model one LayoutBuilder step; a relocalisation one
+// ModelAligner::align with up to 20000 hypotheses plus four steps; a plan
+// one NbvPlanner::plan; the rest O(waypoints).
 #pragma once
 
 #include <cstdint>
