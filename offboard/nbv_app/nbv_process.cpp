@@ -175,11 +175,12 @@ bool NbvProcess::replay(std::string& error) {
   if (!report.tail_error.empty()) {
     spdlog::warn("journal: dropped a torn tail of {} bytes ({})", report.dropped_tail_bytes, report.tail_error);
   }
-  // The models since the last session record that is not a kModel one:
-  // a kModel record takes its model from here (a relocalisation view's
-  // records follow its fourth model); any other record means the session
-  // had handled every model before it; what is left at the end was
-  // journaled (maybe acked) but never handled.
+  // The models since the last session record that is not a kModel or a
+  // kPath one: a kModel record takes its model from here (a relocalisation
+  // view's records follow its fourth model); any other record but kPath
+  // (which a Status makes, not a model) means the session had handled
+  // every model before it; what is left at the end was journaled (maybe
+  // acked) but never handled.
   struct Pending {
     std::uint64_t boot = 0;
     std::unique_ptr<link::LocalModel> model;
@@ -223,7 +224,7 @@ bool NbvProcess::replay(std::string& error) {
       pending.erase(it);
     } else {
       session_->replay_record(*s);
-      pending.clear();
+      if (s->kind != SessionRecordKind::kPath) pending.clear();
     }
   }
   for (const Pending& p : pending) {

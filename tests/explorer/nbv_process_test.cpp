@@ -3,7 +3,8 @@
 // real nbvscout-nbv over the authenticated TCP link on loopback, on the
 // small two-room floor plan: explored to the termination test with the
 // coverage the ground truth gives and no collision; then killed (SIGKILL)
-// in the middle of a run and restarted on its journal.
+// in the middle of a run and restarted on its journal, losing no acked model
+// and reporting the whole path the robot drove.
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -129,6 +130,13 @@ class NbvProcessTest : public ::testing::Test {
     return nlohmann::json::parse(in, nullptr, false);
   }
 
+  // The simulator's odometer (m) in its latest state line; 0 before any.
+  double odometer() {
+    const std::string& so = sim_.output();
+    const std::size_t at = so.rfind("\"odometer_m\":");
+    return at == std::string::npos ? 0.0 : std::strtod(so.c_str() + at + 13, nullptr);
+  }
+
   static std::size_t count(const std::string& text, const std::string& what) {
     std::size_t n = 0;
     for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
@@ -218,13 +226,16 @@ TEST_F(NbvProcessTest, KilledMidRunRestartsOnItsJournalAndLosesNoAckedModel) {
   const std::uint16_t port = start_nbv(nbv_, 0);
   ASSERT_NE(port, 0U) << nbv_.output();
   start_onboard(port);
-  // Kill it while it drives to the second view (after the first view's progress line).
+  // Kill it while it drives to the second view, once the robot has driven
+  // 1 m since the first view's progress line (the simulator's odometer).
   ASSERT_TRUE(wait_for(nbv_, "nbvscout-nbv: view 1 ", 90.0)) << nbv_.output();
-  const auto t_kill = Clock::now() + std::chrono::milliseconds(1500);
-  while (Clock::now() < t_kill) {
+  const double at_view = odometer();
+  const auto t_kill = Clock::now() + std::chrono::seconds(30);
+  while (Clock::now() < t_kill && odometer() < at_view + 1.0) {
     pump();
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  ASSERT_GE(odometer(), at_view + 1.0) << "the robot did not drive after the first view";
   nbv_.signal(SIGKILL);
   EXPECT_EQ(wait_exit(nbv_, 5.0), 128 + SIGKILL);
   EXPECT_FALSE(fs::exists(dir_ / "out" / "report.json"));

@@ -72,6 +72,7 @@ void expect_frame_found(const ExplorationSession& s, const Rig& rig) {
 
 TEST(Relocalisation, ANewBootSendsNoMotionUntilItsViewIsAlignedThenTheGoalGoesOn) {
   Rig rig;
+  rig.params.path_record_m = 0.02;
   ExplorationSession s(rig.params, rig.layout, rig.planner);
   Output out;
   drive_half_way(rig, s, out);
@@ -106,6 +107,11 @@ TEST(Relocalisation, ANewBootSendsNoMotionUntilItsViewIsAlignedThenTheGoalGoesOn
   EXPECT_EQ(s.phase(), Phase::kRelocalising);
   EXPECT_EQ(motion_commands(out), 0U);
   EXPECT_EQ(count_records(out, SessionRecordKind::kModel), 0U);  // held, not merged
+  // A kPath record amid the held stops (the robot crept 3 cm while
+  // turning): replay must still pair the stops with their records.
+  rig.truth.x += 0.03;
+  rig.feed_status(s, link::RobotState::kIdle, out);
+  ASSERT_EQ(count_records(out, SessionRecordKind::kPath), 1U);
   // The fourth stop: aligned with no prior, merged, and the goal goes on.
   rig.view(s, out, 1, 4);
   ASSERT_EQ(s.relocalisations(), 1U) << s.message();

@@ -118,8 +118,8 @@ struct Rig {
 
   // Replays the journal into a fresh session.
   // As the process does: a kModel record takes its model from those since
-  // the last other record (a relocalisation view's records follow its
-  // fourth model).
+  // the last other record but kPath (a relocalisation view's records follow
+  // its fourth model).
   void replay(ExplorationSession& s) const {
     LinkModelAdapter adapter(layout.local, params.beam_increment_rad);
     std::deque<std::pair<const link::LocalModel*, layout::LocalModel>> pending;
@@ -138,7 +138,7 @@ struct Rig {
         }
       } else {
         s.replay_record(e.record);
-        pending.clear();
+        if (e.record.kind != SessionRecordKind::kPath) pending.clear();
       }
     }
   }
