@@ -12,6 +12,9 @@
 // and failures, a model journaled without its session record is processed
 // again, and the LinkServer's duplicate detection is seeded with the last
 // journaled model (restore()), so the robot's resends are not merged twice.
+// Each connection hands the session the robot's boot id (the Hello's); a
+// new boot taking the link over without a gap is a disconnect and a
+// connect, so the session relocalises the robot (see ExplorationSession).
 // SIGINT / SIGTERM (hal/os/SignalFd): kStop is sent first and flushed, the
 // outputs written, and the process exits.
 //

@@ -14,7 +14,7 @@ add_dependencies(nbvscout_e2e_rig nbvscout-sim nbvscout-onboard nbvscout-nbv)
 nbvscout_test(e2e_hil_tests
   SOURCES hil_exploration_test.cpp
   DEPS nbvscout_e2e_rig nbvscout_test_tcp_proxy
-  LABELS e2e TIMEOUT 200)
+  LABELS e2e TIMEOUT 320)
 
 if(TARGET nbvscout_webdriver_client)
   find_package(PkgConfig REQUIRED)

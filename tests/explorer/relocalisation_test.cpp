@@ -158,7 +158,9 @@ TEST(Relocalisation, ANewBootDuringAViewFinishesThatViewWhenFound) {
   s.on_connected(0.0, rig.boot, out);
   rig.view(s, out, 2);  // the program dies after two stops
   out.clear();
-  reboot(rig, s, out);
+  // ... and the robot is turned by 115 deg meanwhile: far beyond the
+  // 45 deg the odometry-primed alignment would consider.
+  reboot(rig, s, out, layout::Pose2{0.25, 0.2, 2.0});
   EXPECT_EQ(s.phase(), Phase::kRelocalising);
   rig.view(s, out);
   EXPECT_EQ(s.relocalisations(), 1U) << s.message();
