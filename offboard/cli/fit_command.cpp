@@ -9,6 +9,7 @@
 #include <ostream>
 #include <vector>
 
+#include "offboard/cli/same_file_guard.hpp"
 #include "onboard/fit/scan_fitter.hpp"
 
 namespace nbvscout::cli {
@@ -60,8 +61,13 @@ CLI::App* add_fit_command(CLI::App& app, FitOptions& options) {
       ->check(CLI::Range(2, 400));
   const std::map<std::string, carmen::BearingConvention> conventions{
       {"start", carmen::BearingConvention::kStartAtMinus90}, {"centred", carmen::BearingConvention::kCentred}};
+  // IsMember (a transform, so it runs first) checks and names the words; the
+  // transformer then maps them to the enum (its own description and errors
+  // would print the enum's bytes).
   cmd->add_option("--bearing", options.convention, "bearing convention for 180/360-beam logs")
-      ->transform(CLI::CheckedTransformer(conventions, CLI::ignore_case))
+      ->transform(CLI::CheckedTransformer(conventions, CLI::ignore_case).description(""))
+      ->transform(CLI::IsMember(std::vector<std::string>{"start", "centred"}, CLI::ignore_case))
+      ->type_name("TEXT")
       ->default_str("start");
   return cmd;
 }
@@ -69,6 +75,11 @@ CLI::App* add_fit_command(CLI::App& app, FitOptions& options) {
 int run_fit(const FitOptions& options, std::ostream& log) {
   if (const fit::ParamError e = fit::validate(options.params); e != fit::ParamError::kOk) {
     log << "nbvscout fit: " << fit::describe(e) << "\n";
+    return 2;
+  }
+  if (const std::string e = output_overwrites_input({{"--carmen", options.carmen}}, {{"--out", options.out}});
+      !e.empty()) {
+    log << "nbvscout fit: " << e << "\n";
     return 2;
   }
   std::string error;
@@ -79,6 +90,10 @@ int run_fit(const FitOptions& options, std::ostream& log) {
   }
   for (const carmen::ParseError& e : data->errors) {
     log << options.carmen.string() << ":" << e.line << ": " << e.message << "\n";
+  }
+  if (data->scans.empty()) {
+    log << "nbvscout fit: " << carmen::describe_no_scans(*data, options.carmen) << "\n";
+    return 3;
   }
   std::ofstream out(options.out);
   if (!out) {
@@ -121,7 +136,7 @@ int run_fit(const FitOptions& options, std::ostream& log) {
   const auto per_scan = [n](std::size_t total) { return static_cast<double>(total) / static_cast<double>(n); };
   std::sort(micros.begin(), micros.end());
   log << "nbvscout fit: " << n << " scans fitted, " << skipped << " skipped, " << data->errors.size()
-      << " bad lines\n";
+      << " bad lines (" << carmen::describe_dropped(*data) << ")\n";
   if (n > 0) {
     log << "  vertices/scan " << per_scan(vertices) << ", polylines/scan " << per_scan(polylines)
         << ", discarded "

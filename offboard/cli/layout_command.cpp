@@ -10,6 +10,7 @@
 #include <ostream>
 #include <vector>
 
+#include "offboard/cli/same_file_guard.hpp"
 #include "offboard/layout/layout_builder.hpp"
 #include "offboard/layout/layout_config.hpp"
 #include "offboard/layout/local_model_builder.hpp"
@@ -111,14 +112,21 @@ CLI::App* add_layout_command(CLI::App& app, LayoutOptions& options) {
                   "per-step CSV: alignment figures, timings, and the step's error against the corrected poses");
   const std::map<std::string, carmen::BearingConvention> conventions{
       {"start", carmen::BearingConvention::kStartAtMinus90}, {"centred", carmen::BearingConvention::kCentred}};
+  // IsMember (a transform, so it runs first) checks and names the words; the
+  // transformer then maps them to the enum (its own description and errors
+  // would print the enum's bytes).
   cmd->add_option("--bearing", options.convention, "bearing convention for 180/360-beam logs (see `fit --help`)")
-      ->transform(CLI::CheckedTransformer(conventions, CLI::ignore_case))
+      ->transform(CLI::CheckedTransformer(conventions, CLI::ignore_case).description(""))
+      ->transform(CLI::IsMember(std::vector<std::string>{"start", "centred"}, CLI::ignore_case))
+      ->type_name("TEXT")
       ->default_str("start");
   const std::map<std::string, OdometryPairing> pairings{{"auto", OdometryPairing::kAuto},
                                                         {"timestamp", OdometryPairing::kTimestamp},
                                                         {"order", OdometryPairing::kFileOrder}};
   cmd->add_option("--pair", options.pairing, "scan-to-ODOM pairing: auto, timestamp or order (file order)")
-      ->transform(CLI::CheckedTransformer(pairings, CLI::ignore_case))
+      ->transform(CLI::CheckedTransformer(pairings, CLI::ignore_case).description(""))
+      ->transform(CLI::IsMember(std::vector<std::string>{"auto", "timestamp", "order"}, CLI::ignore_case))
+      ->type_name("TEXT")
       ->default_str("auto");
   cmd->add_option("--max-range", options.max_range_m, "readings at or beyond this are no return, metres")
       ->capture_default_str()
@@ -131,6 +139,16 @@ CLI::App* add_layout_command(CLI::App& app, LayoutOptions& options) {
 }
 
 int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* summary_out) {
+  if (const std::string e = output_overwrites_input({{"--carmen", options.carmen}, {"--config", options.config}},
+                                                    {{"--out", options.out},
+                                                     {"--svg", options.svg},
+                                                     {"--trajectory", options.trajectory},
+                                                     {"--groundtruth", options.groundtruth},
+                                                     {"--steps", options.steps}});
+      !e.empty()) {
+    log << "nbvscout layout: " << e << "\n";
+    return 2;
+  }
   layout::LayoutConfig config;
   if (!options.config.empty()) {
     std::string error;
@@ -155,6 +173,10 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
     return 1;
   }
   for (const carmen::ParseError& e : data->errors) log << options.carmen.string() << ":" << e.line << ": " << e.message << "\n";
+  if (data->scans.empty()) {
+    log << "nbvscout layout: " << carmen::describe_no_scans(*data, options.carmen) << "\n";
+    return 3;
+  }
   const PairedOdometry odometry = pair_odometry(*data, options.pairing);
 
   auto fitter = std::make_unique<fit::ScanFitter>(config.fit);
@@ -273,7 +295,8 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
   log << "nbvscout layout: " << options.carmen.filename().string() << ": " << s.scans << " scans (odometry paired by "
       << describe(odometry.used) << ", " << s.odometry_missing << " without), " << s.merged << " merged, "
       << s.unreliable << " unreliable alignments (" << (config.layout.align.merge_unreliable ? "merged" : "not merged")
-      << ", flagged in the path), " << s.skipped << " skipped\n";
+      << ", flagged in the path), " << s.skipped << " skipped, " << data->errors.size() << " bad lines ("
+      << carmen::describe_dropped(*data) << ")\n";
   for (const auto& [reason, count] : reasons) log << "  unreliable: " << count << " x " << reason << "\n";
   log << "  parallel case: " << s.parallel_endpoints << " steps fixed by endpoints, " << s.parallel_odometry
       << " by odometry; mean alignment RMS " << s.mean_rms_m * 100.0 << " cm\n";

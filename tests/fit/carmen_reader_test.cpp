@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <sstream>
+#include <string>
 
 #include "sim/carmen/carmen_log.hpp"
 
@@ -65,6 +67,50 @@ TEST(CarmenParse, BadLinesNameTheirLineAndField) {
   EXPECT_TRUE(log.scans.empty());
 }
 
+// Issue 13: a line is checked against its declared count, so a FLASER that
+// declares 5 readings but carries 180 is not read as 5 beams with the rest
+// taken as its pose and time.
+std::string flaser(int declared, int values, const std::string& tail = " 0 0 0 0 0 0 5.0 host 5.0") {
+  std::ostringstream line;
+  line << "FLASER " << declared;
+  for (int i = 0; i < values; ++i) line << ' ' << 1.0 + 0.01 * i;
+  line << tail;
+  return line.str();
+}
+
+TEST(CarmenParse, AFieldCountThatDisagreesWithTheDeclaredCountIsABadLine) {
+  Log log;
+  parse_line(flaser(5, 180), 21, log);
+  ASSERT_EQ(log.errors.size(), 1U);
+  EXPECT_EQ(log.errors[0].line, 21U);
+  EXPECT_NE(log.errors[0].message.find("declares 5 readings"), std::string::npos) << log.errors[0].message;
+  EXPECT_NE(log.errors[0].message.find("189"), std::string::npos) << log.errors[0].message;
+  EXPECT_TRUE(log.scans.empty());
+  EXPECT_EQ(log.dropped_scans, 1U);
+  parse_line(flaser(180, 180), 22, log);
+  EXPECT_EQ(log.scans.size(), 1U) << "the same values with the right count are a scan";
+  EXPECT_EQ(log.errors.size(), 1U);
+}
+
+TEST(CarmenParse, TheTrailingFieldsAreRequiredToo) {
+  Log log;
+  parse_line(flaser(3, 3, " 0 0 0 0 0 0 5.0"), 1, log);          // no host, no logger_timestamp
+  parse_line(flaser(3, 3, " 0 0 0 0 0 0 5.0 host"), 2, log);     // no logger_timestamp
+  parse_line(flaser(3, 3, " 0 0 0 0 0 0 5.0 host 5.0 7"), 3, log);  // one field too many
+  parse_line("ODOM 1 2 0.5 0.3 0.1 0 101.25", 4, log);
+  parse_line("ODOM 1 2 0.5 0.3 0.1 0 101.25 host 101.3 9", 5, log);
+  ASSERT_EQ(log.errors.size(), 5U);
+  EXPECT_NE(log.errors[0].message.find("'host'"), std::string::npos) << log.errors[0].message;
+  EXPECT_NE(log.errors[1].message.find("'logger_timestamp'"), std::string::npos) << log.errors[1].message;
+  EXPECT_NE(log.errors[2].message.find("declares 3 readings"), std::string::npos) << log.errors[2].message;
+  EXPECT_NE(log.errors[3].message.find("'host'"), std::string::npos) << log.errors[3].message;
+  EXPECT_NE(log.errors[4].message.find("9 fields"), std::string::npos) << log.errors[4].message;
+  EXPECT_TRUE(log.scans.empty());
+  EXPECT_TRUE(log.odometry.empty());
+  EXPECT_EQ(log.dropped_scans, 3U);
+  EXPECT_EQ(log.dropped_odometry, 2U);
+}
+
 TEST(CarmenRead, GzipLogWithABadLineKeepsTheOtherScans) {
   const auto path = write_gz("nbvscout_reader_test.log.gz",
                              "FLASER 2 1 2 0 0 0 0 0 0 1.0 h 1\n"
@@ -78,6 +124,22 @@ TEST(CarmenRead, GzipLogWithABadLineKeepsTheOtherScans) {
   EXPECT_NEAR(log->scans[1].timestamp, 3.0, 1e-12);
   ASSERT_EQ(log->errors.size(), 1U);
   EXPECT_EQ(log->errors[0].line, 2U);
+  std::filesystem::remove(path);
+}
+
+TEST(CarmenRead, AnOverlongLineIsABadLineNotAnAllocation) {
+  // A log's longest line is about 10 kB (1081 readings); one that never
+  // ends would grow the line buffer without bound.
+  const auto path = write_gz("nbvscout_reader_long.log.gz", std::string(3 << 20, '7') + "\n" +
+                                                               "FLASER 2 1 2 0 0 0 0 0 0 1.0 h 1\n");
+  std::string error;
+  const auto log = read_log(path, error);
+  ASSERT_TRUE(log) << error;
+  ASSERT_EQ(log->errors.size(), 1U);
+  EXPECT_EQ(log->errors[0].line, 1U);
+  EXPECT_NE(log->errors[0].message.find("longer than"), std::string::npos) << log->errors[0].message;
+  ASSERT_EQ(log->scans.size(), 1U);
+  EXPECT_EQ(log->scans[0].line, 2U);
   std::filesystem::remove(path);
 }
 
