@@ -7,10 +7,15 @@
 //                (the scan queue, the resend ring), reads the link key,
 //                configures and validates every state machine; touches no
 //                device.
-//   activate()   once: the signalfd (SIGINT, SIGTERM), the timerfd, the CAN
-//                bus, the first open of the serial port, then the real-time
-//                requests (affinity, mlockall, SCHED_FIFO; each refused one
-//                is reported and the loop carries on without it).
+//   activate()   once: the signalfd (SIGINT, SIGTERM), the timerfd, the
+//                device locks (the serial device's UUCP lock file and the
+//                CAN interface and node set's flock in runtime.lock_dir;
+//                one taken is device_locked(), naming the holder's PID), the
+//                CAN bus, the first open of the serial port (TIOCEXCL), then
+//                the real-time requests (affinity, mlockall, SCHED_FIFO; each
+//                refused one is reported and the loop carries on without it).
+//                The locks are held until the loop is destroyed, across any
+//                reopen of a vanished serial device.
 //   read()       waits in poll(2) on the timerfd, the signalfd, the CAN
 //                socket and the link socket (the loop's only wait), then
 //                takes timer ticks, signals and CAN frames in;
@@ -32,6 +37,13 @@
 // Each run is stamped with CLOCK_MONOTONIC at release, start and end, and
 // counted as an overrun when it ends after release + budget; the overruns
 // go out in the robot's Status.
+//
+// State changes of the link (authenticated, refused and why, lost), the LMS
+// (streaming, lost and why) and the drives (operational, fault, halted) are
+// logged once each with their reason (HealthLog) into a fixed ring of lines
+// (EventLog), which the status task writes to stderr through a descriptor
+// that never blocks (hal/os/nonblocking_output.hpp); a line that does not
+// fit waits for the next run.
 //
 // Commands from the link (already authenticated and clamped by LinkClient)
 // go to the base controller (stop, waypoint path, rotate; a 360-degree view
@@ -72,20 +84,25 @@
 #include <memory>
 #include <string>
 
+#include "hal/can/can_node_lock.hpp"
 #include "hal/can/socket_can_bus.hpp"
 #include "hal/can/virtual_can_bus.hpp"
 #include "hal/net/link_client_driver.hpp"
+#include "hal/os/nonblocking_output.hpp"
 #include "hal/os/poller.hpp"
 #include "hal/os/realtime_setup.hpp"
 #include "hal/os/signal_fd.hpp"
 #include "hal/os/timer_fd.hpp"
 #include "hal/serial/serial_port.hpp"
+#include "hal/serial/uucp_lock.hpp"
 #include "offboard_link/link_client.hpp"
 #include "offboard_link/link_key.hpp"
 #include "offboard_link/local_model.hpp"
 #include "offboard_link/raw_scan.hpp"
 #include "offboard_link/resend_ring.hpp"
 #include "offboard_link/status.hpp"
+#include "onboard/app/event_log.hpp"
+#include "onboard/app/health_log.hpp"
 #include "onboard/app/robot_config.hpp"
 #include "onboard/app/scan_queue_sink.hpp"
 #include "onboard/app/sensor_modes.hpp"
@@ -149,6 +166,8 @@ class OnboardLoop {
   [[nodiscard]] bool finished() const noexcept { return phase_ == Phase::kFinished; }
   // The base stood still when the loop finished (false: stop_timeout_s ran out, or a second signal).
   [[nodiscard]] bool stopped_cleanly() const noexcept { return stopped_cleanly_; }
+  // activate() failed because another process holds a device's lock.
+  [[nodiscard]] bool device_locked() const noexcept { return device_locked_; }
   [[nodiscard]] int last_signal() const noexcept { return last_signal_; }
 
   // Starts a new measurement window for the task statistics.
@@ -160,6 +179,8 @@ class OnboardLoop {
   [[nodiscard]] const sensor_server::SickSensorServer& sensor_server() const noexcept { return *server_; }
   [[nodiscard]] const link::LinkClient& link_client() const noexcept { return *link_; }
   [[nodiscard]] const View360& view() const noexcept { return view_; }
+  // State changes with their reasons (HealthLog), not yet written out.
+  [[nodiscard]] EventLog& log() noexcept { return log_; }
   [[nodiscard]] const link::Status& status() const noexcept { return status_; }
   [[nodiscard]] std::uint64_t scans_dropped() const noexcept { return queue_.drops(); }
   [[nodiscard]] bool at_rest() const noexcept;
@@ -183,11 +204,15 @@ class OnboardLoop {
   void route(const link::LinkClient::ReceivedCommand& rc) noexcept;
   void submit(const sensor_server::ServedScan& scan, std::uint8_t view_stop) noexcept;
   void build_status(std::int64_t now) noexcept;
+  void drain_log() noexcept;
 
   RobotConfig config_;
   Phase phase_ = Phase::kUnconfigured;
 
-  // Devices (hal/).
+  // Devices (hal/). The locks are declared first, so they go last.
+  hal::serial::UucpLock serial_lock_;
+  hal::CanNodeLock can_lock_;
+  bool device_locked_ = false;
   std::unique_ptr<hal::serial::SerialPort> port_;
   std::unique_ptr<hal::SocketCanBus> socket_can_;
   std::unique_ptr<hal::VirtualCanBus> virtual_can_;
@@ -229,6 +254,11 @@ class OnboardLoop {
   bool link_ready_ = false;
   std::int64_t now_ns_ = 0;
   std::int64_t fit_end_ns_ = 0;
+
+  // State changes on stderr, each once (the status task writes them).
+  EventLog log_;
+  HealthLog health_;
+  hal::os::NonBlockingOutput log_out_;
 
   // Robot state for the Status.
   link::Status status_{};
