@@ -27,6 +27,10 @@ explorer:                      # offboard/explorer/explorer_params.hpp
   waypoint_pass_m: 0.15        # a waypoint this close is passed and left out of resends
   goal_timeout_s: 30.0         # a goal not reached in this time plus twice its path at cruise_speed_m_s is given up and avoided
   max_failed_in_row: 5         # this many goals given up in a row end the run ("stuck")
+  relocalise_window_m: 1.5     # after a robot reboot: a 360 deg view is aligned with no odometry prior within this of the last known pose
+  relocalise_min_quality: 0.4  # ... and accepted only if reliable and matching at least this share of its usable length
+  relocalise_attempts: 3       # this many relocalisation views failing end the run ("relocalisation failed")
+  path_record_m: 0.2           # path_m is journaled each time it grows this much (kept across an NBV restart)
   stop_grace_s: 2.0            # kStopped/kFault this long after a path was sent fails the goal
   view_timeout_s: 40.0         # a 360 deg view not finished in this time is asked for again
   view_rate_rad_s: 0.8         # turn rate between the view's scans

@@ -101,6 +101,7 @@ bool read_explorer(const YAML::Node& n, explorer::ExplorerParams& p, std::string
   if (!only_keys(n, w,
                  {"resend_period_s", "arrival_tolerance_m", "waypoint_pass_m", "goal_timeout_s", "stop_grace_s",
                   "view_timeout_s", "view_rate_rad_s", "cruise_speed_m_s", "beam_increment_rad", "max_failed_in_row",
+                  "relocalise_window_m", "relocalise_min_quality", "relocalise_attempts", "path_record_m",
                   "sensor_mount"},
                  error)) {
     return false;
@@ -112,7 +113,11 @@ bool read_explorer(const YAML::Node& n, explorer::ExplorerParams& p, std::string
             get(n, w, "view_rate_rad_s", p.view_rate_rad_s, error) &&
             get(n, w, "cruise_speed_m_s", p.cruise_speed_m_s, error) &&
             get(n, w, "beam_increment_rad", p.beam_increment_rad, error) &&
-            get(n, w, "max_failed_in_row", p.max_failed_in_row, error);
+            get(n, w, "max_failed_in_row", p.max_failed_in_row, error) &&
+            get(n, w, "relocalise_window_m", p.relocalise_window_m, error) &&
+            get(n, w, "relocalise_min_quality", p.relocalise_min_quality, error) &&
+            get(n, w, "relocalise_attempts", p.relocalise_attempts, error) &&
+            get(n, w, "path_record_m", p.path_record_m, error);
   if (ok && n["sensor_mount"]) {
     const YAML::Node m = n["sensor_mount"];
     ok = only_keys(m, "explorer.sensor_mount", {"x_m", "y_m", "yaw_rad"}, error) &&

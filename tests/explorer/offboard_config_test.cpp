@@ -25,6 +25,10 @@ TEST(OffboardConfig, TheShippedFileLoads) {
   EXPECT_NEAR(c->layout.layout.sensing.max_incidence_rad, 1.0471975511965976, 1e-15);
   EXPECT_EQ(c->explorer.max_views, 40U);  // planner.exploration.max_views
   EXPECT_NEAR(c->explorer.resend_period_s, 0.4, 1e-12);
+  EXPECT_NEAR(c->explorer.relocalise_window_m, 1.5, 1e-12);
+  EXPECT_NEAR(c->explorer.relocalise_min_quality, 0.4, 1e-12);
+  EXPECT_EQ(c->explorer.relocalise_attempts, 3U);
+  EXPECT_NEAR(c->explorer.path_record_m, 0.2, 1e-12);
   EXPECT_EQ(c->journal_path, fs::path("/tmp/nbvscout-nbv.journal"));
   EXPECT_EQ(c->monitor.port, 8080);
 }
@@ -60,6 +64,9 @@ TEST_F(BadConfig, ErrorsNameTheKey) {
   EXPECT_NE(load("  resend_period: 0.3\n").find("explorer.resend_period: unknown key"), std::string::npos);
   EXPECT_NE(load("  resend_period_s: fast\n").find("explorer.resend_period_s"), std::string::npos);
   EXPECT_NE(load("  resend_period_s: -1\n").find("explorer.resend_period_s must be > 0"), std::string::npos);
+  EXPECT_NE(load("  relocalise_window_m: 0\n").find("explorer.relocalise_window_m must be in (0, 10]"),
+            std::string::npos);
+  EXPECT_NE(load("  relocalise_attempts: 0\n").find("explorer.relocalise_attempts must be >= 1"), std::string::npos);
   EXPECT_NE(load("  sensor_mount:\n    z_m: 1\n").find("explorer.sensor_mount.z_m: unknown key"), std::string::npos);
   EXPECT_NE(load("  goal_timeout_s: 10\n", "extra: 1\n").find("extra: unknown key"), std::string::npos);
   EXPECT_NE(load("  goal_timeout_s: 10\n", "monitor:\n  port: many\n").find("monitor"), std::string::npos);
