@@ -4,6 +4,4 @@ add_subdirectory(serial)
 add_subdirectory(can)
 add_subdirectory(net)
 add_subdirectory(os)
-if(NOT NBVSCOUT_ONBOARD_ONLY)
-  add_subdirectory(fs)  # the offboard journal's files; not on the robot PC
-endif()
+add_subdirectory(fs)

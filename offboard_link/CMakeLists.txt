@@ -3,6 +3,7 @@
 #   nbvscout_link         wire format, payload codecs, authentication, the
 #                         client and server state machines (pure, no fd)
 #   nbvscout_link_config  config/link.yaml (start-up only; yaml-cpp)
+#   nbvscout_link_driver  driver/: the state machines on hal/net sockets, the key file
 # libsodium and yaml-cpp as cmake/NbvscoutDeps.cmake provides them (the
 # host's packages, or the target's in cross builds).
 nbvscout_library(nbvscout_link
@@ -11,4 +12,7 @@ nbvscout_library(nbvscout_link
   DEPS nbvscout::sodium)
 if(NOT NBVSCOUT_FUZZ)
   nbvscout_library(nbvscout_link_config SOURCES link_config.cpp DEPS nbvscout_link nbvscout::yaml-cpp)
+endif()
+if(NOT NBVSCOUT_FUZZ)
+  add_subdirectory(driver)
 endif()

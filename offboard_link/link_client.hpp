@@ -1,5 +1,5 @@
 // LinkClient: the robot's end of the radio link, a pure state machine that a
-// thin driver (hal/net/link_client_driver.hpp) feeds with socket events,
+// thin driver (offboard_link/driver/link_client_driver.hpp) feeds with socket events,
 // bytes and the time; it owns no file descriptor and never blocks.
 //
 //   Unconfigured --configure--> Disconnected --connect--> Connecting

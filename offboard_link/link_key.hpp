@@ -1,7 +1,7 @@
 // LinkKey: the link's 32-byte pre-shared key for libsodium crypto_auth
 // (HMAC-SHA512-256). It is wiped (sodium_memzero) when destroyed. Parsing
 // takes exactly 64 hex digits, optionally followed by whitespace, which is
-// the key file format (hal/net/key_file.hpp reads the file).
+// the key file format (offboard_link/driver/key_file.hpp reads the file).
 //
 // Memory: 32 bytes inline. O(1) per call.
 #pragma once

@@ -1,6 +1,6 @@
 // LinkServer: the base's end of the radio link, for the offboard NBV
 // process (not real-time: it may allocate). A pure state machine like the
-// client: hal/net/link_server_driver.hpp owns the sockets and feeds it.
+// client: offboard_link/driver/link_server_driver.hpp owns the sockets and feeds it.
 //
 // Each accepted TCP connection is a session: it must open with a robot Hello
 // whose tag verifies, is answered with the base Hello (fresh nonce), and

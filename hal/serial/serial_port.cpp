@@ -14,7 +14,6 @@
 #include <exception>
 #include <libserial/SerialPort.h>
 
-#include "hal/serial/baud.hpp"
 
 namespace nbvscout::hal::serial {
 

@@ -46,10 +46,10 @@ void HealthLog::configure(std::string_view server, std::string_view device, cons
 
 // --- link --------------------------------------------------------------------
 
-void HealthLog::on_link(const link::LinkClient& client, const net::LinkClientDriver& driver, EventLog& log) noexcept {
+void HealthLog::on_link(const link::LinkClient& client, const link::LinkClientDriver& driver, EventLog& log) noexcept {
   using State = link::LinkClient::State;
   const link::LinkClient::Counters& c = client.counters();
-  const net::LinkClientDriver::Counters& d = driver.counters();
+  const link::LinkClientDriver::Counters& d = driver.counters();
   const link::LinkClient::Counters& was = link_seen_;
   const bool up = client.state() == State::kConnected;
   const bool was_up = link_reported_ == LinkReason::kUp;
@@ -78,7 +78,7 @@ void HealthLog::on_link(const link::LinkClient& client, const net::LinkClientDri
   driver_seen_ = d;
 }
 
-void HealthLog::log_link(LinkReason r, const link::LinkClient& client, const net::LinkClientDriver& driver,
+void HealthLog::log_link(LinkReason r, const link::LinkClient& client, const link::LinkClientDriver& driver,
                          EventLog& log) noexcept {
   link_reported_ = r;
   const char* base = server_.data();

@@ -27,7 +27,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "hal/net/link_client_driver.hpp"
+#include "offboard_link/driver/link_client_driver.hpp"
 #include "offboard_link/link_client.hpp"
 #include "onboard/app/event_log.hpp"
 #include "onboard/base/base_status.hpp"
@@ -49,7 +49,7 @@ class HealthLog {
   // Start-up: the base's address and the LMS device, as they appear in the lines.
   void configure(std::string_view server, std::string_view device, const Settings& settings) noexcept;
 
-  void on_link(const link::LinkClient& client, const net::LinkClientDriver& driver, EventLog& log) noexcept;
+  void on_link(const link::LinkClient& client, const link::LinkClientDriver& driver, EventLog& log) noexcept;
   void on_sensor(const sick::LmsDriver& driver, EventLog& log) noexcept;
   void on_drives(const base::BaseStatus& status, EventLog& log) noexcept;
 
@@ -63,7 +63,7 @@ class HealthLog {
     kNone, kUp, kBringUpFailed, kHalted, kBusOff, kNoData, kReconnecting,
   };
 
-  void log_link(LinkReason r, const link::LinkClient& client, const net::LinkClientDriver& driver,
+  void log_link(LinkReason r, const link::LinkClient& client, const link::LinkClientDriver& driver,
                 EventLog& log) noexcept;
 
   std::array<char, 64> server_{};
@@ -73,7 +73,7 @@ class HealthLog {
   LinkReason link_reported_ = LinkReason::kNone;
   link::LinkClient::State link_state_ = link::LinkClient::State::kUnconfigured;
   link::LinkClient::Counters link_seen_{};
-  net::LinkClientDriver::Counters driver_seen_{};
+  link::LinkClientDriver::Counters driver_seen_{};
 
   SensorReason sensor_reported_ = SensorReason::kNone;
   sick::LmsDriver::Counters sensor_seen_{};

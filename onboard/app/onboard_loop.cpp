@@ -9,7 +9,7 @@
 
 #include <unistd.h>
 
-#include "hal/net/key_file.hpp"
+#include "offboard_link/driver/key_file.hpp"
 #include "hal/net/socket_address.hpp"
 #include "hal/os/monotonic_clock.hpp"
 #include "onboard/app/scan_to_link.hpp"
@@ -66,7 +66,7 @@ bool OnboardLoop::configure(std::string& error) {
     return false;
   }
   std::string message;
-  if (net::load_key_file(config_.link.key_file, key_, message) != net::KeyFileError::kOk) {
+  if (link::load_key_file(config_.link.key_file, key_, message) != link::KeyFileError::kOk) {
     error = where + "link.link.key_file: " + message;
     return false;
   }
@@ -119,7 +119,7 @@ bool OnboardLoop::configure(std::string& error) {
     error = where + "link: " + std::string(link::describe(e));
     return false;
   }
-  link_driver_ = std::make_unique<net::LinkClientDriver>(*server, *link_);
+  link_driver_ = std::make_unique<link::LinkClientDriver>(*server, *link_);
   HealthLog::Settings hs;
   hs.connect_timeout_s = link::to_seconds(config_.link.client.connect_timeout);
   hs.handshake_timeout_s = link::to_seconds(config_.link.client.handshake_timeout);

@@ -87,7 +87,7 @@
 #include "hal/can/can_node_lock.hpp"
 #include "hal/can/socket_can_bus.hpp"
 #include "hal/can/virtual_can_bus.hpp"
-#include "hal/net/link_client_driver.hpp"
+#include "offboard_link/driver/link_client_driver.hpp"
 #include "hal/os/nonblocking_output.hpp"
 #include "hal/os/poller.hpp"
 #include "hal/os/realtime_setup.hpp"
@@ -239,7 +239,7 @@ class OnboardLoop {
   std::unique_ptr<std::uint8_t[]> ring_bytes_;
   std::unique_ptr<link::ResendRing> ring_;
   std::unique_ptr<link::LinkClient> link_;
-  std::unique_ptr<net::LinkClientDriver> link_driver_;
+  std::unique_ptr<link::LinkClientDriver> link_driver_;
   std::unique_ptr<link::LocalModel> model_;
   std::unique_ptr<link::RawScan> raw_;
 

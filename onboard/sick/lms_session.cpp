@@ -1,16 +1,12 @@
 #include "onboard/sick/lms_session.hpp"
 
-#include "hal/serial/baud.hpp"
+#include "onboard/sick/wire_timing.hpp"
 
 namespace nbvscout::sick {
 
 namespace {
 
 constexpr std::size_t kTelegramOverhead = kHeaderBytes + 1 + kCrcBytes + 1;  // + command, status
-
-double wire(std::size_t bytes, std::uint32_t baud) noexcept {
-  return hal::serial::wire_seconds(bytes, baud);
-}
 
 }  // namespace
 
@@ -212,7 +208,7 @@ void LmsSession::send(LinkState next, std::size_t n, std::uint8_t expected_reply
   pending_.expected_reply = expected_reply;
   pending_.bytes.clear();
   for (std::size_t i = 0; i < n; ++i) (void)pending_.bytes.push_back(scratch_[i]);
-  pending_.timeout = base_timeout + 2.0 * wire(n + 1 + reply_bytes + kTelegramOverhead, baud_);
+  pending_.timeout = base_timeout + 2.0 * wire_seconds(n + 1 + reply_bytes + kTelegramOverhead, baud_);
   pending_.deadline = now + pending_.timeout;
   pending_.retries_left = config_.max_retries;
   push(Action::Kind::kSend, 0, pending_.bytes.begin(), n);

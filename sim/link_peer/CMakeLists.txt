@@ -3,4 +3,4 @@
 find_package(CLI11 REQUIRED)
 add_executable(nbvscout-link-peer main.cpp)
 nbvscout_defaults(nbvscout-link-peer)
-target_link_libraries(nbvscout-link-peer PRIVATE nbvscout_net nbvscout_link_config CLI11::CLI11)
+target_link_libraries(nbvscout-link-peer PRIVATE nbvscout_link_driver nbvscout_link_config CLI11::CLI11)

@@ -18,8 +18,8 @@
 #include <sstream>
 #include <string>
 
-#include "hal/net/key_file.hpp"
-#include "hal/net/link_server_driver.hpp"
+#include "offboard_link/driver/key_file.hpp"
+#include "offboard_link/driver/link_server_driver.hpp"
 #include "hal/net/socket_address.hpp"
 #include "offboard_link/link_config.hpp"
 #include "offboard_link/link_server.hpp"
@@ -106,8 +106,8 @@ int main(int argc, char** argv) {
   }
   lk::LinkKey key;
   std::string message;
-  if (nbvscout::net::load_key_file(key_path.empty() ? config->key_file : std::filesystem::path(key_path), key,
-                                   message) != nbvscout::net::KeyFileError::kOk) {
+  if (nbvscout::link::load_key_file(key_path.empty() ? config->key_file : std::filesystem::path(key_path), key,
+                                   message) != nbvscout::link::KeyFileError::kOk) {
     std::fprintf(stderr, "nbvscout-link-peer: %s\n", message.c_str());
     return 2;
   }
@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   lk::LinkServer server(key, config->server, 0x9EE7);
-  nbvscout::net::LinkServerDriver driver(server);
+  nbvscout::link::LinkServerDriver driver(server);
   if (driver.listen(*address) != nbvscout::net::NetStatus::kOk) {
     std::fprintf(stderr, "nbvscout-link-peer: cannot listen: %s\n", std::strerror(driver.last_error()));
     return 1;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "hal/serial/baud.hpp"
+#include "onboard/sick/wire_timing.hpp"
 #include "hal/serial/serial_port.hpp"
 
 namespace nbvscout::lms_emulator {
@@ -93,7 +93,7 @@ void LmsEmulator::transmit(double now_s) {
       segment_offset_ = 0;
       segment_damaged_ = false;
     }
-    const double byte_s = hal::serial::wire_seconds(1, seg.baud);
+    const double byte_s = sick::wire_seconds(1, seg.baud);
     while (segment_offset_ < seg.bytes.size() && wire_free_s_ + byte_s <= now_s) {
       wire_free_s_ += byte_s;
       std::uint8_t b = seg.bytes[segment_offset_++];

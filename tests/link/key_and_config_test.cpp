@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "hal/net/key_file.hpp"
+#include "offboard_link/driver/key_file.hpp"
 #include "offboard_link/link_config.hpp"
 
 namespace nbvscout {
@@ -42,7 +42,7 @@ TEST(KeyFile, LoadsAnOwnerOnlyKey) {
   const fs::path p = dir.write("link.key", kHexKey, kOwnerRw);
   link::LinkKey key;
   std::string message;
-  ASSERT_EQ(net::load_key_file(p, key, message), net::KeyFileError::kOk) << message;
+  ASSERT_EQ(link::load_key_file(p, key, message), link::KeyFileError::kOk) << message;
   EXPECT_EQ(key.bytes()[1], 0x11);
   EXPECT_EQ(key.bytes()[31], 0xFF);
 }
@@ -53,7 +53,7 @@ TEST(KeyFile, RefusesAKeyOthersCanRead) {
     const fs::path p = dir.write("link.key", kHexKey, kOwnerRw | extra);
     link::LinkKey key;
     std::string message;
-    EXPECT_EQ(net::load_key_file(p, key, message), net::KeyFileError::kTooPermissive);
+    EXPECT_EQ(link::load_key_file(p, key, message), link::KeyFileError::kTooPermissive);
     EXPECT_NE(message.find("chmod 600"), std::string::npos) << message;
     EXPECT_NE(message.find(p.string()), std::string::npos) << message;
   }
@@ -63,13 +63,13 @@ TEST(KeyFile, RefusesMissingMalformedAndNonRegularFiles) {
   TempDir dir;
   link::LinkKey key;
   std::string message;
-  EXPECT_EQ(net::load_key_file(dir.path() / "absent.key", key, message), net::KeyFileError::kCannotOpen);
-  EXPECT_EQ(net::load_key_file(dir.write("short.key", "0011", kOwnerRw), key, message), net::KeyFileError::kBadFormat);
-  EXPECT_EQ(net::load_key_file(dir.write("long.key", std::string(300, 'a'), kOwnerRw), key, message),
-            net::KeyFileError::kBadFormat);
+  EXPECT_EQ(link::load_key_file(dir.path() / "absent.key", key, message), link::KeyFileError::kCannotOpen);
+  EXPECT_EQ(link::load_key_file(dir.write("short.key", "0011", kOwnerRw), key, message), link::KeyFileError::kBadFormat);
+  EXPECT_EQ(link::load_key_file(dir.write("long.key", std::string(300, 'a'), kOwnerRw), key, message),
+            link::KeyFileError::kBadFormat);
   fs::create_directory(dir.path() / "d.key");
   fs::permissions(dir.path() / "d.key", fs::perms::owner_all);
-  EXPECT_EQ(net::load_key_file(dir.path() / "d.key", key, message), net::KeyFileError::kNotRegularFile);
+  EXPECT_EQ(link::load_key_file(dir.path() / "d.key", key, message), link::KeyFileError::kNotRegularFile);
 }
 
 // issue 13: a key of 64 zeros parses, but it is no secret (a placeholder
@@ -79,13 +79,13 @@ TEST(KeyFile, RefusesAnAllZeroKey) {
   const fs::path p = dir.write("zero.key", std::string(64, '0') + "\n", kOwnerRw);
   link::LinkKey key;
   std::string message;
-  EXPECT_EQ(net::load_key_file(p, key, message), net::KeyFileError::kAllZero);
+  EXPECT_EQ(link::load_key_file(p, key, message), link::KeyFileError::kAllZero);
   EXPECT_NE(message.find(p.string()), std::string::npos) << message;
   EXPECT_NE(message.find("all zero"), std::string::npos) << message;
   EXPECT_NE(message.find("/dev/urandom"), std::string::npos) << message;
   // One non-zero bit makes it a key like any other.
-  EXPECT_EQ(net::load_key_file(dir.write("one.key", std::string(63, '0') + "1", kOwnerRw), key, message),
-            net::KeyFileError::kOk)
+  EXPECT_EQ(link::load_key_file(dir.write("one.key", std::string(63, '0') + "1", kOwnerRw), key, message),
+            link::KeyFileError::kOk)
       << message;
 }
 

@@ -11,8 +11,8 @@
 #include <memory>
 #include <optional>
 
-#include "hal/net/link_client_driver.hpp"
-#include "hal/net/link_server_driver.hpp"
+#include "offboard_link/driver/link_client_driver.hpp"
+#include "offboard_link/driver/link_server_driver.hpp"
 #include "offboard_link/link_client.hpp"
 #include "offboard_link/link_server.hpp"
 #include "tests/link/link_test_support.hpp"
@@ -50,7 +50,7 @@ class LinkRig {
       port = proxy_->port();
     }
     EXPECT_EQ(client_->configure(o.client), ClientConfigError::kOk);
-    client_driver_ = std::make_unique<net::LinkClientDriver>(*net::SocketAddress::parse("127.0.0.1", port), *client_);
+    client_driver_ = std::make_unique<link::LinkClientDriver>(*net::SocketAddress::parse("127.0.0.1", port), *client_);
   }
 
   void step(std::chrono::milliseconds dt = std::chrono::milliseconds(10)) {
@@ -79,8 +79,8 @@ class LinkRig {
   [[nodiscard]] TimePoint now() const { return now_; }
   LinkClient& client() { return *client_; }
   LinkServer& server() { return server_; }
-  net::LinkServerDriver& server_driver() { return server_driver_; }
-  net::LinkClientDriver& client_driver() { return *client_driver_; }
+  link::LinkServerDriver& server_driver() { return server_driver_; }
+  link::LinkClientDriver& client_driver() { return *client_driver_; }
   TcpProxy& proxy() { return *proxy_; }
   ResendRing& ring() { return ring_; }
 
@@ -88,12 +88,12 @@ class LinkRig {
   RigOptions options_;
   TimePoint now_ = TimePoint{} + std::chrono::hours(1);
   LinkServer server_;
-  net::LinkServerDriver server_driver_;
+  link::LinkServerDriver server_driver_;
   std::unique_ptr<TcpProxy> proxy_;
   std::unique_ptr<Storage> storage_;
   ResendRing ring_;
   std::unique_ptr<LinkClient> client_;
-  std::unique_ptr<net::LinkClientDriver> client_driver_;
+  std::unique_ptr<link::LinkClientDriver> client_driver_;
 };
 
 }  // namespace nbvscout::link::test

@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "hal/net/link_server_driver.hpp"
+#include "offboard_link/driver/link_server_driver.hpp"
 #include "hal/net/socket_address.hpp"
 #include "offboard_link/link_server.hpp"
 
@@ -113,7 +113,7 @@ class LinkBase {
 
   link::LinkKey key_;
   link::LinkServer server_;
-  net::LinkServerDriver driver_;
+  link::LinkServerDriver driver_;
   std::thread thread_;
   std::atomic<bool> running_{true};
   std::atomic<bool> connected_{false};

@@ -3,7 +3,8 @@
 # is passes; an upward #include planted in hal/ fails, naming the edge; a
 # planted CMake link from hal/ to the explorer fails; a tree in which a known
 # violation has gone away fails until KNOWN is shortened (the list only
-# shrinks); a sim/ include from the NBV process's code is refused.
+# shrinks); a sim/ include from the NBV process's code is refused; the LMS
+# protocol's library (defined next to its driver's) may not link hal/serial.
 set -euo pipefail
 src=${1:?usage: check_layers_test.sh SOURCE_DIR}
 work=$(mktemp -d)
@@ -36,6 +37,10 @@ check 1 "$link" "VIOLATION: hal/os may not depend on offboard/explorer" "an upwa
 sim=$(copy sim)
 printf '#include "sim/world/floor_plan.hpp"\n' >> "$sim/offboard/explorer/exploration_session.cpp"
 check 1 "$sim" "VIOLATION: offboard/explorer may not depend on sim/world" "production code may not use sim/"
+
+proto=$(copy proto)
+sed -i 's/\(nbvscout_library(nbvscout_sick SOURCES [^)]*\))/\1 DEPS nbvscout_hal_serial)/' "$proto/onboard/sick/CMakeLists.txt"
+check 1 "$proto" "VIOLATION: onboard/sick may not depend on hal/serial" "the pure protocol may not link hal/ (its driver may)"
 
 gone=$(copy gone)
 sed -i '/#include "onboard\/canopen\/can_frame.hpp"/d' "$gone"/hal/can/*.hpp "$gone"/hal/can/*.cpp

@@ -1,5 +1,5 @@
 // LinkClientDriver: the robot's TCP connection to the base, the thin PX4
-// style driver around the pure link::LinkClient. It owns the socket and
+// style driver around the pure LinkClient. It owns the socket and
 // hands the client its events, bytes and timestamps; the client decides
 // when to connect, what to send and when to give up.
 //
@@ -25,7 +25,7 @@
 #include "hal/net/tcp_socket.hpp"
 #include "offboard_link/link_client.hpp"
 
-namespace nbvscout::net {
+namespace nbvscout::link {
 
 class LinkClientDriver {
  public:
@@ -40,12 +40,12 @@ class LinkClientDriver {
 
   static constexpr std::size_t kMaxReadsPerService = 16;
 
-  LinkClientDriver(const SocketAddress& server, link::LinkClient& client) noexcept
+  LinkClientDriver(const net::SocketAddress& server, LinkClient& client) noexcept
       : server_(server), client_(client) {}
 
   // What to poll for (fd -1 while there is no socket: poll ignores it).
   [[nodiscard]] pollfd poll_request() const noexcept;
-  void service(link::TimePoint now) noexcept;
+  void service(TimePoint now) noexcept;
 
   [[nodiscard]] const Counters& counters() const noexcept { return counters_; }
   [[nodiscard]] bool socket_open() const noexcept { return socket_.is_open(); }
@@ -54,15 +54,15 @@ class LinkClientDriver {
  private:
   enum class Phase : std::uint8_t { kNone, kConnecting, kConnected };
 
-  void lost(link::TimePoint now) noexcept;
-  void write_pending(link::TimePoint now) noexcept;
+  void lost(TimePoint now) noexcept;
+  void write_pending(TimePoint now) noexcept;
 
-  SocketAddress server_;
-  link::LinkClient& client_;
-  TcpSocket socket_;
+  net::SocketAddress server_;
+  LinkClient& client_;
+  net::TcpSocket socket_;
   Phase phase_ = Phase::kNone;
   std::array<std::uint8_t, 4096> rx_{};
   Counters counters_{};
 };
 
-}  // namespace nbvscout::net
+}  // namespace nbvscout::link

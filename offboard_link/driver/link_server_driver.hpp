@@ -1,5 +1,5 @@
 // LinkServerDriver: the base's listening socket and robot connections
-// around the pure link::LinkServer (offboard, not real-time, so it keeps
+// around the pure LinkServer (offboard, not real-time, so it keeps
 // its connections in a map and may wait in poll()).
 //
 // run_once() waits up to `timeout` for any socket, accepts every waiting
@@ -24,29 +24,29 @@
 #include "hal/net/tcp_socket.hpp"
 #include "offboard_link/link_server.hpp"
 
-namespace nbvscout::net {
+namespace nbvscout::link {
 
 class LinkServerDriver {
  public:
-  explicit LinkServerDriver(link::LinkServer& server) : server_(server), rx_(16384) {}
+  explicit LinkServerDriver(LinkServer& server) : server_(server), rx_(16384) {}
 
-  NetStatus listen(const SocketAddress& address) noexcept { return listener_.listen(address); }
+  net::NetStatus listen(const net::SocketAddress& address) noexcept { return listener_.listen(address); }
   [[nodiscard]] std::uint16_t port() const noexcept { return listener_.port(); }
   [[nodiscard]] int last_error() const noexcept { return listener_.last_error(); }
   [[nodiscard]] std::size_t connections() const noexcept { return sockets_.size(); }
 
-  void run_once(std::chrono::milliseconds timeout, link::TimePoint now);
+  void run_once(std::chrono::milliseconds timeout, TimePoint now);
   // Closes every connection abruptly (TCP reset), as a crashing base would.
   void abort_all();
 
  private:
-  void close(link::LinkServer::ConnectionId id);
+  void close(LinkServer::ConnectionId id);
 
-  link::LinkServer& server_;
-  TcpListener listener_;
-  std::map<link::LinkServer::ConnectionId, TcpSocket> sockets_;
-  link::LinkServer::ConnectionId next_id_ = 1;
+  LinkServer& server_;
+  net::TcpListener listener_;
+  std::map<LinkServer::ConnectionId, net::TcpSocket> sockets_;
+  LinkServer::ConnectionId next_id_ = 1;
   std::vector<std::uint8_t> rx_;
 };
 
-}  // namespace nbvscout::net
+}  // namespace nbvscout::link

@@ -1,6 +1,6 @@
-#include "hal/net/link_client_driver.hpp"
+#include "offboard_link/driver/link_client_driver.hpp"
 
-namespace nbvscout::net {
+namespace nbvscout::link {
 
 pollfd LinkClientDriver::poll_request() const noexcept {
   pollfd p{-1, 0, 0};
@@ -11,13 +11,13 @@ pollfd LinkClientDriver::poll_request() const noexcept {
   return p;
 }
 
-void LinkClientDriver::lost(link::TimePoint now) noexcept {
+void LinkClientDriver::lost(TimePoint now) noexcept {
   socket_.close();
   phase_ = Phase::kNone;
   client_.on_connection_lost(now);
 }
 
-void LinkClientDriver::service(link::TimePoint now) noexcept {
+void LinkClientDriver::service(TimePoint now) noexcept {
   if (client_.close_pending()) {
     socket_.close();
     phase_ = Phase::kNone;
@@ -27,11 +27,11 @@ void LinkClientDriver::service(link::TimePoint now) noexcept {
     ++counters_.connect_attempts;
     client_.on_connect_started(now);
     switch (socket_.connect(server_)) {
-      case NetStatus::kOk:
+      case net::NetStatus::kOk:
         phase_ = Phase::kConnected;
         client_.on_connected(now);
         break;
-      case NetStatus::kInProgress:
+      case net::NetStatus::kInProgress:
         phase_ = Phase::kConnecting;
         break;
       default:
@@ -41,20 +41,20 @@ void LinkClientDriver::service(link::TimePoint now) noexcept {
     }
   }
   if (phase_ == Phase::kConnecting) {
-    const NetStatus s = socket_.finish_connect();
-    if (s == NetStatus::kOk) {
+    const net::NetStatus s = socket_.finish_connect();
+    if (s == net::NetStatus::kOk) {
       phase_ = Phase::kConnected;
       client_.on_connected(now);
-    } else if (s != NetStatus::kInProgress) {
+    } else if (s != net::NetStatus::kInProgress) {
       ++counters_.connect_failures;
       lost(now);
     }
   }
   if (phase_ == Phase::kConnected) {
     for (std::size_t i = 0; i < kMaxReadsPerService; ++i) {
-      const IoResult r = socket_.read(rx_);
-      if (r.status == NetStatus::kWouldBlock) break;
-      if (r.status != NetStatus::kOk) {
+      const net::IoResult r = socket_.read(rx_);
+      if (r.status == net::NetStatus::kWouldBlock) break;
+      if (r.status != net::NetStatus::kOk) {
         ++counters_.read_errors;
         lost(now);
         break;
@@ -74,13 +74,13 @@ void LinkClientDriver::service(link::TimePoint now) noexcept {
   if (phase_ == Phase::kConnected) write_pending(now);
 }
 
-void LinkClientDriver::write_pending(link::TimePoint now) noexcept {
+void LinkClientDriver::write_pending(TimePoint now) noexcept {
   while (true) {
     const std::span<const std::uint8_t> data = client_.pending_tx();
     if (data.empty()) return;
-    const IoResult w = socket_.write(data);
-    if (w.status == NetStatus::kWouldBlock) return;
-    if (w.status != NetStatus::kOk) {
+    const net::IoResult w = socket_.write(data);
+    if (w.status == net::NetStatus::kWouldBlock) return;
+    if (w.status != net::NetStatus::kOk) {
       ++counters_.write_errors;
       lost(now);
       return;
@@ -90,4 +90,4 @@ void LinkClientDriver::write_pending(link::TimePoint now) noexcept {
   }
 }
 
-}  // namespace nbvscout::net
+}  // namespace nbvscout::link

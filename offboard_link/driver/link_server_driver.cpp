@@ -1,10 +1,10 @@
-#include "hal/net/link_server_driver.hpp"
+#include "offboard_link/driver/link_server_driver.hpp"
 
 #include <poll.h>
 
-namespace nbvscout::net {
+namespace nbvscout::link {
 
-void LinkServerDriver::close(link::LinkServer::ConnectionId id) {
+void LinkServerDriver::close(LinkServer::ConnectionId id) {
   sockets_.erase(id);
   server_.on_closed(id);
 }
@@ -17,9 +17,9 @@ void LinkServerDriver::abort_all() {
   sockets_.clear();
 }
 
-void LinkServerDriver::run_once(std::chrono::milliseconds timeout, link::TimePoint now) {
+void LinkServerDriver::run_once(std::chrono::milliseconds timeout, TimePoint now) {
   std::vector<pollfd> fds;
-  std::vector<link::LinkServer::ConnectionId> ids;
+  std::vector<LinkServer::ConnectionId> ids;
   fds.push_back(pollfd{listener_.fd(), POLLIN, 0});
   for (const auto& [id, socket] : sockets_) {
     short events = POLLIN;
@@ -29,42 +29,42 @@ void LinkServerDriver::run_once(std::chrono::milliseconds timeout, link::TimePoi
   }
   (void)::poll(fds.data(), fds.size(), static_cast<int>(timeout.count()));
 
-  while (std::optional<TcpSocket> s = listener_.accept()) {
-    const link::LinkServer::ConnectionId id = next_id_++;
+  while (std::optional<net::TcpSocket> s = listener_.accept()) {
+    const LinkServer::ConnectionId id = next_id_++;
     sockets_.emplace(id, std::move(*s));
     server_.on_accepted(id, now);
   }
-  std::vector<link::LinkServer::ConnectionId> gone;
-  for (const link::LinkServer::ConnectionId id : ids) {
-    TcpSocket& socket = sockets_.at(id);
+  std::vector<LinkServer::ConnectionId> gone;
+  for (const LinkServer::ConnectionId id : ids) {
+    net::TcpSocket& socket = sockets_.at(id);
     while (true) {
-      const IoResult r = socket.read(rx_);
-      if (r.status == NetStatus::kWouldBlock) break;
-      if (r.status != NetStatus::kOk) {
+      const net::IoResult r = socket.read(rx_);
+      if (r.status == net::NetStatus::kWouldBlock) break;
+      if (r.status != net::NetStatus::kOk) {
         gone.push_back(id);
         break;
       }
       server_.on_bytes(id, std::span<const std::uint8_t>(rx_.data(), r.bytes), now);
     }
   }
-  for (const link::LinkServer::ConnectionId id : gone) close(id);
+  for (const LinkServer::ConnectionId id : gone) close(id);
   server_.tick(now);
-  for (const link::LinkServer::ConnectionId id : server_.take_closes()) close(id);
+  for (const LinkServer::ConnectionId id : server_.take_closes()) close(id);
   gone.clear();
   for (auto& [id, socket] : sockets_) {
     while (true) {
       const std::span<const std::uint8_t> data = server_.pending_tx(id);
       if (data.empty()) break;
-      const IoResult w = socket.write(data);
-      if (w.status == NetStatus::kWouldBlock) break;
-      if (w.status != NetStatus::kOk) {
+      const net::IoResult w = socket.write(data);
+      if (w.status == net::NetStatus::kWouldBlock) break;
+      if (w.status != net::NetStatus::kOk) {
         gone.push_back(id);
         break;
       }
       server_.consume_tx(id, w.bytes);
     }
   }
-  for (const link::LinkServer::ConnectionId id : gone) close(id);
+  for (const LinkServer::ConnectionId id : gone) close(id);
 }
 
-}  // namespace nbvscout::net
+}  // namespace nbvscout::link
