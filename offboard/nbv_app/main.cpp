@@ -16,8 +16,6 @@ int main(int argc, char** argv) {
   app.add_option("--config", o.config, "config/offboard.yaml")->required()->check(CLI::ExistingFile);
   app.add_option("--journal", o.journal, "journal file (overrides journal.path)");
   app.add_option("--out", o.out, "output directory (overrides output.dir)");
-  app.add_option("--ground-truth", o.ground_truth, "floor plan the robot explores (for coverage)")->check(CLI::ExistingFile);
-  app.add_option("--start", o.start, "the robot's power-on pose in the floor plan: x,y,yaw (m, m, rad)");
   app.add_option("--max-views", max_views, "stop after this many 360 deg views");
   app.add_option("--monitor-port", monitor_port, "monitor TCP port (overrides monitor.port; 0: any free port)")
       ->check(CLI::Range(0, 65535));

@@ -5,24 +5,19 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
-#include "hal/net/key_file.hpp"
-#include "hal/net/link_server_driver.hpp"
+#include "offboard_link/driver/key_file.hpp"
+#include "offboard_link/driver/link_server_driver.hpp"
 #include "hal/net/socket_address.hpp"
 #include "offboard/explorer/model_record.hpp"
 #include "offboard/explorer/session_record.hpp"
-#include "offboard/layout/millimetres.hpp"
 #include "offboard/layout/model_json.hpp"
 #include "offboard/layout/model_svg.hpp"
-#include "sim/world/floor_plan.hpp"
-#include "sim/world/world_config.hpp"
 
 namespace nbvscout::nbv_app {
 
@@ -31,17 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 using explorer::SessionRecord;
 using explorer::SessionRecordKind;
-
-std::optional<layout::Pose2> parse_pose(const std::string& text) {
-  std::array<double, 3> v{};
-  std::istringstream in(text);
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (!(in >> v[i])) return std::nullopt;
-    if (i < 2 && in.get() != ',') return std::nullopt;
-  }
-  if (in.peek() != std::char_traits<char>::eof()) return std::nullopt;
-  return layout::Pose2{v[0], v[1], v[2]};
-}
 
 explorer::Request to_request(const monitor::UserRequest& u) {
   explorer::Request r;
@@ -97,31 +81,11 @@ std::optional<int> NbvProcess::setup(const NbvOptions& o) {
   journal_path_ = o.journal.empty() ? config_.journal_path : o.journal;
   out_dir_ = o.out.empty() ? config_.output_dir : o.out;
 
-  if (!o.ground_truth.empty()) {
-    const std::optional<layout::Pose2> s = parse_pose(o.start);
-    if (!s) {
-      spdlog::error("--start must be x,y,yaw with --ground-truth (got '{}')", o.start);
-      return 2;
-    }
-    start_ = *s;
-    world::WorldConfig wc;
-    std::optional<world::FloorPlan> plan = world::FloorPlan::load(o.ground_truth, wc.map, error);
-    if (!plan) {
-      spdlog::error("{}", error);
-      return 2;
-    }
-    truth_ = world::ReachableArea::compute(*plan, {start_.x, start_.y}, config_.planner.path.robot_radius_m, error);
-    if (!truth_) {
-      spdlog::error("{}", error);
-      return 2;
-    }
-  }
-
   session_ = std::make_unique<explorer::ExplorationSession>(config_.explorer, config_.layout.layout, config_.planner);
   adapter_ = std::make_unique<explorer::LinkModelAdapter>(config_.layout.layout.local, config_.explorer.beam_increment_rad);
   link::LinkKey key;
   std::string message;
-  if (net::load_key_file(config_.link.key_file, key, message) != net::KeyFileError::kOk) {
+  if (link::load_key_file(config_.link.key_file, key, message) != link::KeyFileError::kOk) {
     spdlog::error("{}", message);
     return 2;
   }
@@ -148,7 +112,7 @@ std::optional<int> NbvProcess::setup(const NbvOptions& o) {
     spdlog::error("link.listen_host '{}' is not a numeric address", config_.link.listen_host);
     return 2;
   }
-  driver_ = std::make_unique<net::LinkServerDriver>(*server_);
+  driver_ = std::make_unique<link::LinkServerDriver>(*server_);
   if (driver_->listen(*address) != net::NetStatus::kOk) {
     spdlog::error("cannot listen on {}:{}: {}", config_.link.listen_host, port, std::strerror(driver_->last_error()));
     return 1;
@@ -325,24 +289,18 @@ void NbvProcess::handle(explorer::Output& out, bool journal_records) {
   out.clear();
 }
 
-std::optional<double> NbvProcess::coverage() const {
-  if (!truth_) return std::nullopt;
-  std::vector<world::Ring> rings;
-  for (const layout::LabelledRing& ring : session_->model().region.rings) {
-    world::Ring r;
-    for (const ClipperLib::IntPoint& p : ring.path) {
-      const layout::Vec2 w = start_.apply({layout::to_m(p.X), layout::to_m(p.Y)});
-      r.push_back({w.x, w.y});
-    }
-    rings.push_back(std::move(r));
-  }
-  return truth_->fraction_inside(rings);
-}
-
 void NbvProcess::progress(const explorer::ViewDone& v) {
-  const std::optional<double> cov = coverage();
-  std::printf("nbvscout-nbv: view %u path_m %.2f coverage %s free_edges_left %zu longest_free_edge_m %.2f\n", v.views,
-              v.path_m, cov ? std::to_string(*cov).c_str() : "unknown", v.free_edges_over, v.longest_free_edge_m);
+  std::error_code ec;
+  fs::create_directories(out_dir_ / "views", ec);
+  char name[32];
+  std::snprintf(name, sizeof name, "view-%03u.json", v.views);
+  const fs::path snapshot = out_dir_ / "views" / name;
+  std::ofstream f(snapshot);
+  layout::write_model_json(session_->model(), f);
+  f.close();
+  if (!f) spdlog::error("cannot write {}", snapshot.string());
+  std::printf("nbvscout-nbv: view %u path_m %.2f free_edges_left %zu longest_free_edge_m %.2f layout %s\n", v.views,
+              v.path_m, v.free_edges_over, v.longest_free_edge_m, snapshot.string().c_str());
   std::fflush(stdout);
 }
 
@@ -357,7 +315,6 @@ void NbvProcess::publish() {
   for (const nbv::ScoredCandidate& c : session_->candidates()) v.candidates.push_back({c.q.x, c.q.y, c.gain_m2, c.goodness});
   v.views = session_->views();
   v.path_m = session_->path_m();
-  v.coverage = coverage();
   const layout::TerminationReport term = session_->model().region.termination(config_.planner.max_free_edge_m);
   v.free_edges_left = term.free_edges_over;
   v.longest_free_edge_m = term.longest_free_edge_m;
@@ -482,8 +439,7 @@ bool NbvProcess::write_outputs(const std::string& ended) {
   r["ended"] = ended;
   r["views"] = session_->views();
   r["path_m"] = session_->path_m();
-  const std::optional<double> cov = coverage();
-  r["coverage"] = cov ? nlohmann::json(*cov) : nlohmann::json(nullptr);
+  r["coverage"] = nullptr;    // unknown here: nbvscout-eval computes it from layout.json and the floor plan
   r["wall_time_s"] = now();
   r["collisions"] = nullptr;  // unknown here: the simulator reports them
   r["failed_goals"] = session_->failed_goals().size();
@@ -519,8 +475,8 @@ bool NbvProcess::write_outputs(const std::string& ended) {
     ok = ok && static_cast<bool>(f);
   }
   if (!ok) spdlog::error("cannot write the outputs into {}", out_dir_.string());
-  std::printf("nbvscout-nbv: done %s views %u path_m %.2f coverage %s wall_time_s %.1f out %s\n", ended.c_str(),
-              session_->views(), session_->path_m(), cov ? std::to_string(*cov).c_str() : "unknown", now(),
+  std::printf("nbvscout-nbv: done %s views %u path_m %.2f wall_time_s %.1f out %s\n", ended.c_str(),
+              session_->views(), session_->path_m(), now(),
               out_dir_.string().c_str());
   std::fflush(stdout);
   return ok;

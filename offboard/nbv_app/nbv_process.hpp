@@ -1,11 +1,14 @@
 // NbvProcess: the offboard NBV process, nbvscout-nbv. It serves the radio
-// link (link::LinkServer with deferred model acks, hal/net's
-// LinkServerDriver), journals every received LocalModel and the session's
+// link (link::LinkServer with deferred model acks, offboard_link/
+// driver's LinkServerDriver), journals every received LocalModel and the session's
 // records (journal::Journal, durable before each append returns) and only
 // then acks the model (commit_models), feeds the ExplorationSession and
 // sends its commands, serves the navigation monitor (monitor::MonitorHub
 // and MonitorServer, their own threads), and at the end writes the layout
-// (JSON, SVG) and a report into the output directory.
+// (JSON, SVG) and a report into the output directory. After each 360 deg
+// view it writes the layout so far (views/view-NNN.json): the process knows
+// no floor plan, so the coverage figure is computed outside production from
+// these files (sim/eval, nbvscout-eval).
 //
 // Start-up replays the journal: each journaled model is merged again at
 // its journaled estimate, the session's records restore its views, goals
@@ -39,9 +42,8 @@
 #include "offboard/monitor/monitor_server.hpp"
 #include "offboard/nbv_app/offboard_config.hpp"
 #include "offboard_link/link_server.hpp"
-#include "sim/world/reachable_area.hpp"
 
-namespace nbvscout::net {
+namespace nbvscout::link {
 class LinkServerDriver;
 }
 
@@ -51,8 +53,6 @@ struct NbvOptions {
   std::filesystem::path config;
   std::filesystem::path journal;  // empty: the config's
   std::filesystem::path out;      // empty: the config's
-  std::filesystem::path ground_truth;
-  std::string start;              // x,y,yaw of the robot at power-on (m, m, rad), with ground_truth
   std::optional<std::uint32_t> max_views;
   std::optional<std::uint16_t> monitor_port;
   std::optional<std::uint16_t> link_port;  // 0: any free port
@@ -66,7 +66,7 @@ class NbvProcess {
   NbvProcess(const NbvProcess&) = delete;
   NbvProcess& operator=(const NbvProcess&) = delete;
 
-  // Loads the configuration, the ground truth, replays the journal, opens the
+  // Loads the configuration, replays the journal, opens the
   // signalfd, binds the link and the monitor. Exit status on failure.
   [[nodiscard]] std::optional<int> setup(const NbvOptions& options);
   // Runs to the end of the exploration or a signal; the exit status.
@@ -82,7 +82,6 @@ class NbvProcess {
   [[nodiscard]] bool journal_session(const explorer::SessionRecord& r);
   void publish();
   void progress(const explorer::ViewDone& v);
-  [[nodiscard]] std::optional<double> coverage() const;
   void flush_link(double seconds);
   [[nodiscard]] bool write_outputs(const std::string& ended);
 
@@ -93,12 +92,10 @@ class NbvProcess {
   std::unique_ptr<explorer::ExplorationSession> session_;
   std::unique_ptr<explorer::LinkModelAdapter> adapter_;
   std::unique_ptr<link::LinkServer> server_;
-  std::unique_ptr<net::LinkServerDriver> driver_;
+  std::unique_ptr<link::LinkServerDriver> driver_;
   std::optional<journal::Journal> journal_;
   std::unique_ptr<monitor::MonitorHub> hub_;
   std::unique_ptr<monitor::MonitorServer> monitor_;
-  std::optional<world::ReachableArea> truth_;
-  layout::Pose2 start_;  // the odometry frame's origin in the ground truth's frame
   Clock::time_point t0_;
   double last_publish_ = -1.0;
   bool connected_ = false;

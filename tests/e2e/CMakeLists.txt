@@ -3,7 +3,7 @@
 # and a real headless Chromium on the monitor of such a run (browser).
 nbvscout_library(nbvscout_e2e_rig
   SOURCES hil_rig.cpp wall_deviation.cpp
-  DEPS nbvscout_world nbvscout_layout nlohmann_json::nlohmann_json)
+  DEPS nbvscout_world nbvscout_layout nbvscout_eval nbvscout_nbv_app nlohmann_json::nlohmann_json)
 target_compile_definitions(nbvscout_e2e_rig PRIVATE
   NBVSCOUT_SIM="$<TARGET_FILE:nbvscout-sim>"
   NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>"

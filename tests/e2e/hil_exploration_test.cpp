@@ -72,11 +72,13 @@ class HilExplorationTest : public ::testing::Test {
   void expect_complete_report(const nlohmann::json& r) {
     ASSERT_TRUE(r.is_object()) << "no report.json";
     EXPECT_EQ(r["ended"], "complete");
-    ASSERT_TRUE(r["coverage"].is_number());
-    EXPECT_GE(r["coverage"].get<double>(), 0.95);
+    std::string error;
+    const std::optional<double> coverage = rig_.coverage(error);
+    ASSERT_TRUE(coverage) << error;
+    EXPECT_GE(*coverage, 0.95);
     EXPECT_GE(r["views"].get<int>(), 2);
     EXPECT_EQ(r["models_bad"], 0);
-    std::cout << "report: views " << r["views"] << " path_m " << r["path_m"] << " coverage " << r["coverage"]
+    std::cout << "report: views " << r["views"] << " path_m " << r["path_m"] << " coverage " << *coverage
               << " wall_time_s " << r["wall_time_s"] << "\n";
   }
 

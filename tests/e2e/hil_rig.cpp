@@ -1,5 +1,9 @@
 #include "tests/e2e/hil_rig.hpp"
 
+#include "offboard/layout/model_json.hpp"
+#include "offboard/nbv_app/offboard_config.hpp"
+#include "sim/eval/ground_truth_coverage.hpp"
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -72,10 +76,7 @@ bool HilRig::start_sim(std::string& error) {
 }
 
 bool HilRig::start_nbv(Child& nbv, std::uint16_t port, std::string& error) {
-  char start[96];
-  std::snprintf(start, sizeof start, "%.6f,%.6f,%.6f", start_.x, start_.y, start_.yaw);
-  if (!nbv.start({NBVSCOUT_NBV, "--config", (dir_ / "offboard.yaml").string(), "--ground-truth", map_, "--start",
-                  start, "--link-port", std::to_string(port)},
+  if (!nbv.start({NBVSCOUT_NBV, "--config", (dir_ / "offboard.yaml").string(), "--link-port", std::to_string(port)},
                  true)) {
     error = "nbvscout-nbv did not start";
     return false;
@@ -200,6 +201,18 @@ std::size_t HilRig::count_type(const std::string& out, const std::string& type) 
 nlohmann::json HilRig::report() const {
   std::ifstream in(dir_ / "out" / "report.json");
   return nlohmann::json::parse(in, nullptr, false);
+}
+
+std::optional<double> HilRig::coverage(std::string& error) const {
+  const std::optional<nbv_app::OffboardConfig> c = nbv_app::load_offboard_config(dir_ / "offboard.yaml", error);
+  if (!c) return std::nullopt;
+  const std::optional<eval::GroundTruthCoverage> truth = eval::GroundTruthCoverage::load(
+      map_, layout::Pose2{start_.x, start_.y, start_.yaw}, c->planner.path.robot_radius_m, error);
+  if (!truth) return std::nullopt;
+  std::ifstream in(dir_ / "out" / "layout.json");
+  layout::LayoutModel model;
+  if (!layout::read_model_json(in, model, error)) return std::nullopt;
+  return truth->of(model);
 }
 
 nlohmann::json HilRig::onboard_report() {

@@ -78,6 +78,10 @@ class HilRig {
   // Lines of `c`'s output whose JSON has "type": `type`.
   [[nodiscard]] static std::size_t count_type(const std::string& out, const std::string& type);
   [[nodiscard]] nlohmann::json report() const;
+  // The ground-truth coverage of nbvscout-nbv's out/layout.json (sim/eval:
+  // the process knows no floor plan), with its configuration's robot
+  // radius; nullopt with `error` set when something does not load.
+  [[nodiscard]] std::optional<double> coverage(std::string& error) const;
   // The onboard program's exit report (its last JSON line), after it stopped.
   [[nodiscard]] nlohmann::json onboard_report();
 

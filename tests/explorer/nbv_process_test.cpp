@@ -2,7 +2,9 @@
 // pty, drives on the virtual CAN bus), the real nbvscout-onboard and the
 // real nbvscout-nbv over the authenticated TCP link on loopback, on the
 // small two-room floor plan: explored to the termination test with the
-// coverage the ground truth gives and no collision; then killed (SIGKILL)
+// coverage the ground truth gives (computed outside the process, by
+// sim/eval and nbvscout-eval, from the layouts it writes) and no collision;
+// then killed (SIGKILL)
 // in the middle of a run and restarted on its journal, losing no acked model
 // and reporting the whole path the robot drove.
 #include <gtest/gtest.h>
@@ -20,6 +22,9 @@
 #include <string>
 #include <thread>
 
+#include "offboard/layout/model_json.hpp"
+#include "offboard/nbv_app/offboard_config.hpp"
+#include "sim/eval/ground_truth_coverage.hpp"
 #include "tests/onboard/child_process.hpp"
 
 namespace {
@@ -31,6 +36,7 @@ using Clock = std::chrono::steady_clock;
 const std::string kSrc = NBVSCOUT_SOURCE_DIR;
 const std::string kMap = kSrc + "/sim/world/maps/two_rooms.yaml";
 const std::string kStart = "1.5,1.75,0";
+const nbvscout::layout::Pose2 kStartPose{1.5, 1.75, 0.0};
 
 class NbvProcessTest : public ::testing::Test {
  protected:
@@ -91,8 +97,8 @@ class NbvProcessTest : public ::testing::Test {
 
   // Starts nbvscout-nbv on `port` (0: any) and returns the port it listens on.
   std::uint16_t start_nbv(Child& nbv, std::uint16_t port) {
-    EXPECT_TRUE(nbv.start({NBVSCOUT_NBV, "--config", (dir_ / "offboard.yaml").string(), "--ground-truth", kMap,
-                           "--start", kStart, "--link-port", std::to_string(port)},
+    EXPECT_TRUE(nbv.start({NBVSCOUT_NBV, "--config", (dir_ / "offboard.yaml").string(), "--link-port",
+                           std::to_string(port)},
                           true));
     if (!wait_for(nbv, "link listening on 127.0.0.1:", 20.0)) return 0;
     std::smatch m;
@@ -123,6 +129,31 @@ class NbvProcessTest : public ::testing::Test {
       if (const std::optional<int> st = nbv.wait(0.05)) return *st;
     }
     return -1;
+  }
+
+  // The ground-truth coverage of a layout nbvscout-nbv wrote (sim/eval), with
+  // the robot radius of its configuration; -1 when something does not load.
+  double coverage_of(const fs::path& layout_json) {
+    std::string error;
+    const std::optional<nbvscout::nbv_app::OffboardConfig> c =
+        nbvscout::nbv_app::load_offboard_config(dir_ / "offboard.yaml", error);
+    if (!c) {
+      ADD_FAILURE() << error;
+      return -1.0;
+    }
+    const std::optional<nbvscout::eval::GroundTruthCoverage> truth =
+        nbvscout::eval::GroundTruthCoverage::load(kMap, kStartPose, c->planner.path.robot_radius_m, error);
+    if (!truth) {
+      ADD_FAILURE() << error;
+      return -1.0;
+    }
+    std::ifstream in(layout_json);
+    nbvscout::layout::LayoutModel model;
+    if (!nbvscout::layout::read_model_json(in, model, error)) {
+      ADD_FAILURE() << layout_json << ": " << error;
+      return -1.0;
+    }
+    return truth->of(model);
   }
 
   nlohmann::json report() {
@@ -172,7 +203,10 @@ TEST_F(NbvProcessTest, ExploresTheTwoRoomsToCompletion) {
   EXPECT_GE(st["views"].get<int>(), 1);
   EXPECT_TRUE(st["robot_connected"].get<bool>());
   EXPECT_FALSE(st["region"].empty());
-  EXPECT_TRUE(st["coverage"].is_number());
+  EXPECT_TRUE(st["coverage"].is_null()) << "the NBV process knows no ground truth";
+  // Its first view's layout, written for the evaluation.
+  const double first = coverage_of(dir_ / "out" / "views" / "view-001.json");
+  EXPECT_GT(first, 0.2);
   const httplib::Result refused = monitor.Post("/api/goal", R"({"x": 40.0, "y": -30.0})", "application/json");
   ASSERT_TRUE(refused);
   EXPECT_EQ(refused->status, 409) << refused->body;
@@ -192,11 +226,25 @@ TEST_F(NbvProcessTest, ExploresTheTwoRoomsToCompletion) {
   const nlohmann::json r = report();
   ASSERT_TRUE(r.is_object());
   EXPECT_EQ(r["ended"], "complete");
-  ASSERT_TRUE(r["coverage"].is_number());
-  EXPECT_GE(r["coverage"].get<double>(), 0.95);
+  EXPECT_TRUE(r["coverage"].is_null());
+  const double final_coverage = coverage_of(dir_ / "out" / "layout.json");
+  EXPECT_GE(final_coverage, 0.95);
+  EXPECT_GE(final_coverage, first);
   EXPECT_GE(r["views"].get<int>(), 2);
   EXPECT_GT(r["path_m"].get<double>(), 0.5);
   EXPECT_EQ(count(nbv_.output(), "nbvscout-nbv: view "), r["views"].get<std::size_t>());
+  // One layout per view, the last one the final layout; nbvscout-eval (the
+  // demo's) prints the same figure as the library.
+  char last[32];
+  std::snprintf(last, sizeof last, "view-%03d.json", r["views"].get<int>());
+  EXPECT_NE(nbv_.output().find(std::string("layout ") + (dir_ / "out" / "views" / last).string()), std::string::npos);
+  EXPECT_EQ(coverage_of(dir_ / "out" / "views" / last), final_coverage);
+  Child eval;
+  ASSERT_TRUE(eval.start({NBVSCOUT_EVAL, "coverage", "--config", (dir_ / "offboard.yaml").string(), "--map", kMap,
+                          "--start", kStart, "--layout", (dir_ / "out" / "layout.json").string()},
+                         true));
+  ASSERT_EQ(eval.wait(30.0).value_or(-1), 0) << eval.output();
+  EXPECT_EQ(eval.output(), "coverage " + std::to_string(final_coverage) + "\n");
   EXPECT_EQ(r["models_bad"], 0);
   EXPECT_TRUE(fs::file_size(dir_ / "out" / "layout.json") > 100);
   EXPECT_TRUE(fs::file_size(dir_ / "out" / "layout.svg") > 100);
@@ -255,7 +303,7 @@ TEST_F(NbvProcessTest, KilledMidRunRestartsOnItsJournalAndLosesNoAckedModel) {
   const nlohmann::json r = report();
   ASSERT_TRUE(r.is_object());
   EXPECT_EQ(r["ended"], "complete");
-  EXPECT_GE(r["coverage"].get<double>(), 0.95);
+  EXPECT_GE(coverage_of(dir_ / "out" / "layout.json"), 0.95);
   EXPECT_GE(r["models_replayed"].get<int>(), 4);  // at least the first view
   EXPECT_GE(r["views"].get<int>(), 2);
   EXPECT_EQ(r["link"]["models_delivered"].get<std::uint64_t>() + r["models_replayed"].get<std::uint64_t>(),
