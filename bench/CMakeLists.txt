@@ -45,7 +45,7 @@ target_compile_definitions(layout_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_DA
 add_executable(onboard_bench onboard_bench.cpp)
 nbvscout_defaults(onboard_bench)
 target_link_libraries(onboard_bench PRIVATE nbvscout_lms_emulator_process nbvscout_drive_emulator nbvscout_base_config
-                                            nbvscout_net benchmark::benchmark)
+                                            nbvscout_link_driver benchmark::benchmark)
 target_compile_definitions(onboard_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_DATA_DIR}"
   NBVSCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>"
   NBVSCOUT_DRIVE_EMULATOR="$<TARGET_FILE:nbvscout-drive-emulator>" NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>")

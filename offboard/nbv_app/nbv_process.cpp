@@ -11,13 +11,13 @@
 #include <cstring>
 #include <fstream>
 
-#include "offboard_link/driver/key_file.hpp"
-#include "offboard_link/driver/link_server_driver.hpp"
 #include "hal/net/socket_address.hpp"
 #include "offboard/explorer/model_record.hpp"
 #include "offboard/explorer/session_record.hpp"
 #include "offboard/layout/model_json.hpp"
 #include "offboard/layout/model_svg.hpp"
+#include "offboard_link/driver/key_file.hpp"
+#include "offboard_link/driver/link_server_driver.hpp"
 
 namespace nbvscout::nbv_app {
 

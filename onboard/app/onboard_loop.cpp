@@ -9,9 +9,9 @@
 
 #include <unistd.h>
 
-#include "offboard_link/driver/key_file.hpp"
 #include "hal/net/socket_address.hpp"
 #include "hal/os/monotonic_clock.hpp"
+#include "offboard_link/driver/key_file.hpp"
 #include "onboard/app/scan_to_link.hpp"
 
 namespace nbvscout::app {

@@ -18,9 +18,9 @@
 #include <sstream>
 #include <string>
 
+#include "hal/net/socket_address.hpp"
 #include "offboard_link/driver/key_file.hpp"
 #include "offboard_link/driver/link_server_driver.hpp"
-#include "hal/net/socket_address.hpp"
 #include "offboard_link/link_config.hpp"
 #include "offboard_link/link_server.hpp"
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "onboard/sick/wire_timing.hpp"
 #include "hal/serial/serial_port.hpp"
+#include "onboard/sick/wire_timing.hpp"
 
 namespace nbvscout::lms_emulator {
 

@@ -13,8 +13,8 @@
 #include <thread>
 #include <vector>
 
-#include "offboard_link/driver/link_server_driver.hpp"
 #include "hal/net/socket_address.hpp"
+#include "offboard_link/driver/link_server_driver.hpp"
 #include "offboard_link/link_server.hpp"
 
 
