@@ -12,20 +12,18 @@ KeyFileError load_key_file(const std::filesystem::path& path, LinkKey& key, std:
   std::array<char, 256> buffer{};
   std::size_t length = 0;
   const hal::fs::PrivateFileError read = hal::fs::read_private_file(path, "link key file", buffer, length, message);
-  if (read != hal::fs::PrivateFileError::kOk) {
-    sodium_memzero(buffer.data(), buffer.size());
-    switch (read) {
-      case hal::fs::PrivateFileError::kCannotOpen:
-        return KeyFileError::kCannotOpen;
-      case hal::fs::PrivateFileError::kNotRegularFile:
-        return KeyFileError::kNotRegularFile;
-      case hal::fs::PrivateFileError::kTooPermissive:
-        return KeyFileError::kTooPermissive;
-      case hal::fs::PrivateFileError::kOk:
-      case hal::fs::PrivateFileError::kReadError:
-        break;
-    }
-    return KeyFileError::kReadError;
+  switch (read) {
+    case hal::fs::PrivateFileError::kOk:
+      break;
+    case hal::fs::PrivateFileError::kCannotOpen:
+      return KeyFileError::kCannotOpen;
+    case hal::fs::PrivateFileError::kNotRegularFile:
+      return KeyFileError::kNotRegularFile;
+    case hal::fs::PrivateFileError::kTooPermissive:
+      return KeyFileError::kTooPermissive;
+    case hal::fs::PrivateFileError::kReadError:
+      sodium_memzero(buffer.data(), buffer.size());
+      return KeyFileError::kReadError;
   }
   const bool ok = length < buffer.size() && key.parse_hex(std::string_view(buffer.data(), length));
   sodium_memzero(buffer.data(), buffer.size());

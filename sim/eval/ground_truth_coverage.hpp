@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "offboard/layout/layout_model.hpp"
 #include "sim/world/reachable_area.hpp"
