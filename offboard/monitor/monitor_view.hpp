@@ -36,7 +36,6 @@ struct MonitorView {
   std::vector<ScoredCandidate> candidates;
   std::size_t views = 0;                        // sensing operations merged
   double path_m = 0.0;                          // path length driven so far
-  std::optional<double> coverage;               // fraction 0..1 of the true free area, when ground truth is known
   std::size_t free_edges_left = 0;              // free edges longer than the termination threshold
   double longest_free_edge_m = 0.0;
   // One of: waiting-for-robot, sensing, planning, driving, paused, complete, stopped.

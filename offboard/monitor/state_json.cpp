@@ -54,7 +54,6 @@ std::string monitor_state_json(const layout::LayoutModel& model, const MonitorVi
   j["seq"] = seq;
   j["units"] = {{"positions", "metres, world frame (REP-103)"},
                 {"angles", "radians, counter-clockwise"},
-                {"coverage", "fraction 0..1"},
                 {"gain", "square metres"}};
   json region = json::array();
   for (const layout::LabelledRing& r : model.region.rings) {
@@ -100,7 +99,6 @@ std::string monitor_state_json(const layout::LayoutModel& model, const MonitorVi
   j["bounds"] = bounds.to_json();
   j["views"] = view.views;
   j["path_m"] = finite(view.path_m);
-  j["coverage"] = view.coverage && std::isfinite(*view.coverage) ? json(*view.coverage) : json(nullptr);
   j["free_edges"] = {{"count", view.free_edges_left}, {"longest_m", finite(view.longest_free_edge_m)}};
   j["phase"] = view.phase;
   j["paused"] = view.paused;

@@ -6,7 +6,7 @@
 //    "robot": {"x", "y", "theta"}, "trail": [[x, y]], "sensing": [[x, y]],
 //    "path": [[x, y]], "goal": {"x", "y"} | null,
 //    "candidates": [[x, y, gain, goodness]],
-//    "views": n, "path_m": m, "coverage": fraction | null,
+//    "views": n, "path_m": m,
 //    "free_edges": {"count": n, "longest_m": m},
 //    "phase": "...", "paused": b, "continuous": b, "robot_connected": b,
 //    "message": "...", "scan": [[[x, y], ...], ...]}

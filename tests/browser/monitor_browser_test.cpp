@@ -53,7 +53,6 @@ monitor::MonitorView start_view() {
   v.longest_free_edge_m = 3.0;
   v.phase = "planning";
   v.robot_connected = true;
-  v.coverage = 0.5;
   v.continuous = true;
   v.scan = {{{1.0, 2.8}, {2.0, 2.9}, {3.0, 2.8}}};
   return v;
@@ -153,7 +152,6 @@ TEST_F(MonitorBrowserTest, PageLoadsAndDrawsTheModel) {
   EXPECT_EQ(run("return document.getElementById('phase').textContent;"), "planning");
   EXPECT_EQ(run("return document.getElementById('free-edges').textContent;"), "1 (longest 3.00 m)");
   EXPECT_EQ(run("return document.getElementById('connection').textContent;"), "connected");
-  EXPECT_EQ(run("return document.getElementById('coverage').textContent;"), "50.0 %");
   EXPECT_EQ(run("return Array.from(document.querySelectorAll('#scan polyline.scan')).map(e => e.getAttribute('points'));"),
             json::array({"1,2.8 2,2.9 3,2.8"}));
   EXPECT_EQ(run("return document.getElementById('btn-continuous').textContent;"), "Continuous off");

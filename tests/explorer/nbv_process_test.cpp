@@ -203,7 +203,7 @@ TEST_F(NbvProcessTest, ExploresTheTwoRoomsToCompletion) {
   EXPECT_GE(st["views"].get<int>(), 1);
   EXPECT_TRUE(st["robot_connected"].get<bool>());
   EXPECT_FALSE(st["region"].empty());
-  EXPECT_TRUE(st["coverage"].is_null()) << "the NBV process knows no ground truth";
+  EXPECT_FALSE(st.contains("coverage")) << "the NBV process knows no ground truth";
   // Its first view's layout, written for the evaluation.
   const double first = coverage_of(dir_ / "out" / "views" / "view-001.json");
   EXPECT_GT(first, 0.2);

@@ -58,7 +58,6 @@ TEST(StateJson, CarriesTheModelAndTheViewInMetres) {
   ASSERT_EQ(j["candidates"].size(), 2U);
   EXPECT_NEAR(j["candidates"][0][2].get<double>(), 3.0, 1e-9);
   EXPECT_NEAR(j["candidates"][1][3].get<double>(), 0.2, 1e-9);
-  EXPECT_TRUE(j["coverage"].is_null());
   EXPECT_EQ(j["free_edges"]["count"], 1);
   EXPECT_EQ(j["phase"], "driving");
   EXPECT_TRUE(j["robot_connected"].get<bool>());
@@ -82,13 +81,12 @@ TEST(StateJson, EmptyModelHasNoBoundsAndNoGoal) {
   EXPECT_EQ(j["phase"], "waiting-for-robot");
 }
 
-TEST(StateJson, CoverageAndBadUtf8Message) {
+TEST(StateJson, NoGroundTruthAndBadUtf8Message) {
   MonitorView v;
-  v.coverage = 0.5;
   v.message = "bad \xff byte";
   const layout::LayoutModel empty;
   const json j = json::parse(monitor_state_json(empty, v, 0));
-  EXPECT_NEAR(j["coverage"].get<double>(), 0.5, 1e-12);
+  EXPECT_FALSE(j.contains("coverage"));  // the NBV process knows no ground truth
   EXPECT_NE(j["message"].get<std::string>().find("bad"), std::string::npos);
 }
 

@@ -104,7 +104,6 @@
     text('phase', s.phase + (s.paused && s.phase !== 'paused' ? ' (paused)' : ''));
     text('views', String(s.views));
     text('path-m', s.path_m.toFixed(2) + ' m');
-    text('coverage', s.coverage === null ? '-' : (100 * s.coverage).toFixed(1) + ' %');
     text('free-edges', s.free_edges.count + (s.free_edges.count > 0 ? ' (longest ' + s.free_edges.longest_m.toFixed(2) + ' m)' : ''));
     const link = document.getElementById('robot-link');
     link.textContent = s.robot_connected ? 'connected' : 'not connected';
