@@ -19,6 +19,7 @@ include(cmake/NbvscoutDeps.cmake)
 # the libraries they fuzz.
 option(NBVSCOUT_FUZZ "Build only the libFuzzer targets (clang; see scripts/fuzz)" OFF)
 if(NBVSCOUT_FUZZ)
+  add_subdirectory(core)
   add_subdirectory(onboard/sick)
   add_subdirectory(offboard_link)
   add_subdirectory(tests/fuzz/libfuzzer)
@@ -40,6 +41,7 @@ if(NBVSCOUT_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
+add_subdirectory(core)  # the shared vocabulary: geometry, angles, CAN frame, scan
 add_subdirectory(onboard)
 add_subdirectory(hal)
 add_subdirectory(offboard_link)

@@ -43,7 +43,7 @@ void BM_ControllerCycle(benchmark::State& state) {
     state.SkipWithError("configure failed");
     return;
   }
-  std::vector<canopen::CanFrame> to_master;
+  std::vector<core::CanFrame> to_master;
   std::int64_t now = 0;
   emulator.power_on(now, to_master);
   controller.start(now);

@@ -19,11 +19,11 @@ namespace {
 
 using nbvscout::fit::FitParams;
 using nbvscout::fit::FitResult;
-using nbvscout::fit::Scan;
+using nbvscout::core::Scan;
 using nbvscout::fit::ScanFitter;
 
-std::vector<Scan> load(const std::string& file) {
-  std::vector<Scan> scans;
+std::vector<nbvscout::core::Scan> load(const std::string& file) {
+  std::vector<nbvscout::core::Scan> scans;
   std::string error;
   const auto log = nbvscout::carmen::read_log(std::filesystem::path(NBVSCOUT_DATA_DIR) / "carmen" / file, error);
   if (!log) return scans;
@@ -40,7 +40,7 @@ std::vector<Scan> load(const std::string& file) {
 }
 
 void BM_FitScan(benchmark::State& state, const std::string& file) {
-  const std::vector<Scan> scans = load(file);
+  const std::vector<nbvscout::core::Scan> scans = load(file);
   if (scans.empty()) {
     state.SkipWithError(("no CARMEN log " + file + " under " NBVSCOUT_DATA_DIR).c_str());
     return;
@@ -57,7 +57,7 @@ void BM_FitScan(benchmark::State& state, const std::string& file) {
   std::size_t discarded = 0;
   std::size_t valid = 0;
   for (auto _ : state) {
-    const Scan& scan = scans[i];
+    const nbvscout::core::Scan& scan = scans[i];
     const auto t0 = std::chrono::steady_clock::now();
     fitter->fit(scan, *result);
     benchmark::DoNotOptimize(result->vertices.size());

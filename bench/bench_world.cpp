@@ -36,7 +36,7 @@ fs::path map_path(const std::string& rel) {
 
 struct Scene {
   FloorPlan plan;
-  std::vector<Pose2> poses;
+  std::vector<nbvscout::core::Pose2> poses;
 };
 
 std::unique_ptr<Scene> load(const std::string& rel, std::string& error) {
@@ -56,7 +56,7 @@ std::unique_ptr<Scene> load(const std::string& rel, std::string& error) {
   std::uniform_real_distribution<double> uy(scene->plan.min_corner().y, scene->plan.max_corner().y);
   std::uniform_real_distribution<double> uyaw(-std::numbers::pi, std::numbers::pi);
   for (int tries = 0; scene->poses.size() < 256 && tries < 1000000; ++tries) {
-    const Vec2 q{ux(rng), uy(rng)};
+    const nbvscout::core::Vec2 q{ux(rng), uy(rng)};
     if (area->contains(q) && !scene->plan.index().touches(q, q, kRadius)) scene->poses.push_back({q.x, q.y, uyaw(rng)});
   }
   return scene;

@@ -25,11 +25,11 @@ namespace {
 using nbvscout::layout::LayoutBuilder;
 using nbvscout::layout::LayoutParams;
 using nbvscout::layout::LocalModel;
-using nbvscout::layout::Pose2;
+using nbvscout::core::Pose2;
 
 struct Replay {
   std::vector<LocalModel> locals;
-  std::vector<Pose2> odometry;
+  std::vector<nbvscout::core::Pose2> odometry;
 };
 
 // Every scan of a log as a local model with its raw odometry pose (paired by
@@ -40,12 +40,12 @@ std::optional<Replay> load(const std::string& name) {
     std::string error;
     const std::optional<nbvscout::carmen::Log> log = nbvscout::carmen::read_log(path, error);
     if (!log || log->scans.empty()) return std::nullopt;
-    std::map<double, nbvscout::carmen::Pose2> odo;
+    std::map<double, nbvscout::core::Pose2> odo;
     for (const auto& o : log->odometry) odo.emplace(o.timestamp, o.pose);
     const LayoutParams params;
     auto fitter = std::make_unique<nbvscout::fit::ScanFitter>(nbvscout::fit::FitParams{});
     auto fitted = std::make_unique<nbvscout::fit::FitResult>();
-    auto scan = std::make_unique<nbvscout::fit::Scan>();
+    auto scan = std::make_unique<nbvscout::core::Scan>();
     nbvscout::layout::LocalModelBuilder local(params.sensing, params.local);
     Replay r;
     for (const auto& rec : log->scans) {
@@ -58,7 +58,7 @@ std::optional<Replay> load(const std::string& name) {
       fitter->fit(*scan, *fitted);
       r.locals.emplace_back();
       local.build(*scan, *fitted, r.locals.back());
-      r.odometry.push_back(Pose2{it->second.x, it->second.y, it->second.theta});
+      r.odometry.push_back(nbvscout::core::Pose2{it->second.x, it->second.y, it->second.theta});
     }
     return r;
   }

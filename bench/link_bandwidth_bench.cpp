@@ -63,7 +63,7 @@ link::SessionContext bench_context() {
 }
 
 // The 0xB0 reply the LMS sends for this scan (cm units, 8/80 m mode).
-std::size_t raw_telegram_bytes(const fit::Scan& scan) {
+std::size_t raw_telegram_bytes(const core::Scan& scan) {
   std::vector<std::uint8_t> data;
   data.push_back(static_cast<std::uint8_t>(scan.count & 0xFFU));
   data.push_back(static_cast<std::uint8_t>(scan.count >> 8U));
@@ -90,7 +90,7 @@ std::vector<LogFrames> load_all() {
   params.epsilon_m = 0.025;
   auto fitter = std::make_unique<fit::ScanFitter>(params);
   auto result = std::make_unique<fit::FitResult>();
-  auto scan = std::make_unique<fit::Scan>();
+  auto scan = std::make_unique<core::Scan>();
   auto model = std::make_unique<link::LocalModel>();
   auto raw = std::make_unique<link::RawScan>();
   std::vector<std::uint8_t> buffer(link::kMaxFrameBytes);

@@ -9,7 +9,7 @@
 nbvscout_library(nbvscout_link
   SOURCES ack.cpp command.cpp command_clamp.cpp frame_codec.cpp hello.cpp link_client.cpp
           link_key.cpp link_server.cpp local_model.cpp raw_scan.cpp resend_ring.cpp status.cpp
-  DEPS nbvscout::sodium)
+  DEPS nbvscout_core nbvscout::sodium)
 if(NOT NBVSCOUT_FUZZ)
   nbvscout_library(nbvscout_link_config SOURCES link_config.cpp DEPS nbvscout_link nbvscout::yaml-cpp)
 endif()

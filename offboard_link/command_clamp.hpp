@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include "core/pose2.hpp"
 #include "offboard_link/command.hpp"
 #include "offboard_link/link_types.hpp"
 
@@ -48,7 +49,7 @@ enum class [[nodiscard]] LimitsError : std::uint8_t {
 
 // What the robot knows of its own motion when the command arrives.
 struct MotionState {
-  Pose2 pose;              // odometry frame
+  core::Pose2 pose;              // odometry frame
   double speed_m_s = 0.0;  // along the heading
 };
 

@@ -6,12 +6,12 @@ namespace nbvscout::link {
 
 namespace {
 
-bool put_pose(ByteWriter& w, const Pose2& p) noexcept {
+bool put_pose(ByteWriter& w, const core::Pose2& p) noexcept {
   return put_signed(w, p.x, kOdometryLength) && put_signed(w, p.y, kOdometryLength) &&
          put_signed(w, p.theta, kAngle);
 }
 
-bool get_pose(ByteReader& r, Pose2& p) noexcept {
+bool get_pose(ByteReader& r, core::Pose2& p) noexcept {
   return get_signed(r, kOdometryLength, p.x) && get_signed(r, kOdometryLength, p.y) &&
          get_signed(r, kAngle, p.theta);
 }
@@ -28,27 +28,27 @@ bool get_sensor(ByteReader& r, SensorParams& s) noexcept {
 
 }  // namespace
 
-bool LocalModel::add_polyline(std::span<const Point2f> polyline) noexcept {
+bool LocalModel::add_polyline(std::span<const core::Point2f> polyline) noexcept {
   if (polyline.size() < 2 || polyline_count >= kMaxPolylines ||
       polyline.size() > kMaxVertices - vertex_count) {
     return false;
   }
-  for (const Point2f& v : polyline) vertices[vertex_count++] = v;
+  for (const core::Point2f& v : polyline) vertices[vertex_count++] = v;
   polyline_vertices[polyline_count++] = static_cast<std::uint16_t>(polyline.size());
   return true;
 }
 
-bool LocalModel::add_apex(Point2f apex) noexcept {
+bool LocalModel::add_apex(core::Point2f apex) noexcept {
   if (apex_count >= kMaxApexes) return false;
   apexes[apex_count++] = apex;
   return true;
 }
 
-std::span<const Point2f> LocalModel::polyline(std::size_t i) const noexcept {
+std::span<const core::Point2f> LocalModel::polyline(std::size_t i) const noexcept {
   std::size_t begin = 0;
   for (std::size_t k = 0; k < i && k < polyline_count; ++k) begin += polyline_vertices[k];
   if (i >= polyline_count) return {};
-  return std::span<const Point2f>(vertices.data() + begin, polyline_vertices[i]);
+  return std::span<const core::Point2f>(vertices.data() + begin, polyline_vertices[i]);
 }
 
 std::size_t max_local_model_bytes() noexcept {
@@ -122,7 +122,7 @@ CodecStatus decode_local_model(std::span<const std::uint8_t> in, LocalModel& m) 
       double x = 0.0;
       double y = 0.0;
       if (!get_point_delta(r, kLocalLength, prev, x, y)) return r.ok() ? CodecStatus::kOutOfRange : reader_status(r);
-      m.vertices[m.vertex_count++] = Point2f{static_cast<float>(x), static_cast<float>(y)};
+      m.vertices[m.vertex_count++] = core::Point2f{static_cast<float>(x), static_cast<float>(y)};
     }
   }
   const std::uint64_t apexes = r.varint();
@@ -133,7 +133,7 @@ CodecStatus decode_local_model(std::span<const std::uint8_t> in, LocalModel& m) 
     double x = 0.0;
     double y = 0.0;
     if (!get_point_delta(r, kLocalLength, prev, x, y)) return r.ok() ? CodecStatus::kOutOfRange : reader_status(r);
-    m.apexes[i] = Point2f{static_cast<float>(x), static_cast<float>(y)};
+    m.apexes[i] = core::Point2f{static_cast<float>(x), static_cast<float>(y)};
   }
   return reader_status(r);
 }

@@ -24,6 +24,8 @@
 #include <cstdint>
 #include <span>
 
+#include "core/point2f.hpp"
+#include "core/pose2.hpp"
 #include "offboard_link/codec_status.hpp"
 #include "offboard_link/link_types.hpp"
 
@@ -37,21 +39,21 @@ inline constexpr std::uint8_t kMaxViewStop = 4;  // the stops of a 360-degree vi
 struct LocalModel {
   std::uint32_t model_seq = 0;  // set by the onboard link client
   double stamp_s = 0.0;         // scan time, onboard monotonic clock (s, >= 0)
-  Pose2 odometry;               // robot pose at the scan, odometry frame
+  core::Pose2 odometry;               // robot pose at the scan, odometry frame
   SensorParams sensor;
   std::uint8_t view_stop = 0;  // k = 1..4: the scan of the k-th stop of a 360-degree view; 0: any other scan (streamed, batch)
   std::uint16_t polyline_count = 0;
   std::array<std::uint16_t, kMaxPolylines> polyline_vertices{};  // vertices in polyline i
   std::uint16_t vertex_count = 0;  // = sum of polyline_vertices
-  std::array<Point2f, kMaxVertices> vertices{};  // polyline i follows polyline i-1
+  std::array<core::Point2f, kMaxVertices> vertices{};  // polyline i follows polyline i-1
   std::uint16_t apex_count = 0;
-  std::array<Point2f, kMaxApexes> apexes{};
+  std::array<core::Point2f, kMaxApexes> apexes{};
 
   // Appends a polyline; false if it has under 2 vertices or does not fit.
-  [[nodiscard]] bool add_polyline(std::span<const Point2f> polyline) noexcept;
-  [[nodiscard]] bool add_apex(Point2f apex) noexcept;
+  [[nodiscard]] bool add_polyline(std::span<const core::Point2f> polyline) noexcept;
+  [[nodiscard]] bool add_apex(core::Point2f apex) noexcept;
   // Vertices of polyline i (O(i)).
-  [[nodiscard]] std::span<const Point2f> polyline(std::size_t i) const noexcept;
+  [[nodiscard]] std::span<const core::Point2f> polyline(std::size_t i) const noexcept;
 };
 
 // Largest payload encode_local_model can produce.

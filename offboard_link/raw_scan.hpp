@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <span>
 
+#include "core/pose2.hpp"
 #include "offboard_link/codec_status.hpp"
 #include "offboard_link/link_types.hpp"
 
@@ -23,7 +24,7 @@ inline constexpr std::size_t kMaxRawBeams = 401;
 
 struct RawScan {
   double stamp_s = 0.0;
-  Pose2 odometry;
+  core::Pose2 odometry;
   float angle_min = 0.0F;        // rad, bearing of beam 0
   float angle_increment = 0.0F;  // rad
   std::uint16_t count = 0;

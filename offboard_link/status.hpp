@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <span>
 
+#include "core/pose2.hpp"
 #include "offboard_link/codec_status.hpp"
 #include "offboard_link/link_types.hpp"
 
@@ -81,7 +82,7 @@ static_assert(static_cast<std::size_t>(StatusCounter::kCount) <= kMaxStatusCount
 
 struct Status {
   double stamp_s = 0.0;
-  Pose2 odometry;
+  core::Pose2 odometry;
   double speed_m_s = 0.0;
   double turn_rate_rad_s = 0.0;
   RobotState state = RobotState::kIdle;

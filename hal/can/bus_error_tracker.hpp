@@ -14,8 +14,8 @@
 
 #include <cstdint>
 
+#include "core/can_frame.hpp"
 #include "hal/can/can_bus.hpp"
-#include "onboard/canopen/can_frame.hpp"
 
 namespace nbvscout::hal {
 
@@ -23,7 +23,7 @@ class BusErrorTracker {
  public:
   explicit BusErrorTracker(CanBusCounters& counters) noexcept : counters_(&counters) {}
 
-  void on_error_frame(const canopen::CanFrame& f) noexcept {
+  void on_error_frame(const core::CanFrame& f) noexcept {
     ++counters_->error_frames;
     const std::uint32_t err = f.id;
     if ((err & CAN_ERR_RESTARTED) != 0) {

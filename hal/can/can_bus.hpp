@@ -25,7 +25,7 @@
 
 #include <cstdint>
 
-#include "onboard/canopen/can_frame.hpp"
+#include "core/can_frame.hpp"
 
 namespace nbvscout::hal {
 
@@ -61,9 +61,9 @@ class CanBus {
   CanBus& operator=(const CanBus&) = delete;
   virtual ~CanBus() = default;
 
-  virtual SendStatus send(const canopen::CanFrame& frame) noexcept = 0;
+  virtual SendStatus send(const core::CanFrame& frame) noexcept = 0;
   // kFrame fills `out`; kBusEvent fills `out` with the error frame.
-  virtual ReceiveStatus receive(canopen::TimedCanFrame& out) noexcept = 0;
+  virtual ReceiveStatus receive(core::TimedCanFrame& out) noexcept = 0;
   [[nodiscard]] virtual BusState state() const noexcept = 0;
   [[nodiscard]] virtual const CanBusCounters& counters() const noexcept = 0;
   [[nodiscard]] virtual int poll_fd() const noexcept = 0;

@@ -1,4 +1,4 @@
-// Conversion between canopen::CanFrame and Linux's struct can_frame (the
+// Conversion between core::CanFrame and Linux's struct can_frame (the
 // 16-byte classic CAN layout of linux/can.h), and the receive path shared by
 // both bus implementations: one non-blocking recvmsg() with the kernel's
 // SO_TIMESTAMP and SO_RXQ_OVFL control messages. The virtual bus uses the
@@ -16,39 +16,39 @@
 #include <cstdint>
 #include <cstring>
 
-#include "onboard/canopen/can_frame.hpp"
+#include "core/can_frame.hpp"
 
 namespace nbvscout::hal::linux_frame {
 
-[[nodiscard]] inline can_frame to_linux(const canopen::CanFrame& f) noexcept {
+[[nodiscard]] inline can_frame to_linux(const core::CanFrame& f) noexcept {
   can_frame out{};
-  if ((f.flags & canopen::CanFrame::kError) != 0) {
+  if ((f.flags & core::CanFrame::kError) != 0) {
     out.can_id = (f.id & CAN_ERR_MASK) | CAN_ERR_FLAG;
-  } else if ((f.flags & canopen::CanFrame::kExtended) != 0) {
+  } else if ((f.flags & core::CanFrame::kExtended) != 0) {
     out.can_id = (f.id & CAN_EFF_MASK) | CAN_EFF_FLAG;
   } else {
     out.can_id = f.id & CAN_SFF_MASK;
   }
-  if ((f.flags & canopen::CanFrame::kRemote) != 0) out.can_id |= CAN_RTR_FLAG;
+  if ((f.flags & core::CanFrame::kRemote) != 0) out.can_id |= CAN_RTR_FLAG;
   out.len = f.len > CAN_MAX_DLEN ? CAN_MAX_DLEN : f.len;
   std::memcpy(out.data, f.data.data(), out.len);
   return out;
 }
 
 // False for a frame that cannot be classic CAN (length over 8).
-[[nodiscard]] inline bool from_linux(const can_frame& in, canopen::CanFrame& f) noexcept {
+[[nodiscard]] inline bool from_linux(const can_frame& in, core::CanFrame& f) noexcept {
   if (in.len > CAN_MAX_DLEN) return false;
-  f = canopen::CanFrame{};
+  f = core::CanFrame{};
   if ((in.can_id & CAN_ERR_FLAG) != 0) {
-    f.flags = canopen::CanFrame::kError;
+    f.flags = core::CanFrame::kError;
     f.id = in.can_id & CAN_ERR_MASK;
   } else if ((in.can_id & CAN_EFF_FLAG) != 0) {
-    f.flags = canopen::CanFrame::kExtended;
+    f.flags = core::CanFrame::kExtended;
     f.id = in.can_id & CAN_EFF_MASK;
   } else {
     f.id = in.can_id & CAN_SFF_MASK;
   }
-  if ((in.can_id & CAN_RTR_FLAG) != 0) f.flags |= canopen::CanFrame::kRemote;
+  if ((in.can_id & CAN_RTR_FLAG) != 0) f.flags |= core::CanFrame::kRemote;
   f.len = in.len;
   std::memcpy(f.data.data(), in.data, in.len);
   return true;

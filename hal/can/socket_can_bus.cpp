@@ -69,7 +69,7 @@ SocketCanBus::OpenStatus SocketCanBus::open(std::string_view interface,
   return OpenStatus::kOk;
 }
 
-SendStatus SocketCanBus::send(const canopen::CanFrame& frame) noexcept {
+SendStatus SocketCanBus::send(const core::CanFrame& frame) noexcept {
   if (fd_ < 0) {
     ++counters_.tx_errors;
     return SendStatus::kDown;
@@ -92,7 +92,7 @@ SendStatus SocketCanBus::send(const canopen::CanFrame& frame) noexcept {
   return (n < 0 && (errno == ENETDOWN || errno == ENXIO)) ? SendStatus::kDown : SendStatus::kError;
 }
 
-ReceiveStatus SocketCanBus::receive(canopen::TimedCanFrame& out) noexcept {
+ReceiveStatus SocketCanBus::receive(core::TimedCanFrame& out) noexcept {
   if (fd_ < 0) return ReceiveStatus::kError;
   can_frame raw{};
   std::uint32_t drops = kernel_drops_;

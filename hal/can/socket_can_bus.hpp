@@ -42,8 +42,8 @@ class SocketCanBus final : public CanBus {
   void close() noexcept;
   [[nodiscard]] bool is_open() const noexcept { return fd_ >= 0; }
 
-  SendStatus send(const canopen::CanFrame& frame) noexcept override;
-  ReceiveStatus receive(canopen::TimedCanFrame& out) noexcept override;
+  SendStatus send(const core::CanFrame& frame) noexcept override;
+  ReceiveStatus receive(core::TimedCanFrame& out) noexcept override;
   [[nodiscard]] BusState state() const noexcept override { return tracker_.state(); }
   [[nodiscard]] const CanBusCounters& counters() const noexcept override { return counters_; }
   [[nodiscard]] int poll_fd() const noexcept override { return fd_; }

@@ -59,7 +59,7 @@ VirtualCanBus::OpenStatus VirtualCanBus::open(std::string_view bus_name,
   return OpenStatus::kBusFull;
 }
 
-bool VirtualCanBus::accepts(const canopen::CanFrame& f) const noexcept {
+bool VirtualCanBus::accepts(const core::CanFrame& f) const noexcept {
   if (filter_count_ == 0) return true;
   const can_frame raw = linux_frame::to_linux(f);
   for (std::size_t i = 0; i < filter_count_; ++i) {
@@ -68,7 +68,7 @@ bool VirtualCanBus::accepts(const canopen::CanFrame& f) const noexcept {
   return false;
 }
 
-SendStatus VirtualCanBus::send(const canopen::CanFrame& frame) noexcept {
+SendStatus VirtualCanBus::send(const core::CanFrame& frame) noexcept {
   if (fd_ < 0) {
     ++counters_.tx_errors;
     return SendStatus::kDown;
@@ -94,7 +94,7 @@ SendStatus VirtualCanBus::send(const canopen::CanFrame& frame) noexcept {
   return SendStatus::kOk;
 }
 
-ReceiveStatus VirtualCanBus::receive(canopen::TimedCanFrame& out) noexcept {
+ReceiveStatus VirtualCanBus::receive(core::TimedCanFrame& out) noexcept {
   if (fd_ < 0) return ReceiveStatus::kError;
   for (;;) {
     can_frame raw{};

@@ -46,14 +46,14 @@ class VirtualCanBus final : public CanBus {
   [[nodiscard]] bool is_open() const noexcept { return fd_ >= 0; }
   [[nodiscard]] std::size_t slot() const noexcept { return slot_; }
 
-  SendStatus send(const canopen::CanFrame& frame) noexcept override;
-  ReceiveStatus receive(canopen::TimedCanFrame& out) noexcept override;
+  SendStatus send(const core::CanFrame& frame) noexcept override;
+  ReceiveStatus receive(core::TimedCanFrame& out) noexcept override;
   [[nodiscard]] BusState state() const noexcept override { return tracker_.state(); }
   [[nodiscard]] const CanBusCounters& counters() const noexcept override { return counters_; }
   [[nodiscard]] int poll_fd() const noexcept override { return fd_; }
 
  private:
-  [[nodiscard]] bool accepts(const canopen::CanFrame& f) const noexcept;
+  [[nodiscard]] bool accepts(const core::CanFrame& f) const noexcept;
 
   std::array<sockaddr_un, kSlots> peers_{};
   std::array<socklen_t, kSlots> peer_lengths_{};

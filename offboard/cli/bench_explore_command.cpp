@@ -35,9 +35,9 @@ namespace nbvscout::cli {
 
 namespace {
 
-layout::Pose2 to_layout(const world::Pose2& p) { return {p.x, p.y, p.yaw}; }
+core::Pose2 to_layout(const core::Pose2& p) { return {p.x, p.y, p.theta}; }
 
-std::optional<world::Pose2> parse_start(const std::string& text) {
+std::optional<core::Pose2> parse_start(const std::string& text) {
   std::array<double, 3> v{};
   std::istringstream in(text);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -45,7 +45,7 @@ std::optional<world::Pose2> parse_start(const std::string& text) {
     if (i < 2 && in.get() != ',') return std::nullopt;
   }
   if (!in.eof() && in.peek() != std::char_traits<char>::eof()) return std::nullopt;
-  return world::Pose2{v[0], v[1], v[2]};
+  return core::Pose2{v[0], v[1], v[2]};
 }
 
 std::vector<world::Ring> region_rings(const layout::SafeRegion& region) {
@@ -59,12 +59,12 @@ std::vector<world::Ring> region_rings(const layout::SafeRegion& region) {
 }
 
 // Turns in place to face `target`, then drives straight to it. False on a collision.
-bool drive_to(world::DiffDriveRobot& robot, world::Vec2 target, const nbv::ExplorationParams& e) {
-  const world::Pose2 p = robot.pose();
-  const world::Vec2 d = target - world::Vec2{p.x, p.y};
-  const double dist = world::norm(d);
+bool drive_to(world::DiffDriveRobot& robot, core::Vec2 target, const nbv::ExplorationParams& e) {
+  const core::Pose2 p = robot.pose();
+  const core::Vec2 d = target - core::Vec2{p.x, p.y};
+  const double dist = core::norm(d);
   if (dist < 1e-6) return true;
-  const double turn = layout::wrap_angle(std::atan2(d.y, d.x) - p.yaw);
+  const double turn = core::wrap_angle(std::atan2(d.y, d.x) - p.theta);
   if (std::abs(turn) > 1e-9) {
     static_cast<void>(robot.step(0.0, std::copysign(e.angular_speed_radps, turn), std::abs(turn) / e.angular_speed_radps));
   }
@@ -180,16 +180,16 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     log << "nbvscout bench-explore: " << error << "\n";
     return 1;
   }
-  world::Pose2 start;
+  core::Pose2 start;
   if (!o.start.empty()) {
-    const std::optional<world::Pose2> s = parse_start(o.start);
+    const std::optional<core::Pose2> s = parse_start(o.start);
     if (!s) {
       log << "nbvscout bench-explore: --start must be x,y,yaw (got '" << o.start << "')\n";
       return 2;
     }
     start = *s;
   } else {
-    const std::optional<world::Vec2> s = world::suggest_start(*plan, wc.robot_radius_m, 0.5 * wc.laser.max_range_m);
+    const std::optional<core::Vec2> s = world::suggest_start(*plan, wc.robot_radius_m, 0.5 * wc.laser.max_range_m);
     if (!s) {
       log << "nbvscout bench-explore: the robot fits nowhere in " << o.map.string() << "\n";
       return 1;
@@ -210,18 +210,18 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   world::SimulatedLaser laser(plan->index(), wc.laser);
   auto fitter = std::make_unique<fit::ScanFitter>(lc.fit);
   // The four scans of a 360 deg view and their fits, built into one local model.
-  std::array<std::unique_ptr<fit::Scan>, 4> view_scans;
+  std::array<std::unique_ptr<core::Scan>, 4> view_scans;
   std::array<std::unique_ptr<fit::FitResult>, 4> view_fits;
-  std::array<const fit::Scan*, 4> scan_ptrs{};
+  std::array<const core::Scan*, 4> scan_ptrs{};
   std::array<const fit::FitResult*, 4> fit_ptrs{};
   for (std::size_t k = 0; k < 4; ++k) {
-    view_scans[k] = std::make_unique<fit::Scan>();
+    view_scans[k] = std::make_unique<core::Scan>();
     view_fits[k] = std::make_unique<fit::FitResult>();
     scan_ptrs[k] = view_scans[k].get();
     fit_ptrs[k] = view_fits[k].get();
   }
-  std::array<layout::Pose2, 4> view_odometry;
-  std::array<layout::Pose2, 4> in_view;
+  std::array<core::Pose2, 4> view_odometry;
+  std::array<core::Pose2, 4> in_view;
   layout::LocalModelBuilder local_builder(lc.layout.sensing, lc.layout.local);
   layout::LayoutBuilder builder(lc.layout);
   layout::LocalModel local;
@@ -231,7 +231,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   nbv::FrontierPlanner frontier_planner(pp, fs);
 
   const std::uint16_t beams = pp.exploration.beams;
-  for (const std::unique_ptr<fit::Scan>& scan : view_scans) {
+  for (const std::unique_ptr<core::Scan>& scan : view_scans) {
     scan->count = beams;
     scan->angle_min = static_cast<float>(-0.5 * wc.laser.field_of_view_rad);
     scan->angle_increment = static_cast<float>(wc.laser.field_of_view_rad / static_cast<double>(beams - 1));
@@ -239,10 +239,10 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
 
   BenchExploreSummary s;
   nlohmann::json positions = nlohmann::json::array();
-  std::vector<layout::Vec2> visited;  // sensing positions in F's frame
+  std::vector<core::Vec2> visited;  // sensing positions in F's frame
   std::vector<double> plan_s;
-  layout::Pose2 estimate;   // last sensor pose estimate (F's frame)
-  layout::Pose2 odometry;   // the same pose by odometry
+  core::Pose2 estimate;   // last sensor pose estimate (F's frame)
+  core::Pose2 odometry;   // the same pose by odometry
   double stamp = 0.0;
   s.stop = "max-views";
   for (;;) {
@@ -251,8 +251,8 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
         const double quarter = 0.5 * std::numbers::pi;
         static_cast<void>(robot.step(0.0, pp.exploration.angular_speed_radps, quarter / pp.exploration.angular_speed_radps));
       }
-      const world::Pose2 sensor = world::compose(robot.pose(), wc.sensor_mount);
-      fit::Scan& scan = *view_scans[k];
+      const core::Pose2 sensor = world::compose(robot.pose(), wc.sensor_mount);
+      core::Scan& scan = *view_scans[k];
       laser.cast_regular(sensor, scan.angle_min, scan.angle_increment, std::span<float>(scan.range.data(), beams));
       scan.stamp_s = stamp;
       stamp += 1.0;
@@ -274,7 +274,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     }
     ++s.views;
     // The robot's centre in F's frame: the sensor estimate composed with the mount's inverse.
-    const layout::Pose2 robot_estimate = estimate.compose(to_layout(wc.sensor_mount).inverse());
+    const core::Pose2 robot_estimate = estimate.compose(to_layout(wc.sensor_mount).inverse());
     visited.push_back(robot_estimate.translation());
     positions.push_back({robot.pose().x, robot.pose().y});
     s.pose_error_max_m = std::max(s.pose_error_max_m, std::hypot(robot_estimate.x - robot.pose().x,
@@ -296,10 +296,10 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
       break;
     }
     // F's frame to the odometry frame (here the simulator's): odometry * estimate^-1, inverted.
-    const layout::Pose2 to_odometry = odometry.compose(estimate.inverse());
+    const core::Pose2 to_odometry = odometry.compose(estimate.inverse());
     bool hit = false;
     for (std::size_t i = 1; i < next.path.size() && !hit; ++i) {
-      const layout::Vec2 w = to_odometry.apply(next.path[i]);
+      const core::Vec2 w = to_odometry.apply(next.path[i]);
       hit = !drive_to(robot, {w.x, w.y}, pp.exploration);
     }
     if (hit) {
@@ -307,7 +307,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
       log << "nbvscout bench-explore: collision at view " << s.views << " at " << robot.pose().x << ","
           << robot.pose().y << " driving to " << next.goal.x << "," << next.goal.y << " (" << next.path.size()
           << " waypoints:";
-      for (const layout::Vec2& w : next.path) log << " " << w.x << "," << w.y;
+      for (const core::Vec2& w : next.path) log << " " << w.x << "," << w.y;
       log << ")\n";
     }
   }
@@ -326,7 +326,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   report["collisions"] = s.collisions;
   report["stop"] = s.stop;
   report["pose_error_max_m"] = s.pose_error_max_m;
-  report["start"] = {start.x, start.y, start.yaw};
+  report["start"] = {start.x, start.y, start.theta};
   report["max_range_m"] = wc.laser.max_range_m;
   report["incidence_rad"] = wc.laser.incidence_limit_rad;
   report["views_to_95"] = nullptr;

@@ -37,8 +37,8 @@
 #include <string>
 #include <vector>
 
+#include "core/vec2.hpp"
 #include "offboard/layout/safe_region.hpp"
-#include "offboard/layout/vec2.hpp"
 
 namespace nbvscout::cli {
 
@@ -68,8 +68,8 @@ struct BenchExploreSummary {
   std::string stop;  // why the run ended
   std::vector<std::vector<double>> curve;
   layout::SafeRegion region;           // F when the run ended (the planner's input)
-  layout::Vec2 position;               // the robot's last position estimate in F's frame
-  std::vector<layout::Vec2> visited;   // sensing positions and unreachable goals, in F's frame
+  core::Vec2 position;               // the robot's last position estimate in F's frame
+  std::vector<core::Vec2> visited;   // sensing positions and unreachable goals, in F's frame
 };
 
 CLI::App* add_bench_explore_command(CLI::App& app, BenchExploreOptions& options);

@@ -9,10 +9,10 @@ namespace nbvscout::cli {
 
 namespace {
 
-bool finite(const carmen::Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+bool finite(const core::Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
 
 PairedOdometry by_timestamp(const carmen::Log& log) {
-  std::map<double, carmen::Pose2> at;
+  std::map<double, core::Pose2> at;
   for (const carmen::OdomRecord& o : log.odometry) {
     if (finite(o.pose)) at.emplace(o.timestamp, o.pose);
   }

@@ -24,7 +24,7 @@ namespace nbvscout::cli {
 enum class OdometryPairing : unsigned char { kAuto, kTimestamp, kFileOrder };
 
 struct PairedOdometry {
-  std::vector<std::optional<carmen::Pose2>> per_scan;
+  std::vector<std::optional<core::Pose2>> per_scan;
   OdometryPairing used = OdometryPairing::kTimestamp;
   std::size_t missing = 0;
 };

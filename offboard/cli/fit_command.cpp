@@ -16,7 +16,7 @@ namespace nbvscout::cli {
 
 namespace {
 
-nlohmann::json scan_json(std::size_t index, const fit::Scan& scan, const fit::FitResult& result) {
+nlohmann::json scan_json(std::size_t index, const core::Scan& scan, const fit::FitResult& result) {
   nlohmann::json points = nlohmann::json::array();
   for (std::size_t i = 0; i < scan.count; ++i) {
     if (!scan.valid(i)) {
@@ -29,7 +29,7 @@ nlohmann::json scan_json(std::size_t index, const fit::Scan& scan, const fit::Fi
   nlohmann::json polylines = nlohmann::json::array();
   for (const fit::Polyline& p : result.polylines) {
     nlohmann::json vertices = nlohmann::json::array();
-    for (const fit::Point2f& v : result.vertices_of(p)) vertices.push_back({v.x, v.y});
+    for (const core::Point2f& v : result.vertices_of(p)) vertices.push_back({v.x, v.y});
     polylines.push_back({{"first", p.first_beam}, {"last", p.last_beam}, {"vertices", std::move(vertices)}});
   }
   nlohmann::json discarded(std::vector<std::uint16_t>(result.discarded.begin(), result.discarded.end()));
@@ -102,7 +102,7 @@ int run_fit(const FitOptions& options, std::ostream& log) {
   }
   auto fitter = std::make_unique<fit::ScanFitter>(options.params);
   auto result = std::make_unique<fit::FitResult>();
-  auto scan = std::make_unique<fit::Scan>();
+  auto scan = std::make_unique<core::Scan>();
   std::vector<double> micros;
   std::size_t valid = 0;
   std::size_t discarded = 0;
@@ -113,7 +113,7 @@ int run_fit(const FitOptions& options, std::ostream& log) {
     const carmen::LaserRecord& rec = data->scans[i];
     if (!carmen::to_scan(rec, options.convention, options.max_range_m, *scan)) {
       log << options.carmen.string() << ":" << rec.line << ": scan has " << rec.ranges.size()
-          << " beams; the fitter takes 2.." << fit::Scan::capacity() << "\n";
+          << " beams; the fitter takes 2.." << core::Scan::capacity() << "\n";
       ++skipped;
       continue;
     }

@@ -22,15 +22,15 @@ namespace nbvscout::cli {
 
 namespace {
 
-layout::Pose2 to_pose(const carmen::Pose2& p) { return layout::Pose2{p.x, p.y, p.theta}; }
+core::Pose2 to_pose(const core::Pose2& p) { return core::Pose2{p.x, p.y, p.theta}; }
 
 bool write_tum(const std::filesystem::path& path, const std::vector<double>& stamps,
-               const std::vector<layout::Pose2>& poses) {
+               const std::vector<core::Pose2>& poses) {
   std::ofstream out(path);
   if (!out) return false;
   out << std::setprecision(15);
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const layout::Pose2& p = poses[i];
+    const core::Pose2& p = poses[i];
     out << stamps[i] << ' ' << p.x << ' ' << p.y << " 0 0 0 " << std::sin(0.5 * p.theta) << ' '
         << std::cos(0.5 * p.theta) << '\n';
   }
@@ -41,8 +41,8 @@ bool write_tum(const std::filesystem::path& path, const std::vector<double>& sta
 // One line per scan; the error columns are E = (G_{i-1}^-1 G_i)^-1 (X_{i-1}^-1 X_i)
 // in the frame of the corrected step (x along the robot's heading).
 bool write_steps(const std::filesystem::path& path, const std::vector<double>& stamps,
-                 const std::vector<layout::StepReport>& reports, const std::vector<layout::Pose2>& estimate,
-                 const std::vector<layout::Pose2>& truth, const std::vector<layout::Pose2>& odometry) {
+                 const std::vector<layout::StepReport>& reports, const std::vector<core::Pose2>& estimate,
+                 const std::vector<core::Pose2>& truth, const std::vector<core::Pose2>& odometry) {
   std::ofstream out(path);
   if (!out) return false;
   out << "step,t,aligned,reliable,merged,reason,parallel,along,matched_m,usable_m,quality,rms_m,hypotheses,"
@@ -52,10 +52,10 @@ bool write_steps(const std::filesystem::path& path, const std::vector<double>& s
   for (std::size_t i = 0; i < reports.size(); ++i) {
     const layout::StepReport& r = reports[i];
     const layout::AlignmentResult& a = r.alignment;
-    layout::Pose2 e;
-    layout::Pose2 eo;
+    core::Pose2 e;
+    core::Pose2 eo;
     if (i > 0) {
-      const layout::Pose2 g = truth[i - 1].between(truth[i]);
+      const core::Pose2 g = truth[i - 1].between(truth[i]);
       e = g.between(estimate[i - 1].between(estimate[i]));
       eo = g.between(odometry[i - 1].between(odometry[i]));
     }
@@ -181,7 +181,7 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
 
   auto fitter = std::make_unique<fit::ScanFitter>(config.fit);
   auto fitted = std::make_unique<fit::FitResult>();
-  auto scan = std::make_unique<fit::Scan>();
+  auto scan = std::make_unique<core::Scan>();
   layout::LocalModelBuilder local_builder(config.layout.sensing, config.layout.local);
   layout::LayoutBuilder builder(config.layout);
   layout::LocalModel local;
@@ -189,9 +189,9 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
   LayoutSummary s;
   s.odometry_missing = odometry.missing;
   std::vector<double> stamps;
-  std::vector<layout::Pose2> estimate;
-  std::vector<layout::Pose2> truth;
-  std::vector<layout::Pose2> odo;
+  std::vector<core::Pose2> estimate;
+  std::vector<core::Pose2> truth;
+  std::vector<core::Pose2> odo;
   std::vector<double> align_s;
   std::vector<double> merge_s;
   std::vector<double> step_s;
@@ -199,7 +199,7 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
   std::vector<layout::StepReport> reports;
   double rms_sum = 0.0;
   std::size_t rms_n = 0;
-  std::optional<carmen::Pose2> last_odometry;
+  std::optional<core::Pose2> last_odometry;
   const std::size_t end = options.limit == 0 ? data->scans.size()
                                              : std::min(data->scans.size(), options.first + options.limit);
   for (std::size_t i = options.first; i < end; ++i) {
@@ -211,7 +211,7 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
     }
     if (!carmen::to_scan(rec, options.convention, options.max_range_m, *scan)) {
       log << options.carmen.string() << ":" << rec.line << ": scan has " << rec.ranges.size()
-          << " beams; the fitter takes 2.." << fit::Scan::capacity() << "\n";
+          << " beams; the fitter takes 2.." << core::Scan::capacity() << "\n";
       ++s.skipped;
       continue;
     }

@@ -67,27 +67,27 @@ Phase ExplorationSession::phase() const noexcept {
   return phase_;
 }
 
-layout::Pose2 ExplorationSession::sensor_pose(const layout::Pose2& robot) const noexcept {
+core::Pose2 ExplorationSession::sensor_pose(const core::Pose2& robot) const noexcept {
   return robot.compose(params_.sensor_mount);
 }
 
-layout::Pose2 ExplorationSession::to_odometry() const noexcept {
+core::Pose2 ExplorationSession::to_odometry() const noexcept {
   if (!have_frame_) return {};
   return odom_sensor_.compose(estimate_.inverse());
 }
 
-layout::Pose2 ExplorationSession::robot_pose() const noexcept {
+core::Pose2 ExplorationSession::robot_pose() const noexcept {
   if (relocalising()) return reloc_from_;
   if (have_status_) return to_odometry().inverse().compose(status_odom_);
   return estimate_.compose(params_.sensor_mount.inverse());
 }
 
-layout::Vec2 ExplorationSession::robot_position() const noexcept { return robot_pose().translation(); }
+core::Vec2 ExplorationSession::robot_position() const noexcept { return robot_pose().translation(); }
 
-std::vector<layout::Vec2> ExplorationSession::path() const {
-  std::vector<layout::Vec2> out;
-  const layout::Pose2 back = to_odometry().inverse();
-  for (const layout::Vec2& w : path_odom_) out.push_back(back.apply(w));
+std::vector<core::Vec2> ExplorationSession::path() const {
+  std::vector<core::Vec2> out;
+  const core::Pose2 back = to_odometry().inverse();
+  for (const core::Vec2& w : path_odom_) out.push_back(back.apply(w));
   return out;
 }
 
@@ -200,7 +200,7 @@ void ExplorationSession::on_model(double t, const ModelEvent& m, Output& out) {
     message_ = "model " + std::to_string(m.model_seq) + " of an earlier robot boot left out";
     return;
   }
-  const layout::Pose2 sensor_odom = sensor_pose(m.odometry);
+  const core::Pose2 sensor_odom = sensor_pose(m.odometry);
   if (m.view_stop == 0) {
     ++models_streamed_;
     if (relocalising()) return;  // no frame to show it in yet
@@ -214,7 +214,7 @@ void ExplorationSession::on_model(double t, const ModelEvent& m, Output& out) {
     if (m.view_stop == 4) relocalise(t, out);
     return;
   }
-  const layout::Pose2 prior = have_frame_ ? estimate_.compose(odom_sensor_.between(sensor_odom)) : sensor_odom;
+  const core::Pose2 prior = have_frame_ ? estimate_.compose(odom_sensor_.between(sensor_odom)) : sensor_odom;
   merge_stop(m, prior, have_frame_, out);
   // Before the first connection only replay's left-over model arrives here:
   // it belongs to the view the journal was taking.
@@ -224,7 +224,7 @@ void ExplorationSession::on_model(double t, const ModelEvent& m, Output& out) {
   if (m.view_stop == 4) view_done(t, out);
 }
 
-void ExplorationSession::merge_stop(const ModelEvent& m, const layout::Pose2& prior, bool align, Output& out) {
+void ExplorationSession::merge_stop(const ModelEvent& m, const core::Pose2& prior, bool align, Output& out) {
   const layout::StepReport r = builder_.add_at(*m.local, prior, align);
   have_frame_ = true;
   estimate_ = r.alignment.pose;
@@ -243,11 +243,11 @@ void ExplorationSession::merge_stop(const ModelEvent& m, const layout::Pose2& pr
 
 void ExplorationSession::relocalise(double t, Output& out) {
   // The held stops as one 360 deg local model in the first stop's sensor frame.
-  const layout::Pose2 s1 = sensor_pose(held_.front().odometry);
+  const core::Pose2 s1 = sensor_pose(held_.front().odometry);
   layout::LocalModel view;
   view.stamp_s = held_.back().local.stamp_s;
   for (const HeldStop& h : held_) {
-    const layout::Pose2 rel = s1.between(sensor_pose(h.odometry));
+    const core::Pose2 rel = s1.between(sensor_pose(h.odometry));
     for (layout::LocalSegment seg : h.local.segments) {
       seg.a = rel.apply(seg.a);
       seg.b = rel.apply(seg.b);
@@ -263,7 +263,7 @@ void ExplorationSession::relocalise(double t, Output& out) {
   const std::vector<layout::MergedView>& views = builder_.model().views;
   std::vector<std::pair<double, std::size_t>> nearest;
   for (std::size_t i = 0; i < views.size(); ++i) {
-    nearest.emplace_back(layout::norm(views[i].pose.translation() - reloc_from_.translation()), i);
+    nearest.emplace_back(core::norm(views[i].pose.translation() - reloc_from_.translation()), i);
   }
   const std::size_t n = std::min(kRelocalisationViews, nearest.size());
   std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(n), nearest.end());
@@ -304,12 +304,12 @@ void ExplorationSession::relocalise(double t, Output& out) {
   const std::vector<HeldStop> stops = std::move(held_);
   held_.clear();
   for (const HeldStop& h : stops) {
-    const layout::Pose2 prior = a.pose.compose(s1.between(sensor_pose(h.odometry)));
+    const core::Pose2 prior = a.pose.compose(s1.between(sensor_pose(h.odometry)));
     merge_stop(ModelEvent{h.model_seq, h.view_stop, h.odometry, &h.local, boot_}, prior, true, out);
   }
   ++relocalisations_;
   reloc_failed_views_ = 0;
-  const layout::Vec2 at = estimate_.compose(params_.sensor_mount.inverse()).translation();
+  const core::Vec2 at = estimate_.compose(params_.sensor_mount.inverse()).translation();
   SessionRecord rec;
   rec.kind = SessionRecordKind::kRelocalised;
   rec.count = relocalisations_;
@@ -341,7 +341,7 @@ void ExplorationSession::relocalise(double t, Output& out) {
 
 void ExplorationSession::view_done(double t, Output& out) {
   ++views_;
-  const layout::Vec2 at = estimate_.compose(params_.sensor_mount.inverse()).translation();
+  const core::Vec2 at = estimate_.compose(params_.sensor_mount.inverse()).translation();
   visited_.push_back(at);
   avoid_.push_back(at);
   SessionRecord rec;
@@ -357,7 +357,7 @@ void ExplorationSession::view_done(double t, Output& out) {
   plan(t, at, out);
 }
 
-void ExplorationSession::plan(double t, layout::Vec2 from, Output& out) {
+void ExplorationSession::plan(double t, core::Vec2 from, Output& out) {
   phase_ = Phase::kPlanning;
   if (views_ >= params_.max_views) {
     complete("max-views", out);
@@ -375,7 +375,7 @@ void ExplorationSession::plan(double t, layout::Vec2 from, Output& out) {
   start_goal(t, p.goal, p.path, false, out);
 }
 
-void ExplorationSession::start_goal(double t, layout::Vec2 goal, const std::vector<layout::Vec2>& path, bool user,
+void ExplorationSession::start_goal(double t, core::Vec2 goal, const std::vector<core::Vec2>& path, bool user,
                                     Output& out) {
   SessionRecord rec;
   rec.kind = SessionRecordKind::kGoal;
@@ -384,7 +384,7 @@ void ExplorationSession::start_goal(double t, layout::Vec2 goal, const std::vect
   out.records.push_back(rec);
   phase_ = Phase::kDriving;
   goal_ = goal;
-  const layout::Pose2 to = to_odometry();
+  const core::Pose2 to = to_odometry();
   goal_odom_ = to.apply(goal);
   path_odom_.clear();
   for (std::size_t i = 1; i < path.size(); ++i) path_odom_.push_back(to.apply(path[i]));
@@ -399,9 +399,9 @@ void ExplorationSession::start_goal(double t, layout::Vec2 goal, const std::vect
 
 void ExplorationSession::set_budget() {
   double length = 0.0;
-  layout::Vec2 from = have_status_ ? status_odom_.translation() : path_odom_.front();
-  for (const layout::Vec2& w : path_odom_) {
-    length += layout::norm(w - from);
+  core::Vec2 from = have_status_ ? status_odom_.translation() : path_odom_.front();
+  for (const core::Vec2& w : path_odom_) {
+    length += core::norm(w - from);
     from = w;
   }
   goal_budget_s_ = params_.goal_timeout_s + 2.0 * length / params_.cruise_speed_m_s;
@@ -411,8 +411,8 @@ void ExplorationSession::send_path(double t, Output& out) {
   last_send_t_ = t;
   if (paused_ || path_odom_.empty()) return;
   if (have_status_) {
-    const layout::Vec2 at = status_odom_.translation();
-    while (path_odom_.size() > 1 && layout::norm(path_odom_.front() - at) < params_.waypoint_pass_m) {
+    const core::Vec2 at = status_odom_.translation();
+    while (path_odom_.size() > 1 && core::norm(path_odom_.front() - at) < params_.waypoint_pass_m) {
       path_odom_.erase(path_odom_.begin());
     }
   }
@@ -473,7 +473,7 @@ void ExplorationSession::stop(Output& out) {
 }
 
 void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) {
-  if (have_status_) path_m_ += layout::norm(s.odometry.translation() - status_odom_.translation());
+  if (have_status_) path_m_ += core::norm(s.odometry.translation() - status_odom_.translation());
   status_odom_ = s.odometry;
   have_status_ = true;
   if (path_m_ - path_recorded_m_ >= params_.path_record_m) {
@@ -494,13 +494,13 @@ void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) 
   if (path_pending_) {
     nbv::FreeSpaceGraph& graph = planner_.graph();
     graph.build(builder_.model().region, robot_position());
-    const std::vector<layout::Vec2> p = graph.path_to(*goal_);
+    const std::vector<core::Vec2> p = graph.path_to(*goal_);
     if (p.empty()) {
       fail_goal(t, "no path from where the robot is", out);
       return;
     }
-    const layout::Vec2 g = *goal_;
-    const layout::Pose2 to = to_odometry();
+    const core::Vec2 g = *goal_;
+    const core::Pose2 to = to_odometry();
     goal_odom_ = to.apply(g);
     path_odom_.clear();
     for (std::size_t i = 1; i < p.size(); ++i) path_odom_.push_back(to.apply(p[i]));
@@ -509,7 +509,7 @@ void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) 
     path_pending_ = false;
     send_path(t, out);
   }
-  if (layout::norm(s.odometry.translation() - goal_odom_) < params_.arrival_tolerance_m) {
+  if (core::norm(s.odometry.translation() - goal_odom_) < params_.arrival_tolerance_m) {
     failed_in_row_ = 0;
     SessionRecord rec;
     rec.kind = SessionRecordKind::kArrived;
@@ -611,7 +611,7 @@ void ExplorationSession::on_request(double t, const Request& r, Output& out) {
     answer(false, "refused: the position is outside the safe region shrunk by the robot radius");
     return;
   }
-  const std::vector<layout::Vec2> p = graph.path_to(r.goal);
+  const std::vector<core::Vec2> p = graph.path_to(r.goal);
   if (p.empty()) {
     answer(false, "refused: no path to the position inside the safe region");
     return;

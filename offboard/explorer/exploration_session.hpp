@@ -111,16 +111,16 @@ class ExplorationSession {
   [[nodiscard]] std::uint32_t views() const noexcept { return views_; }
   [[nodiscard]] double path_m() const noexcept { return path_m_; }
   [[nodiscard]] const layout::LayoutModel& model() const noexcept { return builder_.model(); }
-  [[nodiscard]] const std::vector<layout::Vec2>& visited() const noexcept { return visited_; }
-  [[nodiscard]] const std::vector<layout::Vec2>& failed_goals() const noexcept { return failed_; }
-  [[nodiscard]] const std::optional<layout::Vec2>& goal() const noexcept { return goal_; }
+  [[nodiscard]] const std::vector<core::Vec2>& visited() const noexcept { return visited_; }
+  [[nodiscard]] const std::vector<core::Vec2>& failed_goals() const noexcept { return failed_; }
+  [[nodiscard]] const std::optional<core::Vec2>& goal() const noexcept { return goal_; }
   // The remaining path in F's frame.
-  [[nodiscard]] std::vector<layout::Vec2> path() const;
+  [[nodiscard]] std::vector<core::Vec2> path() const;
   [[nodiscard]] const std::vector<nbv::ScoredCandidate>& candidates() const noexcept { return planner_.scored(); }
   // The robot (centre and heading) in F's frame, from the latest Status.
-  [[nodiscard]] layout::Pose2 robot_pose() const noexcept;
+  [[nodiscard]] core::Pose2 robot_pose() const noexcept;
   // F's frame to the odometry frame (identity before the first model).
-  [[nodiscard]] layout::Pose2 to_odometry() const noexcept;
+  [[nodiscard]] core::Pose2 to_odometry() const noexcept;
   [[nodiscard]] std::uint64_t models_merged() const noexcept { return models_merged_; }
   [[nodiscard]] bool relocalising() const noexcept;
   [[nodiscard]] std::uint32_t relocalisations() const noexcept { return relocalisations_; }
@@ -131,15 +131,15 @@ class ExplorationSession {
   [[nodiscard]] std::uint64_t models_streamed() const noexcept { return models_streamed_; }
   // The latest streamed scan's local model and its sensor pose in F's frame.
   [[nodiscard]] const layout::LocalModel& stream_model() const noexcept { return stream_; }
-  [[nodiscard]] const layout::Pose2& stream_pose() const noexcept { return stream_pose_; }
+  [[nodiscard]] const core::Pose2& stream_pose() const noexcept { return stream_pose_; }
 
  private:
   void emit(Output& out, const link::Command& c) const;
   void command(Output& out, link::CommandKind kind) const;
   void enter_sensing(double t, Output& out);
   void view_done(double t, Output& out);
-  void plan(double t, layout::Vec2 from, Output& out);
-  void start_goal(double t, layout::Vec2 goal, const std::vector<layout::Vec2>& path, bool user, Output& out);
+  void plan(double t, core::Vec2 from, Output& out);
+  void start_goal(double t, core::Vec2 goal, const std::vector<core::Vec2>& path, bool user, Output& out);
   void send_path(double t, Output& out);
   void set_budget();
   void fail_goal(double t, const std::string& why, Output& out);
@@ -148,9 +148,9 @@ class ExplorationSession {
   void robot_boot(std::uint64_t boot, Output& out);
   void start_relocalisation_view(double t, Output& out);
   void relocalise(double t, Output& out);
-  void merge_stop(const ModelEvent& m, const layout::Pose2& prior, bool align, Output& out);
-  [[nodiscard]] layout::Vec2 robot_position() const noexcept;
-  [[nodiscard]] layout::Pose2 sensor_pose(const layout::Pose2& robot) const noexcept;
+  void merge_stop(const ModelEvent& m, const core::Pose2& prior, bool align, Output& out);
+  [[nodiscard]] core::Vec2 robot_position() const noexcept;
+  [[nodiscard]] core::Pose2 sensor_pose(const core::Pose2& robot) const noexcept;
 
   ExplorerParams params_;
   nbv::PlannerParams planner_params_;
@@ -166,24 +166,24 @@ class ExplorationSession {
   std::string message_;
 
   bool have_frame_ = false;
-  layout::Pose2 estimate_;     // sensor, F's frame, of the latest view-stop model
-  layout::Pose2 odom_sensor_;  // the same sensor pose, odometry frame
+  core::Pose2 estimate_;     // sensor, F's frame, of the latest view-stop model
+  core::Pose2 odom_sensor_;  // the same sensor pose, odometry frame
   bool have_status_ = false;
-  layout::Pose2 status_odom_;  // robot, odometry frame
+  core::Pose2 status_odom_;  // robot, odometry frame
 
   std::uint32_t views_ = 0;
   double path_m_ = 0.0;
   std::uint8_t stops_ = 0;     // bit k: stop k+1 of the current view merged
   double view_started_t_ = 0.0;
-  std::vector<layout::Vec2> visited_;
-  std::vector<layout::Vec2> failed_;
-  std::vector<layout::Vec2> avoid_;
+  std::vector<core::Vec2> visited_;
+  std::vector<core::Vec2> failed_;
+  std::vector<core::Vec2> avoid_;
 
   bool robot_fault_ = false;         // the latest Status said kFault
   std::uint32_t failed_in_row_ = 0;
-  std::optional<layout::Vec2> goal_;   // F's frame
-  layout::Vec2 goal_odom_;
-  std::vector<layout::Vec2> path_odom_;  // remaining waypoints, odometry frame
+  std::optional<core::Vec2> goal_;   // F's frame
+  core::Vec2 goal_odom_;
+  std::vector<core::Vec2> path_odom_;  // remaining waypoints, odometry frame
   bool path_pending_ = false;  // a goal restored from the journal: its path is made at the first Status
   double goal_started_t_ = 0.0;
   double goal_budget_s_ = 0.0;  // goal_timeout_s plus twice the path's length at cruise speed
@@ -194,13 +194,13 @@ class ExplorationSession {
   struct HeldStop {
     std::uint32_t model_seq = 0;
     std::uint8_t view_stop = 0;
-    layout::Pose2 odometry;  // robot, the new boot's odometry frame
+    core::Pose2 odometry;  // robot, the new boot's odometry frame
     layout::LocalModel local;
   };
   layout::ModelAligner relocaliser_;
   std::vector<layout::ModelSegment> reference_;
   std::vector<HeldStop> held_;        // the relocalisation view's stops so far
-  layout::Pose2 reloc_from_;          // the last known robot pose, F's frame
+  core::Pose2 reloc_from_;          // the last known robot pose, F's frame
   Phase reloc_resume_ = Phase::kSensing;  // what the reboot interrupted
   std::uint32_t reloc_failed_views_ = 0;  // of the current relocalisation
   std::uint32_t relocalisations_ = 0;
@@ -212,7 +212,7 @@ class ExplorationSession {
   std::uint64_t models_merged_ = 0;
   std::uint64_t models_streamed_ = 0;
   layout::LocalModel stream_;
-  layout::Pose2 stream_pose_;
+  core::Pose2 stream_pose_;
 };
 
 }  // namespace nbvscout::explorer

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "offboard/layout/pose2.hpp"
+#include "core/pose2.hpp"
 
 namespace nbvscout::explorer {
 
@@ -34,7 +34,7 @@ struct ExplorerParams {
   std::uint32_t relocalise_attempts = 3;
   double path_record_m = 0.2;         // path_m is journaled each time it grows this much
   double beam_increment_rad = 0.008726646259971648;  // bearings at which received polylines are cast (0.5 deg)
-  layout::Pose2 sensor_mount;         // the laser's pose on the base, robot frame (m, rad)
+  core::Pose2 sensor_mount;         // the laser's pose on the base, robot frame (m, rad)
 };
 
 // Empty when valid, else what is wrong.

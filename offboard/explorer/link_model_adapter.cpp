@@ -11,7 +11,7 @@ namespace nbvscout::explorer {
 namespace {
 
 // Distance along the unit ray (c, s) from the origin to segment a-b, or infinity.
-double ray_hit(double c, double s, link::Point2f a, link::Point2f b) {
+double ray_hit(double c, double s, core::Point2f a, core::Point2f b) {
   const double ax = a.x;
   const double ay = a.y;
   const double ex = static_cast<double>(b.x) - ax;
@@ -29,7 +29,7 @@ double ray_hit(double c, double s, link::Point2f a, link::Point2f b) {
 LinkModelAdapter::LinkModelAdapter(const layout::LocalModelParams& params, double beam_increment_rad)
     : params_(params),
       increment_(beam_increment_rad),
-      scan_(std::make_unique<fit::Scan>()),
+      scan_(std::make_unique<core::Scan>()),
       fit_(std::make_unique<fit::FitResult>()) {}
 
 bool LinkModelAdapter::convert(const link::LocalModel& in, layout::LocalModel& out) {
@@ -41,8 +41,8 @@ bool LinkModelAdapter::convert(const link::LocalModel& in, layout::LocalModel& o
     return false;
   }
   const double wanted = std::floor(sp.fov_rad / increment_ + 1e-9) + 1.0;
-  const auto count = static_cast<std::uint16_t>(std::clamp(wanted, 2.0, static_cast<double>(fit::kMaxBeams)));
-  fit::Scan& scan = *scan_;
+  const auto count = static_cast<std::uint16_t>(std::clamp(wanted, 2.0, static_cast<double>(core::kMaxBeams)));
+  core::Scan& scan = *scan_;
   scan.stamp_s = in.stamp_s;
   scan.count = count;
   scan.angle_increment = static_cast<float>(sp.fov_rad / static_cast<double>(count - 1));
@@ -60,7 +60,7 @@ bool LinkModelAdapter::convert(const link::LocalModel& in, layout::LocalModel& o
       for (std::size_t k = 0; k + 1 < n; ++k) best = std::min(best, ray_hit(c, s, in.vertices[v + k], in.vertices[v + k + 1]));
       v += n;
     }
-    scan.range[i] = fit::sanitize_range(best, sp.min_range_m, sp.max_range_m);
+    scan.range[i] = core::sanitize_range(best, sp.min_range_m, sp.max_range_m);
     if (scan.valid(i)) ++fit.valid_beams;
   }
   const double lo = scan.angle_min;
@@ -68,8 +68,8 @@ bool LinkModelAdapter::convert(const link::LocalModel& in, layout::LocalModel& o
   std::size_t v = 0;
   for (std::size_t p = 0; p < in.polyline_count; ++p) {
     const std::size_t n = in.polyline_vertices[p];
-    const link::Point2f first = in.vertices[v];
-    const link::Point2f last = in.vertices[v + n - 1];
+    const core::Point2f first = in.vertices[v];
+    const core::Point2f last = in.vertices[v + n - 1];
     const double b0 = std::atan2(first.y, first.x);
     const double b1 = std::atan2(last.y, last.x);
     const double i0 = std::clamp(std::ceil((b0 - lo) / step - 1e-6), 0.0, static_cast<double>(count - 1));
@@ -81,7 +81,7 @@ bool LinkModelAdapter::convert(const link::LocalModel& in, layout::LocalModel& o
       line.last_beam = static_cast<std::uint16_t>(i1);
       line.vertex_begin = static_cast<std::uint16_t>(fit.vertices.size());
       line.vertex_count = static_cast<std::uint16_t>(n);
-      for (std::size_t k = 0; k < n; ++k) (void)fit.vertices.push_back(fit::Point2f{in.vertices[v + k].x, in.vertices[v + k].y});
+      for (std::size_t k = 0; k < n; ++k) (void)fit.vertices.push_back(core::Point2f{in.vertices[v + k].x, in.vertices[v + k].y});
       (void)fit.polylines.push_back(line);
     }
     v += n;

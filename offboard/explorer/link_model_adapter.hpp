@@ -12,24 +12,24 @@
 // within the spiral bound the builder draws from the neighbouring readings.
 // Apexes are not used: the builder finds small objects in the readings.
 //
-// Memory: a fit::Scan and fit::FitResult (about 10 KiB) and the builder's
+// Memory: a core::Scan and fit::FitResult (about 10 KiB) and the builder's
 // vectors, reused. Complexity: O(beams * segments) ray casts per model plus
 // LocalModelBuilder::build.
 #pragma once
 
 #include <memory>
 
+#include "core/scan.hpp"
 #include "offboard/layout/layout_params.hpp"
 #include "offboard/layout/local_model.hpp"
 #include "offboard_link/local_model.hpp"
-#include "onboard/fit/scan.hpp"
 #include "onboard/fit/scan_fitter.hpp"
 
 namespace nbvscout::explorer {
 
 class LinkModelAdapter {
  public:
-  // `beam_increment_rad` > 0; at most fit::kMaxBeams beams are cast.
+  // `beam_increment_rad` > 0; at most core::kMaxBeams beams are cast.
   LinkModelAdapter(const layout::LocalModelParams& params, double beam_increment_rad);
 
   // False (and `out` empty) when the model's sensing parameters are not usable.
@@ -38,7 +38,7 @@ class LinkModelAdapter {
  private:
   layout::LocalModelParams params_;
   double increment_;
-  std::unique_ptr<fit::Scan> scan_;
+  std::unique_ptr<core::Scan> scan_;
   std::unique_ptr<fit::FitResult> fit_;
 };
 

@@ -137,10 +137,10 @@ std::optional<SessionRecord> decode_session_record(std::span<const std::uint8_t>
     std::string t;
     return text("boot", t) && parse_boot(t, out);
   };
-  const auto pose3 = [&](const char* key, layout::Pose2& out) {
+  const auto pose3 = [&](const char* key, core::Pose2& out) {
     std::array<double, 3> v{};
     if (!array(key, 3, v.data())) return false;
-    out = layout::Pose2{v[0], v[1], v[2]};
+    out = core::Pose2{v[0], v[1], v[2]};
     return true;
   };
   bool ok = true;
@@ -156,7 +156,7 @@ std::optional<SessionRecord> decode_session_record(std::span<const std::uint8_t>
            flag("merged", r.merged) && flag("reliable", r.reliable);
       r.model_seq = static_cast<std::uint32_t>(seq);
       r.view_stop = static_cast<std::uint8_t>(stop);
-      r.estimate = layout::Pose2{pose[0], pose[1], pose[2]};
+      r.estimate = core::Pose2{pose[0], pose[1], pose[2]};
       break;
     case SessionRecordKind::kGoal:
       ok = array("point", 2, point.data()) && flag("user", r.user);
@@ -188,7 +188,7 @@ std::optional<SessionRecord> decode_session_record(std::span<const std::uint8_t>
       break;
   }
   r.count = static_cast<std::uint32_t>(count);
-  r.point = layout::Vec2{point[0], point[1]};
+  r.point = core::Vec2{point[0], point[1]};
   if (!ok) {
     error = "session record '" + kind + "': a field is missing or has the wrong type";
     return std::nullopt;

@@ -38,7 +38,8 @@
 #include <string>
 #include <vector>
 
-#include "offboard/layout/pose2.hpp"
+#include "core/pose2.hpp"
+#include "core/vec2.hpp"
 
 namespace nbvscout::explorer {
 
@@ -59,17 +60,17 @@ struct SessionRecord {
   SessionRecordKind kind = SessionRecordKind::kModel;
   std::uint32_t model_seq = 0;    // kModel
   std::uint8_t view_stop = 0;     // kModel
-  layout::Pose2 estimate;         // kModel: sensor pose in F's frame
+  core::Pose2 estimate;         // kModel: sensor pose in F's frame
   bool merged = false;            // kModel
   bool reliable = false;          // kModel: the alignment was reliable
-  layout::Vec2 point;             // kGoal, kGoalFailed, kArrived, kViewDone, kRelocalised (robot centre, F's frame)
+  core::Vec2 point;             // kGoal, kGoalFailed, kArrived, kViewDone, kRelocalised (robot centre, F's frame)
   bool user = false;              // kGoal
   std::uint32_t views = 0;        // kViewDone
   double path_m = 0.0;            // kViewDone, kPath: odometry path length so far
   std::string reason;             // kGoalFailed, kComplete, kRelocalisationFailed
   std::uint64_t robot_boot_id = 0;  // kRobotBoot, kPath
   bool relocalise = false;        // kRobotBoot
-  layout::Pose2 pose;             // kRobotBoot: last known robot pose (F); kPath: robot pose (odometry frame)
+  core::Pose2 pose;             // kRobotBoot: last known robot pose (F); kPath: robot pose (odometry frame)
   std::uint32_t count = 0;        // kRelocalised, kRelocalisationFailed
   double quality = 0.0;           // kRelocalised, kRelocalisationFailed
 };

@@ -9,9 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "core/pose2.hpp"
+#include "core/vec2.hpp"
 #include "offboard/explorer/session_record.hpp"
 #include "offboard/layout/local_model.hpp"
-#include "offboard/layout/pose2.hpp"
 #include "offboard_link/command.hpp"
 #include "offboard_link/status.hpp"
 
@@ -35,13 +36,13 @@ enum class Phase : std::uint8_t {
 struct ModelEvent {
   std::uint32_t model_seq = 0;
   std::uint8_t view_stop = 0;  // 1..4: a stop of a 360 deg view; 0: streamed (display only)
-  layout::Pose2 odometry;      // the robot's pose at the scan, odometry frame
+  core::Pose2 odometry;      // the robot's pose at the scan, odometry frame
   const layout::LocalModel* local = nullptr;
   std::uint64_t robot_boot_id = 0;  // the robot boot that numbered it (Hello); 0: unknown
 };
 
 struct StatusEvent {
-  layout::Pose2 odometry;  // the robot's pose, odometry frame
+  core::Pose2 odometry;  // the robot's pose, odometry frame
   link::RobotState state = link::RobotState::kIdle;
   std::uint32_t faults = 0;
 };
@@ -51,7 +52,7 @@ enum class RequestKind : std::uint8_t { kPlanNext, kGoTo, kPause, kResume, kCont
 struct Request {
   std::uint64_t id = 0;
   RequestKind kind = RequestKind::kPlanNext;
-  layout::Vec2 goal;  // kGoTo, F's frame
+  core::Vec2 goal;  // kGoTo, F's frame
   bool on = false;    // kContinuous
 };
 
@@ -64,7 +65,7 @@ struct Answer {
 // One finished 360 deg view (for the process's progress line).
 struct ViewDone {
   std::uint32_t views = 0;
-  layout::Vec2 position;  // robot centre, F's frame
+  core::Vec2 position;  // robot centre, F's frame
   double path_m = 0.0;    // odometry path length so far
   std::size_t free_edges_over = 0;  // free edges longer than the termination threshold
   double longest_free_edge_m = 0.0;

@@ -23,7 +23,7 @@ LayoutBuilder::LayoutBuilder(const LayoutParams& params)
       transients_(params.merge),
       model_{SafeRegion{}, {}, SmallObjectMap(params.merge.small_object_merge_radius_m), {}, {}} {}
 
-void LayoutBuilder::select_reference(const Pose2& prior) {
+void LayoutBuilder::select_reference(const core::Pose2& prior) {
   const std::vector<MergedView>& views = model_.views;
   const std::size_t n = views.size();
   const std::size_t recent = std::min<std::size_t>(params_.align.recent_views, n);
@@ -46,13 +46,13 @@ void LayoutBuilder::select_reference(const Pose2& prior) {
   aligner_.set_model(reference_);
 }
 
-StepReport LayoutBuilder::add(const LocalModel& local, const Pose2& odometry) {
-  const Pose2 prior = started_ ? estimate_.compose(odometry_.between(odometry)) : odometry;
+StepReport LayoutBuilder::add(const LocalModel& local, const core::Pose2& odometry) {
+  const core::Pose2 prior = started_ ? estimate_.compose(odometry_.between(odometry)) : odometry;
   odometry_ = odometry;
   return add_at(local, prior, started_);
 }
 
-StepReport LayoutBuilder::add_at(const LocalModel& local, const Pose2& prior, bool align) {
+StepReport LayoutBuilder::add_at(const LocalModel& local, const core::Pose2& prior, bool align) {
   StepReport report;
   report.step = step_++;
   report.prior = prior;

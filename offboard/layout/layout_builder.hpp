@@ -40,7 +40,7 @@ namespace nbvscout::layout {
 
 struct StepReport {
   std::uint32_t step = 0;
-  Pose2 prior;
+  core::Pose2 prior;
   AlignmentResult alignment;  // alignment.pose is the estimate
   bool aligned = false;       // an alignment was attempted
   bool merged = false;
@@ -58,10 +58,10 @@ class LayoutBuilder {
 
   // A local model with the odometry pose it was taken at (only increments
   // of odometry are used).
-  StepReport add(const LocalModel& local, const Pose2& odometry);
+  StepReport add(const LocalModel& local, const core::Pose2& odometry);
   // A local model with its prior pose in the world frame; `align` false
   // merges it there without alignment.
-  StepReport add_at(const LocalModel& local, const Pose2& prior, bool align);
+  StepReport add_at(const LocalModel& local, const core::Pose2& prior, bool align);
 
   [[nodiscard]] const LayoutModel& model() const noexcept { return model_; }
   [[nodiscard]] LayoutModel& model() noexcept { return model_; }
@@ -73,13 +73,13 @@ class LayoutBuilder {
   TransientDetector transients_;
   LayoutModel model_;
   bool started_ = false;
-  Pose2 estimate_;
-  Pose2 odometry_;
+  core::Pose2 estimate_;
+  core::Pose2 odometry_;
   std::uint32_t step_ = 0;
   std::vector<ModelSegment> reference_;
   std::vector<std::pair<double, std::size_t>> nearest_;
 
-  void select_reference(const Pose2& prior);
+  void select_reference(const core::Pose2& prior);
 };
 
 }  // namespace nbvscout::layout

@@ -16,8 +16,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/pose2.hpp"
 #include "offboard/layout/local_model.hpp"
-#include "offboard/layout/pose2.hpp"
 #include "offboard/layout/safe_region.hpp"
 #include "offboard/layout/small_object_map.hpp"
 #include "offboard/layout/transient_detector.hpp"
@@ -25,7 +25,7 @@
 namespace nbvscout::layout {
 
 struct SensingPosition {
-  Pose2 pose;
+  core::Pose2 pose;
   double stamp_s = 0.0;
   bool merged = false;    // its local model is part of F
   bool reliable = false;  // its alignment passed (the first position is reliable by definition)
@@ -35,7 +35,7 @@ struct SensingPosition {
 // the pose it was merged at: the segments alignment matches new views with.
 struct MergedView {
   std::uint32_t step = 0;
-  Pose2 pose;
+  core::Pose2 pose;
   std::vector<LocalSegment> segments;
 };
 

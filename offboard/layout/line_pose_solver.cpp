@@ -4,7 +4,7 @@
 
 namespace nbvscout::layout {
 
-void LinePoseSolver::reset(const Pose2& pose) noexcept {
+void LinePoseSolver::reset(const core::Pose2& pose) noexcept {
   pose_ = pose;
   h_.setZero();
   g_.setZero();
@@ -12,8 +12,8 @@ void LinePoseSolver::reset(const Pose2& pose) noexcept {
   chi2_ = 0.0;
 }
 
-void LinePoseSolver::add(Vec2 local_point, Vec2 normal, double c, double weight) noexcept {
-  const Vec2 rp = pose_.rotate(local_point);
+void LinePoseSolver::add(core::Vec2 local_point, core::Vec2 normal, double c, double weight) noexcept {
+  const core::Vec2 rp = pose_.rotate(local_point);
   const double r = dot(normal, rp + pose_.translation()) - c;
   const Eigen::Vector3d j(normal.x, normal.y, dot(normal, perp(rp)));
   h_ += weight * j * j.transpose();
@@ -29,11 +29,11 @@ TranslationInformation LinePoseSolver::information() const noexcept {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(s);
   info.weak = eig.eigenvalues()(0);
   info.strong = eig.eigenvalues()(1);
-  info.weak_direction = Vec2{eig.eigenvectors()(0, 0), eig.eigenvectors()(1, 0)};
+  info.weak_direction = core::Vec2{eig.eigenvectors()(0, 0), eig.eigenvectors()(1, 0)};
   return info;
 }
 
-std::optional<Pose2> LinePoseSolver::solve(const std::optional<Vec2>& along, double along_target) const noexcept {
+std::optional<core::Pose2> LinePoseSolver::solve(const std::optional<core::Vec2>& along, double along_target) const noexcept {
   Eigen::Matrix3d h = h_;
   Eigen::Vector3d g = g_;
   if (along) {
@@ -49,7 +49,7 @@ std::optional<Pose2> LinePoseSolver::solve(const std::optional<Vec2>& along, dou
   }
   const Eigen::Vector3d delta = -ldlt.solve(g);
   if (!delta.allFinite()) return std::nullopt;
-  return Pose2{pose_.x + delta(0), pose_.y + delta(1), wrap_angle(pose_.theta + delta(2))};
+  return core::Pose2{pose_.x + delta(0), pose_.y + delta(1), core::wrap_angle(pose_.theta + delta(2))};
 }
 
 }  // namespace nbvscout::layout

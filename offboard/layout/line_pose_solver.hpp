@@ -20,21 +20,22 @@
 
 #include <optional>
 
-#include "offboard/layout/pose2.hpp"
+#include "core/pose2.hpp"
+#include "core/vec2.hpp"
 
 namespace nbvscout::layout {
 
 struct TranslationInformation {
   double weak = 0.0;    // smallest eigenvalue of S
   double strong = 0.0;  // largest eigenvalue of S
-  Vec2 weak_direction{1.0, 0.0};
+  core::Vec2 weak_direction{1.0, 0.0};
 };
 
 class LinePoseSolver {
  public:
   // Linearises about `pose`; clears the constraints.
-  void reset(const Pose2& pose) noexcept;
-  void add(Vec2 local_point, Vec2 normal, double c, double weight) noexcept;
+  void reset(const core::Pose2& pose) noexcept;
+  void add(core::Vec2 local_point, core::Vec2 normal, double c, double weight) noexcept;
 
   [[nodiscard]] TranslationInformation information() const noexcept;
   [[nodiscard]] double weight() const noexcept { return weight_; }
@@ -44,11 +45,11 @@ class LinePoseSolver {
   // the translation component along that unit direction is pulled to
   // `along_target` (metres, the dot product of the translation with it).
   // nullopt if the normal equations are singular.
-  [[nodiscard]] std::optional<Pose2> solve(const std::optional<Vec2>& along = std::nullopt,
+  [[nodiscard]] std::optional<core::Pose2> solve(const std::optional<core::Vec2>& along = std::nullopt,
                                            double along_target = 0.0) const noexcept;
 
  private:
-  Pose2 pose_;
+  core::Pose2 pose_;
   Eigen::Matrix3d h_ = Eigen::Matrix3d::Zero();
   Eigen::Vector3d g_ = Eigen::Vector3d::Zero();
   double weight_ = 0.0;

@@ -17,15 +17,15 @@
 #include <cstdint>
 #include <vector>
 
-#include "offboard/layout/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace nbvscout::layout {
 
 enum class EdgeLabel : std::uint8_t { kFree = 0, kSolid = 1 };
 
 struct LocalSegment {
-  Vec2 a;
-  Vec2 b;
+  core::Vec2 a;
+  core::Vec2 b;
   std::uint16_t polyline = 0;  // index in the fit result
   bool a_real_end = false;     // a is the first vertex of its polyline and a real surface end
   bool b_real_end = false;
@@ -40,13 +40,13 @@ struct LocalSegment {
 // direction of its polyline segment: the points the alignment's final,
 // point-to-line refinement uses.
 struct SurfacePoint {
-  Vec2 p;
-  Vec2 tangent;         // unit, in increasing bearing
+  core::Vec2 p;
+  core::Vec2 tangent;         // unit, in increasing bearing
   double weight_m = 0;  // the surface length it stands for: half the distance to its neighbours
 };
 
 struct SmallObject {
-  Vec2 centre;          // metres, in the frame of the model holding it
+  core::Vec2 centre;          // metres, in the frame of the model holding it
   double radius_m = 0.0;
   std::uint32_t sightings = 1;
 };
@@ -55,7 +55,7 @@ struct LocalModel {
   double stamp_s = 0.0;
   std::vector<LocalSegment> segments;
   std::vector<SurfacePoint> points;
-  std::vector<Vec2> region;         // f, counter-clockwise, not closed (last != first)
+  std::vector<core::Vec2> region;         // f, counter-clockwise, not closed (last != first)
   std::vector<EdgeLabel> labels;    // labels[i]: edge region[i] -> region[(i + 1) % n]
   std::vector<SmallObject> small_objects;
   std::uint16_t valid_beams = 0;

@@ -15,14 +15,14 @@ constexpr double kWindowTol = 1e-6;  // bearings are stored as float
 constexpr double kPositionTol = 1e-3;  // m: the scans of a view share the sensor's position
 constexpr double kCoverTol = 1e-3;     // rad: a fov edge must lie this far inside another scan's fov
 
-Vec2 beam_point(const fit::Scan& scan, std::size_t i) {
-  return polar(static_cast<double>(scan.range[i]), scan.bearing(i));
+core::Vec2 beam_point(const core::Scan& scan, std::size_t i) {
+  return core::polar(static_cast<double>(scan.range[i]), scan.bearing(i));
 }
 
 // Range along bearing `beta` to the line through p0 and p1.
-double ray_range(Vec2 p0, Vec2 p1, double beta) {
-  const Vec2 e{std::cos(beta), std::sin(beta)};
-  const Vec2 d = p1 - p0;
+double ray_range(core::Vec2 p0, core::Vec2 p1, double beta) {
+  const core::Vec2 e{std::cos(beta), std::sin(beta)};
+  const core::Vec2 d = p1 - p0;
   const double denom = cross(e, d);
   if (std::abs(denom) < 1e-15) return std::min(norm(p0), norm(p1));
   return cross(p0, d) / denom;
@@ -33,8 +33,8 @@ double ray_range(Vec2 p0, Vec2 p1, double beta) {
 LocalModelBuilder::LocalModelBuilder(const SensingModel& sensing, const LocalModelParams& params)
     : sensing_(sensing), params_(params) {}
 
-bool LocalModelBuilder::window(const fit::Scan& scan, std::size_t& first, std::size_t& last) const {
-  const std::size_t n = std::min<std::size_t>(scan.count, fit::Scan::capacity());
+bool LocalModelBuilder::window(const core::Scan& scan, std::size_t& first, std::size_t& last) const {
+  const std::size_t n = std::min<std::size_t>(scan.count, core::Scan::capacity());
   const double half = 0.5 * sensing_.fov_rad;
   first = n;
   last = 0;
@@ -47,15 +47,15 @@ bool LocalModelBuilder::window(const fit::Scan& scan, std::size_t& first, std::s
   return n >= 2 && first < last;
 }
 
-void LocalModelBuilder::add_scan_sources(const fit::Scan& scan, std::size_t first, std::size_t last, double rotation) {
+void LocalModelBuilder::add_scan_sources(const core::Scan& scan, std::size_t first, std::size_t last, double rotation) {
   for (std::size_t i = first; i <= last; ++i) {
     if (scan.valid(i) && scan.range[i] > 0.0F) {
-      sources_.push_back(Source{wrap_angle(scan.bearing(i) + rotation), std::log(static_cast<double>(scan.range[i]))});
+      sources_.push_back(Source{core::wrap_angle(scan.bearing(i) + rotation), std::log(static_cast<double>(scan.range[i]))});
     }
   }
 }
 
-void LocalModelBuilder::build(const fit::Scan& scan, const fit::FitResult& fit, LocalModel& out) {
+void LocalModelBuilder::build(const core::Scan& scan, const fit::FitResult& fit, LocalModel& out) {
   out.segments.clear();
   out.points.clear();
   out.region.clear();
@@ -95,8 +95,8 @@ void LocalModelBuilder::build(const fit::Scan& scan, const fit::FitResult& fit, 
   profile(scan.bearing(first), scan.bearing(last), false, out);
 }
 
-bool LocalModelBuilder::build_view(std::span<const fit::Scan* const> scans, std::span<const fit::FitResult* const> fits,
-                                   std::span<const Pose2> poses, LocalModel& out) {
+bool LocalModelBuilder::build_view(std::span<const core::Scan* const> scans, std::span<const fit::FitResult* const> fits,
+                                   std::span<const core::Pose2> poses, LocalModel& out) {
   out.segments.clear();
   out.points.clear();
   out.region.clear();
@@ -115,7 +115,7 @@ bool LocalModelBuilder::build_view(std::span<const fit::Scan* const> scans, std:
     for (const double edge : {poses[a].theta - half, poses[a].theta + half}) {
       bool covered = false;
       for (std::size_t b = 0; b < k && !covered; ++b) {
-        covered = b != a && std::abs(wrap_angle(edge - poses[b].theta)) < half - kCoverTol;
+        covered = b != a && std::abs(core::wrap_angle(edge - poses[b].theta)) < half - kCoverTol;
       }
       if (!covered) return false;
     }
@@ -124,7 +124,7 @@ bool LocalModelBuilder::build_view(std::span<const fit::Scan* const> scans, std:
   flat_rad_ = 0.0;
   std::uint16_t polylines = 0;
   for (std::size_t a = 0; a < k; ++a) {
-    const fit::Scan& scan = *scans[a];
+    const core::Scan& scan = *scans[a];
     std::size_t first = 0;
     std::size_t last = 0;
     if (!window(scan, first, last)) continue;
@@ -145,7 +145,7 @@ bool LocalModelBuilder::build_view(std::span<const fit::Scan* const> scans, std:
     double ccw = 2.0 * std::numbers::pi;
     for (std::size_t b = 0; b < k; ++b) {
       if (b == a) continue;
-      double d = wrap_angle(poses[b].theta - poses[a].theta);
+      double d = core::wrap_angle(poses[b].theta - poses[a].theta);
       if (d <= 0.0) d += 2.0 * std::numbers::pi;
       ccw = std::min(ccw, d);
       cw = std::min(cw, 2.0 * std::numbers::pi - d);
@@ -154,7 +154,7 @@ bool LocalModelBuilder::build_view(std::span<const fit::Scan* const> scans, std:
     add_segments(scan, *fits[a], first, last, std::max(scan.bearing(first), -0.5 * cw - margin),
                  std::min(scan.bearing(last), 0.5 * ccw + margin), out);
     add_scan_sources(scan, first, last, poses[a].theta);
-    const Pose2 turn{0.0, 0.0, poses[a].theta};
+    const core::Pose2 turn{0.0, 0.0, poses[a].theta};
     for (std::size_t i = seg0; i < out.segments.size(); ++i) {
       LocalSegment& sg = out.segments[i];
       sg.a = turn.apply(sg.a);
@@ -178,7 +178,7 @@ bool LocalModelBuilder::build_view(std::span<const fit::Scan* const> scans, std:
       p.t0 = bearing(p.p0);
       p.t1 = bearing(p.p1);
       if (p.t1 >= p.t0) continue;
-      const Vec2 seam = polar(ray_range(p.p0, p.p1, std::numbers::pi), std::numbers::pi);
+      const core::Vec2 seam = core::polar(ray_range(p.p0, p.p1, std::numbers::pi), std::numbers::pi);
       const Piece after{seam, p.p1, -std::numbers::pi, p.t1};
       p.p1 = seam;
       p.t1 = std::numbers::pi;
@@ -204,7 +204,7 @@ bool LocalModelBuilder::build_view(std::span<const fit::Scan* const> scans, std:
   return true;
 }
 
-void LocalModelBuilder::find_small_objects(const fit::Scan& scan, std::size_t first, std::size_t last,
+void LocalModelBuilder::find_small_objects(const core::Scan& scan, std::size_t first, std::size_t last,
                                            LocalModel& out) {
   const double inc = std::abs(static_cast<double>(scan.angle_increment));
   const auto farther_beside = [&](std::size_t beam, int step, double range) {
@@ -229,13 +229,13 @@ void LocalModelBuilder::find_small_objects(const fit::Scan& scan, std::size_t fi
       if (norm(beam_point(scan, e + 1) - beam_point(scan, e)) > join) break;
       ++e;
     }
-    Vec2 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-    Vec2 hi{-lo.x, -lo.y};
-    Vec2 sum{};
+    core::Vec2 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    core::Vec2 hi{-lo.x, -lo.y};
+    core::Vec2 sum{};
     double min_r = std::numeric_limits<double>::max();
     double max_r = 0.0;
     for (std::size_t k = i; k <= e; ++k) {
-      const Vec2 p = beam_point(scan, k);
+      const core::Vec2 p = beam_point(scan, k);
       lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
       hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
       sum = sum + p;
@@ -246,7 +246,7 @@ void LocalModelBuilder::find_small_objects(const fit::Scan& scan, std::size_t fi
                        max_r <= sensing_.max_range_m && min_r >= sensing_.min_range_m &&
                        farther_beside(i, -1, max_r) && farther_beside(e, +1, max_r);
     if (small) {
-      const Vec2 centre = (1.0 / static_cast<double>(e - i + 1)) * sum;
+      const core::Vec2 centre = (1.0 / static_cast<double>(e - i + 1)) * sum;
       double radius = 0.0;
       for (std::size_t k = i; k <= e; ++k) {
         small_beam_[k] = 1;
@@ -258,8 +258,8 @@ void LocalModelBuilder::find_small_objects(const fit::Scan& scan, std::size_t fi
   }
 }
 
-bool LocalModelBuilder::real_end(const fit::Scan& scan, std::size_t beam, int step, std::size_t first,
-                                 std::size_t last, Vec2 end, Vec2 along, double& half_gap) const {
+bool LocalModelBuilder::real_end(const core::Scan& scan, std::size_t beam, int step, std::size_t first,
+                                 std::size_t last, core::Vec2 end, core::Vec2 along, double& half_gap) const {
   half_gap = 0.0;
   if ((step < 0 && beam <= first) || (step > 0 && beam >= last)) return false;
   const double re = norm(end);
@@ -282,13 +282,13 @@ bool LocalModelBuilder::real_end(const fit::Scan& scan, std::size_t beam, int st
   return true;
 }
 
-void LocalModelBuilder::add_segments(const fit::Scan& scan, const fit::FitResult& fit, std::size_t first,
+void LocalModelBuilder::add_segments(const core::Scan& scan, const fit::FitResult& fit, std::size_t first,
                                      std::size_t last, double lo, double hi, LocalModel& out) {
   for (std::size_t k = 0; k < fit.polylines.size(); ++k) {
     const fit::Polyline& pl = fit.polylines[k];
     if (pl.vertex_count < 2 || pl.last_beam < first || pl.first_beam > last) continue;
     const auto vs = fit.vertices_of(pl);
-    const auto v = [&](std::size_t j) { return Vec2{static_cast<double>(vs[j].x), static_cast<double>(vs[j].y)}; };
+    const auto v = [&](std::size_t j) { return core::Vec2{static_cast<double>(vs[j].x), static_cast<double>(vs[j].y)}; };
     const bool small = small_beam_[pl.first_beam] != 0 && small_beam_[pl.last_beam] != 0;
     const std::size_t m = vs.size();
     double first_gap = 0.0;
@@ -299,11 +299,11 @@ void LocalModelBuilder::add_segments(const fit::Scan& scan, const fit::FitResult
       const std::size_t first_point = out.points.size();
       for (std::size_t beam = pl.first_beam; beam <= pl.last_beam; ++beam) {
         if (!scan.valid(beam)) continue;
-        const Vec2 q = beam_point(scan, beam);
+        const core::Vec2 q = beam_point(scan, beam);
         double best = std::numeric_limits<double>::max();
-        Vec2 tangent{};
+        core::Vec2 tangent{};
         for (std::size_t j = 0; j + 1 < m; ++j) {
-          const Vec2 d = v(j + 1) - v(j);
+          const core::Vec2 d = v(j + 1) - v(j);
           const double len = norm(d);
           if (len <= 0.0) continue;
           const double t = std::clamp(dot(q - v(j), d) / (len * len), 0.0, 1.0);
@@ -340,14 +340,14 @@ void LocalModelBuilder::add_segments(const fit::Scan& scan, const fit::FitResult
   }
 }
 
-void LocalModelBuilder::add_pieces(Vec2 a, Vec2 b, double lo, double hi) {
-  const Vec2 d = b - a;
+void LocalModelBuilder::add_pieces(core::Vec2 a, core::Vec2 b, double lo, double hi) {
+  const core::Vec2 d = b - a;
   const double len = norm(d);
   if (len < 1e-6 || cross(a, b) <= 0.0) return;  // degenerate, or facing away from the sensor
-  const Vec2 u = (1.0 / len) * d;
+  const core::Vec2 u = (1.0 / len) * d;
   const double h = cross(a, u);  // distance from the sensor to the line, > 0 here
   const double sa = dot(a, u);
-  const Vec2 foot = a - sa * u;
+  const core::Vec2 foot = a - sa * u;
   const double big_r = sensing_.max_range_m;
   if (h >= big_r) return;
   const double m = std::min(h * std::tan(sensing_.max_incidence_rad), std::sqrt(big_r * big_r - h * h));
@@ -369,12 +369,12 @@ void LocalModelBuilder::add_pieces(Vec2 a, Vec2 b, double lo, double hi) {
     p.t1 = bearing(p.p1);
     if (p.t1 <= lo || p.t0 >= hi || p.t1 - p.t0 <= kBearingTol) return;
     if (p.t0 < lo) {
-      const Vec2 q = polar(ray_range(p.p0, p.p1, lo), lo);
+      const core::Vec2 q = core::polar(ray_range(p.p0, p.p1, lo), lo);
       p.p0 = q;
       p.t0 = lo;
     }
     if (p.t1 > hi) {
-      const Vec2 q = polar(ray_range(p.p0, p.p1, hi), hi);
+      const core::Vec2 q = core::polar(ray_range(p.p0, p.p1, hi), hi);
       p.p1 = q;
       p.t1 = hi;
     }
@@ -472,13 +472,13 @@ void LocalModelBuilder::profile(double lo, double hi, bool full_circle, LocalMod
 
   const double r_min = sensing_.min_range_m;
   incoming_.clear();
-  std::vector<Vec2>& ring = out.region;
-  const auto push = [&](Vec2 q, EdgeLabel in) {
+  std::vector<core::Vec2>& ring = out.region;
+  const auto push = [&](core::Vec2 q, EdgeLabel in) {
     if (!ring.empty() && norm(q - ring.back()) < kPointTol) return;
     ring.push_back(q);
     incoming_.push_back(in);
   };
-  if (r_min <= 0.0 && !full_circle) push(Vec2{0.0, 0.0}, EdgeLabel::kFree);
+  if (r_min <= 0.0 && !full_circle) push(core::Vec2{0.0, 0.0}, EdgeLabel::kFree);
   for (std::size_t i = 0; i + 1 < ns; ++i) {
     const int o = owner_[i];
     double ra = gap_[i];
@@ -488,11 +488,11 @@ void LocalModelBuilder::profile(double lo, double hi, bool full_circle, LocalMod
       ra = ray_range(p.p0, p.p1, b[i]);
       rb = ray_range(p.p0, p.p1, b[i + 1]);
     }
-    push(polar(std::max(ra, r_min), b[i]), EdgeLabel::kFree);
-    push(polar(std::max(rb, r_min), b[i + 1]), o >= 0 ? EdgeLabel::kSolid : EdgeLabel::kFree);
+    push(core::polar(std::max(ra, r_min), b[i]), EdgeLabel::kFree);
+    push(core::polar(std::max(rb, r_min), b[i + 1]), o >= 0 ? EdgeLabel::kSolid : EdgeLabel::kFree);
   }
   if (r_min > 0.0) {
-    for (std::size_t i = ns; i-- > 0;) push(polar(r_min, b[i]), EdgeLabel::kFree);
+    for (std::size_t i = ns; i-- > 0;) push(core::polar(r_min, b[i]), EdgeLabel::kFree);
   }
   EdgeLabel closing = EdgeLabel::kFree;
   if (ring.size() > 1 && norm(ring.front() - ring.back()) < kPointTol) {

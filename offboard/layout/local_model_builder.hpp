@@ -77,10 +77,11 @@
 #include <span>
 #include <vector>
 
+#include "core/pose2.hpp"
+#include "core/scan.hpp"
+#include "core/vec2.hpp"
 #include "offboard/layout/layout_params.hpp"
 #include "offboard/layout/local_model.hpp"
-#include "offboard/layout/pose2.hpp"
-#include "onboard/fit/scan.hpp"
 #include "onboard/fit/scan_fitter.hpp"
 
 namespace nbvscout::layout {
@@ -90,18 +91,18 @@ class LocalModelBuilder {
   // Parameters must have passed validate().
   LocalModelBuilder(const SensingModel& sensing, const LocalModelParams& params);
 
-  void build(const fit::Scan& scan, const fit::FitResult& fit, LocalModel& out);
+  void build(const core::Scan& scan, const fit::FitResult& fit, LocalModel& out);
 
   // One local model, in the frame of scans[0], from the scans of a view
   // taken at `poses[k]` (scan k's sensor pose in that frame). False, with
   // `out` emptied, when the scans do not make a full view (see above).
-  [[nodiscard]] bool build_view(std::span<const fit::Scan* const> scans, std::span<const fit::FitResult* const> fits,
-                                std::span<const Pose2> poses, LocalModel& out);
+  [[nodiscard]] bool build_view(std::span<const core::Scan* const> scans, std::span<const fit::FitResult* const> fits,
+                                std::span<const core::Pose2> poses, LocalModel& out);
 
  private:
   struct Piece {
-    Vec2 p0;
-    Vec2 p1;
+    core::Vec2 p0;
+    core::Vec2 p1;
     double t0 = 0.0;  // bearing of p0 (rad)
     double t1 = 0.0;  // bearing of p1 (rad), > t0
   };
@@ -111,16 +112,16 @@ class LocalModelBuilder {
   };
 
   // The beams of `scan` inside the field of view, [first, last]; false if fewer than two.
-  [[nodiscard]] bool window(const fit::Scan& scan, std::size_t& first, std::size_t& last) const;
-  void add_scan_sources(const fit::Scan& scan, std::size_t first, std::size_t last, double rotation);
-  void find_small_objects(const fit::Scan& scan, std::size_t first, std::size_t last, LocalModel& out);
+  [[nodiscard]] bool window(const core::Scan& scan, std::size_t& first, std::size_t& last) const;
+  void add_scan_sources(const core::Scan& scan, std::size_t first, std::size_t last, double rotation);
+  void find_small_objects(const core::Scan& scan, std::size_t first, std::size_t last, LocalModel& out);
   // Segments of p and points for beams [first, last]; solid pieces only within bearings [lo, hi].
-  void add_segments(const fit::Scan& scan, const fit::FitResult& fit, std::size_t first, std::size_t last, double lo, double hi,
+  void add_segments(const core::Scan& scan, const fit::FitResult& fit, std::size_t first, std::size_t last, double lo, double hi,
                     LocalModel& out);
-  void add_pieces(Vec2 a, Vec2 b, double lo, double hi);
+  void add_pieces(core::Vec2 a, core::Vec2 b, double lo, double hi);
   void profile(double lo, double hi, bool full_circle, LocalModel& out);
-  [[nodiscard]] bool real_end(const fit::Scan& scan, std::size_t beam, int step, std::size_t first,
-                              std::size_t last, Vec2 end, Vec2 along, double& half_gap) const;
+  [[nodiscard]] bool real_end(const core::Scan& scan, std::size_t beam, int step, std::size_t first,
+                              std::size_t last, core::Vec2 end, core::Vec2 along, double& half_gap) const;
 
   SensingModel sensing_;
   LocalModelParams params_;

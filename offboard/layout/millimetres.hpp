@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-#include "offboard/layout/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace nbvscout::layout {
 
@@ -19,10 +19,10 @@ inline constexpr double kMillimetresPerMetre = 1000.0;
 [[nodiscard]] inline ClipperLib::cInt to_mm(double metres) noexcept {
   return static_cast<ClipperLib::cInt>(std::llround(metres * kMillimetresPerMetre));
 }
-[[nodiscard]] inline ClipperLib::IntPoint to_mm(Vec2 p) noexcept { return {to_mm(p.x), to_mm(p.y)}; }
+[[nodiscard]] inline ClipperLib::IntPoint to_mm(core::Vec2 p) noexcept { return {to_mm(p.x), to_mm(p.y)}; }
 [[nodiscard]] inline double to_m(ClipperLib::cInt mm) noexcept {
   return static_cast<double>(mm) / kMillimetresPerMetre;
 }
-[[nodiscard]] inline Vec2 to_m(const ClipperLib::IntPoint& p) noexcept { return {to_m(p.X), to_m(p.Y)}; }
+[[nodiscard]] inline core::Vec2 to_m(const ClipperLib::IntPoint& p) noexcept { return {to_m(p.X), to_m(p.Y)}; }
 
 }  // namespace nbvscout::layout

@@ -4,35 +4,29 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/angle.hpp"
+#include "core/pose_trig.hpp"
+
 namespace nbvscout::layout {
 
 namespace {
 
 constexpr std::size_t kBuckets = 180;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kOverlapSlack = 0.1;       // m, ends of a sampled pair may overhang their match
 constexpr double kMinModelSegment = 0.05;   // m
 constexpr double kReachMargin = 1.0;        // m, beyond the local model's extent
 
 std::size_t bucket_of(double angle) {
-  double a = std::fmod(angle, kTwoPi);
-  if (a < 0.0) a += kTwoPi;
-  return std::min(kBuckets - 1, static_cast<std::size_t>(a / kTwoPi * static_cast<double>(kBuckets)));
+  const double a = core::wrap_angle_positive(angle);
+  return std::min(kBuckets - 1, static_cast<std::size_t>(a / core::kTwoPi * static_cast<double>(kBuckets)));
 }
 
-std::uint64_t pose_key(const Pose2& p) {
+std::uint64_t pose_key(const core::Pose2& p) {
   const auto q = [](double v, double step) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::llround(v / step))); };
   std::uint64_t h = q(p.x, 0.02) * 0x9e3779b97f4a7c15ULL;
   h ^= q(p.y, 0.02) + 0x7f4a7c159e3779b9ULL + (h << 6) + (h >> 2);
   h ^= q(p.theta, 0.0035) + 0x94d049bb133111ebULL + (h << 6) + (h >> 2);
   return h;
-}
-
-// Wraps to (-pi, pi] for arguments within a few turns (cheaper than std::remainder).
-double fast_wrap(double a) {
-  while (a > std::numbers::pi) a -= kTwoPi;
-  while (a <= -std::numbers::pi) a += kTwoPi;
-  return a;
 }
 
 double cauchy(double r, double scale) {
@@ -103,30 +97,30 @@ void ModelAligner::prepare_local(const LocalModel& local) {
   }
 }
 
-void ModelAligner::gather_candidates(const Pose2& prior) {
+void ModelAligner::gather_candidates(const core::Pose2& prior) {
   double reach = 0.0;
   for (const Seg& s : local_) reach = std::max({reach, norm(s.a), norm(s.b)});
   reach += params_.translation_gate_m + kReachMargin;
   candidates_.clear();
   for (auto& b : buckets_) b.clear();
-  const Vec2 c = prior.translation();
-  grid_.query(Vec2{c.x - reach, c.y - reach}, Vec2{c.x + reach, c.y + reach}, [&](std::size_t i) {
+  const core::Vec2 c = prior.translation();
+  grid_.query(core::Vec2{c.x - reach, c.y - reach}, core::Vec2{c.x + reach, c.y + reach}, [&](std::size_t i) {
     candidates_.push_back(static_cast<std::uint32_t>(i));
     buckets_[bucket_of(model_[i].angle)].push_back(static_cast<std::uint32_t>(i));
   });
 }
 
-double ModelAligner::match_segment(const Seg& u, const Pose2& pose, double tol, LinePoseSolver* solver,
+double ModelAligner::match_segment(const Seg& u, const core::Pose2& pose, double tol, LinePoseSolver* solver,
                                    double& sq_sum, double& weight_sum) {
-  const PoseTrig trig(pose);
-  const Vec2 pa = trig.apply(u.a);
-  const Vec2 pb = trig.apply(u.b);
-  const Vec2 dir = trig.rotate(u.u);
+  const core::PoseTrig trig(pose);
+  const core::Vec2 pa = trig.apply(u.a);
+  const core::Vec2 pb = trig.apply(u.b);
+  const core::Vec2 dir = trig.rotate(u.u);
   const double cos_tol = std::cos(params_.match_angle_rad);
   double matched = 0.0;
   near_.clear();
-  grid_.query(Vec2{std::min(pa.x, pb.x) - tol, std::min(pa.y, pb.y) - tol},
-              Vec2{std::max(pa.x, pb.x) + tol, std::max(pa.y, pb.y) + tol},
+  grid_.query(core::Vec2{std::min(pa.x, pb.x) - tol, std::min(pa.y, pb.y) - tol},
+              core::Vec2{std::max(pa.x, pb.x) + tol, std::max(pa.y, pb.y) + tol},
               [&](std::size_t i) { near_.push_back(static_cast<std::uint32_t>(i)); });
   for (const std::uint32_t i : near_) {
     const Seg& v = model_[i];
@@ -149,9 +143,9 @@ double ModelAligner::match_segment(const Seg& u, const Pose2& pose, double tol, 
     sq_sum += overlap * (d0 * d0 + d0 * d1 + d1 * d1) / 3.0;
     weight_sum += overlap;
     if (solver != nullptr) {
-      const Vec2 p0 = u.a + l0 * (u.b - u.a);
-      const Vec2 p1 = u.a + l1 * (u.b - u.a);
-      const Vec2 pm = 0.5 * (p0 + p1);
+      const core::Vec2 p0 = u.a + l0 * (u.b - u.a);
+      const core::Vec2 p1 = u.a + l1 * (u.b - u.a);
+      const core::Vec2 pm = 0.5 * (p0 + p1);
       const double scale = 0.5 * tol;
       solver->add(p0, v.n, v.c, overlap / 6.0 * cauchy(d0, scale));
       solver->add(pm, v.n, v.c, 4.0 * overlap / 6.0 * cauchy(0.5 * (d0 + d1), scale));
@@ -161,13 +155,13 @@ double ModelAligner::match_segment(const Seg& u, const Pose2& pose, double tol, 
   return std::min(matched, u.length);
 }
 
-double ModelAligner::prior_penalty(const Pose2& pose, const Pose2& prior) const {
-  const double dr = fast_wrap(pose.theta - prior.theta) / params_.prior_rotation_sigma_rad;
+double ModelAligner::prior_penalty(const core::Pose2& pose, const core::Pose2& prior) const {
+  const double dr = core::wrap_angle_fast(pose.theta - prior.theta) / params_.prior_rotation_sigma_rad;
   const double dt = norm(pose.translation() - prior.translation()) / params_.prior_translation_sigma_m;
   return params_.prior_weight_m * 0.5 * (dr * dr + dt * dt);
 }
 
-double ModelAligner::quick_score(const Pose2& pose) {
+double ModelAligner::quick_score(const core::Pose2& pose) {
   double sq = 0.0;
   double w = 0.0;
   double score = 0.0;
@@ -175,14 +169,14 @@ double ModelAligner::quick_score(const Pose2& pose) {
   return score;
 }
 
-void ModelAligner::consider(const Pose2& pose, const Pose2& prior) {
-  if (std::abs(fast_wrap(pose.theta - prior.theta)) > params_.rotation_gate_rad) return;
+void ModelAligner::consider(const core::Pose2& pose, const core::Pose2& prior) {
+  if (std::abs(core::wrap_angle_fast(pose.theta - prior.theta)) > params_.rotation_gate_rad) return;
   if (norm(pose.translation() - prior.translation()) > params_.translation_gate_m) return;
   if (!seen_.insert(pose_key(pose)).second) return;
   hypotheses_.push_back(Hypothesis{pose, quick_score(pose) - prior_penalty(pose, prior)});
 }
 
-void ModelAligner::sample_hypotheses(const Pose2& prior) {
+void ModelAligner::sample_hypotheses(const core::Pose2& prior) {
   if (local_.empty() || candidates_.empty()) return;
   const double total = cumulative_.back();
   std::uniform_real_distribution<double> pick(0.0, total);
@@ -193,8 +187,8 @@ void ModelAligner::sample_hypotheses(const Pose2& prior) {
   const double sin_min = std::sin(params_.min_pair_angle_rad);
   const double tol = params_.pair_angle_tol_rad;
   const double gate = params_.rotation_gate_rad;
-  const auto span = static_cast<std::ptrdiff_t>(std::ceil(tol / (kTwoPi / static_cast<double>(kBuckets)))) + 1;
-  const auto overlaps = [](const Seg& u, const Seg& v, const PoseTrig& pose) {
+  const auto span = static_cast<std::ptrdiff_t>(std::ceil(tol / (core::kTwoPi / static_cast<double>(kBuckets)))) + 1;
+  const auto overlaps = [](const Seg& u, const Seg& v, const core::PoseTrig& pose) {
     const double sa = dot(pose.apply(u.a) - v.a, v.u);
     const double sb = dot(pose.apply(u.b) - v.a, v.u);
     return std::min(sa, sb) < v.length + kOverlapSlack && std::max(sa, sb) > -kOverlapSlack;
@@ -204,13 +198,13 @@ void ModelAligner::sample_hypotheses(const Pose2& prior) {
   // Candidates v within the rotation gate of u (the prior's rotation), by bucket.
   const auto for_gated = [&](const Seg& u, auto&& visit) {
     const auto centre = static_cast<std::ptrdiff_t>(bucket_of(u.angle + prior.theta));
-    const auto reach = static_cast<std::ptrdiff_t>(std::ceil(gate / (kTwoPi / static_cast<double>(kBuckets)))) + 1;
+    const auto reach = static_cast<std::ptrdiff_t>(std::ceil(gate / (core::kTwoPi / static_cast<double>(kBuckets)))) + 1;
     for (std::ptrdiff_t db = -reach; db <= reach && !full(); ++db) {
       const auto bucket = static_cast<std::size_t>((centre + db + 2 * static_cast<std::ptrdiff_t>(kBuckets)) %
                                                    static_cast<std::ptrdiff_t>(kBuckets));
       for (const std::uint32_t c : buckets_[bucket]) {
-        const double theta = fast_wrap(model_[c].angle - u.angle);
-        if (std::abs(fast_wrap(theta - prior.theta)) <= gate) visit(c, theta);
+        const double theta = core::wrap_angle_fast(model_[c].angle - u.angle);
+        if (std::abs(core::wrap_angle_fast(theta - prior.theta)) <= gate) visit(c, theta);
       }
     }
   };
@@ -224,13 +218,13 @@ void ModelAligner::sample_hypotheses(const Pose2& prior) {
                     [&](std::uint32_t a, std::uint32_t b) { return local_[a].length > local_[b].length; });
   for (std::size_t k = 0; k < singles && !full(); ++k) {
     const Seg& u = local_[order_[k]];
-    const Vec2 mid = 0.5 * (u.a + u.b);
+    const core::Vec2 mid = 0.5 * (u.a + u.b);
     for_gated(u, [&](std::uint32_t c, double theta) {
       const Seg& v = model_[c];
-      const PoseTrig rot(Pose2{prior.x, prior.y, theta});
-      const Vec2 t = prior.translation() + (v.c - dot(v.n, rot.apply(mid))) * v.n;
-      const Pose2 h{t.x, t.y, theta};
-      if (overlaps(u, v, PoseTrig(h))) consider(h, prior);
+      const core::PoseTrig rot(core::Pose2{prior.x, prior.y, theta});
+      const core::Vec2 t = prior.translation() + (v.c - dot(v.n, rot.apply(mid))) * v.n;
+      const core::Pose2 h{t.x, t.y, theta};
+      if (overlaps(u, v, core::PoseTrig(h))) consider(h, prior);
     });
   }
   if (local_.size() < 2) return;
@@ -243,17 +237,17 @@ void ModelAligner::sample_hypotheses(const Pose2& prior) {
     const Seg& u2 = local_[i2];
     if (std::abs(cross(u1.u, u2.u)) < sin_min) continue;
     ++taken;
-    const double du = fast_wrap(u2.angle - u1.angle);
+    const double du = core::wrap_angle_fast(u2.angle - u1.angle);
     const double w2 = u2.length / (u1.length + u2.length);
-    const Vec2 m1 = 0.5 * (u1.a + u1.b);
-    const Vec2 m2 = 0.5 * (u2.a + u2.b);
+    const core::Vec2 m1 = 0.5 * (u1.a + u1.b);
+    const core::Vec2 m2 = 0.5 * (u2.a + u2.b);
     for_gated(u1, [&](std::uint32_t c1, double th1) {
       const Seg& v1 = model_[c1];
       // Rotated by th1 (within pair_angle_tol of every hypothesis from v1),
       // for a cheap translation gate before the exact solution.
-      const PoseTrig rot1(Pose2{0.0, 0.0, th1});
-      const Vec2 r1 = rot1.rotate(m1);
-      const Vec2 r2 = rot1.rotate(m2);
+      const core::PoseTrig rot1(core::Pose2{0.0, 0.0, th1});
+      const core::Vec2 r1 = rot1.rotate(m1);
+      const core::Vec2 r2 = rot1.rotate(m2);
       const double slack = params_.translation_gate_m + tol * (norm(m1) + norm(m2));
       const auto centre = static_cast<std::ptrdiff_t>(bucket_of(u2.angle + th1));
       for (std::ptrdiff_t db = -span; db <= span; ++db) {
@@ -262,23 +256,23 @@ void ModelAligner::sample_hypotheses(const Pose2& prior) {
         for (const std::uint32_t c2 : buckets_[bucket]) {
           if (c2 == c1) continue;
           const Seg& v2 = model_[c2];
-          if (std::abs(fast_wrap(fast_wrap(v2.angle - v1.angle) - du)) > tol) continue;
+          if (std::abs(core::wrap_angle_fast(core::wrap_angle_fast(v2.angle - v1.angle) - du)) > tol) continue;
           const double det = cross(v1.n, v2.n);
           if (std::abs(det) < 1e-6) continue;
           {
             const double a1 = v1.c - dot(v1.n, r1);
             const double a2 = v2.c - dot(v2.n, r2);
-            const Vec2 d0 = Vec2{(a1 * v2.n.y - a2 * v1.n.y) / det, (v1.n.x * a2 - v2.n.x * a1) / det} -
+            const core::Vec2 d0 = core::Vec2{(a1 * v2.n.y - a2 * v1.n.y) / det, (v1.n.x * a2 - v2.n.x * a1) / det} -
                             prior.translation();
             if (dot(d0, d0) > slack * slack) continue;
           }
-          const double th2 = fast_wrap(v2.angle - u2.angle);
-          const double theta = fast_wrap(th1 + w2 * fast_wrap(th2 - th1));
-          PoseTrig rot(Pose2{0.0, 0.0, theta});
+          const double th2 = core::wrap_angle_fast(v2.angle - u2.angle);
+          const double theta = core::wrap_angle_fast(th1 + w2 * core::wrap_angle_fast(th2 - th1));
+          core::PoseTrig rot(core::Pose2{0.0, 0.0, theta});
           const double b1 = v1.c - dot(v1.n, rot.rotate(m1));
           const double b2 = v2.c - dot(v2.n, rot.rotate(m2));
-          const Pose2 h{(b1 * v2.n.y - b2 * v1.n.y) / det, (v1.n.x * b2 - v2.n.x * b1) / det, theta};
-          const Vec2 dt = h.translation() - prior.translation();
+          const core::Pose2 h{(b1 * v2.n.y - b2 * v1.n.y) / det, (v1.n.x * b2 - v2.n.x * b1) / det, theta};
+          const core::Vec2 dt = h.translation() - prior.translation();
           if (dot(dt, dt) > gate2) continue;
           rot.x = h.x;
           rot.y = h.y;
@@ -291,23 +285,23 @@ void ModelAligner::sample_hypotheses(const Pose2& prior) {
   }
 }
 
-bool ModelAligner::endpoint_offset(const Pose2& pose, Vec2 direction, double& offset) {
+bool ModelAligner::endpoint_offset(const core::Pose2& pose, core::Vec2 direction, double& offset) {
   offsets_.clear();
   const double gate = params_.endpoint_gate_m;
   for (const Seg& u : local_) {
     for (int end = 0; end < 2; ++end) {
       if ((end == 0 && !u.a_end) || (end == 1 && !u.b_end)) continue;
-      const Vec2 q = pose.apply(end == 0 ? u.a_tip : u.b_tip);
+      const core::Vec2 q = pose.apply(end == 0 ? u.a_tip : u.b_tip);
       const double phi = u.angle + pose.theta;
       near_.clear();
-      grid_.query(Vec2{q.x - gate, q.y - gate}, Vec2{q.x + gate, q.y + gate},
+      grid_.query(core::Vec2{q.x - gate, q.y - gate}, core::Vec2{q.x + gate, q.y + gate},
                   [&](std::size_t i) { near_.push_back(static_cast<std::uint32_t>(i)); });
       for (const std::uint32_t i : near_) {
         const Seg& v = model_[i];
         if (!(end == 0 ? v.a_end : v.b_end)) continue;
-        if (std::abs(wrap_angle(phi - v.angle)) > params_.match_angle_rad) continue;
+        if (std::abs(core::wrap_angle(phi - v.angle)) > params_.match_angle_rad) continue;
         if (std::abs(dot(v.n, q) - v.c) > params_.coarse_match_distance_m) continue;
-        const Vec2 m = end == 0 ? v.a_tip : v.b_tip;
+        const core::Vec2 m = end == 0 ? v.a_tip : v.b_tip;
         const double along = dot(m - q, direction);
         if (std::abs(along) <= gate) offsets_.push_back(along);
       }
@@ -320,14 +314,14 @@ bool ModelAligner::endpoint_offset(const Pose2& pose, Vec2 direction, double& of
   return true;
 }
 
-void ModelAligner::pin_weak_direction(const Pose2& pose, const Pose2& prior, std::optional<Vec2>& pin,
+void ModelAligner::pin_weak_direction(const core::Pose2& pose, const core::Pose2& prior, std::optional<core::Vec2>& pin,
                                       double& target, bool& parallel, AlongSource& along) {
   const TranslationInformation info = solver_.information();
   parallel = info.weak < params_.min_along_information_m;
   along = AlongSource::kLines;
   pin.reset();
   if (!parallel) return;
-  const Vec2 d = info.weak_direction;
+  const core::Vec2 d = info.weak_direction;
   double off = 0.0;
   if (params_.use_endpoints && endpoint_offset(pose, d, off)) {
     target = dot(d, pose.translation()) + off;
@@ -339,20 +333,20 @@ void ModelAligner::pin_weak_direction(const Pose2& pose, const Pose2& prior, std
   pin = d;
 }
 
-Pose2 ModelAligner::refine_points(const Pose2& start, const Pose2& prior, bool& parallel, AlongSource& along,
+core::Pose2 ModelAligner::refine_points(const core::Pose2& start, const core::Pose2& prior, bool& parallel, AlongSource& along,
                                   double& rms) {
-  Pose2 pose = start;
+  core::Pose2 pose = start;
   const double tol = params_.match_distance_m;
   rms = 0.0;
   if (points_ == nullptr || points_->empty()) return pose;
   for (std::size_t it = 0; it < params_.point_iterations; ++it) {
     solver_.reset(pose);
-    const PoseTrig trig(pose);
+    const core::PoseTrig trig(pose);
     for (const SurfacePoint& sp : *points_) {
-      const Vec2 q = trig.apply(sp.p);
-      const Vec2 t = trig.rotate(sp.tangent);
+      const core::Vec2 q = trig.apply(sp.p);
+      const core::Vec2 t = trig.rotate(sp.tangent);
       near_.clear();
-      grid_.query(Vec2{q.x - tol, q.y - tol}, Vec2{q.x + tol, q.y + tol},
+      grid_.query(core::Vec2{q.x - tol, q.y - tol}, core::Vec2{q.x + tol, q.y + tol},
                   [&](std::size_t i) { near_.push_back(static_cast<std::uint32_t>(i)); });
       const Seg* best = nullptr;
       double best_d = tol;
@@ -371,21 +365,21 @@ Pose2 ModelAligner::refine_points(const Pose2& start, const Pose2& prior, bool& 
     }
     if (solver_.weight() <= 0.0) break;
     rms = std::sqrt(solver_.weighted_squared_residual() / solver_.weight());
-    std::optional<Vec2> pin;
+    std::optional<core::Vec2> pin;
     double target = 0.0;
     pin_weak_direction(pose, prior, pin, target, parallel, along);
-    const std::optional<Pose2> next = solver_.solve(pin, target);
+    const std::optional<core::Pose2> next = solver_.solve(pin, target);
     if (!next) break;
-    const double step = norm(next->translation() - pose.translation()) + std::abs(wrap_angle(next->theta - pose.theta));
+    const double step = norm(next->translation() - pose.translation()) + std::abs(core::wrap_angle(next->theta - pose.theta));
     pose = *next;
     if (step < 1e-6) break;
   }
   return pose;
 }
 
-Pose2 ModelAligner::refine(const Pose2& start, const Pose2& prior, Evaluation& out, bool& parallel,
+core::Pose2 ModelAligner::refine(const core::Pose2& start, const core::Pose2& prior, Evaluation& out, bool& parallel,
                            AlongSource& along) {
-  Pose2 pose = start;
+  core::Pose2 pose = start;
   const double coarse = params_.coarse_match_distance_m;
   const double fine = params_.match_distance_m;
   const std::size_t iters = params_.refine_iterations;
@@ -400,12 +394,12 @@ Pose2 ModelAligner::refine(const Pose2& start, const Pose2& prior, Evaluation& o
     double w = 0.0;
     for (const Seg& u : local_) (void)match_segment(u, pose, tol, &solver_, sq, w);
     if (solver_.weight() <= 0.0) break;
-    std::optional<Vec2> pin;
+    std::optional<core::Vec2> pin;
     double target = 0.0;
     pin_weak_direction(pose, prior, pin, target, parallel, along);
-    const std::optional<Pose2> next = solver_.solve(pin, target);
+    const std::optional<core::Pose2> next = solver_.solve(pin, target);
     if (!next) break;
-    const double step = norm(next->translation() - pose.translation()) + std::abs(wrap_angle(next->theta - pose.theta));
+    const double step = norm(next->translation() - pose.translation()) + std::abs(core::wrap_angle(next->theta - pose.theta));
     pose = *next;
     if (progress >= 1.0 && step < 1e-6) break;
   }
@@ -417,7 +411,7 @@ Pose2 ModelAligner::refine(const Pose2& start, const Pose2& prior, Evaluation& o
   return pose;
 }
 
-AlignmentResult ModelAligner::align(const LocalModel& local, const Pose2& prior) {
+AlignmentResult ModelAligner::align(const LocalModel& local, const core::Pose2& prior) {
   AlignmentResult res;
   res.pose = prior;
   prepare_local(local);
@@ -451,8 +445,8 @@ AlignmentResult ModelAligner::align(const LocalModel& local, const Pose2& prior)
     Evaluation ev;
     bool parallel = false;
     AlongSource along = AlongSource::kLines;
-    const Pose2 p = refine(hypotheses_[k].pose, prior, ev, parallel, along);
-    if (std::abs(wrap_angle(p.theta - prior.theta)) > params_.rotation_gate_rad ||
+    const core::Pose2 p = refine(hypotheses_[k].pose, prior, ev, parallel, along);
+    if (std::abs(core::wrap_angle(p.theta - prior.theta)) > params_.rotation_gate_rad ||
         norm(p.translation() - prior.translation()) > params_.translation_gate_m) {
       continue;
     }
@@ -474,8 +468,8 @@ AlignmentResult ModelAligner::align(const LocalModel& local, const Pose2& prior)
     double point_rms = 0.0;
     bool parallel = res.parallel;
     AlongSource along = res.along;
-    const Pose2 p = refine_points(res.pose, prior, parallel, along, point_rms);
-    if (std::abs(wrap_angle(p.theta - prior.theta)) <= params_.rotation_gate_rad &&
+    const core::Pose2 p = refine_points(res.pose, prior, parallel, along, point_rms);
+    if (std::abs(core::wrap_angle(p.theta - prior.theta)) <= params_.rotation_gate_rad &&
         norm(p.translation() - prior.translation()) <= params_.translation_gate_m) {
       double sq = 0.0;
       double w = 0.0;

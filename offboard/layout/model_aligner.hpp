@@ -51,10 +51,11 @@
 #include <unordered_set>
 #include <vector>
 
+#include "core/pose2.hpp"
+#include "core/vec2.hpp"
 #include "offboard/layout/layout_params.hpp"
 #include "offboard/layout/line_pose_solver.hpp"
 #include "offboard/layout/local_model.hpp"
-#include "offboard/layout/pose2.hpp"
 #include "offboard/layout/safe_region.hpp"
 #include "offboard/layout/segment_grid.hpp"
 
@@ -63,7 +64,7 @@ namespace nbvscout::layout {
 enum class AlongSource : std::uint8_t { kLines, kEndpoints, kOdometry };
 
 struct AlignmentResult {
-  Pose2 pose;                 // sensor pose in the world frame
+  core::Pose2 pose;                 // sensor pose in the world frame
   bool reliable = false;
   std::string_view reason;    // why it is unreliable (empty when reliable)
   double matched_m = 0.0;     // local length matched under the final tolerance
@@ -84,24 +85,24 @@ class ModelAligner {
   // Indexes these segments (world frame, free space on their left) instead.
   void set_model(std::span<const ModelSegment> segments);
 
-  [[nodiscard]] AlignmentResult align(const LocalModel& local, const Pose2& prior);
+  [[nodiscard]] AlignmentResult align(const LocalModel& local, const core::Pose2& prior);
 
  private:
   struct Seg {
-    Vec2 a;
-    Vec2 b;
-    Vec2 u;           // unit direction
-    Vec2 n;           // unit normal, on the free side (left)
+    core::Vec2 a;
+    core::Vec2 b;
+    core::Vec2 u;           // unit direction
+    core::Vec2 n;           // unit normal, on the free side (left)
     double c = 0.0;   // n . a
     double length = 0.0;
     double angle = 0.0;
     bool a_end = false;  // a real end (local) / a terminal end (layout)
     bool b_end = false;
-    Vec2 a_tip;          // where the surface is estimated to end beyond a
-    Vec2 b_tip;
+    core::Vec2 a_tip;          // where the surface is estimated to end beyond a
+    core::Vec2 b_tip;
   };
   struct Hypothesis {
-    Pose2 pose;
+    core::Pose2 pose;
     double score = 0.0;
   };
   struct Evaluation {
@@ -110,32 +111,32 @@ class ModelAligner {
   };
 
   void prepare_local(const LocalModel& local);
-  void gather_candidates(const Pose2& prior);
-  void sample_hypotheses(const Pose2& prior);
-  void consider(const Pose2& pose, const Pose2& prior);
-  [[nodiscard]] double quick_score(const Pose2& pose);
+  void gather_candidates(const core::Pose2& prior);
+  void sample_hypotheses(const core::Pose2& prior);
+  void consider(const core::Pose2& pose, const core::Pose2& prior);
+  [[nodiscard]] double quick_score(const core::Pose2& pose);
   // Odometry prior as a penalty on a hypothesis (metres of matched length).
-  [[nodiscard]] double prior_penalty(const Pose2& pose, const Pose2& prior) const;
+  [[nodiscard]] double prior_penalty(const core::Pose2& pose, const core::Pose2& prior) const;
   // Refines `start`; fills `out` with the final evaluation.
-  [[nodiscard]] Pose2 refine(const Pose2& start, const Pose2& prior, Evaluation& out, bool& parallel,
+  [[nodiscard]] core::Pose2 refine(const core::Pose2& start, const core::Pose2& prior, Evaluation& out, bool& parallel,
                              AlongSource& along);
   // Adds the constraints of local segment `u` under `pose` within `tol`;
   // returns the matched length (at most u's length).
   // Point-to-line refinement with the local readings; returns the pose and the points' RMS.
-  [[nodiscard]] Pose2 refine_points(const Pose2& start, const Pose2& prior, bool& parallel, AlongSource& along,
+  [[nodiscard]] core::Pose2 refine_points(const core::Pose2& start, const core::Pose2& prior, bool& parallel, AlongSource& along,
                                     double& rms);
   // Pins the weak direction when the solver's constraints leave it free.
-  void pin_weak_direction(const Pose2& pose, const Pose2& prior, std::optional<Vec2>& pin, double& target,
+  void pin_weak_direction(const core::Pose2& pose, const core::Pose2& prior, std::optional<core::Vec2>& pin, double& target,
                           bool& parallel, AlongSource& along);
-  double match_segment(const Seg& u, const Pose2& pose, double tol, LinePoseSolver* solver, double& sq_sum,
+  double match_segment(const Seg& u, const core::Pose2& pose, double tol, LinePoseSolver* solver, double& sq_sum,
                        double& weight_sum);
-  [[nodiscard]] bool endpoint_offset(const Pose2& pose, Vec2 direction, double& offset);
+  [[nodiscard]] bool endpoint_offset(const core::Pose2& pose, core::Vec2 direction, double& offset);
 
   AlignParams params_;
   std::mt19937_64 rng_;
   std::vector<Seg> model_;
-  std::vector<Vec2> model_a_;
-  std::vector<Vec2> model_b_;
+  std::vector<core::Vec2> model_a_;
+  std::vector<core::Vec2> model_b_;
   SegmentGrid grid_;
   std::vector<Seg> local_;
   const std::vector<SurfacePoint>* points_ = nullptr;

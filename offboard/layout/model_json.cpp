@@ -17,7 +17,7 @@ using nlohmann::json;
 constexpr int kVersion = 1;
 constexpr std::int64_t kMaxMm = std::int64_t{1} << 40;  // 1.1e9 m: far beyond any building, far inside Clipper's range
 
-json point(Vec2 p) { return json::array({p.x, p.y}); }
+json point(core::Vec2 p) { return json::array({p.x, p.y}); }
 
 bool get_number(const json& j, const char* key, double& out, std::string& error, const std::string& where) {
   const auto it = j.find(key);
@@ -49,7 +49,7 @@ bool get_count(const json& j, const char* key, std::uint32_t& out, std::string& 
   return true;
 }
 
-bool get_point(const json& j, Vec2& out, std::string& error, const std::string& where) {
+bool get_point(const json& j, core::Vec2& out, std::string& error, const std::string& where) {
   if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number()) {
     error = where + ": expected [x, y]";
     return false;
@@ -110,7 +110,7 @@ void write_model_json(const LayoutModel& model, std::ostream& out) {
   json transients = json::array();
   for (const TransientObject& t : model.transients) {
     json line = json::array();
-    for (const Vec2& p : t.polyline) line.push_back(point(p));
+    for (const core::Vec2& p : t.polyline) line.push_back(point(p));
     transients.push_back({{"step", t.step}, {"polyline", std::move(line)}});
   }
   j["transients"] = std::move(transients);
@@ -218,7 +218,7 @@ bool read_model_json(std::istream& in, LayoutModel& model, std::string& error) {
       return false;
     }
     for (std::size_t i = 0; i < t["polyline"].size(); ++i) {
-      Vec2 p;
+      core::Vec2 p;
       if (!get_point(t["polyline"][i], p, error, where + ".polyline[" + std::to_string(i) + "]")) return false;
       obj.polyline.push_back(p);
     }

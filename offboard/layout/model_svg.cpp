@@ -16,7 +16,7 @@ struct Box {
   double y0 = std::numeric_limits<double>::max();
   double x1 = std::numeric_limits<double>::lowest();
   double y1 = std::numeric_limits<double>::lowest();
-  void add(Vec2 p) {
+  void add(core::Vec2 p) {
     x0 = std::min(x0, p.x);
     y0 = std::min(y0, p.y);
     x1 = std::max(x1, p.x);
@@ -27,13 +27,13 @@ struct Box {
 
 class Coord {
  public:
-  explicit Coord(Vec2 p) : p_(p) {}
+  explicit Coord(core::Vec2 p) : p_(p) {}
   friend std::ostream& operator<<(std::ostream& o, const Coord& c) {
     return o << std::round(c.p_.x * 1000.0) / 1000.0 << ',' << std::round(-c.p_.y * 1000.0) / 1000.0;
   }
 
  private:
-  Vec2 p_;
+  core::Vec2 p_;
 };
 
 }  // namespace
@@ -96,7 +96,7 @@ void write_svg(const LayoutModel& model, std::ostream& out, double pixels_per_me
   out << "<g id=\"transient-objects\" fill=\"none\" stroke=\"#ff7f0e\" stroke-width=\"0.04\">\n";
   for (const TransientObject& t : model.transients) {
     out << "<polyline points=\"";
-    for (const Vec2& p : t.polyline) out << Coord(p) << ' ';
+    for (const core::Vec2& p : t.polyline) out << Coord(p) << ' ';
     out << "\"/>\n";
   }
   out << "</g>\n<g id=\"small-objects\" fill=\"none\" stroke=\"#2ca02c\" stroke-width=\"0.03\">\n";

@@ -104,8 +104,8 @@ void RegionMerger::label_edge(const ClipperLib::IntPoint& a, const ClipperLib::I
     }
   }
   if (!found) ++stats.split_edges;
-  const Vec2 pa = to_m(a);
-  const Vec2 pb = to_m(b);
+  const core::Vec2 pa = to_m(a);
+  const core::Vec2 pb = to_m(b);
   const double len = norm(pb - pa);
   const double covered = coverage(pa, pb);
   if (!found && covered < 0.5 * len) ++stats.unlabelled_edges;
@@ -126,7 +126,7 @@ void RegionMerger::label_edge(const ClipperLib::IntPoint& a, const ClipperLib::I
     pieces_.emplace_back(a, solid >= 0.5 * len ? EdgeLabel::kSolid : EdgeLabel::kFree);
     return;
   }
-  const Vec2 u = (1.0 / len) * (pb - pa);
+  const core::Vec2 u = (1.0 / len) * (pb - pa);
   const auto push = [&](double at, EdgeLabel label) {
     if (!pieces_.empty() && pieces_.back().second == label) return;
     pieces_.emplace_back(pieces_.empty() ? a : to_mm(pa + at * u), label);
@@ -147,27 +147,27 @@ bool RegionMerger::near_f(const ClipperLib::IntPoint& a, const ClipperLib::IntPo
          std::min(a.Y, b.Y) <= f_y1_ + pad;
 }
 
-double RegionMerger::coverage(Vec2 pa, Vec2 pb) {
+double RegionMerger::coverage(core::Vec2 pa, core::Vec2 pb) {
   spans_.clear();
-  const Vec2 d = pb - pa;
+  const core::Vec2 d = pb - pa;
   const double len = norm(d);
   if (len <= 0.0) return 0.0;
-  const Vec2 u = (1.0 / len) * d;
+  const core::Vec2 u = (1.0 / len) * d;
   const double tol = kLabelToleranceMm / kMillimetresPerMetre;
   double total = 0.0;
-  const Vec2 lo{std::min(pa.x, pb.x) - tol, std::min(pa.y, pb.y) - tol};
-  const Vec2 hi{std::max(pa.x, pb.x) + tol, std::max(pa.y, pb.y) + tol};
+  const core::Vec2 lo{std::min(pa.x, pb.x) - tol, std::min(pa.y, pb.y) - tol};
+  const core::Vec2 hi{std::max(pa.x, pb.x) + tol, std::max(pa.y, pb.y) + tol};
   near_grid_.query(lo, hi, [&](std::size_t k) {
     const Edge& e = edges_[near_[k]];
-    const Vec2 ea = to_m(e.a);
-    const Vec2 eb = to_m(e.b);
-    const Vec2 ed = eb - ea;
+    const core::Vec2 ea = to_m(e.a);
+    const core::Vec2 eb = to_m(e.b);
+    const core::Vec2 ed = eb - ea;
     const double elen = norm(ed);
     if (elen <= 0.0 || dot(ed, u) <= 0.0) return;
     // Collinear within tolerance: the shorter edge's ends lie on the longer one's line.
     bool collinear = false;
     if (elen >= len) {
-      const Vec2 eu = (1.0 / elen) * ed;
+      const core::Vec2 eu = (1.0 / elen) * ed;
       collinear = std::abs(cross(eu, pa - ea)) <= tol && std::abs(cross(eu, pb - ea)) <= tol;
     } else {
       collinear = std::abs(cross(u, ea - pa)) <= tol && std::abs(cross(u, eb - pa)) <= tol;

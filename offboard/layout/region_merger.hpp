@@ -70,7 +70,7 @@ class RegionMerger {
   // The labelled pieces of output edge a-b into pieces_ (a first).
   void label_edge(const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b, MergeStats& stats);
   // Length of input edges collinear with a-b along it; their solid spans into spans_.
-  double coverage(Vec2 a, Vec2 b);
+  double coverage(core::Vec2 a, core::Vec2 b);
   [[nodiscard]] bool near_f(const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b) const;
 
   MergeParams params_;
@@ -79,8 +79,8 @@ class RegionMerger {
   std::vector<std::uint32_t> chain_;  // next edge with the same hash
   std::vector<Edge> edges_;           // every input edge
   std::vector<std::uint32_t> near_;   // input edges near f, indexed by near_grid_
-  std::vector<Vec2> near_a_;
-  std::vector<Vec2> near_b_;
+  std::vector<core::Vec2> near_a_;
+  std::vector<core::Vec2> near_b_;
   SegmentGrid near_grid_;
   ClipperLib::cInt f_x0_ = 0;
   ClipperLib::cInt f_y0_ = 0;

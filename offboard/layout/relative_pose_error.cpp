@@ -20,16 +20,16 @@ ErrorStats error_stats(std::vector<double> values) {
   return s;
 }
 
-RelativePoseError relative_pose_error(std::span<const Pose2> estimate, std::span<const Pose2> reference) {
+RelativePoseError relative_pose_error(std::span<const core::Pose2> estimate, std::span<const core::Pose2> reference) {
   const std::size_t n = std::min(estimate.size(), reference.size());
   std::vector<double> t;
   std::vector<double> r;
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const Pose2 g = reference[i].between(reference[i + 1]);
-    const Pose2 x = estimate[i].between(estimate[i + 1]);
-    const Pose2 e = g.between(x);
+    const core::Pose2 g = reference[i].between(reference[i + 1]);
+    const core::Pose2 x = estimate[i].between(estimate[i + 1]);
+    const core::Pose2 e = g.between(x);
     t.push_back(norm(e.translation()));
-    r.push_back(std::abs(wrap_angle(e.theta)));
+    r.push_back(std::abs(core::wrap_angle(e.theta)));
   }
   return RelativePoseError{error_stats(std::move(t)), error_stats(std::move(r))};
 }

@@ -13,7 +13,7 @@
 #include <span>
 #include <vector>
 
-#include "offboard/layout/pose2.hpp"
+#include "core/pose2.hpp"
 
 namespace nbvscout::layout {
 
@@ -33,7 +33,7 @@ struct RelativePoseError {
 [[nodiscard]] ErrorStats error_stats(std::vector<double> values);
 
 // Pairs estimate[i] with reference[i]; the shorter length counts.
-[[nodiscard]] RelativePoseError relative_pose_error(std::span<const Pose2> estimate,
-                                                    std::span<const Pose2> reference);
+[[nodiscard]] RelativePoseError relative_pose_error(std::span<const core::Pose2> estimate,
+                                                    std::span<const core::Pose2> reference);
 
 }  // namespace nbvscout::layout

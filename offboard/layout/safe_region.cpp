@@ -76,7 +76,7 @@ TerminationReport SafeRegion::termination(double max_free_edge_m) const noexcept
   return t;
 }
 
-bool SafeRegion::contains(Vec2 p) const {
+bool SafeRegion::contains(core::Vec2 p) const {
   const ClipperLib::IntPoint q = to_mm(p);
   int winding = 0;
   for (const LabelledRing& r : rings) {

@@ -20,14 +20,14 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/vec2.hpp"
 #include "offboard/layout/labelled_ring.hpp"
-#include "offboard/layout/vec2.hpp"
 
 namespace nbvscout::layout {
 
 struct ModelSegment {
-  Vec2 a;
-  Vec2 b;
+  core::Vec2 a;
+  core::Vec2 b;
   bool a_terminal = false;  // a meets a free edge (an end of a wall in the layout)
   bool b_terminal = false;
   double a_half_gap_m = 0.0;  // the end lies about this far beyond a (see LocalSegment)
@@ -59,7 +59,7 @@ class SafeRegion {
   [[nodiscard]] ClipperLib::Paths shrunk(double radius_m) const;
   [[nodiscard]] TerminationReport termination(double max_free_edge_m) const noexcept;
   // Point inside F (on the boundary counts as inside).
-  [[nodiscard]] bool contains(Vec2 p) const;
+  [[nodiscard]] bool contains(core::Vec2 p) const;
 };
 
 }  // namespace nbvscout::layout

@@ -18,7 +18,7 @@ std::size_t SegmentGrid::cell_y(double y) const noexcept {
   return std::min(static_cast<std::size_t>(c), ny_ - 1);
 }
 
-void SegmentGrid::build(std::span<const Vec2> a, std::span<const Vec2> b) {
+void SegmentGrid::build(std::span<const core::Vec2> a, std::span<const core::Vec2> b) {
   const std::size_t n = std::min(a.size(), b.size());
   items_.clear();
   seen_.assign(n, 0);
@@ -26,8 +26,8 @@ void SegmentGrid::build(std::span<const Vec2> a, std::span<const Vec2> b) {
   nx_ = ny_ = 1;
   offsets_.assign(2, 0);
   if (n == 0) return;
-  Vec2 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-  Vec2 hi{-lo.x, -lo.y};
+  core::Vec2 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  core::Vec2 hi{-lo.x, -lo.y};
   for (std::size_t i = 0; i < n; ++i) {
     lo = {std::min({lo.x, a[i].x, b[i].x}), std::min({lo.y, a[i].y, b[i].y})};
     hi = {std::max({hi.x, a[i].x, b[i].x}), std::max({hi.y, a[i].y, b[i].y})};

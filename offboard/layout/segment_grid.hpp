@@ -14,7 +14,7 @@
 #include <span>
 #include <vector>
 
-#include "offboard/layout/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace nbvscout::layout {
 
@@ -25,12 +25,12 @@ class SegmentGrid {
   explicit SegmentGrid(double cell_size) noexcept : cell_(cell_size) {}
 
   // Segment i runs from a[i] to b[i].
-  void build(std::span<const Vec2> a, std::span<const Vec2> b);
+  void build(std::span<const core::Vec2> a, std::span<const core::Vec2> b);
 
   // Calls visit(i) once for each segment whose box shares a cell with
   // [lo, hi]: every segment whose box meets it, and maybe some within a cell.
   template <typename Visit>
-  void query(Vec2 lo, Vec2 hi, Visit&& visit) {
+  void query(core::Vec2 lo, core::Vec2 hi, Visit&& visit) {
     if (items_.empty()) return;
     if (++stamp_ == 0) {
       seen_.assign(seen_.size(), 0);
@@ -59,7 +59,7 @@ class SegmentGrid {
 
   double cell_;
   double used_cell_ = 1.0;
-  Vec2 origin_;
+  core::Vec2 origin_;
   std::size_t nx_ = 0;
   std::size_t ny_ = 0;
   std::vector<std::uint32_t> offsets_;

@@ -21,7 +21,7 @@
 namespace nbvscout::layout {
 
 struct TransientObject {
-  std::vector<Vec2> polyline;  // world frame, metres
+  std::vector<core::Vec2> polyline;  // world frame, metres
   std::uint32_t step = 0;      // the merge step that saw through it
 };
 

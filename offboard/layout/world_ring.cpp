@@ -4,7 +4,7 @@
 
 namespace nbvscout::layout {
 
-LabelledRing to_world_ring(const LocalModel& local, const Pose2& pose) {
+LabelledRing to_world_ring(const LocalModel& local, const core::Pose2& pose) {
   LabelledRing r;
   const std::size_t n = local.region.size();
   if (n < 3 || local.labels.size() != n) return r;

@@ -6,12 +6,12 @@
 // Memory: O(n) for n vertices. Complexity: O(n).
 #pragma once
 
+#include "core/pose2.hpp"
 #include "offboard/layout/labelled_ring.hpp"
 #include "offboard/layout/local_model.hpp"
-#include "offboard/layout/pose2.hpp"
 
 namespace nbvscout::layout {
 
-[[nodiscard]] LabelledRing to_world_ring(const LocalModel& local, const Pose2& pose);
+[[nodiscard]] LabelledRing to_world_ring(const LocalModel& local, const core::Pose2& pose);
 
 }  // namespace nbvscout::layout

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "offboard/layout/pose2.hpp"
-#include "offboard/layout/vec2.hpp"
+#include "core/pose2.hpp"
+#include "core/vec2.hpp"
 
 namespace nbvscout::monitor {
 
@@ -28,11 +28,11 @@ struct ScoredCandidate {
 };
 
 struct MonitorView {
-  layout::Pose2 robot;                          // latest robot pose
-  std::vector<layout::Vec2> trail;              // robot positions so far
-  std::vector<layout::Vec2> sensing_positions;  // where the 360 deg views were taken
-  std::vector<layout::Vec2> planned_path;       // current planned path, robot to goal
-  std::optional<layout::Vec2> goal;             // chosen next sensing position
+  core::Pose2 robot;                          // latest robot pose
+  std::vector<core::Vec2> trail;              // robot positions so far
+  std::vector<core::Vec2> sensing_positions;  // where the 360 deg views were taken
+  std::vector<core::Vec2> planned_path;       // current planned path, robot to goal
+  std::optional<core::Vec2> goal;             // chosen next sensing position
   std::vector<ScoredCandidate> candidates;
   std::size_t views = 0;                        // sensing operations merged
   double path_m = 0.0;                          // path length driven so far
@@ -45,7 +45,7 @@ struct MonitorView {
   bool robot_connected = false;
   std::string message;                          // last event worth a line in the status bar
   // Latest continuous-mode scan as polylines in the world frame (none: empty).
-  std::vector<std::vector<layout::Vec2>> scan;
+  std::vector<std::vector<core::Vec2>> scan;
 };
 
 }  // namespace nbvscout::monitor

@@ -35,9 +35,9 @@ struct Bounds {
 // Finite numbers only: JSON has no NaN, and nlohmann writes null for one.
 double finite(double v) { return std::isfinite(v) ? v : 0.0; }
 
-json points(const std::vector<layout::Vec2>& line, Bounds& b) {
+json points(const std::vector<core::Vec2>& line, Bounds& b) {
   json out = json::array();
-  for (const layout::Vec2& p : line) {
+  for (const core::Vec2& p : line) {
     out.push_back(json::array({finite(p.x), finite(p.y)}));
     b.add(p.x, p.y);
   }

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-#include "offboard/layout/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace nbvscout::monitor {
 
@@ -24,7 +24,7 @@ enum class RequestKind : std::uint8_t {
 struct UserRequest {
   std::uint64_t id = 0;
   RequestKind kind = RequestKind::kPlanNext;
-  layout::Vec2 goal;  // kGoTo only
+  core::Vec2 goal;  // kGoTo only
   bool on = false;    // kContinuous only
 };
 

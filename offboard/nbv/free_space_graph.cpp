@@ -10,12 +10,12 @@
 
 namespace nbvscout::nbv {
 
-using layout::Vec2;
+using core::Vec2;
 
 namespace {
 
 // -1 on the boundary, else the even-odd fill of `paths` at p (0 or 1).
-int classify(const ClipperLib::Paths& paths, Vec2 p) {
+int classify(const ClipperLib::Paths& paths, core::Vec2 p) {
   const ClipperLib::IntPoint ip = layout::to_mm(p);
   int inside = 0;
   for (const ClipperLib::Path& path : paths) {
@@ -26,15 +26,15 @@ int classify(const ClipperLib::Paths& paths, Vec2 p) {
   return inside;
 }
 
-double orient(Vec2 a, Vec2 b, Vec2 c) { return layout::cross(b - a, c - a); }
+double orient(core::Vec2 a, core::Vec2 b, core::Vec2 c) { return core::cross(b - a, c - a); }
 
-bool on_segment(Vec2 a, Vec2 b, Vec2 p) {
+bool on_segment(core::Vec2 a, core::Vec2 b, core::Vec2 p) {
   return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
          p.y <= std::max(a.y, b.y);
 }
 
 // Closed segments [a, b] and [c, d] share a point.
-bool intersects(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+bool intersects(core::Vec2 a, core::Vec2 b, core::Vec2 c, core::Vec2 d) {
   const double d1 = orient(c, d, a);
   const double d2 = orient(c, d, b);
   const double d3 = orient(a, b, c);
@@ -98,7 +98,7 @@ ClipperLib::Paths keep_off(const ClipperLib::Paths& free, const ClipperLib::Path
 
 }  // namespace
 
-void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
+void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start) {
   start_ = start;
   const ClipperLib::Paths chains = solid_chains(region);
   const ClipperLib::Paths leaked = leaks(region, chains);
@@ -132,13 +132,13 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
     }
   }
   solid_grid_.build(sa_, sb_);
-  Vec2 graph_start = start;
+  core::Vec2 graph_start = start;
   snap_m_ = 0.0;
   bool start_ok = true;
   if (!safe(start)) {
-    if (const std::optional<Vec2> g = clear_snap(start)) {
+    if (const std::optional<core::Vec2> g = clear_snap(start)) {
       graph_start = *g;
-      snap_m_ = layout::norm(*g - start);
+      snap_m_ = core::norm(*g - start);
     } else {
       start_ok = false;
     }
@@ -151,13 +151,13 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
   for (const ClipperLib::Path& p : nodes_region_) {
     const std::size_t n = p.size();
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec2 u = layout::to_m(p[(i + n - 1) % n]);
-      const Vec2 v = layout::to_m(p[i]);
-      const Vec2 w = layout::to_m(p[(i + 1) % n]);
+      const core::Vec2 u = layout::to_m(p[(i + n - 1) % n]);
+      const core::Vec2 v = layout::to_m(p[i]);
+      const core::Vec2 w = layout::to_m(p[(i + 1) % n]);
       lo_ = {std::min(lo_.x, v.x), std::min(lo_.y, v.y)};
       hi_ = {std::max(hi_.x, v.x), std::max(hi_.y, v.y)};
       // Free space on the left (outer rings counter-clockwise, holes clockwise): a right turn is reflex.
-      if (layout::cross(v - u, w - v) < 0.0) {
+      if (core::cross(v - u, w - v) < 0.0) {
         nodes_.push_back(v);
         tangent_u_.push_back(u);
         tangent_w_.push_back(w);
@@ -169,10 +169,10 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
   const bool start_safe = start_ok && safe(graph_start);
   // A shortest path bends at a reflex vertex only along a line that keeps both of its neighbours on
   // one side (a tangent); other pairs are never tested for visibility.
-  const auto tangent = [&](std::size_t i, Vec2 x) {
+  const auto tangent = [&](std::size_t i, core::Vec2 x) {
     if (i == 0) return true;
-    const double s1 = layout::cross(x - nodes_[i], tangent_u_[i] - nodes_[i]);
-    const double s2 = layout::cross(x - nodes_[i], tangent_w_[i] - nodes_[i]);
+    const double s1 = core::cross(x - nodes_[i], tangent_u_[i] - nodes_[i]);
+    const double s2 = core::cross(x - nodes_[i], tangent_w_[i] - nodes_[i]);
     return s1 * s2 >= 0.0;
   };
   for (std::size_t i = 0; i < n; ++i) {
@@ -180,7 +180,7 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
     for (std::size_t j = i + 1; j < n; ++j) {
       if (!tangent(i, nodes_[j]) || !tangent(j, nodes_[i])) continue;
       if (!visible(nodes_[i], nodes_[j])) continue;
-      const double len = layout::norm(nodes_[j] - nodes_[i]);
+      const double len = core::norm(nodes_[j] - nodes_[i]);
       adj[i].emplace_back(j, len);
       adj[j].emplace_back(i, len);
     }
@@ -206,13 +206,13 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, Vec2 start) {
   }
 }
 
-bool FreeSpaceGraph::safe(Vec2 q) const { return classify(walls_region_, q) == 1; }
+bool FreeSpaceGraph::safe(core::Vec2 q) const { return classify(walls_region_, q) == 1; }
 
-bool FreeSpaceGraph::goal_region_contains(Vec2 q) const { return classify(nodes_region_, q) != 0; }
+bool FreeSpaceGraph::goal_region_contains(core::Vec2 q) const { return classify(nodes_region_, q) != 0; }
 
-bool FreeSpaceGraph::goal_region_interior(Vec2 q) const { return classify(nodes_region_, q) == 1; }
+bool FreeSpaceGraph::goal_region_interior(core::Vec2 q) const { return classify(nodes_region_, q) == 1; }
 
-bool FreeSpaceGraph::visible(Vec2 a, Vec2 b) {
+bool FreeSpaceGraph::visible(core::Vec2 a, core::Vec2 b) {
   bool blocked = false;
   grid_.walk(
       a, b, [&](std::size_t i) { blocked = blocked || intersects(a, b, wa_[i], wb_[i]); },
@@ -220,7 +220,7 @@ bool FreeSpaceGraph::visible(Vec2 a, Vec2 b) {
   return !blocked;
 }
 
-bool FreeSpaceGraph::crosses_no_solid_edge(Vec2 a, Vec2 b) {
+bool FreeSpaceGraph::crosses_no_solid_edge(core::Vec2 a, core::Vec2 b) {
   bool blocked = false;
   solid_grid_.walk(
       a, b, [&](std::size_t i) { blocked = blocked || intersects(a, b, sa_[i], sb_[i]); },
@@ -228,17 +228,17 @@ bool FreeSpaceGraph::crosses_no_solid_edge(Vec2 a, Vec2 b) {
   return !blocked;
 }
 
-std::optional<Vec2> FreeSpaceGraph::clear_snap(Vec2 p) {
-  std::vector<std::pair<double, Vec2>> points;
+std::optional<core::Vec2> FreeSpaceGraph::clear_snap(core::Vec2 p) {
+  std::vector<std::pair<double, core::Vec2>> points;
   for (const ClipperLib::Path& path : nodes_region_) {
     for (std::size_t i = 0; i < path.size(); ++i) {
-      const Vec2 a = layout::to_m(path[i]);
-      const Vec2 b = layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]);
-      const Vec2 e = b - a;
-      const double len2 = layout::dot(e, e);
-      const double t = len2 > 0.0 ? std::clamp(layout::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
-      const Vec2 c = a + t * e;
-      points.emplace_back(layout::norm(p - c), c);
+      const core::Vec2 a = layout::to_m(path[i]);
+      const core::Vec2 b = layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]);
+      const core::Vec2 e = b - a;
+      const double len2 = core::dot(e, e);
+      const double t = len2 > 0.0 ? std::clamp(core::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
+      const core::Vec2 c = a + t * e;
+      points.emplace_back(core::norm(p - c), c);
     }
   }
   std::sort(points.begin(), points.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
@@ -248,22 +248,22 @@ std::optional<Vec2> FreeSpaceGraph::clear_snap(Vec2 p) {
   return std::nullopt;
 }
 
-std::optional<Vec2> FreeSpaceGraph::sample(std::mt19937_64& rng, std::size_t tries) const {
+std::optional<core::Vec2> FreeSpaceGraph::sample(std::mt19937_64& rng, std::size_t tries) const {
   if (nodes_region_.empty()) return std::nullopt;
   std::uniform_real_distribution<double> ux(lo_.x, hi_.x);
   std::uniform_real_distribution<double> uy(lo_.y, hi_.y);
   for (std::size_t k = 0; k < tries; ++k) {
-    const Vec2 q{ux(rng), uy(rng)};
+    const core::Vec2 q{ux(rng), uy(rng)};
     if (classify(nodes_region_, q) == 1) return q;
   }
   return std::nullopt;
 }
 
-std::size_t FreeSpaceGraph::best_parent(Vec2 q, double& length) {
+std::size_t FreeSpaceGraph::best_parent(core::Vec2 q, double& length) {
   length = kUnreachable;
   order_.clear();
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    if (dist_[i] != kUnreachable) order_.emplace_back(dist_[i] + layout::norm(q - nodes_[i]), i);
+    if (dist_[i] != kUnreachable) order_.emplace_back(dist_[i] + core::norm(q - nodes_[i]), i);
   }
   // dist(v) + |v q| is the path's length through v: the first v (by it) that sees q is the best.
   std::sort(order_.begin(), order_.end());
@@ -276,15 +276,15 @@ std::size_t FreeSpaceGraph::best_parent(Vec2 q, double& length) {
   return nodes_.size();
 }
 
-double FreeSpaceGraph::distance_to(Vec2 q) {
+double FreeSpaceGraph::distance_to(core::Vec2 q) {
   if (nodes_.empty()) return kUnreachable;
   double length = kUnreachable;
   static_cast<void>(best_parent(q, length));
   return length;
 }
 
-std::vector<Vec2> FreeSpaceGraph::path_to(Vec2 q) {
-  std::vector<Vec2> out;
+std::vector<core::Vec2> FreeSpaceGraph::path_to(core::Vec2 q) {
+  std::vector<core::Vec2> out;
   if (nodes_.empty()) return out;
   double length = kUnreachable;
   std::size_t v = best_parent(q, length);
@@ -299,18 +299,18 @@ std::vector<Vec2> FreeSpaceGraph::path_to(Vec2 q) {
   return out;
 }
 
-std::optional<Vec2> FreeSpaceGraph::nearest_goal(Vec2 p) const {
-  std::optional<Vec2> best;
+std::optional<core::Vec2> FreeSpaceGraph::nearest_goal(core::Vec2 p) const {
+  std::optional<core::Vec2> best;
   double best_d = kUnreachable;
   for (const ClipperLib::Path& path : nodes_region_) {
     for (std::size_t i = 0; i < path.size(); ++i) {
-      const Vec2 a = layout::to_m(path[i]);
-      const Vec2 b = layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]);
-      const Vec2 e = b - a;
-      const double len2 = layout::dot(e, e);
-      const double t = len2 > 0.0 ? std::clamp(layout::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
-      const Vec2 c = a + t * e;
-      const double d = layout::norm(p - c);
+      const core::Vec2 a = layout::to_m(path[i]);
+      const core::Vec2 b = layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]);
+      const core::Vec2 e = b - a;
+      const double len2 = core::dot(e, e);
+      const double t = len2 > 0.0 ? std::clamp(core::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
+      const core::Vec2 c = a + t * e;
+      const double d = core::norm(p - c);
       if (d < best_d) {
         best_d = d;
         best = c;

@@ -44,8 +44,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/vec2.hpp"
 #include "offboard/layout/safe_region.hpp"
-#include "offboard/layout/vec2.hpp"
 #include "offboard/nbv/planner_params.hpp"
 #include "offboard/nbv/ray_grid.hpp"
 
@@ -58,55 +58,55 @@ class FreeSpaceGraph {
   explicit FreeSpaceGraph(const PathParams& params) : params_(params) {}
 
   // Builds the regions and the graph, and runs Dijkstra from `start`.
-  void build(const layout::SafeRegion& region, layout::Vec2 start);
+  void build(const layout::SafeRegion& region, core::Vec2 start);
 
   [[nodiscard]] bool empty() const noexcept { return nodes_region_.empty(); }
   // q strictly inside the walls' region (the robot's centre may be there).
-  [[nodiscard]] bool safe(layout::Vec2 q) const;
+  [[nodiscard]] bool safe(core::Vec2 q) const;
   // q inside the nodes' region (where goals are drawn).
-  [[nodiscard]] bool goal_region_contains(layout::Vec2 q) const;
+  [[nodiscard]] bool goal_region_contains(core::Vec2 q) const;
   // q strictly inside it (as sample() draws).
-  [[nodiscard]] bool goal_region_interior(layout::Vec2 q) const;
+  [[nodiscard]] bool goal_region_interior(core::Vec2 q) const;
   // The straight move a -> b crosses no wall edge.
-  [[nodiscard]] bool visible(layout::Vec2 a, layout::Vec2 b);
+  [[nodiscard]] bool visible(core::Vec2 a, core::Vec2 b);
   // A uniform random point of the goal region (rejection in its bounding
   // box, at most `tries` draws); nullopt when none was found.
-  [[nodiscard]] std::optional<layout::Vec2> sample(std::mt19937_64& rng, std::size_t tries = 1000) const;
+  [[nodiscard]] std::optional<core::Vec2> sample(std::mt19937_64& rng, std::size_t tries = 1000) const;
   // Shortest path length from the start to q (kUnreachable if none).
-  [[nodiscard]] double distance_to(layout::Vec2 q);
+  [[nodiscard]] double distance_to(core::Vec2 q);
   // The waypoints start, ..., q of that path (empty if none).
-  [[nodiscard]] std::vector<layout::Vec2> path_to(layout::Vec2 q);
+  [[nodiscard]] std::vector<core::Vec2> path_to(core::Vec2 q);
   // The point of the goal region's boundary nearest p, and that distance.
-  [[nodiscard]] std::optional<layout::Vec2> nearest_goal(layout::Vec2 p) const;
+  [[nodiscard]] std::optional<core::Vec2> nearest_goal(core::Vec2 p) const;
 
   [[nodiscard]] std::size_t node_count() const noexcept { return nodes_.size(); }
   [[nodiscard]] const ClipperLib::Paths& goal_region() const noexcept { return nodes_region_; }
-  [[nodiscard]] layout::Vec2 start() const noexcept { return start_; }
+  [[nodiscard]] core::Vec2 start() const noexcept { return start_; }
 
  private:
-  [[nodiscard]] std::size_t best_parent(layout::Vec2 q, double& length);
-  [[nodiscard]] bool crosses_no_solid_edge(layout::Vec2 a, layout::Vec2 b);
+  [[nodiscard]] std::size_t best_parent(core::Vec2 q, double& length);
+  [[nodiscard]] bool crosses_no_solid_edge(core::Vec2 a, core::Vec2 b);
   // The nearest point of the goal region's boundary that p reaches in a straight line crossing no solid edge of F.
-  [[nodiscard]] std::optional<layout::Vec2> clear_snap(layout::Vec2 p);
+  [[nodiscard]] std::optional<core::Vec2> clear_snap(core::Vec2 p);
 
   PathParams params_;
   ClipperLib::Paths walls_region_;
   ClipperLib::Paths nodes_region_;
-  std::vector<layout::Vec2> wa_;
-  std::vector<layout::Vec2> wb_;
+  std::vector<core::Vec2> wa_;
+  std::vector<core::Vec2> wb_;
   RayGrid grid_{0.5};
-  std::vector<layout::Vec2> sa_;  // F's solid edges
-  std::vector<layout::Vec2> sb_;
+  std::vector<core::Vec2> sa_;  // F's solid edges
+  std::vector<core::Vec2> sb_;
   RayGrid solid_grid_{0.5};
-  std::vector<layout::Vec2> nodes_;  // nodes_[0] is the start
-  std::vector<layout::Vec2> tangent_u_;  // each reflex node's neighbours on its ring
-  std::vector<layout::Vec2> tangent_w_;
+  std::vector<core::Vec2> nodes_;  // nodes_[0] is the start
+  std::vector<core::Vec2> tangent_u_;  // each reflex node's neighbours on its ring
+  std::vector<core::Vec2> tangent_w_;
   std::vector<std::pair<double, std::size_t>> order_;
   std::vector<double> dist_;
   std::vector<std::size_t> parent_;
-  layout::Vec2 lo_;
-  layout::Vec2 hi_;
-  layout::Vec2 start_;
+  core::Vec2 lo_;
+  core::Vec2 hi_;
+  core::Vec2 start_;
   double snap_m_ = 0.0;  // a start too near the walls is first moved to the goal region's nearest point
 };
 

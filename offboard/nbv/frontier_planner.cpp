@@ -8,22 +8,22 @@
 
 namespace nbvscout::nbv {
 
-using layout::Vec2;
+using core::Vec2;
 
 namespace {
 
 constexpr std::size_t kGoalTries = 3;  // points tried on either side of a frontier's midpoint
 
 struct Frontier {
-  std::vector<Vec2> points;  // the chain's vertices, in order
+  std::vector<core::Vec2> points;  // the chain's vertices, in order
   double length_m = 0.0;
 };
 
-double point_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 e = b - a;
-  const double len2 = layout::dot(e, e);
-  const double t = len2 > 0.0 ? std::clamp(layout::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
-  return layout::norm(p - (a + t * e));
+double point_segment(core::Vec2 p, core::Vec2 a, core::Vec2 b) {
+  const core::Vec2 e = b - a;
+  const double len2 = core::dot(e, e);
+  const double t = len2 > 0.0 ? std::clamp(core::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
+  return core::norm(p - (a + t * e));
 }
 
 void find_frontiers(const layout::SafeRegion& region, std::vector<Frontier>& out) {
@@ -44,11 +44,11 @@ void find_frontiers(const layout::SafeRegion& region, std::vector<Frontier>& out
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t i = first == n ? k : (first + 1 + k) % n;
       if (ring.labels[i] == layout::EdgeLabel::kFree) {
-        const Vec2 a = layout::to_m(ring.path[i]);
-        const Vec2 b = layout::to_m(ring.next(i));
+        const core::Vec2 a = layout::to_m(ring.path[i]);
+        const core::Vec2 b = layout::to_m(ring.next(i));
         if (cur.points.empty()) cur.points.push_back(a);
         cur.points.push_back(b);
-        cur.length_m += layout::norm(b - a);
+        cur.length_m += core::norm(b - a);
       } else {
         flush();
       }
@@ -58,11 +58,11 @@ void find_frontiers(const layout::SafeRegion& region, std::vector<Frontier>& out
 }
 
 // The point at `along` metres from the chain's first vertex.
-Vec2 point_at(const Frontier& f, double along) {
+core::Vec2 point_at(const Frontier& f, double along) {
   double left = along;
   for (std::size_t i = 0; i + 1 < f.points.size(); ++i) {
-    const Vec2 e = f.points[i + 1] - f.points[i];
-    const double len = layout::norm(e);
+    const core::Vec2 e = f.points[i + 1] - f.points[i];
+    const double len = core::norm(e);
     if (left <= len && len > 0.0) return f.points[i] + (left / len) * e;
     left -= len;
   }
@@ -74,7 +74,7 @@ Vec2 point_at(const Frontier& f, double along) {
 FrontierPlanner::FrontierPlanner(const PlannerParams& params, FrontierStrategy strategy)
     : params_(params), strategy_(strategy), graph_(params.path) {}
 
-Plan FrontierPlanner::plan(const layout::SafeRegion& region, Vec2 position, std::span<const Vec2> visited) {
+Plan FrontierPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> visited) {
   Plan out;
   if (region.termination(params_.max_free_edge_m).complete) {
     out.status = PlanStatus::kComplete;
@@ -89,15 +89,15 @@ Plan FrontierPlanner::plan(const layout::SafeRegion& region, Vec2 position, std:
     if (f.length_m <= fp.min_length_m) continue;
     ++out.samples;
     // The midpoint first, then points ever farther from it on either side.
-    std::optional<Vec2> goal;
+    std::optional<core::Vec2> goal;
     double length = FreeSpaceGraph::kUnreachable;
     for (std::size_t k = 0; k < 2 * kGoalTries + 1 && !goal; ++k) {
       const double off = static_cast<double>((k + 1) / 2) * (k % 2 == 0 ? 1.0 : -1.0) * f.length_m /
                          static_cast<double>(2 * kGoalTries + 2);
-      const std::optional<Vec2> g = graph_.nearest_goal(point_at(f, 0.5 * f.length_m + off));
+      const std::optional<core::Vec2> g = graph_.nearest_goal(point_at(f, 0.5 * f.length_m + off));
       if (!g) break;
-      const bool seen = std::any_of(visited.begin(), visited.end(), [&](Vec2 v) {
-        return layout::norm(v - *g) < fp.blacklist_radius_m;
+      const bool seen = std::any_of(visited.begin(), visited.end(), [&](core::Vec2 v) {
+        return core::norm(v - *g) < fp.blacklist_radius_m;
       });
       if (seen) continue;
       length = graph_.distance_to(*g);

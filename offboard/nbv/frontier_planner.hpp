@@ -38,7 +38,7 @@ class FrontierPlanner {
   // `params` must have passed validate().
   FrontierPlanner(const PlannerParams& params, FrontierStrategy strategy);
 
-  Plan plan(const layout::SafeRegion& region, layout::Vec2 position, std::span<const layout::Vec2> visited);
+  Plan plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> visited);
 
  private:
   PlannerParams params_;

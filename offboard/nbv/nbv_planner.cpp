@@ -15,7 +15,7 @@ NbvPlanner::NbvPlanner(const PlannerParams& params)
       estimator_(params.sensing, params.candidates.rays, params.max_free_edge_m),
       graph_(params.path) {}
 
-Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position, std::span<const layout::Vec2> avoid) {
+Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> avoid) {
   Plan out;
   scored_.clear();
   if (region.termination(params_.max_free_edge_m).complete) {
@@ -34,9 +34,9 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position, s
   for (const layout::LabelledRing& ring : region.rings) {
     for (std::size_t i = 0; i < ring.size(); ++i) {
       if (ring.labels[i] != layout::EdgeLabel::kFree) continue;
-      const layout::Vec2 a = layout::to_m(ring.path[i]);
-      const layout::Vec2 b = layout::to_m(ring.next(i));
-      const double len = layout::norm(b - a);
+      const core::Vec2 a = layout::to_m(ring.path[i]);
+      const core::Vec2 b = layout::to_m(ring.next(i));
+      const double len = core::norm(b - a);
       if (len <= params_.max_free_edge_m) continue;
       total += len;
       frontier_a_.push_back(a);
@@ -47,7 +47,7 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position, s
   // Every other sample lies within R / 2 of a point drawn uniformly on those edges (up to 50 tries),
   // so that the places that still see unexplored space are drawn however large F has grown.
   const double near_m = 0.5 * params_.sensing.max_range_m;
-  const auto near_frontier = [&]() -> std::optional<layout::Vec2> {
+  const auto near_frontier = [&]() -> std::optional<core::Vec2> {
     std::uniform_real_distribution<double> along(0.0, total);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     for (int t = 0; t < 50; ++t) {
@@ -55,21 +55,21 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, layout::Vec2 position, s
       const std::size_t e = static_cast<std::size_t>(
           std::lower_bound(frontier_cum_.begin(), frontier_cum_.end(), s) - frontier_cum_.begin());
       const std::size_t i = std::min(e, frontier_cum_.size() - 1);
-      const layout::Vec2 p = frontier_a_[i] + unit(rng_) * (frontier_b_[i] - frontier_a_[i]);
+      const core::Vec2 p = frontier_a_[i] + unit(rng_) * (frontier_b_[i] - frontier_a_[i]);
       const double r = near_m * std::sqrt(unit(rng_));
-      const layout::Vec2 q = p + layout::polar(r, 2.0 * std::numbers::pi * unit(rng_));
+      const core::Vec2 q = p + core::polar(r, 2.0 * std::numbers::pi * unit(rng_));
       if (graph_.goal_region_interior(q)) return q;
     }
     return std::nullopt;
   };
   for (std::uint32_t k = 0; k < c.samples; ++k) {
-    std::optional<layout::Vec2> q;
+    std::optional<core::Vec2> q;
     if (k % 2 == 1 && total > 0.0) q = near_frontier();
     if (!q) q = graph_.sample(rng_);
     if (!q) break;
     ++out.samples;
-    const bool revisit = std::any_of(avoid.begin(), avoid.end(), [&](layout::Vec2 a) {
-      return layout::norm(a - *q) < c.revisit_radius_m;
+    const bool revisit = std::any_of(avoid.begin(), avoid.end(), [&](core::Vec2 a) {
+      return core::norm(a - *q) < c.revisit_radius_m;
     });
     if (revisit) continue;
     const ViewEstimate v = estimator_.evaluate(*q);

@@ -49,7 +49,7 @@
 namespace nbvscout::nbv {
 
 struct ScoredCandidate {
-  layout::Vec2 q;
+  core::Vec2 q;
   double gain_m2 = 0.0;   // new-area estimate (m^2)
   double goodness = 0.0;  // gain_m2 * exp(-lambda * path length)
 };
@@ -60,7 +60,7 @@ class NbvPlanner {
   explicit NbvPlanner(const PlannerParams& params);
 
   // `avoid`: past sensing positions and goals that could not be reached.
-  Plan plan(const layout::SafeRegion& region, layout::Vec2 position, std::span<const layout::Vec2> avoid = {});
+  Plan plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> avoid = {});
 
   [[nodiscard]] const std::vector<ScoredCandidate>& scored() const noexcept { return scored_; }
   [[nodiscard]] ViewEstimator& estimator() noexcept { return estimator_; }
@@ -68,7 +68,7 @@ class NbvPlanner {
 
  private:
   struct Candidate {
-    layout::Vec2 q;
+    core::Vec2 q;
     ViewEstimate view;
   };
 
@@ -77,8 +77,8 @@ class NbvPlanner {
   ViewEstimator estimator_;
   FreeSpaceGraph graph_;
   std::vector<Candidate> candidates_;
-  std::vector<layout::Vec2> frontier_a_;  // free edges longer than the termination threshold
-  std::vector<layout::Vec2> frontier_b_;
+  std::vector<core::Vec2> frontier_a_;  // free edges longer than the termination threshold
+  std::vector<core::Vec2> frontier_b_;
   std::vector<double> frontier_cum_;      // their cumulative length
   std::vector<ScoredCandidate> scored_;
 };

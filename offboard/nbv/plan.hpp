@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "offboard/layout/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace nbvscout::nbv {
 
@@ -33,8 +33,8 @@ enum class PlanStatus : std::uint8_t {
 
 struct [[nodiscard]] Plan {
   PlanStatus status = PlanStatus::kNoCandidate;
-  layout::Vec2 goal;
-  std::vector<layout::Vec2> path;  // from the start to the goal, in F's frame
+  core::Vec2 goal;
+  std::vector<core::Vec2> path;  // from the start to the goal, in F's frame
   double path_length_m = 0.0;
   double gain_m = 0.0;             // new-space estimate at the goal (nbv) or frontier size (baselines)
   double gain_m2 = 0.0;            // new-area estimate at the goal (nbv only)

@@ -5,9 +5,9 @@
 
 namespace nbvscout::nbv {
 
-using layout::Vec2;
+using core::Vec2;
 
-void RayGrid::build(std::span<const Vec2> a, std::span<const Vec2> b) {
+void RayGrid::build(std::span<const core::Vec2> a, std::span<const core::Vec2> b) {
   const std::size_t n = std::min(a.size(), b.size());
   items_.clear();
   seen_.assign(n, 0);
@@ -15,8 +15,8 @@ void RayGrid::build(std::span<const Vec2> a, std::span<const Vec2> b) {
   nx_ = ny_ = 1;
   offsets_.assign(2, 0);
   if (n == 0) return;
-  Vec2 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-  Vec2 hi{-lo.x, -lo.y};
+  core::Vec2 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  core::Vec2 hi{-lo.x, -lo.y};
   for (std::size_t i = 0; i < n; ++i) {
     lo = {std::min({lo.x, a[i].x, b[i].x}), std::min({lo.y, a[i].y, b[i].y})};
     hi = {std::max({hi.x, a[i].x, b[i].x}), std::max({hi.y, a[i].y, b[i].y})};

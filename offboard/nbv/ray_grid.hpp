@@ -20,7 +20,7 @@
 #include <span>
 #include <vector>
 
-#include "offboard/layout/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace nbvscout::nbv {
 
@@ -31,20 +31,20 @@ class RayGrid {
   explicit RayGrid(double cell_size) noexcept : cell_(cell_size) {}
 
   // Segment i runs from a[i] to b[i].
-  void build(std::span<const layout::Vec2> a, std::span<const layout::Vec2> b);
+  void build(std::span<const core::Vec2> a, std::span<const core::Vec2> b);
 
   // Walks the cells met by p + t * (q - p), t in [0, 1], in increasing t.
   // In each cell, visit(i) is called for the segments filed there and not
   // yet reported; then done(t_exit), with t_exit the parameter where the
   // walk leaves the cell (1 for the last); the walk stops when it returns true.
   template <typename Visit, typename Done>
-  void walk(layout::Vec2 p, layout::Vec2 q, Visit&& visit, Done&& done) {
+  void walk(core::Vec2 p, core::Vec2 q, Visit&& visit, Done&& done) {
     if (items_.empty()) return;
     if (++stamp_ == 0) {
       seen_.assign(seen_.size(), 0);
       stamp_ = 1;
     }
-    const layout::Vec2 d = q - p;
+    const core::Vec2 d = q - p;
     long cx = cell_of(p.x, origin_.x);
     long cy = cell_of(p.y, origin_.y);
     const long ex = cell_of(q.x, origin_.x);
@@ -91,7 +91,7 @@ class RayGrid {
 
   double cell_;
   double used_cell_ = 1.0;
-  layout::Vec2 origin_;
+  core::Vec2 origin_;
   long nx_ = 0;
   long ny_ = 0;
   std::vector<std::uint32_t> offsets_;

@@ -8,7 +8,7 @@
 
 namespace nbvscout::nbv {
 
-using layout::Vec2;
+using core::Vec2;
 
 ViewEstimator::ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m)
     : sensing_(sensing), rays_(rays), min_gap_m_(min_gap_m), cos_eta_(std::cos(sensing.max_incidence_rad)) {}
@@ -42,7 +42,7 @@ void ViewEstimator::build(const layout::SafeRegion& region) {
       std::size_t m = k;
       while (m < n && ring.labels[(first + m) % n] == layout::EdgeLabel::kFree) {
         const std::size_t i = base + (first + m) % n;
-        length += layout::norm(b_[i] - a_[i]);
+        length += core::norm(b_[i] - a_[i]);
         ++m;
       }
       if (length <= min_gap_m_) {
@@ -54,25 +54,25 @@ void ViewEstimator::build(const layout::SafeRegion& region) {
   grid_.build(a_, b_);
 }
 
-ViewEstimate ViewEstimator::evaluate(Vec2 q) {
+ViewEstimate ViewEstimator::evaluate(core::Vec2 q) {
   ViewEstimate out;
   const double r_min = sensing_.min_range_m;
   const double r_max = sensing_.max_range_m;
   const double dtheta = 2.0 * std::numbers::pi / static_cast<double>(rays_);
   for (std::size_t k = 0; k < rays_; ++k) {
-    const Vec2 d = layout::polar(1.0, dtheta * static_cast<double>(k));
-    const Vec2 end = q + r_max * d;
+    const core::Vec2 d = core::polar(1.0, dtheta * static_cast<double>(k));
+    const core::Vec2 end = q + r_max * d;
     crossings_.clear();
     double first_opaque = INFINITY;
     grid_.walk(
         q, end,
         [&](std::size_t i) {
-          const Vec2 e = b_[i] - a_[i];
-          const double den = layout::cross(d, e);
+          const core::Vec2 e = b_[i] - a_[i];
+          const double den = core::cross(d, e);
           if (den == 0.0) return;
-          const Vec2 w = a_[i] - q;
-          const double t = layout::cross(w, e) / den;
-          const double s = layout::cross(w, d) / den;
+          const core::Vec2 w = a_[i] - q;
+          const double t = core::cross(w, e) / den;
+          const double s = core::cross(w, d) / den;
           if (t > 0.0 && t <= r_max && s >= 0.0 && s < 1.0) {
             crossings_.push_back({t, i});
             if (opaque_[i]) first_opaque = std::min(first_opaque, t);
@@ -96,10 +96,10 @@ ViewEstimate ViewEstimator::evaluate(Vec2 q) {
       if (opaque_[c.edge]) {
         blocked = true;
         if (!solid_[c.edge]) break;
-        const Vec2 e = b_[c.edge] - a_[c.edge];
-        const double len = layout::norm(e);
-        const bool front = layout::cross(e, q - a_[c.edge]) > 0.0;
-        const double cos_inc = len > 0.0 ? std::abs(layout::cross(e, d)) / len : 0.0;
+        const core::Vec2 e = b_[c.edge] - a_[c.edge];
+        const double len = core::norm(e);
+        const bool front = core::cross(e, q - a_[c.edge]) > 0.0;
+        const double cos_inc = len > 0.0 ? std::abs(core::cross(e, d)) / len : 0.0;
         if (front && c.t >= r_min && cos_inc >= cos_eta_ && cos_inc > 0.0) {
           out.overlap_m += c.t * dtheta / cos_inc;
         }

@@ -27,8 +27,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/vec2.hpp"
 #include "offboard/layout/safe_region.hpp"
-#include "offboard/layout/vec2.hpp"
 #include "offboard/nbv/planner_params.hpp"
 #include "offboard/nbv/ray_grid.hpp"
 
@@ -47,7 +47,7 @@ class ViewEstimator {
   ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m = 0.0);
 
   void build(const layout::SafeRegion& region);
-  [[nodiscard]] ViewEstimate evaluate(layout::Vec2 q);
+  [[nodiscard]] ViewEstimate evaluate(core::Vec2 q);
   [[nodiscard]] std::size_t edges() const noexcept { return a_.size(); }
 
  private:
@@ -60,8 +60,8 @@ class ViewEstimator {
   std::size_t rays_;
   double min_gap_m_;
   double cos_eta_;
-  std::vector<layout::Vec2> a_;
-  std::vector<layout::Vec2> b_;
+  std::vector<core::Vec2> a_;
+  std::vector<core::Vec2> b_;
   std::vector<bool> solid_;
   std::vector<bool> opaque_;  // solid, or part of a free chain no longer than min_gap_m
   RayGrid grid_{0.5};

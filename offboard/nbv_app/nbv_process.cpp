@@ -52,7 +52,7 @@ explorer::Request to_request(const monitor::UserRequest& u) {
   return r;
 }
 
-layout::Pose2 to_layout(const link::Pose2& p) { return {p.x, p.y, p.theta}; }
+core::Pose2 to_layout(const core::Pose2& p) { return {p.x, p.y, p.theta}; }
 
 }  // namespace
 
@@ -324,7 +324,7 @@ void NbvProcess::publish() {
   v.robot_connected = server_->robot_connected();
   v.message = session_->message();
   if (session_->continuous() && !session_->stream_model().segments.empty()) {
-    const layout::Pose2& p = session_->stream_pose();
+    const core::Pose2& p = session_->stream_pose();
     for (const layout::LocalSegment& s : session_->stream_model().segments) v.scan.push_back({p.apply(s.a), p.apply(s.b)});
   }
   hub_->publish(session_->model(), v);
@@ -392,8 +392,8 @@ int NbvProcess::run() {
       max_acked_seen_ = std::max<std::uint64_t>(max_acked_seen_, s->get(link::StatusCounter::kModelsAcked));
       session_->on_status(t, explorer::StatusEvent{to_layout(s->odometry), s->state, s->faults}, out);
       handle(out, true);
-      const layout::Vec2 p = session_->robot_pose().translation();
-      if (trail_.empty() || layout::norm(trail_.back() - p) > 0.05) trail_.push_back(p);
+      const core::Vec2 p = session_->robot_pose().translation();
+      if (trail_.empty() || core::norm(trail_.back() - p) > 0.05) trail_.push_back(p);
     }
     while (server_->pop_command_ack()) {
     }

@@ -101,7 +101,7 @@ class NbvProcess {
   bool connected_ = false;
   std::uint64_t connected_boot_ = 0;  // the robot boot of the connection the session was told of
   bool journal_failed_ = false;
-  std::vector<layout::Vec2> trail_;
+  std::vector<core::Vec2> trail_;
   std::string last_message_;
   layout::LocalModel local_;
 

@@ -299,7 +299,7 @@ void OnboardLoop::read() noexcept {
 }
 
 void OnboardLoop::drain_can() noexcept {
-  canopen::TimedCanFrame frame;
+  core::TimedCanFrame frame;
   std::size_t n = 0;
   for (; n < kMaxCanFramesPerWake; ++n) {
     const hal::ReceiveStatus s = bus_->receive(frame);
@@ -403,7 +403,7 @@ void OnboardLoop::run_fit() noexcept {
 }
 
 void OnboardLoop::submit(const sensor_server::ServedScan& scan, std::uint8_t view_stop) noexcept {
-  const base::Pose2D pose = poses_.at(scan.raw.stamp_ns);
+  const core::Pose2 pose = poses_.at(scan.raw.stamp_ns);
   if (!to_local_model(scan, pose, config_.sensing, view_stop, *model_)) ++counters_.models_truncated;
   switch (link_->submit_local_model(*model_)) {
     case link::LinkClient::Submit::kQueued:
@@ -509,7 +509,7 @@ void OnboardLoop::build_status(std::int64_t now) noexcept {
   const base::BaseStatus& b = controller_->status();
   link::Status& s = status_;
   s.stamp_s = static_cast<double>(now) * 1e-9;
-  s.odometry = link::Pose2{b.pose.x, b.pose.y, b.pose.theta};
+  s.odometry = core::Pose2{b.pose.x, b.pose.y, b.pose.theta};
   s.speed_m_s = b.measured.v;
   s.turn_rate_rad_s = b.measured.w;
   const base::PathFollower::Phase fp = controller_->follower().phase();
@@ -575,7 +575,7 @@ void OnboardLoop::drain_log() noexcept {
 void OnboardLoop::write() noexcept {
   if (!control_pending_) return;
   control_pending_ = false;
-  for (const canopen::CanFrame& f : tx_) {
+  for (const core::CanFrame& f : tx_) {
     if (bus_->send(f) == hal::SendStatus::kOk) {
       ++counters_.can_tx_frames;
     } else {

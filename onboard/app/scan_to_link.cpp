@@ -4,12 +4,12 @@
 
 namespace nbvscout::app {
 
-bool to_local_model(const sensor_server::ServedScan& scan, const base::Pose2D& pose, const SensingModel& sensing,
+bool to_local_model(const sensor_server::ServedScan& scan, const core::Pose2& pose, const SensingModel& sensing,
                     std::uint8_t view_stop, link::LocalModel& out) noexcept {
-  const fit::Scan& s = scan.raw.scan;
+  const core::Scan& s = scan.raw.scan;
   out.model_seq = 0;
   out.stamp_s = static_cast<double>(scan.raw.stamp_ns) * 1e-9;
-  out.odometry = link::Pose2{pose.x, pose.y, pose.theta};
+  out.odometry = core::Pose2{pose.x, pose.y, pose.theta};
   out.sensor = link::SensorParams{s.count > 1 ? static_cast<double>(s.angle_increment) * (s.count - 1) : 0.0,
                                   sensing.min_range_m, sensing.max_range_m, sensing.max_incidence_rad};
   out.view_stop = view_stop;
@@ -25,15 +25,15 @@ bool to_local_model(const sensor_server::ServedScan& scan, const base::Pose2D& p
       break;
     }
     out.polyline_vertices[out.polyline_count++] = static_cast<std::uint16_t>(v.size());
-    for (const fit::Point2f& q : v) out.vertices[out.vertex_count++] = link::Point2f{q.x, q.y};
+    for (const core::Point2f& q : v) out.vertices[out.vertex_count++] = core::Point2f{q.x, q.y};
   }
   return complete;
 }
 
-void to_raw_scan(const sensor_server::ServedScan& scan, const base::Pose2D& pose, link::RawScan& out) noexcept {
-  const fit::Scan& s = scan.raw.scan;
+void to_raw_scan(const sensor_server::ServedScan& scan, const core::Pose2& pose, link::RawScan& out) noexcept {
+  const core::Scan& s = scan.raw.scan;
   out.stamp_s = static_cast<double>(scan.raw.stamp_ns) * 1e-9;
-  out.odometry = link::Pose2{pose.x, pose.y, pose.theta};
+  out.odometry = core::Pose2{pose.x, pose.y, pose.theta};
   out.angle_min = s.angle_min;
   out.angle_increment = s.angle_increment;
   out.count = static_cast<std::uint16_t>(std::min<std::size_t>(s.count, link::kMaxRawBeams));

@@ -11,19 +11,19 @@
 // overwritten. O(vertices) and O(beams).
 #pragma once
 
+#include "core/pose2.hpp"
 #include "offboard_link/local_model.hpp"
 #include "offboard_link/raw_scan.hpp"
 #include "onboard/app/runtime_config.hpp"
-#include "onboard/base/pose2d.hpp"
 #include "onboard/sensor_server/served_scan.hpp"
 
 namespace nbvscout::app {
 
 // False if some polylines did not fit the LocalModel (the rest is kept).
-[[nodiscard]] bool to_local_model(const sensor_server::ServedScan& scan, const base::Pose2D& pose,
+[[nodiscard]] bool to_local_model(const sensor_server::ServedScan& scan, const core::Pose2& pose,
                                   const SensingModel& sensing, std::uint8_t view_stop,
                                   link::LocalModel& out) noexcept;
 
-void to_raw_scan(const sensor_server::ServedScan& scan, const base::Pose2D& pose, link::RawScan& out) noexcept;
+void to_raw_scan(const sensor_server::ServedScan& scan, const core::Pose2& pose, link::RawScan& out) noexcept;
 
 }  // namespace nbvscout::app

@@ -156,7 +156,7 @@ void BaseController::command_stop() noexcept {
   follower_.cancel();
 }
 
-void BaseController::read(const canopen::CanFrame& frame, std::int64_t now_ns) noexcept {
+void BaseController::read(const core::CanFrame& frame, std::int64_t now_ns) noexcept {
   if (!configured_) return;
   if (left_.on_frame(frame, now_ns) || right_.on_frame(frame, now_ns)) return;
   ++status_.protocol.unknown_frames;
@@ -335,7 +335,7 @@ void BaseController::update(std::int64_t now_ns) noexcept {
 }
 
 void BaseController::write(TxQueue& out) noexcept {
-  for (const canopen::CanFrame& f : pending_) {
+  for (const core::CanFrame& f : pending_) {
     if (!out.push_back(f)) ++status_.protocol.tx_dropped;
   }
   pending_.clear();

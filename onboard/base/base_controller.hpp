@@ -63,7 +63,7 @@ class BaseController {
   // A controlled stop asked for by the planner (not a safety case).
   void command_stop() noexcept;
 
-  void read(const canopen::CanFrame& frame, std::int64_t now_ns) noexcept;
+  void read(const core::CanFrame& frame, std::int64_t now_ns) noexcept;
   void set_bus_health(BusHealth health) noexcept { status_.bus = health; }
   void update(std::int64_t now_ns) noexcept;
   void write(TxQueue& out) noexcept;

@@ -30,7 +30,7 @@ class BaseLoop {
   BaseLoop(hal::CanBus& bus, BaseController& controller) noexcept : bus_(&bus), controller_(&controller) {}
 
   void tick(std::int64_t now_ns) noexcept {
-    canopen::TimedCanFrame frame;
+    core::TimedCanFrame frame;
     std::size_t n = 0;
     for (; n < kMaxFramesPerTick; ++n) {
       const hal::ReceiveStatus s = bus_->receive(frame);
@@ -47,7 +47,7 @@ class BaseLoop {
     controller_->update(now_ns);
     TxQueue out;
     controller_->write(out);
-    for (const canopen::CanFrame& f : out) {
+    for (const core::CanFrame& f : out) {
       if (bus_->send(f) == hal::SendStatus::kOk) {
         ++counters_.tx_frames;
       } else {

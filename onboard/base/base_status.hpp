@@ -8,7 +8,8 @@
 
 #include <cstdint>
 
-#include "onboard/base/pose2d.hpp"
+#include "core/pose2.hpp"
+#include "onboard/base/twist2d.hpp"
 #include "onboard/canopen/cia402.hpp"
 #include "onboard/canopen/heartbeat_consumer.hpp"
 #include "onboard/canopen/nmt.hpp"
@@ -69,7 +70,7 @@ struct BaseStatus {
   BaseState state = BaseState::kUnconfigured;
   HaltReason halt_reason = HaltReason::kNone;
   BusHealth bus = BusHealth::kOk;
-  Pose2D pose;               // odometry
+  core::Pose2 pose;               // odometry
   Twist2D measured;          // from the drives' velocity actual
   Twist2D commanded;         // after the limiter
   DriveStatus left;

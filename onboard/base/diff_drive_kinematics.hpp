@@ -16,8 +16,9 @@
 #include <limits>
 #include <numbers>
 
+#include "core/pose2.hpp"
 #include "onboard/base/base_config.hpp"
-#include "onboard/base/pose2d.hpp"
+#include "onboard/base/twist2d.hpp"
 
 namespace nbvscout::base {
 

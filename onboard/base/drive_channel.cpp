@@ -48,7 +48,7 @@ void DriveChannel::start(std::int64_t now_ns, TxQueue& out) noexcept {
   send_nmt(canopen::NmtCommand::kResetCommunication, now_ns, out);
 }
 
-bool DriveChannel::on_frame(const canopen::CanFrame& f, std::int64_t now_ns) noexcept {
+bool DriveChannel::on_frame(const core::CanFrame& f, std::int64_t now_ns) noexcept {
   if (!f.is_standard_data() || canopen::node_of(f.id) != setup_.node_id) return false;
   const std::uint32_t function = canopen::function_of(f.id);
   switch (function) {

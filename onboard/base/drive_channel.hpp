@@ -29,8 +29,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/can_frame.hpp"
 #include "onboard/base/base_config.hpp"
-#include "onboard/canopen/can_frame.hpp"
 #include "onboard/canopen/cia402.hpp"
 #include "onboard/canopen/heartbeat_consumer.hpp"
 #include "onboard/canopen/nmt.hpp"
@@ -41,7 +41,7 @@
 
 namespace nbvscout::base {
 
-using TxQueue = StaticVector<canopen::CanFrame, 16>;
+using TxQueue = StaticVector<core::CanFrame, 16>;
 
 struct DriveSetup {
   std::uint8_t node_id = 1;
@@ -75,13 +75,13 @@ class DriveChannel {
   void configure(const DriveSetup& setup) noexcept;
   void start(std::int64_t now_ns, TxQueue& out) noexcept;  // begins bring-up from kResetting
 
-  bool on_frame(const canopen::CanFrame& f, std::int64_t now_ns) noexcept;
+  bool on_frame(const core::CanFrame& f, std::int64_t now_ns) noexcept;
   void update(std::int64_t now_ns, TxQueue& out) noexcept;
   // True once per heartbeat loss, on the update that detects it.
   [[nodiscard]] bool heartbeat_lost(std::int64_t now_ns) noexcept { return heartbeat_.check(now_ns); }
   void disarm_heartbeat() noexcept { heartbeat_.disarm(); }
 
-  [[nodiscard]] canopen::CanFrame rpdo(std::uint16_t controlword, std::int32_t velocity) noexcept {
+  [[nodiscard]] core::CanFrame rpdo(std::uint16_t controlword, std::int32_t velocity) noexcept {
     last_controlword_ = controlword;
     return canopen::encode_rpdo1(setup_.node_id, {controlword, velocity});
   }

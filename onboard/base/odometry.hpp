@@ -14,8 +14,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/pose2.hpp"
 #include "onboard/base/diff_drive_kinematics.hpp"
-#include "onboard/base/pose2d.hpp"
 
 namespace nbvscout::base {
 
@@ -27,7 +27,7 @@ class Odometry {
     right_inverted_ = right_inverted;
     have_reference_ = false;
   }
-  void reset(Pose2D pose) noexcept {
+  void reset(core::Pose2 pose) noexcept {
     pose_ = pose;
     have_reference_ = false;
     distance_m_ = 0.0;
@@ -61,13 +61,13 @@ class Odometry {
   // rebooted restarts its position counter).
   void rebase() noexcept { have_reference_ = false; }
 
-  [[nodiscard]] const Pose2D& pose() const noexcept { return pose_; }
+  [[nodiscard]] const core::Pose2& pose() const noexcept { return pose_; }
   [[nodiscard]] bool has_reference() const noexcept { return have_reference_; }
   [[nodiscard]] double distance_m() const noexcept { return distance_m_; }
 
  private:
   DiffDriveKinematics kinematics_{};
-  Pose2D pose_{};
+  core::Pose2 pose_{};
   double distance_m_ = 0.0;
   std::int32_t last_left_ = 0;
   std::int32_t last_right_ = 0;

@@ -14,7 +14,7 @@ void PathFollower::configure(const BaseConfig& c) noexcept {
 }
 
 PathFollower::LoadResult PathFollower::follow(std::span<const Waypoint> path, std::optional<double> final_heading_rad,
-                                              const Pose2D& pose) noexcept {
+                                              const core::Pose2& pose) noexcept {
   if (path.empty()) return LoadResult::kEmpty;
   if (path.size() > kMaxWaypoints) return LoadResult::kTooLong;
   for (const Waypoint& w : path) {
@@ -30,7 +30,7 @@ PathFollower::LoadResult PathFollower::follow(std::span<const Waypoint> path, st
   return LoadResult::kOk;
 }
 
-PathFollower::LoadResult PathFollower::rotate_by(double angle_rad, const Pose2D& pose) noexcept {
+PathFollower::LoadResult PathFollower::rotate_by(double angle_rad, const core::Pose2& pose) noexcept {
   if (!std::isfinite(angle_rad)) return LoadResult::kNotFinite;
   path_.clear();
   index_ = 0;
@@ -45,7 +45,7 @@ double PathFollower::rotation_rate(double error) const noexcept {
   return std::copysign(rate, error);
 }
 
-void PathFollower::begin_waypoint(const Pose2D& pose) noexcept {
+void PathFollower::begin_waypoint(const core::Pose2& pose) noexcept {
   const Waypoint& goal = path_[index_];
   const double dx = goal.x - pose.x;
   const double dy = goal.y - pose.y;
@@ -59,13 +59,13 @@ void PathFollower::begin_waypoint(const Pose2D& pose) noexcept {
     begin_waypoint(pose);
     return;
   }
-  target_heading_ = pose.theta + wrap_angle(std::atan2(dy, dx) - pose.theta);
+  target_heading_ = pose.theta + core::wrap_angle(std::atan2(dy, dx) - pose.theta);
   phase_ = Phase::kRotating;
 }
 
-void PathFollower::finish_path(const Pose2D& pose) noexcept {
+void PathFollower::finish_path(const core::Pose2& pose) noexcept {
   if (final_heading_) {
-    target_heading_ = pose.theta + wrap_angle(*final_heading_ - pose.theta);
+    target_heading_ = pose.theta + core::wrap_angle(*final_heading_ - pose.theta);
     final_heading_.reset();
     phase_ = Phase::kFinalRotation;
   } else {
@@ -73,7 +73,7 @@ void PathFollower::finish_path(const Pose2D& pose) noexcept {
   }
 }
 
-Twist2D PathFollower::update(const Pose2D& pose) noexcept {
+Twist2D PathFollower::update(const core::Pose2& pose) noexcept {
   switch (phase_) {
     case Phase::kIdle:
     case Phase::kDone:
@@ -114,7 +114,7 @@ Twist2D PathFollower::update(const Pose2D& pose) noexcept {
         return {};
       }
       const double cross = (pose.x - segment_start_.x) * -uy + (pose.y - segment_start_.y) * ux;  // left of the line > 0
-      const double heading_error = wrap_angle(std::atan2(uy, ux) - pose.theta);
+      const double heading_error = core::wrap_angle(std::atan2(uy, ux) - pose.theta);
       if (std::fabs(heading_error) > config_.realign_threshold_rad) {
         target_heading_ = pose.theta + heading_error;
         phase_ = Phase::kRotating;

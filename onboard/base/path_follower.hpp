@@ -26,8 +26,9 @@
 #include <optional>
 #include <span>
 
+#include "core/pose2.hpp"
 #include "onboard/base/base_config.hpp"
-#include "onboard/base/pose2d.hpp"
+#include "onboard/base/twist2d.hpp"
 #include "onboard/common/static_vector.hpp"
 
 namespace nbvscout::base {
@@ -46,12 +47,12 @@ class PathFollower {
   void configure(const BaseConfig& c) noexcept;
 
   LoadResult follow(std::span<const Waypoint> path, std::optional<double> final_heading_rad,
-                    const Pose2D& pose) noexcept;
-  LoadResult rotate_by(double angle_rad, const Pose2D& pose) noexcept;
+                    const core::Pose2& pose) noexcept;
+  LoadResult rotate_by(double angle_rad, const core::Pose2& pose) noexcept;
   void cancel() noexcept { phase_ = Phase::kIdle; }
 
   // The twist toward the goal from `pose`; zero once done.
-  [[nodiscard]] Twist2D update(const Pose2D& pose) noexcept;
+  [[nodiscard]] Twist2D update(const core::Pose2& pose) noexcept;
 
   [[nodiscard]] Phase phase() const noexcept { return phase_; }
   [[nodiscard]] bool active() const noexcept {
@@ -62,8 +63,8 @@ class PathFollower {
 
  private:
   [[nodiscard]] double rotation_rate(double error) const noexcept;
-  void begin_waypoint(const Pose2D& pose) noexcept;
-  void finish_path(const Pose2D& pose) noexcept;
+  void begin_waypoint(const core::Pose2& pose) noexcept;
+  void finish_path(const core::Pose2& pose) noexcept;
 
   FollowerConfig config_{};
   double profile_accel_ = 0.8;

@@ -14,9 +14,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/pose2.hpp"
 #include "onboard/base/base_config.hpp"
 #include "onboard/base/diff_drive_kinematics.hpp"
-#include "onboard/base/pose2d.hpp"
+#include "onboard/base/twist2d.hpp"
 
 namespace nbvscout::base {
 

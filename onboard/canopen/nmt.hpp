@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "onboard/canopen/can_frame.hpp"
+#include "core/can_frame.hpp"
 #include "onboard/canopen/cob_id.hpp"
 
 namespace nbvscout::canopen {
@@ -32,8 +32,8 @@ enum class NmtState : std::uint8_t {
   kPreOperational = 0x7F,
 };
 
-[[nodiscard]] constexpr CanFrame encode_nmt(NmtCommand command, std::uint8_t node) noexcept {
-  CanFrame f;
+[[nodiscard]] constexpr core::CanFrame encode_nmt(NmtCommand command, std::uint8_t node) noexcept {
+  core::CanFrame f;
   f.id = kNmtId;
   f.len = 2;
   f.data[0] = static_cast<std::uint8_t>(command);
@@ -46,7 +46,7 @@ struct NmtRequest {
   std::uint8_t node = 0;  // 0: all nodes
 };
 
-[[nodiscard]] constexpr std::optional<NmtRequest> decode_nmt(const CanFrame& f) noexcept {
+[[nodiscard]] constexpr std::optional<NmtRequest> decode_nmt(const core::CanFrame& f) noexcept {
   if (!f.is_standard_data() || f.id != kNmtId || f.len != 2) return std::nullopt;
   switch (f.data[0]) {
     case 0x01:
@@ -60,8 +60,8 @@ struct NmtRequest {
   }
 }
 
-[[nodiscard]] constexpr CanFrame encode_heartbeat(std::uint8_t node, NmtState state) noexcept {
-  CanFrame f;
+[[nodiscard]] constexpr core::CanFrame encode_heartbeat(std::uint8_t node, NmtState state) noexcept {
+  core::CanFrame f;
   f.id = cob_id(kHeartbeatBase, node);
   f.len = 1;
   f.data[0] = static_cast<std::uint8_t>(state);
@@ -70,7 +70,7 @@ struct NmtRequest {
 
 // The state in a heartbeat frame from `node`, or nullopt for any other frame
 // (including a heartbeat with an undefined state byte).
-[[nodiscard]] constexpr std::optional<NmtState> decode_heartbeat(const CanFrame& f,
+[[nodiscard]] constexpr std::optional<NmtState> decode_heartbeat(const core::CanFrame& f,
                                                                  std::uint8_t node) noexcept {
   if (!f.is_standard_data() || f.id != cob_id(kHeartbeatBase, node) || f.len != 1) return std::nullopt;
   switch (f.data[0] & 0x7FU) {

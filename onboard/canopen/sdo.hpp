@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "onboard/canopen/can_frame.hpp"
+#include "core/can_frame.hpp"
 #include "onboard/canopen/cob_id.hpp"
 
 namespace nbvscout::canopen {
@@ -57,24 +57,24 @@ struct SdoReply {
 };
 
 namespace sdo_detail {
-constexpr void put_address(CanFrame& f, SdoAddress a) noexcept {
+constexpr void put_address(core::CanFrame& f, SdoAddress a) noexcept {
   f.data[1] = static_cast<std::uint8_t>(a.index & 0xFFU);
   f.data[2] = static_cast<std::uint8_t>(a.index >> 8U);
   f.data[3] = a.subindex;
 }
-constexpr void put_u32(CanFrame& f, std::uint32_t v) noexcept {
+constexpr void put_u32(core::CanFrame& f, std::uint32_t v) noexcept {
   for (int i = 0; i < 4; ++i) f.data[static_cast<std::size_t>(4 + i)] = static_cast<std::uint8_t>(v >> (8 * i));
 }
-constexpr SdoAddress get_address(const CanFrame& f) noexcept {
+constexpr SdoAddress get_address(const core::CanFrame& f) noexcept {
   return {static_cast<std::uint16_t>(f.data[1] | (f.data[2] << 8U)), f.data[3]};
 }
-constexpr std::uint32_t get_u32(const CanFrame& f, std::uint8_t size) noexcept {
+constexpr std::uint32_t get_u32(const core::CanFrame& f, std::uint8_t size) noexcept {
   std::uint32_t v = 0;
   for (std::uint8_t i = 0; i < size; ++i) v |= static_cast<std::uint32_t>(f.data[4U + i]) << (8U * i);
   return v;
 }
-constexpr CanFrame frame(std::uint32_t id, std::uint8_t cs, SdoAddress a) noexcept {
-  CanFrame f;
+constexpr core::CanFrame frame(std::uint32_t id, std::uint8_t cs, SdoAddress a) noexcept {
+  core::CanFrame f;
   f.id = id;
   f.len = 8;
   f.data[0] = cs;
@@ -84,42 +84,42 @@ constexpr CanFrame frame(std::uint32_t id, std::uint8_t cs, SdoAddress a) noexce
 }  // namespace sdo_detail
 
 // size must be 1..4; other sizes are clamped to 4.
-[[nodiscard]] constexpr CanFrame encode_sdo_download(std::uint8_t node, SdoAddress a, std::uint32_t value,
+[[nodiscard]] constexpr core::CanFrame encode_sdo_download(std::uint8_t node, SdoAddress a, std::uint32_t value,
                                                      std::uint8_t size) noexcept {
   if (size < 1 || size > 4) size = 4;
   const auto cs = static_cast<std::uint8_t>(0x23U | ((4U - size) << 2U));
-  CanFrame f = sdo_detail::frame(cob_id(kSdoRxBase, node), cs, a);
+  core::CanFrame f = sdo_detail::frame(cob_id(kSdoRxBase, node), cs, a);
   if (size < 4) value &= (1U << (8U * size)) - 1U;
   sdo_detail::put_u32(f, value);
   return f;
 }
 
-[[nodiscard]] constexpr CanFrame encode_sdo_upload(std::uint8_t node, SdoAddress a) noexcept {
+[[nodiscard]] constexpr core::CanFrame encode_sdo_upload(std::uint8_t node, SdoAddress a) noexcept {
   return sdo_detail::frame(cob_id(kSdoRxBase, node), 0x40, a);
 }
 
-[[nodiscard]] constexpr CanFrame encode_sdo_download_reply(std::uint8_t node, SdoAddress a) noexcept {
+[[nodiscard]] constexpr core::CanFrame encode_sdo_download_reply(std::uint8_t node, SdoAddress a) noexcept {
   return sdo_detail::frame(cob_id(kSdoTxBase, node), 0x60, a);
 }
 
-[[nodiscard]] constexpr CanFrame encode_sdo_upload_reply(std::uint8_t node, SdoAddress a, std::uint32_t value,
+[[nodiscard]] constexpr core::CanFrame encode_sdo_upload_reply(std::uint8_t node, SdoAddress a, std::uint32_t value,
                                                          std::uint8_t size) noexcept {
   if (size < 1 || size > 4) size = 4;
   const auto cs = static_cast<std::uint8_t>(0x43U | ((4U - size) << 2U));
-  CanFrame f = sdo_detail::frame(cob_id(kSdoTxBase, node), cs, a);
+  core::CanFrame f = sdo_detail::frame(cob_id(kSdoTxBase, node), cs, a);
   if (size < 4) value &= (1U << (8U * size)) - 1U;
   sdo_detail::put_u32(f, value);
   return f;
 }
 
-[[nodiscard]] constexpr CanFrame encode_sdo_abort(std::uint8_t node, SdoAddress a, std::uint32_t code) noexcept {
-  CanFrame f = sdo_detail::frame(cob_id(kSdoTxBase, node), 0x80, a);
+[[nodiscard]] constexpr core::CanFrame encode_sdo_abort(std::uint8_t node, SdoAddress a, std::uint32_t code) noexcept {
+  core::CanFrame f = sdo_detail::frame(cob_id(kSdoTxBase, node), 0x80, a);
   sdo_detail::put_u32(f, code);
   return f;
 }
 
 // Server side: a frame on 0x600+node, or nullopt if it is not one.
-[[nodiscard]] constexpr std::optional<SdoRequest> decode_sdo_request(const CanFrame& f,
+[[nodiscard]] constexpr std::optional<SdoRequest> decode_sdo_request(const core::CanFrame& f,
                                                                      std::uint8_t node) noexcept {
   if (!f.is_standard_data() || f.id != cob_id(kSdoRxBase, node)) return std::nullopt;
   SdoRequest r;
@@ -137,7 +137,7 @@ constexpr CanFrame frame(std::uint32_t id, std::uint8_t cs, SdoAddress a) noexce
 }
 
 // Client side: a frame on 0x580+node, or nullopt if it is not one.
-[[nodiscard]] constexpr std::optional<SdoReply> decode_sdo_reply(const CanFrame& f, std::uint8_t node) noexcept {
+[[nodiscard]] constexpr std::optional<SdoReply> decode_sdo_reply(const core::CanFrame& f, std::uint8_t node) noexcept {
   if (!f.is_standard_data() || f.id != cob_id(kSdoTxBase, node)) return std::nullopt;
   SdoReply r;
   if (f.len != 8) return r;

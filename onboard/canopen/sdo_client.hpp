@@ -30,13 +30,13 @@ class SdoClient {
   }
 
   // nullopt while a transfer is pending.
-  [[nodiscard]] std::optional<CanFrame> start_download(SdoAddress a, std::uint32_t value, std::uint8_t size,
+  [[nodiscard]] std::optional<core::CanFrame> start_download(SdoAddress a, std::uint32_t value, std::uint8_t size,
                                                        std::int64_t now_ns) noexcept {
     if (state_ == State::kPending) return std::nullopt;
     begin(a, now_ns);
     return encode_sdo_download(node_, a, value, size);
   }
-  [[nodiscard]] std::optional<CanFrame> start_upload(SdoAddress a, std::int64_t now_ns) noexcept {
+  [[nodiscard]] std::optional<core::CanFrame> start_upload(SdoAddress a, std::int64_t now_ns) noexcept {
     if (state_ == State::kPending) return std::nullopt;
     begin(a, now_ns);
     upload_ = true;
@@ -45,7 +45,7 @@ class SdoClient {
 
   // True if the frame was on this client's reply COB-ID (whether or not it
   // completed the transfer).
-  bool on_frame(const CanFrame& f) noexcept {
+  bool on_frame(const core::CanFrame& f) noexcept {
     const auto reply = decode_sdo_reply(f, node_);
     if (!reply) return false;
     if (state_ != State::kPending || reply->address != address_) {

@@ -6,7 +6,7 @@
 
 namespace nbvscout::fit {
 
-std::size_t find_clusters(std::span<const BeamPoint> points, double angle_increment,
+std::size_t find_clusters(std::span<const core::BeamPoint> points, double angle_increment,
                           const FitParams& params, std::span<Cluster> out) noexcept {
   if (points.empty() || out.empty()) return 0;
   // D_max / r for a gap of g beams, g = 1 .. max_gap_beams + 1 (0: never joins).
@@ -19,7 +19,7 @@ std::size_t find_clusters(std::span<const BeamPoint> points, double angle_increm
                     : -1.0;
   }
   const double noise = 3.0 * params.range_sigma_m;
-  auto same_surface = [&](const BeamPoint& a, const BeamPoint& b) {
+  auto same_surface = [&](const core::BeamPoint& a, const core::BeamPoint& b) {
     const auto gap = static_cast<std::size_t>(b.beam - a.beam);
     if (gap == 0 || gap > max_gap || factor[gap] < 0.0) return false;
     const double d_max = std::min(a.r, b.r) * factor[gap] + noise;

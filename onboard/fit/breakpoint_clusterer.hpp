@@ -17,8 +17,9 @@
 #include <cstdint>
 #include <span>
 
+#include "core/beam_point.hpp"
+#include "core/scan.hpp"
 #include "onboard/fit/fit_params.hpp"
-#include "onboard/fit/scan.hpp"
 
 namespace nbvscout::fit {
 
@@ -32,7 +33,7 @@ struct Cluster {
 // `points` are the scan's valid beams in beam order. Returns the number of
 // clusters written to `out` (every point lies in exactly one cluster); if
 // `out` is too small the tail is left out and the return equals out.size().
-[[nodiscard]] std::size_t find_clusters(std::span<const BeamPoint> points, double angle_increment,
+[[nodiscard]] std::size_t find_clusters(std::span<const core::BeamPoint> points, double angle_increment,
                                         const FitParams& params, std::span<Cluster> out) noexcept;
 
 }  // namespace nbvscout::fit

@@ -23,10 +23,12 @@
 #include <cstdint>
 #include <span>
 
+#include "core/beam_point.hpp"
+#include "core/point2f.hpp"
+#include "core/scan.hpp"
 #include "onboard/common/static_vector.hpp"
 #include "onboard/fit/breakpoint_clusterer.hpp"
 #include "onboard/fit/fit_params.hpp"
-#include "onboard/fit/scan.hpp"
 #include "onboard/fit/uv_split_fitter.hpp"
 #include "onboard/fit/vertex_refiner.hpp"
 
@@ -43,7 +45,7 @@ struct Polyline {
 
 template <std::size_t N>
 struct BasicFitResult {
-  StaticVector<Point2f, N> vertices;
+  StaticVector<core::Point2f, N> vertices;
   StaticVector<Polyline, N / 2 + 1> polylines;
   StaticVector<std::uint16_t, N> discarded;  // valid beams left out of every polyline
   std::uint16_t valid_beams = 0;
@@ -51,7 +53,7 @@ struct BasicFitResult {
   std::uint16_t refinements_kept = 0;      // clusters whose TLS vertices met the bound
   std::uint16_t refinements_rejected = 0;  // clusters that kept their chord vertices
 
-  [[nodiscard]] std::span<const Point2f> vertices_of(const Polyline& p) const noexcept {
+  [[nodiscard]] std::span<const core::Point2f> vertices_of(const Polyline& p) const noexcept {
     return vertices.span().subspan(p.vertex_begin, p.vertex_count);
   }
   void clear() noexcept {
@@ -62,7 +64,7 @@ struct BasicFitResult {
   }
 };
 
-using FitResult = BasicFitResult<kMaxBeams>;
+using FitResult = BasicFitResult<core::kMaxBeams>;
 
 template <std::size_t N>
 class BasicScanFitter {
@@ -70,7 +72,7 @@ class BasicScanFitter {
   // `params` must have passed validate() (done once, at configuration).
   explicit BasicScanFitter(const FitParams& params) noexcept : params_(params) {}
 
-  void fit(const BasicScan<N>& scan, BasicFitResult<N>& out) noexcept {
+  void fit(const core::BasicScan<N>& scan, BasicFitResult<N>& out) noexcept {
     out.clear();
     update_tables(scan);
     points_.clear();
@@ -78,11 +80,11 @@ class BasicScanFitter {
     for (std::size_t i = 0; i < count; ++i) {
       if (!scan.valid(i)) continue;
       const double r = scan.range[i];
-      (void)points_.push_back(BeamPoint{r * cos_[i], r * sin_[i], r, scan.bearing(i),
+      (void)points_.push_back(core::BeamPoint{r * cos_[i], r * sin_[i], r, scan.bearing(i),
                                         static_cast<std::uint16_t>(i)});
     }
     out.valid_beams = static_cast<std::uint16_t>(points_.size());
-    const std::span<const BeamPoint> all = points_.span();
+    const std::span<const core::BeamPoint> all = points_.span();
     const std::size_t n_clusters =
         find_clusters(all, scan.angle_increment, params_, std::span<Cluster>(clusters_));
     out.clusters = static_cast<std::uint16_t>(n_clusters);
@@ -90,7 +92,7 @@ class BasicScanFitter {
     // vertices can never push a point over the bound.
     const double epsilon = params_.epsilon_m - 1e-6;
     for (std::size_t c = 0; c < n_clusters; ++c) {
-      const std::span<const BeamPoint> pts = all.subspan(clusters_[c].begin, clusters_[c].size());
+      const std::span<const core::BeamPoint> pts = all.subspan(clusters_[c].begin, clusters_[c].size());
       if (pts.size() < params_.min_cluster_points) {
         discard(pts, out);
         continue;
@@ -103,11 +105,11 @@ class BasicScanFitter {
   }
 
   // The valid points of the last scan fitted, in beam order.
-  [[nodiscard]] std::span<const BeamPoint> points() const noexcept { return points_.span(); }
+  [[nodiscard]] std::span<const core::BeamPoint> points() const noexcept { return points_.span(); }
   [[nodiscard]] const FitParams& params() const noexcept { return params_; }
 
  private:
-  void update_tables(const BasicScan<N>& scan) noexcept {
+  void update_tables(const core::BasicScan<N>& scan) noexcept {
     if (scan.angle_min == table_min_ && scan.angle_increment == table_increment_ &&
         scan.count <= table_count_) {
       return;
@@ -121,18 +123,18 @@ class BasicScanFitter {
     table_count_ = scan.count;
   }
 
-  void discard(std::span<const BeamPoint> pts, BasicFitResult<N>& out) noexcept {
-    for (const BeamPoint& p : pts) (void)out.discarded.push_back(p.beam);
+  void discard(std::span<const core::BeamPoint> pts, BasicFitResult<N>& out) noexcept {
+    for (const core::BeamPoint& p : pts) (void)out.discarded.push_back(p.beam);
   }
 
-  void emit(std::span<const BeamPoint> pts, std::span<const std::uint16_t> breaks, double epsilon,
+  void emit(std::span<const core::BeamPoint> pts, std::span<const std::uint16_t> breaks, double epsilon,
             BasicFitResult<N>& out) noexcept {
     if (breaks.size() < 2 || out.polylines.full() ||
         out.vertices.size() + breaks.size() > out.vertices.capacity()) {
       discard(pts, out);
       return;
     }
-    const std::span<Point2f> refined(refined_.data(), breaks.size());
+    const std::span<core::Point2f> refined(refined_.data(), breaks.size());
     bool use_refined = false;
     if (params_.refine_vertices) {
       use_refined = refine_vertices(pts, breaks, epsilon, refined);
@@ -144,20 +146,20 @@ class BasicScanFitter {
     }
     const auto begin = static_cast<std::uint16_t>(out.vertices.size());
     for (std::size_t t = 0; t < breaks.size(); ++t) {
-      const BeamPoint& p = pts[breaks[t]];
+      const core::BeamPoint& p = pts[breaks[t]];
       (void)out.vertices.push_back(use_refined ? refined[t]
-                                               : Point2f{static_cast<float>(p.x), static_cast<float>(p.y)});
+                                               : core::Point2f{static_cast<float>(p.x), static_cast<float>(p.y)});
     }
     (void)out.polylines.push_back(Polyline{pts.front().beam, pts.back().beam, begin,
                                            static_cast<std::uint16_t>(breaks.size())});
   }
 
   FitParams params_;
-  StaticVector<BeamPoint, N> points_;
+  StaticVector<core::BeamPoint, N> points_;
   std::array<Cluster, N> clusters_{};
   std::array<std::uint16_t, N> breaks_{};
   std::array<IndexRange, N> stack_{};
-  std::array<Point2f, N> refined_{};
+  std::array<core::Point2f, N> refined_{};
   std::array<double, N> cos_{};
   std::array<double, N> sin_{};
   float table_min_ = std::nanf("");
@@ -165,6 +167,6 @@ class BasicScanFitter {
   std::uint16_t table_count_ = 0;
 };
 
-using ScanFitter = BasicScanFitter<kMaxBeams>;
+using ScanFitter = BasicScanFitter<core::kMaxBeams>;
 
 }  // namespace nbvscout::fit

@@ -31,7 +31,7 @@ struct ChordLine {
   double bound = 0.0;
 };
 
-bool chord_line(const BeamPoint& pi, const BeamPoint& pj, double epsilon, ChordLine& line) noexcept {
+bool chord_line(const core::BeamPoint& pi, const core::BeamPoint& pj, double epsilon, ChordLine& line) noexcept {
   const double det = pi.x * pj.y - pj.x * pi.y;
   if (std::abs(det) <= 1e-9 * pi.r * pj.r || pj.bearing - pi.bearing >= std::numbers::pi) return false;
   line.b = (pj.y - pi.y) / det;
@@ -40,7 +40,7 @@ bool chord_line(const BeamPoint& pi, const BeamPoint& pj, double epsilon, ChordL
   return true;
 }
 
-Worst worst_uv_deviation(std::span<const BeamPoint> points, std::size_t first, std::size_t last,
+Worst worst_uv_deviation(std::span<const core::BeamPoint> points, std::size_t first, std::size_t last,
                          double epsilon) noexcept {
   Worst worst{0.0, (first + last) / 2};
   if (last <= first + 1) return worst;
@@ -63,7 +63,7 @@ Worst worst_uv_deviation(std::span<const BeamPoint> points, std::size_t first, s
 
 // Exact (x, y) check of every segment; inserts a breakpoint at the worst
 // point of a violating segment. Returns the new breakpoint count.
-std::size_t enforce_exact_bound(std::span<const BeamPoint> points, double epsilon,
+std::size_t enforce_exact_bound(std::span<const core::BeamPoint> points, double epsilon,
                                 std::span<std::uint16_t> breaks, std::size_t n) noexcept {
   std::size_t t = 0;
   while (t + 1 < n) {
@@ -92,7 +92,7 @@ std::size_t enforce_exact_bound(std::span<const BeamPoint> points, double epsilo
 
 }  // namespace
 
-bool chord_within_bound(std::span<const BeamPoint> points, std::size_t first, std::size_t last,
+bool chord_within_bound(std::span<const core::BeamPoint> points, std::size_t first, std::size_t last,
                         double epsilon_m) noexcept {
   if (last <= first + 1) return true;
   ChordLine line;
@@ -103,7 +103,7 @@ bool chord_within_bound(std::span<const BeamPoint> points, std::size_t first, st
   return true;
 }
 
-std::size_t fit_breakpoints(std::span<const BeamPoint> points, double epsilon_m,
+std::size_t fit_breakpoints(std::span<const core::BeamPoint> points, double epsilon_m,
                             std::span<std::uint16_t> breaks, std::span<IndexRange> stack) noexcept {
   const std::size_t m = points.size();
   if (m < 2 || breaks.size() < m || stack.size() < m) return 0;

@@ -32,7 +32,8 @@
 #include <cstdint>
 #include <span>
 
-#include "onboard/fit/scan.hpp"
+#include "core/beam_point.hpp"
+#include "core/scan.hpp"
 
 namespace nbvscout::fit {
 
@@ -45,13 +46,13 @@ struct IndexRange {
 // first 0 and the last points.size() - 1. `breaks` and `stack` need
 // points.size() entries each. Returns the number of breakpoints (0 if the
 // spans are too small or there are fewer than 2 points).
-[[nodiscard]] std::size_t fit_breakpoints(std::span<const BeamPoint> points, double epsilon_m,
+[[nodiscard]] std::size_t fit_breakpoints(std::span<const core::BeamPoint> points, double epsilon_m,
                                           std::span<std::uint16_t> breaks,
                                           std::span<IndexRange> stack) noexcept;
 
 // True if every point strictly between first and last is within epsilon of
 // the chord, by the (u, v) test above.
-[[nodiscard]] bool chord_within_bound(std::span<const BeamPoint> points, std::size_t first,
+[[nodiscard]] bool chord_within_bound(std::span<const core::BeamPoint> points, std::size_t first,
                                       std::size_t last, double epsilon_m) noexcept;
 
 }  // namespace nbvscout::fit

@@ -17,7 +17,7 @@ struct Line {
   double c = 0.0;
 };
 
-Line total_least_squares(std::span<const BeamPoint> points, std::size_t first, std::size_t last) noexcept {
+Line total_least_squares(std::span<const core::BeamPoint> points, std::size_t first, std::size_t last) noexcept {
   // One pass of sums about the first point (which keeps them well conditioned).
   const double ox = points[first].x;
   const double oy = points[first].y;
@@ -65,15 +65,15 @@ Line total_least_squares(std::span<const BeamPoint> points, std::size_t first, s
   return line;
 }
 
-Point2f project(const Line& l, double x, double y) noexcept {
+core::Point2f project(const Line& l, double x, double y) noexcept {
   const double d = l.nx * x + l.ny * y - l.c;
-  return Point2f{static_cast<float>(x - d * l.nx), static_cast<float>(y - d * l.ny)};
+  return core::Point2f{static_cast<float>(x - d * l.nx), static_cast<float>(y - d * l.ny)};
 }
 
 }  // namespace
 
-bool polyline_within_bound(std::span<const BeamPoint> points, std::span<const std::uint16_t> breaks,
-                           std::span<const Point2f> vertices, double epsilon_m) noexcept {
+bool polyline_within_bound(std::span<const core::BeamPoint> points, std::span<const std::uint16_t> breaks,
+                           std::span<const core::Point2f> vertices, double epsilon_m) noexcept {
   const std::size_t n = breaks.size();
   if (n < 2 || vertices.size() < n) return false;
   const double limit = epsilon_m * epsilon_m;
@@ -92,8 +92,8 @@ bool polyline_within_bound(std::span<const BeamPoint> points, std::span<const st
   return !pending_break;
 }
 
-bool refine_vertices(std::span<const BeamPoint> points, std::span<const std::uint16_t> breaks,
-                     double epsilon_m, std::span<Point2f> out) noexcept {
+bool refine_vertices(std::span<const core::BeamPoint> points, std::span<const std::uint16_t> breaks,
+                     double epsilon_m, std::span<core::Point2f> out) noexcept {
   const std::size_t n = breaks.size();
   if (n < 2 || out.size() < n) return false;
   constexpr double kMinSinAngle = 0.0348994967;  // sin(2 deg)
@@ -101,21 +101,21 @@ bool refine_vertices(std::span<const BeamPoint> points, std::span<const std::uin
   out[0] = project(previous, points[breaks[0]].x, points[breaks[0]].y);
   for (std::size_t t = 1; t + 1 < n; ++t) {
     const Line next = total_least_squares(points, breaks[t], breaks[t + 1]);
-    const BeamPoint& p = points[breaks[t]];
+    const core::BeamPoint& p = points[breaks[t]];
     const double det = previous.nx * next.ny - previous.ny * next.nx;
     bool placed = false;
     if (std::abs(det) >= kMinSinAngle) {
       const double x = (previous.c * next.ny - previous.ny * next.c) / det;
       const double y = (previous.nx * next.c - previous.c * next.nx) / det;
       if ((x - p.x) * (x - p.x) + (y - p.y) * (y - p.y) <= 4.0 * epsilon_m * epsilon_m) {
-        out[t] = Point2f{static_cast<float>(x), static_cast<float>(y)};
+        out[t] = core::Point2f{static_cast<float>(x), static_cast<float>(y)};
         placed = true;
       }
     }
     if (!placed) {
-      const Point2f a = project(previous, p.x, p.y);
-      const Point2f b = project(next, p.x, p.y);
-      out[t] = Point2f{0.5F * (a.x + b.x), 0.5F * (a.y + b.y)};
+      const core::Point2f a = project(previous, p.x, p.y);
+      const core::Point2f b = project(next, p.x, p.y);
+      out[t] = core::Point2f{0.5F * (a.x + b.x), 0.5F * (a.y + b.y)};
     }
     previous = next;
   }

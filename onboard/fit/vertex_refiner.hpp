@@ -18,22 +18,24 @@
 #include <cstdint>
 #include <span>
 
-#include "onboard/fit/scan.hpp"
+#include "core/beam_point.hpp"
+#include "core/point2f.hpp"
+#include "core/scan.hpp"
 
 namespace nbvscout::fit {
 
 // Writes breaks.size() vertices into `out` (which must hold that many) and
 // returns true when the refined polyline meets the epsilon bound for every
 // point of `points`.
-[[nodiscard]] bool refine_vertices(std::span<const BeamPoint> points,
+[[nodiscard]] bool refine_vertices(std::span<const core::BeamPoint> points,
                                    std::span<const std::uint16_t> breaks, double epsilon_m,
-                                   std::span<Point2f> out) noexcept;
+                                   std::span<core::Point2f> out) noexcept;
 
 // True if every point lies within epsilon of the polyline `vertices`, whose
 // vertex t sits at breakpoint breaks[t] (points between two breakpoints are
 // checked against that segment, a breakpoint against both of its segments).
-[[nodiscard]] bool polyline_within_bound(std::span<const BeamPoint> points,
+[[nodiscard]] bool polyline_within_bound(std::span<const core::BeamPoint> points,
                                          std::span<const std::uint16_t> breaks,
-                                         std::span<const Point2f> vertices, double epsilon_m) noexcept;
+                                         std::span<const core::Point2f> vertices, double epsilon_m) noexcept;
 
 }  // namespace nbvscout::fit

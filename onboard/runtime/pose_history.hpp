@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "onboard/base/pose2d.hpp"
+#include "core/pose2.hpp"
 
 namespace nbvscout::runtime {
 
@@ -22,7 +22,7 @@ class PoseHistory {
  public:
   static constexpr std::size_t kCapacity = 32;  // 640 ms at 50 Hz
 
-  void add(std::int64_t t_ns, const base::Pose2D& pose) noexcept {
+  void add(std::int64_t t_ns, const core::Pose2& pose) noexcept {
     if (size_ > 0 && t_ns <= entries_[newest()].t_ns) return;
     entries_[(head_ + size_) % kCapacity] = Entry{t_ns, pose};
     if (size_ < kCapacity) {
@@ -32,7 +32,7 @@ class PoseHistory {
     }
   }
 
-  [[nodiscard]] base::Pose2D at(std::int64_t t_ns) const noexcept {
+  [[nodiscard]] core::Pose2 at(std::int64_t t_ns) const noexcept {
     if (size_ == 0) return {};
     if (t_ns >= entries_[newest()].t_ns) return entries_[newest()].pose;
     if (t_ns <= entries_[head_].t_ns) return entries_[head_].pose;
@@ -53,7 +53,7 @@ class PoseHistory {
  private:
   struct Entry {
     std::int64_t t_ns = 0;
-    base::Pose2D pose;
+    core::Pose2 pose;
   };
   [[nodiscard]] std::size_t newest() const noexcept { return (head_ + size_ - 1) % kCapacity; }
 

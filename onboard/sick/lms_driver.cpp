@@ -56,7 +56,7 @@ void LmsDriver::run_actions(double now) noexcept {
 void LmsDriver::handle(TelegramFramer::Event event, const TelegramView& view) noexcept {
   const double now = seconds(read_stamp_ns_);
   if (!session_.on_event(event, view, now)) return;
-  fit::Scan& s = scan_.scan;
+  core::Scan& s = scan_.scan;
   const MeasuredValuesHeader& h = scan_.header;
   const SessionConfig& c = config_.session;
   const std::size_t full = session_.beams();

@@ -61,7 +61,7 @@ class LineParser {
   }
   // True if the line has nothing left.
   bool at_end() { return !tokens_.next(); }
-  bool pose(const char* x, const char* y, const char* theta, Pose2& out) {
+  bool pose(const char* x, const char* y, const char* theta, core::Pose2& out) {
     return number(x, out.x) && number(y, out.y) && number(theta, out.theta);
   }
   bool fail(const std::string& message) {
@@ -218,15 +218,15 @@ ScanGeometry geometry_for(std::size_t beams, BearingConvention convention) noexc
 }
 
 bool to_scan(const LaserRecord& record, BearingConvention convention, double max_valid_range_m,
-             fit::Scan& out) noexcept {
+             core::Scan& out) noexcept {
   const std::size_t n = record.ranges.size();
-  if (n < 2 || n > fit::Scan::capacity()) return false;
+  if (n < 2 || n > core::Scan::capacity()) return false;
   const ScanGeometry g = geometry_for(n, convention);
   out.stamp_s = record.timestamp;
   out.angle_min = g.angle_min;
   out.angle_increment = g.angle_increment;
   out.count = static_cast<std::uint16_t>(n);
-  for (std::size_t i = 0; i < n; ++i) out.range[i] = fit::sanitize_range(record.ranges[i], 0.0, max_valid_range_m);
+  for (std::size_t i = 0; i < n; ++i) out.range[i] = core::sanitize_range(record.ranges[i], 0.0, max_valid_range_m);
   return true;
 }
 

@@ -14,7 +14,7 @@
 // rest is skipped, so no input grows the line buffer without bound.
 //
 // This is a tool-side reader (it allocates); scans reach the onboard fitter
-// through to_scan(), which fills the fixed-capacity fit::Scan.
+// through to_scan(), which fills the fixed-capacity core::Scan.
 #pragma once
 
 #include <cstddef>
@@ -25,28 +25,23 @@
 #include <string_view>
 #include <vector>
 
-#include "onboard/fit/scan.hpp"
+#include "core/pose2.hpp"
+#include "core/scan.hpp"
 
 namespace nbvscout::carmen {
-
-struct Pose2 {
-  double x = 0.0;      // metres
-  double y = 0.0;      // metres
-  double theta = 0.0;  // radians
-};
 
 struct LaserRecord {
   std::size_t line = 0;  // 1-based line number in the file
   double timestamp = 0.0;
   std::vector<float> ranges;  // metres, as logged
-  Pose2 pose;                 // corrected pose (ground truth in *-corrected logs)
-  Pose2 odom;                 // odometry pose printed on the FLASER line
+  core::Pose2 pose;                 // corrected pose (ground truth in *-corrected logs)
+  core::Pose2 odom;                 // odometry pose printed on the FLASER line
 };
 
 struct OdomRecord {
   std::size_t line = 0;
   double timestamp = 0.0;
-  Pose2 pose;
+  core::Pose2 pose;
   double tv = 0.0;  // m/s
   double rv = 0.0;  // rad/s
 };
@@ -96,9 +91,9 @@ struct ScanGeometry {
 inline constexpr double kDefaultMaxValidRange = 50.0;
 
 // Fills `out` from a record: NaN, inf, negative, zero and max-range readings
-// become invalid beams. False if the record has more beams than fit::Scan
+// become invalid beams. False if the record has more beams than core::Scan
 // holds or fewer than 2.
 [[nodiscard]] bool to_scan(const LaserRecord& record, BearingConvention convention,
-                           double max_valid_range_m, fit::Scan& out) noexcept;
+                           double max_valid_range_m, core::Scan& out) noexcept;
 
 }  // namespace nbvscout::carmen

@@ -47,7 +47,7 @@ void DriveEmulator::advance(std::int64_t now_ns, Frames& out) {
   right_.poll(now_ns, out);
 }
 
-void DriveEmulator::on_frame(const canopen::CanFrame& f, std::int64_t now_ns, Frames& out) {
+void DriveEmulator::on_frame(const core::CanFrame& f, std::int64_t now_ns, Frames& out) {
   advance(now_ns, out);
   left_.on_frame(f, now_ns, out);
   right_.on_frame(f, now_ns, out);

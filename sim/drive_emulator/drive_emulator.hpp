@@ -21,9 +21,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/pose2.hpp"
 #include "onboard/base/base_config.hpp"
 #include "onboard/base/diff_drive_kinematics.hpp"
-#include "onboard/base/pose2d.hpp"
+#include "onboard/base/twist2d.hpp"
 #include "sim/drive_emulator/emulated_drive.hpp"
 #include "sim/drive_emulator/wheel_travel_sink.hpp"
 
@@ -46,14 +47,14 @@ class DriveEmulator {
   explicit DriveEmulator(const DriveEmulatorOptions& options);
 
   void power_on(std::int64_t now_ns, Frames& out);
-  void on_frame(const canopen::CanFrame& f, std::int64_t now_ns, Frames& out);
+  void on_frame(const core::CanFrame& f, std::int64_t now_ns, Frames& out);
   void advance(std::int64_t now_ns, Frames& out);
 
   [[nodiscard]] EmulatedDrive& drive(Side s) { return s == Side::kLeft ? left_ : right_; }
   [[nodiscard]] const EmulatedDrive& drive(Side s) const { return s == Side::kLeft ? left_ : right_; }
-  [[nodiscard]] const base::Pose2D& ground_truth() const { return truth_; }
+  [[nodiscard]] const core::Pose2& ground_truth() const { return truth_; }
   [[nodiscard]] base::Twist2D ground_truth_twist() const { return twist_; }
-  void reset_ground_truth(base::Pose2D pose) { truth_ = pose; }
+  void reset_ground_truth(core::Pose2 pose) { truth_ = pose; }
   // Every later integration step's wheel travel goes to `sink` (nullptr: none).
   void set_wheel_travel_sink(WheelTravelSink* sink) { sink_ = sink; }
 
@@ -62,7 +63,7 @@ class DriveEmulator {
   base::DiffDriveKinematics kinematics_;
   EmulatedDrive left_;
   EmulatedDrive right_;
-  base::Pose2D truth_{};
+  core::Pose2 truth_{};
   base::Twist2D twist_{};
   WheelTravelSink* sink_ = nullptr;
   std::int64_t now_ns_ = 0;

@@ -15,7 +15,7 @@ namespace cia402 = canopen::cia402;
 EmulatedDrive::EmulatedDrive(const EmulatedDriveOptions& options)
     : rng_(options.seed), noise_sigma_(options.encoder_noise_counts), node_(options.node_id) {}
 
-void EmulatedDrive::emit(const co::CanFrame& f, Frames& out) const {
+void EmulatedDrive::emit(const core::CanFrame& f, Frames& out) const {
   if (!silent_) out.push_back(f);
 }
 
@@ -47,7 +47,7 @@ std::int32_t EmulatedDrive::reported_position() {
 void EmulatedDrive::inject_fault(std::uint16_t error_code, Frames& out) {
   error_code_ = error_code;
   device_.raise_fault();
-  co::CanFrame emcy;
+  core::CanFrame emcy;
   emcy.id = co::cob_id(co::kEmcyBase, node_);
   emcy.len = 8;
   emcy.data[0] = static_cast<std::uint8_t>(error_code & 0xFFU);
@@ -94,7 +94,7 @@ void EmulatedDrive::poll(std::int64_t now_ns, Frames& out) {
   if (next_heartbeat_ns_ <= now_ns) next_heartbeat_ns_ = now_ns + period;
 }
 
-void EmulatedDrive::on_frame(const co::CanFrame& f, std::int64_t now_ns, Frames& out) {
+void EmulatedDrive::on_frame(const core::CanFrame& f, std::int64_t now_ns, Frames& out) {
   if (const auto nmt = co::decode_nmt(f)) {
     if (nmt->node != 0 && nmt->node != node_) return;
     switch (nmt->command) {

@@ -30,7 +30,7 @@
 #include <random>
 #include <vector>
 
-#include "onboard/canopen/can_frame.hpp"
+#include "core/can_frame.hpp"
 #include "onboard/canopen/cia402_device.hpp"
 #include "onboard/canopen/nmt.hpp"
 #include "onboard/canopen/sdo.hpp"
@@ -45,12 +45,12 @@ struct EmulatedDriveOptions {
 
 class EmulatedDrive {
  public:
-  using Frames = std::vector<canopen::CanFrame>;
+  using Frames = std::vector<core::CanFrame>;
 
   explicit EmulatedDrive(const EmulatedDriveOptions& options);
 
   void power_on(std::int64_t now_ns, Frames& out);
-  void on_frame(const canopen::CanFrame& f, std::int64_t now_ns, Frames& out);
+  void on_frame(const core::CanFrame& f, std::int64_t now_ns, Frames& out);
   // Integrates the motor over dt seconds.
   void advance(double dt);
   // Sends a heartbeat when one is due.
@@ -74,7 +74,7 @@ class EmulatedDrive {
   [[nodiscard]] std::uint32_t master_heartbeat_losses() const { return master_heartbeat_losses_; }
 
  private:
-  void emit(const canopen::CanFrame& f, Frames& out) const;
+  void emit(const core::CanFrame& f, Frames& out) const;
   void handle_sdo(const canopen::SdoRequest& r, Frames& out);
   void reset_communication(std::int64_t now_ns, Frames& out);
   [[nodiscard]] std::int32_t reported_position();

@@ -25,7 +25,7 @@ class EmulatorNode {
   }
 
   void pump(std::int64_t now_ns) {
-    canopen::TimedCanFrame f;
+    core::TimedCanFrame f;
     for (;;) {
       const hal::ReceiveStatus s = bus_->receive(f);
       if (s == hal::ReceiveStatus::kEmpty || s == hal::ReceiveStatus::kError) break;
@@ -44,7 +44,7 @@ class EmulatorNode {
 
  private:
   void flush() {
-    for (const canopen::CanFrame& f : out_) {
+    for (const core::CanFrame& f : out_) {
       if (bus_->send(f) == hal::SendStatus::kOk) {
         ++tx_frames_;
       } else {

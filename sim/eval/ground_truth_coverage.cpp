@@ -9,7 +9,7 @@
 
 namespace nbvscout::eval {
 
-std::optional<GroundTruthCoverage> GroundTruthCoverage::load(const std::filesystem::path& map, layout::Pose2 start,
+std::optional<GroundTruthCoverage> GroundTruthCoverage::load(const std::filesystem::path& map, core::Pose2 start,
                                                              double robot_radius_m, std::string& error) {
   const world::WorldConfig wc;
   std::optional<world::FloorPlan> plan = world::FloorPlan::load(map, wc.map, error);
@@ -25,7 +25,7 @@ double GroundTruthCoverage::of(const layout::LayoutModel& model) const {
   for (const layout::LabelledRing& ring : model.region.rings) {
     world::Ring r;
     for (const ClipperLib::IntPoint& p : ring.path) {
-      const layout::Vec2 w = start_.apply({layout::to_m(p.X), layout::to_m(p.Y)});
+      const core::Vec2 w = start_.apply({layout::to_m(p.X), layout::to_m(p.Y)});
       r.push_back({w.x, w.y});
     }
     rings.push_back(std::move(r));

@@ -29,17 +29,17 @@ class GroundTruthCoverage {
   // map settings), the robot's power-on pose in it and the robot's radius
   // (the planner's). nullopt with `error` set when the plan does not load or
   // the robot does not fit at the start.
-  [[nodiscard]] static std::optional<GroundTruthCoverage> load(const std::filesystem::path& map, layout::Pose2 start,
+  [[nodiscard]] static std::optional<GroundTruthCoverage> load(const std::filesystem::path& map, core::Pose2 start,
                                                                double robot_radius_m, std::string& error);
 
   // The coverage of `model`'s free region, in [0, 1].
   [[nodiscard]] double of(const layout::LayoutModel& model) const;
 
  private:
-  GroundTruthCoverage(world::ReachableArea truth, layout::Pose2 start) : truth_(std::move(truth)), start_(start) {}
+  GroundTruthCoverage(world::ReachableArea truth, core::Pose2 start) : truth_(std::move(truth)), start_(start) {}
 
   world::ReachableArea truth_;
-  layout::Pose2 start_;
+  core::Pose2 start_;
 };
 
 }  // namespace nbvscout::eval

@@ -20,7 +20,7 @@
 
 namespace {
 
-std::optional<nbvscout::layout::Pose2> parse_pose(const std::string& text) {
+std::optional<nbvscout::core::Pose2> parse_pose(const std::string& text) {
   std::array<double, 3> v{};
   std::istringstream in(text);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -28,7 +28,7 @@ std::optional<nbvscout::layout::Pose2> parse_pose(const std::string& text) {
     if (i < 2 && in.get() != ',') return std::nullopt;
   }
   if (in.peek() != std::char_traits<char>::eof()) return std::nullopt;
-  return nbvscout::layout::Pose2{v[0], v[1], v[2]};
+  return nbvscout::core::Pose2{v[0], v[1], v[2]};
 }
 
 }  // namespace
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   cov->add_option("--layout", layout_path, "layout JSON written by nbvscout-nbv")->required()->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
 
-  const std::optional<nbvscout::layout::Pose2> pose = parse_pose(start);
+  const std::optional<nbvscout::core::Pose2> pose = parse_pose(start);
   if (!pose) {
     std::cerr << "nbvscout-eval: --start must be x,y,yaw (got '" << start << "')\n";
     return 2;

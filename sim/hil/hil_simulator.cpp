@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "core/angle.hpp"
 #include "hal/can/socket_can_bus.hpp"
 #include "hal/can/virtual_can_bus.hpp"
 
@@ -26,11 +26,6 @@ const char* describe(world::PlaceStatus s) {
       return "the start pose is not finite";
   }
   return "unknown";
-}
-
-double wrap(double a) {
-  a = std::remainder(a, 2.0 * std::numbers::pi);
-  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
 }
 
 }  // namespace
@@ -108,7 +103,7 @@ bool HilSimulator::open(const HilOptions& options, std::int64_t now_ns, std::str
 }
 
 void HilSimulator::send(const sim::DriveEmulator::Frames& frames) {
-  for (const canopen::CanFrame& f : frames) (void)bus_->send(f);
+  for (const core::CanFrame& f : frames) (void)bus_->send(f);
 }
 
 std::int64_t HilSimulator::step(std::int64_t now_ns) {
@@ -167,9 +162,9 @@ HilState HilSimulator::state(std::int64_t now_ns) const {
   HilState s;
   s.t_s = static_cast<double>(now_ns - start_ns_) * 1e-9;
   s.pose = robot_->pose();
-  s.pose.yaw = wrap(s.pose.yaw);
+  s.pose.theta = core::wrap_angle_half_open(s.pose.theta);
   s.sensor_pose = source_->last_pose();
-  s.sensor_pose.yaw = wrap(s.sensor_pose.yaw);
+  s.sensor_pose.theta = core::wrap_angle_half_open(s.sensor_pose.theta);
   s.v_mps = body_->v();
   s.omega_radps = body_->omega();
   s.odometer_m = robot_->odometer_m();

@@ -57,7 +57,7 @@ namespace nbvscout::hil {
 
 struct HilOptions {
   SimConfig config;
-  world::Pose2 start;     // the robot's pose at power-on, world frame
+  core::Pose2 start;     // the robot's pose at power-on, world frame
   double speed_up = 1.0;  // motion seconds per wall second, (0, 100]
   std::string link;       // path the pty's slave is linked at
   std::string backend;    // "socketcan", "virtual", or "auto" (SocketCAN if it opens, else virtual)
@@ -67,8 +67,8 @@ struct HilOptions {
 
 struct HilState {
   double t_s = 0.0;          // wall seconds since open()
-  world::Pose2 pose;         // the robot's true pose (yaw wrapped to (-pi, pi])
-  world::Pose2 sensor_pose;  // the laser's, at the last scan
+  core::Pose2 pose;         // the robot's true pose (yaw wrapped to (-pi, pi])
+  core::Pose2 sensor_pose;  // the laser's, at the last scan
   double v_mps = 0.0;        // true speed (motion time)
   double omega_radps = 0.0;
   double odometer_m = 0.0;
@@ -87,7 +87,7 @@ struct HilState {
 
 struct CollisionEvent {
   double t_s = 0.0;
-  world::Pose2 pose;  // where the wall stopped the robot
+  core::Pose2 pose;  // where the wall stopped the robot
   std::uint32_t count = 0;
 };
 

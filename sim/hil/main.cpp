@@ -55,7 +55,7 @@ std::int64_t monotonic_ns() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-bool parse_pose(const std::string& text, nbvscout::world::Pose2& pose) {
+bool parse_pose(const std::string& text, nbvscout::core::Pose2& pose) {
   std::vector<double> v;
   std::stringstream in(text);
   std::string item;
@@ -78,7 +78,7 @@ void emit(const json& j) {
   std::fflush(stdout);
 }
 
-json pose_json(const nbvscout::world::Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"yaw", p.yaw}}; }
+json pose_json(const nbvscout::core::Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"yaw", p.theta}}; }
 
 // How late the loop ran: the longest time between two passes, and the
 // passes that came more than kLateNs after the one before.
@@ -105,7 +105,7 @@ json state_json(const hil::HilState& s, std::uint64_t bad_commands, const LoopSt
           {"t", s.t_s},
           {"x", s.pose.x},
           {"y", s.pose.y},
-          {"yaw", s.pose.yaw},
+          {"yaw", s.pose.theta},
           {"v", s.v_mps},
           {"omega", s.omega_radps},
           {"odometer_m", s.odometer_m},
@@ -265,7 +265,7 @@ int run(int argc, char** argv) {
             {"t", c->t_s},
             {"x", c->pose.x},
             {"y", c->pose.y},
-            {"yaw", c->pose.yaw},
+            {"yaw", c->pose.theta},
             {"count", c->count}});
     }
     if (now >= next_report) {

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <span>
 
+#include "core/pose2.hpp"
 #include "sim/lms_emulator/scan_source.hpp"
 #include "sim/world/geometry.hpp"
 #include "sim/world/robot_scan_source.hpp"
@@ -41,12 +42,12 @@ class WorldLaserSource final : public lms_emulator::ScanSource {
   [[nodiscard]] std::uint64_t scans() const noexcept { return scans_; }
   [[nodiscard]] std::uint64_t bad_requests() const noexcept { return bad_requests_; }
   // Sensor pose (world frame) and emulator time of the last scan.
-  [[nodiscard]] const world::Pose2& last_pose() const noexcept { return last_pose_; }
+  [[nodiscard]] const core::Pose2& last_pose() const noexcept { return last_pose_; }
   [[nodiscard]] double last_t_s() const noexcept { return last_t_s_; }
 
  private:
   world::RobotScanSource& laser_;
-  world::Pose2 last_pose_;
+  core::Pose2 last_pose_;
   double last_t_s_ = 0.0;
   std::uint64_t scans_ = 0;
   std::uint64_t bad_requests_ = 0;

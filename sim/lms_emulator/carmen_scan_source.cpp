@@ -51,7 +51,7 @@ bool CarmenScanSource::scan_at(double t_s, const BeamGeometry& g, std::span<floa
       ranges_m[i] = std::nanf("");
       continue;
     }
-    ranges_m[i] = fit::sanitize_range(rec.ranges[static_cast<std::size_t>(k)], 0.0, max_range_);
+    ranges_m[i] = core::sanitize_range(rec.ranges[static_cast<std::size_t>(k)], 0.0, max_range_);
   }
   return true;
 }

@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     world = std::make_unique<em::RectangleRoom>(size[0], size[1]);
-    source = std::make_unique<em::RaycastScanSource>(*world, em::Pose2d{pose[0], pose[1], pose[2]}, max_range);
+    source = std::make_unique<em::RaycastScanSource>(*world, nbvscout::core::Pose2{pose[0], pose[1], pose[2]}, max_range);
   }
 
   std::string error;

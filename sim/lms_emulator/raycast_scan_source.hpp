@@ -7,24 +7,19 @@
 
 #include <cmath>
 
+#include "core/pose2.hpp"
 #include "sim/lms_emulator/ray_caster.hpp"
 #include "sim/lms_emulator/scan_source.hpp"
 
 namespace nbvscout::lms_emulator {
 
-struct Pose2d {
-  double x = 0.0;      // metres
-  double y = 0.0;      // metres
-  double theta = 0.0;  // radians
-};
-
 class RaycastScanSource final : public ScanSource {
  public:
-  RaycastScanSource(const RayCaster& world, Pose2d pose, double max_range_m) noexcept
+  RaycastScanSource(const RayCaster& world, core::Pose2 pose, double max_range_m) noexcept
       : world_(world), pose_(pose), max_range_(max_range_m) {}
 
-  void set_pose(Pose2d pose) noexcept { pose_ = pose; }
-  [[nodiscard]] Pose2d pose() const noexcept { return pose_; }
+  void set_pose(core::Pose2 pose) noexcept { pose_ = pose; }
+  [[nodiscard]] core::Pose2 pose() const noexcept { return pose_; }
 
   bool scan_at(double, const BeamGeometry& g, std::span<float> ranges_m) override {
     for (std::size_t i = 0; i < g.beams && i < ranges_m.size(); ++i) {
@@ -37,7 +32,7 @@ class RaycastScanSource final : public ScanSource {
 
  private:
   const RayCaster& world_;
-  Pose2d pose_;
+  core::Pose2 pose_;
   double max_range_;
 };
 

@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "core/vec2.hpp"
 #include "sim/world/geometry.hpp"
 
 namespace nbvscout::world {
@@ -23,7 +24,7 @@ inline constexpr double kClipperUnitsPerMetre = 1000.0;
 [[nodiscard]] inline ClipperLib::Path to_clipper(const Ring& ring) {
   ClipperLib::Path path;
   path.reserve(ring.size());
-  for (const Vec2& p : ring) path.emplace_back(to_clipper_units(p.x), to_clipper_units(p.y));
+  for (const core::Vec2& p : ring) path.emplace_back(to_clipper_units(p.x), to_clipper_units(p.y));
   return path;
 }
 

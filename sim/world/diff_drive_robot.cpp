@@ -12,23 +12,23 @@ constexpr int kMaxChords = 64;
 constexpr int kBisections = 12;
 
 // Pose after driving (v, omega) for time t from p.
-Pose2 advance(const Pose2& p, double v, double omega, double t) noexcept {
+core::Pose2 advance(const core::Pose2& p, double v, double omega, double t) noexcept {
   const double dth = omega * t;
   if (std::abs(dth) < 1e-9) {
-    const double c = std::cos(p.yaw + 0.5 * dth);
-    const double s = std::sin(p.yaw + 0.5 * dth);
-    return {p.x + v * t * c, p.y + v * t * s, p.yaw + dth};
+    const double c = std::cos(p.theta + 0.5 * dth);
+    const double s = std::sin(p.theta + 0.5 * dth);
+    return {p.x + v * t * c, p.y + v * t * s, p.theta + dth};
   }
   const double r = v / omega;
-  return {p.x + r * (std::sin(p.yaw + dth) - std::sin(p.yaw)), p.y - r * (std::cos(p.yaw + dth) - std::cos(p.yaw)),
-          p.yaw + dth};
+  return {p.x + r * (std::sin(p.theta + dth) - std::sin(p.theta)), p.y - r * (std::cos(p.theta + dth) - std::cos(p.theta)),
+          p.theta + dth};
 }
 
 }  // namespace
 
-PlaceStatus DiffDriveRobot::place(const Pose2& pose) noexcept {
-  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw)) return PlaceStatus::kBadPose;
-  const Vec2 c{pose.x, pose.y};
+PlaceStatus DiffDriveRobot::place(const core::Pose2& pose) noexcept {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return PlaceStatus::kBadPose;
+  const core::Vec2 c{pose.x, pose.y};
   if (!plan_.is_free(c)) return PlaceStatus::kNotFree;
   if (plan_.index().touches(c, c, radius_)) return PlaceStatus::kTouchesWall;
   pose_ = pose;
@@ -51,15 +51,15 @@ MoveStatus DiffDriveRobot::step(double v, double omega, double dt) noexcept {
   }
   const SegmentGrid& walls = plan_.index();
   const double piece = dt / chords;
-  Pose2 from = pose_;
+  core::Pose2 from = pose_;
   for (int k = 0; k < chords; ++k) {
-    const Pose2 to = advance(from, v, omega, piece);
+    const core::Pose2 to = advance(from, v, omega, piece);
     if (walls.touches({from.x, from.y}, {to.x, to.y}, radius_)) {
       double free_t = 0.0;
       double hit_t = piece;
       for (int i = 0; i < kBisections; ++i) {
         const double mid = 0.5 * (free_t + hit_t);
-        const Pose2 m = advance(from, v, omega, mid);
+        const core::Pose2 m = advance(from, v, omega, mid);
         if (walls.touches({from.x, from.y}, {m.x, m.y}, radius_)) {
           hit_t = mid;
         } else {

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "core/pose2.hpp"
 #include "sim/world/floor_plan.hpp"
 #include "sim/world/geometry.hpp"
 
@@ -43,27 +44,27 @@ class DiffDriveRobot {
 
   // Puts the robot at `pose` (no collision is recorded). Until this
   // succeeds, step() refuses to move.
-  PlaceStatus place(const Pose2& pose) noexcept;
+  PlaceStatus place(const core::Pose2& pose) noexcept;
 
   // v: m/s (forward, x of the robot), omega: rad/s (counter-clockwise), dt: s.
   MoveStatus step(double v, double omega, double dt) noexcept;
 
-  [[nodiscard]] const Pose2& pose() const noexcept { return pose_; }
+  [[nodiscard]] const core::Pose2& pose() const noexcept { return pose_; }
   [[nodiscard]] double radius() const noexcept { return radius_; }
   [[nodiscard]] double odometer_m() const noexcept { return odometer_m_; }  // path length driven
   [[nodiscard]] std::uint32_t collisions() const noexcept { return collisions_; }
-  [[nodiscard]] const std::optional<Pose2>& first_collision() const noexcept { return first_collision_; }
+  [[nodiscard]] const std::optional<core::Pose2>& first_collision() const noexcept { return first_collision_; }
   [[nodiscard]] std::uint32_t bad_commands() const noexcept { return bad_commands_; }
 
  private:
   const FloorPlan& plan_;
   double radius_;
-  Pose2 pose_;
+  core::Pose2 pose_;
   bool placed_ = false;
   double odometer_m_ = 0.0;
   std::uint32_t collisions_ = 0;
   std::uint32_t bad_commands_ = 0;
-  std::optional<Pose2> first_collision_;
+  std::optional<core::Pose2> first_collision_;
 };
 
 }  // namespace nbvscout::world

@@ -65,7 +65,7 @@ std::optional<FloorPlan> FloorPlan::load(const std::filesystem::path& path, cons
   return from_grid(*grid, path.stem().string(), params, error);
 }
 
-bool FloorPlan::is_free(Vec2 p) const noexcept {
+bool FloorPlan::is_free(core::Vec2 p) const noexcept {
   const ClipperLib::IntPoint q(to_clipper_units(p.x), to_clipper_units(p.y));
   int inside = 0;
   for (const ClipperLib::Path& path : free_mm_) {

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "core/vec2.hpp"
 #include "sim/world/geometry.hpp"
 #include "sim/world/occupancy_grid.hpp"
 #include "sim/world/segment_grid.hpp"
@@ -64,10 +65,10 @@ class FloorPlan {
   // Free cells times the cell area of the grid the plan was traced from
   // (NaN for plans built from rings): the raster's own figure, for checks.
   [[nodiscard]] double raster_free_area_m2() const noexcept { return raster_free_area_m2_; }
-  [[nodiscard]] Vec2 min_corner() const noexcept { return lo_; }
-  [[nodiscard]] Vec2 max_corner() const noexcept { return hi_; }
+  [[nodiscard]] core::Vec2 min_corner() const noexcept { return lo_; }
+  [[nodiscard]] core::Vec2 max_corner() const noexcept { return hi_; }
   // Strictly inside the free space. O(vertices).
-  [[nodiscard]] bool is_free(Vec2 p) const noexcept;
+  [[nodiscard]] bool is_free(core::Vec2 p) const noexcept;
 
  private:
   std::string name_;
@@ -75,8 +76,8 @@ class FloorPlan {
   ClipperLib::Paths free_mm_;
   double free_area_m2_ = 0.0;
   double raster_free_area_m2_ = 0.0;
-  Vec2 lo_;
-  Vec2 hi_;
+  core::Vec2 lo_;
+  core::Vec2 hi_;
   SegmentGrid index_;
 };
 

@@ -1,59 +1,46 @@
-// Plane geometry of the world simulator: points, poses and wall segments in
-// the world frame (REP-103: x forward, y left, yaw counter-clockwise; metres
-// and radians), and the distance tests the ray caster and the collision
-// checker share. Value types only: no allocation, every call O(1).
+// Plane geometry of the world simulator: wall segments and rings in the
+// world frame (REP-103: x forward, y left, theta counter-clockwise; metres
+// and radians; points and poses are core::Vec2 and core::Pose2), and the
+// distance tests the ray caster and the collision checker share. Value types
+// only: no allocation, every call O(1).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "core/pose2.hpp"
+#include "core/vec2.hpp"
+
 namespace nbvscout::world {
 
-struct Vec2 {
-  double x = 0.0;  // metres
-  double y = 0.0;  // metres
-};
-
-[[nodiscard]] constexpr Vec2 operator+(Vec2 a, Vec2 b) noexcept { return {a.x + b.x, a.y + b.y}; }
-[[nodiscard]] constexpr Vec2 operator-(Vec2 a, Vec2 b) noexcept { return {a.x - b.x, a.y - b.y}; }
-[[nodiscard]] constexpr Vec2 operator*(double s, Vec2 a) noexcept { return {s * a.x, s * a.y}; }
-[[nodiscard]] constexpr double dot(Vec2 a, Vec2 b) noexcept { return a.x * b.x + a.y * b.y; }
-[[nodiscard]] constexpr double cross(Vec2 a, Vec2 b) noexcept { return a.x * b.y - a.y * b.x; }
-[[nodiscard]] inline double norm(Vec2 a) noexcept { return std::hypot(a.x, a.y); }
-
-struct Pose2 {
-  double x = 0.0;    // metres
-  double y = 0.0;    // metres
-  double yaw = 0.0;  // radians, counter-clockwise from +x
-};
-
-// The pose `local` (given in the frame of `base`) expressed in base's parent frame.
-[[nodiscard]] inline Pose2 compose(const Pose2& base, const Pose2& local) noexcept {
-  const double c = std::cos(base.yaw);
-  const double s = std::sin(base.yaw);
-  return {base.x + c * local.x - s * local.y, base.y + s * local.x + c * local.y, base.yaw + local.yaw};
+// The pose `local` (given in the frame of `base`) expressed in base's parent
+// frame. Unlike core::Pose2::compose, theta is summed without wrapping.
+[[nodiscard]] inline core::Pose2 compose(const core::Pose2& base, const core::Pose2& local) noexcept {
+  const double c = std::cos(base.theta);
+  const double s = std::sin(base.theta);
+  return {base.x + c * local.x - s * local.y, base.y + s * local.x + c * local.y, base.theta + local.theta};
 }
 
 struct Segment {
-  Vec2 a;
-  Vec2 b;
+  core::Vec2 a;
+  core::Vec2 b;
 };
 
 // A closed polygon: the last point joins the first (not repeated).
-using Ring = std::vector<Vec2>;
+using Ring = std::vector<core::Vec2>;
 
-[[nodiscard]] inline double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) noexcept {
-  const Vec2 e = b - a;
+[[nodiscard]] inline double point_segment_distance(core::Vec2 p, core::Vec2 a, core::Vec2 b) noexcept {
+  const core::Vec2 e = b - a;
   const double len2 = dot(e, e);
   const double t = len2 > 0.0 ? std::clamp(dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
   return norm(p - (a + t * e));
 }
 
 // Distance between segments [a, b] and [c, d]; 0 when they cross or touch.
-[[nodiscard]] inline double segment_segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) noexcept {
-  const Vec2 ab = b - a;
-  const Vec2 cd = d - c;
+[[nodiscard]] inline double segment_segment_distance(core::Vec2 a, core::Vec2 b, core::Vec2 c, core::Vec2 d) noexcept {
+  const core::Vec2 ab = b - a;
+  const core::Vec2 cd = d - c;
   const double d1 = cross(ab, c - a);
   const double d2 = cross(ab, d - a);
   const double d3 = cross(cd, a - c);

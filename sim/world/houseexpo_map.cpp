@@ -16,14 +16,14 @@ std::optional<OccupancyGrid> rasterize_contour(const Ring& contour, double resol
     error = "HouseExpo raster resolution must be positive metres and the contour not empty";
     return std::nullopt;
   }
-  Vec2 lo{contour.front()};
-  Vec2 hi{contour.front()};
-  for (const Vec2& p : contour) {
+  core::Vec2 lo{contour.front()};
+  core::Vec2 hi{contour.front()};
+  for (const core::Vec2& p : contour) {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   }
   constexpr int kMargin = 2;
-  const Pose2 origin{(std::floor(lo.x / resolution) - kMargin) * resolution,
+  const core::Pose2 origin{(std::floor(lo.x / resolution) - kMargin) * resolution,
                      (std::floor(lo.y / resolution) - kMargin) * resolution, 0.0};
   // The size in doubles first: a contour far out (1e308) makes them inf,
   // which no int holds, and a large one more cells than memory does.
@@ -48,8 +48,8 @@ std::optional<OccupancyGrid> rasterize_contour(const Ring& contour, double resol
     const double y = origin.y + (iy + 0.5) * resolution;
     crossings.clear();
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec2 a = contour[i];
-      const Vec2 b = contour[(i + 1) % n];
+      const core::Vec2 a = contour[i];
+      const core::Vec2 b = contour[(i + 1) % n];
       if ((a.y > y) != (b.y > y)) crossings.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
     }
     std::sort(crossings.begin(), crossings.end());

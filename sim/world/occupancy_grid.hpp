@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/pose2.hpp"
+#include "core/vec2.hpp"
 #include "sim/world/geometry.hpp"
 
 namespace nbvscout::world {
@@ -30,14 +32,14 @@ class OccupancyGrid {
  public:
   OccupancyGrid() = default;
   // All cells start unknown. resolution: metres per cell.
-  OccupancyGrid(int width, int height, double resolution, Pose2 origin)
+  OccupancyGrid(int width, int height, double resolution, core::Pose2 origin)
       : width_(width), height_(height), resolution_(resolution), origin_(origin),
         cells_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), Cell::kUnknown) {}
 
   [[nodiscard]] int width() const noexcept { return width_; }
   [[nodiscard]] int height() const noexcept { return height_; }
   [[nodiscard]] double resolution() const noexcept { return resolution_; }
-  [[nodiscard]] const Pose2& origin() const noexcept { return origin_; }
+  [[nodiscard]] const core::Pose2& origin() const noexcept { return origin_; }
 
   [[nodiscard]] Cell at(int ix, int iy) const noexcept { return cells_[index(ix, iy)]; }
   void set(int ix, int iy, Cell c) noexcept { cells_[index(ix, iy)] = c; }
@@ -53,9 +55,9 @@ class OccupancyGrid {
 
   // World point of grid coordinates (u, v) in cell units from the lower-left
   // corner of cell (0, 0).
-  [[nodiscard]] Vec2 to_world(double u, double v) const noexcept {
-    const double c = std::cos(origin_.yaw);
-    const double s = std::sin(origin_.yaw);
+  [[nodiscard]] core::Vec2 to_world(double u, double v) const noexcept {
+    const double c = std::cos(origin_.theta);
+    const double s = std::sin(origin_.theta);
     const double x = u * resolution_;
     const double y = v * resolution_;
     return {origin_.x + c * x - s * y, origin_.y + s * x + c * y};
@@ -69,7 +71,7 @@ class OccupancyGrid {
   int width_ = 0;
   int height_ = 0;
   double resolution_ = 0.0;
-  Pose2 origin_;
+  core::Pose2 origin_;
   std::vector<Cell> cells_;
 };
 

@@ -43,11 +43,11 @@ bool inside(const ClipperLib::Paths& component, const ClipperLib::IntPoint& p) {
   return true;
 }
 
-ClipperLib::IntPoint to_point(Vec2 p) { return {to_clipper_units(p.x), to_clipper_units(p.y)}; }
+ClipperLib::IntPoint to_point(core::Vec2 p) { return {to_clipper_units(p.x), to_clipper_units(p.y)}; }
 
 }  // namespace
 
-std::optional<ReachableArea> ReachableArea::compute(const FloorPlan& plan, Vec2 start, double robot_radius_m,
+std::optional<ReachableArea> ReachableArea::compute(const FloorPlan& plan, core::Vec2 start, double robot_radius_m,
                                                     std::string& error) {
   if (!(robot_radius_m >= 0.0) || !std::isfinite(start.x) || !std::isfinite(start.y)) {
     error = "reachable area: the start must be finite and the robot radius >= 0 metres";
@@ -82,7 +82,7 @@ std::vector<Ring> ReachableArea::rings() const {
   return out;
 }
 
-bool ReachableArea::contains(Vec2 p) const noexcept {
+bool ReachableArea::contains(core::Vec2 p) const noexcept {
   const ClipperLib::IntPoint q = to_point(p);
   int winding = 0;
   for (const ClipperLib::Path& path : region_) {
@@ -108,7 +108,7 @@ double ReachableArea::fraction_inside(std::span<const Ring> polygons, PolygonFil
   return std::clamp(area_inside_m2(polygons, fill) / area_m2_, 0.0, 1.0);
 }
 
-std::optional<Vec2> suggest_start(const FloorPlan& plan, double robot_radius_m, double max_clearance_m) {
+std::optional<core::Vec2> suggest_start(const FloorPlan& plan, double robot_radius_m, double max_clearance_m) {
   // An eroded component that reached the box lies the radius away from it.
   const double margin = robot_radius_m + 0.005;
   const ClipperLib::cInt lo_x = to_clipper_units(plan.min_corner().x + margin);
@@ -164,7 +164,7 @@ std::optional<Vec2> suggest_start(const FloorPlan& plan, double robot_radius_m, 
     if (area(c) > area(*best)) best = &c;
   }
   if (capped) {
-    return Vec2{static_cast<double>(best->front().front().X) / kClipperUnitsPerMetre,
+    return core::Vec2{static_cast<double>(best->front().front().X) / kClipperUnitsPerMetre,
                 static_cast<double>(best->front().front().Y) / kClipperUnitsPerMetre};
   }
   // The vertex mean of the last non-empty erosion, or its first vertex if
@@ -176,7 +176,7 @@ std::optional<Vec2> suggest_start(const FloorPlan& plan, double robot_radius_m, 
     sy += static_cast<double>(p.Y);
   }
   const double n = static_cast<double>(best->front().size());
-  Vec2 centre{sx / n / kClipperUnitsPerMetre, sy / n / kClipperUnitsPerMetre};
+  core::Vec2 centre{sx / n / kClipperUnitsPerMetre, sy / n / kClipperUnitsPerMetre};
   if (!inside(*best, to_point(centre))) {
     centre = {static_cast<double>(best->front().front().X) / kClipperUnitsPerMetre,
               static_cast<double>(best->front().front().Y) / kClipperUnitsPerMetre};

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "core/vec2.hpp"
 #include "sim/world/floor_plan.hpp"
 #include "sim/world/geometry.hpp"
 
@@ -38,13 +39,13 @@ enum class PolygonFill : std::uint8_t { kEvenOdd, kNonZero };
 class ReachableArea {
  public:
   // nullopt with `error` set when the disc does not fit at `start`.
-  [[nodiscard]] static std::optional<ReachableArea> compute(const FloorPlan& plan, Vec2 start, double robot_radius_m,
+  [[nodiscard]] static std::optional<ReachableArea> compute(const FloorPlan& plan, core::Vec2 start, double robot_radius_m,
                                                             std::string& error);
 
   [[nodiscard]] double area_m2() const noexcept { return area_m2_; }
   [[nodiscard]] const ClipperLib::Paths& region() const noexcept { return region_; }
   [[nodiscard]] std::vector<Ring> rings() const;
-  [[nodiscard]] bool contains(Vec2 p) const noexcept;
+  [[nodiscard]] bool contains(core::Vec2 p) const noexcept;
 
   // Area (m^2) of the ground truth inside the union of `polygons` (metres,
   // world frame), filled under `fill`.
@@ -64,7 +65,7 @@ class ReachableArea {
 // on the erosion depth, and capped at max_clearance_m (a start farther than
 // the sensor's range from every wall sees nothing): beyond the cap, a vertex
 // of the erosion by max_clearance_m. nullopt when the disc fits nowhere.
-[[nodiscard]] std::optional<Vec2> suggest_start(const FloorPlan& plan, double robot_radius_m,
+[[nodiscard]] std::optional<core::Vec2> suggest_start(const FloorPlan& plan, double robot_radius_m,
                                                 double max_clearance_m = std::numeric_limits<double>::infinity());
 
 }  // namespace nbvscout::world

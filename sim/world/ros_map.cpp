@@ -88,7 +88,7 @@ std::optional<RosMapInfo> read_ros_map_yaml(const std::filesystem::path& yaml_pa
     }
   }
   info.negate = negate != 0;
-  info.origin = Pose2{origin[0], origin[1], origin[2]};
+  info.origin = core::Pose2{origin[0], origin[1], origin[2]};
   const std::filesystem::path image_path(image);
   info.image = image_path.is_absolute() ? image_path : yaml_path.parent_path() / image_path;
   return info;

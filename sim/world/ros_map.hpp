@@ -31,7 +31,7 @@ enum class MapMode : std::uint8_t { kTrinary, kScale, kRaw };
 struct RosMapInfo {
   std::filesystem::path image;  // resolved against the YAML file's folder
   double resolution = 0.0;      // metres per pixel
-  Pose2 origin;                 // metres, radians
+  core::Pose2 origin;                 // metres, radians
   bool negate = false;
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;

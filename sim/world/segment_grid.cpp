@@ -8,8 +8,8 @@ namespace nbvscout::world {
 
 SegmentGrid::SegmentGrid(std::span<const Segment> segments, double cell_size)
     : segments_(segments.begin(), segments.end()), cell_(cell_size > 0.0 ? cell_size : 1.0) {
-  Vec2 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-  Vec2 hi{std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
+  core::Vec2 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  core::Vec2 hi{std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
   for (const Segment& s : segments_) {
     lo = {std::min({lo.x, s.a.x, s.b.x}), std::min({lo.y, s.a.y, s.b.y})};
     hi = {std::max({hi.x, s.a.x, s.b.x}), std::max({hi.y, s.a.y, s.b.y})};
@@ -34,7 +34,7 @@ SegmentGrid::SegmentGrid(std::span<const Segment> segments, double cell_size)
       for (int ix = x0; ix <= x1; ++ix) {
         // Skip cells of the box the segment does not reach (a cell is kept
         // when the segment passes within half a cell diagonal of its centre).
-        const Vec2 centre{lo_.x + (ix + 0.5) * cell_, lo_.y + (iy + 0.5) * cell_};
+        const core::Vec2 centre{lo_.x + (ix + 0.5) * cell_, lo_.y + (iy + 0.5) * cell_};
         if (point_segment_distance(centre, s.a, s.b) > 0.7072 * cell_) continue;
         visit(static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix));
       }
@@ -62,11 +62,11 @@ std::span<const std::uint32_t> SegmentGrid::cell(int ix, int iy) const noexcept 
   return std::span<const std::uint32_t>(items_).subspan(offsets_[c], offsets_[c + 1] - offsets_[c]);
 }
 
-RayHit SegmentGrid::raycast(Vec2 origin, Vec2 direction, double max_range) const noexcept {
+RayHit SegmentGrid::raycast(core::Vec2 origin, core::Vec2 direction, double max_range) const noexcept {
   RayHit best;
   if (segments_.empty() || !(max_range > 0.0)) return best;
   // Clip the ray to the grid's box (slab method).
-  const Vec2 hi{lo_.x + nx_ * cell_, lo_.y + ny_ * cell_};
+  const core::Vec2 hi{lo_.x + nx_ * cell_, lo_.y + ny_ * cell_};
   double t0 = 0.0;
   double t1 = max_range;
   const double o[2] = {origin.x, origin.y};
@@ -85,7 +85,7 @@ RayHit SegmentGrid::raycast(Vec2 origin, Vec2 direction, double max_range) const
     t1 = std::min(t1, tb);
   }
   if (t0 > t1) return best;
-  const Vec2 entry = origin + t0 * direction;
+  const core::Vec2 entry = origin + t0 * direction;
   int ix = column(entry.x);
   int iy = row(entry.y);
   const int step_x = direction.x > 0.0 ? 1 : -1;
@@ -99,10 +99,10 @@ RayHit SegmentGrid::raycast(Vec2 origin, Vec2 direction, double max_range) const
   while (true) {
     for (const std::uint32_t i : cell(ix, iy)) {
       const Segment& s = segments_[i];
-      const Vec2 e = s.b - s.a;
+      const core::Vec2 e = s.b - s.a;
       const double denom = cross(direction, e);
       if (denom == 0.0) continue;  // parallel: the neighbouring segments catch it
-      const Vec2 w = s.a - origin;
+      const core::Vec2 w = s.a - origin;
       const double t = cross(w, e) / denom;
       const double u = cross(w, direction) / denom;
       if (t < 0.0 || t > max_range || u < 0.0 || u > 1.0 || t >= best_t) continue;
@@ -129,7 +129,7 @@ RayHit SegmentGrid::raycast(Vec2 origin, Vec2 direction, double max_range) const
   return best;
 }
 
-bool SegmentGrid::touches(Vec2 a, Vec2 b, double radius) const noexcept {
+bool SegmentGrid::touches(core::Vec2 a, core::Vec2 b, double radius) const noexcept {
   if (segments_.empty()) return false;
   const int x0 = column(std::min(a.x, b.x) - radius);
   const int x1 = column(std::max(a.x, b.x) + radius);

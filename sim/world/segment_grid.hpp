@@ -18,6 +18,7 @@
 #include <span>
 #include <vector>
 
+#include "core/vec2.hpp"
 #include "sim/world/geometry.hpp"
 
 namespace nbvscout::world {
@@ -38,11 +39,11 @@ class SegmentGrid {
 
   // First wall along origin + t * direction, 0 <= t <= max_range. `direction`
   // must be a unit vector.
-  [[nodiscard]] RayHit raycast(Vec2 origin, Vec2 direction, double max_range) const noexcept;
+  [[nodiscard]] RayHit raycast(core::Vec2 origin, core::Vec2 direction, double max_range) const noexcept;
 
   // True when some wall comes closer than `radius` to the segment [a, b] (a
   // disc of that radius swept from a to b would touch it).
-  [[nodiscard]] bool touches(Vec2 a, Vec2 b, double radius) const noexcept;
+  [[nodiscard]] bool touches(core::Vec2 a, core::Vec2 b, double radius) const noexcept;
 
   [[nodiscard]] std::span<const Segment> segments() const noexcept { return segments_; }
   [[nodiscard]] double cell_size() const noexcept { return cell_; }
@@ -56,7 +57,7 @@ class SegmentGrid {
   [[nodiscard]] std::span<const std::uint32_t> cell(int ix, int iy) const noexcept;
 
   std::vector<Segment> segments_;
-  Vec2 lo_;
+  core::Vec2 lo_;
   double cell_ = 1.0;
   int nx_ = 0;
   int ny_ = 0;

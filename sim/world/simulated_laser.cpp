@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/angle.hpp"
 namespace nbvscout::world {
 
 namespace {
@@ -13,13 +14,7 @@ constexpr float kNoReturn = std::numeric_limits<float>::quiet_NaN();
 // about 5e-8 rad outside the field of view and must still be cast.
 constexpr double kFovToleranceRad = 1e-6;
 
-bool finite(const Pose2& p) noexcept { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
-
-// Bearing wrapped to (-pi, pi].
-double wrap(double a) noexcept {
-  a = std::remainder(a, 2.0 * std::numbers::pi);
-  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-}
+bool finite(const core::Pose2& p) noexcept { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
 
 }  // namespace
 
@@ -39,14 +34,14 @@ double SimulatedLaser::gaussian() noexcept {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
-RayHit SimulatedLaser::exact(const Pose2& sensor, double bearing) const noexcept {
-  const double a = sensor.yaw + bearing;
+RayHit SimulatedLaser::exact(const core::Pose2& sensor, double bearing) const noexcept {
+  const double a = sensor.theta + bearing;
   return walls_.raycast({sensor.x, sensor.y}, {std::cos(a), std::sin(a)}, params_.max_range_m);
 }
 
-float SimulatedLaser::beam(const Pose2& sensor, double bearing) noexcept {
+float SimulatedLaser::beam(const core::Pose2& sensor, double bearing) noexcept {
   ++counters_.beams;
-  if (std::abs(wrap(bearing)) > 0.5 * params_.field_of_view_rad + kFovToleranceRad) {
+  if (std::abs(core::wrap_angle_half_open(bearing)) > 0.5 * params_.field_of_view_rad + kFovToleranceRad) {
     ++counters_.outside_fov;
     return kNoReturn;
   }
@@ -73,7 +68,7 @@ float SimulatedLaser::beam(const Pose2& sensor, double bearing) noexcept {
   return static_cast<float>(r);
 }
 
-void SimulatedLaser::cast(const Pose2& sensor, std::span<const double> bearings, std::span<float> ranges) noexcept {
+void SimulatedLaser::cast(const core::Pose2& sensor, std::span<const double> bearings, std::span<float> ranges) noexcept {
   if (bearings.size() != ranges.size() || !finite(sensor)) {
     ++counters_.bad_calls;
     for (float& r : ranges) r = kNoReturn;
@@ -84,7 +79,7 @@ void SimulatedLaser::cast(const Pose2& sensor, std::span<const double> bearings,
   }
 }
 
-void SimulatedLaser::cast_regular(const Pose2& sensor, double angle_min, double angle_increment,
+void SimulatedLaser::cast_regular(const core::Pose2& sensor, double angle_min, double angle_increment,
                                   std::span<float> ranges) noexcept {
   if (!finite(sensor) || !std::isfinite(angle_min) || !std::isfinite(angle_increment)) {
     ++counters_.bad_calls;

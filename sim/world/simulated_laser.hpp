@@ -18,6 +18,7 @@
 #include <random>
 #include <span>
 
+#include "core/pose2.hpp"
 #include "sim/world/geometry.hpp"
 #include "sim/world/laser_params.hpp"
 #include "sim/world/segment_grid.hpp"
@@ -39,19 +40,19 @@ class SimulatedLaser {
   // `walls` must outlive the laser; `params` must have passed validate().
   SimulatedLaser(const SegmentGrid& walls, const LaserParams& params) noexcept;
 
-  void cast(const Pose2& sensor, std::span<const double> bearings, std::span<float> ranges) noexcept;
-  void cast_regular(const Pose2& sensor, double angle_min, double angle_increment, std::span<float> ranges) noexcept;
+  void cast(const core::Pose2& sensor, std::span<const double> bearings, std::span<float> ranges) noexcept;
+  void cast_regular(const core::Pose2& sensor, double angle_min, double angle_increment, std::span<float> ranges) noexcept;
 
   // The noise-free first hit along one bearing, within max range (for tests
   // and for ground truth).
-  [[nodiscard]] RayHit exact(const Pose2& sensor, double bearing) const noexcept;
+  [[nodiscard]] RayHit exact(const core::Pose2& sensor, double bearing) const noexcept;
 
   void reseed(std::uint64_t seed) noexcept { rng_.seed(seed); }
   [[nodiscard]] const LaserParams& params() const noexcept { return params_; }
   [[nodiscard]] const LaserCounters& counters() const noexcept { return counters_; }
 
  private:
-  [[nodiscard]] float beam(const Pose2& sensor, double bearing) noexcept;
+  [[nodiscard]] float beam(const core::Pose2& sensor, double bearing) noexcept;
   [[nodiscard]] double uniform() noexcept;
   [[nodiscard]] double gaussian() noexcept;
 

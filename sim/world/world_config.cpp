@@ -68,7 +68,7 @@ std::optional<WorldConfig> load_world_config(const std::filesystem::path& path, 
                   r.get("laser", "seed", l.seed) && r.get("robot", "radius_m", c.robot_radius_m) &&
                   r.get_node(mount, "robot.sensor_mount.x_m", "x_m", c.sensor_mount.x) &&
                   r.get_node(mount, "robot.sensor_mount.y_m", "y_m", c.sensor_mount.y) &&
-                  r.get_node(mount, "robot.sensor_mount.yaw_rad", "yaw_rad", c.sensor_mount.yaw) &&
+                  r.get_node(mount, "robot.sensor_mount.yaw_rad", "yaw_rad", c.sensor_mount.theta) &&
                   r.get("map", "houseexpo_resolution_m", c.map.houseexpo_resolution_m) &&
                   r.get("map", "index_cell_m", c.map.index_cell_m) &&
                   r.get("map", "despeckle_cells", c.map.trace.despeckle_cells);

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "core/pose2.hpp"
 #include "sim/world/floor_plan.hpp"
 #include "sim/world/geometry.hpp"
 #include "sim/world/laser_params.hpp"
@@ -19,7 +20,7 @@ namespace nbvscout::world {
 struct WorldConfig {
   LaserParams laser;
   double robot_radius_m = 0.25;
-  Pose2 sensor_mount;  // robot frame
+  core::Pose2 sensor_mount;  // robot frame
   MapLoadParams map;
 };
 

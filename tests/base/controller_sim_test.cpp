@@ -54,7 +54,7 @@ TEST(ControllerSim, VelocityCommandMovesTheRobotAndOdometryFollows) {
   h.run(1.0);
   // At standstill the odometry has caught up with the truth (while moving it
   // lags by the one or two periods between a SYNC sample and its use).
-  const base::Pose2D& truth = h.emulator().ground_truth();
+  const core::Pose2& truth = h.emulator().ground_truth();
   EXPECT_GT(truth.x, 0.3);
   EXPECT_NEAR(truth.y, 0.0, 1e-6);
   EXPECT_NEAR(h.status().pose.x, truth.x, 0.001);
@@ -74,8 +74,8 @@ TEST(ControllerSim, OneMetreSquareOdometryWithinTwoCentimetresOfTruth) {
   const double t = square(h);
   EXPECT_LT(t, 30.0);
   h.run(0.5);  // let the drives' last ramp and its TPDO arrive
-  const base::Pose2D& truth = h.emulator().ground_truth();
-  const base::Pose2D& odom = h.status().pose;
+  const core::Pose2& truth = h.emulator().ground_truth();
+  const core::Pose2& odom = h.status().pose;
   std::printf("[figure] square: %.1f s simulated, odometry - truth = (%.2e, %.2e) m, %.2e rad\n", t,
               odom.x - truth.x, odom.y - truth.y, odom.theta - truth.theta);
   EXPECT_NEAR(odom.x, truth.x, 0.02);
@@ -84,7 +84,7 @@ TEST(ControllerSim, OneMetreSquareOdometryWithinTwoCentimetresOfTruth) {
   // And the follower closed the square.
   EXPECT_NEAR(truth.x, 0.0, 0.03);
   EXPECT_NEAR(truth.y, 0.0, 0.03);
-  EXPECT_NEAR(base::wrap_angle(truth.theta), 0.0, 0.03);
+  EXPECT_NEAR(core::wrap_angle(truth.theta), 0.0, 0.03);
   EXPECT_EQ(h.status().safety.command_timeouts, 0U);
 }
 
@@ -180,7 +180,7 @@ TEST(ControllerSim, DriveFaultStopsAndFaultResetNeedsANewCommand) {
   SimHarness h(config());
   bring_up(h);
   h.run(1.0, [&] { (void)h.controller().command_velocity({0.3, 0.0}, h.now()); });
-  std::vector<canopen::CanFrame> emcy;
+  std::vector<core::CanFrame> emcy;
   h.emulator().drive(sim::DriveEmulator::Side::kLeft).inject_fault(0x2310, emcy);
   for (const auto& f : emcy) h.inject(f);
   h.run(0.5, [&] { h.controller().keep_alive(h.now()); });
@@ -228,7 +228,7 @@ TEST(ControllerSim, MissingProcessDataIsAControlledStop) {
   h.run(1.0, [&] { (void)h.controller().command_velocity({0.2, 0.0}, h.now()); });
   // The drive's TPDOs stop (transmission type set to asynchronous-on-event,
   // which this drive never triggers) but its heartbeat goes on.
-  std::vector<canopen::CanFrame> ignored;
+  std::vector<core::CanFrame> ignored;
   h.emulator().drive(sim::DriveEmulator::Side::kRight).on_frame(
       canopen::encode_sdo_download(2, {0x1800, 2}, 254, 1), h.now(), ignored);
   h.run(0.5, [&] { (void)h.controller().command_velocity({0.2, 0.0}, h.now()); });

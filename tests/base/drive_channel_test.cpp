@@ -8,7 +8,7 @@ namespace nbvscout::base {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
-using canopen::CanFrame;
+using core::CanFrame;
 
 DriveSetup setup() {
   DriveSetup s;
@@ -25,7 +25,7 @@ DriveSetup setup() {
 
 // Answers every SDO write of `out` with a download reply.
 void ack_sdo(DriveChannel& d, const TxQueue& out, std::int64_t now) {
-  for (const CanFrame& f : out) {
+  for (const core::CanFrame& f : out) {
     if (const auto r = canopen::decode_sdo_request(f, 3)) {
       EXPECT_TRUE(d.on_frame(canopen::encode_sdo_download_reply(3, r->address), now));
     }
@@ -88,11 +88,11 @@ TEST(DriveChannel, BringUpSequence) {
   EXPECT_EQ(d.position(), -42);
   EXPECT_EQ(d.velocity(), 1234);
   EXPECT_EQ(d.cia402_state(), canopen::cia402::State::kOperationEnabled);
-  CanFrame bad = canopen::encode_tpdo1(3, {});
+  core::CanFrame bad = canopen::encode_tpdo1(3, {});
   bad.len = 3;
   EXPECT_TRUE(d.on_frame(bad, now));
   EXPECT_EQ(d.counters().bad_frames, 1U);
-  const CanFrame rpdo = d.rpdo(0x000F, -500);
+  const core::CanFrame rpdo = d.rpdo(0x000F, -500);
   EXPECT_EQ(rpdo.id, 0x203U);
   EXPECT_EQ(d.last_controlword(), 0x000F);
 }

@@ -11,7 +11,7 @@ namespace {
 
 namespace co = canopen;
 
-co::SdoReply ask(EmulatedDrive& d, const co::CanFrame& request) {
+co::SdoReply ask(EmulatedDrive& d, const core::CanFrame& request) {
   EmulatedDrive::Frames out;
   d.on_frame(request, 0, out);
   EXPECT_EQ(out.size(), 1U);

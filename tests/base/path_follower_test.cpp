@@ -14,7 +14,7 @@ namespace nbvscout::base {
 namespace {
 
 struct Unicycle {
-  Pose2D pose;
+  core::Pose2 pose;
   void step(Twist2D t, double dt) {
     pose.x += t.v * std::cos(pose.theta + t.w * dt / 2) * dt;
     pose.y += t.v * std::sin(pose.theta + t.w * dt / 2) * dt;
@@ -47,7 +47,7 @@ TEST(PathFollower, DrivesAnLShapedPathAndEndsAtTheFinalHeading) {
   EXPECT_EQ(f.phase(), PathFollower::Phase::kDone);
   EXPECT_NEAR(u.pose.x, 1.0, 0.02);
   EXPECT_NEAR(u.pose.y, 0.5, 0.02);
-  EXPECT_NEAR(wrap_angle(u.pose.theta - std::numbers::pi), 0.0, 0.03);
+  EXPECT_NEAR(core::wrap_angle(u.pose.theta - std::numbers::pi), 0.0, 0.03);
 }
 
 TEST(PathFollower, CorrectsCrossTrackError) {

@@ -51,12 +51,12 @@ class SimHarness {
   sim::DriveEmulator& emulator() { return emulator_; }
   [[nodiscard]] std::uint64_t frames() const { return frames_; }
   [[nodiscard]] const base::BaseStatus& status() const { return controller_.status(); }
-  void inject(const canopen::CanFrame& f) { to_master_.push_back(f); }
+  void inject(const core::CanFrame& f) { to_master_.push_back(f); }
 
  private:
   void tick() {
     if (bus_off_) to_master_.clear();
-    for (const canopen::CanFrame& f : to_master_) controller_.read(f, now_);
+    for (const core::CanFrame& f : to_master_) controller_.read(f, now_);
     frames_ += to_master_.size();
     to_master_.clear();
     controller_.set_bus_health(bus_off_ ? base::BusHealth::kBusOff : base::BusHealth::kOk);
@@ -65,13 +65,13 @@ class SimHarness {
     controller_.write(out);
     if (bus_off_) return;
     frames_ += out.size();
-    for (const canopen::CanFrame& f : out) emulator_.on_frame(f, now_, to_master_);
+    for (const core::CanFrame& f : out) emulator_.on_frame(f, now_, to_master_);
   }
 
   base::BaseConfig config_;
   sim::DriveEmulator emulator_;
   base::BaseController controller_;
-  std::vector<canopen::CanFrame> to_master_;
+  std::vector<core::CanFrame> to_master_;
   std::int64_t now_ = 0;
   std::int64_t next_tick_ = 0;
   std::uint64_t frames_ = 0;

@@ -205,12 +205,12 @@ TEST_F(BaseSystem, OneMetreSquareOdometryWithinTwoCentimetresOfGroundTruth) {
   const double seconds = static_cast<double>(monotonic_ns() - t0) * 1e-9;
   const std::uint64_t frames = loop_->counters().rx_frames + loop_->counters().tx_frames - frames0;
 
-  base::Pose2D truth;
+  core::Pose2 truth;
   {
     const std::lock_guard<std::mutex> lock(emulator_->mutex);
     truth = emulator_->emulator().ground_truth();
   }
-  const base::Pose2D odom = controller_.status().pose;
+  const core::Pose2 odom = controller_.status().pose;
   std::printf("[figure] square on %s: %.1f s, odometry - truth = (%.4f, %.4f) m, %.4f rad; truth (%.3f, %.3f)\n",
               bus_name().c_str(), seconds, odom.x - truth.x, odom.y - truth.y, odom.theta - truth.theta, truth.x,
               truth.y);
@@ -274,8 +274,8 @@ TEST_F(BaseSystem, BusOffReportedByTheControllerStopsUntilRestartAndANewCommand)
   std::string why;
   auto controller_reports = open_bus(why);
   ASSERT_NE(controller_reports, nullptr) << why;
-  canopen::CanFrame bus_off;
-  bus_off.flags = canopen::CanFrame::kError;
+  core::CanFrame bus_off;
+  bus_off.flags = core::CanFrame::kError;
   bus_off.id = CAN_ERR_BUSOFF;
   bus_off.len = CAN_ERR_DLC;
   ASSERT_EQ(controller_reports->send(bus_off), hal::SendStatus::kOk);
@@ -284,7 +284,7 @@ TEST_F(BaseSystem, BusOffReportedByTheControllerStopsUntilRestartAndANewCommand)
   EXPECT_EQ(controller_.status().safety.bus_offs, 1U);
   EXPECT_EQ(master_bus_->state(), hal::BusState::kBusOff);
 
-  canopen::CanFrame restarted = bus_off;
+  core::CanFrame restarted = bus_off;
   restarted.id = CAN_ERR_RESTARTED;
   ASSERT_EQ(controller_reports->send(restarted), hal::SendStatus::kOk);
   run(0.5, [&] { controller_.keep_alive(monotonic_ns()); }, [] { return false; });

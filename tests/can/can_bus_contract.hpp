@@ -27,17 +27,17 @@ inline std::int64_t realtime_ns() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-inline canopen::CanFrame make_frame(std::uint32_t id, std::uint8_t len, std::uint8_t seed) {
-  canopen::CanFrame f;
+inline core::CanFrame make_frame(std::uint32_t id, std::uint8_t len, std::uint8_t seed) {
+  core::CanFrame f;
   f.id = id;
   f.len = len;
   for (std::uint8_t i = 0; i < len; ++i) f.data[i] = static_cast<std::uint8_t>(seed + 17 * i);
   return f;
 }
 
-inline canopen::CanFrame make_error_frame(std::uint32_t err_class, std::uint8_t ctrl) {
-  canopen::CanFrame f;
-  f.flags = canopen::CanFrame::kError;
+inline core::CanFrame make_error_frame(std::uint32_t err_class, std::uint8_t ctrl) {
+  core::CanFrame f;
+  f.flags = core::CanFrame::kError;
   f.id = err_class;
   f.len = CAN_ERR_DLC;
   f.data[1] = ctrl;
@@ -46,7 +46,7 @@ inline canopen::CanFrame make_error_frame(std::uint32_t err_class, std::uint8_t 
 
 // Waits (polling the descriptor, at most `timeout_ms`) for the next receive
 // result other than kEmpty.
-inline hal::ReceiveStatus receive_within(hal::CanBus& bus, canopen::TimedCanFrame& out, int timeout_ms = 1000) {
+inline hal::ReceiveStatus receive_within(hal::CanBus& bus, core::TimedCanFrame& out, int timeout_ms = 1000) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
   for (;;) {
     const hal::ReceiveStatus s = bus.receive(out);
@@ -72,7 +72,7 @@ class CanBusContract : public ::testing::Test {
   }
   // Drains anything already queued (other traffic from earlier tests).
   static void drain(hal::CanBus& bus) {
-    canopen::TimedCanFrame f;
+    core::TimedCanFrame f;
     while (bus.receive(f) != hal::ReceiveStatus::kEmpty) {
     }
   }
@@ -84,9 +84,9 @@ TYPED_TEST_P(CanBusContract, FrameReachesPeerWithItsBytesAndNotItsSender) {
   auto a = this->open();
   auto b = this->open();
   ASSERT_TRUE(a && b);
-  const canopen::CanFrame sent = make_frame(0x181, 6, 3);
+  const core::CanFrame sent = make_frame(0x181, 6, 3);
   ASSERT_EQ(a->send(sent), hal::SendStatus::kOk);
-  canopen::TimedCanFrame got;
+  core::TimedCanFrame got;
   ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kFrame);
   EXPECT_EQ(got.frame.id, sent.id);
   EXPECT_EQ(got.frame.len, sent.len);
@@ -100,7 +100,7 @@ TYPED_TEST_P(CanBusContract, FrameReachesPeerWithItsBytesAndNotItsSender) {
 TYPED_TEST_P(CanBusContract, EmptyReceiveReturnsAtOnce) {
   auto a = this->open();
   ASSERT_TRUE(a);
-  canopen::TimedCanFrame got;
+  core::TimedCanFrame got;
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < 100; ++i) ASSERT_EQ(a->receive(got), hal::ReceiveStatus::kEmpty);
   // 100 non-blocking reads; a blocking one would hang the test, so the wide
@@ -116,7 +116,7 @@ TYPED_TEST_P(CanBusContract, FiltersSelectByIdAndMask) {
     ASSERT_EQ(a->send(make_frame(id, 1, static_cast<std::uint8_t>(id))), hal::SendStatus::kOk);
   }
   std::vector<std::uint32_t> ids;
-  canopen::TimedCanFrame got;
+  core::TimedCanFrame got;
   while (receive_within(*b, got, 200) == hal::ReceiveStatus::kFrame) ids.push_back(got.frame.id);
   EXPECT_EQ(ids, (std::vector<std::uint32_t>{0x181, 0x1FF, 0x701}));
 }
@@ -126,7 +126,7 @@ TYPED_TEST_P(CanBusContract, BurstKeepsOrder) {
   auto b = this->open();
   ASSERT_TRUE(a && b);
   for (std::uint8_t i = 0; i < 8; ++i) ASSERT_EQ(a->send(make_frame(0x280U + i, 8, i)), hal::SendStatus::kOk);
-  canopen::TimedCanFrame got;
+  core::TimedCanFrame got;
   for (std::uint8_t i = 0; i < 8; ++i) {
     ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kFrame);
     EXPECT_EQ(got.frame.id, 0x280U + i);
@@ -138,19 +138,19 @@ TYPED_TEST_P(CanBusContract, ExtendedAndRemoteFramesKeepTheirFlags) {
   auto a = this->open();
   auto b = this->open();
   ASSERT_TRUE(a && b);
-  canopen::CanFrame ext = make_frame(0x1ABCDEF0, 2, 9);
-  ext.flags = canopen::CanFrame::kExtended;
-  canopen::CanFrame rtr = make_frame(0x701, 0, 0);
-  rtr.flags = canopen::CanFrame::kRemote;
+  core::CanFrame ext = make_frame(0x1ABCDEF0, 2, 9);
+  ext.flags = core::CanFrame::kExtended;
+  core::CanFrame rtr = make_frame(0x701, 0, 0);
+  rtr.flags = core::CanFrame::kRemote;
   ASSERT_EQ(a->send(ext), hal::SendStatus::kOk);
   ASSERT_EQ(a->send(rtr), hal::SendStatus::kOk);
-  canopen::TimedCanFrame got;
+  core::TimedCanFrame got;
   ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kFrame);
   EXPECT_EQ(got.frame.id, 0x1ABCDEF0U);
-  EXPECT_EQ(got.frame.flags, canopen::CanFrame::kExtended);
+  EXPECT_EQ(got.frame.flags, core::CanFrame::kExtended);
   ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kFrame);
   EXPECT_EQ(got.frame.id, 0x701U);
-  EXPECT_EQ(got.frame.flags, canopen::CanFrame::kRemote);
+  EXPECT_EQ(got.frame.flags, core::CanFrame::kRemote);
 }
 
 TYPED_TEST_P(CanBusContract, ReceiveCarriesKernelTimestamp) {
@@ -159,7 +159,7 @@ TYPED_TEST_P(CanBusContract, ReceiveCarriesKernelTimestamp) {
   ASSERT_TRUE(a && b);
   const std::int64_t before = realtime_ns();
   ASSERT_EQ(a->send(make_frame(0x77, 1, 1)), hal::SendStatus::kOk);
-  canopen::TimedCanFrame got;
+  core::TimedCanFrame got;
   ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kFrame);
   const std::int64_t after = realtime_ns();
   // SO_TIMESTAMP has microsecond resolution: allow 1 us of rounding.
@@ -183,7 +183,7 @@ TYPED_TEST_P(CanBusContract, ErrorFramesDriveTheBusStateWhateverTheFilters) {
   auto controller = this->open();  // stands in for the CAN controller's error reports
   auto b = this->open({{0x181, 0x7FF}});
   ASSERT_TRUE(controller && b);
-  canopen::TimedCanFrame got;
+  core::TimedCanFrame got;
   EXPECT_EQ(b->state(), hal::BusState::kErrorActive);
 
   ASSERT_EQ(controller->send(make_error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_WARNING)), hal::SendStatus::kOk);

@@ -77,7 +77,7 @@ TEST(VirtualCanBus, MalformedDatagramIsCountedAndSurvived) {
   ASSERT_EQ(::sendto(fd, "hello", 5, 0, reinterpret_cast<sockaddr*>(&a), len), 5);
   ::close(fd);
   ASSERT_EQ(peer.send(make_frame(0x123, 2, 1)), hal::SendStatus::kOk);
-  canopen::TimedCanFrame got;
+  core::TimedCanFrame got;
   EXPECT_EQ(bus.receive(got), hal::ReceiveStatus::kError);
   EXPECT_EQ(bus.counters().rx_errors, 1U);
   ASSERT_EQ(receive_within(bus, got), hal::ReceiveStatus::kFrame);
@@ -91,7 +91,7 @@ TEST(VirtualCanBus, PeerWithFullQueueLosesFramesCountedBySender) {
   ASSERT_EQ(sleeper.open(current_bus_name(), {}), hal::VirtualCanBus::OpenStatus::kOk);
   for (int i = 0; i < 200; ++i) ASSERT_EQ(sender.send(make_frame(0x100, 1, 0)), hal::SendStatus::kOk);
   int received = 0;
-  canopen::TimedCanFrame got;
+  core::TimedCanFrame got;
   while (sleeper.receive(got) == hal::ReceiveStatus::kFrame) ++received;
   EXPECT_GT(received, 0);
   EXPECT_EQ(static_cast<std::uint64_t>(received) + sender.counters().rx_dropped, 200U);

@@ -9,8 +9,8 @@
 namespace nbvscout::canopen {
 namespace {
 
-CanFrame frame(std::uint32_t id, std::initializer_list<std::uint8_t> bytes) {
-  CanFrame f;
+core::CanFrame frame(std::uint32_t id, std::initializer_list<std::uint8_t> bytes) {
+  core::CanFrame f;
   f.id = id;
   f.len = static_cast<std::uint8_t>(bytes.size());
   std::size_t i = 0;
@@ -18,7 +18,7 @@ CanFrame frame(std::uint32_t id, std::initializer_list<std::uint8_t> bytes) {
   return f;
 }
 
-void expect_bytes(const CanFrame& f, std::uint32_t id, std::initializer_list<std::uint8_t> bytes) {
+void expect_bytes(const core::CanFrame& f, std::uint32_t id, std::initializer_list<std::uint8_t> bytes) {
   EXPECT_EQ(f.id, id);
   ASSERT_EQ(f.len, bytes.size());
   std::size_t i = 0;

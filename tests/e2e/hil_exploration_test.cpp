@@ -35,7 +35,7 @@ using nbvscout::e2e_test::ProxyThread;
 namespace fs = std::filesystem;
 
 const std::string kMap = std::string(NBVSCOUT_SOURCE_DIR) + "/sim/world/maps/two_rooms.yaml";
-const nbvscout::world::Pose2 kStart{1.5, 1.75, 0.0};
+const nbvscout::core::Pose2 kStart{1.5, 1.75, 0.0};
 constexpr double kWallTolerance_m = 0.05;
 
 class HilExplorationTest : public ::testing::Test {
@@ -56,7 +56,7 @@ class HilExplorationTest : public ::testing::Test {
     nbvscout::layout::LayoutModel model;
     ASSERT_TRUE(nbvscout::layout::read_model_json(in, model, error)) << error;
     double wall_length_m = 0.0;
-    for (const nbvscout::world::Segment& w : plan->walls()) wall_length_m += nbvscout::world::norm(w.b - w.a);
+    for (const nbvscout::world::Segment& w : plan->walls()) wall_length_m += nbvscout::core::norm(w.b - w.a);
     const nbvscout::e2e_test::WallDeviation deviation(*plan, rig_.start(), 0.02);
     const nbvscout::e2e_test::WallDeviationResult r = deviation.measure(model, tolerance_m);
     std::cout << "walls: " << r.samples << " samples every 0.02 m on " << r.solid_length_m

@@ -24,7 +24,7 @@ namespace {
 const std::string kSrc = NBVSCOUT_SOURCE_DIR;
 }
 
-HilRig::HilRig(std::string map, world::Pose2 start) : map_(std::move(map)), start_(start) {
+HilRig::HilRig(std::string map, core::Pose2 start) : map_(std::move(map)), start_(start) {
   char tmpl[] = "/tmp/nbvscout-e2e-XXXXXX";
   if (::mkdtemp(tmpl) == nullptr) return;
   dir_ = tmpl;
@@ -62,7 +62,7 @@ HilRig::~HilRig() {
 
 bool HilRig::start_sim(std::string& error) {
   char start[96];
-  std::snprintf(start, sizeof start, "%.6f,%.6f,%.6f", start_.x, start_.y, start_.yaw);
+  std::snprintf(start, sizeof start, "%.6f,%.6f,%.6f", start_.x, start_.y, start_.theta);
   if (!sim_.start({NBVSCOUT_SIM, "--config", kSrc + "/config/sim.yaml", "--map", map_, "--start", start, "--link",
                    (dir_ / "lms0").string(), "--backend", "virtual", "--interface", bus_})) {
     error = "nbvscout-sim did not start";
@@ -179,15 +179,15 @@ std::optional<nlohmann::json> HilRig::latest_sim_state() {
   return j;
 }
 
-world::Vec2 HilRig::map_to_layout(world::Vec2 p) const {
-  const double c = std::cos(start_.yaw);
-  const double s = std::sin(start_.yaw);
-  const world::Vec2 d{p.x - start_.x, p.y - start_.y};
+core::Vec2 HilRig::map_to_layout(core::Vec2 p) const {
+  const double c = std::cos(start_.theta);
+  const double s = std::sin(start_.theta);
+  const core::Vec2 d{p.x - start_.x, p.y - start_.y};
   return {c * d.x + s * d.y, -s * d.x + c * d.y};
 }
 
-world::Vec2 HilRig::layout_to_map(world::Vec2 p) const {
-  const world::Pose2 q = world::compose(start_, world::Pose2{p.x, p.y, 0.0});
+core::Vec2 HilRig::layout_to_map(core::Vec2 p) const {
+  const core::Pose2 q = world::compose(start_, core::Pose2{p.x, p.y, 0.0});
   return {q.x, q.y};
 }
 
@@ -207,7 +207,7 @@ std::optional<double> HilRig::coverage(std::string& error) const {
   const std::optional<nbv_app::OffboardConfig> c = nbv_app::load_offboard_config(dir_ / "offboard.yaml", error);
   if (!c) return std::nullopt;
   const std::optional<eval::GroundTruthCoverage> truth = eval::GroundTruthCoverage::load(
-      map_, layout::Pose2{start_.x, start_.y, start_.yaw}, c->planner.path.robot_radius_m, error);
+      map_, core::Pose2{start_.x, start_.y, start_.theta}, c->planner.path.robot_radius_m, error);
   if (!truth) return std::nullopt;
   std::ifstream in(dir_ / "out" / "layout.json");
   layout::LayoutModel model;

@@ -22,6 +22,8 @@
 #include <optional>
 #include <string>
 
+#include "core/pose2.hpp"
+#include "core/vec2.hpp"
 #include "sim/world/geometry.hpp"
 #include "tests/onboard/child_process.hpp"
 
@@ -32,7 +34,7 @@ class HilRig {
   using Child = onboard_test::Child;
 
   // `map`: a ROS map_server YAML; `start`: the robot's power-on pose in it.
-  HilRig(std::string map, world::Pose2 start);
+  HilRig(std::string map, core::Pose2 start);
   ~HilRig();
   HilRig(const HilRig&) = delete;
   HilRig& operator=(const HilRig&) = delete;
@@ -40,7 +42,7 @@ class HilRig {
   [[nodiscard]] bool ok() const { return !dir_.empty(); }
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
   [[nodiscard]] const std::string& map() const { return map_; }
-  [[nodiscard]] world::Pose2 start() const { return start_; }
+  [[nodiscard]] core::Pose2 start() const { return start_; }
   // The last `bytes` of each child's output, for a failed test's log.
   void print_tails(std::ostream& out, std::size_t bytes = 3000);
 
@@ -73,8 +75,8 @@ class HilRig {
   [[nodiscard]] std::optional<nlohmann::json> latest_sim_state();
   // A map-frame pose in the layout's frame (the odometry frame at power-on,
   // whose origin is the start pose), and back.
-  [[nodiscard]] world::Vec2 map_to_layout(world::Vec2 p) const;
-  [[nodiscard]] world::Vec2 layout_to_map(world::Vec2 p) const;
+  [[nodiscard]] core::Vec2 map_to_layout(core::Vec2 p) const;
+  [[nodiscard]] core::Vec2 layout_to_map(core::Vec2 p) const;
   // Lines of `c`'s output whose JSON has "type": `type`.
   [[nodiscard]] static std::size_t count_type(const std::string& out, const std::string& type);
   [[nodiscard]] nlohmann::json report() const;
@@ -92,7 +94,7 @@ class HilRig {
 
  private:
   std::string map_;
-  world::Pose2 start_;
+  core::Pose2 start_;
   std::filesystem::path dir_;
   std::string bus_;
   std::uint16_t link_port_ = 0;

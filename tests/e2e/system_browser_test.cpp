@@ -31,7 +31,7 @@ namespace {
 
 using namespace std::chrono_literals;
 using nbvscout::e2e_test::HilRig;
-using nbvscout::world::Vec2;
+using nbvscout::core::Vec2;
 using nlohmann::json;
 namespace fs = std::filesystem;
 namespace bt = nbvscout::browser_test;
@@ -39,31 +39,31 @@ namespace bt = nbvscout::browser_test;
 const fs::path kChromium = "/usr/bin/chromium";
 const fs::path kChromeDriver = "/usr/bin/chromedriver";
 const std::string kMap = std::string(NBVSCOUT_SOURCE_DIR) + "/sim/world/maps/two_rooms.yaml";
-const nbvscout::world::Pose2 kStart{1.5, 1.75, 0.0};
+const nbvscout::core::Pose2 kStart{1.5, 1.75, 0.0};
 constexpr double kMarkerTolerance_m = 0.3;
 
 // Even-odd point-in-polygon over every ring of the state document's region,
 // and the distance to the nearest of their edges.
-bool inside_region(const json& region, Vec2 p) {
+bool inside_region(const json& region, nbvscout::core::Vec2 p) {
   bool in = false;
   for (const json& ring : region) {
     const json& pts = ring["points"];
     for (std::size_t i = 0, n = pts.size(), j = n - 1; i < n; j = i++) {
-      const Vec2 a{pts[i][0].get<double>(), pts[i][1].get<double>()};
-      const Vec2 b{pts[j][0].get<double>(), pts[j][1].get<double>()};
+      const nbvscout::core::Vec2 a{pts[i][0].get<double>(), pts[i][1].get<double>()};
+      const nbvscout::core::Vec2 b{pts[j][0].get<double>(), pts[j][1].get<double>()};
       if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
     }
   }
   return in;
 }
 
-double distance_to_region_boundary(const json& region, Vec2 p) {
+double distance_to_region_boundary(const json& region, nbvscout::core::Vec2 p) {
   double best = std::numeric_limits<double>::infinity();
   for (const json& ring : region) {
     const json& pts = ring["points"];
     for (std::size_t i = 0, n = pts.size(); i < n; ++i) {
-      const Vec2 a{pts[i][0].get<double>(), pts[i][1].get<double>()};
-      const Vec2 b{pts[(i + 1) % n][0].get<double>(), pts[(i + 1) % n][1].get<double>()};
+      const nbvscout::core::Vec2 a{pts[i][0].get<double>(), pts[i][1].get<double>()};
+      const nbvscout::core::Vec2 b{pts[(i + 1) % n][0].get<double>(), pts[(i + 1) % n][1].get<double>()};
       best = std::min(best, nbvscout::world::point_segment_distance(p, a, b));
     }
   }
@@ -123,21 +123,21 @@ class SystemBrowserTest : public ::testing::Test {
     return false;
   }
   // The robot marker's world (layout-frame) position on the page.
-  Vec2 marker() {
+  nbvscout::core::Vec2 marker() {
     const json v = run(
         "const r = document.getElementById('robot'); return [parseFloat(r.dataset.x), parseFloat(r.dataset.y)];");
     if (!v.is_array() || !v[0].is_number()) return {std::nan(""), std::nan("")};
     return {v[0].get<double>(), v[1].get<double>()};
   }
   // The ground truth, in the layout frame.
-  Vec2 truth() {
+  nbvscout::core::Vec2 truth() {
     rig_.pump();
     const std::optional<json> s = rig_.latest_sim_state();
     if (!s) return {std::nan(""), std::nan("")};
     return rig_.map_to_layout({(*s)["x"].get<double>(), (*s)["y"].get<double>()});
   }
   // The viewport point of a layout-frame point, through the #world group's matrix.
-  Vec2 to_viewport(Vec2 p) {
+  nbvscout::core::Vec2 to_viewport(nbvscout::core::Vec2 p) {
     const json v = run(
         "const m = document.getElementById('world').getScreenCTM();"
         "const q = new DOMPoint(arguments[0], arguments[1]).matrixTransform(m); return [q.x, q.y];",
@@ -158,14 +158,14 @@ class SystemBrowserTest : public ::testing::Test {
     return json::parse(r->body, nullptr, false);
   }
   void expect_marker_on_truth(const char* when) {
-    const Vec2 page = marker();
-    const Vec2 real = truth();
+    const nbvscout::core::Vec2 page = marker();
+    const nbvscout::core::Vec2 real = truth();
     std::cout << when << ": marker (" << page.x << ", " << page.y << "), truth (" << real.x << ", " << real.y
               << ") in the layout frame\n";
-    EXPECT_LE(nbvscout::world::norm(page - real), kMarkerTolerance_m) << when;
+    EXPECT_LE(nbvscout::core::norm(page - real), kMarkerTolerance_m) << when;
   }
-  void click_on_page(Vec2 layout_point) {
-    const Vec2 px = to_viewport(layout_point);
+  void click_on_page(nbvscout::core::Vec2 layout_point) {
+    const nbvscout::core::Vec2 px = to_viewport(layout_point);
     ASSERT_GT(px.x, 0.0);
     ASSERT_GT(px.y, 0.0);
     ASSERT_LT(px.x, 1000.0);
@@ -186,12 +186,12 @@ TEST_F(SystemBrowserTest, ThePageFollowsTheRobotAndAClickSendsItThere) {
   ASSERT_TRUE(wait_page("return document.querySelectorAll('#region polyline.edge.solid').length > 0;", 60s))
       << rig_.nbv().output();
   expect_marker_on_truth("during the first view");
-  const Vec2 first = marker();
+  const nbvscout::core::Vec2 first = marker();
   // The robot drives off to its next view; pause it there from the page.
   ASSERT_TRUE(wait_page("return document.getElementById('phase').textContent === 'driving';", 60s))
       << rig_.nbv().output();
   const auto away = std::chrono::steady_clock::now() + 20s;
-  while (std::chrono::steady_clock::now() < away && nbvscout::world::norm(truth() - first) < 0.6) rig_.pump_for(50ms);
+  while (std::chrono::steady_clock::now() < away && nbvscout::core::norm(truth() - first) < 0.6) rig_.pump_for(50ms);
   std::string error;
   const std::optional<std::string> pause = web_->find_element("#btn-pause", error);
   ASSERT_TRUE(pause) << error;
@@ -199,14 +199,14 @@ TEST_F(SystemBrowserTest, ThePageFollowsTheRobotAndAClickSendsItThere) {
   ASSERT_TRUE(wait_page("return document.getElementById('phase').textContent === 'paused';", 5s));
   rig_.pump_for(1500ms);  // the robot brakes to a stop
   expect_marker_on_truth("paused on the way");
-  const Vec2 second = marker();
-  EXPECT_GE(nbvscout::world::norm(second - first), 0.3) << "the marker did not move";
+  const nbvscout::core::Vec2 second = marker();
+  EXPECT_GE(nbvscout::core::norm(second - first), 0.3) << "the marker did not move";
 
   // A click outside the safe region is refused on the page.
   const json state = api_state();
   ASSERT_TRUE(state.is_object() && state["bounds"].is_array()) << state.dump();
   const json& region = state["region"];
-  const Vec2 outside{state["bounds"][0].get<double>() - 0.5, state["bounds"][1].get<double>() - 0.5};
+  const nbvscout::core::Vec2 outside{state["bounds"][0].get<double>() - 0.5, state["bounds"][1].get<double>() - 0.5};
   ASSERT_FALSE(inside_region(region, outside));
   click_on_page(outside);
   ASSERT_TRUE(wait_page("return document.getElementById('answer').className === 'refused';", 5s));
@@ -221,15 +221,15 @@ TEST_F(SystemBrowserTest, ThePageFollowsTheRobotAndAClickSendsItThere) {
       nbvscout::world::FloorPlan::load(kMap, nbvscout::world::MapLoadParams{}, gt_error);
   ASSERT_TRUE(plan) << gt_error;
   const nbvscout::e2e_test::WallDeviation walls(*plan, kStart, 0.02);
-  std::optional<Vec2> target;
+  std::optional<nbvscout::core::Vec2> target;
   double best = std::numeric_limits<double>::infinity();
   const json& b = state["bounds"];
   for (double x = b[0].get<double>(); x <= b[2].get<double>(); x += 0.1) {
     for (double y = b[1].get<double>(); y <= b[3].get<double>(); y += 0.1) {
-      const Vec2 p{x, y};
-      const double from_robot = nbvscout::world::norm(p - second);
+      const nbvscout::core::Vec2 p{x, y};
+      const double from_robot = nbvscout::core::norm(p - second);
       if (from_robot < 0.8 || !inside_region(region, p) || distance_to_region_boundary(region, p) < 0.55) continue;
-      const Vec2 m = rig_.layout_to_map(p);
+      const nbvscout::core::Vec2 m = rig_.layout_to_map(p);
       if (!plan->is_free(m) || walls.distance_to_walls(m) < 0.55) continue;
       if (std::abs(from_robot - 1.2) < best) {
         best = std::abs(from_robot - 1.2);
@@ -249,7 +249,7 @@ TEST_F(SystemBrowserTest, ThePageFollowsTheRobotAndAClickSendsItThere) {
   const auto end = std::chrono::steady_clock::now() + 45s;
   while (std::chrono::steady_clock::now() < end) {
     rig_.pump_for(50ms);
-    closest = std::min(closest, nbvscout::world::norm(truth() - *target));
+    closest = std::min(closest, nbvscout::core::norm(truth() - *target));
     const std::optional<json> s = rig_.latest_sim_state();
     if (!s || std::abs((*s)["v"].get<double>()) > 0.01) still_since = std::chrono::steady_clock::now();
     if (closest <= kMarkerTolerance_m && std::chrono::steady_clock::now() - still_since > 1s) break;

@@ -21,7 +21,7 @@ namespace nbvscout::e2e_test {
 
 struct WallDeviationResult {
   double max_m = 0.0;          // largest sample-to-wall distance
-  world::Vec2 worst;           // that sample, map frame
+  core::Vec2 worst;           // that sample, map frame
   std::size_t samples = 0;
   double solid_length_m = 0.0;
   double beyond_m = 0.0;       // solid length whose samples lie beyond the tolerance
@@ -29,16 +29,16 @@ struct WallDeviationResult {
 
 class WallDeviation {
  public:
-  WallDeviation(const world::FloorPlan& plan, world::Pose2 start, double step_m)
+  WallDeviation(const world::FloorPlan& plan, core::Pose2 start, double step_m)
       : plan_(plan), start_(start), step_m_(step_m) {}
 
   [[nodiscard]] WallDeviationResult measure(const layout::LayoutModel& model, double tolerance_m) const;
   // Distance from a map-frame point to the nearest wall. O(W).
-  [[nodiscard]] double distance_to_walls(world::Vec2 p) const;
+  [[nodiscard]] double distance_to_walls(core::Vec2 p) const;
 
  private:
   const world::FloorPlan& plan_;
-  world::Pose2 start_;
+  core::Pose2 start_;
   double step_m_;
 };
 

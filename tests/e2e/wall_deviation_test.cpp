@@ -14,8 +14,8 @@ using nbvscout::e2e_test::WallDeviation;
 using nbvscout::layout::EdgeLabel;
 using nbvscout::layout::LabelledRing;
 using nbvscout::layout::LayoutModel;
-using nbvscout::world::Pose2;
-using nbvscout::world::Vec2;
+using nbvscout::core::Pose2;
+using nbvscout::core::Vec2;
 
 nbvscout::world::FloorPlan room() {
   const std::vector<nbvscout::world::Ring> rings = {{{0.0, 0.0}, {4.0, 0.0}, {4.0, 3.0}, {0.0, 3.0}}};
@@ -23,11 +23,11 @@ nbvscout::world::FloorPlan room() {
 }
 
 // The map-frame ring `map_pts` as a layout ring seen from `start`.
-LabelledRing layout_ring(const Pose2& start, const std::vector<Vec2>& map_pts, const std::vector<EdgeLabel>& labels) {
+LabelledRing layout_ring(const nbvscout::core::Pose2& start, const std::vector<nbvscout::core::Vec2>& map_pts, const std::vector<EdgeLabel>& labels) {
   LabelledRing r;
-  const double c = std::cos(start.yaw);
-  const double s = std::sin(start.yaw);
-  for (const Vec2& p : map_pts) {
+  const double c = std::cos(start.theta);
+  const double s = std::sin(start.theta);
+  for (const nbvscout::core::Vec2& p : map_pts) {
     const double dx = p.x - start.x;
     const double dy = p.y - start.y;
     r.path.push_back({static_cast<ClipperLib::cInt>(std::lround((c * dx + s * dy) * 1000.0)),
@@ -39,7 +39,7 @@ LabelledRing layout_ring(const Pose2& start, const std::vector<Vec2>& map_pts, c
 
 TEST(WallDeviation, MeasuresTheLargestOffsetOfTheSolidEdgesOnly) {
   const nbvscout::world::FloorPlan plan = room();
-  const Pose2 start{1.0, 0.5, std::numbers::pi / 2.0};
+  const nbvscout::core::Pose2 start{1.0, 0.5, std::numbers::pi / 2.0};
   LayoutModel model;
   // The right wall 3 cm inside the room; the top edge free and 1 m inside (ignored).
   model.region.rings.push_back(layout_ring(start, {{0.0, 0.0}, {3.97, 0.0}, {3.97, 2.0}, {0.0, 2.0}},
@@ -59,7 +59,7 @@ TEST(WallDeviation, MeasuresTheLargestOffsetOfTheSolidEdgesOnly) {
 
 TEST(WallDeviation, AWrongStartPoseShowsAsOffsetWalls) {
   const nbvscout::world::FloorPlan plan = room();
-  const Pose2 start{1.0, 0.5, 0.0};
+  const nbvscout::core::Pose2 start{1.0, 0.5, 0.0};
   LayoutModel model;
   const std::vector<EdgeLabel> solid(4, EdgeLabel::kSolid);
   model.region.rings.push_back(layout_ring(start, {{0.0, 0.0}, {4.0, 0.0}, {4.0, 3.0}, {0.0, 3.0}}, solid));

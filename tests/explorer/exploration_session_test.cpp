@@ -49,7 +49,7 @@ TEST(ExplorationSession, ConnectSensePlanDrive) {
   const link::Command* path = last_of(out, CommandKind::kWaypointPath);
   ASSERT_NE(path, nullptr);
   ASSERT_GE(path->waypoint_count, 1U);
-  const layout::Vec2 g = s.to_odometry().apply(*s.goal());
+  const core::Vec2 g = s.to_odometry().apply(*s.goal());
   EXPECT_NEAR(path->waypoints[path->waypoint_count - 1].x_m, g.x, 1e-9);
   EXPECT_NEAR(path->waypoints[path->waypoint_count - 1].y_m, g.y, 1e-9);
   // The goal is in the unexplored second room or the door towards it, and inside the building.
@@ -101,14 +101,14 @@ TEST(ExplorationSession, ArrivalStartsTheNextViewAndTheTransformFollowsTheDrift)
   EXPECT_EQ(count_of(out, CommandKind::kView360), 1U);
   // The odometry drifts from here on: the alignment must find it, and the
   // next path must be sent in the drifted odometry frame.
-  const layout::Pose2 before = rig.truth;
-  rig.drift = layout::Pose2{0.05, -0.03, 0.01};
+  const core::Pose2 before = rig.truth;
+  rig.drift = core::Pose2{0.05, -0.03, 0.01};
   rig.truth = before;
   rig.view(s, out);
   // F's frame is the world's here (the first view had no drift), so T
   // should be the drift: checked where the robot stands, and its angle.
-  const layout::Pose2 to = s.to_odometry();
-  const layout::Vec2 here = rig.truth.translation();
+  const core::Pose2 to = s.to_odometry();
+  const core::Vec2 here = rig.truth.translation();
   EXPECT_NEAR(to.apply(here).x, rig.drift.apply(here).x, 0.03);
   EXPECT_NEAR(to.apply(here).y, rig.drift.apply(here).y, 0.03);
   EXPECT_NEAR(to.theta, rig.drift.theta, 0.02);
@@ -121,7 +121,7 @@ TEST(ExplorationSession, GoalTimeoutAndRobotStopFailTheGoal) {
   Output out;
   first_view(rig, s, out);
   ASSERT_EQ(s.phase(), Phase::kDriving);
-  const layout::Vec2 g1 = *s.goal();
+  const core::Vec2 g1 = *s.goal();
   out.clear();
   // The time allowed is the timeout plus twice the path's length at cruise speed (> 1 m here).
   s.on_tick(rig.t + 10.5, out);
@@ -133,8 +133,8 @@ TEST(ExplorationSession, GoalTimeoutAndRobotStopFailTheGoal) {
   ASSERT_EQ(s.failed_goals().size(), 1U);
   EXPECT_EQ(s.failed_goals()[0], g1);
   ASSERT_EQ(s.phase(), Phase::kDriving);
-  const layout::Vec2 g2 = *s.goal();
-  EXPECT_GE(layout::norm(g2 - g1), rig.planner.candidates.revisit_radius_m);
+  const core::Vec2 g2 = *s.goal();
+  EXPECT_GE(core::norm(g2 - g1), rig.planner.candidates.revisit_radius_m);
   // kStopped right after the path was sent is the previous motion's state: kept.
   const double t1 = rig.t + 10.5 + 2.0 * 20.0 / rig.params.cruise_speed_m_s;
   out.clear();
@@ -181,7 +181,7 @@ TEST(ExplorationSession, UserGoalOutsideTheSafeRegionIsRefused) {
   EXPECT_FALSE(out.answers.at(0).accepted);  // no model yet
   rig.view(s, out);
   ASSERT_EQ(s.phase(), Phase::kDriving);
-  for (const layout::Vec2 q : {layout::Vec2{20.0, 1.5}, layout::Vec2{2.0, 0.1}, layout::Vec2{4.0, 2.5}}) {
+  for (const core::Vec2 q : {core::Vec2{20.0, 1.5}, core::Vec2{2.0, 0.1}, core::Vec2{4.0, 2.5}}) {
     out.clear();
     s.on_request(rig.t, Request{2, RequestKind::kGoTo, q, false}, out);
     ASSERT_EQ(out.answers.size(), 1U);
@@ -193,10 +193,10 @@ TEST(ExplorationSession, UserGoalOutsideTheSafeRegionIsRefused) {
   s.on_request(rig.t, Request{3, RequestKind::kGoTo, {1.0, 1.0}, false}, out);
   ASSERT_TRUE(out.answers.at(0).accepted) << out.answers[0].message;
   ASSERT_TRUE(s.goal().has_value());
-  EXPECT_EQ(*s.goal(), (layout::Vec2{1.0, 1.0}));
+  EXPECT_EQ(*s.goal(), (core::Vec2{1.0, 1.0}));
   const link::Command* path = last_of(out, CommandKind::kWaypointPath);
   ASSERT_NE(path, nullptr);
-  const layout::Vec2 g = s.to_odometry().apply({1.0, 1.0});
+  const core::Vec2 g = s.to_odometry().apply({1.0, 1.0});
   EXPECT_NEAR(path->waypoints[path->waypoint_count - 1].x_m, g.x, 1e-9);
   ASSERT_EQ(out.records.size(), 1U);
   EXPECT_TRUE(out.records[0].user);
@@ -343,7 +343,7 @@ TEST(ExplorationSession, ReplayRebuildsTheSameModelAndResumes) {
   rig.drive_to_odometry({path.waypoints[path.waypoint_count - 1].x_m, path.waypoints[path.waypoint_count - 1].y_m});
   out.clear();
   rig.feed_status(a, link::RobotState::kIdle, out);
-  rig.drift = layout::Pose2{0.1, 0.05, -0.02};
+  rig.drift = core::Pose2{0.1, 0.05, -0.02};
   rig.view(a, out, 2);  // killed in the middle of the second view
   ASSERT_EQ(a.phase(), Phase::kSensing);
 
@@ -380,7 +380,7 @@ TEST(ExplorationSession, ReplayedGoalGetsItsPathFromTheRobotsPosition) {
   b.on_status(0.1, rig.status(link::RobotState::kIdle), ob);
   const link::Command* p = last_of(ob, CommandKind::kWaypointPath);
   ASSERT_NE(p, nullptr);
-  const layout::Vec2 g = b.to_odometry().apply(*b.goal());
+  const core::Vec2 g = b.to_odometry().apply(*b.goal());
   EXPECT_NEAR(p->waypoints[p->waypoint_count - 1].x_m, g.x, 1e-9);
 }
 
@@ -389,7 +389,7 @@ TEST(SessionRecord, RoundTripsAndRejectsBadBytes) {
   r.kind = SessionRecordKind::kModel;
   r.model_seq = 42;
   r.view_stop = 3;
-  r.estimate = layout::Pose2{1.25, -2.5, 0.125};
+  r.estimate = core::Pose2{1.25, -2.5, 0.125};
   r.merged = true;
   r.reliable = false;
   std::string error;

@@ -24,7 +24,7 @@ TEST(LinkModelAdapter, RebuildsTheSafeRegionOnTheWalls) {
   EXPECT_GT(m.valid_beams, 300U);
   std::size_t solid = 0;
   for (std::size_t i = 0; i < m.region.size(); ++i) {
-    const layout::Vec2 p = m.region[i] + layout::Vec2{2.0, 1.5};  // sensor at (2, 1.5) facing +x
+    const core::Vec2 p = m.region[i] + core::Vec2{2.0, 1.5};  // sensor at (2, 1.5) facing +x
     EXPECT_GE(p.x, -0.02);
     EXPECT_LE(p.x, 4.02);
     EXPECT_GE(p.y, -0.02);

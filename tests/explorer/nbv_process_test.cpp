@@ -36,7 +36,7 @@ using Clock = std::chrono::steady_clock;
 const std::string kSrc = NBVSCOUT_SOURCE_DIR;
 const std::string kMap = kSrc + "/sim/world/maps/two_rooms.yaml";
 const std::string kStart = "1.5,1.75,0";
-const nbvscout::layout::Pose2 kStartPose{1.5, 1.75, 0.0};
+const nbvscout::core::Pose2 kStartPose{1.5, 1.75, 0.0};
 
 class NbvProcessTest : public ::testing::Test {
  protected:

@@ -39,8 +39,8 @@ void drive_half_way(Rig& rig, ExplorationSession& s, Output& out) {
   ASSERT_EQ(s.phase(), Phase::kDriving) << s.message();
   const link::Command* path = last_of(out, CommandKind::kWaypointPath);
   ASSERT_NE(path, nullptr);
-  const layout::Vec2 from = rig.odometry().translation();
-  const layout::Vec2 to{path->waypoints[0].x_m, path->waypoints[0].y_m};
+  const core::Vec2 from = rig.odometry().translation();
+  const core::Vec2 to{path->waypoints[0].x_m, path->waypoints[0].y_m};
   for (int k = 1; k <= 8; ++k) {
     rig.t += 0.5;
     rig.drive_to_odometry(from + (0.1 * k) * (to - from));
@@ -51,7 +51,7 @@ void drive_half_way(Rig& rig, ExplorationSession& s, Output& out) {
 // The robot program restarts: a new boot whose odometry is (0, 0, 0) at
 // the robot's pose now, which `moved` displaces from where it was last
 // seen (the robot was pushed while the program was down).
-void reboot(Rig& rig, ExplorationSession& s, Output& out, const layout::Pose2& moved = {}) {
+void reboot(Rig& rig, ExplorationSession& s, Output& out, const core::Pose2& moved = {}) {
   s.on_disconnected(rig.t, out);
   rig.truth = rig.truth.compose(moved);
   rig.drift = rig.truth.inverse();
@@ -63,11 +63,11 @@ void reboot(Rig& rig, ExplorationSession& s, Output& out, const layout::Pose2& m
 }
 
 void expect_frame_found(const ExplorationSession& s, const Rig& rig) {
-  const layout::Pose2 to = s.to_odometry();
-  const layout::Vec2 here = rig.truth.translation();
+  const core::Pose2 to = s.to_odometry();
+  const core::Vec2 here = rig.truth.translation();
   EXPECT_NEAR(to.apply(here).x, rig.drift.apply(here).x, 0.03);
   EXPECT_NEAR(to.apply(here).y, rig.drift.apply(here).y, 0.03);
-  EXPECT_NEAR(layout::wrap_angle(to.theta - rig.drift.theta), 0.0, 0.02);
+  EXPECT_NEAR(core::wrap_angle(to.theta - rig.drift.theta), 0.0, 0.02);
 }
 
 TEST(Relocalisation, ANewBootSendsNoMotionUntilItsViewIsAlignedThenTheGoalGoesOn) {
@@ -76,7 +76,7 @@ TEST(Relocalisation, ANewBootSendsNoMotionUntilItsViewIsAlignedThenTheGoalGoesOn
   ExplorationSession s(rig.params, rig.layout, rig.planner);
   Output out;
   drive_half_way(rig, s, out);
-  const layout::Vec2 goal = *s.goal();
+  const core::Vec2 goal = *s.goal();
   // The same boot reconnecting is no restart: the path goes out at once.
   out.clear();
   s.on_disconnected(rig.t, out);
@@ -87,7 +87,7 @@ TEST(Relocalisation, ANewBootSendsNoMotionUntilItsViewIsAlignedThenTheGoalGoesOn
   // Pushed 0.3 m and turned 0.6 rad while the program was down: the old
   // odometry would be wrong by that, and the new one starts at zero.
   out.clear();
-  reboot(rig, s, out, layout::Pose2{0.2, -0.2, 0.6});
+  reboot(rig, s, out, core::Pose2{0.2, -0.2, 0.6});
   EXPECT_EQ(s.phase(), Phase::kRelocalising);
   EXPECT_EQ(s.robot_boots(), 2U);
   EXPECT_EQ(count_records(out, SessionRecordKind::kRobotBoot), 1U);
@@ -128,7 +128,7 @@ TEST(Relocalisation, ANewBootSendsNoMotionUntilItsViewIsAlignedThenTheGoalGoesOn
   const link::Command* p = last_of(out, CommandKind::kWaypointPath);
   ASSERT_NE(p, nullptr);
   // In the new frame: the goal where the robot's new odometry puts it.
-  const layout::Vec2 g = rig.drift.apply(goal);
+  const core::Vec2 g = rig.drift.apply(goal);
   EXPECT_NEAR(p->waypoints[p->waypoint_count - 1].x_m, g.x, 0.05);
   EXPECT_NEAR(p->waypoints[p->waypoint_count - 1].y_m, g.y, 0.05);
   // A restarted NBV process rebuilds the same state from the journal.
@@ -160,7 +160,7 @@ TEST(Relocalisation, ANewBootDuringAViewFinishesThatViewWhenFound) {
   out.clear();
   // ... and the robot is turned by 115 deg meanwhile: far beyond the
   // 45 deg the odometry-primed alignment would consider.
-  reboot(rig, s, out, layout::Pose2{0.25, 0.2, 2.0});
+  reboot(rig, s, out, core::Pose2{0.25, 0.2, 2.0});
   EXPECT_EQ(s.phase(), Phase::kRelocalising);
   rig.view(s, out);
   EXPECT_EQ(s.relocalisations(), 1U) << s.message();
@@ -178,7 +178,7 @@ TEST(Relocalisation, AViewThatDoesNotAlignKeepsTheRobotStillAndTooManyEndTheRun)
   out.clear();
   reboot(rig, s, out);
   // Somewhere else: a hexagonal room 1.4 m across, nothing like the layout.
-  const layout::Vec2 c = rig.truth.translation();
+  const core::Vec2 c = rig.truth.translation();
   rig.scene.walls.clear();
   for (int k = 0; k < 6; ++k) {
     const double a0 = k * std::numbers::pi / 3.0;
@@ -234,7 +234,7 @@ TEST(SessionRecord, RelocalisationAndPathRecordsRoundTrip) {
   boot.kind = SessionRecordKind::kRobotBoot;
   boot.robot_boot_id = 0xFEDCBA9876543210ULL;
   boot.relocalise = true;
-  boot.pose = layout::Pose2{1.5, -0.25, 2.0};
+  boot.pose = core::Pose2{1.5, -0.25, 2.0};
   const auto bb = decode_session_record(encode_session_record(boot), error);
   ASSERT_TRUE(bb.has_value()) << error;
   EXPECT_EQ(bb->robot_boot_id, boot.robot_boot_id);  // all 64 bits
@@ -244,7 +244,7 @@ TEST(SessionRecord, RelocalisationAndPathRecordsRoundTrip) {
   path.kind = SessionRecordKind::kPath;
   path.path_m = 3.25;
   path.robot_boot_id = 7;
-  path.pose = layout::Pose2{0.5, 0.25, -1.0};
+  path.pose = core::Pose2{0.5, 0.25, -1.0};
   const auto pb = decode_session_record(encode_session_record(path), error);
   ASSERT_TRUE(pb.has_value()) << error;
   EXPECT_NEAR(pb->path_m, 3.25, 1e-15);

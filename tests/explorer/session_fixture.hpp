@@ -34,24 +34,24 @@ inline lt::Scene two_rooms() {
   return s;
 }
 
-inline link::LocalModel link_model(const lt::Scene& scene, const layout::Pose2& sensor, const layout::Pose2& odometry,
+inline link::LocalModel link_model(const lt::Scene& scene, const core::Pose2& sensor, const core::Pose2& odometry,
                                    std::uint32_t seq) {
   lt::ScanSpec spec;
   spec.beams = 361;
   spec.max_range_m = 8.0;
-  const fit::Scan scan = lt::cast(scene, sensor, spec);
+  const core::Scan scan = lt::cast(scene, sensor, spec);
   auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
   auto result = std::make_unique<fit::FitResult>();
   fitter->fit(scan, *result);
   link::LocalModel m;
   m.model_seq = seq;
   m.stamp_s = seq;
-  m.odometry = link::Pose2{odometry.x, odometry.y, odometry.theta};
+  m.odometry = core::Pose2{odometry.x, odometry.y, odometry.theta};
   m.sensor = link::SensorParams{std::numbers::pi, 0.0, 8.0, std::numbers::pi / 3.0};
   for (const fit::Polyline& p : result->polylines) {
     const auto v = result->vertices_of(p);
-    std::vector<link::Point2f> copy;
-    for (const fit::Point2f& q : v) copy.push_back(link::Point2f{q.x, q.y});
+    std::vector<core::Point2f> copy;
+    for (const core::Point2f& q : v) copy.push_back(core::Point2f{q.x, q.y});
     if (!m.add_polyline(copy)) break;
   }
   return m;
@@ -62,8 +62,8 @@ struct Rig {
   layout::LayoutParams layout;
   nbv::PlannerParams planner;
   lt::Scene scene = two_rooms();
-  layout::Pose2 truth{2.0, 1.5, 0.0};   // robot, world frame
-  layout::Pose2 drift;                  // odometry = drift * truth
+  core::Pose2 truth{2.0, 1.5, 0.0};   // robot, world frame
+  core::Pose2 drift;                  // odometry = drift * truth
   std::uint32_t seq = 0;
   std::uint64_t boot = 0;               // the robot boot its models carry (0: unknown)
   std::deque<layout::LocalModel> locals;  // keeps the ModelEvents' models alive
@@ -82,10 +82,10 @@ struct Rig {
     planner.sensing.max_range_m = 8.0;
   }
 
-  [[nodiscard]] layout::Pose2 odometry() const { return drift.compose(truth); }
-  void drive_to_odometry(layout::Vec2 w) {
-    const layout::Vec2 p = drift.inverse().apply(w);
-    truth = layout::Pose2{p.x, p.y, truth.theta};
+  [[nodiscard]] core::Pose2 odometry() const { return drift.compose(truth); }
+  void drive_to_odometry(core::Vec2 w) {
+    const core::Vec2 p = drift.inverse().apply(w);
+    truth = core::Pose2{p.x, p.y, truth.theta};
   }
 
   // The model the robot sends at its current pose, as the session sees it.
@@ -130,7 +130,7 @@ struct Rig {
       } else if (e.record.kind == SessionRecordKind::kModel) {
         for (auto it = pending.begin(); it != pending.end(); ++it) {
           if (it->first->model_seq != e.record.model_seq) continue;
-          const link::Pose2 od = it->first->odometry;
+          const core::Pose2 od = it->first->odometry;
           s.replay_model(ModelEvent{e.record.model_seq, e.record.view_stop, {od.x, od.y, od.theta}, &it->second, boot},
                          e.record);
           pending.erase(it);
@@ -146,11 +146,11 @@ struct Rig {
   // The robot's four view stops, turning 90 deg between them.
   void view(ExplorationSession& s, Output& out, int stops = 4, int first = 1) {
     for (int k = first; k < first + stops; ++k) {
-      if (k > first) truth.theta = layout::wrap_angle(truth.theta + 0.5 * std::numbers::pi);
+      if (k > first) truth.theta = core::wrap_angle(truth.theta + 0.5 * std::numbers::pi);
       t += 2.0;
       feed_model(s, static_cast<std::uint8_t>(k), out);
     }
-    truth.theta = layout::wrap_angle(truth.theta + 0.5 * std::numbers::pi);
+    truth.theta = core::wrap_angle(truth.theta + 0.5 * std::numbers::pi);
   }
 
   StatusEvent status(link::RobotState state = link::RobotState::kMoving) const {

@@ -172,7 +172,7 @@ TEST(CarmenGeometry, EvenCountsFollowTheChosenConvention) {
 TEST(CarmenToScan, InvalidReadingsBecomeInvalidBeams) {
   LaserRecord rec;
   rec.ranges = {1.0F, NAN, INFINITY, -1.0F, 0.0F, 81.83F, 50.0F, 49.9F};
-  fit::Scan scan;
+  core::Scan scan;
   ASSERT_TRUE(to_scan(rec, BearingConvention::kStartAtMinus90, kDefaultMaxValidRange, scan));
   EXPECT_EQ(scan.count, 8);
   const bool expected[] = {true, false, false, false, false, false, false, true};

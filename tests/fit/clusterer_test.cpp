@@ -11,12 +11,12 @@ namespace {
 
 constexpr double kStep = 0.0174532925199;  // 1 deg
 
-std::vector<BeamPoint> polar(const std::vector<double>& ranges) {
-  std::vector<BeamPoint> pts;
+std::vector<core::BeamPoint> polar(const std::vector<double>& ranges) {
+  std::vector<core::BeamPoint> pts;
   for (std::size_t i = 0; i < ranges.size(); ++i) {
     if (!std::isfinite(ranges[i])) continue;
     const double b = static_cast<double>(i) * kStep;
-    pts.push_back(BeamPoint{ranges[i] * std::cos(b), ranges[i] * std::sin(b), ranges[i], b,
+    pts.push_back(core::BeamPoint{ranges[i] * std::cos(b), ranges[i] * std::sin(b), ranges[i], b,
                             static_cast<std::uint16_t>(i)});
   }
   return pts;

@@ -8,8 +8,8 @@
 
 #include "onboard/fit/scan_fitter.hpp"
 #include "sim/carmen/carmen_log.hpp"
-#include "tests/fit/synthetic_scan.hpp"
 #include "tests/common/heap_counter.hpp"
+#include "tests/fit/synthetic_scan.hpp"
 
 namespace nbvscout::fit {
 namespace {
@@ -24,13 +24,13 @@ TEST(FitAllocations, CounterSeesAllocations) {
 TEST(FitAllocations, SyntheticScansAllocateNothing) {
   const std::vector<testing::Wall> room{{4.0, -2.0, 4.0, 3.0}, {-1.0, -2.0, 4.0, -2.0}, {-1.0, 3.0, 4.0, 3.0},
                                         {2.0, 0.5, 2.0, 1.0}};
-  std::vector<Scan> scans;
+  std::vector<core::Scan> scans;
   for (unsigned seed = 1; seed <= 20; ++seed) scans.push_back(testing::make_scan(room, 361, 0.01, seed));
   auto fitter = std::make_unique<ScanFitter>(FitParams{});
   auto result = std::make_unique<FitResult>();
   std::size_t vertices = 0;
   const std::size_t before = test::heap_allocations();
-  for (const Scan& s : scans) {
+  for (const core::Scan& s : scans) {
     fitter->fit(s, *result);
     vertices += result->vertices.size();
   }
@@ -45,7 +45,7 @@ TEST(FitAllocations, RealLogAllocatesNothingPerScan) {
   std::string error;
   const auto log = carmen::read_log(path, error);
   ASSERT_TRUE(log) << error;
-  std::vector<Scan> scans(log->scans.size());
+  std::vector<core::Scan> scans(log->scans.size());
   for (std::size_t i = 0; i < scans.size(); ++i) {
     ASSERT_TRUE(carmen::to_scan(log->scans[i], carmen::BearingConvention::kStartAtMinus90,
                                 carmen::kDefaultMaxValidRange, scans[i]));
@@ -54,7 +54,7 @@ TEST(FitAllocations, RealLogAllocatesNothingPerScan) {
   auto result = std::make_unique<FitResult>();
   std::size_t polylines = 0;
   const std::size_t before = test::heap_allocations();
-  for (const Scan& s : scans) {
+  for (const core::Scan& s : scans) {
     fitter->fit(s, *result);
     polylines += result->polylines.size();
   }

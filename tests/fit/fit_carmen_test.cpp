@@ -24,7 +24,7 @@ std::optional<carmen::Log> load(const std::string& name) {
 
 // The fewest vertices of any polyline with vertices on data points that keeps
 // every point within epsilon of its segment. O(m^3).
-std::size_t optimal_vertices(const std::vector<BeamPoint>& p, double eps) {
+std::size_t optimal_vertices(const std::vector<core::BeamPoint>& p, double eps) {
   const std::size_t m = p.size();
   std::vector<std::size_t> best(m, SIZE_MAX);
   best[0] = 1;
@@ -53,7 +53,7 @@ TEST_P(FitOnCarmen, EveryBeamWithinEpsilonAndVerticesNearOptimal) {
   const FitParams params;
   auto fitter = std::make_unique<ScanFitter>(params);
   auto result = std::make_unique<FitResult>();
-  auto scan = std::make_unique<Scan>();
+  auto scan = std::make_unique<core::Scan>();
   std::size_t valid = 0;
   std::size_t discarded = 0;
   std::size_t vertices = 0;
@@ -72,8 +72,8 @@ TEST_P(FitOnCarmen, EveryBeamWithinEpsilonAndVerticesNearOptimal) {
     vertices += result->vertices.size();
     if (s % 7 != 0) continue;
     for (const Polyline& p : result->polylines) {
-      std::vector<BeamPoint> pts;
-      for (const BeamPoint& b : fitter->points()) {
+      std::vector<core::BeamPoint> pts;
+      for (const core::BeamPoint& b : fitter->points()) {
         if (b.beam >= p.first_beam && b.beam <= p.last_beam) pts.push_back(b);
       }
       if (pts.size() < 3 || pts.size() > 150) continue;

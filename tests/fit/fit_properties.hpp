@@ -27,7 +27,7 @@ double distance_to_polyline(const BasicFitResult<N>& result, const Polyline& p, 
 
 // Returns the largest beam-to-polyline distance; adds failures to the test.
 template <std::size_t N>
-double check_fit_contract(const BasicScan<N>& scan, const BasicFitResult<N>& result, double epsilon) {
+double check_fit_contract(const core::BasicScan<N>& scan, const BasicFitResult<N>& result, double epsilon) {
   std::vector<int> owner(scan.count, -1);
   double worst = 0.0;
   int previous_last = -1;

@@ -20,11 +20,11 @@ const std::vector<Wall> kRoom{{4.0, -2.0, 4.0, 3.0}, {-1.0, -2.0, 4.0, -2.0}, {-
 
 bool has_vertex_near(const FitResult& r, double x, double y, double tol) {
   return std::any_of(r.vertices.begin(), r.vertices.end(),
-                     [&](const Point2f& v) { return std::hypot(v.x - x, v.y - y) <= tol; });
+                     [&](const core::Point2f& v) { return std::hypot(v.x - x, v.y - y) <= tol; });
 }
 
 TEST(ScanFitter, RoomCornersBecomeVertices) {
-  const Scan scan = make_scan(kRoom, 361);
+  const core::Scan scan = make_scan(kRoom, 361);
   auto fitter = std::make_unique<ScanFitter>(FitParams{});
   auto result = std::make_unique<FitResult>();
   fitter->fit(scan, *result);
@@ -38,14 +38,14 @@ TEST(ScanFitter, RoomCornersBecomeVertices) {
 
 TEST(ScanFitter, NoisyWallStaysOneStraightSegment) {
   const std::vector<Wall> wall{{3.0, -10.0, 3.0, 10.0}};
-  const Scan scan = make_scan(wall, 181, 0.005, 42);
+  const core::Scan scan = make_scan(wall, 181, 0.005, 42);
   auto fitter = std::make_unique<ScanFitter>(FitParams{});
   auto result = std::make_unique<FitResult>();
   fitter->fit(scan, *result);
   check_fit_contract(scan, *result, 0.025);
   ASSERT_GE(result->polylines.size(), 1U);
   // The refit vertices lie on the true wall, within the noise.
-  for (const Point2f& v : result->vertices) EXPECT_NEAR(v.x, 3.0, 0.012);
+  for (const core::Point2f& v : result->vertices) EXPECT_NEAR(v.x, 3.0, 0.012);
 }
 
 TEST(ScanFitter, OcclusionSplitsAndThinPoleIsDiscarded) {
@@ -53,7 +53,7 @@ TEST(ScanFitter, OcclusionSplitsAndThinPoleIsDiscarded) {
   scene.push_back({2.0, 0.5, 2.0, 1.0});        // a 50 cm panel in front of the far wall
   const double pole_y = -1.5 * std::tan(30.0 * std::numbers::pi / 180.0);
   scene.push_back({1.5, pole_y - 0.02, 1.5, pole_y + 0.02});  // a 4 cm pole on the -30 deg beam
-  const Scan scan = make_scan(scene, 181);
+  const core::Scan scan = make_scan(scene, 181);
   auto fitter = std::make_unique<ScanFitter>(FitParams{});
   auto result = std::make_unique<FitResult>();
   fitter->fit(scan, *result);
@@ -74,7 +74,7 @@ TEST(ScanFitter, OcclusionSplitsAndThinPoleIsDiscarded) {
 
 TEST(ScanFitter, OutOfRangeBeamsAreInvalidNotDiscarded) {
   const std::vector<Wall> short_wall{{3.0, -1.0, 3.0, 1.0}};  // most beams see nothing
-  const Scan scan = make_scan(short_wall, 181);
+  const core::Scan scan = make_scan(short_wall, 181);
   auto fitter = std::make_unique<ScanFitter>(FitParams{});
   auto result = std::make_unique<FitResult>();
   fitter->fit(scan, *result);
@@ -85,7 +85,7 @@ TEST(ScanFitter, OutOfRangeBeamsAreInvalidNotDiscarded) {
 }
 
 TEST(ScanFitter, SmallCapacityInstanceWorks) {
-  using SmallScan = BasicScan<32>;
+  using SmallScan = core::BasicScan<32>;
   const SmallScan scan = make_scan<32>(kRoom, 31);
   BasicScanFitter<32> fitter{FitParams{}};
   BasicFitResult<32> result;
@@ -97,7 +97,7 @@ TEST(ScanFitter, SmallCapacityInstanceWorks) {
 TEST(ScanFitter, EmptyAndAllInvalidScans) {
   auto fitter = std::make_unique<ScanFitter>(FitParams{});
   auto result = std::make_unique<FitResult>();
-  Scan scan = make_scan({}, 181);
+  core::Scan scan = make_scan({}, 181);
   fitter->fit(scan, *result);
   EXPECT_EQ(result->valid_beams, 0);
   EXPECT_TRUE(result->polylines.empty());
@@ -107,7 +107,7 @@ TEST(ScanFitter, EmptyAndAllInvalidScans) {
 }
 
 TEST(ScanFitter, BoundHoldsForEveryEpsilonAndTighterMeansMoreVertices) {
-  const Scan scan = make_scan(kRoom, 361, 0.01, 5);
+  const core::Scan scan = make_scan(kRoom, 361, 0.01, 5);
   std::vector<std::size_t> vertices;
   for (double eps : {0.10, 0.05, 0.025, 0.01}) {
     FitParams p;

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "onboard/fit/scan.hpp"
+#include "core/scan.hpp"
 
 namespace nbvscout::fit::testing {
 
@@ -33,10 +33,10 @@ inline double cast(const std::vector<Wall>& walls, double bearing) {
   return best;
 }
 
-template <std::size_t N = kMaxBeams>
-BasicScan<N> make_scan(const std::vector<Wall>& walls, std::size_t beams, double noise_sigma = 0.0,
+template <std::size_t N = core::kMaxBeams>
+core::BasicScan<N> make_scan(const std::vector<Wall>& walls, std::size_t beams, double noise_sigma = 0.0,
                        unsigned seed = 1) {
-  BasicScan<N> scan;
+  core::BasicScan<N> scan;
   scan.count = static_cast<std::uint16_t>(beams);
   scan.angle_min = static_cast<float>(-std::numbers::pi / 2.0);
   scan.angle_increment = static_cast<float>(std::numbers::pi / static_cast<double>(beams - 1));
@@ -45,7 +45,7 @@ BasicScan<N> make_scan(const std::vector<Wall>& walls, std::size_t beams, double
   for (std::size_t i = 0; i < beams; ++i) {
     double r = cast(walls, scan.bearing(i));
     if (noise_sigma > 0.0 && std::isfinite(r)) r += noise(rng);
-    scan.range[i] = sanitize_range(r, 0.0, 80.0);
+    scan.range[i] = core::sanitize_range(r, 0.0, 80.0);
   }
   return scan;
 }

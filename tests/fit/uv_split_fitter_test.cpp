@@ -13,14 +13,14 @@ namespace {
 
 constexpr double kEps = 0.025;
 
-BeamPoint at(double x, double y, std::uint16_t beam) {
-  return BeamPoint{x, y, std::hypot(x, y), std::atan2(y, x), beam};
+core::BeamPoint at(double x, double y, std::uint16_t beam) {
+  return core::BeamPoint{x, y, std::hypot(x, y), std::atan2(y, x), beam};
 }
 
 // Points where rays at the given bearings hit the line through (ax, ay) and (bx, by).
-std::vector<BeamPoint> on_line(double ax, double ay, double bx, double by, double from_deg, double to_deg,
+std::vector<core::BeamPoint> on_line(double ax, double ay, double bx, double by, double from_deg, double to_deg,
                                double step_deg, std::uint16_t first_beam = 0) {
-  std::vector<BeamPoint> pts;
+  std::vector<core::BeamPoint> pts;
   std::uint16_t beam = first_beam;
   for (double d = from_deg; d <= to_deg + 1e-9; d += step_deg) {
     const double t = d * std::numbers::pi / 180.0;
@@ -29,21 +29,21 @@ std::vector<BeamPoint> on_line(double ax, double ay, double bx, double by, doubl
     const double ex = bx - ax;
     const double ey = by - ay;
     const double r = (ax * ey - ay * ex) / (dx * ey - dy * ex);
-    pts.push_back(BeamPoint{r * dx, r * dy, r, t, beam++});
+    pts.push_back(core::BeamPoint{r * dx, r * dy, r, t, beam++});
   }
   return pts;
 }
 
-std::vector<std::uint16_t> fit(const std::vector<BeamPoint>& pts) {
+std::vector<std::uint16_t> fit(const std::vector<core::BeamPoint>& pts) {
   std::vector<std::uint16_t> breaks(pts.size());
   std::vector<IndexRange> stack(pts.size());
   breaks.resize(fit_breakpoints(pts, kEps, breaks, stack));
   return breaks;
 }
 
-std::vector<Point2f> chord_vertices(const std::vector<BeamPoint>& pts, const std::vector<std::uint16_t>& b) {
-  std::vector<Point2f> v;
-  for (auto i : b) v.push_back(Point2f{static_cast<float>(pts[i].x), static_cast<float>(pts[i].y)});
+std::vector<core::Point2f> chord_vertices(const std::vector<core::BeamPoint>& pts, const std::vector<std::uint16_t>& b) {
+  std::vector<core::Point2f> v;
+  for (auto i : b) v.push_back(core::Point2f{static_cast<float>(pts[i].x), static_cast<float>(pts[i].y)});
   return v;
 }
 
@@ -77,13 +77,13 @@ TEST(UvSplitFitter, NoiseInsideEpsilonDoesNotAddVertices) {
   std::uniform_real_distribution<double> noise(-0.008, 0.008);
   for (auto& p : pts) {
     const double r = p.r + noise(rng);
-    p = BeamPoint{r * std::cos(p.bearing), r * std::sin(p.bearing), r, p.bearing, p.beam};
+    p = core::BeamPoint{r * std::cos(p.bearing), r * std::sin(p.bearing), r, p.bearing, p.beam};
   }
   EXPECT_EQ(fit(pts).size(), 2U);
 }
 
 TEST(UvSplitFitter, BoundHoldsExactlyOnAZigzag) {
-  std::vector<BeamPoint> pts;
+  std::vector<core::BeamPoint> pts;
   for (std::uint16_t i = 0; i < 60; ++i) {
     const double x = 3.0 + ((i / 5) % 2 == 0 ? 0.0 : 0.2);  // 20 cm teeth
     pts.push_back(at(x, -1.5 + 0.05 * i, i));
@@ -109,7 +109,7 @@ TEST(UvSplitFitter, HandlesAClusterSpanningTheWholeFieldOfView) {
 
 TEST(UvSplitFitter, ChordTestIsTheEpsilonDistance) {
   // Three points: the middle one 2.4 cm, then 2.6 cm off the chord.
-  std::vector<BeamPoint> pts{at(2.0, -1.0, 0), at(2.024, 0.0, 1), at(2.0, 1.0, 2)};
+  std::vector<core::BeamPoint> pts{at(2.0, -1.0, 0), at(2.024, 0.0, 1), at(2.0, 1.0, 2)};
   EXPECT_TRUE(chord_within_bound(pts, 0, 2, kEps));
   pts[1] = at(2.026, 0.0, 1);
   EXPECT_FALSE(chord_within_bound(pts, 0, 2, kEps));
@@ -120,7 +120,7 @@ TEST(UvSplitFitter, RefusesTooSmallWorkspace) {
   std::vector<std::uint16_t> breaks(pts.size() - 1);
   std::vector<IndexRange> stack(pts.size());
   EXPECT_EQ(fit_breakpoints(pts, kEps, breaks, stack), 0U);
-  EXPECT_EQ(fit_breakpoints(std::span<const BeamPoint>(pts.data(), 1), kEps, breaks, stack), 0U);
+  EXPECT_EQ(fit_breakpoints(std::span<const core::BeamPoint>(pts.data(), 1), kEps, breaks, stack), 0U);
 }
 
 }  // namespace

@@ -24,11 +24,11 @@ Scene room_with_features() {
 
 struct Result {
   AlignmentResult alignment;
-  Pose2 truth;
+  core::Pose2 truth;
 };
 
 // Merges view A at its true pose, then aligns view B from `prior`.
-Result align_second_view(const Scene& scene, const Pose2& a, const Pose2& b, const Pose2& prior,
+Result align_second_view(const Scene& scene, const core::Pose2& a, const core::Pose2& b, const core::Pose2& prior,
                          double noise_m = 0.01) {
   LayoutParams params;
   std::mt19937 rng(7);
@@ -42,9 +42,9 @@ Result align_second_view(const Scene& scene, const Pose2& a, const Pose2& b, con
 }
 
 TEST(Alignment, RecoversAKnownTransformFromAPoorPrior) {
-  const Pose2 a{0.0, 0.0, 0.0};
-  const Pose2 b{0.8, 0.3, 0.35};
-  const Pose2 prior{b.x + 0.25, b.y - 0.2, b.theta - 7.0 * kDegree};
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.8, 0.3, 0.35};
+  const core::Pose2 prior{b.x + 0.25, b.y - 0.2, b.theta - 7.0 * kDegree};
   const Result r = align_second_view(room_with_features(), a, b, prior);
   ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;
   EXPECT_FALSE(r.alignment.parallel);
@@ -57,9 +57,9 @@ TEST(Alignment, RecoversAKnownTransformFromAPoorPrior) {
 
 TEST(Alignment, RandomPairsFindARotationFarFromThePrior) {
   // 25 deg off: refining the prior alone cannot get there (match_angle is 5 deg).
-  const Pose2 a{0.0, 0.0, 0.0};
-  const Pose2 b{0.5, -0.2, -0.3};
-  const Pose2 prior{b.x - 0.3, b.y + 0.3, b.theta + 25.0 * kDegree};
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.5, -0.2, -0.3};
+  const core::Pose2 prior{b.x - 0.3, b.y + 0.3, b.theta + 25.0 * kDegree};
   const Result r = align_second_view(room_with_features(), a, b, prior);
   ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;
   EXPECT_NEAR(r.alignment.pose.x, b.x, 0.015);
@@ -76,9 +76,9 @@ TEST(Alignment, NothingInCommonIsUnreliableAndKeepsThePrior) {
   elsewhere.walls.push_back({{-20.0, 10.0}, {-20.0, 4.0}});
   LayoutParams params;
   LayoutBuilder builder(params);
-  (void)builder.add_at(test::local_model(first, Pose2{}, params), Pose2{}, false);
-  const Pose2 prior{-19.0, 7.0, std::numbers::pi};
-  const StepReport r = builder.add_at(test::local_model(elsewhere, Pose2{-19.0, 7.0, std::numbers::pi}, params), prior, true);
+  (void)builder.add_at(test::local_model(first, core::Pose2{}, params), core::Pose2{}, false);
+  const core::Pose2 prior{-19.0, 7.0, std::numbers::pi};
+  const StepReport r = builder.add_at(test::local_model(elsewhere, core::Pose2{-19.0, 7.0, std::numbers::pi}, params), prior, true);
   EXPECT_FALSE(r.alignment.reliable);
   EXPECT_FALSE(r.alignment.reason.empty());
   EXPECT_DOUBLE_EQ(r.alignment.pose.x, prior.x);
@@ -94,9 +94,9 @@ Scene long_corridor() {
 }
 
 TEST(Alignment, ParallelCorridorTakesTheAlongComponentFromOdometry) {
-  const Pose2 a{0.0, 0.0, 0.0};
-  const Pose2 b{0.7, 0.1, 0.02};
-  const Pose2 prior{b.x + 0.15, b.y - 0.08, b.theta + 3.0 * kDegree};
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.7, 0.1, 0.02};
+  const core::Pose2 prior{b.x + 0.15, b.y - 0.08, b.theta + 3.0 * kDegree};
   const Result r = align_second_view(long_corridor(), a, b, prior);
   ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;
   EXPECT_TRUE(r.alignment.parallel);
@@ -114,9 +114,9 @@ TEST(Alignment, ParallelCorridorTakesTheAlongComponentFromRealEnds) {
   s.walls.push_back({{30.0, 1.0}, {4.0, 1.0}});
   s.walls.push_back({{30.0, 6.0}, {-30.0, 6.0}});  // seen through the opening, farther
   // Close to the opening, so its ends are seen with beams ~2 cm apart.
-  const Pose2 a{2.0, 0.0, 0.0};
-  const Pose2 b{2.6, 0.05, 0.0};
-  const Pose2 prior{b.x + 0.15, b.y - 0.05, b.theta - 2.0 * kDegree};
+  const core::Pose2 a{2.0, 0.0, 0.0};
+  const core::Pose2 b{2.6, 0.05, 0.0};
+  const core::Pose2 prior{b.x + 0.15, b.y - 0.05, b.theta - 2.0 * kDegree};
   const Result r = align_second_view(s, a, b, prior);
   ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;
   EXPECT_TRUE(r.alignment.parallel);
@@ -131,13 +131,13 @@ TEST(Alignment, AlignsWithTheSafeRegionsSolidEdgesAsThePaperDoes) {
   const Scene scene = room_with_features();
   LayoutParams params;
   LayoutBuilder builder(params);
-  const Pose2 a{0.0, 0.0, 0.0};
-  const Pose2 b{0.7, -0.3, -0.25};
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.7, -0.3, -0.25};
   (void)builder.add_at(test::local_model(scene, a, params), a, false);
   ModelAligner aligner(params.align);
   aligner.set_model(builder.model().region);
   const AlignmentResult r =
-      aligner.align(test::local_model(scene, b, params), Pose2{b.x - 0.2, b.y + 0.15, b.theta + 6.0 * kDegree});
+      aligner.align(test::local_model(scene, b, params), core::Pose2{b.x - 0.2, b.y + 0.15, b.theta + 6.0 * kDegree});
   ASSERT_TRUE(r.reliable) << r.reason;
   EXPECT_NEAR(r.pose.x, b.x, 0.015);
   EXPECT_NEAR(r.pose.y, b.y, 0.015);
@@ -148,9 +148,9 @@ TEST(Alignment, ANotFinitePriorIsReportedAndNotMerged) {
   const Scene scene = room_with_features();
   LayoutParams params;
   LayoutBuilder builder(params);
-  (void)builder.add_at(test::local_model(scene, Pose2{}, params), Pose2{}, false);
+  (void)builder.add_at(test::local_model(scene, core::Pose2{}, params), core::Pose2{}, false);
   const StepReport r =
-      builder.add_at(test::local_model(scene, Pose2{}, params), Pose2{std::nan(""), 0.0, 0.0}, true);
+      builder.add_at(test::local_model(scene, core::Pose2{}, params), core::Pose2{std::nan(""), 0.0, 0.0}, true);
   EXPECT_FALSE(r.alignment.reliable);
   EXPECT_FALSE(r.merged);
   EXPECT_EQ(builder.model().views.size(), 1U);
@@ -163,13 +163,13 @@ TEST(Alignment, OdometryIncrementsSeedTheBuilder) {
   const Scene scene = room_with_features();
   LayoutParams params;
   LayoutBuilder builder(params);
-  const Pose2 odo_frame{10.0, -4.0, 1.0};
-  const Pose2 a{0.0, 0.0, 0.0};
-  const Pose2 b{0.6, 0.2, 0.2};
+  const core::Pose2 odo_frame{10.0, -4.0, 1.0};
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.6, 0.2, 0.2};
   (void)builder.add(test::local_model(scene, a, params), odo_frame.compose(a));
   const StepReport r = builder.add(test::local_model(scene, b, params), odo_frame.compose(b));
   // The world frame is odometry's at the first position.
-  const Pose2 expected = odo_frame.compose(b);
+  const core::Pose2 expected = odo_frame.compose(b);
   EXPECT_NEAR(r.prior.x, expected.x, 1e-9);
   EXPECT_NEAR(r.prior.y, expected.y, 1e-9);
   ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;

@@ -7,8 +7,11 @@
 #include <set>
 #include <vector>
 
+#include "core/angle.hpp"
+#include "core/pose2.hpp"
+#include "core/pose_trig.hpp"
+#include "core/vec2.hpp"
 #include "offboard/layout/line_pose_solver.hpp"
-#include "offboard/layout/pose2.hpp"
 #include "offboard/layout/relative_pose_error.hpp"
 #include "offboard/layout/segment_grid.hpp"
 
@@ -16,33 +19,33 @@ namespace nbvscout::layout {
 namespace {
 
 TEST(Pose2, ComposeInverseAndBetween) {
-  const Pose2 a{1.0, 2.0, 0.5};
-  const Pose2 b{-0.3, 0.7, -2.0};
-  const Pose2 ab = a.compose(b);
-  const Vec2 p{0.4, -1.1};
-  const Vec2 direct = ab.apply(p);
-  const Vec2 twice = a.apply(b.apply(p));
+  const core::Pose2 a{1.0, 2.0, 0.5};
+  const core::Pose2 b{-0.3, 0.7, -2.0};
+  const core::Pose2 ab = a.compose(b);
+  const core::Vec2 p{0.4, -1.1};
+  const core::Vec2 direct = ab.apply(p);
+  const core::Vec2 twice = a.apply(b.apply(p));
   EXPECT_NEAR(direct.x, twice.x, 1e-12);
   EXPECT_NEAR(direct.y, twice.y, 1e-12);
-  const Pose2 back = a.between(ab);
+  const core::Pose2 back = a.between(ab);
   EXPECT_NEAR(back.x, b.x, 1e-12);
   EXPECT_NEAR(back.y, b.y, 1e-12);
   EXPECT_NEAR(back.theta, b.theta, 1e-12);
-  const Pose2 id = a.compose(a.inverse());
+  const core::Pose2 id = a.compose(a.inverse());
   EXPECT_NEAR(id.x, 0.0, 1e-12);
   EXPECT_NEAR(id.theta, 0.0, 1e-12);
-  EXPECT_NEAR(std::abs(wrap_angle(3.0 * std::numbers::pi)), std::numbers::pi, 1e-12);
-  EXPECT_NEAR(wrap_angle(2.5 * std::numbers::pi), 0.5 * std::numbers::pi, 1e-12);
-  const PoseTrig t(a);
+  EXPECT_NEAR(std::abs(core::wrap_angle(3.0 * std::numbers::pi)), std::numbers::pi, 1e-12);
+  EXPECT_NEAR(core::wrap_angle(2.5 * std::numbers::pi), 0.5 * std::numbers::pi, 1e-12);
+  const core::PoseTrig t(a);
   EXPECT_NEAR(t.apply(p).x, a.apply(p).x, 1e-12);
 }
 
 TEST(RelativePoseError, ZeroForTheSameMotionInAnotherFrame) {
-  std::vector<Pose2> truth;
-  for (int i = 0; i < 6; ++i) truth.push_back(Pose2{0.5 * i, 0.1 * i * i, 0.2 * i});
-  std::vector<Pose2> other;
-  const Pose2 frame{3.0, -1.0, 1.2};
-  for (const Pose2& p : truth) other.push_back(frame.compose(p));
+  std::vector<core::Pose2> truth;
+  for (int i = 0; i < 6; ++i) truth.push_back(core::Pose2{0.5 * i, 0.1 * i * i, 0.2 * i});
+  std::vector<core::Pose2> other;
+  const core::Pose2 frame{3.0, -1.0, 1.2};
+  for (const core::Pose2& p : truth) other.push_back(frame.compose(p));
   const RelativePoseError e = relative_pose_error(other, truth);
   EXPECT_EQ(e.translation_m.count, 5U);
   EXPECT_NEAR(e.translation_m.max, 0.0, 1e-12);
@@ -51,15 +54,15 @@ TEST(RelativePoseError, ZeroForTheSameMotionInAnotherFrame) {
 
 TEST(RelativePoseError, KnownPerStepErrors) {
   // Truth moves 1 m forward per step; the estimate moves 1.02 m and turns 1 deg per step.
-  std::vector<Pose2> truth;
-  std::vector<Pose2> est;
-  Pose2 t;
-  Pose2 x;
+  std::vector<core::Pose2> truth;
+  std::vector<core::Pose2> est;
+  core::Pose2 t;
+  core::Pose2 x;
   for (int i = 0; i < 5; ++i) {
     truth.push_back(t);
     est.push_back(x);
-    t = t.compose(Pose2{1.0, 0.0, 0.0});
-    x = x.compose(Pose2{1.02, 0.0, std::numbers::pi / 180.0});
+    t = t.compose(core::Pose2{1.0, 0.0, 0.0});
+    x = x.compose(core::Pose2{1.02, 0.0, std::numbers::pi / 180.0});
   }
   const RelativePoseError e = relative_pose_error(est, truth);
   EXPECT_NEAR(e.translation_m.median, 0.02, 1e-12);
@@ -78,16 +81,16 @@ TEST(ErrorStats, MedianAndNearestRankPercentile) {
 }
 
 TEST(SegmentGrid, FindsEverySegmentMeetingTheBoxOnceAndNoFarOne) {
-  std::vector<Vec2> a;
-  std::vector<Vec2> b;
+  std::vector<core::Vec2> a;
+  std::vector<core::Vec2> b;
   for (int i = 0; i < 40; ++i) {
-    a.push_back(Vec2{0.37 * i, 0.1 * i});
-    b.push_back(Vec2{0.37 * i + 2.5, 0.1 * i - 1.0});  // crossing several cells
+    a.push_back(core::Vec2{0.37 * i, 0.1 * i});
+    b.push_back(core::Vec2{0.37 * i + 2.5, 0.1 * i - 1.0});  // crossing several cells
   }
   SegmentGrid grid(0.5);
   grid.build(a, b);
-  const Vec2 lo{3.0, -0.5};
-  const Vec2 hi{4.0, 0.5};
+  const core::Vec2 lo{3.0, -0.5};
+  const core::Vec2 hi{4.0, 0.5};
   std::multiset<std::size_t> found;
   grid.query(lo, hi, [&](std::size_t i) { found.insert(i); });
   const auto meets = [&](std::size_t i, double pad) {
@@ -110,26 +113,26 @@ TEST(SegmentGrid, FindsEverySegmentMeetingTheBoxOnceAndNoFarOne) {
 }
 
 TEST(LinePoseSolver, RecoversAPoseFromPointsOnLinesAndSeesCorridors) {
-  const Pose2 truth{0.3, -0.2, 0.1};
+  const core::Pose2 truth{0.3, -0.2, 0.1};
   // World lines: x = 2 (normal -x, facing the origin), y = 1.5 and y = -1.5.
   struct Line {
-    Vec2 n;
+    core::Vec2 n;
     double c;
   };
   const std::vector<Line> room{{{-1.0, 0.0}, -2.0}, {{0.0, -1.0}, -1.5}, {{0.0, 1.0}, -1.5}};
-  std::vector<std::pair<Vec2, Line>> obs;
+  std::vector<std::pair<core::Vec2, Line>> obs;
   for (const Line& l : room) {
     for (double s = -1.0; s <= 1.0; s += 0.25) {
-      const Vec2 on = l.n.x != 0.0 ? Vec2{l.c / l.n.x, s} : Vec2{s, l.c / l.n.y};
+      const core::Vec2 on = l.n.x != 0.0 ? core::Vec2{l.c / l.n.x, s} : core::Vec2{s, l.c / l.n.y};
       obs.emplace_back(truth.inverse().apply(on), l);
     }
   }
-  Pose2 pose{0.0, 0.0, 0.0};
+  core::Pose2 pose{0.0, 0.0, 0.0};
   LinePoseSolver solver;
   for (int it = 0; it < 5; ++it) {
     solver.reset(pose);
     for (const auto& [p, l] : obs) solver.add(p, l.n, l.c, 1.0);
-    const std::optional<Pose2> next = solver.solve();
+    const std::optional<core::Pose2> next = solver.solve();
     ASSERT_TRUE(next);
     pose = *next;
   }
@@ -145,7 +148,7 @@ TEST(LinePoseSolver, RecoversAPoseFromPointsOnLinesAndSeesCorridors) {
   const TranslationInformation info = solver.information();
   EXPECT_NEAR(info.weak, 0.0, 1e-9);
   EXPECT_NEAR(std::abs(info.weak_direction.x), 1.0, 1e-9);
-  const std::optional<Pose2> pinned = solver.solve(Vec2{1.0, 0.0}, 0.25);
+  const std::optional<core::Pose2> pinned = solver.solve(core::Vec2{1.0, 0.0}, 0.25);
   ASSERT_TRUE(pinned);
   EXPECT_NEAR(pinned->x, 0.25, 1e-6);
   EXPECT_NEAR(pinned->y, truth.y, 1e-9);

@@ -58,9 +58,9 @@ class GroundTruth : public ::testing::TestWithParam<Sensor> {
   }
 
   // Scan k of a view at `sensor` (true pose), fitted, and its local model.
-  LocalModel scan_at(world::SimulatedLaser& laser, const world::Pose2& sensor, std::size_t k) {
+  LocalModel scan_at(world::SimulatedLaser& laser, const core::Pose2& sensor, std::size_t k) {
     constexpr std::uint16_t kBeams = 361;
-    fit::Scan& scan = *scans_[k];
+    core::Scan& scan = *scans_[k];
     scan.count = kBeams;
     scan.angle_min = static_cast<float>(-0.5 * std::numbers::pi);
     scan.angle_increment = static_cast<float>(std::numbers::pi / (kBeams - 1));
@@ -75,25 +75,25 @@ class GroundTruth : public ::testing::TestWithParam<Sensor> {
   // boundary, 0 if none), and where it is. Exact point-in-ring and point-to-edge
   // distances (an offset of the ring would be no judge: Clipper's miter
   // offset of a ring with a 180 deg needle can add a lobe outside it).
-  double deepest_wall(const ClipperLib::Path& ring, world::Vec2 sensor, world::Vec2& where) const {
+  double deepest_wall(const ClipperLib::Path& ring, core::Vec2 sensor, core::Vec2& where) const {
     double deepest = 0.0;
     const auto m = [](const ClipperLib::IntPoint& q) {
-      return world::Vec2{static_cast<double>(q.X) / kMillimetresPerMetre, static_cast<double>(q.Y) / kMillimetresPerMetre};
+      return core::Vec2{static_cast<double>(q.X) / kMillimetresPerMetre, static_cast<double>(q.Y) / kMillimetresPerMetre};
     };
     for (const world::Segment& w : plan_->walls()) {
-      const double len = world::norm(w.b - w.a);
+      const double len = core::norm(w.b - w.a);
       const auto steps = static_cast<int>(std::ceil(len / 0.01));
       for (int k = 0; k <= steps; ++k) {
-        const world::Vec2 p = w.a + (static_cast<double>(k) / std::max(steps, 1)) * (w.b - w.a);
-        if (world::norm(p - sensor) > params_.sensing.max_range_m) continue;  // f lies within R
-        if (ClipperLib::PointInPolygon(to_mm(Vec2{p.x, p.y}), ring) != 1) continue;
+        const core::Vec2 p = w.a + (static_cast<double>(k) / std::max(steps, 1)) * (w.b - w.a);
+        if (core::norm(p - sensor) > params_.sensing.max_range_m) continue;  // f lies within R
+        if (ClipperLib::PointInPolygon(to_mm(core::Vec2{p.x, p.y}), ring) != 1) continue;
         double depth = std::numeric_limits<double>::max();
         for (std::size_t i = 0; i < ring.size(); ++i) {
-          const world::Vec2 a = m(ring[i]);
-          const world::Vec2 d = m(ring[(i + 1) % ring.size()]) - a;
-          const double l2 = world::dot(d, d);
-          const double t = l2 > 0.0 ? std::clamp(world::dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
-          depth = std::min(depth, world::norm(p - (a + t * d)));
+          const core::Vec2 a = m(ring[i]);
+          const core::Vec2 d = m(ring[(i + 1) % ring.size()]) - a;
+          const double l2 = core::dot(d, d);
+          const double t = l2 > 0.0 ? std::clamp(core::dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
+          depth = std::min(depth, core::norm(p - (a + t * d)));
         }
         if (depth > deepest) {
           deepest = depth;
@@ -107,8 +107,8 @@ class GroundTruth : public ::testing::TestWithParam<Sensor> {
   std::optional<world::FloorPlan> plan_;
   world::LaserParams laser_params_;
   LayoutParams params_;
-  std::array<std::unique_ptr<fit::Scan>, 4> scans_{std::make_unique<fit::Scan>(), std::make_unique<fit::Scan>(),
-                                                   std::make_unique<fit::Scan>(), std::make_unique<fit::Scan>()};
+  std::array<std::unique_ptr<core::Scan>, 4> scans_{std::make_unique<core::Scan>(), std::make_unique<core::Scan>(),
+                                                   std::make_unique<core::Scan>(), std::make_unique<core::Scan>()};
   std::array<std::unique_ptr<fit::FitResult>, 4> fits_{std::make_unique<fit::FitResult>(), std::make_unique<fit::FitResult>(),
                                                        std::make_unique<fit::FitResult>(), std::make_unique<fit::FitResult>()};
   LocalModelBuilder builder_{params_.sensing, params_.local};
@@ -130,40 +130,40 @@ TEST_P(GroundTruth, NoWallInsideTheLocalSafeRegion) {
   double union_mm2 = 0.0;
   double view_mm2 = 0.0;
   std::ostringstream report;
-  const auto check = [&](const LocalModel& m, const world::Pose2& sensor, world::Vec2 c, int& count, double& worst) {
+  const auto check = [&](const LocalModel& m, const core::Pose2& sensor, core::Vec2 c, int& count, double& worst) {
     if (m.empty()) return;
-    world::Vec2 where;
-    const double depth = deepest_wall(to_world_ring(m, Pose2{sensor.x, sensor.y, sensor.yaw}).path, c, where);
+    core::Vec2 where;
+    const double depth = deepest_wall(to_world_ring(m, core::Pose2{sensor.x, sensor.y, sensor.theta}).path, c, where);
     worst = std::max(worst, depth);
     if (depth > kTolerance && ++count <= 5) {
-      report << "\n  sensor (" << sensor.x << ", " << sensor.y << ", " << sensor.yaw << "): wall point (" << where.x
+      report << "\n  sensor (" << sensor.x << ", " << sensor.y << ", " << sensor.theta << "): wall point (" << where.x
              << ", " << where.y << ") " << depth << " m inside";
     }
   };
   while (positions < kPositions) {
-    const world::Vec2 c{ux(rng), uy(rng)};
+    const core::Vec2 c{ux(rng), uy(rng)};
     if (!plan_->is_free(c) || plan_->index().touches(c, c, 0.25)) continue;
     ++positions;
     const double yaw = uyaw(rng);
-    std::array<Pose2, 4> in_view{};
+    std::array<core::Pose2, 4> in_view{};
     ClipperLib::Clipper scans_union;
     for (std::size_t k = 0; k < 4; ++k) {
-      const world::Pose2 sensor{c.x, c.y, yaw + 0.5 * std::numbers::pi * static_cast<double>(k)};
+      const core::Pose2 sensor{c.x, c.y, yaw + 0.5 * std::numbers::pi * static_cast<double>(k)};
       const LocalModel m = scan_at(laser, sensor, k);
       check(m, sensor, c, leaky, deepest);
-      if (!m.empty()) scans_union.AddPath(to_world_ring(m, Pose2{sensor.x, sensor.y, sensor.yaw}).path, ClipperLib::ptSubject, true);
-      in_view[k] = Pose2{0.0, 0.0, 0.5 * std::numbers::pi * static_cast<double>(k)};
+      if (!m.empty()) scans_union.AddPath(to_world_ring(m, core::Pose2{sensor.x, sensor.y, sensor.theta}).path, ClipperLib::ptSubject, true);
+      in_view[k] = core::Pose2{0.0, 0.0, 0.5 * std::numbers::pi * static_cast<double>(k)};
     }
-    const std::array<const fit::Scan*, 4> scans{scans_[0].get(), scans_[1].get(), scans_[2].get(), scans_[3].get()};
+    const std::array<const core::Scan*, 4> scans{scans_[0].get(), scans_[1].get(), scans_[2].get(), scans_[3].get()};
     const std::array<const fit::FitResult*, 4> fits{fits_[0].get(), fits_[1].get(), fits_[2].get(), fits_[3].get()};
     LocalModel view;
     ASSERT_TRUE(builder_.build_view(scans, fits, in_view, view));
     ++views;
-    check(view, world::Pose2{c.x, c.y, yaw}, c, leaky_views, deepest_view);
+    check(view, core::Pose2{c.x, c.y, yaw}, c, leaky_views, deepest_view);
     ClipperLib::Paths u;
     scans_union.Execute(ClipperLib::ctUnion, u, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     for (const ClipperLib::Path& path : u) union_mm2 += ClipperLib::Area(path);
-    if (!view.empty()) view_mm2 += ClipperLib::Area(to_world_ring(view, Pose2{c.x, c.y, yaw}).path);
+    if (!view.empty()) view_mm2 += ClipperLib::Area(to_world_ring(view, core::Pose2{c.x, c.y, yaw}).path);
   }
   // One profile round the view keeps nearly all of the union of its scans' f
   // (every reading bounds the whole circle, so it may be a little tighter

@@ -23,8 +23,8 @@ LayoutModel small_model() {
   s.box({2.0, 0.98}, {2.04, 1.02});
   LayoutParams params;
   LayoutBuilder builder(params);
-  (void)builder.add_at(test::local_model(s, Pose2{0.0, 0.0, 0.2}, params), Pose2{0.0, 0.0, 0.2}, false);
-  (void)builder.add_at(test::local_model(s, Pose2{0.6, 0.3, 0.5}, params), Pose2{0.6, 0.3, 0.5}, true);
+  (void)builder.add_at(test::local_model(s, core::Pose2{0.0, 0.0, 0.2}, params), core::Pose2{0.0, 0.0, 0.2}, false);
+  (void)builder.add_at(test::local_model(s, core::Pose2{0.6, 0.3, 0.5}, params), core::Pose2{0.6, 0.3, 0.5}, true);
   LayoutModel m = builder.model();
   m.transients.push_back(TransientObject{{{1.0, 1.0}, {1.5, 1.2}}, 1});
   return m;

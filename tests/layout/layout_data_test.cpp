@@ -23,10 +23,11 @@
 #include <string>
 #include <vector>
 
+#include "core/pose2.hpp"
+#include "core/pose_trig.hpp"
+#include "core/vec2.hpp"
 #include "offboard/cli/layout_command.hpp"
 #include "offboard/layout/model_json.hpp"
-#include "offboard/layout/pose2.hpp"
-#include "offboard/layout/vec2.hpp"
 
 namespace nbvscout::cli {
 namespace {
@@ -54,9 +55,9 @@ LayoutSummary run(const std::string& name, std::size_t limit, LayoutOptions o = 
 }
 
 // Beam ends of a record in the sensor frame (NaN for no return or beyond 8 m).
-std::vector<layout::Vec2> beam_ends(const carmen::LaserRecord& r) {
+std::vector<core::Vec2> beam_ends(const carmen::LaserRecord& r) {
   const carmen::ScanGeometry g = carmen::geometry_for(r.ranges.size(), carmen::BearingConvention::kStartAtMinus90);
-  std::vector<layout::Vec2> out;
+  std::vector<core::Vec2> out;
   for (std::size_t i = 0; i < r.ranges.size(); ++i) {
     const double range = r.ranges[i];
     const double b = g.angle_min + static_cast<double>(i) * g.angle_increment;
@@ -73,33 +74,33 @@ std::vector<layout::Vec2> beam_ends(const carmen::LaserRecord& r) {
 // by `step` into `prev`'s frame, each against the line through the beam ends
 // two beams either side of its nearest beam end in `prev` (within 30 cm);
 // NaN when fewer than 20 points pair.
-double step_residual(const std::vector<layout::Vec2>& prev, const std::vector<layout::Vec2>& cur,
-                     const layout::Pose2& step) {
-  const layout::PoseTrig t(step);
+double step_residual(const std::vector<core::Vec2>& prev, const std::vector<core::Vec2>& cur,
+                     const core::Pose2& step) {
+  const core::PoseTrig t(step);
   double sq = 0.0;
   std::size_t n = 0;
   std::size_t paired = 0;
-  for (const layout::Vec2& p : cur) {
+  for (const core::Vec2& p : cur) {
     if (std::isnan(p.x)) continue;
-    const layout::Vec2 q = t.apply(p);
+    const core::Vec2 q = t.apply(p);
     std::size_t best = prev.size();
     double best_d2 = 0.09;
     for (std::size_t j = 0; j < prev.size(); ++j) {
       if (std::isnan(prev[j].x)) continue;
-      const double d2 = layout::dot(prev[j] - q, prev[j] - q);
+      const double d2 = core::dot(prev[j] - q, prev[j] - q);
       if (d2 < best_d2) {
         best_d2 = d2;
         best = j;
       }
     }
     if (best < 2 || best + 2 >= prev.size()) continue;
-    const layout::Vec2 a = prev[best - 2];
-    const layout::Vec2 b = prev[best + 2];
+    const core::Vec2 a = prev[best - 2];
+    const core::Vec2 b = prev[best + 2];
     if (std::isnan(a.x) || std::isnan(b.x)) continue;
-    const double len = layout::norm(b - a);
+    const double len = core::norm(b - a);
     if (len < 0.02 || len > 0.4) continue;
     ++paired;
-    const double d = std::abs(layout::cross(b - a, q - a)) / len;
+    const double d = std::abs(core::cross(b - a, q - a)) / len;
     if (d >= 0.1) continue;
     sq += d * d;
     ++n;
@@ -114,7 +115,7 @@ void consecutive_residuals(const std::string& name, const std::filesystem::path&
   std::string error;
   const std::optional<carmen::Log> data = carmen::read_log(log_path(name), error);
   ASSERT_TRUE(data) << error;
-  std::vector<layout::Pose2> est;
+  std::vector<core::Pose2> est;
   std::ifstream in(tum);
   std::string line;
   while (std::getline(in, line)) {
@@ -126,12 +127,12 @@ void consecutive_residuals(const std::string& name, const std::filesystem::path&
   ASSERT_EQ(est.size(), data->scans.size());
   std::vector<double> re;
   std::vector<double> rc;
-  std::vector<layout::Vec2> prev = beam_ends(data->scans[0]);
+  std::vector<core::Vec2> prev = beam_ends(data->scans[0]);
   for (std::size_t i = 1; i < est.size(); ++i) {
-    const std::vector<layout::Vec2> cur = beam_ends(data->scans[i]);
-    const carmen::Pose2& g0 = data->scans[i - 1].pose;
-    const carmen::Pose2& g1 = data->scans[i].pose;
-    const layout::Pose2 g = layout::Pose2{g0.x, g0.y, g0.theta}.between(layout::Pose2{g1.x, g1.y, g1.theta});
+    const std::vector<core::Vec2> cur = beam_ends(data->scans[i]);
+    const core::Pose2& g0 = data->scans[i - 1].pose;
+    const core::Pose2& g1 = data->scans[i].pose;
+    const core::Pose2 g = core::Pose2{g0.x, g0.y, g0.theta}.between(core::Pose2{g1.x, g1.y, g1.theta});
     const double e = step_residual(prev, cur, est[i - 1].between(est[i]));
     const double c = step_residual(prev, cur, g);
     if (!std::isnan(e) && !std::isnan(c)) {

@@ -19,14 +19,14 @@ using test::Scene;
 
 SafeRegion as_region(const LocalModel& m) {
   SafeRegion r;
-  LabelledRing ring = to_world_ring(m, Pose2{});
+  LabelledRing ring = to_world_ring(m, core::Pose2{});
   if (ring.size() >= 3) r.rings.push_back(std::move(ring));
   return r;
 }
 
 struct Edge {
-  Vec2 a;
-  Vec2 b;
+  core::Vec2 a;
+  core::Vec2 b;
 };
 
 std::vector<Edge> edges(const LocalModel& m, EdgeLabel label) {
@@ -55,7 +55,7 @@ Scene corridor_side() {
 }
 
 TEST(LocalModel, GrazingWallIsExcludedAtEta50) {
-  const LocalModel m = test::local_model(corridor_side(), Pose2{}, params_with(50.0));
+  const LocalModel m = test::local_model(corridor_side(), core::Pose2{}, params_with(50.0));
   ASSERT_FALSE(m.empty());
   // Solid edges on the side wall end where the incidence reaches 50 deg: x = tan(50 deg).
   double max_x = 0.0;
@@ -69,7 +69,7 @@ TEST(LocalModel, GrazingWallIsExcludedAtEta50) {
   EXPECT_FALSE(f.contains({5.0, 0.9}));
   EXPECT_TRUE(f.contains({0.8, 0.9}));
   EXPECT_TRUE(f.contains({3.0, 0.3}));
-  for (const Vec2& v : m.region) {
+  for (const core::Vec2& v : m.region) {
     if (v.x > 2.0 && v.x < 5.9) {  // the spiral leaves the wall tangentially at x = tan(eta)
       EXPECT_LT(v.y, 0.95) << v.x;
     }
@@ -77,7 +77,7 @@ TEST(LocalModel, GrazingWallIsExcludedAtEta50) {
 }
 
 TEST(LocalModel, GrazingWallIsIncludedAtEta85) {
-  const LocalModel m = test::local_model(corridor_side(), Pose2{}, params_with(85.0));
+  const LocalModel m = test::local_model(corridor_side(), core::Pose2{}, params_with(85.0));
   ASSERT_FALSE(m.empty());
   double solid_on_wall = 0.0;
   for (const Edge& e : edges(m, EdgeLabel::kSolid)) {
@@ -94,9 +94,9 @@ TEST(LocalModel, GrazingWallIsIncludedAtEta85) {
 TEST(LocalModel, MaximalRangeCutsWallsAndBoundsTheRegion) {
   Scene s;
   s.walls.push_back({{6.0, -8.0}, {6.0, 8.0}});
-  const LocalModel m = test::local_model(s, Pose2{}, params_with(70.0, 8.0));
+  const LocalModel m = test::local_model(s, core::Pose2{}, params_with(70.0, 8.0));
   ASSERT_FALSE(m.empty());
-  for (const Vec2& v : m.region) EXPECT_LE(norm(v), 8.0 + 1e-6);
+  for (const core::Vec2& v : m.region) EXPECT_LE(norm(v), 8.0 + 1e-6);
   const auto solid = edges(m, EdgeLabel::kSolid);
   ASSERT_FALSE(solid.empty());
   double max_y = 0.0;
@@ -109,7 +109,7 @@ TEST(LocalModel, MaximalRangeCutsWallsAndBoundsTheRegion) {
   // Nothing solid beyond R: a wall at 9 m leaves the half disc of radius R, all free.
   Scene far;
   far.walls.push_back({{9.0, -20.0}, {9.0, 20.0}});
-  const LocalModel mf = test::local_model(far, Pose2{}, params_with(70.0, 8.0));
+  const LocalModel mf = test::local_model(far, core::Pose2{}, params_with(70.0, 8.0));
   EXPECT_TRUE(edges(mf, EdgeLabel::kSolid).empty());
   // The fov edge beams saw nothing either, so from each edge f grows from the
   // clear radius c along the spiral c exp(tan(eta) (|beta - edge| - d)), d
@@ -133,7 +133,7 @@ TEST(LocalModel, MinimalRangeExcludesTheNearDisc) {
   Scene s;
   s.walls.push_back({{0.3, -0.2}, {0.3, 0.2}});
   s.walls.push_back({{4.0, -8.0}, {4.0, 8.0}});
-  const LocalModel m = test::local_model(s, Pose2{}, params_with(70.0, 8.0, 0.5));
+  const LocalModel m = test::local_model(s, core::Pose2{}, params_with(70.0, 8.0, 0.5));
   ASSERT_FALSE(m.empty());
   for (const Edge& e : edges(m, EdgeLabel::kSolid)) EXPECT_NEAR(e.a.x, 4.0, 0.03);
   const SafeRegion f = as_region(m);
@@ -147,7 +147,7 @@ TEST(LocalModel, OcclusionLeavesTheShadowOutAndAddsFreeRays) {
   Scene s;
   s.box({2.0, -0.5}, {2.3, 0.5});
   s.walls.push_back({{5.0, -4.0}, {5.0, 4.0}});
-  const LocalModel m = test::local_model(s, Pose2{}, params_with(70.0));
+  const LocalModel m = test::local_model(s, core::Pose2{}, params_with(70.0));
   ASSERT_FALSE(m.empty());
   const SafeRegion f = as_region(m);
   EXPECT_FALSE(f.contains({3.5, 0.0}));
@@ -157,8 +157,8 @@ TEST(LocalModel, OcclusionLeavesTheShadowOutAndAddsFreeRays) {
   // Two free edges run along the occlusion rays, from the box (~2.1 m) to the wall (~5.2 m).
   int radial = 0;
   for (const Edge& e : edges(m, EdgeLabel::kFree)) {
-    const Vec2 d = e.b - e.a;
-    const Vec2 mid = 0.5 * (e.a + e.b);
+    const core::Vec2 d = e.b - e.a;
+    const core::Vec2 mid = 0.5 * (e.a + e.b);
     const bool fov_ray = norm(e.a) < 1e-6 || norm(e.b) < 1e-6;
     const bool behind_box = std::abs(bearing(mid)) < 0.3;  // not the spirals from the fov edges, which saw nothing
     if (!fov_ray && behind_box && norm(d) > 2.5 && std::abs(cross(d, mid)) < 0.05 * norm(d) * norm(mid)) ++radial;
@@ -179,7 +179,7 @@ TEST(LocalModel, SmallObjectIsAnApexOutsideTheLayout) {
   Scene s;
   s.box({1.98, -0.02}, {2.02, 0.02});
   s.walls.push_back({{5.0, -4.0}, {5.0, 4.0}});
-  const LocalModel m = test::local_model(s, Pose2{}, params_with(70.0));
+  const LocalModel m = test::local_model(s, core::Pose2{}, params_with(70.0));
   ASSERT_EQ(m.small_objects.size(), 1U);
   EXPECT_NEAR(m.small_objects[0].centre.x, 1.98, 0.03);
   EXPECT_NEAR(m.small_objects[0].centre.y, 0.0, 0.03);
@@ -193,7 +193,7 @@ TEST(LocalModel, SmallObjectIsAnApexOutsideTheLayout) {
   Scene wide;
   wide.box({1.98, -0.4}, {2.02, 0.4});
   wide.walls.push_back({{5.0, -4.0}, {5.0, 4.0}});
-  EXPECT_TRUE(test::local_model(wide, Pose2{}, params_with(70.0)).small_objects.empty());
+  EXPECT_TRUE(test::local_model(wide, core::Pose2{}, params_with(70.0)).small_objects.empty());
 }
 
 TEST(LocalModel, FieldOfViewLimitsTheRegion) {
@@ -201,9 +201,9 @@ TEST(LocalModel, FieldOfViewLimitsTheRegion) {
   s.box({-3.0, -3.0}, {3.0, 3.0});
   LayoutParams p = params_with(70.0);
   p.sensing.fov_rad = 100.0 * kDegree;
-  const LocalModel m = test::local_model(s, Pose2{}, p);
+  const LocalModel m = test::local_model(s, core::Pose2{}, p);
   ASSERT_FALSE(m.empty());
-  for (const Vec2& v : m.region) {
+  for (const core::Vec2& v : m.region) {
     if (norm(v) > 1e-9) {
       EXPECT_LE(std::abs(bearing(v)), 50.0 * kDegree + 1e-6);
     }
@@ -218,14 +218,14 @@ TEST(LocalModel, FieldOfViewLimitsTheRegion) {
 TEST(LocalModel, WallEnteringUnseenAtTheFovEdgeStaysOutside) {
   Scene s;
   s.box({-3.0, -3.0}, {3.0, 3.0});
-  const Vec2 entry{0.0, -0.3};
-  const Vec2 along{std::sin(10.0 * kDegree), -std::cos(10.0 * kDegree)};
+  const core::Vec2 entry{0.0, -0.3};
+  const core::Vec2 along{std::sin(10.0 * kDegree), -std::cos(10.0 * kDegree)};
   s.walls.push_back({entry - 0.05 * along, entry + 2.6 * along});
   const LayoutParams p = params_with(50.0, 2.75);
-  fit::Scan scan = test::cast(s, Pose2{}, test::ScanSpec{361, 180.0 * kDegree, 8.0, 0.0});
+  core::Scan scan = test::cast(s, core::Pose2{}, test::ScanSpec{361, 180.0 * kDegree, 8.0, 0.0});
   std::size_t dropped = 0;
   for (std::size_t i = 0; i < scan.count; ++i) {
-    const Vec2 q = polar(static_cast<double>(scan.range[i]), scan.bearing(i));
+    const core::Vec2 q = core::polar(static_cast<double>(scan.range[i]), scan.bearing(i));
     if (scan.valid(i) && std::abs(cross(q - entry, along)) < 1e-6) {
       scan.range[i] = std::nanf("");
       ++dropped;
@@ -241,9 +241,9 @@ TEST(LocalModel, WallEnteringUnseenAtTheFovEdgeStaysOutside) {
   ASSERT_FALSE(m.empty());
   const SafeRegion f = as_region(m);
   for (double t = 0.0; t <= 2.6; t += 0.01) {
-    const Vec2 w = entry + t * along;
+    const core::Vec2 w = entry + t * along;
     // 2 mm off the wall on the field of view's side.
-    EXPECT_FALSE(f.contains(w + 0.002 * Vec2{-along.y, along.x})) << "wall at " << t << " m";
+    EXPECT_FALSE(f.contains(w + 0.002 * core::Vec2{-along.y, along.x})) << "wall at " << t << " m";
   }
   EXPECT_TRUE(f.contains({1.0, 0.0}));
   EXPECT_TRUE(f.contains({1.5, 0.5}));
@@ -256,14 +256,14 @@ TEST(LocalModel, FourScansOfAViewMakeOneRegionRoundTheSensor) {
   Scene s;
   s.box({-2.5, -1.5}, {3.5, 2.5});
   const LayoutParams p = params_with(70.0);
-  std::array<fit::Scan, 4> scans;
+  std::array<core::Scan, 4> scans;
   std::array<std::unique_ptr<fit::FitResult>, 4> fits;
-  std::array<const fit::Scan*, 4> scan_ptrs{};
+  std::array<const core::Scan*, 4> scan_ptrs{};
   std::array<const fit::FitResult*, 4> fit_ptrs{};
-  std::array<Pose2, 4> poses{};
+  std::array<core::Pose2, 4> poses{};
   auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
   for (std::size_t k = 0; k < 4; ++k) {
-    poses[k] = Pose2{0.0, 0.0, 0.3 + 0.5 * std::numbers::pi * static_cast<double>(k)};
+    poses[k] = core::Pose2{0.0, 0.0, 0.3 + 0.5 * std::numbers::pi * static_cast<double>(k)};
     scans[k] = test::cast(s, poses[k]);
     fits[k] = std::make_unique<fit::FitResult>();
     fitter->fit(scans[k], *fits[k]);
@@ -271,17 +271,17 @@ TEST(LocalModel, FourScansOfAViewMakeOneRegionRoundTheSensor) {
     fit_ptrs[k] = fits[k].get();
   }
   // The view frame is scan 0's.
-  std::array<Pose2, 4> in_view{};
+  std::array<core::Pose2, 4> in_view{};
   for (std::size_t k = 0; k < 4; ++k) in_view[k] = poses[0].between(poses[k]);
   LocalModelBuilder builder(p.sensing, p.local);
   LocalModel m;
   ASSERT_TRUE(builder.build_view(scan_ptrs, fit_ptrs, in_view, m));
   ASSERT_FALSE(m.empty());
-  for (const Vec2& v : m.region) EXPECT_GT(norm(v), 1.0);
+  for (const core::Vec2& v : m.region) EXPECT_GT(norm(v), 1.0);
   const SafeRegion f = as_region(m);
-  const Pose2 to_view = poses[0].inverse();
+  const core::Pose2 to_view = poses[0].inverse();
   EXPECT_NEAR(f.area_m2(), 24.0, 0.3);
-  for (const Vec2 q : {Vec2{-2.3, -1.3}, Vec2{3.3, 2.3}, Vec2{-2.3, 2.3}, Vec2{3.3, -1.3}, Vec2{0.0, -1.0}}) {
+  for (const core::Vec2 q : {core::Vec2{-2.3, -1.3}, core::Vec2{3.3, 2.3}, core::Vec2{-2.3, 2.3}, core::Vec2{3.3, -1.3}, core::Vec2{0.0, -1.0}}) {
     EXPECT_TRUE(f.contains(to_view.apply(q))) << q.x << ", " << q.y;
   }
   EXPECT_FALSE(f.contains(to_view.apply({-2.7, 0.0})));
@@ -300,7 +300,7 @@ TEST(LocalModel, FourScansOfAViewMakeOneRegionRoundTheSensor) {
 TEST(LocalModel, RegionIsCounterClockwiseWithOneLabelPerEdge) {
   Scene s;
   s.box({-3.0, -2.0}, {4.0, 2.5});
-  const LocalModel m = test::local_model(s, Pose2{}, params_with(70.0));
+  const LocalModel m = test::local_model(s, core::Pose2{}, params_with(70.0));
   ASSERT_FALSE(m.empty());
   EXPECT_EQ(m.labels.size(), m.region.size());
   double area2 = 0.0;
@@ -310,7 +310,7 @@ TEST(LocalModel, RegionIsCounterClockwiseWithOneLabelPerEdge) {
 
 TEST(LocalModel, TooFewValidBeamsGiveAnEmptyRegion) {
   const Scene nothing;
-  const LocalModel m = test::local_model(nothing, Pose2{}, params_with(70.0));
+  const LocalModel m = test::local_model(nothing, core::Pose2{}, params_with(70.0));
   EXPECT_TRUE(m.empty());
   EXPECT_EQ(m.valid_beams, 0);
 }

@@ -19,9 +19,9 @@ constexpr EdgeLabel S = EdgeLabel::kSolid;
 constexpr EdgeLabel F = EdgeLabel::kFree;
 
 // Counter-clockwise rectangle; labels bottom, right, top, left.
-LabelledRing rect(Vec2 lo, Vec2 hi, std::array<EdgeLabel, 4> labels) {
+LabelledRing rect(core::Vec2 lo, core::Vec2 hi, std::array<EdgeLabel, 4> labels) {
   LabelledRing r;
-  r.path = {to_mm(lo), to_mm(Vec2{hi.x, lo.y}), to_mm(hi), to_mm(Vec2{lo.x, hi.y})};
+  r.path = {to_mm(lo), to_mm(core::Vec2{hi.x, lo.y}), to_mm(hi), to_mm(core::Vec2{lo.x, hi.y})};
   r.labels.assign(labels.begin(), labels.end());
   return r;
 }
@@ -31,8 +31,8 @@ double length_on(const SafeRegion& region, EdgeLabel label, bool horizontal, dou
   double total = 0.0;
   for (const LabelledRing& r : region.rings) {
     for (std::size_t i = 0; i < r.size(); ++i) {
-      const Vec2 a = to_m(r.path[i]);
-      const Vec2 b = to_m(r.next(i));
+      const core::Vec2 a = to_m(r.path[i]);
+      const core::Vec2 b = to_m(r.next(i));
       const bool on = horizontal ? std::abs(a.y - at) < 1e-3 && std::abs(b.y - at) < 1e-3
                                  : std::abs(a.x - at) < 1e-3 && std::abs(b.x - at) < 1e-3;
       if (on && r.labels[i] == label) total += norm(b - a);
@@ -94,12 +94,12 @@ TEST(Merge, HolesStayHolesAndFillWhenSeen) {
 TEST(EdgeFusion, FusesNearlyCollinearEdgesOfOneLabelOnly) {
   LabelledRing r;
   // Bottom edge 0..4 m with 3 mm zig-zags (solid), then a 3 cm bump (solid), right, top, left.
-  for (int i = 0; i <= 8; ++i) r.path.push_back(to_mm(Vec2{0.5 * i, (i % 2 == 1) ? 0.003 : 0.0}));
-  r.path.push_back(to_mm(Vec2{4.5, 0.03}));
-  r.path.push_back(to_mm(Vec2{5.0, 0.0}));
-  r.path.push_back(to_mm(Vec2{5.0, 2.0}));
-  r.path.push_back(to_mm(Vec2{2.5, 2.0}));  // top: free then solid, collinear
-  r.path.push_back(to_mm(Vec2{0.0, 2.0}));
+  for (int i = 0; i <= 8; ++i) r.path.push_back(to_mm(core::Vec2{0.5 * i, (i % 2 == 1) ? 0.003 : 0.0}));
+  r.path.push_back(to_mm(core::Vec2{4.5, 0.03}));
+  r.path.push_back(to_mm(core::Vec2{5.0, 0.0}));
+  r.path.push_back(to_mm(core::Vec2{5.0, 2.0}));
+  r.path.push_back(to_mm(core::Vec2{2.5, 2.0}));  // top: free then solid, collinear
+  r.path.push_back(to_mm(core::Vec2{0.0, 2.0}));
   r.labels.assign(r.path.size(), S);
   r.labels[r.path.size() - 3] = F;  // (5,2) -> (2.5,2) free
   EdgeFuser fuser(0.01, 0.03);
@@ -111,8 +111,8 @@ TEST(EdgeFusion, FusesNearlyCollinearEdgesOfOneLabelOnly) {
   for (std::size_t i = 0; i < r.size(); ++i) {
     if (r.labels[i] == F) {
       ++free_edges;
-      EXPECT_EQ(r.path[i], to_mm(Vec2{5.0, 2.0}));
-      EXPECT_EQ(r.next(i), to_mm(Vec2{2.5, 2.0}));
+      EXPECT_EQ(r.path[i], to_mm(core::Vec2{5.0, 2.0}));
+      EXPECT_EQ(r.next(i), to_mm(core::Vec2{2.5, 2.0}));
     }
   }
   EXPECT_EQ(free_edges, 1U);
@@ -151,9 +151,9 @@ TEST(Merge, TwoViewsOfARoomGiveItsWalls) {
   s.box({-3.0, -2.0}, {5.0, 3.0});
   LayoutParams params;
   LayoutBuilder builder(params);
-  (void)builder.add_at(test::local_model(s, Pose2{0.0, 0.0, 0.0}, params), Pose2{0.0, 0.0, 0.0}, false);
-  (void)builder.add_at(test::local_model(s, Pose2{1.0, 0.0, std::numbers::pi}, params),
-                       Pose2{1.0, 0.0, std::numbers::pi}, false);
+  (void)builder.add_at(test::local_model(s, core::Pose2{0.0, 0.0, 0.0}, params), core::Pose2{0.0, 0.0, 0.0}, false);
+  (void)builder.add_at(test::local_model(s, core::Pose2{1.0, 0.0, std::numbers::pi}, params),
+                       core::Pose2{1.0, 0.0, std::numbers::pi}, false);
   const SafeRegion& f = builder.model().region;
   ASSERT_EQ(f.rings.size(), 1U);
   EXPECT_NEAR(f.area_m2(), 8.0 * 5.0, 0.5);
@@ -163,7 +163,7 @@ TEST(Merge, TwoViewsOfARoomGiveItsWalls) {
   ASSERT_FALSE(walls.empty());
   double length = 0.0;
   for (const ModelSegment& w : walls) {
-    for (const Vec2 p : {w.a, w.b}) {
+    for (const core::Vec2 p : {w.a, w.b}) {
       const double d = std::min({std::abs(p.x + 3.0), std::abs(p.x - 5.0), std::abs(p.y + 2.0), std::abs(p.y - 3.0)});
       EXPECT_LT(d, 0.02) << p.x << ", " << p.y;
     }
@@ -182,8 +182,8 @@ TEST(Transients, AnObjectSeenThroughLaterIsRecordedAndLeavesTheLayout) {
   without.walls.resize(4);
   LayoutParams params;
   LayoutBuilder builder(params);
-  const Pose2 a{0.0, 0.0, 0.0};
-  const Pose2 b{0.3, 0.2, 0.0};
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.3, 0.2, 0.0};
   (void)builder.add_at(test::local_model(with_box, a, params), a, false);
   // The box's face is solid in the layout.
   EXPECT_GT(length_on(builder.model().region, S, false, 2.5), 0.5);
@@ -192,7 +192,7 @@ TEST(Transients, AnObjectSeenThroughLaterIsRecordedAndLeavesTheLayout) {
   ASSERT_FALSE(builder.model().transients.empty());
   const TransientObject& t = builder.model().transients.front();
   EXPECT_EQ(t.step, 1U);
-  for (const Vec2& p : t.polyline) {
+  for (const core::Vec2& p : t.polyline) {
     EXPECT_NEAR(p.x, 2.5, 0.03);
     EXPECT_LT(std::abs(p.y), 0.45);
   }
@@ -209,7 +209,7 @@ TEST(Transients, WallsTouchedByTheNextViewAreNotTransient) {
   test::ScanSpec spec;
   spec.noise_sigma_m = 0.01;
   for (int k = 0; k < 4; ++k) {
-    const Pose2 p{0.5 * k, 0.1 * k, 0.3 * k};
+    const core::Pose2 p{0.5 * k, 0.1 * k, 0.3 * k};
     (void)builder.add_at(test::local_model(s, p, params, spec, &rng), p, k > 0);
   }
   EXPECT_TRUE(builder.model().transients.empty());
@@ -221,8 +221,8 @@ TEST(SmallObjects, SightingsOfOnePostAreOneObjectInTheWorldFrame) {
   s.box({2.0, 0.98}, {2.04, 1.02});  // a 4 cm post at (2.02, 1)
   LayoutParams params;
   LayoutBuilder builder(params);
-  const Pose2 a{0.0, 0.0, 0.3};
-  const Pose2 b{0.5, -0.5, 0.6};
+  const core::Pose2 a{0.0, 0.0, 0.3};
+  const core::Pose2 b{0.5, -0.5, 0.6};
   (void)builder.add_at(test::local_model(s, a, params), a, false);
   (void)builder.add_at(test::local_model(s, b, params), b, true);
   const auto& objects = builder.model().small_objects.objects();
@@ -233,7 +233,7 @@ TEST(SmallObjects, SightingsOfOnePostAreOneObjectInTheWorldFrame) {
   // The post is no wall of the layout.
   std::vector<ModelSegment> walls;
   builder.model().region.solid_segments(0.0, walls);
-  for (const ModelSegment& w : walls) EXPECT_GT(norm(0.5 * (w.a + w.b) - Vec2{2.02, 1.0}), 0.3);
+  for (const ModelSegment& w : walls) EXPECT_GT(norm(0.5 * (w.a + w.b) - core::Vec2{2.02, 1.0}), 0.3);
 }
 
 }  // namespace

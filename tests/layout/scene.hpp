@@ -1,4 +1,4 @@
-// Test helper: a polygonal scene of wall segments, ray cast into fit::Scan
+// Test helper: a polygonal scene of wall segments, ray cast into core::Scan
 // readings the way a SICK LMS would see it (nearest hit per beam, optional
 // Gaussian range noise, no return beyond max range), then fitted by the
 // onboard ScanFitter and turned into a local model.
@@ -8,23 +8,24 @@
 #include <random>
 #include <vector>
 
+#include "core/pose2.hpp"
+#include "core/scan.hpp"
+#include "core/vec2.hpp"
 #include "offboard/layout/layout_params.hpp"
 #include "offboard/layout/local_model.hpp"
 #include "offboard/layout/local_model_builder.hpp"
-#include "offboard/layout/pose2.hpp"
-#include "onboard/fit/scan.hpp"
 #include "onboard/fit/scan_fitter.hpp"
 
 namespace nbvscout::layout::test {
 
 struct Wall {
-  Vec2 a;
-  Vec2 b;
+  core::Vec2 a;
+  core::Vec2 b;
 };
 
 struct Scene {
   std::vector<Wall> walls;
-  void box(Vec2 lo, Vec2 hi) {  // a closed rectangle
+  void box(core::Vec2 lo, core::Vec2 hi) {  // a closed rectangle
     walls.push_back({lo, {hi.x, lo.y}});
     walls.push_back({{hi.x, lo.y}, hi});
     walls.push_back({hi, {lo.x, hi.y}});
@@ -39,18 +40,18 @@ struct ScanSpec {
   double noise_sigma_m = 0.0;
 };
 
-inline fit::Scan cast(const Scene& scene, const Pose2& sensor, const ScanSpec& spec = {}, std::mt19937* rng = nullptr) {
-  fit::Scan s;
+inline core::Scan cast(const Scene& scene, const core::Pose2& sensor, const ScanSpec& spec = {}, std::mt19937* rng = nullptr) {
+  core::Scan s;
   s.count = static_cast<std::uint16_t>(spec.beams);
   s.angle_min = static_cast<float>(-0.5 * spec.fov_rad);
   s.angle_increment = static_cast<float>(spec.fov_rad / static_cast<double>(spec.beams - 1));
   std::normal_distribution<double> noise(0.0, spec.noise_sigma_m > 0.0 ? spec.noise_sigma_m : 1.0);
   for (std::size_t i = 0; i < spec.beams; ++i) {
-    const Vec2 dir = sensor.rotate(polar(1.0, s.bearing(i)));
-    const Vec2 o = sensor.translation();
+    const core::Vec2 dir = sensor.rotate(core::polar(1.0, s.bearing(i)));
+    const core::Vec2 o = sensor.translation();
     double best = spec.max_range_m;
     for (const Wall& w : scene.walls) {
-      const Vec2 e = w.b - w.a;
+      const core::Vec2 e = w.b - w.a;
       const double den = cross(dir, e);
       if (std::abs(den) < 1e-12) continue;
       const double t = cross(w.a - o, e) / den;
@@ -58,15 +59,15 @@ inline fit::Scan cast(const Scene& scene, const Pose2& sensor, const ScanSpec& s
       if (t > 1e-9 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
     }
     if (best < spec.max_range_m && spec.noise_sigma_m > 0.0 && rng != nullptr) best += noise(*rng);
-    s.range[i] = fit::sanitize_range(best, 0.0, spec.max_range_m);
+    s.range[i] = core::sanitize_range(best, 0.0, spec.max_range_m);
   }
   return s;
 }
 
 // Ray casts, fits with the onboard fitter and builds the local model.
-inline LocalModel local_model(const Scene& scene, const Pose2& sensor, const LayoutParams& params,
+inline LocalModel local_model(const Scene& scene, const core::Pose2& sensor, const LayoutParams& params,
                               const ScanSpec& spec = {}, std::mt19937* rng = nullptr) {
-  const fit::Scan scan = cast(scene, sensor, spec, rng);
+  const core::Scan scan = cast(scene, sensor, spec, rng);
   auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
   auto result = std::make_unique<fit::FitResult>();
   fitter->fit(scan, *result);

@@ -70,7 +70,7 @@ TEST(CommandClamp, DecelerationBeforeASlowSegment) {
   // The robot must slow from s1 to s2 = 0.1 within segment 1, only 0.02 m long:
   // s1^2 <= 0.1^2 + 2 a d1 = 0.01 + 0.01, even though it is already at 0.5 m/s.
   Command c = path({{0.02, 0.0, 0.5}, {5.02, 0.0, 0.1}});
-  const MotionState moving{Pose2{}, 0.5};  // already at full speed: forward pass allows 0.5
+  const MotionState moving{core::Pose2{}, 0.5};  // already at full speed: forward pass allows 0.5
   const ClampResult r = clamp_command(c, limits(), moving);
   EXPECT_EQ(r.outcome, ClampOutcome::kClamped);
   EXPECT_NEAR(c.waypoints[0].speed_m_s, std::sqrt(0.02), 1e-12);

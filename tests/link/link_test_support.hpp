@@ -26,15 +26,15 @@ inline LinkKey key_of(std::uint8_t seed) {
 inline LocalModel sample_model(std::uint32_t i) {
   LocalModel m;
   m.stamp_s = 100.0 + 0.033 * i;
-  m.odometry = Pose2{0.1 * i, -0.05 * i, 0.01 * i - 1.0};
+  m.odometry = core::Pose2{0.1 * i, -0.05 * i, 0.01 * i - 1.0};
   m.sensor = SensorParams{3.14159, 0.05, 8.0, 1.0};
   m.view_stop = static_cast<std::uint8_t>(i % 5);
   const float d = 0.001F * static_cast<float>(i % 50);
-  const std::array<Point2f, 3> wall{Point2f{2.0F + d, -1.5F}, Point2f{2.0F + d, 1.0F}, Point2f{-0.7F, 1.25F - d}};
-  const std::array<Point2f, 2> box{Point2f{0.8F, -0.4F}, Point2f{1.1F + d, -0.45F}};
+  const std::array<core::Point2f, 3> wall{core::Point2f{2.0F + d, -1.5F}, core::Point2f{2.0F + d, 1.0F}, core::Point2f{-0.7F, 1.25F - d}};
+  const std::array<core::Point2f, 2> box{core::Point2f{0.8F, -0.4F}, core::Point2f{1.1F + d, -0.45F}};
   EXPECT_TRUE(m.add_polyline(wall));
   EXPECT_TRUE(m.add_polyline(box));
-  EXPECT_TRUE(m.add_apex(Point2f{1.5F, 0.2F + d}));
+  EXPECT_TRUE(m.add_apex(core::Point2f{1.5F, 0.2F + d}));
   return m;
 }
 
@@ -66,7 +66,7 @@ inline void expect_same_model(const LocalModel& a, const LocalModel& b) {
 inline RawScan sample_raw_scan() {
   RawScan s;
   s.stamp_s = 12.5;
-  s.odometry = Pose2{1.0, 2.0, 0.5};
+  s.odometry = core::Pose2{1.0, 2.0, 0.5};
   s.angle_min = -1.5707964F;
   s.angle_increment = 0.017453292F;
   s.count = 181;
@@ -78,7 +78,7 @@ inline RawScan sample_raw_scan() {
 inline Status sample_status() {
   Status s;
   s.stamp_s = 42.25;
-  s.odometry = Pose2{3.0, -1.0, 0.25};
+  s.odometry = core::Pose2{3.0, -1.0, 0.25};
   s.speed_m_s = 0.2;
   s.turn_rate_rad_s = -0.1;
   s.state = RobotState::kMoving;

@@ -26,7 +26,7 @@ TEST_P(CarmenLogs, EveryFittedScanRoundTripsWithinHalfAMillimetre) {
   params.epsilon_m = 0.025;
   auto fitter = std::make_unique<fit::ScanFitter>(params);
   auto result = std::make_unique<fit::FitResult>();
-  auto scan = std::make_unique<fit::Scan>();
+  auto scan = std::make_unique<core::Scan>();
   auto model = std::make_unique<LocalModel>();
   auto back = std::make_unique<LocalModel>();
   std::vector<std::uint8_t> payload(kMaxPayloadBytes);

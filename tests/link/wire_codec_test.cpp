@@ -99,7 +99,7 @@ TEST(LocalModelCodec, HandLayout) {
   LocalModel m;
   m.model_seq = 1;
   m.stamp_s = 1e-6;
-  const std::array<Point2f, 2> line{Point2f{0.001F, -0.001F}, Point2f{0.129F, -0.001F}};
+  const std::array<core::Point2f, 2> line{core::Point2f{0.001F, -0.001F}, core::Point2f{0.129F, -0.001F}};
   ASSERT_TRUE(m.add_polyline(line));
   Bytes out(64);
   const EncodeResult e = encode_local_model(m, out);
@@ -133,13 +133,13 @@ TEST(LocalModelCodec, WorstCaseFitsThePayloadLimit) {
   LocalModel m;
   m.model_seq = UINT32_MAX;
   m.stamp_s = 1.9e9;
-  m.odometry = Pose2{-0.9e6, 0.9e6, -9999.0};
+  m.odometry = core::Pose2{-0.9e6, 0.9e6, -9999.0};
   m.sensor = SensorParams{9999.0, 999.0, 999.0, 9999.0};
   m.view_stop = kMaxViewStop;
-  std::array<Point2f, 2> zigzag{Point2f{-1000.0F, 1000.0F}, Point2f{1000.0F, -1000.0F}};
+  std::array<core::Point2f, 2> zigzag{core::Point2f{-1000.0F, 1000.0F}, core::Point2f{1000.0F, -1000.0F}};
   while (m.add_polyline(zigzag)) {
   }
-  while (m.add_apex(m.apex_count % 2 ? Point2f{1000.0F, 1000.0F} : Point2f{-1000.0F, -1000.0F})) {
+  while (m.add_apex(m.apex_count % 2 ? core::Point2f{1000.0F, 1000.0F} : core::Point2f{-1000.0F, -1000.0F})) {
   }
   Bytes out(kMaxPayloadBytes);
   const EncodeResult e = encode_local_model(m, out);
@@ -167,7 +167,7 @@ TEST(LocalModelCodec, RefusesWhatItCannotCarry) {
   EXPECT_EQ(encode_local_model(m, out).status, CodecStatus::kInconsistent);
   m = test::sample_model(1);
   EXPECT_EQ(encode_local_model(m, std::span<std::uint8_t>(out.data(), 10)).status, CodecStatus::kBufferTooSmall);
-  const std::array<Point2f, 1> lone{Point2f{1.0F, 1.0F}};
+  const std::array<core::Point2f, 1> lone{core::Point2f{1.0F, 1.0F}};
   EXPECT_FALSE(m.add_polyline(lone));
 }
 

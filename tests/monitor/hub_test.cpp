@@ -22,7 +22,7 @@ MonitorView tiny_view() {
   v.trail = {{0.5, 1.5}, {1.0, 1.5}};
   v.sensing_positions = {{0.5, 1.5}};
   v.planned_path = {{1.0, 1.5}, {2.5, 1.0}};
-  v.goal = layout::Vec2{2.5, 1.0};
+  v.goal = core::Vec2{2.5, 1.0};
   v.candidates = {{2.5, 1.0, 3.0, 0.9}, {3.0, 2.5, 1.0, 0.2}};
   v.views = 1;
   v.path_m = 0.5;

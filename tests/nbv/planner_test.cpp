@@ -16,13 +16,13 @@ namespace nbvscout::nbv {
 namespace {
 
 using layout::EdgeLabel;
-using layout::Vec2;
+using core::Vec2;
 constexpr EdgeLabel S = EdgeLabel::kSolid;
 constexpr EdgeLabel F = EdgeLabel::kFree;
 
-layout::LabelledRing ring(const std::vector<Vec2>& pts, const std::vector<EdgeLabel>& labels) {
+layout::LabelledRing ring(const std::vector<core::Vec2>& pts, const std::vector<EdgeLabel>& labels) {
   layout::LabelledRing r;
-  for (const Vec2& p : pts) r.path.push_back(layout::to_mm(p));
+  for (const core::Vec2& p : pts) r.path.push_back(layout::to_mm(p));
   r.labels = labels;
   return r;
 }
@@ -127,16 +127,16 @@ TEST(NbvPlanner, GoesTowardsTheOpenEndAndIsDeterministic) {
   EXPECT_GT(pa.goal.x, 4.0);  // within R of the open end
   EXPECT_EQ(pa.goal, pb.goal);
   ASSERT_GE(pa.path.size(), 2U);
-  EXPECT_EQ(pa.path.front(), (Vec2{1.0, 1.0}));
+  EXPECT_EQ(pa.path.front(), (core::Vec2{1.0, 1.0}));
   EXPECT_EQ(pa.path.back(), pa.goal);
-  EXPECT_NEAR(pa.path_length_m, layout::norm(pa.goal - Vec2{1.0, 1.0}), 1e-9);
+  EXPECT_NEAR(pa.path_length_m, core::norm(pa.goal - core::Vec2{1.0, 1.0}), 1e-9);
   EXPECT_NEAR(pa.score, pa.gain_m2 * std::exp(-p.candidates.lambda_per_m * pa.path_length_m), 1e-9);
   // A place already sensed from (or a failed goal) is not chosen again.
   NbvPlanner c(p);
-  const std::vector<Vec2> avoid{pa.goal};
+  const std::vector<core::Vec2> avoid{pa.goal};
   const Plan pc = c.plan(f, {1.0, 1.0}, avoid);
   ASSERT_EQ(pc.status, PlanStatus::kGoal);
-  EXPECT_GE(layout::norm(pc.goal - pa.goal), p.candidates.revisit_radius_m);
+  EXPECT_GE(core::norm(pc.goal - pa.goal), p.candidates.revisit_radius_m);
 }
 
 TEST(NbvPlanner, SamplesFindTheOneOpenWindowOfALargeRegion) {
@@ -151,7 +151,7 @@ TEST(NbvPlanner, SamplesFindTheOneOpenWindowOfALargeRegion) {
   NbvPlanner planner(p);
   const Plan plan = planner.plan(f, {-25.0, 0.0});
   ASSERT_EQ(plan.status, PlanStatus::kGoal);
-  EXPECT_LT(layout::norm(plan.goal - Vec2{30.0, 0.5}), 5.0);
+  EXPECT_LT(core::norm(plan.goal - core::Vec2{30.0, 0.5}), 5.0);
   EXPECT_GT(plan.gain_m2, 0.0);
   EXPECT_GE(plan.kept, 5U);
 }
@@ -164,14 +164,14 @@ TEST(FreeSpaceGraph, ShortestPathGoesAroundAnObstacle) {
   // radius 0.25 + clearance: the path hugs the hole's corners at radius + clearance.
   PathParams params;
   FreeSpaceGraph g(params);
-  const Vec2 start{-3.0, 0.0};
-  const Vec2 goal{3.0, 0.0};
+  const core::Vec2 start{-3.0, 0.0};
+  const core::Vec2 goal{3.0, 0.0};
   g.build(f, start);
   EXPECT_FALSE(g.visible(start, goal));
   const double c = params.robot_radius_m + params.clearance_m;
   const double expected = 2.0 * std::hypot(3.0 - 1.0 - c, 2.0 + c) + 2.0 * (1.0 + c);
   EXPECT_NEAR(g.distance_to(goal), expected, 0.005);
-  const std::vector<Vec2> path = g.path_to(goal);
+  const std::vector<core::Vec2> path = g.path_to(goal);
   ASSERT_EQ(path.size(), 4U);
   EXPECT_EQ(path.front(), start);
   EXPECT_EQ(path.back(), goal);
@@ -183,13 +183,13 @@ TEST(FreeSpaceGraph, ShortestPathGoesAroundAnObstacle) {
 }
 
 // Whether segment [a, b] crosses or touches a solid edge of f.
-bool crosses_solid(const layout::SafeRegion& f, Vec2 a, Vec2 b) {
-  const auto orient = [](Vec2 p, Vec2 q, Vec2 r) { return layout::cross(q - p, r - p); };
+bool crosses_solid(const layout::SafeRegion& f, core::Vec2 a, core::Vec2 b) {
+  const auto orient = [](core::Vec2 p, core::Vec2 q, core::Vec2 r) { return core::cross(q - p, r - p); };
   for (const layout::LabelledRing& r : f.rings) {
     for (std::size_t i = 0; i < r.size(); ++i) {
       if (r.labels[i] != EdgeLabel::kSolid) continue;
-      const Vec2 c = layout::to_m(r.path[i]);
-      const Vec2 d = layout::to_m(r.next(i));
+      const core::Vec2 c = layout::to_m(r.path[i]);
+      const core::Vec2 d = layout::to_m(r.next(i));
       if (orient(a, b, c) * orient(a, b, d) <= 0.0 && orient(c, d, a) * orient(c, d, b) <= 0.0) return true;
     }
   }
@@ -203,14 +203,14 @@ TEST(FreeSpaceGraph, FirstMoveFromAStartTooNearAWallIsChecked) {
   f.rings.push_back(ring({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {S, S, S, S}));
   f.rings.push_back(ring({{0, 4.1}, {4, 4.1}, {4, 4.5}, {0, 4.5}}, {S, S, S, S}));
   const PathParams params;
-  const Vec2 goal{2.0, 2.0};
+  const core::Vec2 goal{2.0, 2.0};
   // In the room 0.2 m from its top wall (closer than radius + clearance / 2): the path first
   // moves straight down to the goal region, 0.35 m from the wall, and every move clears the walls.
   FreeSpaceGraph near_wall(params);
-  const Vec2 start{2.0, 3.8};
+  const core::Vec2 start{2.0, 3.8};
   near_wall.build(f, start);
   EXPECT_FALSE(near_wall.safe(start));
-  const std::vector<Vec2> path = near_wall.path_to(goal);
+  const std::vector<core::Vec2> path = near_wall.path_to(goal);
   ASSERT_EQ(path.size(), 3U);
   EXPECT_EQ(path.front(), start);
   EXPECT_NEAR(path[1].x, 2.0, 0.01);
@@ -221,7 +221,7 @@ TEST(FreeSpaceGraph, FirstMoveFromAStartTooNearAWallIsChecked) {
   // In the pocket: the nearest point of the goal region lies in the room, through two walls.
   // No move out clears the walls, so nothing is reachable (it used to drive through them).
   FreeSpaceGraph pocket(params);
-  const Vec2 trapped{2.0, 4.3};
+  const core::Vec2 trapped{2.0, 4.3};
   pocket.build(f, trapped);
   EXPECT_FALSE(pocket.safe(trapped));
   ASSERT_TRUE(pocket.nearest_goal(trapped).has_value());
@@ -238,7 +238,7 @@ TEST(FreeSpaceGraph, SamplesLieInTheShrunkRegion) {
   std::mt19937_64 rng(3);
   double extent = 0.0;
   for (int k = 0; k < 500; ++k) {
-    const std::optional<Vec2> q = g.sample(rng);
+    const std::optional<core::Vec2> q = g.sample(rng);
     ASSERT_TRUE(q.has_value());
     EXPECT_LE(std::abs(q->x), h + 1e-3);
     EXPECT_LE(std::abs(q->y), h + 1e-3);
@@ -275,7 +275,7 @@ TEST(FrontierPlanner, NearestAndExploreLitePickDifferentFrontiers) {
   layout::SafeRegion f;
   f.rings.push_back(ring({{0, 0}, {12, 0}, {12, 2}, {4, 2}, {0, 2}}, {S, S, F, S, F}));
   PlannerParams p;
-  const Vec2 robot{1.5, 1.0};
+  const core::Vec2 robot{1.5, 1.0};
   FrontierPlanner nearest(p, FrontierStrategy::kNearest);
   const Plan n = nearest.plan(f, robot, {});
   ASSERT_EQ(n.status, PlanStatus::kGoal);
@@ -288,10 +288,10 @@ TEST(FrontierPlanner, NearestAndExploreLitePickDifferentFrontiers) {
   // Once the robot has sensed at the near goal it is blacklisted: another
   // point of the same frontier is tried, and when the whole frontier is
   // covered the far one is chosen.
-  std::vector<Vec2> visited{n.goal};
+  std::vector<core::Vec2> visited{n.goal};
   const Plan again = nearest.plan(f, robot, visited);
   ASSERT_EQ(again.status, PlanStatus::kGoal);
-  EXPECT_GE(layout::norm(again.goal - n.goal), p.frontier.blacklist_radius_m);
+  EXPECT_GE(core::norm(again.goal - n.goal), p.frontier.blacklist_radius_m);
   for (double y = 0.0; y <= 2.0; y += 0.1) visited.push_back({0.35, y});
   const Plan far = nearest.plan(f, robot, visited);
   ASSERT_EQ(far.status, PlanStatus::kGoal);

@@ -6,23 +6,23 @@
 #include <set>
 #include <vector>
 
-#include "offboard/layout/vec2.hpp"
+#include "core/vec2.hpp"
 #include "offboard/nbv/ray_grid.hpp"
 
 namespace nbvscout::nbv {
 namespace {
 
-using layout::Vec2;
+using core::Vec2;
 
-bool crosses(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  const auto orient = [](Vec2 p, Vec2 q, Vec2 r) { return layout::cross(q - p, r - p); };
+bool crosses(core::Vec2 a, core::Vec2 b, core::Vec2 c, core::Vec2 d) {
+  const auto orient = [](core::Vec2 p, core::Vec2 q, core::Vec2 r) { return core::cross(q - p, r - p); };
   return orient(a, b, c) * orient(a, b, d) <= 0.0 && orient(c, d, a) * orient(c, d, b) <= 0.0;
 }
 
 TEST(RayGrid, WalkVisitsCellsInOrderAndStopsWhenDone) {
   // Three unit-length vertical walls at x = 0.5, 2.5, 4.5 along y in [0, 1]; cells 1 m.
-  const std::vector<Vec2> a{{4.5, 0.0}, {0.5, 0.0}, {2.5, 0.0}};
-  const std::vector<Vec2> b{{4.5, 1.0}, {0.5, 1.0}, {2.5, 1.0}};
+  const std::vector<core::Vec2> a{{4.5, 0.0}, {0.5, 0.0}, {2.5, 0.0}};
+  const std::vector<core::Vec2> b{{4.5, 1.0}, {0.5, 1.0}, {2.5, 1.0}};
   RayGrid grid(1.0);
   grid.build(a, b);
   std::vector<std::size_t> order;
@@ -52,19 +52,19 @@ TEST(RayGrid, WalkFindsEverySegmentACrossingLineMeets) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 10.0);
   std::uniform_real_distribution<double> du(-1.0, 1.0);
-  std::vector<Vec2> a;
-  std::vector<Vec2> b;
+  std::vector<core::Vec2> a;
+  std::vector<core::Vec2> b;
   for (int k = 0; k < 300; ++k) {
-    const Vec2 p{u(rng), u(rng)};
+    const core::Vec2 p{u(rng), u(rng)};
     a.push_back(p);
-    b.push_back(p + Vec2{du(rng), du(rng)});
+    b.push_back(p + core::Vec2{du(rng), du(rng)});
   }
   RayGrid grid(0.5);
   grid.build(a, b);
   std::size_t found_total = 0;
   for (int k = 0; k < 500; ++k) {
-    const Vec2 p{u(rng), u(rng)};
-    const Vec2 q{u(rng), u(rng)};
+    const core::Vec2 p{u(rng), u(rng)};
+    const core::Vec2 q{u(rng), u(rng)};
     std::set<std::size_t> seen;
     std::size_t visits = 0;
     grid.walk(p, q,

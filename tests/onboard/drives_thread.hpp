@@ -44,7 +44,7 @@ class DrivesThread {
     running_ = false;
     if (thread_.joinable()) thread_.join();
   }
-  base::Pose2D truth() {
+  core::Pose2 truth() {
     std::lock_guard<std::mutex> lock(mutex_);
     return truth_;
   }
@@ -64,7 +64,7 @@ class DrivesThread {
   std::thread thread_;
   std::atomic<bool> running_{true};
   std::mutex mutex_;
-  base::Pose2D truth_{};
+  core::Pose2 truth_{};
   base::Twist2D twist_{};
 };
 

@@ -27,7 +27,7 @@ class LinkBase {
   struct Model {
     std::uint32_t seq = 0;
     double stamp_s = 0.0;
-    link::Pose2 pose;
+    core::Pose2 pose;
     std::uint16_t polylines = 0;
     std::uint16_t vertices = 0;
     double fov_rad = 0.0;

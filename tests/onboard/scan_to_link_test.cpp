@@ -23,7 +23,7 @@ std::unique_ptr<sensor_server::ServedScan> served(std::size_t polylines, std::si
   for (std::size_t p = 0; p < polylines; ++p) {
     const auto begin = static_cast<std::uint16_t>(s->fit.vertices.size());
     for (std::size_t v = 0; v < vertices_each; ++v) {
-      if (!s->fit.vertices.push_back(fit::Point2f{static_cast<float>(p), static_cast<float>(v) * 0.5F})) break;
+      if (!s->fit.vertices.push_back(core::Point2f{static_cast<float>(p), static_cast<float>(v) * 0.5F})) break;
     }
     const auto n = static_cast<std::uint16_t>(s->fit.vertices.size() - begin);
     (void)s->fit.polylines.push_back(fit::Polyline{0, 1, begin, n});
@@ -36,7 +36,7 @@ TEST(ScanToLink, CarriesEveryPolylineWithThePoseAndTheSensingModel) {
   auto m = std::make_unique<link::LocalModel>();
   m->apex_count = 5;  // stale content is cleared
   const SensingModel sensing{0.1, 8.0, 1.0};
-  ASSERT_TRUE(to_local_model(*s, base::Pose2D{1.0, -2.0, 0.5}, sensing, 3, *m));
+  ASSERT_TRUE(to_local_model(*s, core::Pose2{1.0, -2.0, 0.5}, sensing, 3, *m));
   EXPECT_EQ(m->view_stop, 3);
   EXPECT_NEAR(m->stamp_s, 12.3456789, 1e-9);
   EXPECT_NEAR(m->odometry.x, 1.0, 1e-12);
@@ -57,19 +57,19 @@ TEST(ScanToLink, TheLargestFitOfAnLmsScanFits) {
   // At most 401 vertices and, at two or more each, 200 polylines: exactly
   // the LocalModel's capacity, so no fitted polyline is ever cut.
   const auto s = served(201, 2);
-  ASSERT_EQ(s->fit.vertices.size(), fit::kMaxBeams);
+  ASSERT_EQ(s->fit.vertices.size(), core::kMaxBeams);
   auto m = std::make_unique<link::LocalModel>();
   EXPECT_TRUE(to_local_model(*s, {}, SensingModel{}, 0, *m));
   EXPECT_EQ(m->view_stop, 0);
   EXPECT_EQ(m->polyline_count, link::kMaxPolylines);
   EXPECT_EQ(m->vertex_count, 2 * link::kMaxPolylines);
-  static_assert(link::kMaxVertices >= fit::kMaxBeams && link::kMaxPolylines >= fit::kMaxBeams / 2);
+  static_assert(link::kMaxVertices >= core::kMaxBeams && link::kMaxPolylines >= core::kMaxBeams / 2);
 }
 
 TEST(ScanToLink, RawScanKeepsTheBeamsAndTheirGeometry) {
   const auto s = served(0, 0);
   auto r = std::make_unique<link::RawScan>();
-  to_raw_scan(*s, base::Pose2D{0.0, 0.0, 1.0}, *r);
+  to_raw_scan(*s, core::Pose2{0.0, 0.0, 1.0}, *r);
   EXPECT_EQ(r->count, 361);
   EXPECT_FLOAT_EQ(r->angle_min, s->raw.scan.angle_min);
   EXPECT_FLOAT_EQ(r->range[360], 1.36F);

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # scripts/check-layers on temporary copies of the source tree: the tree as it
 # is passes; an upward #include planted in hal/ fails, naming the edge; a
-# planted CMake link from hal/ to the explorer fails; a tree in which a known
-# violation has gone away fails until KNOWN is shortened (the list only
-# shrinks); a sim/ include from the NBV process's code is refused; the LMS
-# protocol's library (defined next to its driver's) may not link hal/serial.
+# planted CMake link from hal/ to the explorer fails; a KNOWN entry for a
+# violation that does not occur (one that has gone away) fails until KNOWN is
+# shortened (the list only shrinks); a sim/ include from the NBV process's
+# code is refused; the LMS protocol's library (defined next to its driver's)
+# may not link hal/serial.
 set -euo pipefail
 src=${1:?usage: check_layers_test.sh SOURCE_DIR}
 work=$(mktemp -d)
@@ -43,9 +44,8 @@ sed -i 's/\(nbvscout_library(nbvscout_sick SOURCES [^)]*\))/\1 DEPS nbvscout_hal
 check 1 "$proto" "VIOLATION: onboard/sick may not depend on hal/serial" "the pure protocol may not link hal/ (its driver may)"
 
 gone=$(copy gone)
-sed -i '/#include "onboard\/canopen\/can_frame.hpp"/d' "$gone"/hal/can/*.hpp "$gone"/hal/can/*.cpp
-sed -i "s/nbvscout_canopen//" "$gone/hal/can/CMakeLists.txt"
-check 1 "$gone" "STALE: hal/can -> onboard/canopen" "a known violation that has gone must leave KNOWN"
+sed -i 's/^KNOWN = {$/KNOWN = {\n    ("hal\/os", "offboard\/explorer"),/' "$gone/scripts/check-layers"
+check 1 "$gone" "STALE: hal/os -> offboard/explorer" "a known violation that has gone must leave KNOWN"
 
 if [ "$fails" -ne 0 ]; then echo "$fails check(s) failed"; exit 1; fi
 echo "all check-layers checks passed"

@@ -29,7 +29,7 @@ namespace nbvscout::hil {
 
 inline constexpr double kRoomW = 6.0;
 inline constexpr double kRoomD = 4.0;
-inline const lms_emulator::Pose2d kPose{2.0, 1.5, 0.3};
+inline const core::Pose2 kPose{2.0, 1.5, 0.3};
 
 // Counts scans that differ from the ray-cast room (mm units: 0.6 mm slack).
 class CheckingSink final : public sick::ScanSink {

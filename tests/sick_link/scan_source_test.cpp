@@ -17,17 +17,17 @@ const BeamGeometry kHalfDegree{-std::numbers::pi / 2, std::numbers::pi / 360, 36
 
 TEST(RaycastScanSource, SeesTheWallsOfARectangularRoom) {
   const RectangleRoom room(6.0, 4.0);
-  RaycastScanSource source(room, Pose2d{2.0, 1.0, 0.0}, 50.0);
+  RaycastScanSource source(room, core::Pose2{2.0, 1.0, 0.0}, 50.0);
   std::vector<float> r(361);
   ASSERT_TRUE(source.scan_at(0.0, kHalfDegree, r));
   EXPECT_NEAR(r[0], 1.0, 1e-5);    // -90 deg: the wall y = 0
   EXPECT_NEAR(r[180], 4.0, 1e-5);  // straight ahead: x = 6
   EXPECT_NEAR(r[360], 3.0, 1e-5);  // +90 deg: y = 4
   EXPECT_NEAR(r[270], std::min(4.0 / std::cos(std::numbers::pi / 4), 3.0 / std::sin(std::numbers::pi / 4)), 1e-4);
-  source.set_pose(Pose2d{2.0, 1.0, std::numbers::pi / 2});
+  source.set_pose(core::Pose2{2.0, 1.0, std::numbers::pi / 2});
   ASSERT_TRUE(source.scan_at(0.0, kHalfDegree, r));
   EXPECT_NEAR(r[180], 3.0, 1e-5);  // now facing +y
-  RaycastScanSource short_range(room, Pose2d{2.0, 1.0, 0.0}, 2.0);
+  RaycastScanSource short_range(room, core::Pose2{2.0, 1.0, 0.0}, 2.0);
   ASSERT_TRUE(short_range.scan_at(0.0, kHalfDegree, r));
   EXPECT_TRUE(std::isnan(r[180]));
   EXPECT_NEAR(r[0], 1.0, 1e-5);

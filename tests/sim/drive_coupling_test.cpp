@@ -22,7 +22,7 @@ using base::BaseState;
 
 class Coupled {
  public:
-  Coupled(double time_scale, world::Pose2 start, double slip_left = 0.0)
+  Coupled(double time_scale, core::Pose2 start, double slip_left = 0.0)
       : plan_(world::test::room(0, 0, 6, 4)),
         robot_(plan_, 0.25),
         body_(robot_, base::BaseConfig{}.track_width_m),
@@ -62,7 +62,7 @@ TEST(DriveCoupling, APathCommandMovesTheWorldsRobotThere) {
   // Odometry starts at (0, 0, 0); the world's robot at (1, 1, 0).
   EXPECT_NEAR(c.robot().pose().x, 2.5, 0.02);
   EXPECT_NEAR(c.robot().pose().y, 2.0, 0.02);
-  EXPECT_NEAR(std::remainder(c.robot().pose().yaw - std::numbers::pi, 2 * std::numbers::pi), 0.0, 0.02);
+  EXPECT_NEAR(std::remainder(c.robot().pose().theta - std::numbers::pi, 2 * std::numbers::pi), 0.0, 0.02);
   EXPECT_NEAR(c.h().status().pose.x + 1.0, c.robot().pose().x, 0.005);
   EXPECT_NEAR(c.h().status().pose.y + 1.0, c.robot().pose().y, 0.005);
   EXPECT_EQ(c.body().collisions(), 0U);
@@ -102,7 +102,7 @@ TEST(DriveCoupling, SlipTurnsTheWorldsRobotWhileTheOdometryDrivesStraight) {
   EXPECT_NEAR(c.h().status().pose.theta, 0.0, 1e-6);
   // The true left travel is 0.9 of the motor's: the robot turns left by
   // 0.1 * travel / track.
-  EXPECT_NEAR(c.robot().pose().yaw, 0.1 * odom_x / 0.4, 0.002);
+  EXPECT_NEAR(c.robot().pose().theta, 0.1 * odom_x / 0.4, 0.002);
   EXPECT_GT(c.robot().pose().y, 2.0);
 }
 
@@ -119,8 +119,8 @@ TEST(DriveCoupling, AtEverySpeedUpTheOdometryStaysTrueWhileTheFollowersEndErrorG
         60.0, [&] { c.h().controller().keep_alive(c.h().now()); },
         [&] { return c.h().status().state == BaseState::kReady && !c.h().controller().follower().active(); });
     c.h().run(0.5);
-    const world::Pose2 p = c.robot().pose();
-    const double yaw_error = std::remainder(p.yaw, 2 * std::numbers::pi);
+    const core::Pose2 p = c.robot().pose();
+    const double yaw_error = std::remainder(p.theta, 2 * std::numbers::pi);
     std::printf(
         "[ figures ] speed-up %.0f: 7.5 m path in %.1f s of controller time, ends %.3f m and %.3f rad off its goal\n",
         k, t, std::hypot(p.x - 1.5, p.y - 3.0), yaw_error);
@@ -129,7 +129,7 @@ TEST(DriveCoupling, AtEverySpeedUpTheOdometryStaysTrueWhileTheFollowersEndErrorG
     EXPECT_EQ(c.body().collisions(), 0U);
     EXPECT_NEAR(c.h().status().pose.x + 1.0, p.x, 0.005);
     EXPECT_NEAR(c.h().status().pose.y + 1.0, p.y, 0.005);
-    EXPECT_NEAR(std::remainder(c.h().status().pose.theta - p.yaw, 2 * std::numbers::pi), 0.0, 0.005);
+    EXPECT_NEAR(std::remainder(c.h().status().pose.theta - p.theta, 2 * std::numbers::pi), 0.0, 0.005);
     if (k == 1.0) {
       EXPECT_LT(std::hypot(p.x - 1.5, p.y - 3.0), 0.01);
     }

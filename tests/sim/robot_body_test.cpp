@@ -35,7 +35,7 @@ TEST_F(RobotBodyTest, EqualWheelsDriveStraight) {
   drive(0.4, 0.4, 2.5);
   EXPECT_NEAR(robot_.pose().x, 2.0, 1e-9);
   EXPECT_NEAR(robot_.pose().y, 2.0, 1e-12);
-  EXPECT_NEAR(robot_.pose().yaw, 0.0, 1e-12);
+  EXPECT_NEAR(robot_.pose().theta, 0.0, 1e-12);
   EXPECT_NEAR(body_.v(), 0.4, 1e-9);
   EXPECT_NEAR(body_.omega(), 0.0, 1e-12);
   EXPECT_NEAR(robot_.odometer_m(), 1.0, 1e-9);
@@ -45,7 +45,7 @@ TEST_F(RobotBodyTest, EqualWheelsDriveStraight) {
 TEST_F(RobotBodyTest, OppositeWheelsTurnInPlace) {
   ASSERT_EQ(robot_.place({3.0, 2.0, 0.0}), world::PlaceStatus::kOk);
   drive(-0.1, 0.1, 2.0);  // omega = 0.2 / 0.4 = 0.5 rad/s
-  EXPECT_NEAR(robot_.pose().yaw, 1.0, 1e-9);
+  EXPECT_NEAR(robot_.pose().theta, 1.0, 1e-9);
   EXPECT_NEAR(robot_.pose().x, 3.0, 1e-12);
   EXPECT_NEAR(robot_.pose().y, 2.0, 1e-12);
   EXPECT_NEAR(body_.omega(), 0.5, 1e-9);
@@ -56,7 +56,7 @@ TEST_F(RobotBodyTest, UnequalWheelsDriveAnArc) {
   drive(0.3, 0.5, 2.0);  // v = 0.4 m/s, omega = 0.5 rad/s: radius 0.8 m, 1 rad
   EXPECT_NEAR(robot_.pose().x, 1.0 + 0.8 * std::sin(1.0), 1e-9);
   EXPECT_NEAR(robot_.pose().y, 1.0 + 0.8 * (1.0 - std::cos(1.0)), 1e-9);
-  EXPECT_NEAR(robot_.pose().yaw, 1.0, 1e-9);
+  EXPECT_NEAR(robot_.pose().theta, 1.0, 1e-9);
 }
 
 TEST_F(RobotBodyTest, AWallStopsTheRobotAndIsOneCollision) {
@@ -83,7 +83,7 @@ TEST_F(RobotBodyTest, StandingWheelsMoveNothing) {
   ASSERT_EQ(robot_.place({2.0, 2.0, 0.5}), world::PlaceStatus::kOk);
   drive(0.0, 0.0, 1.0);
   EXPECT_EQ(robot_.pose().x, 2.0);
-  EXPECT_EQ(robot_.pose().yaw, 0.5);
+  EXPECT_EQ(robot_.pose().theta, 0.5);
   EXPECT_EQ(body_.v(), 0.0);
 }
 

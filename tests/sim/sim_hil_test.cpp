@@ -77,7 +77,7 @@ class SimHil : public ::testing::Test {
 };
 
 TEST_F(SimHil, StreamsTheWorldRayCastFromTheStartPoseAt500000Baud) {
-  const world::Pose2 pose0{10.0, 7.0, 0.3};  // in the corridor, looking at its north wall
+  const core::Pose2 pose0{10.0, 7.0, 0.3};  // in the corridor, looking at its north wall
   ASSERT_TRUE(start("10,7,0.3"));
   EXPECT_EQ(sim_.started().value("link", ""), link_);
   std::string error;
@@ -87,7 +87,7 @@ TEST_F(SimHil, StreamsTheWorldRayCastFromTheStartPoseAt500000Baud) {
   ASSERT_TRUE(plan) << error;
   const world::LaserParams& laser_params = config->world.laser;
   const world::SimulatedLaser truth(plan->index(), laser_params);
-  const world::Pose2 sensor = world::compose(pose0, config->world.sensor_mount);
+  const core::Pose2 sensor = world::compose(pose0, config->world.sensor_mount);
 
   OnboardRig rig;
   rig.start_lms(link_);
@@ -169,7 +169,7 @@ TEST_F(SimHil, TheBaseControllerDrivesTheGroundTruthWhereItIsCommanded) {
   const double took = test::now_s() - t0;
   rig.run_for(0.5);
   const nlohmann::json s = next_state();
-  const base::Pose2D odom = rig.controller.status().pose;
+  const core::Pose2 odom = rig.controller.status().pose;
   std::printf(
       "[ figures ] path (10,7) -> (11,7) -> (11,7.5), heading pi: %.1f s; truth (%.4f, %.4f, %.4f), "
       "odometry + start (%.4f, %.4f)\n",

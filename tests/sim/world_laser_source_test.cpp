@@ -59,7 +59,7 @@ TEST_F(WorldLaserSourceTest, CastsTheRangesTheWorldSaysFromTheRobotsPose) {
   EXPECT_EQ(hits, ranges.size());  // every wall is within 8 m
   EXPECT_EQ(source.scans(), 1U);
   EXPECT_NEAR(source.last_pose().x, 2.0, 1e-12);
-  EXPECT_NEAR(source.last_pose().yaw, 0.3, 1e-12);
+  EXPECT_NEAR(source.last_pose().theta, 0.3, 1e-12);
   EXPECT_DOUBLE_EQ(source.last_t_s(), 0.5);
 }
 
@@ -91,7 +91,7 @@ TEST_F(WorldLaserSourceTest, TheSensorMountIsApplied) {
   world::SimulatedLaser laser(plan_.index(), noise_free());
   world::DiffDriveRobot robot(plan_, 0.25);
   ASSERT_EQ(robot.place({2.0, 1.5, 0.0}), world::PlaceStatus::kOk);
-  const world::Pose2 mount{0.1, -0.05, kPi / 2};  // looking left, 10 cm ahead
+  const core::Pose2 mount{0.1, -0.05, kPi / 2};  // looking left, 10 cm ahead
   world::RobotScanSource robot_laser(robot, laser, mount);
   WorldLaserSource source(robot_laser);
   std::vector<float> ranges(kLms180.beams);

@@ -338,7 +338,7 @@ TEST(WallTracer, OneCellBiteStaysWithinACell) {
   ASSERT_TRUE(plan) << error;
   EXPECT_LE(plan->wall_count(), 6U);
   for (const Segment& s : plan->walls()) {
-    const Vec2 p = s.a;
+    const core::Vec2 p = s.a;
     const double to_boundary = std::min({std::abs(p.x), std::abs(p.y), std::abs(p.x - 4.0), std::abs(p.y - 3.0)});
     EXPECT_LE(to_boundary, 0.1) << p.x << ", " << p.y;
   }
@@ -402,9 +402,9 @@ TEST(WallTracer, OneCellWallsStayWalls) {
   // Beams across the diagonal line, through its pixels' centres and through
   // the corners where two pixels meet, must not slip through the joints.
   for (int k = 0; k < 39; ++k) {
-    const Vec2 on_line{0.275 + 0.025 * k, 0.525 + 0.025 * k};
-    const Vec2 from = on_line + Vec2{-0.3, 0.3};
-    const Vec2 dir{std::sqrt(0.5), -std::sqrt(0.5)};
+    const core::Vec2 on_line{0.275 + 0.025 * k, 0.525 + 0.025 * k};
+    const core::Vec2 from = on_line + core::Vec2{-0.3, 0.3};
+    const core::Vec2 dir{std::sqrt(0.5), -std::sqrt(0.5)};
     const RayHit d = walls.raycast(from, dir, 1.0);
     ASSERT_TRUE(d.hit) << k;
     EXPECT_LT(d.range, norm(on_line - from) + 0.01) << k;
@@ -445,7 +445,7 @@ TEST(OfficeMap, LoadsWithItsRoomsCorridorAndDoors) {
   const auto area = ReachableArea::compute(*plan, {10.0, 7.0}, 0.25, error);
   ASSERT_TRUE(area) << error;
   EXPECT_GT(area->area_m2(), 0.99 * plan->free_area_m2());
-  for (const Vec2 room : {Vec2{2, 2}, Vec2{15, 3}, Vec2{3, 11}, Vec2{10, 11}, Vec2{18, 13}}) {
+  for (const core::Vec2 room : {core::Vec2{2, 2}, core::Vec2{15, 3}, core::Vec2{3, 11}, core::Vec2{10, 11}, core::Vec2{18, 13}}) {
     EXPECT_TRUE(area->contains(room)) << room.x << ", " << room.y;
   }
   // The diagonal partition is one straight wall at 30 deg.
@@ -475,10 +475,10 @@ TEST(OfficeMap, EightViewsSeeNinetyFivePercent) {
   p.field_of_view_rad = 2.0 * kPi;
   p.incidence_limit_rad = kPi / 2;
   SimulatedLaser laser(plan->index(), p);
-  const std::vector<Vec2> views{{5, 7}, {15, 7}, {5.0, 4.0}, {14.5, 3}, {3.25, 11}, {10, 11}, {17.5, 12.5}, {7.5, 0.8}};
+  const std::vector<core::Vec2> views{{5, 7}, {15, 7}, {5.0, 4.0}, {14.5, 3}, {3.25, 11}, {10, 11}, {17.5, 12.5}, {7.5, 0.8}};
   std::vector<Ring> seen;
   double previous = 0.0;
-  for (const Vec2 v : views) {
+  for (const core::Vec2 v : views) {
     Ring fan;
     for (int i = 0; i < 720; ++i) {
       const double b = -kPi + i * kPi / 360.0;

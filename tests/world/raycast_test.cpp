@@ -159,7 +159,7 @@ TEST(Raycast, SameSeedSameScanOtherSeedOtherScan) {
   SimulatedLaser lb(plan.index(), p);
   p.seed = 2;
   SimulatedLaser lc(plan.index(), p);
-  const Pose2 pose{3.0, 4.0, 0.3};
+  const core::Pose2 pose{3.0, 4.0, 0.3};
   la.cast_regular(pose, -kPi / 2, kPi / 360, a);
   lb.cast_regular(pose, -kPi / 2, kPi / 360, b);
   lc.cast_regular(pose, -kPi / 2, kPi / 360, c);
@@ -246,23 +246,23 @@ TEST(Raycast, GridWalkEqualsBruteForce) {
   std::uniform_real_distribution<double> angle(-kPi, kPi);
   std::vector<Segment> walls;
   for (int i = 0; i < 300; ++i) {
-    const Vec2 a{coord(rng), coord(rng)};
+    const core::Vec2 a{coord(rng), coord(rng)};
     const double l = length(rng);
     const double t = angle(rng);
-    walls.push_back({a, a + l * Vec2{std::cos(t), std::sin(t)}});
+    walls.push_back({a, a + l * core::Vec2{std::cos(t), std::sin(t)}});
   }
   for (const double cell : {0.2, 0.7, 3.0, 50.0}) {
     const SegmentGrid grid(walls, cell);
     std::size_t hits = 0;
     for (int k = 0; k < 3000; ++k) {
       // Origins also outside the walls' box, ranges short and long.
-      const Vec2 o{coord(rng) * 1.4 - 4.0, coord(rng) * 1.4 - 4.0};
+      const core::Vec2 o{coord(rng) * 1.4 - 4.0, coord(rng) * 1.4 - 4.0};
       const double t = angle(rng);
-      const Vec2 d{std::cos(t), std::sin(t)};
+      const core::Vec2 d{std::cos(t), std::sin(t)};
       const double max_range = k % 2 == 0 ? 3.0 : 40.0;
       double best = 1e300;
       for (const Segment& s : walls) {
-        const Vec2 e = s.b - s.a;
+        const core::Vec2 e = s.b - s.a;
         const double den = cross(d, e);
         if (den == 0.0) continue;
         const double tt = cross(s.a - o, e) / den;

@@ -25,11 +25,11 @@ TEST(DiffDrive, IntegratesArcsExactly) {
   for (int i = 0; i < 400; ++i) ASSERT_EQ(robot.step(0.5, 0.25, 0.01), MoveStatus::kMoved);
   EXPECT_NEAR(robot.pose().x, 5.0 + 2.0 * std::sin(1.0), 1e-9);
   EXPECT_NEAR(robot.pose().y, 5.0 + 2.0 * (1.0 - std::cos(1.0)), 1e-9);
-  EXPECT_NEAR(robot.pose().yaw, 1.0, 1e-9);
+  EXPECT_NEAR(robot.pose().theta, 1.0, 1e-9);
   EXPECT_NEAR(robot.odometer_m(), 2.0, 1e-9);
   // Turning in place moves nothing and drives no distance.
   ASSERT_EQ(robot.step(0.0, 1.0, 0.5), MoveStatus::kMoved);
-  EXPECT_NEAR(robot.pose().yaw, 1.5, 1e-12);
+  EXPECT_NEAR(robot.pose().theta, 1.5, 1e-12);
   EXPECT_NEAR(robot.odometer_m(), 2.0, 1e-12);
   // Straight back along the new heading in one long step.
   ASSERT_EQ(robot.step(-1.0, 0.0, 2.0), MoveStatus::kMoved);
@@ -90,7 +90,7 @@ TEST(DiffDrive, ArcIntoAWall) {
   const double phi = std::asin(0.95);
   EXPECT_NEAR(wide.first_collision()->x, 9.75, 1e-3);
   EXPECT_NEAR(wide.first_collision()->y, 6.0 - 5.0 * std::cos(phi), 1e-2);
-  EXPECT_NEAR(wide.first_collision()->yaw, phi, 1e-2);
+  EXPECT_NEAR(wide.first_collision()->theta, phi, 1e-2);
   EXPECT_NEAR(wide.odometer_m(), 5.0 * phi, 1e-2);
 }
 

@@ -27,9 +27,9 @@ constexpr double kRobotRadius = 0.25;
 constexpr double kMaxRange = 30.0;
 
 // First non-free cell along the ray, marching a fifth of a cell at a time.
-double march(const OccupancyGrid& g, Vec2 o, double angle, double max_range) {
-  const double c = std::cos(g.origin().yaw);
-  const double s = std::sin(g.origin().yaw);
+double march(const OccupancyGrid& g, core::Vec2 o, double angle, double max_range) {
+  const double c = std::cos(g.origin().theta);
+  const double s = std::sin(g.origin().theta);
   const double step = 0.2 * g.resolution();
   for (double t = 0.0; t <= max_range; t += step) {
     const double x = o.x + t * std::cos(angle) - g.origin().x;
@@ -79,7 +79,7 @@ TEST_P(SharedMap, LoadsTracesAndAgreesWithItsRaster) {
   std::size_t both_miss = 0;
   int poses = 0;
   for (int tries = 0; poses < 20 && tries < 100000; ++tries) {
-    const Vec2 q{ux(rng), uy(rng)};
+    const core::Vec2 q{ux(rng), uy(rng)};
     if (!area->contains(q) || plan->index().touches(q, q, kRobotRadius)) continue;
     ++poses;
     for (int i = 0; i < 360; ++i) {

@@ -307,13 +307,13 @@ std::vector<std::vector<std::uint8_t>> frame_decoder_seeds() {
   link::LocalModel m;
   m.model_seq = 3;
   m.stamp_s = 12.5;
-  m.odometry = link::Pose2{1.0, -2.0, 0.5};
+  m.odometry = core::Pose2{1.0, -2.0, 0.5};
   m.sensor = link::SensorParams{3.14, 0.05, 8.0, 1.0};
   m.view_stop = 2;
-  const std::array<link::Point2f, 3> wall{link::Point2f{2.0F, -1.0F}, link::Point2f{2.0F, 1.0F},
-                                          link::Point2f{-1.0F, 1.2F}};
+  const std::array<core::Point2f, 3> wall{core::Point2f{2.0F, -1.0F}, core::Point2f{2.0F, 1.0F},
+                                          core::Point2f{-1.0F, 1.2F}};
   (void)m.add_polyline(wall);
-  (void)m.add_apex(link::Point2f{0.5F, 0.5F});
+  (void)m.add_apex(core::Point2f{0.5F, 0.5F});
   add_payload_seeds(MessageType::kLocalModel, link::encode_local_model(m, payload).size);
   auto raw = std::make_unique<link::RawScan>();
   raw->count = 10;

@@ -1,7 +1,7 @@
 // CanFrame: one classic CAN 2.0 frame as the protocol code sees it.
 //
-// The CANopen codecs (this folder) build and parse these; hal/can moves them
-// to and from a bus. `id` is the 11-bit (or, with kExtended, 29-bit)
+// The CANopen codecs (onboard/canopen) build and parse these; hal/can moves
+// them to and from a bus, so the type lives below both, in core/. `id` is the 11-bit (or, with kExtended, 29-bit)
 // identifier without flag bits; flags say extended, remote or error frame
 // (error frames come only from the bus driver and carry the controller's
 // error class in `id`, as SocketCAN's CAN_ERR_* bits). TimedCanFrame adds the
@@ -13,7 +13,7 @@
 #include <array>
 #include <cstdint>
 
-namespace nbvscout::canopen {
+namespace nbvscout::core {
 
 struct CanFrame {
   static constexpr std::uint8_t kExtended = 0x01;
@@ -34,4 +34,4 @@ struct TimedCanFrame {
   std::int64_t stamp_ns = 0;  // kernel receive time, CLOCK_REALTIME, nanoseconds
 };
 
-}  // namespace nbvscout::canopen
+}  // namespace nbvscout::core

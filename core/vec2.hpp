@@ -1,17 +1,18 @@
 // Vec2: a point or vector of the plane, in metres, REP-103 axes (x forward,
-// y left). Plain value type with the few operations the layout code needs.
+// y left). The one plane vector of the project (layout, NBV planner,
+// explorer and simulator); a plain value type with the few operations they
+// need. Onboard fixed-capacity storage uses Point2f (core/point2f.hpp).
 //
 // Memory: two doubles. Complexity: every operation O(1).
 #pragma once
 
 #include <cmath>
-#include <numbers>
 
-namespace nbvscout::layout {
+namespace nbvscout::core {
 
 struct Vec2 {
-  double x = 0.0;
-  double y = 0.0;
+  double x = 0.0;  // metres
+  double y = 0.0;  // metres
 
   friend constexpr Vec2 operator+(Vec2 a, Vec2 b) noexcept { return {a.x + b.x, a.y + b.y}; }
   friend constexpr Vec2 operator-(Vec2 a, Vec2 b) noexcept { return {a.x - b.x, a.y - b.y}; }
@@ -28,7 +29,5 @@ struct Vec2 {
 [[nodiscard]] inline Vec2 polar(double range, double angle) noexcept {
   return {range * std::cos(angle), range * std::sin(angle)};
 }
-// Angle wrapped to [-pi, pi] (std::remainder: an odd multiple of pi may give either end).
-[[nodiscard]] inline double wrap_angle(double a) noexcept { return std::remainder(a, 2.0 * std::numbers::pi); }
 
-}  // namespace nbvscout::layout
+}  // namespace nbvscout::core

@@ -1,11 +1,14 @@
-// The scan as the fitter sees it: ranges in metres along regularly spaced
-// bearings, in the sensor frame (REP-103: x forward, y left, bearings
-// counter-clockwise from x). The LMS 2xx scans right to left, so beam 0 is
-// the rightmost bearing (angle_min, -pi/2 for a 180 deg scan).
+// Scan: one laser scan as the LMS protocol (onboard/sick) delivers it and the
+// fitter (onboard/fit), the layout and the simulator read it: ranges in
+// metres along regularly spaced bearings, in the sensor frame (REP-103: x
+// forward, y left, bearings counter-clockwise from x). The LMS 2xx scans
+// right to left, so beam 0 is the rightmost bearing (angle_min, -pi/2 for a
+// 180 deg scan).
 //
 // Invalid beams (no echo, dazzle, max range, NaN/inf/negative input) hold NaN.
 // Capacity is fixed: the largest LMS 2xx scan has 401 values (100 deg at
-// 0.25 deg).
+// 0.25 deg). Memory: 8 + 4 * N + 16 bytes (about 1.6 kB for kMaxBeams),
+// preallocated; every call O(1).
 #pragma once
 
 #include <array>
@@ -13,7 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace nbvscout::fit {
+namespace nbvscout::core {
 
 inline constexpr std::size_t kMaxBeams = 401;
 
@@ -34,20 +37,6 @@ struct BasicScan {
 
 using Scan = BasicScan<kMaxBeams>;
 
-struct Point2f {
-  float x = 0.0F;
-  float y = 0.0F;
-};
-
-// One beam turned into a point, with its place in the scan.
-struct BeamPoint {
-  double x = 0.0;
-  double y = 0.0;
-  double r = 0.0;        // metres
-  double bearing = 0.0;  // radians
-  std::uint16_t beam = 0;
-};
-
 // Marks a raw range invalid (NaN) unless it is finite and inside
 // [min_valid_m, max_valid_m). Used by every scan source.
 [[nodiscard]] inline float sanitize_range(double r, double min_valid_m, double max_valid_m) noexcept {
@@ -57,4 +46,4 @@ struct BeamPoint {
   return static_cast<float>(r);
 }
 
-}  // namespace nbvscout::fit
+}  // namespace nbvscout::core

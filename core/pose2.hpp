@@ -1,21 +1,28 @@
-// Pose2: a rigid transform of the plane (SE(2)), x and y in metres and
-// theta in radians counter-clockwise (REP-103). It maps points of a child
-// frame (the sensor at one sensing position) into its parent (the layout's
-// world frame): p_world = R(theta) p + (x, y).
+// Pose2: a planar pose, and the rigid transform of the plane (SE(2)) it
+// stands for; x and y in metres, theta in radians counter-clockwise
+// (REP-103). The one pose type of the project: odometry (onboard/base), the
+// link payloads, the layout, the simulator and the CARMEN reader all use it.
+// It maps points of a child frame (the sensor at one sensing position) into
+// its parent: p_parent = R(theta) p + (x, y).
+//
+// theta is not wrapped by the type: odometry keeps it continuous so that
+// rotations by more than half a turn stay measurable. compose() wraps the
+// result (core::wrap_angle), as the layout's pose chain needs.
 //
 // Memory: three doubles. Complexity: every operation O(1).
 #pragma once
 
 #include <cmath>
 
-#include "offboard/layout/vec2.hpp"
+#include "core/angle.hpp"
+#include "core/vec2.hpp"
 
-namespace nbvscout::layout {
+namespace nbvscout::core {
 
 struct Pose2 {
-  double x = 0.0;
-  double y = 0.0;
-  double theta = 0.0;
+  double x = 0.0;      // metres
+  double y = 0.0;      // metres
+  double theta = 0.0;  // radians
 
   [[nodiscard]] Vec2 apply(Vec2 p) const noexcept {
     const double c = std::cos(theta);
@@ -33,7 +40,7 @@ struct Pose2 {
     const double s = std::sin(theta);
     return {-(c * x + s * y), s * x - c * y, -theta};
   }
-  // this * other: first other, then this.
+  // this * other: first other, then this; theta wrapped.
   [[nodiscard]] Pose2 compose(const Pose2& other) const noexcept {
     const Vec2 t = apply(other.translation());
     return {t.x, t.y, wrap_angle(theta + other.theta)};
@@ -42,16 +49,4 @@ struct Pose2 {
   [[nodiscard]] Pose2 between(const Pose2& to) const noexcept { return inverse().compose(to); }
 };
 
-// A Pose2 with its cosine and sine computed once, for applying one pose to
-// many points.
-struct PoseTrig {
-  explicit PoseTrig(const Pose2& p) noexcept : c(std::cos(p.theta)), s(std::sin(p.theta)), x(p.x), y(p.y) {}
-  [[nodiscard]] Vec2 apply(Vec2 p) const noexcept { return {c * p.x - s * p.y + x, s * p.x + c * p.y + y}; }
-  [[nodiscard]] Vec2 rotate(Vec2 v) const noexcept { return {c * v.x - s * v.y, s * v.x + c * v.y}; }
-  double c;
-  double s;
-  double x;
-  double y;
-};
-
-}  // namespace nbvscout::layout
+}  // namespace nbvscout::core
