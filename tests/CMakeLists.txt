@@ -1,3 +1,4 @@
+add_subdirectory(core)
 add_subdirectory(common)
 add_subdirectory(sick)
 add_subdirectory(fit)

@@ -16,7 +16,6 @@
 #include <limits>
 #include <numbers>
 
-#include "core/pose2.hpp"
 #include "onboard/base/base_config.hpp"
 #include "onboard/base/twist2d.hpp"
 

@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/pose2.hpp"
 #include "onboard/base/base_config.hpp"
 #include "onboard/base/diff_drive_kinematics.hpp"
 #include "onboard/base/twist2d.hpp"

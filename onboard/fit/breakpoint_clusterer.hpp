@@ -18,7 +18,6 @@
 #include <span>
 
 #include "core/beam_point.hpp"
-#include "core/scan.hpp"
 #include "onboard/fit/fit_params.hpp"
 
 namespace nbvscout::fit {

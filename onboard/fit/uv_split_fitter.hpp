@@ -33,7 +33,6 @@
 #include <span>
 
 #include "core/beam_point.hpp"
-#include "core/scan.hpp"
 
 namespace nbvscout::fit {
 

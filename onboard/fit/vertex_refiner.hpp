@@ -20,7 +20,6 @@
 
 #include "core/beam_point.hpp"
 #include "core/point2f.hpp"
-#include "core/scan.hpp"
 
 namespace nbvscout::fit {
 

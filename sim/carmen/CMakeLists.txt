@@ -1,2 +1,2 @@
 find_package(ZLIB REQUIRED)
-nbvscout_library(nbvscout_carmen SOURCES carmen_log.cpp DEPS nbvscout_fit ZLIB::ZLIB)
+nbvscout_library(nbvscout_carmen SOURCES carmen_log.cpp DEPS nbvscout_core ZLIB::ZLIB)

@@ -34,8 +34,8 @@ struct LaserRecord {
   std::size_t line = 0;  // 1-based line number in the file
   double timestamp = 0.0;
   std::vector<float> ranges;  // metres, as logged
-  core::Pose2 pose;                 // corrected pose (ground truth in *-corrected logs)
-  core::Pose2 odom;                 // odometry pose printed on the FLASER line
+  core::Pose2 pose;           // corrected pose (ground truth in *-corrected logs)
+  core::Pose2 odom;           // odometry pose printed on the FLASER line
 };
 
 struct OdomRecord {

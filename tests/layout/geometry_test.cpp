@@ -1,4 +1,4 @@
-// Small building blocks: poses, the relative pose error, the segment grid,
+// Small building blocks: the relative pose error, the segment grid,
 // the least-squares line solver and its information.
 #include <gtest/gtest.h>
 
@@ -7,9 +7,7 @@
 #include <set>
 #include <vector>
 
-#include "core/angle.hpp"
 #include "core/pose2.hpp"
-#include "core/pose_trig.hpp"
 #include "core/vec2.hpp"
 #include "offboard/layout/line_pose_solver.hpp"
 #include "offboard/layout/relative_pose_error.hpp"
@@ -17,28 +15,6 @@
 
 namespace nbvscout::layout {
 namespace {
-
-TEST(Pose2, ComposeInverseAndBetween) {
-  const core::Pose2 a{1.0, 2.0, 0.5};
-  const core::Pose2 b{-0.3, 0.7, -2.0};
-  const core::Pose2 ab = a.compose(b);
-  const core::Vec2 p{0.4, -1.1};
-  const core::Vec2 direct = ab.apply(p);
-  const core::Vec2 twice = a.apply(b.apply(p));
-  EXPECT_NEAR(direct.x, twice.x, 1e-12);
-  EXPECT_NEAR(direct.y, twice.y, 1e-12);
-  const core::Pose2 back = a.between(ab);
-  EXPECT_NEAR(back.x, b.x, 1e-12);
-  EXPECT_NEAR(back.y, b.y, 1e-12);
-  EXPECT_NEAR(back.theta, b.theta, 1e-12);
-  const core::Pose2 id = a.compose(a.inverse());
-  EXPECT_NEAR(id.x, 0.0, 1e-12);
-  EXPECT_NEAR(id.theta, 0.0, 1e-12);
-  EXPECT_NEAR(std::abs(core::wrap_angle(3.0 * std::numbers::pi)), std::numbers::pi, 1e-12);
-  EXPECT_NEAR(core::wrap_angle(2.5 * std::numbers::pi), 0.5 * std::numbers::pi, 1e-12);
-  const core::PoseTrig t(a);
-  EXPECT_NEAR(t.apply(p).x, a.apply(p).x, 1e-12);
-}
 
 TEST(RelativePoseError, ZeroForTheSameMotionInAnotherFrame) {
   std::vector<core::Pose2> truth;
