@@ -255,7 +255,10 @@ TEST(OnboardProgram, UpThenTheSimulatorDiesEachChangeSaidOnce) {
   EXPECT_EQ(count(out, "LMS: streaming on " + rig.dir() + "/lms at 500000 baud"), 1U) << out;
   EXPECT_EQ(count(out, "drives: operational (nodes 1 and 2)"), 1U) << out;
   EXPECT_EQ(count(out, "LMS: lost: " + rig.dir() + "/lms vanished"), 1U) << out;
-  EXPECT_EQ(count(out, "LMS: "), 2U) << out;
+  // On a loaded machine the start-up probe may time out once before the
+  // LMS answers: that change is said too, once however often it retries.
+  EXPECT_LE(count(out, "LMS: no answer"), 1U) << out;
+  EXPECT_EQ(count(out, "LMS: ") - count(out, "LMS: no answer"), 2U) << out;
   EXPECT_EQ(count(out, "drives: halted: a drive's heartbeat was lost"), 1U) << out;
   EXPECT_EQ(count(out, "link: lost: "), 1U) << out;
   EXPECT_LE(count(out, "link: "), 3U) << "lost, then at most one line for the failing reconnects: " << out;
