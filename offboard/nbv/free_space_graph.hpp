@@ -25,7 +25,7 @@
 //     distance to any point q is then min over nodes v seeing q of
 //     dist(v) + |v q|: nodes are tried in increasing dist(v) + |v q| and
 //     the first that sees q is the answer. path_to(q) returns the waypoints.
-// Wall edges and F's solid edges sit in uniform grids (RayGrid), so a sight
+// Wall edges and F's solid edges sit in uniform grids (layout::SegmentGrid), so a sight
 // test walks only the cells along the segment and stops at the first wall.
 //
 // Memory: O(V + T) for V graph nodes and T tangent visible pairs, plus
@@ -46,8 +46,8 @@
 
 #include "offboard/layout/safe_region.hpp"
 #include "offboard/layout/vec2.hpp"
+#include "offboard/nbv/grid_options.hpp"
 #include "offboard/nbv/planner_params.hpp"
-#include "offboard/nbv/ray_grid.hpp"
 
 namespace nbvscout::nbv {
 
@@ -94,10 +94,10 @@ class FreeSpaceGraph {
   ClipperLib::Paths nodes_region_;
   std::vector<layout::Vec2> wa_;
   std::vector<layout::Vec2> wb_;
-  RayGrid grid_{0.5};
+  layout::SegmentGrid grid_{kGridOptions};
   std::vector<layout::Vec2> sa_;  // F's solid edges
   std::vector<layout::Vec2> sb_;
-  RayGrid solid_grid_{0.5};
+  layout::SegmentGrid solid_grid_{kGridOptions};
   std::vector<layout::Vec2> nodes_;  // nodes_[0] is the start
   std::vector<layout::Vec2> tangent_u_;  // each reflex node's neighbours on its ring
   std::vector<layout::Vec2> tangent_w_;

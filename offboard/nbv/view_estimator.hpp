@@ -17,7 +17,7 @@
 // slits between walls that are seen from both sides, and counting the space
 // behind them as new made the robot circle around them.
 // F's edges (metres, free space on their left, labelled solid or free) sit
-// in a uniform grid (RayGrid); each ray walks the cells it passes through
+// in a uniform grid (layout::SegmentGrid); each ray walks the cells it passes through
 // and stops after the cell holding its first solid (or closed) hit.
 //
 // Memory: O(E) for E edges of F, plus a crossing buffer reused between calls.
@@ -29,8 +29,8 @@
 
 #include "offboard/layout/safe_region.hpp"
 #include "offboard/layout/vec2.hpp"
+#include "offboard/nbv/grid_options.hpp"
 #include "offboard/nbv/planner_params.hpp"
-#include "offboard/nbv/ray_grid.hpp"
 
 namespace nbvscout::nbv {
 
@@ -64,7 +64,7 @@ class ViewEstimator {
   std::vector<layout::Vec2> b_;
   std::vector<bool> solid_;
   std::vector<bool> opaque_;  // solid, or part of a free chain no longer than min_gap_m
-  RayGrid grid_{0.5};
+  layout::SegmentGrid grid_{kGridOptions};
   std::vector<Crossing> crossings_;
 };
 

@@ -49,7 +49,7 @@ MoveStatus DiffDriveRobot::step(double v, double omega, double dt) noexcept {
     const double phi = 2.0 * std::acos(std::max(-1.0, 1.0 - kMaxSagitta / arc_radius));
     chords = std::clamp(static_cast<int>(std::ceil(turn / phi)), 1, kMaxChords);
   }
-  const SegmentGrid& walls = plan_.index();
+  const WallIndex& walls = plan_.index();
   const double piece = dt / chords;
   Pose2 from = pose_;
   for (int k = 0; k < chords; ++k) {

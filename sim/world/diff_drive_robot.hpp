@@ -5,7 +5,7 @@
 // step() integrates (v, omega) over dt exactly (a circular arc, or a straight
 // line when omega = 0) and sweeps the disc along it: the arc is cut into
 // chords whose sagitta is at most 0.1 mm and each chord's capsule is tested
-// against the SegmentGrid, so a wall is found wherever the disc would pass
+// against the WallIndex, so a wall is found wherever the disc would pass
 // closer than its radius (to within 0.1 mm). On contact the robot stops at
 // the last free pose along the step (bisection to 1/4096 of the chord) and
 // the collision is counted and its pose kept; a collision fails a run. A

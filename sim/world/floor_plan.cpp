@@ -31,7 +31,7 @@ FloorPlan FloorPlan::from_rings(std::span<const Ring> rings, std::string name, d
     plan.rings_.push_back(std::move(ring));
   }
   if (walls.empty()) plan.lo_ = plan.hi_ = {0.0, 0.0};
-  plan.index_ = SegmentGrid(walls, index_cell_m);
+  plan.index_ = WallIndex(walls, index_cell_m);
   return plan;
 }
 

@@ -12,7 +12,7 @@
 //
 // Tool-side: building allocates (rings, segments, index); afterwards every
 // query is const. Memory: 16 bytes per ring vertex twice (metres and
-// millimetres) plus the SegmentGrid. The index holds a copy of the walls, so
+// millimetres) plus the WallIndex. The index holds a copy of the walls, so
 // the plan may be moved, but components holding a reference to index()
 // (SimulatedLaser, DiffDriveRobot) must not outlive it.
 #pragma once
@@ -27,14 +27,14 @@
 
 #include "sim/world/geometry.hpp"
 #include "sim/world/occupancy_grid.hpp"
-#include "sim/world/segment_grid.hpp"
+#include "sim/world/wall_index.hpp"
 #include "sim/world/wall_tracer.hpp"
 
 namespace nbvscout::world {
 
 struct MapLoadParams {
   double houseexpo_resolution_m = 0.01;  // raster step for HouseExpo contours
-  double index_cell_m = 0.5;             // SegmentGrid cell edge
+  double index_cell_m = 0.5;             // WallIndex cell edge
   TraceParams trace;
 };
 
@@ -57,7 +57,7 @@ class FloorPlan {
   [[nodiscard]] std::span<const Ring> rings() const noexcept { return rings_; }
   [[nodiscard]] std::span<const Segment> walls() const noexcept { return index_.segments(); }
   [[nodiscard]] std::size_t wall_count() const noexcept { return index_.segments().size(); }
-  [[nodiscard]] const SegmentGrid& index() const noexcept { return index_; }
+  [[nodiscard]] const WallIndex& index() const noexcept { return index_; }
   // The free region in Clipper millimetres (clipper_units.hpp), as rings().
   [[nodiscard]] const ClipperLib::Paths& free_region() const noexcept { return free_mm_; }
   [[nodiscard]] double free_area_m2() const noexcept { return free_area_m2_; }
@@ -77,7 +77,7 @@ class FloorPlan {
   double raster_free_area_m2_ = 0.0;
   Vec2 lo_;
   Vec2 hi_;
-  SegmentGrid index_;
+  WallIndex index_;
 };
 
 }  // namespace nbvscout::world

@@ -23,7 +23,7 @@ double wrap(double a) noexcept {
 
 }  // namespace
 
-SimulatedLaser::SimulatedLaser(const SegmentGrid& walls, const LaserParams& params) noexcept
+SimulatedLaser::SimulatedLaser(const WallIndex& walls, const LaserParams& params) noexcept
     : walls_(walls), params_(params), cos_incidence_limit_(std::cos(params.incidence_limit_rad)), rng_(params.seed) {}
 
 double SimulatedLaser::uniform() noexcept {

@@ -1,5 +1,5 @@
 // SimulatedLaser: the LMS 2xx of the simulated robot, casting one ray per
-// beam against the floor plan's walls (SegmentGrid) under the sensor model of
+// beam against the floor plan's walls (WallIndex) under the sensor model of
 // laser_params.hpp. The noise comes from a seeded Mersenne Twister, so a run
 // is reproducible for a given seed and call sequence.
 //
@@ -10,7 +10,7 @@
 //
 // Memory: the generator's 2.5 KiB state plus the parameters; no heap. cast()
 // and cast_regular() allocate nothing, throw nothing, and cost one
-// SegmentGrid::raycast per beam. A call with mismatched spans or a
+// WallIndex::raycast per beam. A call with mismatched spans or a
 // non-finite pose fills NaN and is counted in bad_calls.
 #pragma once
 
@@ -20,7 +20,7 @@
 
 #include "sim/world/geometry.hpp"
 #include "sim/world/laser_params.hpp"
-#include "sim/world/segment_grid.hpp"
+#include "sim/world/wall_index.hpp"
 
 namespace nbvscout::world {
 
@@ -37,7 +37,7 @@ struct LaserCounters {
 class SimulatedLaser {
  public:
   // `walls` must outlive the laser; `params` must have passed validate().
-  SimulatedLaser(const SegmentGrid& walls, const LaserParams& params) noexcept;
+  SimulatedLaser(const WallIndex& walls, const LaserParams& params) noexcept;
 
   void cast(const Pose2& sensor, std::span<const double> bearings, std::span<float> ranges) noexcept;
   void cast_regular(const Pose2& sensor, double angle_min, double angle_increment, std::span<float> ranges) noexcept;
@@ -55,7 +55,7 @@ class SimulatedLaser {
   [[nodiscard]] double uniform() noexcept;
   [[nodiscard]] double gaussian() noexcept;
 
-  const SegmentGrid& walls_;
+  const WallIndex& walls_;
   LaserParams params_;
   double cos_incidence_limit_;
   std::mt19937_64 rng_;

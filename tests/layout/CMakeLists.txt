@@ -1,5 +1,5 @@
 nbvscout_test(layout_unit_tests
-  SOURCES local_model_test.cpp alignment_test.cpp merge_test.cpp io_test.cpp geometry_test.cpp
+  SOURCES local_model_test.cpp alignment_test.cpp merge_test.cpp io_test.cpp geometry_test.cpp segment_grid_walk_test.cpp
   DEPS nbvscout_layout
   LABELS unit)
 nbvscout_test(layout_cli_tests

@@ -394,7 +394,7 @@ TEST(WallTracer, OneCellWallsStayWalls) {
   std::string error;
   const auto plan = FloorPlan::from_grid(g, "thin", MapLoadParams{}, error);
   ASSERT_TRUE(plan) << error;
-  const SegmentGrid& walls = plan->index();
+  const WallIndex& walls = plan->index();
   // Horizontal beam across the vertical wall at x = 1.5 .. 1.55.
   const RayHit h = walls.raycast({0.2, 0.3}, {1.0, 0.0}, 10.0);
   ASSERT_TRUE(h.hit);

@@ -252,7 +252,7 @@ TEST(Raycast, GridWalkEqualsBruteForce) {
     walls.push_back({a, a + l * Vec2{std::cos(t), std::sin(t)}});
   }
   for (const double cell : {0.2, 0.7, 3.0, 50.0}) {
-    const SegmentGrid grid(walls, cell);
+    const WallIndex grid(walls, cell);
     std::size_t hits = 0;
     for (int k = 0; k < 3000; ++k) {
       // Origins also outside the walls' box, ranges short and long.

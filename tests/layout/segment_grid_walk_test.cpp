@@ -1,4 +1,5 @@
-// RayGrid's cell walk against a brute-force scan of all segments.
+// SegmentGrid's ordered cell walk (the planner's settings: 1 mm padding)
+// against a brute-force scan of all segments.
 #include <gtest/gtest.h>
 
 #include <cstddef>
@@ -6,24 +7,22 @@
 #include <set>
 #include <vector>
 
+#include "offboard/layout/segment_grid.hpp"
 #include "offboard/layout/vec2.hpp"
-#include "offboard/nbv/ray_grid.hpp"
 
-namespace nbvscout::nbv {
+namespace nbvscout::layout {
 namespace {
 
-using layout::Vec2;
-
 bool crosses(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  const auto orient = [](Vec2 p, Vec2 q, Vec2 r) { return layout::cross(q - p, r - p); };
+  const auto orient = [](Vec2 p, Vec2 q, Vec2 r) { return cross(q - p, r - p); };
   return orient(a, b, c) * orient(a, b, d) <= 0.0 && orient(c, d, a) * orient(c, d, b) <= 0.0;
 }
 
-TEST(RayGrid, WalkVisitsCellsInOrderAndStopsWhenDone) {
+TEST(SegmentGridWalk, WalkVisitsCellsInOrderAndStopsWhenDone) {
   // Three unit-length vertical walls at x = 0.5, 2.5, 4.5 along y in [0, 1]; cells 1 m.
   const std::vector<Vec2> a{{4.5, 0.0}, {0.5, 0.0}, {2.5, 0.0}};
   const std::vector<Vec2> b{{4.5, 1.0}, {0.5, 1.0}, {2.5, 1.0}};
-  RayGrid grid(1.0);
+  SegmentGrid grid(SegmentGridOptions{.cell_size_m = 1.0, .padding_m = 1e-3});
   grid.build(a, b);
   std::vector<std::size_t> order;
   std::vector<double> exits;
@@ -33,10 +32,11 @@ TEST(RayGrid, WalkVisitsCellsInOrderAndStopsWhenDone) {
               return false;
             });
   EXPECT_EQ(order, (std::vector<std::size_t>{1, 2, 0}));
-  // The grid starts at the walls' lowest x, 0.5: cells x = -1 (outside) .. 4.
-  ASSERT_EQ(exits.size(), 6U);
-  EXPECT_NEAR(exits[0], (0.5 - 0.1) / 4.8, 1e-12);
-  EXPECT_NEAR(exits[1], (1.5 - 0.1) / 4.8, 1e-12);
+  // The grid starts at the walls' lowest x, 0.5: the walk is clipped to it
+  // (cells 0 .. 4; nothing is filed outside).
+  ASSERT_EQ(exits.size(), 5U);
+  EXPECT_NEAR(exits[0], (1.5 - 0.1) / 4.8, 1e-12);
+  EXPECT_NEAR(exits[1], (2.5 - 0.1) / 4.8, 1e-12);
   EXPECT_NEAR(exits.back(), 1.0, 1e-12);
   order.clear();
   grid.walk({0.1, 0.5}, {4.9, 0.5}, [&](std::size_t i) { order.push_back(i); },
@@ -48,7 +48,7 @@ TEST(RayGrid, WalkVisitsCellsInOrderAndStopsWhenDone) {
   EXPECT_EQ(order, (std::vector<std::size_t>{1}));
 }
 
-TEST(RayGrid, WalkFindsEverySegmentACrossingLineMeets) {
+TEST(SegmentGridWalk, WalkFindsEverySegmentACrossingLineMeets) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 10.0);
   std::uniform_real_distribution<double> du(-1.0, 1.0);
@@ -59,7 +59,7 @@ TEST(RayGrid, WalkFindsEverySegmentACrossingLineMeets) {
     a.push_back(p);
     b.push_back(p + Vec2{du(rng), du(rng)});
   }
-  RayGrid grid(0.5);
+  SegmentGrid grid(SegmentGridOptions{.cell_size_m = 0.5, .padding_m = 1e-3});
   grid.build(a, b);
   std::size_t found_total = 0;
   for (int k = 0; k < 500; ++k) {
@@ -85,4 +85,4 @@ TEST(RayGrid, WalkFindsEverySegmentACrossingLineMeets) {
 }
 
 }  // namespace
-}  // namespace nbvscout::nbv
+}  // namespace nbvscout::layout

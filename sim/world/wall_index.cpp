@@ -1,0 +1,73 @@
+#include "sim/world/wall_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace nbvscout::world {
+namespace {
+
+[[nodiscard]] layout::Vec2 to_layout(Vec2 v) noexcept { return {v.x, v.y}; }
+
+}  // namespace
+
+WallIndex::WallIndex(std::span<const Segment> segments, double cell_size)
+    : segments_(segments.begin(), segments.end()),
+      grid_(layout::SegmentGridOptions{.cell_size_m = cell_size, .padding_m = 0.0, .only_reached_cells = true}) {
+  std::vector<layout::Vec2> a;
+  std::vector<layout::Vec2> b;
+  a.reserve(segments_.size());
+  b.reserve(segments_.size());
+  for (const Segment& s : segments_) {
+    a.push_back(to_layout(s.a));
+    b.push_back(to_layout(s.b));
+  }
+  grid_.build(a, b);
+}
+
+RayHit WallIndex::raycast(Vec2 origin, Vec2 direction, double max_range) const noexcept {
+  RayHit best;
+  if (segments_.empty() || !(max_range > 0.0)) return best;
+  double best_t = std::numeric_limits<double>::infinity();
+  grid_.walk_cells(to_layout(origin), to_layout(direction), max_range,
+                   [&](std::span<const std::uint32_t> cell, double exit_t) {
+                     for (const std::uint32_t i : cell) {
+                       const Segment& s = segments_[i];
+                       const Vec2 e = s.b - s.a;
+                       const double denom = cross(direction, e);
+                       if (denom == 0.0) continue;  // parallel: the neighbouring segments catch it
+                       const Vec2 w = s.a - origin;
+                       const double t = cross(w, e) / denom;
+                       const double u = cross(w, direction) / denom;
+                       if (t < 0.0 || t > max_range || u < 0.0 || u > 1.0 || t >= best_t) continue;
+                       best_t = t;
+                       best.segment = i;
+                       best.cos_incidence = std::min(1.0, std::abs(denom) / norm(e));
+                     }
+                     return best_t <= exit_t;
+                   });
+  if (best_t <= max_range) {
+    best.hit = true;
+    best.range = best_t;
+  }
+  return best;
+}
+
+bool WallIndex::touches(Vec2 a, Vec2 b, double radius) const noexcept {
+  bool hit = false;
+  grid_.for_each_cell_in_box({std::min(a.x, b.x) - radius, std::min(a.y, b.y) - radius},
+                             {std::max(a.x, b.x) + radius, std::max(a.y, b.y) + radius},
+                             [&](std::span<const std::uint32_t> cell) {
+                               for (const std::uint32_t i : cell) {
+                                 const Segment& s = segments_[i];
+                                 if (segment_segment_distance(a, b, s.a, s.b) < radius) {
+                                   hit = true;
+                                   break;
+                                 }
+                               }
+                               return hit;
+                             });
+  return hit;
+}
+
+}  // namespace nbvscout::world
