@@ -83,7 +83,8 @@ class SegmentGrid {
   template <typename OnCell>
   void walk_cells(Vec2 p, Vec2 d, double t_max, OnCell&& on_cell) const {
     if (items_.empty() || !(t_max > 0.0)) return;
-    // Clip the ray to the grid's box (slab method).
+    // Clip the ray to the grid's box (slab method; an axis along which both
+    // ends lie inside the box clips nothing, and costs no division).
     double t0 = 0.0;
     double t1 = t_max;
     const double o[2] = {p.x, p.y};
@@ -91,10 +92,13 @@ class SegmentGrid {
     const double lo[2] = {origin_.x, origin_.y};
     const double up[2] = {origin_.x + static_cast<double>(nx_) * cell_, origin_.y + static_cast<double>(ny_) * cell_};
     for (int k = 0; k < 2; ++k) {
+      const bool start_in = o[k] >= lo[k] && o[k] <= up[k];
       if (dv[k] == 0.0) {
-        if (o[k] < lo[k] || o[k] > up[k]) return;
+        if (!start_in) return;
         continue;
       }
+      const double end = o[k] + t_max * dv[k];
+      if (start_in && end >= lo[k] && end <= up[k]) continue;
       double ta = (lo[k] - o[k]) / dv[k];
       double tb = (up[k] - o[k]) / dv[k];
       if (ta > tb) std::swap(ta, tb);
@@ -107,6 +111,10 @@ class SegmentGrid {
     std::size_t iy = row(entry.y);
     const bool up_x = d.x > 0.0;
     const bool up_y = d.y > 0.0;
+    // Steps of +1 or -1 in unsigned arithmetic: stepping below 0 wraps past
+    // the grid's size, so one comparison bounds both ends.
+    const std::size_t step_x = up_x ? 1 : std::numeric_limits<std::size_t>::max();
+    const std::size_t step_y = up_y ? 1 : std::numeric_limits<std::size_t>::max();
     constexpr double kInf = std::numeric_limits<double>::infinity();
     const double delta_x = d.x != 0.0 ? cell_ / std::abs(d.x) : kInf;
     const double delta_y = d.y != 0.0 ? cell_ / std::abs(d.y) : kInf;
@@ -118,12 +126,12 @@ class SegmentGrid {
       const double exit_t = std::min(next_x, next_y);
       if (on_cell(cell(ix, iy), std::min(exit_t, t_max)) || exit_t > t1) return;
       if (next_x < next_y) {
-        if (up_x ? ix + 1 >= nx_ : ix == 0) return;
-        ix = up_x ? ix + 1 : ix - 1;
+        ix += step_x;
+        if (ix >= nx_) return;
         next_x += delta_x;
       } else {
-        if (up_y ? iy + 1 >= ny_ : iy == 0) return;
-        iy = up_y ? iy + 1 : iy - 1;
+        iy += step_y;
+        if (iy >= ny_) return;
         next_y += delta_y;
       }
     }
