@@ -4,8 +4,8 @@ namespace nbvscout::layout {
 namespace {
 
 // Distance from p to the segment [a, b].
-[[nodiscard]] double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) noexcept {
-  const Vec2 e = b - a;
+[[nodiscard]] double point_segment_distance(core::Vec2 p, core::Vec2 a, core::Vec2 b) noexcept {
+  const core::Vec2 e = b - a;
   const double len2 = dot(e, e);
   const double t = len2 > 0.0 ? std::clamp(dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
   return norm(p - (a + t * e));
@@ -13,7 +13,7 @@ namespace {
 
 }  // namespace
 
-void SegmentGrid::build(std::span<const Vec2> a, std::span<const Vec2> b) {
+void SegmentGrid::build(std::span<const core::Vec2> a, std::span<const core::Vec2> b) {
   const std::size_t n = std::min(a.size(), b.size());
   items_.clear();
   seen_.assign(n, 0);
@@ -23,8 +23,8 @@ void SegmentGrid::build(std::span<const Vec2> a, std::span<const Vec2> b) {
   origin_ = {};
   cell_ = options_.cell_size_m > 0.0 ? options_.cell_size_m : 1.0;
   if (n == 0) return;
-  Vec2 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-  Vec2 hi{-lo.x, -lo.y};
+  core::Vec2 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  core::Vec2 hi{-lo.x, -lo.y};
   for (std::size_t i = 0; i < n; ++i) {
     lo = {std::min({lo.x, a[i].x, b[i].x}), std::min({lo.y, a[i].y, b[i].y})};
     hi = {std::max({hi.x, a[i].x, b[i].x}), std::max({hi.y, a[i].y, b[i].y})};
@@ -49,7 +49,7 @@ void SegmentGrid::build(std::span<const Vec2> a, std::span<const Vec2> b) {
     for (std::size_t y = y0; y <= y1; ++y) {
       for (std::size_t x = x0; x <= x1; ++x) {
         if (options_.only_reached_cells) {
-          const Vec2 centre{origin_.x + (static_cast<double>(x) + 0.5) * cell_,
+          const core::Vec2 centre{origin_.x + (static_cast<double>(x) + 0.5) * cell_,
                             origin_.y + (static_cast<double>(y) + 0.5) * cell_};
           if (point_segment_distance(centre, a[i], b[i]) > reach) continue;
         }

@@ -35,7 +35,7 @@
 #include <span>
 #include <vector>
 
-#include "offboard/layout/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace nbvscout::layout {
 
@@ -59,12 +59,12 @@ class SegmentGrid {
   explicit SegmentGrid(double cell_size_m) noexcept : SegmentGrid(SegmentGridOptions{cell_size_m}) {}
 
   // Segment i runs from a[i] to b[i] (the shorter span's length of them).
-  void build(std::span<const Vec2> a, std::span<const Vec2> b);
+  void build(std::span<const core::Vec2> a, std::span<const core::Vec2> b);
 
   // Calls on_cell(indices) for each cell meeting the box [lo, hi], row by
   // row; stops when it returns true.
   template <typename OnCell>
-  void for_each_cell_in_box(Vec2 lo, Vec2 hi, OnCell&& on_cell) const {
+  void for_each_cell_in_box(core::Vec2 lo, core::Vec2 hi, OnCell&& on_cell) const {
     if (items_.empty()) return;
     const std::size_t x0 = column(lo.x);
     const std::size_t x1 = column(hi.x);
@@ -81,7 +81,7 @@ class SegmentGrid {
   // [0, t_max], passes through inside the grid, in increasing t; t_exit is
   // where the ray leaves that cell (at most t_max). Stops when it returns true.
   template <typename OnCell>
-  void walk_cells(Vec2 p, Vec2 d, double t_max, OnCell&& on_cell) const {
+  void walk_cells(core::Vec2 p, core::Vec2 d, double t_max, OnCell&& on_cell) const {
     if (items_.empty() || !(t_max > 0.0)) return;
     // Clip the ray to the grid's box (slab method; an axis along which both
     // ends lie inside the box clips nothing, and costs no division).
@@ -106,7 +106,7 @@ class SegmentGrid {
       t1 = std::min(t1, tb);
     }
     if (t0 > t1) return;
-    const Vec2 entry = p + t0 * d;
+    const core::Vec2 entry = p + t0 * d;
     std::size_t ix = column(entry.x);
     std::size_t iy = row(entry.y);
     const bool up_x = d.x > 0.0;
@@ -140,7 +140,7 @@ class SegmentGrid {
   // Calls visit(i) once for each segment filed in a cell meeting [lo, hi]:
   // every segment whose (padded) box meets it, and maybe some within a cell.
   template <typename Visit>
-  void query(Vec2 lo, Vec2 hi, Visit&& visit) {
+  void query(core::Vec2 lo, core::Vec2 hi, Visit&& visit) {
     next_stamp();
     for_each_cell_in_box(lo, hi, [&](std::span<const std::uint32_t> items) {
       report_new(items, visit);
@@ -153,7 +153,7 @@ class SegmentGrid {
   // reported; then done(t_exit), with t_exit the parameter where the walk
   // leaves the cell (1 for the cell of q); the walk stops when it returns true.
   template <typename Visit, typename Done>
-  void walk(Vec2 p, Vec2 q, Visit&& visit, Done&& done) {
+  void walk(core::Vec2 p, core::Vec2 q, Visit&& visit, Done&& done) {
     next_stamp();
     walk_cells(p, q - p, 1.0, [&](std::span<const std::uint32_t> items, double t_exit) {
       report_new(items, visit);
@@ -196,7 +196,7 @@ class SegmentGrid {
 
   SegmentGridOptions options_;
   double cell_ = 0.5;
-  Vec2 origin_;
+  core::Vec2 origin_;
   std::size_t nx_ = 1;
   std::size_t ny_ = 1;
   std::vector<std::uint32_t> offsets_{0, 0};  // nx * ny + 1, into items_

@@ -40,11 +40,11 @@ class WallIndex {
 
   // First wall along origin + t * direction, 0 <= t <= max_range. `direction`
   // must be a unit vector.
-  [[nodiscard]] RayHit raycast(Vec2 origin, Vec2 direction, double max_range) const noexcept;
+  [[nodiscard]] RayHit raycast(core::Vec2 origin, core::Vec2 direction, double max_range) const noexcept;
 
   // True when some wall comes closer than `radius` to the segment [a, b] (a
   // disc of that radius swept from a to b would touch it).
-  [[nodiscard]] bool touches(Vec2 a, Vec2 b, double radius) const noexcept;
+  [[nodiscard]] bool touches(core::Vec2 a, core::Vec2 b, double radius) const noexcept;
 
   [[nodiscard]] std::span<const Segment> segments() const noexcept { return segments_; }
   [[nodiscard]] double cell_size() const noexcept { return grid_.cell_size(); }
