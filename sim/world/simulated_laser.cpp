@@ -18,7 +18,7 @@ bool finite(const core::Pose2& p) noexcept { return std::isfinite(p.x) && std::i
 
 }  // namespace
 
-SimulatedLaser::SimulatedLaser(const SegmentGrid& walls, const LaserParams& params) noexcept
+SimulatedLaser::SimulatedLaser(const WallIndex& walls, const LaserParams& params) noexcept
     : walls_(walls), params_(params), cos_incidence_limit_(std::cos(params.incidence_limit_rad)), rng_(params.seed) {}
 
 double SimulatedLaser::uniform() noexcept {
