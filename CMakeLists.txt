@@ -40,6 +40,7 @@ if(NBVSCOUT_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
+add_subdirectory(yaml_config)
 add_subdirectory(onboard)
 add_subdirectory(hal)
 add_subdirectory(offboard_link)

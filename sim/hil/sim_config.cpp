@@ -5,6 +5,8 @@
 #include <cmath>
 #include <type_traits>
 
+#include "yaml_config/compose.hpp"
+
 namespace nbvscout::hil {
 
 namespace {
@@ -59,13 +61,9 @@ class Reader {
 std::optional<SimConfig> load_sim_config(const std::filesystem::path& path, std::string& error) {
   auto world = world::load_world_config(path, error);
   if (!world) return std::nullopt;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::Exception& e) {
-    error = path.string() + ": " + e.what();
-    return std::nullopt;
-  }
+  const std::optional<YAML::Node> composed = yaml_config::load_composed(path, error);
+  if (!composed) return std::nullopt;
+  const YAML::Node root = *composed;
   SimConfig c;
   c.world = *world;
   Reader r(root, path, error);
