@@ -104,12 +104,12 @@ std::optional<PlannerParams> parse_planner_config(std::string_view yaml, std::st
       if (name == t.name) s = &t;
     }
     if (s == nullptr) {
-      error = "unknown section '" + name + "'";
+      error = name + ": unknown section";
       return std::nullopt;
     }
     if (sec.second.IsNull()) continue;
     if (!sec.second.IsMap()) {
-      error = "section '" + name + "' must be a map";
+      error = name + ": expected a mapping";
       return std::nullopt;
     }
     for (const auto& kv : sec.second) {
@@ -119,11 +119,11 @@ std::optional<PlannerParams> parse_planner_config(std::string_view yaml, std::st
         if (key == t.name) k = &t;
       }
       if (k == nullptr) {
-        error = "unknown key '" + name + "." + key + "'";
+        error = name + "." + key + ": unknown key";
         return std::nullopt;
       }
       if (!kv.second.IsScalar() || !read(kv.second, k->field)) {
-        error = "'" + name + "." + key + "' must be a number in range";
+        error = name + "." + key + ": must be a number in range";
         return std::nullopt;
       }
     }

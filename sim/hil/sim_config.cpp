@@ -27,18 +27,18 @@ class Reader {
     const YAML::Node level2 = child(root_[a], b);
     const YAML::Node node = c != nullptr ? child(level2, c) : level2;
     if (!node || node.IsNull() || node.IsMap() || node.IsSequence()) {
-      error_ = path_.string() + ": missing key '" + name + "'";
+      error_ = path_.string() + ": " + name + ": missing";
       return false;
     }
     try {
       out = node.as<T>();
     } catch (const YAML::Exception& e) {
-      error_ = path_.string() + ": key '" + name + "' is malformed: " + e.what();
+      error_ = path_.string() + ": " + name + ": malformed: " + e.what();
       return false;
     }
     if constexpr (std::is_floating_point_v<T>) {
       if (!std::isfinite(out)) {
-        error_ = path_.string() + ": key '" + name + "' must be finite";
+        error_ = path_.string() + ": " + name + ": must be finite";
         return false;
       }
     }

@@ -35,18 +35,18 @@ class Reader {
   template <typename T>
   bool get_node(const YAML::Node& parent, const std::string& name, const char* key, T& out) {
     if (!parent || !parent.IsMap() || !parent[key]) {
-      error_ = path_.string() + ": missing key '" + name + "'";
+      error_ = path_.string() + ": " + name + ": missing";
       return false;
     }
     try {
       out = parent[key].as<T>();
     } catch (const YAML::Exception& e) {
-      error_ = path_.string() + ": key '" + name + "' is malformed: " + e.what();
+      error_ = path_.string() + ": " + name + ": malformed: " + e.what();
       return false;
     }
     if constexpr (std::is_floating_point_v<T>) {
       if (!std::isfinite(out)) {
-        error_ = path_.string() + ": key '" + name + "' must be finite";
+        error_ = path_.string() + ": " + name + ": must be finite";
         return false;
       }
     }

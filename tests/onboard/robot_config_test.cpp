@@ -153,7 +153,7 @@ TEST_F(RobotYaml, EveryErrorNamesItsKey) {
   EXPECT_EQ(load("", "", "", own_sections("sensing", "max_incidence_rad", "2")),
             "sensing.max_incidence_rad: must be in (0, 1.5708] rad, got 2");
   // A wrong unit: a key with another unit's suffix is unknown, a value with a unit is not a number.
-  EXPECT_NE(load("", "  kinematics:\n    wheel_radius_mm: 100\n", "", "").find("unknown key kinematics.wheel_radius_mm"),
+  EXPECT_NE(load("", "  kinematics:\n    wheel_radius_mm: 100\n", "", "").find("kinematics.wheel_radius_mm: unknown key"),
             std::string::npos);
   EXPECT_NE(load("  sick:\n    reply_timeout_ms: 150\n", "", "", "").find("sick.reply_timeout_ms: unknown key"),
             std::string::npos);

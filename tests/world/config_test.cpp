@@ -57,7 +57,7 @@ class EditedConfig : public ::testing::Test {
 
 TEST_F(EditedConfig, MissingKeysAndBadValuesAreNamed) {
   EXPECT_FALSE(load_with("max_range_m: 8.0", "max_range: 8.0"));
-  EXPECT_NE(error_.find("laser.max_range_m"), std::string::npos) << error_;
+  EXPECT_EQ(error_, path_.string() + ": laser.max_range_m: missing");  // FILE: section.key: what is wrong
   EXPECT_FALSE(load_with("max_range_m: 8.0", "max_range_m: -1"));
   EXPECT_NE(error_.find("max_range_m"), std::string::npos) << error_;
   EXPECT_FALSE(load_with("radius_m: 0.25", "radius_m: fat"));
