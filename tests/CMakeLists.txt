@@ -1,3 +1,4 @@
+add_subdirectory(core)
 add_subdirectory(common)
 add_subdirectory(yaml_config)
 add_subdirectory(sick)

@@ -17,7 +17,7 @@
 #include <numbers>
 
 #include "onboard/base/base_config.hpp"
-#include "onboard/base/pose2d.hpp"
+#include "onboard/base/twist2d.hpp"
 
 namespace nbvscout::base {
 

@@ -16,7 +16,7 @@
 
 #include "onboard/base/base_config.hpp"
 #include "onboard/base/diff_drive_kinematics.hpp"
-#include "onboard/base/pose2d.hpp"
+#include "onboard/base/twist2d.hpp"
 
 namespace nbvscout::base {
 
