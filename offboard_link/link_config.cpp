@@ -4,9 +4,8 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <sstream>
 #include <string_view>
-
-#include "yaml_config/compose.hpp"
 
 namespace nbvscout::link {
 
@@ -29,7 +28,11 @@ bool read(const YAML::Node& root, const char* section, const char* key, T& out, 
   return true;
 }
 
-using yaml_config::text_of;
+std::string text_of(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
 
 // False with `error` set if `section` holds a key not in `keys`.
 bool known(const YAML::Node& root, const char* section, std::initializer_list<std::string_view> keys,

@@ -3,11 +3,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <variant>
 #include <vector>
-
-#include "yaml_config/compose.hpp"
 
 namespace nbvscout::nbv {
 
@@ -28,8 +28,7 @@ struct Section {
 std::vector<Section> sections(PlannerParams& p) {
   return {
       {"sensing",
-       {{"fov_rad", &p.sensing.fov_rad},
-        {"min_range_m", &p.sensing.min_range_m},
+       {{"min_range_m", &p.sensing.min_range_m},
         {"max_range_m", &p.sensing.max_range_m},
         {"max_incidence_rad", &p.sensing.max_incidence_rad}}},
       {"candidates",
@@ -104,12 +103,12 @@ std::optional<PlannerParams> parse_planner_config(std::string_view yaml, std::st
       if (name == t.name) s = &t;
     }
     if (s == nullptr) {
-      error = name + ": unknown section";
+      error = "unknown section '" + name + "'";
       return std::nullopt;
     }
     if (sec.second.IsNull()) continue;
     if (!sec.second.IsMap()) {
-      error = name + ": expected a mapping";
+      error = "section '" + name + "' must be a map";
       return std::nullopt;
     }
     for (const auto& kv : sec.second) {
@@ -119,11 +118,11 @@ std::optional<PlannerParams> parse_planner_config(std::string_view yaml, std::st
         if (key == t.name) k = &t;
       }
       if (k == nullptr) {
-        error = name + "." + key + ": unknown key";
+        error = "unknown key '" + name + "." + key + "'";
         return std::nullopt;
       }
       if (!kv.second.IsScalar() || !read(kv.second, k->field)) {
-        error = name + "." + key + ": must be a number in range";
+        error = "'" + name + "." + key + "' must be a number in range";
         return std::nullopt;
       }
     }
@@ -136,9 +135,14 @@ std::optional<PlannerParams> parse_planner_config(std::string_view yaml, std::st
 }
 
 std::optional<PlannerParams> load_planner_config(const std::filesystem::path& path, std::string& error) {
-  const std::optional<YAML::Node> root = yaml_config::load_composed(path, error);
-  if (!root) return std::nullopt;
-  std::optional<PlannerParams> p = parse_planner_config(yaml_config::emit(*root), error);
+  std::ifstream in(path);
+  if (!in) {
+    error = "cannot read " + path.string();
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::optional<PlannerParams> p = parse_planner_config(text.str(), error);
   if (!p) error = path.string() + ": " + error;
   return p;
 }
