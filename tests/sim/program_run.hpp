@@ -1,5 +1,6 @@
 // A program under test run as a user runs it: fork + exec with its stdout
-// and stderr in one file, an optional address-space limit (RLIMIT_AS, so an
+// and stderr in one file, an optional address-space limit (RLIMIT_AS, or
+// AddressSanitizer's max_allocation_size_mb in a sanitizer build, so an
 // input that makes it allocate gigabytes fails fast instead of exhausting
 // the machine), and a deadline after which it is killed. start() returns at
 // once; wait() collects the exit status (or the signal that ended it).
@@ -15,6 +16,8 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -47,8 +50,19 @@ struct ProgramRun {
       ::dup2(fd, STDOUT_FILENO);
       ::dup2(fd, STDERR_FILENO);
       if (address_space_bytes > 0) {
+#if defined(__SANITIZE_ADDRESS__)
+        // AddressSanitizer reserves terabytes of shadow address space, so
+        // under it an RLIMIT_AS stops the program before main. Its own
+        // allocator enforces the same bound instead: a larger allocation
+        // fails (std::bad_alloc), as it would at the address-space limit.
+        char options[96];
+        std::snprintf(options, sizeof options, "max_allocation_size_mb=%llu:allocator_may_return_null=1",
+                      static_cast<unsigned long long>(address_space_bytes >> 20));
+        ::setenv("ASAN_OPTIONS", options, 1);
+#else
         const rlimit limit{address_space_bytes, address_space_bytes};
         ::setrlimit(RLIMIT_AS, &limit);
+#endif
       }
       ::execv(args[0], args.data());
       ::_exit(127);
