@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -56,6 +57,12 @@ std::string pid_text(pid_t pid) {
   return t.data();
 }
 
+// Under qemu-user (the aarch64 cross tests) a forked child that exits
+// hangs in the emulator's fork emulation and the test never ends; these
+// tests run natively on the x86-64 and i686 builds.
+bool under_qemu_user() { return std::getenv("NBVSCOUT_UNDER_QEMU_USER") != nullptr; }
+constexpr const char* kQemuFork = "qemu-user: a forked child that exits hangs in the emulator; run natively";
+
 // A process that is alive until killed.
 pid_t live_process() {
   const pid_t pid = ::fork();
@@ -95,6 +102,7 @@ TEST_F(LockDir, UucpLockHoldsTheOwnPidInTenDigitsAndGoesOnRelease) {
 }
 
 TEST_F(LockDir, UucpLockOfALiveProcessIsHeldAndNamed) {
+  if (under_qemu_user()) GTEST_SKIP() << kQemuFork;
   const pid_t holder = live_process();
   ASSERT_GT(holder, 0);
   std::ofstream(dir_ / "LCK..ttyS7") << pid_text(holder);
@@ -110,6 +118,7 @@ TEST_F(LockDir, UucpLockOfALiveProcessIsHeldAndNamed) {
 }
 
 TEST_F(LockDir, UucpLockOfADeadProcessIsTakenOver) {
+  if (under_qemu_user()) GTEST_SKIP() << kQemuFork;
   const pid_t gone = dead_pid();
   std::ofstream(dir_ / "LCK..ttyS7") << pid_text(gone);
   UucpLock lock;
@@ -125,6 +134,7 @@ TEST_F(LockDir, UucpLockOfADeadProcessIsTakenOver) {
 // A program killed by SIGKILL whose parent has not reaped it yet is a
 // zombie: kill(pid, 0) still succeeds, but it holds nothing any more.
 TEST_F(LockDir, UucpLockOfAZombieIsTakenOver) {
+  if (under_qemu_user()) GTEST_SKIP() << kQemuFork;
   const pid_t zombie = ::fork();
   if (zombie == 0) ::_exit(0);
   ASSERT_GT(zombie, 0);
@@ -172,6 +182,7 @@ TEST_F(LockDir, CanNodeLockIsOnePerInterfaceAndNodeSet) {
 }
 
 TEST_F(LockDir, CanNodeLockOfAProcessThatDiedIsFree) {
+  if (under_qemu_user()) GTEST_SKIP() << kQemuFork;
   const std::array<std::uint8_t, 2> nodes{1, 2};
   const pid_t child = ::fork();
   if (child == 0) {
@@ -205,6 +216,7 @@ int open_errno_elsewhere(const std::string& path) {
 }
 
 TEST(SerialPortExclusive, NoOtherProcessOpensTheTtyWhileItIsOpenAndAfterwardsAnyMay) {
+  if (under_qemu_user()) GTEST_SKIP() << kQemuFork;
   hal::serial::PtyDevice pty;
   std::string error;
   ASSERT_TRUE(pty.open("", error)) << error;
