@@ -142,15 +142,19 @@ void ExplorationSession::robot_boot(std::uint64_t boot, Output& out) {
   have_status_ = false;
   path_odom_.clear();
   if (!relocalise) return;
-  const Phase before = phase_ == Phase::kWaitingForRobot ? resume_phase_ : phase_;
-  if (before != Phase::kRelocalising) {
-    reloc_from_ = rec.pose;
-    reloc_resume_ = before;
+  begin_relocalisation(phase_ == Phase::kWaitingForRobot ? resume_phase_ : phase_, rec.pose);
+  phase_ = Phase::kRelocalising;
+  message_ = "the robot restarted (new boot): relocalising before any motion";
+}
+
+void ExplorationSession::begin_relocalisation(Phase interrupted, const core::Pose2& last_known) {
+  // A boot during a relocalisation keeps the first one's pose and phase.
+  if (interrupted != Phase::kRelocalising) {
+    reloc_from_ = last_known;
+    reloc_resume_ = interrupted;
   }
   reloc_failed_views_ = 0;
   held_.clear();
-  phase_ = Phase::kRelocalising;
-  message_ = "the robot restarted (new boot): relocalising before any motion";
 }
 
 void ExplorationSession::start_relocalisation_view(double t, Output& out) {
@@ -678,12 +682,7 @@ void ExplorationSession::replay_record(const SessionRecord& r) {
       boot_ = r.robot_boot_id;
       have_status_ = false;
       if (r.relocalise) {
-        if (resume_phase_ != Phase::kRelocalising) {
-          reloc_from_ = r.pose;
-          reloc_resume_ = resume_phase_;
-        }
-        reloc_failed_views_ = 0;
-        held_.clear();
+        begin_relocalisation(resume_phase_, r.pose);
         resume_phase_ = Phase::kRelocalising;
       }
       break;

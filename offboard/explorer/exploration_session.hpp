@@ -146,6 +146,7 @@ class ExplorationSession {
   void complete(const std::string& reason, Output& out);
   void resume(double t, Output& out);
   void robot_boot(std::uint64_t boot, Output& out);
+  void begin_relocalisation(Phase interrupted, const core::Pose2& last_known);
   void start_relocalisation_view(double t, Output& out);
   void relocalise(double t, Output& out);
   void merge_stop(const ModelEvent& m, const core::Pose2& prior, bool align, Output& out);
