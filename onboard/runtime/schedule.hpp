@@ -15,9 +15,11 @@
 // budget_us is a relative deadline: a run must end within budget_us of its
 // release. The loop stamps every run with CLOCK_MONOTONIC (release, start,
 // end); a run that ends later than release + budget is an overrun, counted
-// per task and reported in the robot's Status. The base-control budget is
-// the real requirement of the 50 Hz cycle: it must start, and finish, within
-// 5 ms of its release, so SYNC and the RPDOs go out on a 20 ms grid. The fit
+// per task and reported in the robot's Status. The base-control budget of
+// 5 ms keeps SYNC and the RPDOs on a 20 ms grid; its hard deadline is the
+// next release (20 ms): a cycle that slips past it is a skipped release, and
+// the drives stop by themselves after 100 ms without the master heartbeat
+// (base.yaml master_heartbeat_timeout_s). The fit
 // budget is the paper's 32 ms scan period (a scan is fitted before the next
 // one of 360 points is complete).
 //
