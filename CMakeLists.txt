@@ -42,6 +42,7 @@ if(NBVSCOUT_BUILD_TESTS)
 endif()
 
 add_subdirectory(core)  # the shared vocabulary: geometry, angles, CAN frame, scan
+add_subdirectory(yaml_config)
 add_subdirectory(onboard)
 add_subdirectory(hal)
 add_subdirectory(offboard_link)

@@ -1,14 +1,12 @@
 # Layout model parameters (offboard/layout, `nbvscout layout --config`).
 # Units are in the key names: _m metres, _m2 square metres, _rad radians
 # (degrees in the comments), counts are plain integers. These values are the
-# built-in defaults as well (tests/layout/config_test.cpp checks they agree).
+# built-in defaults as well, but for sensing: and robot: (config/sensing.yaml,
+# config/robot_geometry.yaml; tests/layout/config_test.cpp checks they agree).
 # Every key is optional; unknown keys are errors.
 
 sensing:                       # the paper's sensing model (alpha, r, R, eta)
-  fov_rad: 3.141592653589793   # alpha, 180 deg: the SICK LMS 2xx scan
-  min_range_m: 0.0             # r
-  max_range_m: 12.0            # R; the CARMEN logs use the LMS cm mode (ranges to 50-80 m)
-  max_incidence_rad: 1.3962634015954636  # eta, 80 deg
+  file: sensing.yaml           # declared once; the built-in default R is 12 m (the CARMEN logs' LMS cm mode)
 
 local_model:
   free_curve_step_rad: 0.017453292519943295  # 1 deg, polygonisation of arcs and spirals
@@ -63,7 +61,8 @@ termination:
   max_free_edge_m: 0.5         # complete when no free edge is longer
 
 robot:
-  radius_m: 0.25               # F shrunk by this is where the robot's centre may go
+  radius_m:                    # F shrunk by this is where the robot's centre may go
+    file: robot_geometry.yaml#radius_m
 
 fit:                           # the onboard fitter (onboard/fit/fit_params.hpp)
   epsilon_m: 0.025             # the paper's 2.5 cm bound

@@ -11,10 +11,7 @@ link:
   link:
     listen_host: 127.0.0.1     # loopback here; the base's radio address on the real robot
 layout:
-  file: layout.yaml            # alignment, merging, termination (each LocalModel brings its own r, R, eta)
-  sensing:
-    max_range_m: 8.0           # R of the LMS 2xx in mm mode (config/robot.yaml sensing:)
-    max_incidence_rad: 1.0471975511965976  # eta, 60 deg (config/robot.yaml sensing:)
+  file: layout.yaml            # alignment, merging, termination; sensing: is config/sensing.yaml (each LocalModel brings its own r, R, eta too)
 planner:
   file: planner.yaml           # the NBV planner: samples, gain, path, termination
   path:
@@ -36,10 +33,8 @@ explorer:                      # offboard/explorer/explorer_params.hpp
   view_rate_rad_s: 0.8         # turn rate between the view's scans
   cruise_speed_m_s: 0.3        # sent with each waypoint (the robot clamps it to its limits)
   beam_increment_rad: 0.008726646259971648  # 0.5 deg: bearings at which received polylines are cast
-  sensor_mount:                # the laser's pose on the base, robot frame (config/sim.yaml robot.sensor_mount)
-    x_m: 0.0
-    y_m: 0.0
-    yaw_rad: 0.0
+  sensor_mount:                # the laser's pose on the base, robot frame
+    file: robot_geometry.yaml#sensor_mount
 journal:
   path: /tmp/nbvscout-nbv.journal  # write-ahead log of every LocalModel and session event (--journal overrides)
 output:

@@ -6,9 +6,7 @@
 # optional; unknown keys are errors.
 
 sensing:                        # the planner's model of the sensor (r, R, eta); a 360 deg view
-  min_range_m: 0.0              # r
-  max_range_m: 8.0              # R (LMS 2xx mm mode)
-  max_incidence_rad: 1.4835298641951802  # eta, 85 deg
+  file: sensing.yaml            # declared once (its fov_rad is not used: a view is 360 deg)
 
 candidates:
   samples: 200                  # random positions drawn in F shrunk by the robot radius
@@ -20,7 +18,8 @@ candidates:
   revisit_radius_m: 0.3         # samples this close to a past sensing position or a failed goal are dropped
 
 path:
-  robot_radius_m: 0.25          # F is shrunk by this for the robot's centre
+  robot_radius_m:               # F is shrunk by this for the robot's centre
+    file: robot_geometry.yaml#radius_m
   clearance_m: 0.1              # samples and graph vertices keep this much more from F's boundary (paths half of it)
   simplify_m: 0.02              # shrunk F's vertices closer than this to a chord are dropped
 

@@ -11,7 +11,7 @@ nbvscout_library(nbvscout_link
           link_key.cpp link_server.cpp local_model.cpp raw_scan.cpp resend_ring.cpp status.cpp
   DEPS nbvscout_core nbvscout::sodium)
 if(NOT NBVSCOUT_FUZZ)
-  nbvscout_library(nbvscout_link_config SOURCES link_config.cpp DEPS nbvscout_link nbvscout::yaml-cpp)
+  nbvscout_library(nbvscout_link_config SOURCES link_config.cpp DEPS nbvscout_link nbvscout_yaml_config nbvscout::yaml-cpp)
 endif()
 if(NOT NBVSCOUT_FUZZ)
   add_subdirectory(driver)

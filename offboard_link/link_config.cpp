@@ -4,8 +4,9 @@
 
 #include <cmath>
 #include <initializer_list>
-#include <sstream>
 #include <string_view>
+
+#include "yaml_config/compose.hpp"
 
 namespace nbvscout::link {
 
@@ -28,11 +29,7 @@ bool read(const YAML::Node& root, const char* section, const char* key, T& out, 
   return true;
 }
 
-std::string text_of(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
+using yaml_config::text_of;
 
 // False with `error` set if `section` holds a key not in `keys`.
 bool known(const YAML::Node& root, const char* section, std::initializer_list<std::string_view> keys,

@@ -25,4 +25,4 @@ nbvscout_library(nbvscout_layout
     model_svg.cpp
     model_json.cpp
     layout_config.cpp
-  DEPS nbvscout_core nbvscout_fit Eigen3::Eigen PkgConfig::POLYCLIPPING nlohmann_json::nlohmann_json yaml-cpp)
+  DEPS nbvscout_core nbvscout_fit Eigen3::Eigen PkgConfig::POLYCLIPPING nlohmann_json::nlohmann_json nbvscout_yaml_config yaml-cpp)

@@ -3,12 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <type_traits>
 #include <variant>
 #include <vector>
+
+#include "yaml_config/compose.hpp"
 
 namespace nbvscout::layout {
 
@@ -176,14 +176,9 @@ std::optional<LayoutConfig> parse_layout_config(std::string_view yaml, std::stri
 }
 
 std::optional<LayoutConfig> load_layout_config(const std::filesystem::path& path, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = "cannot read " + path.string();
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::optional<LayoutConfig> c = parse_layout_config(text.str(), error);
+  const std::optional<YAML::Node> root = yaml_config::load_composed(path, error);
+  if (!root) return std::nullopt;
+  std::optional<LayoutConfig> c = parse_layout_config(yaml_config::emit(*root), error);
   if (!c) error = path.string() + ": " + error;
   return c;
 }

@@ -5,4 +5,4 @@
 nbvscout_library(nbvscout_nbv
   SOURCES planner_params.cpp planner_config.cpp view_estimator.cpp free_space_graph.cpp nbv_planner.cpp
           frontier_planner.cpp
-  DEPS nbvscout_layout nbvscout::yaml-cpp)
+  DEPS nbvscout_layout nbvscout_yaml_config nbvscout::yaml-cpp)

@@ -3,11 +3,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <variant>
 #include <vector>
+
+#include "yaml_config/compose.hpp"
 
 namespace nbvscout::nbv {
 
@@ -28,7 +28,8 @@ struct Section {
 std::vector<Section> sections(PlannerParams& p) {
   return {
       {"sensing",
-       {{"min_range_m", &p.sensing.min_range_m},
+       {{"fov_rad", &p.sensing.fov_rad},
+        {"min_range_m", &p.sensing.min_range_m},
         {"max_range_m", &p.sensing.max_range_m},
         {"max_incidence_rad", &p.sensing.max_incidence_rad}}},
       {"candidates",
@@ -103,12 +104,12 @@ std::optional<PlannerParams> parse_planner_config(std::string_view yaml, std::st
       if (name == t.name) s = &t;
     }
     if (s == nullptr) {
-      error = "unknown section '" + name + "'";
+      error = name + ": unknown section";
       return std::nullopt;
     }
     if (sec.second.IsNull()) continue;
     if (!sec.second.IsMap()) {
-      error = "section '" + name + "' must be a map";
+      error = name + ": expected a mapping";
       return std::nullopt;
     }
     for (const auto& kv : sec.second) {
@@ -118,11 +119,11 @@ std::optional<PlannerParams> parse_planner_config(std::string_view yaml, std::st
         if (key == t.name) k = &t;
       }
       if (k == nullptr) {
-        error = "unknown key '" + name + "." + key + "'";
+        error = name + "." + key + ": unknown key";
         return std::nullopt;
       }
       if (!kv.second.IsScalar() || !read(kv.second, k->field)) {
-        error = "'" + name + "." + key + "' must be a number in range";
+        error = name + "." + key + ": must be a number in range";
         return std::nullopt;
       }
     }
@@ -135,14 +136,9 @@ std::optional<PlannerParams> parse_planner_config(std::string_view yaml, std::st
 }
 
 std::optional<PlannerParams> load_planner_config(const std::filesystem::path& path, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = "cannot read " + path.string();
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::optional<PlannerParams> p = parse_planner_config(text.str(), error);
+  const std::optional<YAML::Node> root = yaml_config::load_composed(path, error);
+  if (!root) return std::nullopt;
+  std::optional<PlannerParams> p = parse_planner_config(yaml_config::emit(*root), error);
   if (!p) error = path.string() + ": " + error;
   return p;
 }

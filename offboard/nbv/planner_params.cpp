@@ -9,6 +9,7 @@ std::string_view validate(const PlannerParams& p) noexcept {
   if (!(s.min_range_m >= 0.0 && s.max_range_m > s.min_range_m && s.max_range_m <= 1000.0)) {
     return "sensing: need 0 <= min_range_m < max_range_m <= 1000 m";
   }
+  if (!(s.fov_rad > 0.0 && s.fov_rad <= 2.0 * std::numbers::pi)) return "sensing.fov_rad must be in (0, 2 pi] rad";
   if (!(s.max_incidence_rad > 0.0 && s.max_incidence_rad < std::numbers::pi / 2.0)) {
     return "sensing.max_incidence_rad must be in (0, pi/2) rad";
   }

@@ -10,10 +10,12 @@
 
 namespace nbvscout::nbv {
 
+// The defaults are config/sensing.yaml's (tests/config checks they agree).
 struct PlannerSensing {
   double min_range_m = 0.0;                       // r
   double max_range_m = 8.0;                       // R
-  double max_incidence_rad = 1.4835298641951802;  // eta, 85 deg
+  double max_incidence_rad = 1.3962634015954636;  // eta, 80 deg
+  double fov_rad = 3.141592653589793;             // alpha: not used (a view is 360 deg), read with sensing.yaml
 };
 
 struct CandidateParams {

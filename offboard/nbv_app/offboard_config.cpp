@@ -3,9 +3,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <set>
+#include <initializer_list>
+#include <string_view>
 
 #include "offboard/nbv/planner_config.hpp"
+#include "yaml_config/compose.hpp"
 
 namespace nbvscout::nbv_app {
 
@@ -13,74 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void merge_into(YAML::Node target, const YAML::Node& over) {
-  for (const auto& kv : over) {
-    const std::string key = kv.first.as<std::string>();
-    YAML::Node existing = target[key];
-    if (existing && existing.IsMap() && kv.second.IsMap()) {
-      merge_into(existing, kv.second);
-    } else {
-      target[key] = YAML::Clone(kv.second);
-    }
-  }
-}
-
-// The section `name`: its file merged with its overrides, as YAML text; `dir` where its relative paths start;
-// `where` names it in messages, with its file as robot_config does: "planner (config/planner.yaml)".
-bool compose(const YAML::Node& root, const char* name, const fs::path& base, std::string& text, fs::path& dir,
-             std::string& where, std::string& error) {
-  dir = base;
-  where = name;
-  const YAML::Node node = root[name];
-  if (!node || !node.IsMap()) {
-    error = std::string(name) + ": section missing or not a mapping";
-    return false;
-  }
-  YAML::Node doc(YAML::NodeType::Map);
-  if (const YAML::Node file = node["file"]) {
-    if (!file.IsScalar() || file.Scalar().empty()) {
-      error = std::string(name) + ".file: must be a path";
-      return false;
-    }
-    fs::path p = file.Scalar();
-    if (p.is_relative()) p = base / p;
-    try {
-      doc = YAML::LoadFile(p.string());
-    } catch (const YAML::Exception& e) {
-      error = std::string(name) + ".file: cannot read " + p.string() + ": " + e.what();
-      return false;
-    }
-    if (doc.IsNull()) doc = YAML::Node(YAML::NodeType::Map);
-    if (!doc.IsMap()) {
-      error = std::string(name) + ".file: " + p.string() + " must hold a mapping";
-      return false;
-    }
-    dir = p.parent_path();
-    where = std::string(name) + " (" + p.string() + ")";
-  }
-  YAML::Node overrides(YAML::NodeType::Map);
-  for (const auto& kv : node) {
-    if (kv.first.as<std::string>() != "file") overrides[kv.first.as<std::string>()] = kv.second;
-  }
-  merge_into(doc, overrides);
-  YAML::Emitter emitter;
-  emitter << doc;
-  text = emitter.c_str();
-  return true;
-}
-
-bool only_keys(const YAML::Node& node, const std::string& where, const std::set<std::string>& keys, std::string& error) {
-  if (!node.IsMap()) {
-    error = where + ": must be a mapping";
-    return false;
-  }
-  for (const auto& kv : node) {
-    if (keys.count(kv.first.as<std::string>()) == 0) {
-      error = where + "." + kv.first.as<std::string>() + ": unknown key";
-      return false;
-    }
-  }
-  return true;
+bool only_keys(const YAML::Node& node, const std::string& where, std::initializer_list<std::string_view> keys,
+               std::string& error) {
+  error = yaml_config::unknown_key(node, where, keys);
+  return error.empty();
 }
 
 template <typename T>
@@ -148,23 +86,24 @@ std::optional<OffboardConfig> load_offboard_config(const fs::path& path, std::st
   }
   const fs::path base = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   OffboardConfig c;
-  std::string text;
-  fs::path dir;
-  std::string where;
-  if (!compose(root, "link", base, text, dir, where, error)) return fail(error);
-  std::optional<link::LinkConfig> lc = link::parse_link_config(text, dir, error);
-  if (!lc) return fail(where + ": " + error);
+  yaml_config::Section section;
+  if (!yaml_config::compose_section(root, "link", base, section, error)) return fail(error);
+  std::optional<link::LinkConfig> lc = link::parse_link_config(section.text, section.dir, error);
+  if (!lc) return fail(section.where + ": " + error);
   c.link = *lc;
-  if (!compose(root, "layout", base, text, dir, where, error)) return fail(error);
-  std::optional<layout::LayoutConfig> yc = layout::parse_layout_config(text, error);
-  if (!yc) return fail(where + ": " + error);
+  if (!yaml_config::compose_section(root, "layout", base, section, error)) return fail(error);
+  std::optional<layout::LayoutConfig> yc = layout::parse_layout_config(section.text, error);
+  if (!yc) return fail(section.where + ": " + error);
   c.layout = *yc;
-  if (!compose(root, "planner", base, text, dir, where, error)) return fail(error);
-  std::optional<nbv::PlannerParams> pc = nbv::parse_planner_config(text, error);
-  if (!pc) return fail(where + ": " + error);
+  if (!yaml_config::compose_section(root, "planner", base, section, error)) return fail(error);
+  std::optional<nbv::PlannerParams> pc = nbv::parse_planner_config(section.text, error);
+  if (!pc) return fail(section.where + ": " + error);
   c.planner = *pc;
   c.explorer.max_views = c.planner.exploration.max_views;
-  if (!read_explorer(root["explorer"], c.explorer, error)) return fail(error);
+  if (root["explorer"]) {
+    if (!yaml_config::compose_section(root, "explorer", base, section, error)) return fail(error);
+    if (!read_explorer(section.node, c.explorer, error)) return fail(error);
+  }
   if (const std::string_view e = explorer::validate(c.explorer); !e.empty()) return fail(std::string(e));
   const YAML::Node j = root["journal"];
   std::string journal;

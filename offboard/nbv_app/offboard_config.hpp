@@ -2,9 +2,13 @@
 // configuration, read and validated once at start-up. The link:, layout:
 // and planner: sections each name a section file (relative to the YAML
 // file) with `file:` and may override any of its keys; mappings merge key
-// by key, then the section's own loader (link_config, layout_config,
-// planner_config) checks it, so its messages name the key. explorer:,
-// journal:, output: and monitor: are read here; unknown keys are errors.
+// by key (yaml_config/compose.hpp, the composer robot_config uses too; an
+// included file's own `file:` keys, such as layout.yaml's
+// `sensing: {file: sensing.yaml}`, are expanded relative to it), then the
+// section's own loader (link_config, layout_config, planner_config) checks
+// it, so its messages name the key. explorer: (whose sensor_mount is
+// robot_geometry.yaml's), journal:, output: and monitor: are read here;
+// unknown keys are errors.
 //
 // Memory: the returned struct. load is O(file sizes).
 #pragma once

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <initializer_list>
 #include <numbers>
-#include <sstream>
 #include <string_view>
 #include <type_traits>
 #include <vector>
 
 #include "hal/net/socket_address.hpp"
 #include "onboard/runtime/schedule.hpp"
+#include "yaml_config/compose.hpp"
 
 namespace nbvscout::app {
 
@@ -19,75 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string text_of(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
-// Mappings merge key by key; anything else in `over` replaces.
-void merge_into(YAML::Node target, const YAML::Node& over) {
-  for (const auto& kv : over) {
-    const std::string key = kv.first.as<std::string>();
-    YAML::Node existing = target[key];
-    if (existing && existing.IsMap() && kv.second.IsMap()) {
-      merge_into(existing, kv.second);
-    } else {
-      target[key] = YAML::Clone(kv.second);
-    }
-  }
-}
-
-struct Section {
-  std::string text;   // the merged section, for its loader
-  fs::path dir;       // where its relative paths start
-  std::string where;  // "base" or "base (config/base.yaml)", for messages
-};
-
-bool compose(const YAML::Node& root, const char* name, const fs::path& dir, Section& out, std::string& error) {
-  out.where = name;
-  out.dir = dir;
-  const YAML::Node node = root[name];
-  if (!node) {
-    error = std::string(name) + ": section missing";
-    return false;
-  }
-  if (!node.IsMap()) {
-    error = std::string(name) + ": must be a mapping (file: plus overrides, or the section inline)";
-    return false;
-  }
-  YAML::Node doc(YAML::NodeType::Map);
-  if (const YAML::Node file = node["file"]) {
-    if (!file.IsScalar() || file.Scalar().empty()) {
-      error = std::string(name) + ".file: must be a path";
-      return false;
-    }
-    fs::path p = file.Scalar();
-    if (p.is_relative()) p = dir / p;
-    try {
-      doc = YAML::LoadFile(p.string());
-    } catch (const YAML::Exception& e) {
-      error = std::string(name) + ".file: cannot read " + p.string() + ": " + e.what();
-      return false;
-    }
-    if (doc.IsNull()) doc = YAML::Node(YAML::NodeType::Map);
-    if (!doc.IsMap()) {
-      error = std::string(name) + ".file: " + p.string() + " must hold a mapping";
-      return false;
-    }
-    out.dir = p.parent_path();
-    out.where = std::string(name) + " (" + p.string() + ")";
-  }
-  YAML::Node overrides(YAML::NodeType::Map);
-  for (const auto& kv : node) {
-    if (kv.first.as<std::string>() != "file") overrides[kv.first.as<std::string>()] = kv.second;
-  }
-  merge_into(doc, overrides);
-  YAML::Emitter emitter;
-  emitter << doc;
-  out.text = emitter.c_str();
-  return true;
-}
+using yaml_config::Section;
+using yaml_config::compose_section;
+using yaml_config::text_of;
 
 // Reads the robot file's own sections; keeps the first problem, naming the
 // key. The section and each of its keys are required, as in link:.
@@ -192,8 +126,16 @@ std::string check_runtime(const YAML::Node& root, RuntimeConfig& rt) {
   return r.error;
 }
 
+// sensing: is usually `file: sensing.yaml`, the one declaration of the
+// sensing model; its fov_rad (alpha) is optional here, as each scan brings
+// its own, but checked.
 std::string check_sensing(const YAML::Node& root, SensingModel& s) {
-  Reader r(root, "sensing", {"min_range_m", "max_range_m", "max_incidence_rad"});
+  Reader r(root, "sensing", {"fov_rad", "min_range_m", "max_range_m", "max_incidence_rad"});
+  if (r.error.empty() && root["sensing"]["fov_rad"]) {
+    double fov = 0.0;
+    r.get("fov_rad", fov);
+    r.range("fov_rad", fov, 0.0, 2.0 * std::numbers::pi, "rad", true);
+  }
   r.get("min_range_m", s.min_range_m);
   r.get("max_range_m", s.max_range_m);
   r.get("max_incidence_rad", s.max_incidence_rad);
@@ -266,6 +208,43 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
     error = name + ": must be a mapping with sick:, base:, link:, sensing: and runtime:";
     return std::nullopt;
   }
+  fs::path dir = path.parent_path();
+  if (root["file"]) {
+    // A robot file named at the top; this file's sections override its own
+    // key by key, before any section's file: is read (a relative file: here
+    // is relative to this file).
+    if (!root["file"].IsScalar() || root["file"].Scalar().empty()) {
+      error = name + ": file: must be a path";
+      return std::nullopt;
+    }
+    fs::path inner = root["file"].Scalar();
+    if (inner.is_relative()) inner = dir / inner;
+    YAML::Node base_root;
+    try {
+      base_root = YAML::LoadFile(inner.string());
+    } catch (const YAML::Exception& e) {
+      error = name + ": file: cannot read " + inner.string() + ": " + e.what();
+      return std::nullopt;
+    }
+    if (!base_root.IsMap() || base_root["file"]) {
+      error = name + ": file: " + inner.string() + " must be a robot file's mapping (itself with no file: at the top)";
+      return std::nullopt;
+    }
+    for (const auto& kv : root) {
+      const std::string key = kv.first.as<std::string>();
+      if (key == "file") continue;
+      YAML::Node section = YAML::Clone(kv.second);
+      if (section.IsMap() && section["file"] && section["file"].IsScalar()) {
+        const fs::path f = section["file"].Scalar();
+        if (f.is_relative()) section["file"] = (dir / f).string();
+      }
+      YAML::Node one(YAML::NodeType::Map);
+      one[key] = section;
+      yaml_config::merge_into(base_root, one);
+    }
+    root = base_root;
+    dir = inner.parent_path();
+  }
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (key != "sick" && key != "base" && key != "link" && key != "sensing" && key != "runtime") {
@@ -275,11 +254,10 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
   }
   RobotConfig c;
   c.path = path;
-  const fs::path dir = path.parent_path();
   std::string why;
   Section s;
   try {
-    if (!compose(root, "sick", dir, s, why)) {
+    if (!compose_section(root, "sick", dir, s, why)) {
       error = name + ": " + why;
       return std::nullopt;
     }
@@ -290,7 +268,7 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
     }
     c.sick = *sick;
 
-    if (!compose(root, "base", dir, s, why)) {
+    if (!compose_section(root, "base", dir, s, why)) {
       error = name + ": " + why;
       return std::nullopt;
     }
@@ -299,7 +277,7 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
       return std::nullopt;
     }
 
-    if (!compose(root, "link", dir, s, why)) {
+    if (!compose_section(root, "link", dir, s, why)) {
       error = name + ": " + why;
       return std::nullopt;
     }
@@ -309,7 +287,14 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
       return std::nullopt;
     }
     c.link = *link;
-    if (std::string e = check_sensing(root, c.sensing); !e.empty()) {
+    if (!compose_section(root, "sensing", dir, s, why)) {
+      error = name + ": " + why;
+      return std::nullopt;
+    }
+    YAML::Node sensing(YAML::NodeType::Map);
+    sensing["sensing"] = s.node;
+    if (std::string e = check_sensing(sensing, c.sensing); !e.empty()) {
+      if (s.where != "sensing" && e.starts_with("sensing.")) e = s.where + ": " + e.substr(std::string("sensing.").size());
       error = name + ": " + e;
       return std::nullopt;
     }

@@ -11,6 +11,11 @@
 //   base:
 //     file: base.yaml
 //     can: {backend: virtual, interface: nbvscout}
+// sensing: is composed the same way (config/robot.yaml: `file: sensing.yaml`,
+// the one declaration of r, R, eta). A `file:` at the top names a robot file
+// whose sections this file's override key by key (robot-emulators.yaml is
+// robot.yaml plus the emulators' bus, address and runtime). The composer is
+// yaml_config/compose.hpp, shared with every other loader.
 // The merged section is handed to that section's own loader
 // (parse_sick_config, parse_base_config, parse_link_config), so there is
 // one parser per section. Then the composition is checked across sections

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <type_traits>
 
+#include "yaml_config/compose.hpp"
+
 namespace nbvscout::base {
 
 namespace {
@@ -23,7 +25,7 @@ std::string check_keys(const YAML::Node& node, const std::string& where,
     const auto key = kv.first.as<std::string>();
     bool ok = false;
     for (const std::string_view k : known) ok = ok || key == k;
-    if (!ok) return "unknown key " + where + "." + key;
+    if (!ok) return where + "." + key + ": unknown key";
   }
   return {};
 }
@@ -57,11 +59,7 @@ void read_u8(const YAML::Node& node, const std::string& where, const char* key, 
   value = static_cast<std::uint8_t>(wide);
 }
 
-std::string text_of(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
+using yaml_config::text_of;
 
 // The values validate() found wrong, for the message.
 std::string values_of(ConfigError e, const BaseConfig& c) {

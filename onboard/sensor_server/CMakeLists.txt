@@ -1,7 +1,7 @@
 nbvscout_library(nbvscout_sensor_server SOURCES sick_sensor_server.cpp DEPS nbvscout_fit nbvscout_sick)
 # Initialisation-time configuration loading (allocates; never in the loop).
 nbvscout_library(nbvscout_sick_config SOURCES sick_config.cpp
-  DEPS nbvscout_sensor_server nbvscout_sick_driver nbvscout::yaml-cpp)
+  DEPS nbvscout_sensor_server nbvscout_sick_driver nbvscout_yaml_config nbvscout::yaml-cpp)
 if(NOT NBVSCOUT_ONBOARD_ONLY)
   find_package(CLI11 REQUIRED)
   find_package(nlohmann_json REQUIRED)

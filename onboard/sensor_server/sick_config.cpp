@@ -10,15 +10,13 @@
 #include <sstream>
 #include <string_view>
 
+#include "yaml_config/compose.hpp"
+
 namespace nbvscout::sensor_server {
 
 namespace {
 
-std::string text_of(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
+using yaml_config::text_of;
 
 // Reads keys of one section, keeping the first problem as text that names
 // the key.

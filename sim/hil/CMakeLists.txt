@@ -2,7 +2,7 @@
 # (world + LMS emulator on a pty + wheel drives on CAN, in one process).
 nbvscout_library(nbvscout_hil_sim
   SOURCES sim_config.cpp sim_command.cpp hil_simulator.cpp
-  DEPS nbvscout_world nbvscout_lms_emulator nbvscout_drive_emulator nbvscout::yaml-cpp)
+  DEPS nbvscout_world nbvscout_lms_emulator nbvscout_drive_emulator nbvscout_yaml_config nbvscout::yaml-cpp)
 add_executable(nbvscout-sim main.cpp)
 nbvscout_defaults(nbvscout-sim)
 target_link_libraries(nbvscout-sim PRIVATE nbvscout_hil_sim nbvscout_sick_config nbvscout_base_config

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <type_traits>
 
+#include "yaml_config/compose.hpp"
+
 namespace nbvscout::hil {
 
 namespace {
@@ -25,18 +27,18 @@ class Reader {
     const YAML::Node level2 = child(root_[a], b);
     const YAML::Node node = c != nullptr ? child(level2, c) : level2;
     if (!node || node.IsNull() || node.IsMap() || node.IsSequence()) {
-      error_ = path_.string() + ": missing key '" + name + "'";
+      error_ = path_.string() + ": " + name + ": missing";
       return false;
     }
     try {
       out = node.as<T>();
     } catch (const YAML::Exception& e) {
-      error_ = path_.string() + ": key '" + name + "' is malformed: " + e.what();
+      error_ = path_.string() + ": " + name + ": malformed: " + e.what();
       return false;
     }
     if constexpr (std::is_floating_point_v<T>) {
       if (!std::isfinite(out)) {
-        error_ = path_.string() + ": key '" + name + "' must be finite";
+        error_ = path_.string() + ": " + name + ": must be finite";
         return false;
       }
     }
@@ -59,13 +61,9 @@ class Reader {
 std::optional<SimConfig> load_sim_config(const std::filesystem::path& path, std::string& error) {
   auto world = world::load_world_config(path, error);
   if (!world) return std::nullopt;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::Exception& e) {
-    error = path.string() + ": " + e.what();
-    return std::nullopt;
-  }
+  const std::optional<YAML::Node> composed = yaml_config::load_composed(path, error);
+  if (!composed) return std::nullopt;
+  const YAML::Node root = *composed;
   SimConfig c;
   c.world = *world;
   Reader r(root, path, error);

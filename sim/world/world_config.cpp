@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "yaml_config/compose.hpp"
+
 namespace nbvscout::world {
 
 namespace {
@@ -17,21 +19,34 @@ class Reader {
   bool get(const char* section, const char* key, T& out) {
     return get_node(root_[section], std::string(section) + "." + key, key, out);
   }
+  // `key`, or `alias` (the name config/sensing.yaml gives it); not both.
+  template <typename T>
+  bool get_either(const char* section, const char* key, const char* alias, T& out) {
+    const YAML::Node parent = root_[section];
+    if (parent && parent.IsMap() && parent[alias]) {
+      if (parent[key]) {
+        error_ = path_.string() + ": " + section + "." + key + ": given twice (also as " + alias + ")";
+        return false;
+      }
+      return get_node(parent, std::string(section) + "." + alias, alias, out);
+    }
+    return get(section, key, out);
+  }
   template <typename T>
   bool get_node(const YAML::Node& parent, const std::string& name, const char* key, T& out) {
     if (!parent || !parent.IsMap() || !parent[key]) {
-      error_ = path_.string() + ": missing key '" + name + "'";
+      error_ = path_.string() + ": " + name + ": missing";
       return false;
     }
     try {
       out = parent[key].as<T>();
     } catch (const YAML::Exception& e) {
-      error_ = path_.string() + ": key '" + name + "' is malformed: " + e.what();
+      error_ = path_.string() + ": " + name + ": malformed: " + e.what();
       return false;
     }
     if constexpr (std::is_floating_point_v<T>) {
       if (!std::isfinite(out)) {
-        error_ = path_.string() + ": key '" + name + "' must be finite";
+        error_ = path_.string() + ": " + name + ": must be finite";
         return false;
       }
     }
@@ -48,21 +63,17 @@ class Reader {
 }  // namespace
 
 std::optional<WorldConfig> load_world_config(const std::filesystem::path& path, std::string& error) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::Exception& e) {
-    error = path.string() + ": " + e.what();
-    return std::nullopt;
-  }
+  const std::optional<YAML::Node> composed = yaml_config::load_composed(path, error);
+  if (!composed) return std::nullopt;
+  const YAML::Node root = *composed;
   Reader r(root, path, error);
   WorldConfig c;
   LaserParams& l = c.laser;
   const YAML::Node mount = root["robot"] ? root["robot"]["sensor_mount"] : YAML::Node();
-  const bool ok = r.get("laser", "field_of_view_rad", l.field_of_view_rad) &&
+  const bool ok = r.get_either("laser", "field_of_view_rad", "fov_rad", l.field_of_view_rad) &&
                   r.get("laser", "min_range_m", l.min_range_m) && r.get("laser", "max_range_m", l.max_range_m) &&
                   r.get("laser", "range_sigma_m", l.range_sigma_m) &&
-                  r.get("laser", "incidence_limit_rad", l.incidence_limit_rad) &&
+                  r.get_either("laser", "incidence_limit_rad", "max_incidence_rad", l.incidence_limit_rad) &&
                   r.get("laser", "grazing_dropout_probability", l.grazing_dropout_probability) &&
                   r.get("laser", "grazing_range_sigma_m", l.grazing_range_sigma_m) &&
                   r.get("laser", "seed", l.seed) && r.get("robot", "radius_m", c.robot_radius_m) &&

@@ -23,7 +23,7 @@ TEST(BaseConfigLoader, ErrorsNameTheProblem) {
     LoadedBaseConfig c;
     return parse_base_config(text, c);
   };
-  EXPECT_EQ(parse("kinematics: {wheel_radius: 0.1}"), "unknown key kinematics.wheel_radius");
+  EXPECT_EQ(parse("kinematics: {wheel_radius: 0.1}"), "kinematics.wheel_radius: unknown key");
   EXPECT_EQ(parse("drives: {left: {node_id: 2}}"),
             "drives.*.node_id and drives.master_node_id must be distinct CANopen node ids 1..127; "
             "got left 2, right 2, master 127");

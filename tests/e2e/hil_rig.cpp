@@ -43,8 +43,7 @@ HilRig::HilRig(std::string map, core::Pose2 start) : map_(std::move(map)), start
   std::ofstream off(dir_ / "offboard.yaml");
   off << "link:\n  file: " << kSrc << "/config/link.yaml\n  link:\n    listen_host: 127.0.0.1\n    key_file: "
       << (dir_ / "link.key").string() << "\n"
-      << "layout:\n  file: " << kSrc << "/config/layout.yaml\n  sensing:\n    max_range_m: 8.0\n"
-      << "    max_incidence_rad: 1.0471975511965976\n"
+      << "layout:\n  file: " << kSrc << "/config/layout.yaml\n"
       << "planner:\n  file: " << kSrc << "/config/planner.yaml\n  path:\n    clearance_m: 0.2\n"
       << "explorer:\n  goal_timeout_s: 40.0\n"
       << "journal:\n  path: " << (dir_ / "journal").string() << "\n"
@@ -102,7 +101,7 @@ bool HilRig::start_onboard(std::uint16_t server_port, std::string& error) {
     << "\n  control:\n    command_timeout_s: 1.0\n"
     << "link:\n  file: " << kSrc << "/config/link.yaml\n  link:\n    server_host: 127.0.0.1\n    server_port: "
     << server_port << "\n    key_file: " << (dir_ / "link.key").string() << "\n"
-    << "sensing:\n  min_range_m: 0.0\n  max_range_m: 8.0\n  max_incidence_rad: 1.0471975511965976\n"
+    << "sensing:\n  file: " << kSrc << "/config/sensing.yaml\n"
     << "runtime:\n  tick_period_s: 0.005\n  sched_fifo: false\n  sched_priority: 50\n  mlockall: false\n  cpu: -1\n"
     << "  scan_queue: 8\n  stop_timeout_s: 2.0\n  view_settle_s: 0.2\n  lock_dir: " << dir_.string() << "\n";
   r.close();

@@ -58,8 +58,7 @@ class NbvProcessTest : public ::testing::Test {
     std::ofstream off(dir_ / "offboard.yaml");
     off << "link:\n  file: " << kSrc << "/config/link.yaml\n  link:\n    listen_host: 127.0.0.1\n    key_file: "
         << (dir_ / "link.key").string() << "\n"
-        << "layout:\n  file: " << kSrc << "/config/layout.yaml\n  sensing:\n    max_range_m: 8.0\n"
-        << "    max_incidence_rad: 1.0471975511965976\n"
+        << "layout:\n  file: " << kSrc << "/config/layout.yaml\n"
         << "planner:\n  file: " << kSrc << "/config/planner.yaml\n  path:\n    clearance_m: 0.2\n"
         << "explorer:\n  goal_timeout_s: 40.0\n"
         << "journal:\n  path: " << (dir_ / "journal").string() << "\n"
@@ -114,7 +113,7 @@ class NbvProcessTest : public ::testing::Test {
       << "\n  control:\n    command_timeout_s: 1.0\n"
       << "link:\n  file: " << kSrc << "/config/link.yaml\n  link:\n    server_host: 127.0.0.1\n    server_port: " << port
       << "\n    key_file: " << (dir_ / "link.key").string() << "\n"
-      << "sensing:\n  min_range_m: 0.0\n  max_range_m: 8.0\n  max_incidence_rad: 1.0471975511965976\n"
+      << "sensing:\n  file: " << kSrc << "/config/sensing.yaml\n"
       << "runtime:\n  tick_period_s: 0.005\n  sched_fifo: false\n  sched_priority: 50\n  mlockall: false\n  cpu: -1\n"
       << "  scan_queue: 8\n  stop_timeout_s: 2.0\n  view_settle_s: 0.2\n  lock_dir: " << dir_.string() << "\n";
     r.close();

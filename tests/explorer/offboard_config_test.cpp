@@ -22,7 +22,7 @@ TEST(OffboardConfig, TheShippedFileLoads) {
   EXPECT_EQ(c->link.listen_host, "127.0.0.1");  // the override beside link.file
   EXPECT_EQ(c->link.server_port, 47800);        // from link.yaml
   EXPECT_NEAR(c->layout.layout.sensing.max_range_m, 8.0, 1e-12);
-  EXPECT_NEAR(c->layout.layout.sensing.max_incidence_rad, 1.0471975511965976, 1e-15);
+  EXPECT_NEAR(c->layout.layout.sensing.max_incidence_rad, 1.3962634015954636, 1e-15);  // config/sensing.yaml via layout.yaml
   EXPECT_EQ(c->explorer.max_views, 40U);  // planner.exploration.max_views
   EXPECT_NEAR(c->explorer.resend_period_s, 0.4, 1e-12);
   EXPECT_NEAR(c->explorer.relocalise_window_m, 1.5, 1e-12);
@@ -95,12 +95,14 @@ TEST_F(BadConfig, ErrorsNameTheIncludedFileTheKeySitsIn) {
     std::string from;
     std::string to;
   } cases[] = {{"planner.yaml", "max_views: 60", "max_views: many"},
-               {"layout.yaml", "max_range_m: 12.0", "max_range_m: -3"},
+               {"layout.yaml", "samples: 40", "samples: many"},
                {"link.yaml", "server_port: 47800", "server_port: 0"}};
   for (const auto& c : cases) {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    for (const char* name : {"planner.yaml", "layout.yaml", "link.yaml"}) fs::copy_file(kConfig / name, dir_ / name);
+    for (const char* name : {"planner.yaml", "layout.yaml", "link.yaml", "sensing.yaml", "robot_geometry.yaml"}) {
+      fs::copy_file(kConfig / name, dir_ / name);
+    }
     copy_with(c.name, c.from, c.to);
     std::ofstream(dir_ / "offboard.yaml") << "link:\n  file: link.yaml\nlayout:\n  file: layout.yaml\n"
                                           << "planner:\n  file: planner.yaml\njournal:\n  path: j.log\n"

@@ -215,6 +215,9 @@ TEST_F(FitCommand, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
   }
   const auto config = dir_ / "layout.yaml";
   std::filesystem::copy_file(NBVSCOUT_SOURCE_DIR "/config/layout.yaml", config);
+  for (const char* named : {"sensing.yaml", "robot_geometry.yaml"}) {  // the files layout.yaml names
+    std::filesystem::copy_file(std::filesystem::path(NBVSCOUT_SOURCE_DIR "/config") / named, dir_ / named);
+  }
   const std::string config_text = read_all(config);
   const CliRun c = run_cli("layout --carmen " + log_.string() + " --config " + config.string() + " --svg " +
                            config.string());

@@ -117,11 +117,18 @@ TEST(LayoutConfig, TheShippedFileHoldsEveryKeyAndTheDefaults) {
   const std::optional<LayoutConfig> c =
       load_layout_config(std::string(NBVSCOUT_SOURCE_DIR) + "/config/layout.yaml", error);
   ASSERT_TRUE(c) << error;
-  EXPECT_EQ(dump_layout_config(*c), dump_layout_config(LayoutConfig{}));
-  // Every key the loader knows is written in the file (all documented there).
-  std::ifstream in(std::string(NBVSCOUT_SOURCE_DIR) + "/config/layout.yaml");
+  // sensing: is config/sensing.yaml, the LMS 2xx in mm mode (R 8 m); the
+  // built-in R is 12 m, the CARMEN logs' cm mode. All else is the default.
+  LayoutConfig expected;
+  expected.layout.sensing.max_range_m = 8.0;
+  EXPECT_EQ(dump_layout_config(*c), dump_layout_config(expected));
+  // Every key the loader knows is written in the file (all documented
+  // there) or in the files it names.
   std::stringstream file;
-  file << in.rdbuf();
+  for (const char* name : {"/config/layout.yaml", "/config/sensing.yaml", "/config/robot_geometry.yaml"}) {
+    std::ifstream in(std::string(NBVSCOUT_SOURCE_DIR) + name);
+    file << in.rdbuf();
+  }
   const std::regex key("^\\s*([a-z_]+):", std::regex::multiline);
   std::set<std::string> in_file;
   const std::string text = file.str();

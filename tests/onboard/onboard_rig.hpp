@@ -77,7 +77,7 @@ class OnboardRig {
         << "    interface: " << bus_ << "\n  control:\n    command_timeout_s: 1.0\n"
         << "link:\n  file: " << src << "/config/link.yaml\n  link:\n    server_host: 127.0.0.1\n"
         << "    server_port: " << link_base.port() << "\n    key_file: " << key.string() << "\n"
-        << "sensing:\n  min_range_m: 0.0\n  max_range_m: 8.0\n  max_incidence_rad: 1.0471975511965976\n"
+        << "sensing:\n  file: " << src << "/config/sensing.yaml\n"
         << "runtime:\n  tick_period_s: 0.005\n  sched_fifo: " << (o.sched_fifo ? "true" : "false")
         << "\n  sched_priority: 50\n  cpu: " << o.cpu << "\n  mlockall: false\n  scan_queue: " << o.scan_queue
         << "\n  stop_timeout_s: 2.0\n  view_settle_s: 0.2\n  lock_dir: " << dir_ << "\n"

@@ -11,6 +11,8 @@
 
 #include "onboard/base/base_config_loader.hpp"
 
+#include "yaml_config/compose.hpp"
+
 namespace nbvscout::hil {
 namespace {
 
@@ -18,11 +20,13 @@ namespace fs = std::filesystem;
 
 const fs::path kShipped = fs::path(NBVSCOUT_SOURCE_DIR) / "config/sim.yaml";
 
+// The shipped file with its includes (world.yaml, base.yaml, ...) expanded,
+// so an edit can reach every key.
 std::string shipped_text() {
-  std::ifstream in(kShipped);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::string error;
+  const std::optional<YAML::Node> n = yaml_config::load_composed(kShipped, error);
+  EXPECT_TRUE(n) << error;
+  return n ? yaml_config::emit(*n) + "\n" : std::string();
 }
 
 // Writes `text` as a config next to a copy of the shipped onboard files' names.

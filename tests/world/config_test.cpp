@@ -11,15 +11,21 @@
 
 #include "sim/world/world_config.hpp"
 
+#include "yaml_config/compose.hpp"
+
 namespace nbvscout::world {
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kConfig = fs::path(NBVSCOUT_SOURCE_DIR) / "config/world.yaml";
 
+// The file with its includes (config/sensing.yaml, robot_geometry.yaml)
+// expanded, so an edit can reach every key.
 std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::string error;
+  const std::optional<YAML::Node> n = yaml_config::load_composed(p, error);
+  EXPECT_TRUE(n) << error;
+  return n ? yaml_config::emit(*n) + "\n" : std::string();
 }
 
 TEST(WorldConfig, ShippedFileLoads) {
@@ -27,7 +33,7 @@ TEST(WorldConfig, ShippedFileLoads) {
   const auto c = load_world_config(kConfig, error);
   ASSERT_TRUE(c) << error;
   EXPECT_NEAR(c->laser.field_of_view_rad, std::numbers::pi, 1e-12);
-  EXPECT_NEAR(c->laser.incidence_limit_rad, 85.0 * std::numbers::pi / 180.0, 1e-12);
+  EXPECT_NEAR(c->laser.incidence_limit_rad, 80.0 * std::numbers::pi / 180.0, 1e-12);  // config/sensing.yaml
   EXPECT_GT(c->laser.max_range_m, 0.0);
   EXPECT_EQ(validate(c->laser), LaserParamError::kOk);
   EXPECT_GT(c->robot_radius_m, 0.0);
@@ -51,7 +57,7 @@ class EditedConfig : public ::testing::Test {
 
 TEST_F(EditedConfig, MissingKeysAndBadValuesAreNamed) {
   EXPECT_FALSE(load_with("max_range_m: 8.0", "max_range: 8.0"));
-  EXPECT_NE(error_.find("laser.max_range_m"), std::string::npos) << error_;
+  EXPECT_EQ(error_, path_.string() + ": laser.max_range_m: missing");  // FILE: section.key: what is wrong
   EXPECT_FALSE(load_with("max_range_m: 8.0", "max_range_m: -1"));
   EXPECT_NE(error_.find("max_range_m"), std::string::npos) << error_;
   EXPECT_FALSE(load_with("radius_m: 0.25", "radius_m: fat"));
