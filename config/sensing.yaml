@@ -7,4 +7,4 @@
 fov_rad: 3.141592653589793             # alpha, 180 deg: the LMS 2xx's widest scan (sick.yaml angle_deg)
 min_range_m: 0.0                       # r: shorter returns are dropped
 max_range_m: 8.0                       # R: the LMS 2xx in mm mode reaches 8.18 m
-max_incidence_rad: 1.3962634015954636  # eta, 80 deg from the wall's normal: the most grazing return trusted
+max_incidence_rad: 1.0471975511965976  # eta, 60 deg from the wall's normal: the most grazing return trusted (the paper's value, observed unreliable above it)

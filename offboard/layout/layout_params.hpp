@@ -21,7 +21,7 @@ struct SensingModel {
   double fov_rad = 180.0 * kDegree;
   double min_range_m = 0.0;
   double max_range_m = 12.0;
-  double max_incidence_rad = 80.0 * kDegree;
+  double max_incidence_rad = 60.0 * kDegree;
 };
 
 struct LocalModelParams {

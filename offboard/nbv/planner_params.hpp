@@ -14,7 +14,7 @@ namespace nbvscout::nbv {
 struct PlannerSensing {
   double min_range_m = 0.0;                       // r
   double max_range_m = 8.0;                       // R
-  double max_incidence_rad = 1.3962634015954636;  // eta, 80 deg
+  double max_incidence_rad = 1.0471975511965976;  // eta, 60 deg
   double fov_rad = 3.141592653589793;             // alpha: not used (a view is 360 deg), read with sensing.yaml
 };
 

@@ -28,7 +28,7 @@ struct RuntimeConfig {
 struct SensingModel {
   double min_range_m = 0.0;          // r: shorter returns are not trusted
   double max_range_m = 8.0;          // R: the LMS 2xx in mm mode reaches 8.18 m
-  double max_incidence_rad = 1.3962634015954636; // eta: most grazing incidence still trusted (80 deg, config/sensing.yaml)
+  double max_incidence_rad = 1.0471975511965976; // eta: most grazing incidence still trusted (60 deg, config/sensing.yaml)
 };
 
 }  // namespace nbvscout::app

@@ -21,7 +21,7 @@ struct LaserParams {
   double min_range_m = 0.0;                     // the paper's r
   double max_range_m = 8.0;                     // the paper's R (LMS 2xx mm mode: 8.18 m)
   double range_sigma_m = 0.01;                  // noise standard deviation
-  double incidence_limit_rad = 80.0 * std::numbers::pi / 180.0;  // the paper's eta (config/sensing.yaml)
+  double incidence_limit_rad = 60.0 * std::numbers::pi / 180.0;  // the paper's eta (config/sensing.yaml)
   double grazing_dropout_probability = 1.0;                      // beyond eta: share of beams lost
   double grazing_range_sigma_m = 0.05;                           // beyond eta: noise of the rest
   std::uint64_t seed = 1;                                        // noise generator seed

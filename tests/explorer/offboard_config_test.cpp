@@ -22,7 +22,7 @@ TEST(OffboardConfig, TheShippedFileLoads) {
   EXPECT_EQ(c->link.listen_host, "127.0.0.1");  // the override beside link.file
   EXPECT_EQ(c->link.server_port, 47800);        // from link.yaml
   EXPECT_NEAR(c->layout.layout.sensing.max_range_m, 8.0, 1e-12);
-  EXPECT_NEAR(c->layout.layout.sensing.max_incidence_rad, 1.3962634015954636, 1e-15);  // config/sensing.yaml via layout.yaml
+  EXPECT_NEAR(c->layout.layout.sensing.max_incidence_rad, 1.0471975511965976, 1e-15);  // config/sensing.yaml via layout.yaml
   EXPECT_EQ(c->explorer.max_views, 40U);  // planner.exploration.max_views
   EXPECT_NEAR(c->explorer.resend_period_s, 0.4, 1e-12);
   EXPECT_NEAR(c->explorer.relocalise_window_m, 1.5, 1e-12);

@@ -98,7 +98,7 @@ TEST(RobotConfig, TheShippedFilesLoad) {
     EXPECT_DOUBLE_EQ(c->base.base.command_timeout_s, 1.0);  // robot.yaml's override of base.yaml
     EXPECT_DOUBLE_EQ(c->base.base.wheel_radius_m, 0.1);     // base.yaml's own value
     EXPECT_DOUBLE_EQ(c->runtime.tick_period_s, 0.005);
-    EXPECT_NEAR(c->sensing.max_incidence_rad, 1.3962634015954636, 1e-15);  // config/sensing.yaml
+    EXPECT_NEAR(c->sensing.max_incidence_rad, 1.0471975511965976, 1e-15);  // config/sensing.yaml
   }
   std::string error;
   const auto robot = load_robot_config(kConfig / "robot.yaml", error);

@@ -33,7 +33,7 @@ TEST(WorldConfig, ShippedFileLoads) {
   const auto c = load_world_config(kConfig, error);
   ASSERT_TRUE(c) << error;
   EXPECT_NEAR(c->laser.field_of_view_rad, std::numbers::pi, 1e-12);
-  EXPECT_NEAR(c->laser.incidence_limit_rad, 80.0 * std::numbers::pi / 180.0, 1e-12);  // config/sensing.yaml
+  EXPECT_NEAR(c->laser.incidence_limit_rad, 60.0 * std::numbers::pi / 180.0, 1e-12);  // config/sensing.yaml
   EXPECT_GT(c->laser.max_range_m, 0.0);
   EXPECT_EQ(validate(c->laser), LaserParamError::kOk);
   EXPECT_GT(c->robot_radius_m, 0.0);
