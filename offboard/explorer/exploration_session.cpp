@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace nbvscout::explorer {
 
@@ -367,9 +368,13 @@ void ExplorationSession::plan(double t, core::Vec2 from, Output& out) {
     complete("max-views", out);
     return;
   }
-  const nbv::Plan p = planner_.plan(builder_.model().region, from, avoid_);
+  nbv::Plan p = planner_.plan(builder_.model().region, from, avoid_);
+  closed_edges_ = std::move(p.closed);
   if (p.status == nbv::PlanStatus::kComplete) {
     complete("complete", out);
+    if (!closed_edges_.empty()) {
+      message_ += " (" + std::to_string(closed_edges_.size()) + " free edges closed: no reachable position observes them)";
+    }
     return;
   }
   if (p.status != nbv::PlanStatus::kGoal) {

@@ -107,6 +107,8 @@ class ExplorationSession {
   [[nodiscard]] bool connected() const noexcept { return connected_; }
   [[nodiscard]] bool finished() const noexcept { return phase_ == Phase::kComplete || phase_ == Phase::kStopped; }
   [[nodiscard]] const std::string& stop_reason() const noexcept { return stop_reason_; }
+  // The free edges the last plan closed as unobservable, with their reasons (nbv::FreeEdgeCloser).
+  [[nodiscard]] const std::vector<nbv::ClosedEdge>& closed_edges() const noexcept { return closed_edges_; }
   [[nodiscard]] const std::string& message() const noexcept { return message_; }
   [[nodiscard]] std::uint32_t views() const noexcept { return views_; }
   [[nodiscard]] double path_m() const noexcept { return path_m_; }
@@ -165,6 +167,7 @@ class ExplorationSession {
   bool connected_ = false;
   std::string stop_reason_;
   std::string message_;
+  std::vector<nbv::ClosedEdge> closed_edges_;
 
   bool have_frame_ = false;
   core::Pose2 estimate_;     // sensor, F's frame, of the latest view-stop model

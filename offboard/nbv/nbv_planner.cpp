@@ -13,7 +13,11 @@ NbvPlanner::NbvPlanner(const PlannerParams& params)
     : params_(params),
       rng_(params.candidates.seed),
       estimator_(params.sensing, params.candidates.rays, params.max_free_edge_m),
-      graph_(params.path) {}
+      graph_(params.path),
+      closer_(params.sensing, CloserParams{.min_length_m = params.max_free_edge_m,
+                                           .probe_step_m = std::max(0.05, 0.25 * params.max_free_edge_m),
+                                           .direction_step_rad = 2.0 * std::numbers::pi / params.candidates.rays,
+                                           .cell_m = 0.5 * params.path.clearance_m}) {}
 
 Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> avoid) {
   Plan out;
@@ -22,18 +26,26 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     out.status = PlanStatus::kComplete;
     return out;
   }
-  estimator_.build(region);
   graph_.build(region, position);
+  closer_.decide(region, graph_);
+  out.closed = closer_.closed_edges();
+  if (closer_.open_count() == 0) {
+    out.status = PlanStatus::kComplete;
+    return out;
+  }
+  estimator_.build(region, closer_.closed_flags());
   candidates_.clear();
   const CandidateParams& c = params_.candidates;
-  // The free edges longer than the termination threshold, by cumulative length.
+  // The open free edges longer than the termination threshold, by cumulative length.
   frontier_a_.clear();
   frontier_b_.clear();
   frontier_cum_.clear();
   double total = 0.0;
+  const std::span<const std::uint8_t> closed = closer_.closed_flags();
+  std::size_t flat = 0;
   for (const layout::LabelledRing& ring : region.rings) {
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-      if (ring.labels[i] != layout::EdgeLabel::kFree) continue;
+    for (std::size_t i = 0; i < ring.size(); ++i, ++flat) {
+      if (ring.labels[i] != layout::EdgeLabel::kFree || closed[flat] != 0) continue;
       const core::Vec2 a = layout::to_m(ring.path[i]);
       const core::Vec2 b = layout::to_m(ring.next(i));
       const double len = core::norm(b - a);

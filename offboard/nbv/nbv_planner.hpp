@@ -2,7 +2,10 @@
 // section 4. From the model built so far, M = (P, F), and the robot's
 // position it
 //   1. stops when no free edge of F is longer than max_free_edge_m (the
-//      termination test, SafeRegion::termination);
+//      termination test, SafeRegion::termination), or when each longer one
+//      is closed because no reachable position can observe it under r, R and
+//      eta (FreeEdgeCloser: grazing slivers along walls, gaps narrower than
+//      the robot); closed edges are no gain and draw no samples;
 //   2. draws `samples` random positions in F shrunk by the robot radius plus
 //      clearance (FreeSpaceGraph), as an art-gallery sampler would: half
 //      uniformly in it, half within R / 2 of a point drawn uniformly along
@@ -29,9 +32,10 @@
 // scored() keeps, for a monitor, the candidates of the last plan whose
 // goodness was computed (position, gain, goodness).
 //
-// Memory: the estimator's and graph's indexes (see them), O(E) for F's E
+// Memory: the estimator's, graph's and closer's indexes (see them), O(E) for F's E
 // edges and the open free edges, plus the samples. Complexity per plan:
-// O(E log E) for the indexes, the graph build (see FreeSpaceGraph),
+// O(E log E) for the indexes, the graph build (see FreeSpaceGraph), the
+// closer's decision (see FreeEdgeCloser),
 // samples * rays ray casts, at most 50 point-in-region tests per
 // near-frontier sample, and one distance query per candidate scored.
 #pragma once
@@ -41,6 +45,7 @@
 #include <vector>
 
 #include "offboard/layout/safe_region.hpp"
+#include "offboard/nbv/free_edge_closer.hpp"
 #include "offboard/nbv/free_space_graph.hpp"
 #include "offboard/nbv/plan.hpp"
 #include "offboard/nbv/planner_params.hpp"
@@ -76,6 +81,7 @@ class NbvPlanner {
   std::mt19937_64 rng_;
   ViewEstimator estimator_;
   FreeSpaceGraph graph_;
+  FreeEdgeCloser closer_;
   std::vector<Candidate> candidates_;
   std::vector<core::Vec2> frontier_a_;  // free edges longer than the termination threshold
   std::vector<core::Vec2> frontier_b_;

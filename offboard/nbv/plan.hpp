@@ -15,7 +15,7 @@ namespace nbvscout::nbv {
 
 enum class PlanStatus : std::uint8_t {
   kGoal,         // goal and path are set
-  kComplete,     // termination: no free edge of F is longer than the threshold
+  kComplete,     // termination: every free edge of F is shorter than the threshold or closed (unobservable)
   kNoCandidate,  // free edges remain, but no reachable sample passes the filters
 };
 
@@ -31,6 +31,30 @@ enum class PlanStatus : std::uint8_t {
   return "unknown";
 }
 
+// Why a free edge longer than the termination threshold is closed
+// (FreeEdgeCloser): no reachable position can observe it.
+enum class ClosedReason : std::uint8_t {
+  kGrazing,     // seen from reachable positions only at incidences above eta
+  kOutOfReach,  // no reachable position sees it within R
+};
+
+[[nodiscard]] constexpr const char* describe(ClosedReason r) noexcept {
+  switch (r) {
+    case ClosedReason::kGrazing:
+      return "grazing";
+    case ClosedReason::kOutOfReach:
+      return "out-of-reach";
+  }
+  return "unknown";
+}
+
+struct ClosedEdge {
+  core::Vec2 a;
+  core::Vec2 b;
+  ClosedReason reason = ClosedReason::kOutOfReach;
+  double best_incidence_rad = 0.0;  // the most head-on reachable sight line (pi / 2 when there is none)
+};
+
 struct [[nodiscard]] Plan {
   PlanStatus status = PlanStatus::kNoCandidate;
   core::Vec2 goal;
@@ -41,6 +65,7 @@ struct [[nodiscard]] Plan {
   double score = 0.0;              // goodness (nbv) or minus cost (baselines)
   std::size_t samples = 0;         // candidates drawn
   std::size_t kept = 0;            // candidates past the overlap and gain filters
+  std::vector<ClosedEdge> closed;  // free edges over the threshold that no reachable position observes (nbv only)
 };
 
 }  // namespace nbvscout::nbv

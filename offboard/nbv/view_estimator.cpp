@@ -13,7 +13,7 @@ using core::Vec2;
 ViewEstimator::ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m)
     : sensing_(sensing), rays_(rays), min_gap_m_(min_gap_m), cos_eta_(std::cos(sensing.max_incidence_rad)) {}
 
-void ViewEstimator::build(const layout::SafeRegion& region) {
+void ViewEstimator::build(const layout::SafeRegion& region, std::span<const std::uint8_t> closed) {
   a_.clear();
   b_.clear();
   solid_.clear();
@@ -25,7 +25,7 @@ void ViewEstimator::build(const layout::SafeRegion& region) {
       a_.push_back(layout::to_m(ring.path[i]));
       b_.push_back(layout::to_m(ring.next(i)));
       solid_.push_back(ring.labels[i] == layout::EdgeLabel::kSolid);
-      opaque_.push_back(solid_.back());
+      opaque_.push_back(solid_.back() || (a_.size() <= closed.size() && closed[a_.size() - 1] != 0));
     }
     // Chains of free edges no longer than min_gap_m are closed for the estimate.
     std::size_t first = 0;

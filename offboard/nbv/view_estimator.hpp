@@ -15,7 +15,9 @@
 // A chain of consecutive free edges no longer than a gap threshold (the
 // termination test's) blocks rays like a solid edge: the layout leaves such
 // slits between walls that are seen from both sides, and counting the space
-// behind them as new made the robot circle around them.
+// behind them as new made the robot circle around them. So does a free edge
+// closed as unobservable (FreeEdgeCloser): what lies behind it will not be
+// sensed, so it is no gain.
 // F's edges (metres, free space on their left, labelled solid or free) sit
 // in a uniform grid (layout::SegmentGrid); each ray walks the cells it passes through
 // and stops after the cell holding its first solid (or closed) hit.
@@ -25,6 +27,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/vec2.hpp"
@@ -46,7 +50,9 @@ class ViewEstimator {
   // solid for the new-space estimate (not for the overlap).
   ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m = 0.0);
 
-  void build(const layout::SafeRegion& region);
+  // `closed`: empty, or one flag per edge of F (rings in order), 1 for a
+  // free edge closed as unobservable.
+  void build(const layout::SafeRegion& region, std::span<const std::uint8_t> closed = {});
   [[nodiscard]] ViewEstimate evaluate(core::Vec2 q);
   [[nodiscard]] std::size_t edges() const noexcept { return a_.size(); }
 

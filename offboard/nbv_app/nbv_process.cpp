@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <numbers>
 
 #include "hal/net/socket_address.hpp"
 #include "offboard/explorer/model_record.hpp"
@@ -469,6 +470,14 @@ bool NbvProcess::write_outputs(const std::string& ended) {
   const layout::TerminationReport term = session_->model().region.termination(config_.planner.max_free_edge_m);
   r["free_edges_left"] = term.free_edges_over;
   r["longest_free_edge_m"] = term.longest_free_edge_m;
+  // The free edges over the threshold that no reachable position observes, and why (nbv::FreeEdgeCloser).
+  nlohmann::json closed = nlohmann::json::array();
+  for (const nbv::ClosedEdge& c : session_->closed_edges()) {
+    closed.push_back({{"a", {c.a.x, c.a.y}}, {"b", {c.b.x, c.b.y}}, {"length_m", core::norm(c.b - c.a)},
+                      {"reason", nbv::describe(c.reason)},
+                      {"best_incidence_deg", c.best_incidence_rad * 180.0 / std::numbers::pi}});
+  }
+  r["closed_free_edges"] = closed;
   {
     std::ofstream f(out_dir_ / "report.json");
     f << r.dump(1) << "\n";

@@ -1,0 +1,115 @@
+#include "offboard/nbv/free_edge_closer.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <numbers>
+
+#include "offboard/layout/millimetres.hpp"
+#include "offboard/nbv/grid_options.hpp"
+
+namespace nbvscout::nbv {
+
+FreeEdgeCloser::FreeEdgeCloser(const PlannerSensing& sensing, const CloserParams& params)
+    : sensing_(sensing), params_(params), cos_eta_(std::cos(sensing.max_incidence_rad)), grid_(kGridOptions) {
+  const double step = params_.direction_step_rad > 0.0 ? params_.direction_step_rad : 0.1;
+  directions_.push_back(0.0);
+  for (double phi = step; phi < 0.5 * std::numbers::pi; phi += step) {
+    directions_.push_back(phi);
+    directions_.push_back(-phi);
+  }
+}
+
+void FreeEdgeCloser::decide(const layout::SafeRegion& region, FreeSpaceGraph& graph) {
+  a_.clear();
+  b_.clear();
+  closed_.clear();
+  closed_edges_.clear();
+  open_ = 0;
+  std::vector<std::size_t> long_free;
+  for (const layout::LabelledRing& ring : region.rings) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      a_.push_back(layout::to_m(ring.path[i]));
+      b_.push_back(layout::to_m(ring.next(i)));
+      closed_.push_back(0);
+      if (ring.labels[i] == layout::EdgeLabel::kFree && core::norm(b_.back() - a_.back()) > params_.min_length_m) {
+        long_free.push_back(a_.size() - 1);
+      }
+    }
+  }
+  if (long_free.empty()) return;
+  grid_.build(a_, b_);
+  raster_.build(graph.goal_region(), params_.cell_m);
+  component_reached_.assign(raster_.components() + 1, -1);
+  for (const std::size_t i : long_free) {
+    const double best = best_view(i, graph);
+    if (FILE* dbg = std::fopen("/tmp/dbg-closer.log", "a")) { std::fprintf(dbg, "DBG edge (%.2f,%.2f)-(%.2f,%.2f) best %.3f comps %u start (%.2f,%.2f) reached[1]=%d\n", a_[i].x, a_[i].y, b_[i].x, b_[i].y, best, raster_.components(), graph.start().x, graph.start().y, component_reached_.size() > 1 ? component_reached_[1] : 9); std::fclose(dbg); }
+    if (best >= cos_eta_) {
+      ++open_;
+      continue;
+    }
+    closed_[i] = 1;
+    ClosedEdge c;
+    c.a = a_[i];
+    c.b = b_[i];
+    c.reason = best > 0.0 ? ClosedReason::kGrazing : ClosedReason::kOutOfReach;
+    c.best_incidence_rad = best > 0.0 ? std::acos(std::min(1.0, best)) : 0.5 * std::numbers::pi;
+    closed_edges_.push_back(c);
+  }
+}
+
+double FreeEdgeCloser::best_view(std::size_t i, FreeSpaceGraph& graph) {
+  const core::Vec2 a = a_[i];
+  const core::Vec2 e = b_[i] - a;
+  const double length = core::norm(e);
+  const core::Vec2 d = (1.0 / length) * e;
+  const core::Vec2 normal{-d.y, d.x};  // into F
+  const double r_min = sensing_.min_range_m;
+  const double r_max = sensing_.max_range_m;
+  const double h = raster_.cell_m();
+  const std::size_t probes = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / params_.probe_step_m)));
+  double best = -1.0;
+  for (const double phi : directions_) {
+    const double cos_inc = std::cos(phi);
+    if (cos_inc <= best) break;  // directions come most head-on first
+    const core::Vec2 u{normal.x * std::cos(phi) - normal.y * std::sin(phi),
+                       normal.x * std::sin(phi) + normal.y * std::cos(phi)};
+    for (std::size_t k = 0; k < probes; ++k) {
+      const core::Vec2 p = a + ((static_cast<double>(k) + 0.5) / static_cast<double>(probes)) * e;
+      // The sight line from p into F ends at the first other edge of F it meets.
+      double t_hit = r_max;
+      const core::Vec2 end = p + r_max * u;
+      grid_.walk(
+          p, end,
+          [&](std::size_t j) {
+            if (j == i) return;
+            const core::Vec2 f = b_[j] - a_[j];
+            const double den = core::cross(u, f);
+            if (den == 0.0) return;
+            const core::Vec2 w = a_[j] - p;
+            const double t = core::cross(w, f) / den;
+            const double s = core::cross(w, u) / den;
+            if (t > 1e-9 && t < t_hit && s >= 0.0 && s <= 1.0) t_hit = t;
+          },
+          [&](double t_exit) { return t_hit <= t_exit * r_max; });
+      for (double t = std::max(r_min, h); t < t_hit; t += h) {
+        const core::Vec2 q = p + t * u;
+        const std::uint32_t c = raster_.component(q);
+        if (c == 0) continue;
+        if (component_reached_[c] < 0) {
+          if (!graph.goal_region_interior(q)) continue;  // a cell at the region's rim: ask at a point inside
+          component_reached_[c] = graph.distance_to(q) != FreeSpaceGraph::kUnreachable ? 1 : 0;
+        }
+        if (component_reached_[c] == 1) {
+          best = cos_inc;
+          break;
+        }
+      }
+      if (best >= cos_inc) break;
+    }
+    if (best >= cos_eta_) return best;
+  }
+  return best;
+}
+
+}  // namespace nbvscout::nbv

@@ -1,0 +1,90 @@
+// FreeEdgeCloser: the free edges of the safe region F that no safe position
+// can observe, decided geometrically from the sensing model (r, R, eta) and
+// the places the robot can reach, so that exploration ends when what is left
+// open cannot be sensed (issue 16: a building's run must reach `complete`).
+// A free edge e (free space of F on its left) is observable when some point
+// q that the robot's centre can reach (FreeSpaceGraph's goal region, in the
+// component of the robot's position) sees a point p of e along a sight line
+// inside F (crossing no edge of F), at a range in [r, R], with the line
+// within eta of e's normal. The incidence test stands for the surface that
+// will be sensed behind e: a free edge is where a view stopped, most often
+// along a wall seen too obliquely, so the wall lies about parallel to e and
+// is met at about the same incidence. Otherwise e is closed, with a reason:
+//   * grazing: reachable positions see e, but only at incidences above eta
+//     (a sliver along a wall seen at a grazing angle; the best is reported);
+//   * out of reach: no reachable position sees e within R (a gap narrower
+//     than the robot, or space reached only through another closed edge).
+// The search runs from e: probes along e every `probe_step_m`, sight lines
+// from each probe into F at every `direction_step_rad` within 90 deg of the
+// normal (most head-on first), each cut at the first edge of F it meets and
+// at R, and walked at the raster's cell size for a point of the goal region
+// (RegionRaster, O(1) each). Whether the robot reaches a component of the
+// goal region is asked of the exact graph once, at the first point found in
+// it strictly inside the goal region (a finite path length; the graph also
+// moves a start that lies too near a wall). The
+// decision is remade at every plan, so an edge that more of F makes
+// observable opens again.
+//
+// Memory: O(E) for F's E edges (their grid and flags) plus the raster of
+// the goal region (one byte per cell). Complexity per decide(): O(E) to
+// index, the raster build (see RegionRaster), and per free edge longer than
+// the threshold: probes * directions ray walks (cells crossed + edges in
+// them) plus R / cell raster tests each, and one distance_to query per
+// component of the goal region.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/vec2.hpp"
+#include "offboard/layout/safe_region.hpp"
+#include "offboard/layout/segment_grid.hpp"
+#include "offboard/nbv/free_space_graph.hpp"
+#include "offboard/nbv/plan.hpp"
+#include "offboard/nbv/planner_params.hpp"
+#include "offboard/nbv/region_raster.hpp"
+
+namespace nbvscout::nbv {
+
+struct CloserParams {
+  double min_length_m = 0.5;         // free edges no longer than this are the termination test's, not decided here
+  double probe_step_m = 0.1;         // probes along an edge
+  double direction_step_rad = 0.0872664625997165;  // 5 deg between sight lines from a probe
+  double cell_m = 0.05;              // raster of the reachable goal region
+};
+
+class FreeEdgeCloser {
+ public:
+  FreeEdgeCloser(const PlannerSensing& sensing, const CloserParams& params);
+
+  // Decides every free edge of `region` longer than min_length_m; `graph`
+  // must have been built on `region` from the robot's position.
+  void decide(const layout::SafeRegion& region, FreeSpaceGraph& graph);
+
+  // One flag per edge of F, rings in order: 1 for a closed free edge.
+  [[nodiscard]] std::span<const std::uint8_t> closed_flags() const noexcept { return closed_; }
+  [[nodiscard]] const std::vector<ClosedEdge>& closed_edges() const noexcept { return closed_edges_; }
+  // Free edges longer than min_length_m that some reachable position observes.
+  [[nodiscard]] std::size_t open_count() const noexcept { return open_; }
+
+ private:
+  // The best cosine of incidence of a confirmed sight line onto edge i; -1 if none.
+  [[nodiscard]] double best_view(std::size_t i, FreeSpaceGraph& graph);
+
+  PlannerSensing sensing_;
+  CloserParams params_;
+  double cos_eta_;
+  std::vector<core::Vec2> a_;
+  std::vector<core::Vec2> b_;
+  std::vector<std::uint8_t> closed_;
+  layout::SegmentGrid grid_;
+  RegionRaster raster_;
+  std::vector<std::int8_t> component_reached_;  // per raster component: -1 not asked yet, 0 no, 1 yes
+  std::vector<double> directions_;  // offsets from the normal, most head-on first
+  std::vector<ClosedEdge> closed_edges_;
+  std::size_t open_ = 0;
+};
+
+}  // namespace nbvscout::nbv

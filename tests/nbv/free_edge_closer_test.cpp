@@ -1,0 +1,184 @@
+// FreeEdgeCloser and RegionRaster on hand-made safe regions F (rings in mm,
+// counter-clockwise: F on the left of every edge). The room is [0, 4]^2 with
+// the robot at its centre (radius 0.25 m, clearance 0.1 m: its centre keeps
+// within [0.35, 3.65]^2).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "offboard/layout/millimetres.hpp"
+#include "offboard/layout/safe_region.hpp"
+#include "offboard/nbv/free_edge_closer.hpp"
+#include "offboard/nbv/free_space_graph.hpp"
+#include "offboard/nbv/nbv_planner.hpp"
+#include "offboard/nbv/region_raster.hpp"
+
+namespace nbvscout::nbv {
+namespace {
+
+using core::Vec2;
+using layout::EdgeLabel;
+constexpr EdgeLabel S = EdgeLabel::kSolid;
+constexpr EdgeLabel F = EdgeLabel::kFree;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+layout::SafeRegion region(const std::vector<Vec2>& pts, const std::vector<EdgeLabel>& labels) {
+  layout::SafeRegion f;
+  layout::LabelledRing r;
+  for (const Vec2& p : pts) r.path.push_back(layout::to_mm(p));
+  r.labels = labels;
+  f.rings.push_back(r);
+  return f;
+}
+
+// The room with a 1 m doorway (free) in its right wall.
+layout::SafeRegion doorway() {
+  return region({{0, 0}, {4, 0}, {4, 1.5}, {4, 2.5}, {4, 4}, {0, 4}}, {S, S, F, S, S, S});
+}
+
+// The room with a corridor 0.3 m wide (narrower than the robot) leaving its
+// right wall at y in [1.85, 2.15] for 4 m; the corridor's walls are solid for
+// their first metre and free beyond: seen only through the mouth, so at
+// 73 deg or more from their normal.
+layout::SafeRegion slit_corridor() {
+  return region({{0, 0}, {4, 0}, {4, 1.85}, {5, 1.85}, {8, 1.85}, {8, 2.15}, {5, 2.15}, {4, 2.15}, {4, 4}, {0, 4}},
+                {S, S, S, F, S, F, S, S, S, S});
+}
+
+PlannerSensing sensing(double big_r, double eta_deg) { return {0.0, big_r, eta_deg * kDeg}; }
+
+constexpr PathParams kPath{0.25, 0.1, 0.02};
+constexpr CloserParams kCloser{0.5, 0.125, 5.0 * kDeg, 0.05};
+
+struct Decided {
+  std::size_t open;
+  std::vector<ClosedEdge> closed;
+};
+
+Decided decide(const layout::SafeRegion& f, const PlannerSensing& s) {
+  FreeSpaceGraph graph(kPath);
+  graph.build(f, {2.0, 2.0});
+  FreeEdgeCloser closer(s, kCloser);
+  closer.decide(f, graph);
+  return {closer.open_count(), closer.closed_edges()};
+}
+
+TEST(FreeEdgeCloser, ADoorwaySeenHeadOnStaysOpen) {
+  const Decided d = decide(doorway(), sensing(8.0, 60.0));
+  EXPECT_EQ(d.open, 1U);
+  EXPECT_TRUE(d.closed.empty());
+}
+
+TEST(FreeEdgeCloser, ACorridorNarrowerThanTheRobotIsClosedAsGrazing) {
+  const Decided d = decide(slit_corridor(), sensing(8.0, 60.0));
+  EXPECT_EQ(d.open, 0U);
+  ASSERT_EQ(d.closed.size(), 2U);
+  for (const ClosedEdge& c : d.closed) {
+    EXPECT_EQ(c.reason, ClosedReason::kGrazing);
+    // atan(0.3 / 1) = 16.7 deg above the walls at best, so 73.3 deg from their
+    // normal; the sight lines are 5 deg apart: the best found is 75 deg.
+    EXPECT_NEAR(c.best_incidence_rad, 75.0 * kDeg, 1e-9);
+    EXPECT_NEAR(core::norm(c.b - c.a), 3.0, 1e-3);
+  }
+}
+
+TEST(FreeEdgeCloser, AWiderEtaObservesTheSameCorridor) {
+  const Decided d = decide(slit_corridor(), sensing(8.0, 80.0));
+  EXPECT_EQ(d.open, 2U);
+  EXPECT_TRUE(d.closed.empty());
+}
+
+TEST(FreeEdgeCloser, EdgesFartherThanRFromEveryReachablePlaceAreOutOfReach) {
+  // The corridor's free walls start 1.35 m from the nearest reachable point (x = 3.65).
+  const Decided d = decide(slit_corridor(), sensing(1.2, 60.0));
+  EXPECT_EQ(d.open, 0U);
+  ASSERT_EQ(d.closed.size(), 2U);
+  for (const ClosedEdge& c : d.closed) {
+    EXPECT_EQ(c.reason, ClosedReason::kOutOfReach);
+    EXPECT_NEAR(c.best_incidence_rad, 0.5 * std::numbers::pi, 1e-12);
+  }
+}
+
+TEST(FreeEdgeCloser, AnEdgeBeyondANarrowGapIsNotSeenFromTheOtherSide) {
+  // Two rooms joined by a 0.3 m slit in a 0.2 m thick wall; the far room's
+  // right wall is free. From the near room, sight lines through the slit
+  // reach it (R 8 m), but nothing in the far room is reachable, and the
+  // slit's own sides are solid, so the far wall is seen only through the
+  // slit, head-on: it stays open. With the slit's sight line blocked by a
+  // solid pillar in front of it (a hole in F), it is closed.
+  const std::vector<Vec2> pts{{0, 0},   {4, 0},   {4, 1.85}, {4.2, 1.85}, {4.2, 0},  {8, 0},
+                              {8, 4},   {4.2, 4}, {4.2, 2.15}, {4, 2.15}, {4, 4},    {0, 4}};
+  const std::vector<EdgeLabel> labels{S, S, S, S, S, F, S, S, S, S, S, S};
+  EXPECT_EQ(decide(region(pts, labels), sensing(8.0, 60.0)).open, 1U);
+  layout::SafeRegion blocked = region(pts, labels);
+  layout::LabelledRing pillar;  // clockwise: a hole
+  for (const Vec2& p : std::vector<Vec2>{{5.0, 1.5}, {5.0, 2.5}, {5.2, 2.5}, {5.2, 1.5}}) {
+    pillar.path.push_back(layout::to_mm(p));
+  }
+  pillar.labels = {S, S, S, S};
+  blocked.rings.push_back(pillar);
+  const Decided d = decide(blocked, sensing(8.0, 60.0));
+  EXPECT_EQ(d.open, 0U);
+  ASSERT_EQ(d.closed.size(), 1U);
+  // Past the pillar, lines through the slit reach the far wall only at the slit's steepest angles.
+  EXPECT_GT(d.closed[0].best_incidence_rad, 60.0 * kDeg);
+}
+
+TEST(NbvPlanner, EndsCompleteWhenEveryLongFreeEdgeIsClosedAndSaysWhy) {
+  PlannerParams p;
+  p.sensing = sensing(8.0, 60.0);
+  NbvPlanner planner(p);
+  const Plan plan = planner.plan(slit_corridor(), {2.0, 2.0});
+  EXPECT_EQ(plan.status, PlanStatus::kComplete);
+  ASSERT_EQ(plan.closed.size(), 2U);
+  EXPECT_STREQ(describe(plan.closed[0].reason), "grazing");
+  // The doorway is observable: the planner goes on, and closes nothing.
+  NbvPlanner door(p);
+  const Plan next = door.plan(doorway(), {2.0, 2.0});
+  EXPECT_EQ(next.status, PlanStatus::kGoal);
+  EXPECT_TRUE(next.closed.empty());
+}
+
+TEST(RegionRaster, LabelsEachComponent) {
+  ClipperLib::Paths two{{{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}},
+                        {{2000, 0}, {3000, 0}, {3000, 1000}, {2000, 1000}}};
+  RegionRaster raster;
+  raster.build(two, 0.05);
+  EXPECT_EQ(raster.components(), 2U);
+  const std::uint32_t left = raster.component({0.5, 0.5});
+  const std::uint32_t right = raster.component({2.5, 0.5});
+  EXPECT_NE(left, 0U);
+  EXPECT_NE(right, 0U);
+  EXPECT_NE(left, right);
+  EXPECT_EQ(raster.component({0.03, 0.97}), left);
+  EXPECT_EQ(raster.component({1.5, 0.5}), 0U);  // between them
+  EXPECT_EQ(raster.component({-0.5, 0.5}), 0U);
+  EXPECT_EQ(raster.cells_in(left), 400U);  // 20 x 20 cell centres inside the unit square
+  EXPECT_EQ(raster.cells_in(right), 400U);
+}
+
+TEST(RegionRaster, AHoleIsOutside) {
+  ClipperLib::Paths ring{{{0, 0}, {3000, 0}, {3000, 3000}, {0, 3000}}, {{1000, 1000}, {1000, 2000}, {2000, 2000}, {2000, 1000}}};
+  RegionRaster raster;
+  raster.build(ring, 0.1);
+  EXPECT_EQ(raster.components(), 1U);
+  EXPECT_EQ(raster.component({2.5, 2.5}), 1U);
+  EXPECT_EQ(raster.component({1.5, 1.5}), 0U);
+  EXPECT_EQ(raster.cells_in(1), 900U - 100U);
+}
+
+TEST(FreeEdgeCloser, ARobotStartingTooNearAWallStillReachesItsRoom) {
+  // 0.1 m from the left wall: outside the goal region, which the graph moves it into.
+  FreeSpaceGraph graph(kPath);
+  const layout::SafeRegion f = doorway();
+  graph.build(f, {0.1, 2.0});
+  FreeEdgeCloser closer(sensing(8.0, 60.0), kCloser);
+  closer.decide(f, graph);
+  EXPECT_EQ(closer.open_count(), 1U);
+  EXPECT_TRUE(closer.closed_edges().empty());
+}
+
+}  // namespace
+}  // namespace nbvscout::nbv
