@@ -25,7 +25,7 @@
 #include "onboard/fit/scan_fitter.hpp"
 #include "onboard/sick/telegram.hpp"
 #include "sim/carmen/carmen_log.hpp"
-#include "tests/link/fit_to_model.hpp"
+#include "tests/offboard_link/fit_to_model.hpp"
 
 namespace {
 

@@ -27,7 +27,7 @@
 #include <string>
 #include <thread>
 
-#include "tests/onboard/onboard_rig.hpp"
+#include "tests/onboard/app/onboard_rig.hpp"
 
 namespace {
 

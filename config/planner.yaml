@@ -2,7 +2,7 @@
 # (`nbvscout bench-explore --planner-config`). Units are in the key names:
 # _m metres, _rad radians (degrees in the comments), _per_m 1/metre; counts
 # are plain integers. These values are the built-in defaults as well
-# (tests/nbv/planner_config_test.cpp checks they agree). Every key is
+# (tests/offboard/nbv/planner_config_test.cpp checks they agree). Every key is
 # optional; unknown keys are errors.
 
 sensing:                        # the planner's model of the sensor (r, R, eta); a 360 deg view

@@ -2,7 +2,7 @@
 //
 // Two implementations: SocketCanBus (Linux CAN_RAW on a named interface) and
 // VirtualCanBus (processes on one machine, for kernels without CAN). The
-// contract, tested on both by tests/can/can_bus_contract.hpp:
+// contract, tested on both by tests/hal/can/can_bus_contract.hpp:
 //   - send() and receive() never block; an empty receive queue is kEmpty, a
 //     full send queue kWouldBlock;
 //   - a frame sent by one endpoint reaches every other open endpoint on the

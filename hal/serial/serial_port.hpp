@@ -15,7 +15,7 @@
 // never later than the bytes' arrival. It does not poll(2) the tty: Linux's
 // n_tty poll waits for the tty's flip-buffer worker (a SCHED_OTHER kernel
 // thread) whenever fewer than VMIN bytes are in, which stalled a SCHED_FIFO
-// loop for up to a second under CPU load (tests/onboard/deadline_test.cpp);
+// loop for up to a second under CPU load (tests/onboard/app/deadline_test.cpp);
 // a hang-up shows as FIONREAD failing with EIO. write() is bounded: at
 // most kMaxWriteBytes per call, and only when the output queue (TIOCOUTQ)
 // has room for it now. A vanished device (hang-up, EIO) closes the port and reports

@@ -23,7 +23,7 @@
 //     starts at theta_j +- d, the next beam that saw nothing nearer:
 //       rho(beta) = min(R, min_j r_j exp(tan eta max(0, |beta - theta_j| - d))).
 //     Without the flat top, the occluding end of a wall lets f cut across
-//     the wall's corner between two beams (tests/layout ground truth). This is the
+//     the wall's corner between two beams (tests/offboard/layout ground truth). This is the
 //     free curve: spirals, arcs at R, and, where it meets a farther piece,
 //     an occlusion edge along the ray. Surfaces seen at grazing angles bound
 //     rho through their readings but never enlarge f.

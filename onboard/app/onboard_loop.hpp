@@ -30,7 +30,7 @@
 // kernel thread, whenever fewer than VMIN bytes are in, and with the LMS
 // streaming under CPU load that stalled this loop, at SCHED_FIFO, for 20 ms
 // to 1 s (control start latency: worst 86-970 ms polled, 0.2 ms not; see
-// tests/onboard/deadline_test.cpp). So the intake reads the port on the
+// tests/onboard/app/deadline_test.cpp). So the intake reads the port on the
 // timer, every 5 ms (FIONREAD, then read(2) of what is there, which never
 // waits for that worker); a scan reaches the fit at most one tick after its
 // last byte, and its stamp is that read's time.
@@ -68,7 +68,7 @@
 // Allocation: none after activate(), and no exceptions or blocking calls in
 // read/update/write, with one exemption: when the serial device vanished
 // and reappears, reopening it allocates inside LibSerial (its pimpl and the
-// path string, hal/serial/serial_port.hpp). tests/onboard/allocation_test.cpp
+// path string, hal/serial/serial_port.hpp). tests/onboard/app/allocation_test.cpp
 // checks this with counting allocators.
 //
 // Memory: about 400 KiB in the object (the sensor server 180 KiB, the task

@@ -16,8 +16,8 @@
 #include "tests/browser/chromedriver_process.hpp"
 #include "tests/browser/temp_dir.hpp"
 #include "tests/browser/webdriver.hpp"
-#include "tests/monitor/session_player.hpp"
-#include "tests/monitor/tiny_model.hpp"
+#include "tests/offboard/monitor/session_player.hpp"
+#include "tests/offboard/monitor/tiny_model.hpp"
 
 namespace nbvscout::browser_test {
 namespace {

@@ -25,7 +25,7 @@
 #include "core/pose2.hpp"
 #include "core/vec2.hpp"
 #include "sim/world/geometry.hpp"
-#include "tests/onboard/child_process.hpp"
+#include "tests/support/child_process.hpp"
 
 namespace nbvscout::e2e_test {
 

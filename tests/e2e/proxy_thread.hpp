@@ -12,7 +12,7 @@
 #include <memory>
 #include <thread>
 
-#include "tests/link/tcp_proxy.hpp"
+#include "tests/offboard_link/driver/tcp_proxy.hpp"
 
 namespace nbvscout::e2e_test {
 

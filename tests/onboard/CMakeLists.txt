@@ -1,41 +1,7 @@
-# The onboard program (onboard/app, onboard/runtime, hal/os): unit tests of
-# its parts, the loop against the real emulators and link (hil), the program
-# itself, its allocation check, and the deadline-timing tests (deadline).
-nbvscout_test(onboard_unit_tests
-  SOURCES hal_os_test.cpp runtime_test.cpp robot_config_test.cpp sensor_modes_test.cpp view_360_test.cpp
-          scan_to_link_test.cpp device_lock_test.cpp event_log_test.cpp
-  DEPS nbvscout_app nbvscout_hal_os nbvscout_runtime nbvscout_hal_serial nbvscout_hal_can
-  LABELS unit onboard)
-if(NOT TARGET nbvscout_lms_emulator_process)
-  return()  # onboard-only (cross) build: the rest needs the emulators
-endif()
-set(onboard_emulators
-  NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>"
-  NBVSCOUT_DRIVE_EMULATOR="$<TARGET_FILE:nbvscout-drive-emulator>"
-  NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>"
-  NBVSCOUT_NBV="$<TARGET_FILE:nbvscout-nbv>")
-foreach(pair "onboard_system_tests:onboard_system_test.cpp" "onboard_program_tests:onboard_program_test.cpp"
-             "onboard_allocation_tests:allocation_test.cpp")
-  string(REPLACE ":" ";" pair ${pair})
-  list(GET pair 0 t)
-  list(GET pair 1 src)
-  nbvscout_test(${t} SOURCES ${src}
-    DEPS nbvscout_app nbvscout_lms_emulator_process nbvscout_drive_emulator
-    LABELS hil onboard TIMEOUT 180)
-  target_compile_definitions(${t} PRIVATE ${onboard_emulators})
-  add_dependencies(${t} nbvscout-lms-emulator nbvscout-drive-emulator nbvscout-onboard nbvscout-nbv)
-endforeach()
-
-# Deadline timing: the fit on every scan of the CARMEN logs, and the loop's
-# 50 Hz control cycles under a CPU hog with the emulators streaming.
-nbvscout_test(onboard_deadline_tests SOURCES deadline_test.cpp
-  DEPS nbvscout_app nbvscout_carmen nbvscout_lms_emulator_process nbvscout_drive_emulator
-  LABELS deadline onboard TIMEOUT 180)
-target_compile_definitions(onboard_deadline_tests PRIVATE ${onboard_emulators})
-add_dependencies(onboard_deadline_tests nbvscout-lms-emulator nbvscout-drive-emulator nbvscout-onboard)
-# RUN_SERIAL: the load test pins a CPU hog to the second core for 20 s; other
-# timing tests must not share the machine with it.
-set(serial_script "${CMAKE_CURRENT_BINARY_DIR}/onboard_deadline_tests_serial.cmake")
-file(WRITE "${serial_script}"
-     "if(onboard_deadline_tests_TESTS)\n  set_tests_properties(\${onboard_deadline_tests_TESTS} PROPERTIES RUN_SERIAL TRUE)\nendif()\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${serial_script}")
+add_subdirectory(sick)
+add_subdirectory(fit)
+add_subdirectory(sensor_server)
+add_subdirectory(canopen)
+add_subdirectory(base)
+add_subdirectory(runtime)
+add_subdirectory(app)

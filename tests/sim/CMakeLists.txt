@@ -1,23 +1,5 @@
-# nbvscout-sim (sim/hil): its parts in-process (unit), and the program as a
-# separate process against the real onboard LMS driver and base controller (hil).
-nbvscout_test(sim_unit_tests
-  SOURCES world_laser_source_test.cpp robot_body_test.cpp drive_coupling_test.cpp sim_config_test.cpp
-          sim_command_test.cpp
-  DEPS nbvscout_hil_sim nbvscout_base nbvscout_base_config
-  LABELS unit)
-nbvscout_test(sim_hil_tests
-  SOURCES sim_hil_test.cpp
-  DEPS nbvscout_hil_sim nbvscout_sim_process nbvscout_sick_driver nbvscout_base_loop nbvscout_base_config
-  LABELS hil TIMEOUT 120)
-target_compile_definitions(sim_hil_tests PRIVATE NBVSCOUT_SIM="$<TARGET_FILE:nbvscout-sim>")
-add_dependencies(sim_hil_tests nbvscout-sim)
-# The programs fed hostile inputs (floor plans, --link paths), as processes.
-if(TARGET nbvscout AND TARGET nbvscout-lms-emulator)
-  nbvscout_test(sim_program_inputs_tests SOURCES program_inputs_test.cpp LABELS unit TIMEOUT 120)
-  target_compile_definitions(sim_program_inputs_tests PRIVATE
-    NBVSCOUT_SIM="$<TARGET_FILE:nbvscout-sim>"
-    NBVSCOUT_CLI="$<TARGET_FILE:nbvscout>"
-    NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>")
-  target_include_directories(sim_program_inputs_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  add_dependencies(sim_program_inputs_tests nbvscout-sim nbvscout nbvscout-lms-emulator)
-endif()
+add_subdirectory(carmen)
+add_subdirectory(world)
+add_subdirectory(lms_emulator)
+add_subdirectory(drive_emulator)
+add_subdirectory(hil)

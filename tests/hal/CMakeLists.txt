@@ -1,0 +1,6 @@
+add_subdirectory(can)
+add_subdirectory(os)
+add_subdirectory(serial)
+if(NOT NBVSCOUT_ONBOARD_ONLY)
+  add_subdirectory(fs)  # not in the cross builds' set of tests (as before this folder existed)
+endif()

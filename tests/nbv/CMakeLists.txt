@@ -1,9 +1,0 @@
-nbvscout_test(nbv_unit_tests
-  SOURCES planner_test.cpp planner_config_test.cpp
-  DEPS nbvscout_nbv
-  LABELS unit)
-nbvscout_test(nbv_explore_tests
-  SOURCES bench_explore_test.cpp
-  DEPS nbvscout_cli_commands
-  LABELS unit
-  TIMEOUT 120)

@@ -1,0 +1,7 @@
+add_subdirectory(layout)
+add_subdirectory(nbv)
+add_subdirectory(explorer)
+add_subdirectory(journal)
+add_subdirectory(monitor)
+add_subdirectory(nbv_app)
+add_subdirectory(cli)

@@ -1,0 +1,423 @@
+#include "offboard/explorer/exploration_session.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "offboard/explorer/session_record.hpp"
+#include "offboard/layout/model_json.hpp"
+#include "tests/offboard/explorer/session_fixture.hpp"
+
+namespace nbvscout::explorer {
+namespace {
+
+using test::count_of;
+using test::count_records;
+using test::last_of;
+using test::Rig;
+using link::CommandKind;
+
+// Connects and takes the first 360 deg view; the session is then driving.
+void first_view(Rig& rig, ExplorationSession& s, Output& out) {
+  s.on_connected(rig.t, out);
+  rig.view(s, out);
+}
+
+TEST(ExplorationSession, ConnectSensePlanDrive) {
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  EXPECT_EQ(s.phase(), Phase::kWaitingForRobot);
+  Output out;
+  s.on_connected(0.0, out);
+  EXPECT_EQ(s.phase(), Phase::kSensing);
+  ASSERT_NE(last_of(out, CommandKind::kView360), nullptr);
+  EXPECT_NEAR(last_of(out, CommandKind::kView360)->rate_rad_s, rig.params.view_rate_rad_s, 1e-12);
+  ASSERT_NE(last_of(out, CommandKind::kSetContinuous), nullptr);
+  EXPECT_FALSE(last_of(out, CommandKind::kSetContinuous)->continuous);
+  out.clear();
+  rig.view(s, out, 3);
+  EXPECT_EQ(s.phase(), Phase::kSensing);  // three stops: the view is not done
+  EXPECT_EQ(count_records(out, SessionRecordKind::kModel), 3U);
+  rig.view(s, out, 1, 4);
+  EXPECT_EQ(s.views(), 1U);
+  ASSERT_EQ(out.views_done.size(), 1U);
+  EXPECT_NEAR(out.views_done[0].position.x, 2.0, 0.05);
+  EXPECT_EQ(count_records(out, SessionRecordKind::kViewDone), 1U);
+  ASSERT_EQ(s.phase(), Phase::kDriving) << s.message();
+  ASSERT_TRUE(s.goal().has_value());
+  EXPECT_EQ(count_records(out, SessionRecordKind::kGoal), 1U);
+  const link::Command* path = last_of(out, CommandKind::kWaypointPath);
+  ASSERT_NE(path, nullptr);
+  ASSERT_GE(path->waypoint_count, 1U);
+  const core::Vec2 g = s.to_odometry().apply(*s.goal());
+  EXPECT_NEAR(path->waypoints[path->waypoint_count - 1].x_m, g.x, 1e-9);
+  EXPECT_NEAR(path->waypoints[path->waypoint_count - 1].y_m, g.y, 1e-9);
+  // The goal is in the unexplored second room or the door towards it, and inside the building.
+  EXPECT_GT(s.goal()->x, 3.0);
+  EXPECT_LT(s.goal()->x, 8.0);
+  EXPECT_GT(s.goal()->y, 0.0);
+  EXPECT_LT(s.goal()->y, 3.0);
+  EXPECT_FALSE(s.candidates().empty());
+}
+
+TEST(ExplorationSession, PathIsResentAndPassedWaypointsDropped) {
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, s, out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  const double t0 = rig.t;
+  const link::Command first = *last_of(out, CommandKind::kWaypointPath);
+  out.clear();
+  s.on_tick(t0 + 0.5 * rig.params.resend_period_s, out);
+  EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 0U);
+  s.on_tick(t0 + 1.01 * rig.params.resend_period_s, out);
+  ASSERT_EQ(count_of(out, CommandKind::kWaypointPath), 1U);
+  EXPECT_EQ(last_of(out, CommandKind::kWaypointPath)->waypoint_count, first.waypoint_count);
+  if (first.waypoint_count >= 2) {
+    rig.drive_to_odometry({first.waypoints[0].x_m, first.waypoints[0].y_m});
+    s.on_status(t0 + 0.5, rig.status(), out);
+    out.clear();
+    s.on_tick(t0 + 1.0, out);
+    const link::Command* again = last_of(out, CommandKind::kWaypointPath);
+    ASSERT_NE(again, nullptr);
+    EXPECT_EQ(again->waypoint_count, first.waypoint_count - 1);
+    EXPECT_NEAR(again->waypoints[0].x_m, first.waypoints[1].x_m, 1e-12);
+  }
+}
+
+TEST(ExplorationSession, ArrivalStartsTheNextViewAndTheTransformFollowsTheDrift) {
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, s, out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  const link::Command path = *last_of(out, CommandKind::kWaypointPath);
+  rig.drive_to_odometry({path.waypoints[path.waypoint_count - 1].x_m, path.waypoints[path.waypoint_count - 1].y_m});
+  out.clear();
+  s.on_status(rig.t, rig.status(link::RobotState::kIdle), out);
+  EXPECT_EQ(s.phase(), Phase::kSensing);
+  EXPECT_EQ(count_records(out, SessionRecordKind::kArrived), 1U);
+  EXPECT_EQ(count_of(out, CommandKind::kView360), 1U);
+  // The odometry drifts from here on: the alignment must find it, and the
+  // next path must be sent in the drifted odometry frame.
+  const core::Pose2 before = rig.truth;
+  rig.drift = core::Pose2{0.05, -0.03, 0.01};
+  rig.truth = before;
+  rig.view(s, out);
+  // F's frame is the world's here (the first view had no drift), so T
+  // should be the drift: checked where the robot stands, and its angle.
+  const core::Pose2 to = s.to_odometry();
+  const core::Vec2 here = rig.truth.translation();
+  EXPECT_NEAR(to.apply(here).x, rig.drift.apply(here).x, 0.03);
+  EXPECT_NEAR(to.apply(here).y, rig.drift.apply(here).y, 0.03);
+  EXPECT_NEAR(to.theta, rig.drift.theta, 0.02);
+}
+
+TEST(ExplorationSession, GoalTimeoutAndRobotStopFailTheGoal) {
+  Rig rig;
+  rig.params.goal_timeout_s = 10.0;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, s, out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  const core::Vec2 g1 = *s.goal();
+  out.clear();
+  // The time allowed is the timeout plus twice the path's length at cruise speed (> 1 m here).
+  s.on_tick(rig.t + 10.5, out);
+  EXPECT_EQ(count_records(out, SessionRecordKind::kGoalFailed), 0U);
+  out.clear();
+  s.on_tick(rig.t + 10.5 + 2.0 * 20.0 / rig.params.cruise_speed_m_s, out);
+  EXPECT_EQ(count_records(out, SessionRecordKind::kGoalFailed), 1U);
+  EXPECT_EQ(count_of(out, CommandKind::kStop), 1U);
+  ASSERT_EQ(s.failed_goals().size(), 1U);
+  EXPECT_EQ(s.failed_goals()[0], g1);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  const core::Vec2 g2 = *s.goal();
+  EXPECT_GE(core::norm(g2 - g1), rig.planner.candidates.revisit_radius_m);
+  // kStopped right after the path was sent is the previous motion's state: kept.
+  const double t1 = rig.t + 10.5 + 2.0 * 20.0 / rig.params.cruise_speed_m_s;
+  out.clear();
+  s.on_status(t1 + 0.5, rig.status(link::RobotState::kStopped), out);
+  EXPECT_EQ(count_records(out, SessionRecordKind::kGoalFailed), 0U);
+  s.on_status(t1 + rig.params.stop_grace_s + 0.1, rig.status(link::RobotState::kStopped), out);
+  EXPECT_EQ(count_records(out, SessionRecordKind::kGoalFailed), 1U);
+  EXPECT_EQ(s.failed_goals().size(), 2U);
+}
+
+TEST(ExplorationSession, PauseHoldsTheRobotAndResumeResendsThePath) {
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, s, out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  out.clear();
+  s.on_request(rig.t, Request{7, RequestKind::kPause, {}, false}, out);
+  ASSERT_EQ(out.answers.size(), 1U);
+  EXPECT_TRUE(out.answers[0].accepted);
+  EXPECT_EQ(out.answers[0].id, 7U);
+  EXPECT_EQ(count_of(out, CommandKind::kStop), 1U);
+  EXPECT_EQ(s.phase(), Phase::kPaused);
+  out.clear();
+  s.on_tick(rig.t + 100.0, out);  // no resend, no timeout while paused
+  EXPECT_TRUE(out.commands.empty());
+  EXPECT_TRUE(out.records.empty());
+  s.on_request(rig.t + 100.0, Request{8, RequestKind::kResume, {}, false}, out);
+  EXPECT_TRUE(out.answers.at(0).accepted);
+  EXPECT_EQ(s.phase(), Phase::kDriving);
+  EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 1U);
+  out.clear();
+  s.on_request(rig.t + 101.0, Request{9, RequestKind::kResume, {}, false}, out);
+  EXPECT_FALSE(out.answers.at(0).accepted);
+}
+
+TEST(ExplorationSession, UserGoalOutsideTheSafeRegionIsRefused) {
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  s.on_connected(0.0, out);
+  out.clear();
+  s.on_request(0.0, Request{1, RequestKind::kGoTo, {1.0, 1.0}, false}, out);
+  EXPECT_FALSE(out.answers.at(0).accepted);  // no model yet
+  rig.view(s, out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  for (const core::Vec2 q : {core::Vec2{20.0, 1.5}, core::Vec2{2.0, 0.1}, core::Vec2{4.0, 2.5}}) {
+    out.clear();
+    s.on_request(rig.t, Request{2, RequestKind::kGoTo, q, false}, out);
+    ASSERT_EQ(out.answers.size(), 1U);
+    EXPECT_FALSE(out.answers[0].accepted) << q.x << "," << q.y;
+    EXPECT_NE(out.answers[0].message.find("outside"), std::string::npos) << out.answers[0].message;
+    EXPECT_TRUE(out.commands.empty());
+  }
+  out.clear();
+  s.on_request(rig.t, Request{3, RequestKind::kGoTo, {1.0, 1.0}, false}, out);
+  ASSERT_TRUE(out.answers.at(0).accepted) << out.answers[0].message;
+  ASSERT_TRUE(s.goal().has_value());
+  EXPECT_EQ(*s.goal(), (core::Vec2{1.0, 1.0}));
+  const link::Command* path = last_of(out, CommandKind::kWaypointPath);
+  ASSERT_NE(path, nullptr);
+  const core::Vec2 g = s.to_odometry().apply({1.0, 1.0});
+  EXPECT_NEAR(path->waypoints[path->waypoint_count - 1].x_m, g.x, 1e-9);
+  ASSERT_EQ(out.records.size(), 1U);
+  EXPECT_TRUE(out.records[0].user);
+}
+
+TEST(ExplorationSession, ReconnectResendsAnIncompleteViewAndKeepsItsStops) {
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  s.on_connected(0.0, out);
+  rig.view(s, out, 2);
+  const std::size_t merged = s.model().views.size();
+  EXPECT_EQ(merged, 2U);
+  out.clear();
+  s.on_disconnected(rig.t, out);
+  EXPECT_EQ(s.phase(), Phase::kWaitingForRobot);
+  s.on_tick(rig.t + 100.0, out);
+  EXPECT_TRUE(out.commands.empty());
+  s.on_connected(rig.t + 100.0, out);
+  EXPECT_EQ(count_of(out, CommandKind::kView360), 1U);
+  EXPECT_EQ(s.phase(), Phase::kSensing);
+  EXPECT_EQ(s.model().views.size(), merged);
+  rig.view(s, out);  // the robot takes the whole view again
+  EXPECT_EQ(s.views(), 1U);
+  EXPECT_EQ(s.model().views.size(), merged + 4);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  // Driving: the path goes out again at once on reconnect.
+  out.clear();
+  s.on_disconnected(rig.t, out);
+  s.on_tick(rig.t + 1.0, out);
+  EXPECT_TRUE(out.commands.empty());
+  s.on_connected(rig.t + 5.0, out);
+  EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 1U);
+}
+
+TEST(ExplorationSession, PlanNextIsRefusedDuringAViewAndReplansWhileDriving) {
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  s.on_connected(0.0, out);
+  rig.view(s, out, 2);
+  out.clear();
+  s.on_request(rig.t, Request{5, RequestKind::kPlanNext, {}, false}, out);
+  ASSERT_EQ(out.answers.size(), 1U);
+  EXPECT_FALSE(out.answers[0].accepted);
+  EXPECT_TRUE(out.commands.empty());
+  rig.view(s, out, 2, 3);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  out.clear();
+  s.on_request(rig.t + 1.0, Request{6, RequestKind::kPlanNext, {}, false}, out);
+  ASSERT_EQ(out.answers.size(), 1U);
+  EXPECT_TRUE(out.answers[0].accepted) << out.answers[0].message;
+  EXPECT_EQ(count_records(out, SessionRecordKind::kGoal), 1U);
+  EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 1U);
+  EXPECT_EQ(s.phase(), Phase::kDriving);
+}
+
+TEST(ExplorationSession, AFaultHoldsPlanningAndRepeatedFailuresEndTheRun) {
+  Rig rig;
+  rig.params.max_failed_in_row = 3;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, s, out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  out.clear();
+  const double t1 = rig.t + rig.params.stop_grace_s + 0.1;
+  s.on_status(t1, rig.status(link::RobotState::kFault), out);
+  EXPECT_EQ(count_records(out, SessionRecordKind::kGoalFailed), 1U);
+  EXPECT_EQ(s.phase(), Phase::kPlanning);  // no new goal while the robot is faulted
+  EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 0U);
+  s.on_status(t1 + 1.0, rig.status(link::RobotState::kFault), out);
+  EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 0U);
+  s.on_status(t1 + 2.0, rig.status(link::RobotState::kIdle), out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 1U);
+  // Two more goals given up in a row: the run ends, the robot is stopped.
+  double t = t1 + 2.0;
+  for (int k = 0; k < 2 && s.phase() == Phase::kDriving; ++k) {
+    t += 1000.0;
+    s.on_tick(t, out);
+  }
+  EXPECT_EQ(s.phase(), Phase::kComplete);
+  EXPECT_NE(s.stop_reason().find("stuck"), std::string::npos) << s.stop_reason();
+  EXPECT_EQ(out.commands.back().kind, CommandKind::kStop);
+}
+
+TEST(ExplorationSession, MaxViewsCompletesAndStopsTheRobot) {
+  Rig rig;
+  rig.params.max_views = 1;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, s, out);
+  EXPECT_EQ(s.phase(), Phase::kComplete);
+  EXPECT_TRUE(s.finished());
+  EXPECT_EQ(s.stop_reason(), "max-views");
+  ASSERT_FALSE(out.commands.empty());
+  EXPECT_EQ(out.commands.back().kind, CommandKind::kStop);
+  EXPECT_EQ(count_records(out, SessionRecordKind::kComplete), 1U);
+  out.clear();
+  s.on_request(rig.t, Request{1, RequestKind::kPlanNext, {}, false}, out);
+  EXPECT_FALSE(out.answers.at(0).accepted);
+}
+
+TEST(ExplorationSession, ContinuousModeStreamsForDisplayOnly) {
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  s.on_connected(0.0, out);
+  out.clear();
+  s.on_request(0.0, Request{4, RequestKind::kContinuous, {}, true}, out);
+  EXPECT_TRUE(out.answers.at(0).accepted);
+  ASSERT_EQ(out.commands.size(), 2U);
+  EXPECT_EQ(out.commands[0].kind, CommandKind::kSetContinuous);
+  EXPECT_TRUE(out.commands[0].continuous);
+  EXPECT_EQ(out.commands[1].kind, CommandKind::kSetSpeedMode);
+  EXPECT_EQ(out.commands[1].scans_per_s, 5U);
+  out.clear();
+  rig.feed_model(s, 0, out);
+  rig.feed_model(s, 0, out);
+  EXPECT_TRUE(s.model().views.empty());
+  EXPECT_TRUE(out.records.empty());
+  EXPECT_EQ(s.models_streamed(), 2U);
+  EXPECT_FALSE(s.stream_model().empty());
+  // A reconnect restores continuous mode on the robot.
+  s.on_disconnected(1.0, out);
+  s.on_connected(2.0, out);
+  ASSERT_NE(last_of(out, CommandKind::kSetContinuous), nullptr);
+  EXPECT_TRUE(last_of(out, CommandKind::kSetContinuous)->continuous);
+}
+
+std::string json_of(const layout::LayoutModel& m) {
+  std::ostringstream o;
+  layout::write_model_json(m, o);
+  return o.str();
+}
+
+TEST(ExplorationSession, ReplayRebuildsTheSameModelAndResumes) {
+  Rig rig;
+  ExplorationSession a(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, a, out);
+  ASSERT_EQ(a.phase(), Phase::kDriving);
+  const link::Command path = *last_of(out, CommandKind::kWaypointPath);
+  rig.drive_to_odometry({path.waypoints[path.waypoint_count - 1].x_m, path.waypoints[path.waypoint_count - 1].y_m});
+  out.clear();
+  rig.feed_status(a, link::RobotState::kIdle, out);
+  rig.drift = core::Pose2{0.1, 0.05, -0.02};
+  rig.view(a, out, 2);  // killed in the middle of the second view
+  ASSERT_EQ(a.phase(), Phase::kSensing);
+
+  ExplorationSession b(rig.params, rig.layout, rig.planner);
+  rig.replay(b);
+  const std::size_t records = rig.journal.size();
+  EXPECT_GT(records, 6U);
+  EXPECT_EQ(json_of(b.model()), json_of(a.model()));
+  EXPECT_EQ(b.views(), a.views());
+  EXPECT_EQ(b.visited().size(), a.visited().size());
+  EXPECT_NEAR(b.to_odometry().x, a.to_odometry().x, 1e-12);
+  EXPECT_NEAR(b.to_odometry().theta, a.to_odometry().theta, 1e-12);
+  // On connecting, the restored session resumes the incomplete view.
+  Output ob;
+  b.on_connected(0.0, ob);
+  EXPECT_EQ(b.phase(), Phase::kSensing);
+  EXPECT_EQ(count_of(ob, CommandKind::kView360), 1U);
+}
+
+TEST(ExplorationSession, ReplayedGoalGetsItsPathFromTheRobotsPosition) {
+  Rig rig;
+  ExplorationSession a(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, a, out);
+  ASSERT_EQ(a.phase(), Phase::kDriving);
+  ExplorationSession b(rig.params, rig.layout, rig.planner);
+  rig.replay(b);
+  Output ob;
+  b.on_connected(0.0, ob);
+  EXPECT_EQ(b.phase(), Phase::kDriving);
+  EXPECT_EQ(count_of(ob, CommandKind::kWaypointPath), 0U);  // it waits for the robot's position
+  ASSERT_TRUE(b.goal().has_value());
+  EXPECT_EQ(*b.goal(), *a.goal());
+  b.on_status(0.1, rig.status(link::RobotState::kIdle), ob);
+  const link::Command* p = last_of(ob, CommandKind::kWaypointPath);
+  ASSERT_NE(p, nullptr);
+  const core::Vec2 g = b.to_odometry().apply(*b.goal());
+  EXPECT_NEAR(p->waypoints[p->waypoint_count - 1].x_m, g.x, 1e-9);
+}
+
+TEST(SessionRecord, RoundTripsAndRejectsBadBytes) {
+  SessionRecord r;
+  r.kind = SessionRecordKind::kModel;
+  r.model_seq = 42;
+  r.view_stop = 3;
+  r.estimate = core::Pose2{1.25, -2.5, 0.125};
+  r.merged = true;
+  r.reliable = false;
+  std::string error;
+  const auto bytes = encode_session_record(r);
+  const auto back = decode_session_record(bytes, error);
+  ASSERT_TRUE(back.has_value()) << error;
+  EXPECT_EQ(back->model_seq, 42U);
+  EXPECT_EQ(back->view_stop, 3U);
+  EXPECT_NEAR(back->estimate.x, 1.25, 1e-15);
+  EXPECT_NEAR(back->estimate.theta, 0.125, 1e-15);
+  EXPECT_TRUE(back->merged);
+  EXPECT_FALSE(back->reliable);
+  SessionRecord v;
+  v.kind = SessionRecordKind::kViewDone;
+  v.point = {3.5, 1.0};
+  v.views = 5;
+  v.path_m = 12.5;
+  const auto vb = decode_session_record(encode_session_record(v), error);
+  ASSERT_TRUE(vb.has_value()) << error;
+  EXPECT_EQ(vb->views, 5U);
+  EXPECT_NEAR(vb->path_m, 12.5, 1e-12);
+  EXPECT_NEAR(vb->point.x, 3.5, 1e-12);
+  const std::string junk = "{\"kind\":\"model\",\"model_seq\":1}";
+  EXPECT_FALSE(decode_session_record(std::span(reinterpret_cast<const std::uint8_t*>(junk.data()), junk.size()), error));
+  EXPECT_NE(error.find("missing"), std::string::npos);
+  const std::string other = "not json";
+  EXPECT_FALSE(decode_session_record(std::span(reinterpret_cast<const std::uint8_t*>(other.data()), other.size()), error));
+}
+
+}  // namespace
+}  // namespace nbvscout::explorer

@@ -1,0 +1,184 @@
+// Alignment on hand-made scenes: a known transform recovered from a poor
+// prior, and the parallel-corridor case (odometry and endpoints).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "offboard/layout/layout_builder.hpp"
+#include "tests/support/scene.hpp"
+
+namespace nbvscout::layout {
+namespace {
+
+using test::Scene;
+
+Scene room_with_features() {
+  Scene s;
+  s.box({-3.0, -2.0}, {5.0, 3.0});
+  s.box({1.0, 0.8}, {1.6, 1.4});                // a pillar
+  s.walls.push_back({{3.0, -2.0}, {3.0, -1.0}});  // a partition
+  s.walls.push_back({{3.0, -1.0}, {3.3, -1.0}});
+  return s;
+}
+
+struct Result {
+  AlignmentResult alignment;
+  core::Pose2 truth;
+};
+
+// Merges view A at its true pose, then aligns view B from `prior`.
+Result align_second_view(const Scene& scene, const core::Pose2& a, const core::Pose2& b, const core::Pose2& prior,
+                         double noise_m = 0.01) {
+  LayoutParams params;
+  std::mt19937 rng(7);
+  test::ScanSpec spec;
+  spec.noise_sigma_m = noise_m;
+  LayoutBuilder builder(params);
+  (void)builder.add_at(test::local_model(scene, a, params, spec, &rng), a, false);
+  const StepReport r = builder.add_at(test::local_model(scene, b, params, spec, &rng), prior, true);
+  EXPECT_TRUE(r.aligned);
+  return Result{r.alignment, b};
+}
+
+TEST(Alignment, RecoversAKnownTransformFromAPoorPrior) {
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.8, 0.3, 0.35};
+  const core::Pose2 prior{b.x + 0.25, b.y - 0.2, b.theta - 7.0 * kDegree};
+  const Result r = align_second_view(room_with_features(), a, b, prior);
+  ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;
+  EXPECT_FALSE(r.alignment.parallel);
+  EXPECT_NEAR(r.alignment.pose.x, b.x, 0.015);
+  EXPECT_NEAR(r.alignment.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.alignment.pose.theta, b.theta, 0.3 * kDegree);
+  EXPECT_GT(r.alignment.quality, 0.5);
+  EXPECT_LT(r.alignment.rms_m, 0.02);
+}
+
+TEST(Alignment, RandomPairsFindARotationFarFromThePrior) {
+  // 25 deg off: refining the prior alone cannot get there (match_angle is 5 deg).
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.5, -0.2, -0.3};
+  const core::Pose2 prior{b.x - 0.3, b.y + 0.3, b.theta + 25.0 * kDegree};
+  const Result r = align_second_view(room_with_features(), a, b, prior);
+  ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;
+  EXPECT_NEAR(r.alignment.pose.x, b.x, 0.015);
+  EXPECT_NEAR(r.alignment.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.alignment.pose.theta, b.theta, 0.3 * kDegree);
+  EXPECT_GT(r.alignment.hypotheses, 1U);
+}
+
+TEST(Alignment, NothingInCommonIsUnreliableAndKeepsThePrior) {
+  Scene first;
+  first.walls.push_back({{4.0, -3.0}, {4.0, 3.0}});
+  Scene elsewhere;  // B sees only a wall the layout never saw, far from A's
+  elsewhere.walls.push_back({{4.0, -3.0}, {4.0, 3.0}});
+  elsewhere.walls.push_back({{-20.0, 10.0}, {-20.0, 4.0}});
+  LayoutParams params;
+  LayoutBuilder builder(params);
+  (void)builder.add_at(test::local_model(first, core::Pose2{}, params), core::Pose2{}, false);
+  const core::Pose2 prior{-19.0, 7.0, std::numbers::pi};
+  const StepReport r = builder.add_at(test::local_model(elsewhere, core::Pose2{-19.0, 7.0, std::numbers::pi}, params), prior, true);
+  EXPECT_FALSE(r.alignment.reliable);
+  EXPECT_FALSE(r.alignment.reason.empty());
+  EXPECT_DOUBLE_EQ(r.alignment.pose.x, prior.x);
+  EXPECT_DOUBLE_EQ(r.alignment.pose.y, prior.y);
+  EXPECT_FALSE(builder.model().path.back().reliable);
+}
+
+Scene long_corridor() {
+  Scene s;
+  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
+  s.walls.push_back({{30.0, 1.0}, {-30.0, 1.0}});
+  return s;
+}
+
+TEST(Alignment, ParallelCorridorTakesTheAlongComponentFromOdometry) {
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.7, 0.1, 0.02};
+  const core::Pose2 prior{b.x + 0.15, b.y - 0.08, b.theta + 3.0 * kDegree};
+  const Result r = align_second_view(long_corridor(), a, b, prior);
+  ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;
+  EXPECT_TRUE(r.alignment.parallel);
+  EXPECT_EQ(r.alignment.along, AlongSource::kOdometry);
+  // Across the corridor and in rotation the walls decide; along it, odometry.
+  EXPECT_NEAR(r.alignment.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.alignment.pose.theta, b.theta, 0.3 * kDegree);
+  EXPECT_NEAR(r.alignment.pose.x, prior.x, 0.02);
+}
+
+TEST(Alignment, ParallelCorridorTakesTheAlongComponentFromRealEnds) {
+  Scene s;
+  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
+  s.walls.push_back({{3.0, 1.0}, {-30.0, 1.0}});  // the left wall has an opening from x = 3 to 4
+  s.walls.push_back({{30.0, 1.0}, {4.0, 1.0}});
+  s.walls.push_back({{30.0, 6.0}, {-30.0, 6.0}});  // seen through the opening, farther
+  // Close to the opening, so its ends are seen with beams ~2 cm apart.
+  const core::Pose2 a{2.0, 0.0, 0.0};
+  const core::Pose2 b{2.6, 0.05, 0.0};
+  const core::Pose2 prior{b.x + 0.15, b.y - 0.05, b.theta - 2.0 * kDegree};
+  const Result r = align_second_view(s, a, b, prior);
+  ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;
+  EXPECT_TRUE(r.alignment.parallel);
+  EXPECT_EQ(r.alignment.along, AlongSource::kEndpoints);
+  EXPECT_NEAR(r.alignment.pose.x, b.x, 0.02);
+  EXPECT_NEAR(r.alignment.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.alignment.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+TEST(Alignment, AlignsWithTheSafeRegionsSolidEdgesAsThePaperDoes) {
+  // P = the solid edges of F, instead of the views' polylines.
+  const Scene scene = room_with_features();
+  LayoutParams params;
+  LayoutBuilder builder(params);
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.7, -0.3, -0.25};
+  (void)builder.add_at(test::local_model(scene, a, params), a, false);
+  ModelAligner aligner(params.align);
+  aligner.set_model(builder.model().region);
+  const AlignmentResult r =
+      aligner.align(test::local_model(scene, b, params), core::Pose2{b.x - 0.2, b.y + 0.15, b.theta + 6.0 * kDegree});
+  ASSERT_TRUE(r.reliable) << r.reason;
+  EXPECT_NEAR(r.pose.x, b.x, 0.015);
+  EXPECT_NEAR(r.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+TEST(Alignment, ANotFinitePriorIsReportedAndNotMerged) {
+  const Scene scene = room_with_features();
+  LayoutParams params;
+  LayoutBuilder builder(params);
+  (void)builder.add_at(test::local_model(scene, core::Pose2{}, params), core::Pose2{}, false);
+  const StepReport r =
+      builder.add_at(test::local_model(scene, core::Pose2{}, params), core::Pose2{std::nan(""), 0.0, 0.0}, true);
+  EXPECT_FALSE(r.alignment.reliable);
+  EXPECT_FALSE(r.merged);
+  EXPECT_EQ(builder.model().views.size(), 1U);
+  EXPECT_TRUE(std::isfinite(builder.model().path.back().pose.x));
+}
+
+TEST(Alignment, OdometryIncrementsSeedTheBuilder) {
+  // add() composes the previous estimate with the odometry increment, whatever
+  // frame odometry is in: here it is rotated and shifted from the world.
+  const Scene scene = room_with_features();
+  LayoutParams params;
+  LayoutBuilder builder(params);
+  const core::Pose2 odo_frame{10.0, -4.0, 1.0};
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.6, 0.2, 0.2};
+  (void)builder.add(test::local_model(scene, a, params), odo_frame.compose(a));
+  const StepReport r = builder.add(test::local_model(scene, b, params), odo_frame.compose(b));
+  // The world frame is odometry's at the first position.
+  const core::Pose2 expected = odo_frame.compose(b);
+  EXPECT_NEAR(r.prior.x, expected.x, 1e-9);
+  EXPECT_NEAR(r.prior.y, expected.y, 1e-9);
+  ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;
+  EXPECT_NEAR(r.alignment.pose.x, expected.x, 0.01);
+  EXPECT_NEAR(r.alignment.pose.y, expected.y, 0.01);
+  EXPECT_NEAR(r.alignment.pose.theta, expected.theta, 0.2 * kDegree);
+  EXPECT_EQ(builder.model().path.size(), 2U);
+  EXPECT_EQ(builder.model().views.size(), 2U);
+}
+
+}  // namespace
+}  // namespace nbvscout::layout

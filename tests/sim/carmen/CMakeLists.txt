@@ -1,0 +1,1 @@
+nbvscout_test(carmen_reader_test SOURCES carmen_reader_test.cpp DEPS nbvscout_carmen)
