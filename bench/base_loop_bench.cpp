@@ -35,9 +35,9 @@ std::int64_t monotonic_ns() {
 
 void BM_ControllerCycle(benchmark::State& state) {
   const base::BaseConfig config;
-  sim::DriveEmulatorOptions options;
+  drive_emulator::DriveEmulatorOptions options;
   options.base = config;
-  sim::DriveEmulator emulator(options);
+  drive_emulator::DriveEmulator emulator(options);
   base::BaseController controller;
   if (controller.configure(config) != base::ConfigError::kOk) {
     state.SkipWithError("configure failed");
@@ -73,17 +73,17 @@ BENCHMARK(BM_ControllerCycle);
 void BM_Loop50Hz(benchmark::State& state) {
   const base::BaseConfig config;
   const std::string name = "bench-" + std::to_string(::getpid());
-  hal::VirtualCanBus master_bus;
-  hal::VirtualCanBus drive_bus;
-  if (master_bus.open(name, {}) != hal::VirtualCanBus::OpenStatus::kOk ||
-      drive_bus.open(name, {}) != hal::VirtualCanBus::OpenStatus::kOk) {
+  hal::can::VirtualCanBus master_bus;
+  hal::can::VirtualCanBus drive_bus;
+  if (master_bus.open(name, {}) != hal::can::VirtualCanBus::OpenStatus::kOk ||
+      drive_bus.open(name, {}) != hal::can::VirtualCanBus::OpenStatus::kOk) {
     state.SkipWithError("virtual bus");
     return;
   }
-  sim::DriveEmulatorOptions options;
+  drive_emulator::DriveEmulatorOptions options;
   options.base = config;
-  sim::DriveEmulator emulator(options);
-  sim::EmulatorNode node(drive_bus, emulator);
+  drive_emulator::DriveEmulator emulator(options);
+  drive_emulator::EmulatorNode node(drive_bus, emulator);
   std::mutex mutex;
   std::atomic<bool> stop{false};
   node.power_on(monotonic_ns());

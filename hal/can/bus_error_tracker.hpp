@@ -17,7 +17,7 @@
 #include "core/can_frame.hpp"
 #include "hal/can/can_bus.hpp"
 
-namespace nbvscout::hal {
+namespace nbvscout::hal::can {
 
 class BusErrorTracker {
  public:
@@ -57,4 +57,4 @@ class BusErrorTracker {
   BusState state_ = BusState::kErrorActive;
 };
 
-}  // namespace nbvscout::hal
+}  // namespace nbvscout::hal::can

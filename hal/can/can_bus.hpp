@@ -27,7 +27,7 @@
 
 #include "core/can_frame.hpp"
 
-namespace nbvscout::hal {
+namespace nbvscout::hal::can {
 
 enum class BusState : std::uint8_t { kErrorActive, kErrorWarning, kErrorPassive, kBusOff };
 
@@ -69,4 +69,4 @@ class CanBus {
   [[nodiscard]] virtual int poll_fd() const noexcept = 0;
 };
 
-}  // namespace nbvscout::hal
+}  // namespace nbvscout::hal::can

@@ -12,7 +12,7 @@
 
 #include "hal/os/pid_text.hpp"
 
-namespace nbvscout::hal {
+namespace nbvscout::hal::can {
 
 std::string CanNodeLock::lock_name(std::string_view interface, std::span<const std::uint8_t> nodes) {
   std::vector<std::uint8_t> sorted(nodes.begin(), nodes.end());
@@ -79,4 +79,4 @@ void CanNodeLock::release() noexcept {
   fd_ = -1;
 }
 
-}  // namespace nbvscout::hal
+}  // namespace nbvscout::hal::can

@@ -24,7 +24,7 @@
 #include <string>
 #include <string_view>
 
-namespace nbvscout::hal {
+namespace nbvscout::hal::can {
 
 class CanNodeLock {
  public:
@@ -57,4 +57,4 @@ class CanNodeLock {
   int error_ = 0;
 };
 
-}  // namespace nbvscout::hal
+}  // namespace nbvscout::hal::can

@@ -18,7 +18,7 @@
 
 #include "core/can_frame.hpp"
 
-namespace nbvscout::hal::linux_frame {
+namespace nbvscout::hal::can::linux_frame {
 
 [[nodiscard]] inline can_frame to_linux(const core::CanFrame& f) noexcept {
   can_frame out{};
@@ -86,4 +86,4 @@ enum class ReadResult : std::uint8_t { kFrame, kEmpty, kError, kMalformed };
   return ReadResult::kFrame;
 }
 
-}  // namespace nbvscout::hal::linux_frame
+}  // namespace nbvscout::hal::can::linux_frame

@@ -12,7 +12,7 @@
 
 #include "hal/can/linux_frame.hpp"
 
-namespace nbvscout::hal {
+namespace nbvscout::hal::can {
 
 SocketCanBus::~SocketCanBus() { close(); }
 
@@ -140,4 +140,4 @@ const char* describe(SocketCanBus::OpenStatus s) noexcept {
   return "unknown";
 }
 
-}  // namespace nbvscout::hal
+}  // namespace nbvscout::hal::can

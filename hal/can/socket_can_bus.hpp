@@ -20,7 +20,7 @@
 #include "hal/can/bus_error_tracker.hpp"
 #include "hal/can/can_bus.hpp"
 
-namespace nbvscout::hal {
+namespace nbvscout::hal::can {
 
 class SocketCanBus final : public CanBus {
  public:
@@ -57,4 +57,4 @@ class SocketCanBus final : public CanBus {
 
 [[nodiscard]] const char* describe(SocketCanBus::OpenStatus s) noexcept;
 
-}  // namespace nbvscout::hal
+}  // namespace nbvscout::hal::can

@@ -11,7 +11,7 @@
 
 #include "hal/can/linux_frame.hpp"
 
-namespace nbvscout::hal {
+namespace nbvscout::hal::can {
 
 VirtualCanBus::~VirtualCanBus() { close(); }
 
@@ -139,4 +139,4 @@ const char* describe(VirtualCanBus::OpenStatus s) noexcept {
   return "unknown";
 }
 
-}  // namespace nbvscout::hal
+}  // namespace nbvscout::hal::can

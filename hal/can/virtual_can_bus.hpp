@@ -29,7 +29,7 @@
 #include "hal/can/bus_error_tracker.hpp"
 #include "hal/can/can_bus.hpp"
 
-namespace nbvscout::hal {
+namespace nbvscout::hal::can {
 
 class VirtualCanBus final : public CanBus {
  public:
@@ -67,4 +67,4 @@ class VirtualCanBus final : public CanBus {
 
 [[nodiscard]] const char* describe(VirtualCanBus::OpenStatus s) noexcept;
 
-}  // namespace nbvscout::hal
+}  // namespace nbvscout::hal::can

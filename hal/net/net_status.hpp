@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string_view>
 
-namespace nbvscout::net {
+namespace nbvscout::hal::net {
 
 enum class [[nodiscard]] NetStatus : std::uint8_t {
   kOk,
@@ -37,4 +37,4 @@ struct [[nodiscard]] IoResult {
   std::size_t bytes = 0;
 };
 
-}  // namespace nbvscout::net
+}  // namespace nbvscout::hal::net

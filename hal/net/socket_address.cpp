@@ -5,7 +5,7 @@
 #include <array>
 #include <cstring>
 
-namespace nbvscout::net {
+namespace nbvscout::hal::net {
 
 std::optional<SocketAddress> SocketAddress::parse(std::string_view host, std::uint16_t port) noexcept {
   std::array<char, INET6_ADDRSTRLEN + 1> text{};
@@ -29,4 +29,4 @@ std::optional<SocketAddress> SocketAddress::parse(std::string_view host, std::ui
   return std::nullopt;
 }
 
-}  // namespace nbvscout::net
+}  // namespace nbvscout::hal::net

@@ -13,7 +13,7 @@
 #include <optional>
 #include <string_view>
 
-namespace nbvscout::net {
+namespace nbvscout::hal::net {
 
 class SocketAddress {
  public:
@@ -28,4 +28,4 @@ class SocketAddress {
   socklen_t length_ = 0;
 };
 
-}  // namespace nbvscout::net
+}  // namespace nbvscout::hal::net

@@ -7,7 +7,7 @@
 
 #include <cerrno>
 
-namespace nbvscout::net {
+namespace nbvscout::hal::net {
 
 NetStatus TcpListener::listen(const SocketAddress& address, int backlog) noexcept {
   close();
@@ -53,4 +53,4 @@ void TcpListener::close() noexcept {
   port_ = 0;
 }
 
-}  // namespace nbvscout::net
+}  // namespace nbvscout::hal::net

@@ -13,7 +13,7 @@
 #include "hal/net/socket_address.hpp"
 #include "hal/net/tcp_socket.hpp"
 
-namespace nbvscout::net {
+namespace nbvscout::hal::net {
 
 class TcpListener {
  public:
@@ -36,4 +36,4 @@ class TcpListener {
   std::uint16_t port_ = 0;
 };
 
-}  // namespace nbvscout::net
+}  // namespace nbvscout::hal::net

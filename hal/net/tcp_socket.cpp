@@ -8,7 +8,7 @@
 #include <cerrno>
 #include <utility>
 
-namespace nbvscout::net {
+namespace nbvscout::hal::net {
 
 TcpSocket::TcpSocket(TcpSocket&& other) noexcept
     : fd_(std::exchange(other.fd_, -1)), error_(other.error_) {}
@@ -96,4 +96,4 @@ void TcpSocket::abort() noexcept {
   close();
 }
 
-}  // namespace nbvscout::net
+}  // namespace nbvscout::hal::net

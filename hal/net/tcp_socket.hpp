@@ -19,7 +19,7 @@
 #include "hal/net/net_status.hpp"
 #include "hal/net/socket_address.hpp"
 
-namespace nbvscout::net {
+namespace nbvscout::hal::net {
 
 class TcpSocket {
  public:
@@ -47,4 +47,4 @@ class TcpSocket {
   int error_ = 0;
 };
 
-}  // namespace nbvscout::net
+}  // namespace nbvscout::hal::net

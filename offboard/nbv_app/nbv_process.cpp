@@ -107,13 +107,13 @@ std::optional<int> NbvProcess::setup(const NbvOptions& o) {
     return 1;
   }
   const std::uint16_t port = o.link_port ? *o.link_port : config_.link.server_port;
-  const std::optional<net::SocketAddress> address = net::SocketAddress::parse(config_.link.listen_host, port);
+  const std::optional<hal::net::SocketAddress> address = hal::net::SocketAddress::parse(config_.link.listen_host, port);
   if (!address) {
     spdlog::error("link.listen_host '{}' is not a numeric address", config_.link.listen_host);
     return 2;
   }
   driver_ = std::make_unique<link::LinkServerDriver>(*server_);
-  if (driver_->listen(*address) != net::NetStatus::kOk) {
+  if (driver_->listen(*address) != hal::net::NetStatus::kOk) {
     spdlog::error("cannot listen on {}:{}: {}", config_.link.listen_host, port, std::strerror(driver_->last_error()));
     return 1;
   }

@@ -41,11 +41,8 @@
 #include "offboard/monitor/monitor_hub.hpp"
 #include "offboard/monitor/monitor_server.hpp"
 #include "offboard/nbv_app/offboard_config.hpp"
+#include "offboard_link/driver/link_server_driver.hpp"
 #include "offboard_link/link_server.hpp"
-
-namespace nbvscout::link {
-class LinkServerDriver;
-}
 
 namespace nbvscout::nbv_app {
 

@@ -27,11 +27,11 @@ void LinkClientDriver::service(TimePoint now) noexcept {
     ++counters_.connect_attempts;
     client_.on_connect_started(now);
     switch (socket_.connect(server_)) {
-      case net::NetStatus::kOk:
+      case hal::net::NetStatus::kOk:
         phase_ = Phase::kConnected;
         client_.on_connected(now);
         break;
-      case net::NetStatus::kInProgress:
+      case hal::net::NetStatus::kInProgress:
         phase_ = Phase::kConnecting;
         break;
       default:
@@ -41,20 +41,20 @@ void LinkClientDriver::service(TimePoint now) noexcept {
     }
   }
   if (phase_ == Phase::kConnecting) {
-    const net::NetStatus s = socket_.finish_connect();
-    if (s == net::NetStatus::kOk) {
+    const hal::net::NetStatus s = socket_.finish_connect();
+    if (s == hal::net::NetStatus::kOk) {
       phase_ = Phase::kConnected;
       client_.on_connected(now);
-    } else if (s != net::NetStatus::kInProgress) {
+    } else if (s != hal::net::NetStatus::kInProgress) {
       ++counters_.connect_failures;
       lost(now);
     }
   }
   if (phase_ == Phase::kConnected) {
     for (std::size_t i = 0; i < kMaxReadsPerService; ++i) {
-      const net::IoResult r = socket_.read(rx_);
-      if (r.status == net::NetStatus::kWouldBlock) break;
-      if (r.status != net::NetStatus::kOk) {
+      const hal::net::IoResult r = socket_.read(rx_);
+      if (r.status == hal::net::NetStatus::kWouldBlock) break;
+      if (r.status != hal::net::NetStatus::kOk) {
         ++counters_.read_errors;
         lost(now);
         break;
@@ -78,9 +78,9 @@ void LinkClientDriver::write_pending(TimePoint now) noexcept {
   while (true) {
     const std::span<const std::uint8_t> data = client_.pending_tx();
     if (data.empty()) return;
-    const net::IoResult w = socket_.write(data);
-    if (w.status == net::NetStatus::kWouldBlock) return;
-    if (w.status != net::NetStatus::kOk) {
+    const hal::net::IoResult w = socket_.write(data);
+    if (w.status == hal::net::NetStatus::kWouldBlock) return;
+    if (w.status != hal::net::NetStatus::kOk) {
       ++counters_.write_errors;
       lost(now);
       return;

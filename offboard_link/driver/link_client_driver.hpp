@@ -40,7 +40,7 @@ class LinkClientDriver {
 
   static constexpr std::size_t kMaxReadsPerService = 16;
 
-  LinkClientDriver(const net::SocketAddress& server, LinkClient& client) noexcept
+  LinkClientDriver(const hal::net::SocketAddress& server, LinkClient& client) noexcept
       : server_(server), client_(client) {}
 
   // What to poll for (fd -1 while there is no socket: poll ignores it).
@@ -57,9 +57,9 @@ class LinkClientDriver {
   void lost(TimePoint now) noexcept;
   void write_pending(TimePoint now) noexcept;
 
-  net::SocketAddress server_;
+  hal::net::SocketAddress server_;
   LinkClient& client_;
-  net::TcpSocket socket_;
+  hal::net::TcpSocket socket_;
   Phase phase_ = Phase::kNone;
   std::array<std::uint8_t, 4096> rx_{};
   Counters counters_{};

@@ -29,18 +29,18 @@ void LinkServerDriver::run_once(std::chrono::milliseconds timeout, TimePoint now
   }
   (void)::poll(fds.data(), fds.size(), static_cast<int>(timeout.count()));
 
-  while (std::optional<net::TcpSocket> s = listener_.accept()) {
+  while (std::optional<hal::net::TcpSocket> s = listener_.accept()) {
     const LinkServer::ConnectionId id = next_id_++;
     sockets_.emplace(id, std::move(*s));
     server_.on_accepted(id, now);
   }
   std::vector<LinkServer::ConnectionId> gone;
   for (const LinkServer::ConnectionId id : ids) {
-    net::TcpSocket& socket = sockets_.at(id);
+    hal::net::TcpSocket& socket = sockets_.at(id);
     while (true) {
-      const net::IoResult r = socket.read(rx_);
-      if (r.status == net::NetStatus::kWouldBlock) break;
-      if (r.status != net::NetStatus::kOk) {
+      const hal::net::IoResult r = socket.read(rx_);
+      if (r.status == hal::net::NetStatus::kWouldBlock) break;
+      if (r.status != hal::net::NetStatus::kOk) {
         gone.push_back(id);
         break;
       }
@@ -55,9 +55,9 @@ void LinkServerDriver::run_once(std::chrono::milliseconds timeout, TimePoint now
     while (true) {
       const std::span<const std::uint8_t> data = server_.pending_tx(id);
       if (data.empty()) break;
-      const net::IoResult w = socket.write(data);
-      if (w.status == net::NetStatus::kWouldBlock) break;
-      if (w.status != net::NetStatus::kOk) {
+      const hal::net::IoResult w = socket.write(data);
+      if (w.status == hal::net::NetStatus::kWouldBlock) break;
+      if (w.status != hal::net::NetStatus::kOk) {
         gone.push_back(id);
         break;
       }

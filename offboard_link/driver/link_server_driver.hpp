@@ -30,7 +30,7 @@ class LinkServerDriver {
  public:
   explicit LinkServerDriver(LinkServer& server) : server_(server), rx_(16384) {}
 
-  net::NetStatus listen(const net::SocketAddress& address) noexcept { return listener_.listen(address); }
+  hal::net::NetStatus listen(const hal::net::SocketAddress& address) noexcept { return listener_.listen(address); }
   [[nodiscard]] std::uint16_t port() const noexcept { return listener_.port(); }
   [[nodiscard]] int last_error() const noexcept { return listener_.last_error(); }
   [[nodiscard]] std::size_t connections() const noexcept { return sockets_.size(); }
@@ -43,8 +43,8 @@ class LinkServerDriver {
   void close(LinkServer::ConnectionId id);
 
   LinkServer& server_;
-  net::TcpListener listener_;
-  std::map<LinkServer::ConnectionId, net::TcpSocket> sockets_;
+  hal::net::TcpListener listener_;
+  std::map<LinkServer::ConnectionId, hal::net::TcpSocket> sockets_;
   LinkServer::ConnectionId next_id_ = 1;
   std::vector<std::uint8_t> rx_;
 };

@@ -34,14 +34,14 @@ std::int64_t to_ns(link::TimePoint t) noexcept {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
 }
 
-base::BusHealth health(hal::BusState s) noexcept {
+base::BusHealth health(hal::can::BusState s) noexcept {
   switch (s) {
-    case hal::BusState::kBusOff:
+    case hal::can::BusState::kBusOff:
       return base::BusHealth::kBusOff;
-    case hal::BusState::kErrorPassive:
+    case hal::can::BusState::kErrorPassive:
       return base::BusHealth::kErrorPassive;
-    case hal::BusState::kErrorActive:
-    case hal::BusState::kErrorWarning:
+    case hal::can::BusState::kErrorActive:
+    case hal::can::BusState::kErrorWarning:
       break;
   }
   return base::BusHealth::kOk;
@@ -59,8 +59,8 @@ bool OnboardLoop::configure(std::string& error) {
     return false;
   }
   const std::string where = config_.path.string() + ": ";
-  const std::optional<net::SocketAddress> server =
-      net::SocketAddress::parse(config_.link.server_host, config_.link.server_port);
+  const std::optional<hal::net::SocketAddress> server =
+      hal::net::SocketAddress::parse(config_.link.server_host, config_.link.server_port);
   if (!server) {
     error = where + "link.link.server_host: not a numeric address: " + config_.link.server_host;
     return false;
@@ -81,10 +81,10 @@ bool OnboardLoop::configure(std::string& error) {
     return false;
   }
   if (config_.base.can.backend == "socketcan") {
-    socket_can_ = std::make_unique<hal::SocketCanBus>();
+    socket_can_ = std::make_unique<hal::can::SocketCanBus>();
     bus_ = socket_can_.get();
   } else {
-    virtual_can_ = std::make_unique<hal::VirtualCanBus>();
+    virtual_can_ = std::make_unique<hal::can::VirtualCanBus>();
     bus_ = virtual_can_.get();
   }
 
@@ -173,27 +173,27 @@ bool OnboardLoop::activate(const ActivateOptions& options, hal::os::RealtimeOutc
   }
   const std::array<std::uint8_t, 2> nodes{config_.base.base.left.node_id, config_.base.base.right.node_id};
   switch (can_lock_.acquire(lock_dir, interface, nodes)) {
-    case hal::CanNodeLock::Status::kOk:
+    case hal::can::CanNodeLock::Status::kOk:
       break;
-    case hal::CanNodeLock::Status::kHeld:
+    case hal::can::CanNodeLock::Status::kHeld:
       device_locked_ = true;
       error = "CAN interface " + interface + " nodes " + std::to_string(nodes[0]) + " and " +
               std::to_string(nodes[1]) + " are driven by " +
               (can_lock_.holder_pid() > 0 ? "PID " + std::to_string(can_lock_.holder_pid()) : "another process") +
               " (lock file " + can_lock_.path().string() + "): is another nbvscout-onboard running?";
       return false;
-    case hal::CanNodeLock::Status::kError:
+    case hal::can::CanNodeLock::Status::kError:
       error = "CAN interface " + interface + ": cannot take its lock file " + can_lock_.path().string() + ": " +
               std::strerror(can_lock_.last_error()) + " (runtime.lock_dir)";
       return false;
   }
   if (socket_can_) {
-    if (const auto s = socket_can_->open(interface, {}); s != hal::SocketCanBus::OpenStatus::kOk) {
-      error = "CAN interface " + interface + ": " + hal::describe(s);
+    if (const auto s = socket_can_->open(interface, {}); s != hal::can::SocketCanBus::OpenStatus::kOk) {
+      error = "CAN interface " + interface + ": " + hal::can::describe(s);
       return false;
     }
-  } else if (const auto s = virtual_can_->open(interface, {}); s != hal::VirtualCanBus::OpenStatus::kOk) {
-    error = "virtual CAN bus " + interface + ": " + hal::describe(s);
+  } else if (const auto s = virtual_can_->open(interface, {}); s != hal::can::VirtualCanBus::OpenStatus::kOk) {
+    error = "virtual CAN bus " + interface + ": " + hal::can::describe(s);
     return false;
   }
 
@@ -302,12 +302,12 @@ void OnboardLoop::drain_can() noexcept {
   core::TimedCanFrame frame;
   std::size_t n = 0;
   for (; n < kMaxCanFramesPerWake; ++n) {
-    const hal::ReceiveStatus s = bus_->receive(frame);
-    if (s == hal::ReceiveStatus::kEmpty) break;
-    if (s == hal::ReceiveStatus::kFrame) {
+    const hal::can::ReceiveStatus s = bus_->receive(frame);
+    if (s == hal::can::ReceiveStatus::kEmpty) break;
+    if (s == hal::can::ReceiveStatus::kFrame) {
       ++counters_.can_rx_frames;
       controller_->read(frame.frame, now_ns_);
-    } else if (s == hal::ReceiveStatus::kError) {
+    } else if (s == hal::can::ReceiveStatus::kError) {
       ++counters_.can_rx_errors;
     }
   }
@@ -576,7 +576,7 @@ void OnboardLoop::write() noexcept {
   if (!control_pending_) return;
   control_pending_ = false;
   for (const core::CanFrame& f : tx_) {
-    if (bus_->send(f) == hal::SendStatus::kOk) {
+    if (bus_->send(f) == hal::can::SendStatus::kOk) {
       ++counters_.can_tx_frames;
     } else {
       ++counters_.can_tx_refused;

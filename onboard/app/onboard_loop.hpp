@@ -211,12 +211,12 @@ class OnboardLoop {
 
   // Devices (hal/). The locks are declared first, so they go last.
   hal::serial::UucpLock serial_lock_;
-  hal::CanNodeLock can_lock_;
+  hal::can::CanNodeLock can_lock_;
   bool device_locked_ = false;
   std::unique_ptr<hal::serial::SerialPort> port_;
-  std::unique_ptr<hal::SocketCanBus> socket_can_;
-  std::unique_ptr<hal::VirtualCanBus> virtual_can_;
-  hal::CanBus* bus_ = nullptr;
+  std::unique_ptr<hal::can::SocketCanBus> socket_can_;
+  std::unique_ptr<hal::can::VirtualCanBus> virtual_can_;
+  hal::can::CanBus* bus_ = nullptr;
   hal::os::TimerFd timer_;
   hal::os::SignalFd signals_;
   hal::os::Poller poller_;

@@ -185,7 +185,7 @@ std::string check_composition(const RobotConfig& c) {
     return "base.follower.rotate_speed_radps: must not exceed link limits.max_turn_rate_rad_s (" +
            text_of(lim.max_turn_rate_rad_s) + " rad/s), got " + text_of(b.follower.rotate_speed_radps);
   }
-  if (!net::SocketAddress::parse(c.link.server_host, c.link.server_port)) {
+  if (!hal::net::SocketAddress::parse(c.link.server_host, c.link.server_port)) {
     return "link.link.server_host: must be a numeric IPv4 or IPv6 address (no DNS on the robot), got '" +
            c.link.server_host + "'";
   }

@@ -2,7 +2,7 @@
 // style: configure() once (validation, derived constants), start() the bring-
 // up, then every loop period read() each received frame, update(), write()
 // the frames to send. It never allocates, never throws, never blocks, and it
-// sees no file descriptor (base_loop.hpp moves its frames to a hal::CanBus).
+// sees no file descriptor (base_loop.hpp moves its frames to a hal::can::CanBus).
 //
 // It owns two DriveChannels (NMT + SDO bring-up, PDOs, heartbeat consumer),
 // acts as the network's SYNC producer (one SYNC per cycle, after the RPDOs,

@@ -1,4 +1,4 @@
-// BaseLoop: one control period of the base, between a hal::CanBus and the
+// BaseLoop: one control period of the base, between a hal::can::CanBus and the
 // BaseController: drain the bus (at most kMaxFramesPerTick frames, so a
 // babbling node cannot stall the loop), pass the bus's error state on, run
 // update(), and send what write() produced. The loop's timing (the 50 Hz
@@ -27,18 +27,18 @@ class BaseLoop {
  public:
   static constexpr std::size_t kMaxFramesPerTick = 64;
 
-  BaseLoop(hal::CanBus& bus, BaseController& controller) noexcept : bus_(&bus), controller_(&controller) {}
+  BaseLoop(hal::can::CanBus& bus, BaseController& controller) noexcept : bus_(&bus), controller_(&controller) {}
 
   void tick(std::int64_t now_ns) noexcept {
     core::TimedCanFrame frame;
     std::size_t n = 0;
     for (; n < kMaxFramesPerTick; ++n) {
-      const hal::ReceiveStatus s = bus_->receive(frame);
-      if (s == hal::ReceiveStatus::kEmpty) break;
-      if (s == hal::ReceiveStatus::kFrame) {
+      const hal::can::ReceiveStatus s = bus_->receive(frame);
+      if (s == hal::can::ReceiveStatus::kEmpty) break;
+      if (s == hal::can::ReceiveStatus::kFrame) {
         ++counters_.rx_frames;
         controller_->read(frame.frame, now_ns);
-      } else if (s == hal::ReceiveStatus::kError) {
+      } else if (s == hal::can::ReceiveStatus::kError) {
         ++counters_.rx_errors;
       }
     }
@@ -48,7 +48,7 @@ class BaseLoop {
     TxQueue out;
     controller_->write(out);
     for (const core::CanFrame& f : out) {
-      if (bus_->send(f) == hal::SendStatus::kOk) {
+      if (bus_->send(f) == hal::can::SendStatus::kOk) {
         ++counters_.tx_frames;
       } else {
         controller_->note_tx_dropped();
@@ -59,20 +59,20 @@ class BaseLoop {
   [[nodiscard]] const LoopCounters& counters() const noexcept { return counters_; }
 
  private:
-  static BusHealth health(hal::BusState s) noexcept {
+  static BusHealth health(hal::can::BusState s) noexcept {
     switch (s) {
-      case hal::BusState::kBusOff:
+      case hal::can::BusState::kBusOff:
         return BusHealth::kBusOff;
-      case hal::BusState::kErrorPassive:
+      case hal::can::BusState::kErrorPassive:
         return BusHealth::kErrorPassive;
-      case hal::BusState::kErrorActive:
-      case hal::BusState::kErrorWarning:
+      case hal::can::BusState::kErrorActive:
+      case hal::can::BusState::kErrorWarning:
         break;
     }
     return BusHealth::kOk;
   }
 
-  hal::CanBus* bus_;
+  hal::can::CanBus* bus_;
   BaseController* controller_;
   LoopCounters counters_{};
 };

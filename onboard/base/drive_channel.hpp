@@ -41,7 +41,7 @@
 
 namespace nbvscout::base {
 
-using TxQueue = StaticVector<core::CanFrame, 16>;
+using TxQueue = common::StaticVector<core::CanFrame, 16>;
 
 struct DriveSetup {
   std::uint8_t node_id = 1;

@@ -70,7 +70,7 @@ class PathFollower {
   double profile_accel_ = 0.8;
   double profile_alpha_ = 2.4;
   double max_w_ = 1.5;
-  StaticVector<Waypoint, kMaxWaypoints> path_;
+  common::StaticVector<Waypoint, kMaxWaypoints> path_;
   std::size_t index_ = 0;
   Waypoint segment_start_{};
   double target_heading_ = 0.0;  // continuous (unwrapped) heading for a rotation

@@ -14,7 +14,7 @@
 #include <span>
 #include <type_traits>
 
-namespace nbvscout {
+namespace nbvscout::common {
 
 template <typename T, std::size_t N>
 class StaticVector {
@@ -79,4 +79,4 @@ class StaticVector {
   std::size_t size_ = 0;
 };
 
-}  // namespace nbvscout
+}  // namespace nbvscout::common

@@ -45,9 +45,9 @@ struct Polyline {
 
 template <std::size_t N>
 struct BasicFitResult {
-  StaticVector<core::Point2f, N> vertices;
-  StaticVector<Polyline, N / 2 + 1> polylines;
-  StaticVector<std::uint16_t, N> discarded;  // valid beams left out of every polyline
+  common::StaticVector<core::Point2f, N> vertices;
+  common::StaticVector<Polyline, N / 2 + 1> polylines;
+  common::StaticVector<std::uint16_t, N> discarded;  // valid beams left out of every polyline
   std::uint16_t valid_beams = 0;
   std::uint16_t clusters = 0;
   std::uint16_t refinements_kept = 0;      // clusters whose TLS vertices met the bound
@@ -155,7 +155,7 @@ class BasicScanFitter {
   }
 
   FitParams params_;
-  StaticVector<core::BeamPoint, N> points_;
+  common::StaticVector<core::BeamPoint, N> points_;
   std::array<Cluster, N> clusters_{};
   std::array<std::uint16_t, N> breaks_{};
   std::array<IndexRange, N> stack_{};

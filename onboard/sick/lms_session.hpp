@@ -129,7 +129,7 @@ struct Action {
   enum class Kind : std::uint8_t { kOpenPort, kSetBaud, kSend };
   Kind kind = Kind::kSend;
   std::uint32_t baud = 0;
-  StaticVector<std::uint8_t, kMaxRequestBytes> bytes;
+  common::StaticVector<std::uint8_t, kMaxRequestBytes> bytes;
 };
 
 class LmsSession {
@@ -207,7 +207,7 @@ class LmsSession {
     double deadline = 0.0;
     double timeout = 0.0;
     std::uint8_t retries_left = 0;
-    StaticVector<std::uint8_t, kMaxRequestBytes> bytes;
+    common::StaticVector<std::uint8_t, kMaxRequestBytes> bytes;
   };
 
   void push(Action::Kind kind, std::uint32_t baud, const std::uint8_t* bytes, std::size_t n) noexcept;

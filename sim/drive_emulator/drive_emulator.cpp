@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace nbvscout::sim {
+namespace nbvscout::drive_emulator {
 
 DriveEmulator::DriveEmulator(const DriveEmulatorOptions& options)
     : options_(options),
@@ -53,4 +53,4 @@ void DriveEmulator::on_frame(const core::CanFrame& f, std::int64_t now_ns, Frame
   right_.on_frame(f, now_ns, out);
 }
 
-}  // namespace nbvscout::sim
+}  // namespace nbvscout::drive_emulator

@@ -28,7 +28,7 @@
 #include "sim/drive_emulator/emulated_drive.hpp"
 #include "sim/drive_emulator/wheel_travel_sink.hpp"
 
-namespace nbvscout::sim {
+namespace nbvscout::drive_emulator {
 
 struct DriveEmulatorOptions {
   base::BaseConfig base;              // node ids, kinematics, mounting
@@ -70,4 +70,4 @@ class DriveEmulator {
   bool started_ = false;
 };
 
-}  // namespace nbvscout::sim
+}  // namespace nbvscout::drive_emulator

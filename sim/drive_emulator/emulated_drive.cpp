@@ -7,7 +7,7 @@
 #include "onboard/canopen/cob_id.hpp"
 #include "onboard/canopen/pdo.hpp"
 
-namespace nbvscout::sim {
+namespace nbvscout::drive_emulator {
 
 namespace co = canopen;
 namespace cia402 = canopen::cia402;
@@ -255,4 +255,4 @@ void EmulatedDrive::handle_sdo(const co::SdoRequest& r, Frames& out) {
   emit(co::encode_sdo_download_reply(node_, a), out);
 }
 
-}  // namespace nbvscout::sim
+}  // namespace nbvscout::drive_emulator

@@ -35,7 +35,7 @@
 #include "onboard/canopen/nmt.hpp"
 #include "onboard/canopen/sdo.hpp"
 
-namespace nbvscout::sim {
+namespace nbvscout::drive_emulator {
 
 struct EmulatedDriveOptions {
   std::uint8_t node_id = 1;
@@ -104,4 +104,4 @@ class EmulatedDrive {
   bool silent_ = false;
 };
 
-}  // namespace nbvscout::sim
+}  // namespace nbvscout::drive_emulator

@@ -1,4 +1,4 @@
-// EmulatorNode: connects a DriveEmulator to a hal::CanBus. pump() reads every
+// EmulatorNode: connects a DriveEmulator to a hal::can::CanBus. pump() reads every
 // queued frame into the emulator (each at the time of the call: frames are
 // handled as they are read, which is how a drive's firmware sees them),
 // advances it to `now`, and sends what the drives produced. The caller runs
@@ -13,11 +13,11 @@
 #include "hal/can/can_bus.hpp"
 #include "sim/drive_emulator/drive_emulator.hpp"
 
-namespace nbvscout::sim {
+namespace nbvscout::drive_emulator {
 
 class EmulatorNode {
  public:
-  EmulatorNode(hal::CanBus& bus, DriveEmulator& emulator) : bus_(&bus), emulator_(&emulator) {}
+  EmulatorNode(hal::can::CanBus& bus, DriveEmulator& emulator) : bus_(&bus), emulator_(&emulator) {}
 
   void power_on(std::int64_t now_ns) {
     emulator_->power_on(now_ns, out_);
@@ -27,9 +27,9 @@ class EmulatorNode {
   void pump(std::int64_t now_ns) {
     core::TimedCanFrame f;
     for (;;) {
-      const hal::ReceiveStatus s = bus_->receive(f);
-      if (s == hal::ReceiveStatus::kEmpty || s == hal::ReceiveStatus::kError) break;
-      if (s == hal::ReceiveStatus::kFrame) {
+      const hal::can::ReceiveStatus s = bus_->receive(f);
+      if (s == hal::can::ReceiveStatus::kEmpty || s == hal::can::ReceiveStatus::kError) break;
+      if (s == hal::can::ReceiveStatus::kFrame) {
         ++rx_frames_;
         emulator_->on_frame(f.frame, now_ns, out_);
       }
@@ -45,7 +45,7 @@ class EmulatorNode {
  private:
   void flush() {
     for (const core::CanFrame& f : out_) {
-      if (bus_->send(f) == hal::SendStatus::kOk) {
+      if (bus_->send(f) == hal::can::SendStatus::kOk) {
         ++tx_frames_;
       } else {
         ++tx_failures_;
@@ -54,7 +54,7 @@ class EmulatorNode {
     out_.clear();
   }
 
-  hal::CanBus* bus_;
+  hal::can::CanBus* bus_;
   DriveEmulator* emulator_;
   DriveEmulator::Frames out_;
   std::uint64_t rx_frames_ = 0;
@@ -62,4 +62,4 @@ class EmulatorNode {
   std::uint64_t tx_failures_ = 0;
 };
 
-}  // namespace nbvscout::sim
+}  // namespace nbvscout::drive_emulator

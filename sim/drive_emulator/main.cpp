@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   std::string config_path;
   std::string backend;
   std::string interface;
-  nbvscout::sim::DriveEmulatorOptions options;
+  nbvscout::drive_emulator::DriveEmulatorOptions options;
   double pose_rate_hz = 10.0;
   double duration_s = 0.0;
   app.add_option("--config", config_path, "base config YAML (config/base.yaml)")->required();
@@ -64,22 +64,22 @@ int main(int argc, char** argv) {
   if (!interface.empty()) loaded.can.interface = interface;
   options.base = loaded.base;
 
-  std::unique_ptr<nbvscout::hal::CanBus> bus;
+  std::unique_ptr<nbvscout::hal::can::CanBus> bus;
   if (loaded.can.backend == "socketcan") {
-    auto s = std::make_unique<nbvscout::hal::SocketCanBus>();
+    auto s = std::make_unique<nbvscout::hal::can::SocketCanBus>();
     const auto r = s->open(loaded.can.interface, {});
-    if (r != nbvscout::hal::SocketCanBus::OpenStatus::kOk) {
+    if (r != nbvscout::hal::can::SocketCanBus::OpenStatus::kOk) {
       std::fprintf(stderr, "nbvscout-drive-emulator: %s: %s\n", loaded.can.interface.c_str(),
-                   nbvscout::hal::describe(r));
+                   nbvscout::hal::can::describe(r));
       return 1;
     }
     bus = std::move(s);
   } else if (loaded.can.backend == "virtual") {
-    auto v = std::make_unique<nbvscout::hal::VirtualCanBus>();
+    auto v = std::make_unique<nbvscout::hal::can::VirtualCanBus>();
     const auto r = v->open(loaded.can.interface, {});
-    if (r != nbvscout::hal::VirtualCanBus::OpenStatus::kOk) {
+    if (r != nbvscout::hal::can::VirtualCanBus::OpenStatus::kOk) {
       std::fprintf(stderr, "nbvscout-drive-emulator: %s: %s\n", loaded.can.interface.c_str(),
-                   nbvscout::hal::describe(r));
+                   nbvscout::hal::can::describe(r));
       return 1;
     }
     bus = std::move(v);
@@ -88,8 +88,8 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  nbvscout::sim::DriveEmulator emulator(options);
-  nbvscout::sim::EmulatorNode node(*bus, emulator);
+  nbvscout::drive_emulator::DriveEmulator emulator(options);
+  nbvscout::drive_emulator::EmulatorNode node(*bus, emulator);
   const std::int64_t start = monotonic_ns();
   node.power_on(start);
   const std::int64_t pose_period = pose_rate_hz > 0.0 ? static_cast<std::int64_t>(1e9 / pose_rate_hz) : 0;
@@ -118,15 +118,15 @@ int main(int argc, char** argv) {
         std::string side;
         line >> verb >> side;
         if (verb == "quit") return 0;
-        const auto s = side == "left" ? nbvscout::sim::DriveEmulator::Side::kLeft
-                                      : nbvscout::sim::DriveEmulator::Side::kRight;
+        const auto s = side == "left" ? nbvscout::drive_emulator::DriveEmulator::Side::kLeft
+                                      : nbvscout::drive_emulator::DriveEmulator::Side::kRight;
         if ((side != "left" && side != "right") || (verb != "fault" && verb != "silent" && verb != "resume")) {
           std::fprintf(stderr, "nbvscout-drive-emulator: unknown command '%s %s'\n", verb.c_str(), side.c_str());
           continue;
         }
-        nbvscout::sim::EmulatedDrive& d = emulator.drive(s);
+        nbvscout::drive_emulator::EmulatedDrive& d = emulator.drive(s);
         if (verb == "fault") {
-          nbvscout::sim::EmulatedDrive::Frames out;
+          nbvscout::drive_emulator::EmulatedDrive::Frames out;
           d.inject_fault(0x5530, out);
           for (const auto& f : out) (void)bus->send(f);
         } else {

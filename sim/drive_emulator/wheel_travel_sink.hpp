@@ -7,7 +7,7 @@
 // motion time. Implementations state their own cost; no memory here.
 #pragma once
 
-namespace nbvscout::sim {
+namespace nbvscout::drive_emulator {
 
 class WheelTravelSink {
  public:
@@ -19,4 +19,4 @@ class WheelTravelSink {
   virtual void on_wheel_travel(double left_m, double right_m, double dt_s) noexcept = 0;
 };
 
-}  // namespace nbvscout::sim
+}  // namespace nbvscout::drive_emulator

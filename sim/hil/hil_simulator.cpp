@@ -38,22 +38,22 @@ bool HilSimulator::open_bus(const HilOptions& options, std::string& error) {
     return false;
   }
   if (try_socketcan) {
-    auto s = std::make_unique<hal::SocketCanBus>();
+    auto s = std::make_unique<hal::can::SocketCanBus>();
     const auto r = s->open(options.interface, {});
-    if (r == hal::SocketCanBus::OpenStatus::kOk) {
+    if (r == hal::can::SocketCanBus::OpenStatus::kOk) {
       backend_ = "socketcan";
       bus_ = std::move(s);
       return true;
     }
     if (options.backend == "socketcan") {
-      error = "SocketCAN " + options.interface + ": " + hal::describe(r);
+      error = "SocketCAN " + options.interface + ": " + hal::can::describe(r);
       return false;
     }
   }
-  auto v = std::make_unique<hal::VirtualCanBus>();
+  auto v = std::make_unique<hal::can::VirtualCanBus>();
   const auto r = v->open(options.interface, {});
-  if (r != hal::VirtualCanBus::OpenStatus::kOk) {
-    error = "virtual CAN bus " + options.interface + ": " + hal::describe(r);
+  if (r != hal::can::VirtualCanBus::OpenStatus::kOk) {
+    error = "virtual CAN bus " + options.interface + ": " + hal::can::describe(r);
     return false;
   }
   backend_ = "virtual";
@@ -86,7 +86,7 @@ bool HilSimulator::open(const HilOptions& options, std::int64_t now_ns, std::str
   device_.emplace(device);
   lms_.emplace(pty_, *device_, *source_, options.lms_faults);
 
-  sim::DriveEmulatorOptions d;
+  drive_emulator::DriveEmulatorOptions d;
   d.base = c.robot;
   d.slip_left = c.slip_left;
   d.slip_right = c.slip_right;
@@ -102,7 +102,7 @@ bool HilSimulator::open(const HilOptions& options, std::int64_t now_ns, std::str
   return true;
 }
 
-void HilSimulator::send(const sim::DriveEmulator::Frames& frames) {
+void HilSimulator::send(const drive_emulator::DriveEmulator::Frames& frames) {
   for (const core::CanFrame& f : frames) (void)bus_->send(f);
 }
 
@@ -115,9 +115,9 @@ std::int64_t HilSimulator::step(std::int64_t now_ns) {
   if (body_->pushing()) {
     // The wheels are stalled against the wall: each drive that is driving
     // them (again) reports a following error.
-    sim::DriveEmulator::Frames out;
-    for (const auto side : {sim::DriveEmulator::Side::kLeft, sim::DriveEmulator::Side::kRight}) {
-      sim::EmulatedDrive& d = drives_->drive(side);
+    drive_emulator::DriveEmulator::Frames out;
+    for (const auto side : {drive_emulator::DriveEmulator::Side::kLeft, drive_emulator::DriveEmulator::Side::kRight}) {
+      drive_emulator::EmulatedDrive& d = drives_->drive(side);
       if (d.device().state() == canopen::cia402::State::kOperationEnabled) d.inject_fault(kFollowingError, out);
     }
     send(out);
@@ -135,13 +135,13 @@ void HilSimulator::apply(const SimCommand& command) {
     return;
   }
   if (command.verb != Verb::kFault && command.verb != Verb::kSilent && command.verb != Verb::kResume) return;
-  sim::DriveEmulator::Frames out;
-  for (const auto side : {sim::DriveEmulator::Side::kLeft, sim::DriveEmulator::Side::kRight}) {
+  drive_emulator::DriveEmulator::Frames out;
+  for (const auto side : {drive_emulator::DriveEmulator::Side::kLeft, drive_emulator::DriveEmulator::Side::kRight}) {
     const bool chosen = command.drives == SimCommand::Drives::kBoth ||
-                        (command.drives == SimCommand::Drives::kLeft && side == sim::DriveEmulator::Side::kLeft) ||
-                        (command.drives == SimCommand::Drives::kRight && side == sim::DriveEmulator::Side::kRight);
+                        (command.drives == SimCommand::Drives::kLeft && side == drive_emulator::DriveEmulator::Side::kLeft) ||
+                        (command.drives == SimCommand::Drives::kRight && side == drive_emulator::DriveEmulator::Side::kRight);
     if (!chosen) continue;
-    sim::EmulatedDrive& drive = drives_->drive(side);
+    drive_emulator::EmulatedDrive& drive = drives_->drive(side);
     if (command.verb == Verb::kFault) {
       drive.inject_fault(kInjectedFault, out);
     } else {
@@ -175,8 +175,8 @@ HilState HilSimulator::state(std::int64_t now_ns) const {
   s.lms_baud = device_->baud();
   s.scans_cast = source_->scans();
   s.scan_telegrams_sent = lms_->counters().scan_telegrams_sent;
-  const sim::EmulatedDrive& left = drives_->drive(sim::DriveEmulator::Side::kLeft);
-  const sim::EmulatedDrive& right = drives_->drive(sim::DriveEmulator::Side::kRight);
+  const drive_emulator::EmulatedDrive& left = drives_->drive(drive_emulator::DriveEmulator::Side::kLeft);
+  const drive_emulator::EmulatedDrive& right = drives_->drive(drive_emulator::DriveEmulator::Side::kRight);
   s.left = left.device().state();
   s.right = right.device().state();
   s.left_silent = left.silent();

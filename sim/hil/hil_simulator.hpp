@@ -120,12 +120,12 @@ class HilSimulator {
   [[nodiscard]] const std::string& interface() const noexcept { return interface_; }
   [[nodiscard]] const lms_emulator::WireCounters& wire_counters() const noexcept { return lms_->counters(); }
   [[nodiscard]] const lms_emulator::LmsDevice::Counters& lms_counters() const noexcept { return device_->counters(); }
-  [[nodiscard]] const hal::CanBusCounters& bus_counters() const noexcept { return bus_->counters(); }
-  [[nodiscard]] const sim::EmulatorNode& node() const noexcept { return *node_; }
+  [[nodiscard]] const hal::can::CanBusCounters& bus_counters() const noexcept { return bus_->counters(); }
+  [[nodiscard]] const drive_emulator::EmulatorNode& node() const noexcept { return *node_; }
 
  private:
   [[nodiscard]] bool open_bus(const HilOptions& options, std::string& error);
-  void send(const sim::DriveEmulator::Frames& frames);
+  void send(const drive_emulator::DriveEmulator::Frames& frames);
 
   const world::FloorPlan& plan_;
   std::optional<world::SimulatedLaser> laser_;
@@ -136,9 +136,9 @@ class HilSimulator {
   hal::serial::PtyDevice pty_;
   std::optional<lms_emulator::LmsDevice> device_;
   std::optional<lms_emulator::LmsEmulator> lms_;
-  std::unique_ptr<hal::CanBus> bus_;
-  std::optional<sim::DriveEmulator> drives_;
-  std::optional<sim::EmulatorNode> node_;
+  std::unique_ptr<hal::can::CanBus> bus_;
+  std::optional<drive_emulator::DriveEmulator> drives_;
+  std::optional<drive_emulator::EmulatorNode> node_;
   std::vector<CollisionEvent> collisions_;
   std::string backend_;
   std::string interface_;

@@ -22,7 +22,7 @@
 
 namespace nbvscout::hil {
 
-class RobotBody final : public sim::WheelTravelSink {
+class RobotBody final : public drive_emulator::WheelTravelSink {
  public:
   // `robot` must outlive the body; track_m: the true distance between the wheels.
   RobotBody(world::DiffDriveRobot& robot, double track_m) noexcept : robot_(robot), track_(track_m) {}

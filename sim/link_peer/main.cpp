@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "nbvscout-link-peer: %s\n", message.c_str());
     return 2;
   }
-  const auto address = nbvscout::net::SocketAddress::parse(listen_host.empty() ? config->listen_host : listen_host,
+  const auto address = nbvscout::hal::net::SocketAddress::parse(listen_host.empty() ? config->listen_host : listen_host,
                                                            static_cast<std::uint16_t>(port == 0 ? config->server_port : port));
   if (!address) {
     std::fprintf(stderr, "nbvscout-link-peer: not a numeric listen address\n");
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
   }
   lk::LinkServer server(key, config->server, 0x9EE7);
   nbvscout::link::LinkServerDriver driver(server);
-  if (driver.listen(*address) != nbvscout::net::NetStatus::kOk) {
+  if (driver.listen(*address) != nbvscout::hal::net::NetStatus::kOk) {
     std::fprintf(stderr, "nbvscout-link-peer: cannot listen: %s\n", std::strerror(driver.last_error()));
     return 1;
   }

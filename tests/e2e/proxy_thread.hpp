@@ -21,7 +21,7 @@ class ProxyThread {
   using Mode = link::test::TcpProxy::Mode;
 
   explicit ProxyThread(std::uint16_t upstream_port)
-      : proxy_(*net::SocketAddress::parse("127.0.0.1", upstream_port)), port_(proxy_.port()) {
+      : proxy_(*hal::net::SocketAddress::parse("127.0.0.1", upstream_port)), port_(proxy_.port()) {
     thread_ = std::thread([this] {
       while (!quit_.load()) {
         proxy_.set_mode(mode_.load());

@@ -17,7 +17,7 @@ class SimHarness {
  public:
   static constexpr std::int64_t kMs = 1'000'000;
 
-  explicit SimHarness(const base::BaseConfig& config, sim::DriveEmulatorOptions options = {})
+  explicit SimHarness(const base::BaseConfig& config, drive_emulator::DriveEmulatorOptions options = {})
       : config_(config), emulator_((options.base = config, options)) {}
 
   void start() {
@@ -48,7 +48,7 @@ class SimHarness {
   void set_bus_off(bool off) { bus_off_ = off; }
   [[nodiscard]] std::int64_t now() const { return now_; }
   base::BaseController& controller() { return controller_; }
-  sim::DriveEmulator& emulator() { return emulator_; }
+  drive_emulator::DriveEmulator& emulator() { return emulator_; }
   [[nodiscard]] std::uint64_t frames() const { return frames_; }
   [[nodiscard]] const base::BaseStatus& status() const { return controller_.status(); }
   void inject(const core::CanFrame& f) { to_master_.push_back(f); }
@@ -69,7 +69,7 @@ class SimHarness {
   }
 
   base::BaseConfig config_;
-  sim::DriveEmulator emulator_;
+  drive_emulator::DriveEmulator emulator_;
   base::BaseController controller_;
   std::vector<core::CanFrame> to_master_;
   std::int64_t now_ = 0;

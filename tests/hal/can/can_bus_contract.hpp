@@ -1,7 +1,7 @@
 // The CanBus contract (hal/can/can_bus.hpp) as a typed GoogleTest suite. Each
 // implementation instantiates it with a Factory that has
 //   static std::string unavailable();   // empty when the bus can be used here
-//   static std::unique_ptr<hal::CanBus> open(std::span<const hal::CanFilter>);
+//   static std::unique_ptr<hal::can::CanBus> open(std::span<const hal::can::CanFilter>);
 // and every endpoint a Factory opens in one test is on the same bus.
 #pragma once
 
@@ -46,13 +46,13 @@ inline core::CanFrame make_error_frame(std::uint32_t err_class, std::uint8_t ctr
 
 // Waits (polling the descriptor, at most `timeout_ms`) for the next receive
 // result other than kEmpty.
-inline hal::ReceiveStatus receive_within(hal::CanBus& bus, core::TimedCanFrame& out, int timeout_ms = 1000) {
+inline hal::can::ReceiveStatus receive_within(hal::can::CanBus& bus, core::TimedCanFrame& out, int timeout_ms = 1000) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
   for (;;) {
-    const hal::ReceiveStatus s = bus.receive(out);
-    if (s != hal::ReceiveStatus::kEmpty) return s;
+    const hal::can::ReceiveStatus s = bus.receive(out);
+    if (s != hal::can::ReceiveStatus::kEmpty) return s;
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) return hal::ReceiveStatus::kEmpty;
+    if (left.count() <= 0) return hal::can::ReceiveStatus::kEmpty;
     pollfd p{bus.poll_fd(), POLLIN, 0};
     (void)::poll(&p, 1, static_cast<int>(left.count()));
   }
@@ -65,15 +65,15 @@ class CanBusContract : public ::testing::Test {
     const std::string why = Factory::unavailable();
     if (!why.empty()) GTEST_SKIP() << why;
   }
-  std::unique_ptr<hal::CanBus> open(std::vector<hal::CanFilter> filters = {}) {
-    auto bus = Factory::open(std::span<const hal::CanFilter>(filters));
+  std::unique_ptr<hal::can::CanBus> open(std::vector<hal::can::CanFilter> filters = {}) {
+    auto bus = Factory::open(std::span<const hal::can::CanFilter>(filters));
     EXPECT_NE(bus, nullptr);
     return bus;
   }
   // Drains anything already queued (other traffic from earlier tests).
-  static void drain(hal::CanBus& bus) {
+  static void drain(hal::can::CanBus& bus) {
     core::TimedCanFrame f;
-    while (bus.receive(f) != hal::ReceiveStatus::kEmpty) {
+    while (bus.receive(f) != hal::can::ReceiveStatus::kEmpty) {
     }
   }
 };
@@ -85,14 +85,14 @@ TYPED_TEST_P(CanBusContract, FrameReachesPeerWithItsBytesAndNotItsSender) {
   auto b = this->open();
   ASSERT_TRUE(a && b);
   const core::CanFrame sent = make_frame(0x181, 6, 3);
-  ASSERT_EQ(a->send(sent), hal::SendStatus::kOk);
+  ASSERT_EQ(a->send(sent), hal::can::SendStatus::kOk);
   core::TimedCanFrame got;
-  ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kFrame);
+  ASSERT_EQ(receive_within(*b, got), hal::can::ReceiveStatus::kFrame);
   EXPECT_EQ(got.frame.id, sent.id);
   EXPECT_EQ(got.frame.len, sent.len);
   EXPECT_EQ(got.frame.flags, 0);
   EXPECT_EQ(got.frame.data, sent.data);
-  EXPECT_EQ(receive_within(*a, got, 50), hal::ReceiveStatus::kEmpty) << "a frame came back to its sender";
+  EXPECT_EQ(receive_within(*a, got, 50), hal::can::ReceiveStatus::kEmpty) << "a frame came back to its sender";
   EXPECT_EQ(a->counters().tx_frames, 1U);
   EXPECT_EQ(b->counters().rx_frames, 1U);
 }
@@ -102,7 +102,7 @@ TYPED_TEST_P(CanBusContract, EmptyReceiveReturnsAtOnce) {
   ASSERT_TRUE(a);
   core::TimedCanFrame got;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < 100; ++i) ASSERT_EQ(a->receive(got), hal::ReceiveStatus::kEmpty);
+  for (int i = 0; i < 100; ++i) ASSERT_EQ(a->receive(got), hal::can::ReceiveStatus::kEmpty);
   // 100 non-blocking reads; a blocking one would hang the test, so the wide
   // bound only catches a read that waits.
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(500));
@@ -113,11 +113,11 @@ TYPED_TEST_P(CanBusContract, FiltersSelectByIdAndMask) {
   auto b = this->open({{0x180, 0x780}, {0x701, 0x7FF}});
   ASSERT_TRUE(a && b);
   for (const std::uint32_t id : {0x201U, 0x181U, 0x702U, 0x1FFU, 0x000U, 0x701U}) {
-    ASSERT_EQ(a->send(make_frame(id, 1, static_cast<std::uint8_t>(id))), hal::SendStatus::kOk);
+    ASSERT_EQ(a->send(make_frame(id, 1, static_cast<std::uint8_t>(id))), hal::can::SendStatus::kOk);
   }
   std::vector<std::uint32_t> ids;
   core::TimedCanFrame got;
-  while (receive_within(*b, got, 200) == hal::ReceiveStatus::kFrame) ids.push_back(got.frame.id);
+  while (receive_within(*b, got, 200) == hal::can::ReceiveStatus::kFrame) ids.push_back(got.frame.id);
   EXPECT_EQ(ids, (std::vector<std::uint32_t>{0x181, 0x1FF, 0x701}));
 }
 
@@ -125,10 +125,10 @@ TYPED_TEST_P(CanBusContract, BurstKeepsOrder) {
   auto a = this->open();
   auto b = this->open();
   ASSERT_TRUE(a && b);
-  for (std::uint8_t i = 0; i < 8; ++i) ASSERT_EQ(a->send(make_frame(0x280U + i, 8, i)), hal::SendStatus::kOk);
+  for (std::uint8_t i = 0; i < 8; ++i) ASSERT_EQ(a->send(make_frame(0x280U + i, 8, i)), hal::can::SendStatus::kOk);
   core::TimedCanFrame got;
   for (std::uint8_t i = 0; i < 8; ++i) {
-    ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kFrame);
+    ASSERT_EQ(receive_within(*b, got), hal::can::ReceiveStatus::kFrame);
     EXPECT_EQ(got.frame.id, 0x280U + i);
     EXPECT_EQ(got.frame.data[7], static_cast<std::uint8_t>(i + 17 * 7));
   }
@@ -142,13 +142,13 @@ TYPED_TEST_P(CanBusContract, ExtendedAndRemoteFramesKeepTheirFlags) {
   ext.flags = core::CanFrame::kExtended;
   core::CanFrame rtr = make_frame(0x701, 0, 0);
   rtr.flags = core::CanFrame::kRemote;
-  ASSERT_EQ(a->send(ext), hal::SendStatus::kOk);
-  ASSERT_EQ(a->send(rtr), hal::SendStatus::kOk);
+  ASSERT_EQ(a->send(ext), hal::can::SendStatus::kOk);
+  ASSERT_EQ(a->send(rtr), hal::can::SendStatus::kOk);
   core::TimedCanFrame got;
-  ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kFrame);
+  ASSERT_EQ(receive_within(*b, got), hal::can::ReceiveStatus::kFrame);
   EXPECT_EQ(got.frame.id, 0x1ABCDEF0U);
   EXPECT_EQ(got.frame.flags, core::CanFrame::kExtended);
-  ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kFrame);
+  ASSERT_EQ(receive_within(*b, got), hal::can::ReceiveStatus::kFrame);
   EXPECT_EQ(got.frame.id, 0x701U);
   EXPECT_EQ(got.frame.flags, core::CanFrame::kRemote);
 }
@@ -158,9 +158,9 @@ TYPED_TEST_P(CanBusContract, ReceiveCarriesKernelTimestamp) {
   auto b = this->open();
   ASSERT_TRUE(a && b);
   const std::int64_t before = realtime_ns();
-  ASSERT_EQ(a->send(make_frame(0x77, 1, 1)), hal::SendStatus::kOk);
+  ASSERT_EQ(a->send(make_frame(0x77, 1, 1)), hal::can::SendStatus::kOk);
   core::TimedCanFrame got;
-  ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kFrame);
+  ASSERT_EQ(receive_within(*b, got), hal::can::ReceiveStatus::kFrame);
   const std::int64_t after = realtime_ns();
   // SO_TIMESTAMP has microsecond resolution: allow 1 us of rounding.
   EXPECT_GE(got.stamp_ns, before - 1000);
@@ -173,7 +173,7 @@ TYPED_TEST_P(CanBusContract, PollFdWakesOnAFrame) {
   ASSERT_TRUE(a && b);
   pollfd p{b->poll_fd(), POLLIN, 0};
   EXPECT_EQ(::poll(&p, 1, 0), 0);
-  ASSERT_EQ(a->send(make_frame(0x80, 0, 0)), hal::SendStatus::kOk);
+  ASSERT_EQ(a->send(make_frame(0x80, 0, 0)), hal::can::SendStatus::kOk);
   p.revents = 0;
   EXPECT_EQ(::poll(&p, 1, 1000), 1);
   EXPECT_NE(p.revents & POLLIN, 0);
@@ -184,32 +184,32 @@ TYPED_TEST_P(CanBusContract, ErrorFramesDriveTheBusStateWhateverTheFilters) {
   auto b = this->open({{0x181, 0x7FF}});
   ASSERT_TRUE(controller && b);
   core::TimedCanFrame got;
-  EXPECT_EQ(b->state(), hal::BusState::kErrorActive);
+  EXPECT_EQ(b->state(), hal::can::BusState::kErrorActive);
 
-  ASSERT_EQ(controller->send(make_error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_WARNING)), hal::SendStatus::kOk);
-  ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kBusEvent);
-  EXPECT_EQ(b->state(), hal::BusState::kErrorWarning);
+  ASSERT_EQ(controller->send(make_error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_WARNING)), hal::can::SendStatus::kOk);
+  ASSERT_EQ(receive_within(*b, got), hal::can::ReceiveStatus::kBusEvent);
+  EXPECT_EQ(b->state(), hal::can::BusState::kErrorWarning);
 
-  ASSERT_EQ(controller->send(make_error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_RX_PASSIVE)), hal::SendStatus::kOk);
-  ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kBusEvent);
-  EXPECT_EQ(b->state(), hal::BusState::kErrorPassive);
+  ASSERT_EQ(controller->send(make_error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_RX_PASSIVE)), hal::can::SendStatus::kOk);
+  ASSERT_EQ(receive_within(*b, got), hal::can::ReceiveStatus::kBusEvent);
+  EXPECT_EQ(b->state(), hal::can::BusState::kErrorPassive);
 
-  ASSERT_EQ(controller->send(make_error_frame(CAN_ERR_BUSOFF, 0)), hal::SendStatus::kOk);
-  ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kBusEvent);
-  EXPECT_EQ(b->state(), hal::BusState::kBusOff);
-  EXPECT_EQ(b->send(make_frame(0x181, 1, 0)), hal::SendStatus::kBusOff);
+  ASSERT_EQ(controller->send(make_error_frame(CAN_ERR_BUSOFF, 0)), hal::can::SendStatus::kOk);
+  ASSERT_EQ(receive_within(*b, got), hal::can::ReceiveStatus::kBusEvent);
+  EXPECT_EQ(b->state(), hal::can::BusState::kBusOff);
+  EXPECT_EQ(b->send(make_frame(0x181, 1, 0)), hal::can::SendStatus::kBusOff);
 
   // A warning while bus-off does not leave bus-off; only a restart does.
-  ASSERT_EQ(controller->send(make_error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_WARNING)), hal::SendStatus::kOk);
-  ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kBusEvent);
-  EXPECT_EQ(b->state(), hal::BusState::kBusOff);
+  ASSERT_EQ(controller->send(make_error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_WARNING)), hal::can::SendStatus::kOk);
+  ASSERT_EQ(receive_within(*b, got), hal::can::ReceiveStatus::kBusEvent);
+  EXPECT_EQ(b->state(), hal::can::BusState::kBusOff);
 
-  ASSERT_EQ(controller->send(make_error_frame(CAN_ERR_RESTARTED, 0)), hal::SendStatus::kOk);
-  ASSERT_EQ(receive_within(*b, got), hal::ReceiveStatus::kBusEvent);
-  EXPECT_EQ(b->state(), hal::BusState::kErrorActive);
-  EXPECT_EQ(b->send(make_frame(0x181, 1, 0)), hal::SendStatus::kOk);
+  ASSERT_EQ(controller->send(make_error_frame(CAN_ERR_RESTARTED, 0)), hal::can::SendStatus::kOk);
+  ASSERT_EQ(receive_within(*b, got), hal::can::ReceiveStatus::kBusEvent);
+  EXPECT_EQ(b->state(), hal::can::BusState::kErrorActive);
+  EXPECT_EQ(b->send(make_frame(0x181, 1, 0)), hal::can::SendStatus::kOk);
 
-  const hal::CanBusCounters& c = b->counters();
+  const hal::can::CanBusCounters& c = b->counters();
   EXPECT_EQ(c.error_frames, 5U);
   EXPECT_EQ(c.error_warnings, 1U);
   EXPECT_EQ(c.error_passives, 1U);

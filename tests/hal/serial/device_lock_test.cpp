@@ -29,7 +29,7 @@ namespace nbvscout {
 namespace {
 
 namespace fs = std::filesystem;
-using hal::CanNodeLock;
+using hal::can::CanNodeLock;
 using hal::serial::UucpLock;
 
 class LockDir : public ::testing::Test {

@@ -42,15 +42,15 @@ class LinkRig {
         ring_(std::span<RingRecord>(storage_->records).first(o.ring_records),
               std::span<std::uint8_t>(storage_->bytes).first(o.ring_bytes)),
         client_(std::make_unique<LinkClient>(o.robot_key, ring_, o.robot_boot_id)) {
-    const std::optional<net::SocketAddress> any = net::SocketAddress::parse("127.0.0.1", 0);
-    EXPECT_EQ(server_driver_.listen(*any), net::NetStatus::kOk);
+    const std::optional<hal::net::SocketAddress> any = hal::net::SocketAddress::parse("127.0.0.1", 0);
+    EXPECT_EQ(server_driver_.listen(*any), hal::net::NetStatus::kOk);
     std::uint16_t port = server_driver_.port();
     if (o.via_proxy) {
-      proxy_ = std::make_unique<TcpProxy>(*net::SocketAddress::parse("127.0.0.1", server_driver_.port()));
+      proxy_ = std::make_unique<TcpProxy>(*hal::net::SocketAddress::parse("127.0.0.1", server_driver_.port()));
       port = proxy_->port();
     }
     EXPECT_EQ(client_->configure(o.client), ClientConfigError::kOk);
-    client_driver_ = std::make_unique<link::LinkClientDriver>(*net::SocketAddress::parse("127.0.0.1", port), *client_);
+    client_driver_ = std::make_unique<link::LinkClientDriver>(*hal::net::SocketAddress::parse("127.0.0.1", port), *client_);
   }
 
   void step(std::chrono::milliseconds dt = std::chrono::milliseconds(10)) {

@@ -448,7 +448,7 @@ TEST(LinkTcp, RobotRestartStartsANewModelNumbering) {
   ResendRing ring(storage);
   LinkClient second(test::key_of(1), ring, 0xFEED);
   ASSERT_EQ(second.configure(LinkClientConfig{}), ClientConfigError::kOk);
-  link::LinkClientDriver driver(*net::SocketAddress::parse("127.0.0.1", rig.server_driver().port()), second);
+  link::LinkClientDriver driver(*hal::net::SocketAddress::parse("127.0.0.1", rig.server_driver().port()), second);
   LocalModel m2 = test::sample_model(5);
   ASSERT_EQ(second.submit_local_model(m2), LinkClient::Submit::kQueued);
   TimePoint now = rig.now();

@@ -6,9 +6,9 @@
 
 namespace nbvscout::link::test {
 
-TcpProxy::TcpProxy(const net::SocketAddress& upstream) : upstream_(upstream) {
-  const std::optional<net::SocketAddress> any = net::SocketAddress::parse("127.0.0.1", 0);
-  EXPECT_EQ(listener_.listen(*any), net::NetStatus::kOk);
+TcpProxy::TcpProxy(const hal::net::SocketAddress& upstream) : upstream_(upstream) {
+  const std::optional<hal::net::SocketAddress> any = hal::net::SocketAddress::parse("127.0.0.1", 0);
+  EXPECT_EQ(listener_.listen(*any), hal::net::NetStatus::kOk);
 }
 
 void TcpProxy::reset_all() {
@@ -27,9 +27,9 @@ void TcpProxy::inject(Direction d, const Frame& bytes) {
 
 bool TcpProxy::flush(Side& s) {
   while (!s.out.empty()) {
-    const net::IoResult w = s.socket.write(s.out);
-    if (w.status == net::NetStatus::kWouldBlock) return true;
-    if (w.status != net::NetStatus::kOk) return false;
+    const hal::net::IoResult w = s.socket.write(s.out);
+    if (w.status == hal::net::NetStatus::kWouldBlock) return true;
+    if (w.status != hal::net::NetStatus::kOk) return false;
     s.out.erase(s.out.begin(), s.out.begin() + static_cast<std::ptrdiff_t>(w.bytes));
   }
   return true;
@@ -38,9 +38,9 @@ bool TcpProxy::flush(Side& s) {
 void TcpProxy::pump(Pair& p, Side& from, Side& to, Direction d) {
   std::array<std::uint8_t, 8192> buffer{};
   while (true) {
-    const net::IoResult r = from.socket.read(buffer);
-    if (r.status == net::NetStatus::kWouldBlock) return;
-    if (r.status != net::NetStatus::kOk) {
+    const hal::net::IoResult r = from.socket.read(buffer);
+    if (r.status == hal::net::NetStatus::kWouldBlock) return;
+    if (r.status != hal::net::NetStatus::kOk) {
       p.dead = true;
       return;
     }
@@ -61,20 +61,20 @@ void TcpProxy::pump(Pair& p, Side& from, Side& to, Direction d) {
 }
 
 void TcpProxy::step() {
-  while (std::optional<net::TcpSocket> s = listener_.accept()) {
+  while (std::optional<hal::net::TcpSocket> s = listener_.accept()) {
     auto p = std::make_unique<Pair>();
     p->robot.socket = std::move(*s);
-    const net::NetStatus c = p->base.socket.connect(upstream_);
-    p->base_connected = c == net::NetStatus::kOk;
-    if (c == net::NetStatus::kError) p->dead = true;
+    const hal::net::NetStatus c = p->base.socket.connect(upstream_);
+    p->base_connected = c == hal::net::NetStatus::kOk;
+    if (c == hal::net::NetStatus::kError) p->dead = true;
     pairs_.push_back(std::move(p));
   }
   for (auto& p : pairs_) {
     if (p->dead) continue;
     if (!p->base_connected) {
-      const net::NetStatus c = p->base.socket.finish_connect();
-      if (c == net::NetStatus::kError) p->dead = true;
-      if (c != net::NetStatus::kOk) continue;
+      const hal::net::NetStatus c = p->base.socket.finish_connect();
+      if (c == hal::net::NetStatus::kError) p->dead = true;
+      if (c != hal::net::NetStatus::kOk) continue;
       p->base_connected = true;
     }
     pump(*p, p->robot, p->base, Direction::kRobotToBase);

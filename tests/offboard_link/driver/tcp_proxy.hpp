@@ -26,7 +26,7 @@ class TcpProxy {
   // Called for each whole frame in direction `d`; may modify it; false drops it.
   using Hook = std::function<bool(Direction d, Frame& frame)>;
 
-  explicit TcpProxy(const net::SocketAddress& upstream);
+  explicit TcpProxy(const hal::net::SocketAddress& upstream);
   [[nodiscard]] std::uint16_t port() const { return listener_.port(); }
 
   void step();
@@ -42,7 +42,7 @@ class TcpProxy {
 
  private:
   struct Side {
-    net::TcpSocket socket;
+    hal::net::TcpSocket socket;
     std::vector<std::uint8_t> out;  // bytes waiting to be written to this side
     FrameParser parser;             // frames read from this side
   };
@@ -56,8 +56,8 @@ class TcpProxy {
   void pump(Pair& p, Side& from, Side& to, Direction d);
   static bool flush(Side& s);
 
-  net::SocketAddress upstream_;
-  net::TcpListener listener_;
+  hal::net::SocketAddress upstream_;
+  hal::net::TcpListener listener_;
   std::vector<std::unique_ptr<Pair>> pairs_;
   Mode mode_ = Mode::kForward;
   Hook hook_;

@@ -1,4 +1,4 @@
-// DrivesThread: the two wheel drives (sim::DriveEmulator) on a virtual CAN
+// DrivesThread: the two wheel drives (drive_emulator::DriveEmulator) on a virtual CAN
 // bus, pumped at about 1 kHz on a thread of the test, so the test can read
 // their ground truth. Test tooling.
 #pragma once
@@ -22,11 +22,11 @@ class DrivesThread {
  public:
   ~DrivesThread() { stop(); }
   bool start(const std::string& bus_name, const base::BaseConfig& config) {
-    if (bus_.open(bus_name, {}) != hal::VirtualCanBus::OpenStatus::kOk) return false;
-    sim::DriveEmulatorOptions o;
+    if (bus_.open(bus_name, {}) != hal::can::VirtualCanBus::OpenStatus::kOk) return false;
+    drive_emulator::DriveEmulatorOptions o;
     o.base = config;
-    emulator_ = std::make_unique<sim::DriveEmulator>(o);
-    node_ = std::make_unique<sim::EmulatorNode>(bus_, *emulator_);
+    emulator_ = std::make_unique<drive_emulator::DriveEmulator>(o);
+    node_ = std::make_unique<drive_emulator::EmulatorNode>(bus_, *emulator_);
     node_->power_on(hal::os::now_ns());
     thread_ = std::thread([this] {
       while (running_) {
@@ -58,9 +58,9 @@ class DrivesThread {
   }
 
  private:
-  hal::VirtualCanBus bus_;
-  std::unique_ptr<sim::DriveEmulator> emulator_;
-  std::unique_ptr<sim::EmulatorNode> node_;
+  hal::can::VirtualCanBus bus_;
+  std::unique_ptr<drive_emulator::DriveEmulator> emulator_;
+  std::unique_ptr<drive_emulator::EmulatorNode> node_;
   std::thread thread_;
   std::atomic<bool> running_{true};
   std::mutex mutex_;

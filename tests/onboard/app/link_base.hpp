@@ -39,7 +39,7 @@ class LinkBase {
   ~LinkBase() { stop(); }
 
   bool start() {
-    if (driver_.listen(*net::SocketAddress::parse("127.0.0.1", 0)) != net::NetStatus::kOk) return false;
+    if (driver_.listen(*hal::net::SocketAddress::parse("127.0.0.1", 0)) != hal::net::NetStatus::kOk) return false;
     thread_ = std::thread([this] { run(); });
     return true;
   }

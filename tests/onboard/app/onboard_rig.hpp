@@ -1,7 +1,7 @@
 // OnboardRig: everything nbvscout-onboard talks to, for real, around a loop
 // under test: the nbvscout-lms-emulator program on a real pseudo-terminal,
 // the two wheel drives on a virtual CAN bus (the nbvscout-drive-emulator
-// program, or sim::DriveEmulator on a thread of this process when a test
+// program, or drive_emulator::DriveEmulator on a thread of this process when a test
 // must see the ground truth), and the base's end of the radio link
 // (link::LinkServer over real loopback TCP, on a thread). It writes a
 // robot.yaml that composes the shipped config/ files with the rig's device

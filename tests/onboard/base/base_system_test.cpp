@@ -48,11 +48,11 @@ std::string bus_name() {
   const char* env = std::getenv("NBVSCOUT_CAN_INTERFACE");
   return env != nullptr ? env : "vcan0";
 }
-std::unique_ptr<hal::CanBus> open_bus(std::string& why) {
-  auto bus = std::make_unique<hal::SocketCanBus>();
+std::unique_ptr<hal::can::CanBus> open_bus(std::string& why) {
+  auto bus = std::make_unique<hal::can::SocketCanBus>();
   const auto s = bus->open(bus_name(), {});
-  if (s != hal::SocketCanBus::OpenStatus::kOk) {
-    why = std::string("SocketCAN on ") + bus_name() + ": " + hal::describe(s);
+  if (s != hal::can::SocketCanBus::OpenStatus::kOk) {
+    why = std::string("SocketCAN on ") + bus_name() + ": " + hal::can::describe(s);
     return nullptr;
   }
   return bus;
@@ -64,11 +64,11 @@ std::string bus_name() {
   const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   return "sys-" + std::to_string(::getpid()) + "-" + std::to_string(std::hash<std::string>{}(test) % 1000000);
 }
-std::unique_ptr<hal::CanBus> open_bus(std::string& why) {
-  auto bus = std::make_unique<hal::VirtualCanBus>();
+std::unique_ptr<hal::can::CanBus> open_bus(std::string& why) {
+  auto bus = std::make_unique<hal::can::VirtualCanBus>();
   const auto s = bus->open(bus_name(), {});
-  if (s != hal::VirtualCanBus::OpenStatus::kOk) {
-    why = hal::describe(s);
+  if (s != hal::can::VirtualCanBus::OpenStatus::kOk) {
+    why = hal::can::describe(s);
     return nullptr;
   }
   return bus;
@@ -86,7 +86,7 @@ std::string describe(const base::BaseStatus& s) {
 // The emulator on its own thread; every access from the test goes through `mutex`.
 class EmulatorThread {
  public:
-  EmulatorThread(hal::CanBus& bus, const base::BaseConfig& config) : emulator_(options(config)), node_(bus, emulator_) {
+  EmulatorThread(hal::can::CanBus& bus, const base::BaseConfig& config) : emulator_(options(config)), node_(bus, emulator_) {
     node_.power_on(monotonic_ns());
     thread_ = std::thread([this, &bus] {
       while (!stop_) {
@@ -101,18 +101,18 @@ class EmulatorThread {
     stop_ = true;
     thread_.join();
   }
-  sim::DriveEmulator& emulator() { return emulator_; }
-  sim::EmulatorNode& node() { return node_; }
+  drive_emulator::DriveEmulator& emulator() { return emulator_; }
+  drive_emulator::EmulatorNode& node() { return node_; }
   std::mutex mutex;
 
  private:
-  static sim::DriveEmulatorOptions options(const base::BaseConfig& config) {
-    sim::DriveEmulatorOptions o;
+  static drive_emulator::DriveEmulatorOptions options(const base::BaseConfig& config) {
+    drive_emulator::DriveEmulatorOptions o;
     o.base = config;
     return o;
   }
-  sim::DriveEmulator emulator_;
-  sim::EmulatorNode node_;
+  drive_emulator::DriveEmulator emulator_;
+  drive_emulator::EmulatorNode node_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
@@ -178,8 +178,8 @@ class BaseSystem : public ::testing::Test {
   }
 
   base::BaseConfig config_{};
-  std::unique_ptr<hal::CanBus> master_bus_;
-  std::unique_ptr<hal::CanBus> drive_bus_;
+  std::unique_ptr<hal::can::CanBus> master_bus_;
+  std::unique_ptr<hal::can::CanBus> drive_bus_;
   std::unique_ptr<EmulatorThread> emulator_;
   base::BaseController controller_;
   std::unique_ptr<base::BaseLoop> loop_;
@@ -236,9 +236,9 @@ TEST_F(BaseSystem, QuickStopWithin100msOfAHeartbeatLoss) {
   {
     const std::lock_guard<std::mutex> lock(emulator_->mutex);
     auto& e = emulator_->emulator();
-    e.drive(sim::DriveEmulator::Side::kLeft).arm_quick_stop_watch();
-    e.drive(sim::DriveEmulator::Side::kRight).arm_quick_stop_watch();
-    e.drive(sim::DriveEmulator::Side::kRight).set_silent(true);
+    e.drive(drive_emulator::DriveEmulator::Side::kLeft).arm_quick_stop_watch();
+    e.drive(drive_emulator::DriveEmulator::Side::kRight).arm_quick_stop_watch();
+    e.drive(drive_emulator::DriveEmulator::Side::kRight).set_silent(true);
     silent_at = monotonic_ns();
   }
   run(0.5, [&] { (void)controller_.command_velocity({0.3, 0.0}, monotonic_ns()); }, [] { return false; });
@@ -248,8 +248,8 @@ TEST_F(BaseSystem, QuickStopWithin100msOfAHeartbeatLoss) {
   {
     const std::lock_guard<std::mutex> lock(emulator_->mutex);
     auto& e = emulator_->emulator();
-    left_stop = e.drive(sim::DriveEmulator::Side::kLeft).quick_stop_ns();
-    right_stop = e.drive(sim::DriveEmulator::Side::kRight).quick_stop_ns();
+    left_stop = e.drive(drive_emulator::DriveEmulator::Side::kLeft).quick_stop_ns();
+    right_stop = e.drive(drive_emulator::DriveEmulator::Side::kRight).quick_stop_ns();
     v = e.ground_truth_twist().v;
   }
   ASSERT_GE(left_stop, 0) << "left drive never got a quick stop";
@@ -278,15 +278,15 @@ TEST_F(BaseSystem, BusOffReportedByTheControllerStopsUntilRestartAndANewCommand)
   bus_off.flags = core::CanFrame::kError;
   bus_off.id = CAN_ERR_BUSOFF;
   bus_off.len = CAN_ERR_DLC;
-  ASSERT_EQ(controller_reports->send(bus_off), hal::SendStatus::kOk);
+  ASSERT_EQ(controller_reports->send(bus_off), hal::can::SendStatus::kOk);
   run(0.3, [&] { (void)controller_.command_velocity({0.2, 0.0}, monotonic_ns()); }, [] { return false; });
   EXPECT_EQ(controller_.status().state, base::BaseState::kBusOff);
   EXPECT_EQ(controller_.status().safety.bus_offs, 1U);
-  EXPECT_EQ(master_bus_->state(), hal::BusState::kBusOff);
+  EXPECT_EQ(master_bus_->state(), hal::can::BusState::kBusOff);
 
   core::CanFrame restarted = bus_off;
   restarted.id = CAN_ERR_RESTARTED;
-  ASSERT_EQ(controller_reports->send(restarted), hal::SendStatus::kOk);
+  ASSERT_EQ(controller_reports->send(restarted), hal::can::SendStatus::kOk);
   run(0.5, [&] { controller_.keep_alive(monotonic_ns()); }, [] { return false; });
   EXPECT_EQ(controller_.status().state, base::BaseState::kHalted);
   EXPECT_EQ(controller_.status().halt_reason, base::HaltReason::kBusOff);

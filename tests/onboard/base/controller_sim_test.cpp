@@ -30,8 +30,8 @@ void bring_up(SimHarness& h) {
 TEST(ControllerSim, BringUpConfiguresBothDrivesOverSdoAndStartsThem) {
   SimHarness h(config());
   bring_up(h);
-  for (const auto side : {sim::DriveEmulator::Side::kLeft, sim::DriveEmulator::Side::kRight}) {
-    const sim::EmulatedDrive& d = h.emulator().drive(side);
+  for (const auto side : {drive_emulator::DriveEmulator::Side::kLeft, drive_emulator::DriveEmulator::Side::kRight}) {
+    const drive_emulator::EmulatedDrive& d = h.emulator().drive(side);
     EXPECT_EQ(d.mode(), 3);
     EXPECT_EQ(d.heartbeat_ms(), 15);
     EXPECT_EQ(d.nmt_state(), canopen::NmtState::kOperational);
@@ -48,7 +48,7 @@ TEST(ControllerSim, VelocityCommandMovesTheRobotAndOdometryFollows) {
   bring_up(h);
   h.run(2.0, [&] { (void)h.controller().command_velocity({0.2, 0.0}, h.now()); });
   EXPECT_EQ(h.status().state, BaseState::kMoving);
-  EXPECT_EQ(h.emulator().drive(sim::DriveEmulator::Side::kLeft).device().state(), State::kOperationEnabled);
+  EXPECT_EQ(h.emulator().drive(drive_emulator::DriveEmulator::Side::kLeft).device().state(), State::kOperationEnabled);
   EXPECT_NEAR(h.status().measured.v, 0.2, 0.01);
   h.controller().command_stop();
   h.run(1.0);
@@ -89,7 +89,7 @@ TEST(ControllerSim, OneMetreSquareOdometryWithinTwoCentimetresOfTruth) {
 }
 
 TEST(ControllerSim, WheelSlipMakesOdometryDriftFromTruth) {
-  sim::DriveEmulatorOptions slip;
+  drive_emulator::DriveEmulatorOptions slip;
   slip.slip_left = 0.05;
   SimHarness h(config(), slip);
   bring_up(h);
@@ -100,7 +100,7 @@ TEST(ControllerSim, WheelSlipMakesOdometryDriftFromTruth) {
 }
 
 TEST(ControllerSim, EncoderNoiseKeepsSquareOdometryWithinTwoCentimetres) {
-  sim::DriveEmulatorOptions noisy;
+  drive_emulator::DriveEmulatorOptions noisy;
   noisy.encoder_noise_counts = 20.0;  // ~0.15 mm at the wheel
   noisy.seed = 7;
   SimHarness h(config(), noisy);
@@ -140,7 +140,7 @@ TEST(ControllerSim, NoCommandFor500msIsAControlledStop) {
   EXPECT_EQ(h.status().state, BaseState::kReady);
   EXPECT_NEAR(h.emulator().ground_truth_twist().v, 0.0, 1e-9);
   // Controlled: the drives stayed enabled and ramped down (no quick stop).
-  EXPECT_EQ(h.emulator().drive(sim::DriveEmulator::Side::kLeft).device().state(), State::kOperationEnabled);
+  EXPECT_EQ(h.emulator().drive(drive_emulator::DriveEmulator::Side::kLeft).device().state(), State::kOperationEnabled);
   EXPECT_EQ(h.status().halt_reason, HaltReason::kNone);
 }
 
@@ -148,8 +148,8 @@ TEST(ControllerSim, HeartbeatLossQuickStopsBothDrivesWithin100ms) {
   SimHarness h(config());
   bring_up(h);
   h.run(1.0, [&] { (void)h.controller().command_velocity({0.3, 0.0}, h.now()); });
-  auto& left = h.emulator().drive(sim::DriveEmulator::Side::kLeft);
-  auto& right = h.emulator().drive(sim::DriveEmulator::Side::kRight);
+  auto& left = h.emulator().drive(drive_emulator::DriveEmulator::Side::kLeft);
+  auto& right = h.emulator().drive(drive_emulator::DriveEmulator::Side::kRight);
   left.arm_quick_stop_watch();
   right.arm_quick_stop_watch();
   right.set_silent(true);
@@ -181,21 +181,21 @@ TEST(ControllerSim, DriveFaultStopsAndFaultResetNeedsANewCommand) {
   bring_up(h);
   h.run(1.0, [&] { (void)h.controller().command_velocity({0.3, 0.0}, h.now()); });
   std::vector<core::CanFrame> emcy;
-  h.emulator().drive(sim::DriveEmulator::Side::kLeft).inject_fault(0x2310, emcy);
+  h.emulator().drive(drive_emulator::DriveEmulator::Side::kLeft).inject_fault(0x2310, emcy);
   for (const auto& f : emcy) h.inject(f);
   h.run(0.5, [&] { h.controller().keep_alive(h.now()); });
   EXPECT_EQ(h.status().safety.drive_faults, 1U);
   EXPECT_EQ(h.status().protocol.emergencies, 1U);
   EXPECT_EQ(h.status().state, BaseState::kHalted);
   EXPECT_EQ(h.status().halt_reason, HaltReason::kDriveFault);
-  EXPECT_EQ(h.emulator().drive(sim::DriveEmulator::Side::kLeft).device().state(), State::kFault);
-  EXPECT_EQ(h.emulator().drive(sim::DriveEmulator::Side::kRight).device().state(), State::kQuickStopActive);
+  EXPECT_EQ(h.emulator().drive(drive_emulator::DriveEmulator::Side::kLeft).device().state(), State::kFault);
+  EXPECT_EQ(h.emulator().drive(drive_emulator::DriveEmulator::Side::kRight).device().state(), State::kQuickStopActive);
   EXPECT_NEAR(h.emulator().ground_truth_twist().v, 0.0, 1e-9);
   h.run(0.5);
   EXPECT_EQ(h.status().state, BaseState::kHalted) << "no re-enable without a command";
   h.run(1.0, [&] { (void)h.controller().command_velocity({0.1, 0.0}, h.now()); });
   EXPECT_EQ(h.status().state, BaseState::kMoving);
-  EXPECT_EQ(h.emulator().drive(sim::DriveEmulator::Side::kLeft).device().state(), State::kOperationEnabled);
+  EXPECT_EQ(h.emulator().drive(drive_emulator::DriveEmulator::Side::kLeft).device().state(), State::kOperationEnabled);
 }
 
 TEST(ControllerSim, BusOffStopsRecoversAndWaitsForANewCommand) {
@@ -209,8 +209,8 @@ TEST(ControllerSim, BusOffStopsRecoversAndWaitsForANewCommand) {
   EXPECT_EQ(h.status().safety.heartbeat_losses, 0U) << "the bus, not the drives, is at fault";
   // The drives missed the master's heartbeat and stopped themselves.
   EXPECT_NEAR(h.emulator().ground_truth_twist().v, 0.0, 1e-9);
-  EXPECT_EQ(h.emulator().drive(sim::DriveEmulator::Side::kLeft).device().state(), State::kFault);
-  EXPECT_EQ(h.emulator().drive(sim::DriveEmulator::Side::kLeft).master_heartbeat_losses(), 1U);
+  EXPECT_EQ(h.emulator().drive(drive_emulator::DriveEmulator::Side::kLeft).device().state(), State::kFault);
+  EXPECT_EQ(h.emulator().drive(drive_emulator::DriveEmulator::Side::kLeft).master_heartbeat_losses(), 1U);
   h.set_bus_off(false);
   h.run(0.3, [&] { h.controller().keep_alive(h.now()); });
   EXPECT_EQ(h.status().state, BaseState::kHalted);
@@ -229,7 +229,7 @@ TEST(ControllerSim, MissingProcessDataIsAControlledStop) {
   // The drive's TPDOs stop (transmission type set to asynchronous-on-event,
   // which this drive never triggers) but its heartbeat goes on.
   std::vector<core::CanFrame> ignored;
-  h.emulator().drive(sim::DriveEmulator::Side::kRight).on_frame(
+  h.emulator().drive(drive_emulator::DriveEmulator::Side::kRight).on_frame(
       canopen::encode_sdo_download(2, {0x1800, 2}, 254, 1), h.now(), ignored);
   h.run(0.5, [&] { (void)h.controller().command_velocity({0.2, 0.0}, h.now()); });
   EXPECT_EQ(h.status().safety.nodata_events, 1U);

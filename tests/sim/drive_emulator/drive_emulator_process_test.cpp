@@ -96,8 +96,8 @@ double field(const std::string& json, const std::string& key) {
 
 TEST(DriveEmulatorProcess, DrivesAndGoesSilentOnRequest) {
   const std::string bus_name = "emu-" + std::to_string(::getpid());
-  hal::VirtualCanBus bus;
-  ASSERT_EQ(bus.open(bus_name, {}), hal::VirtualCanBus::OpenStatus::kOk);
+  hal::can::VirtualCanBus bus;
+  ASSERT_EQ(bus.open(bus_name, {}), hal::can::VirtualCanBus::OpenStatus::kOk);
   EmulatorProcess emulator({NBVSCOUT_DRIVE_EMULATOR, "--config", std::string(NBVSCOUT_SOURCE_DIR) + "/config/base.yaml",
                             "--backend", "virtual", "--interface", bus_name, "--pose-rate", "20", "--duration", "30"});
   ASSERT_TRUE(emulator.running());

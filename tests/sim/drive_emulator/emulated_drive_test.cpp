@@ -6,7 +6,7 @@
 
 #include "onboard/canopen/pdo.hpp"
 
-namespace nbvscout::sim {
+namespace nbvscout::drive_emulator {
 namespace {
 
 namespace co = canopen;
@@ -61,4 +61,4 @@ TEST(EmulatedDrive, TpdosOnlyWhenOperationalAndSynchronous) {
 }
 
 }  // namespace
-}  // namespace nbvscout::sim
+}  // namespace nbvscout::drive_emulator

@@ -38,8 +38,8 @@ class Coupled {
   const RobotBody& body() const { return body_; }
 
  private:
-  static sim::DriveEmulatorOptions options(double time_scale, double slip_left) {
-    sim::DriveEmulatorOptions o;
+  static drive_emulator::DriveEmulatorOptions options(double time_scale, double slip_left) {
+    drive_emulator::DriveEmulatorOptions o;
     o.time_scale = time_scale;
     o.slip_left = slip_left;
     return o;

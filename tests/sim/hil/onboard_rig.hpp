@@ -55,7 +55,7 @@ class OnboardRig {
     config.master_heartbeat_timeout_s = 1.0;
     config.nodata_periods = 50;
     config.command_timeout_s = 1.0;
-    if (bus.open(bus_name, {}) != hal::VirtualCanBus::OpenStatus::kOk) {
+    if (bus.open(bus_name, {}) != hal::can::VirtualCanBus::OpenStatus::kOk) {
       error = "cannot open virtual bus " + bus_name;
       return false;
     }
@@ -119,7 +119,7 @@ class OnboardRig {
   }
 
   base::BaseConfig config{};
-  hal::VirtualCanBus bus;
+  hal::can::VirtualCanBus bus;
   base::BaseController controller;
   std::unique_ptr<base::BaseLoop> loop;
   std::function<void()> each_tick;
