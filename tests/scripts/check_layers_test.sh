@@ -5,7 +5,10 @@
 # violation that does not occur (one that has gone away) fails until KNOWN is
 # shortened (the list only shrinks); a sim/ include from the NBV process's
 # code is refused; the LMS protocol's library (defined next to its driver's)
-# may not link hal/serial.
+# may not link hal/serial; a test folder that mirrors no code folder, or
+# tests held in a folder whose code folder holds only subfolders, fail;
+# a file that opens another folder's namespace, or a header that opens none
+# of its own, fails.
 set -euo pipefail
 src=${1:?usage: check_layers_test.sh SOURCE_DIR}
 work=$(mktemp -d)
@@ -25,7 +28,7 @@ check() {  # check EXPECTED_STATUS TREE PATTERN WHAT
   echo "ok: $4"
 }
 clean=$(copy clean)
-check 0 "$clean" "0 new, 0 stale" "the tree as it is passes"
+check 0 "$clean" "0 new, 0 stale), 0 namespace violations, 0 misplaced test folders" "the tree as it is passes"
 
 up=$(copy upward)
 printf '#include "onboard/app/onboard_loop.hpp"\n' >> "$up/hal/os/poller.cpp"
@@ -42,6 +45,27 @@ check 1 "$sim" "VIOLATION: offboard/explorer may not depend on sim/world" "produ
 proto=$(copy proto)
 sed -i 's/\(nbvscout_library(nbvscout_sick SOURCES [^)]*\))/\1 DEPS nbvscout_hal_serial)/' "$proto/onboard/sick/CMakeLists.txt"
 check 1 "$proto" "VIOLATION: onboard/sick may not depend on hal/serial" "the pure protocol may not link hal/ (its driver may)"
+
+misplaced=$(copy misplaced)
+mkdir -p "$misplaced/tests/sick_link"
+cp "$misplaced/tests/hal/serial/serial_port_test.cpp" "$misplaced/tests/sick_link/"
+check 1 "$misplaced" "MISPLACED TESTS: tests/sick_link mirrors no code folder" "a test folder named loosely fails"
+nested=$(copy nested)
+mkdir -p "$nested/tests/hal/serial_link"
+check 1 "$nested" "MISPLACED TESTS: tests/hal/serial_link mirrors no code folder" \
+  "a test subfolder that names no code folder fails"
+parent=$(copy parent)
+mv "$parent/tests/hal/os/hal_os_test.cpp" "$parent/tests/onboard/hal_os_test.cpp"
+check 1 "$parent" "MISPLACED TESTS: tests/onboard holds tests, but onboard/ holds no code of its own" \
+  "tests held in tests/onboard itself (as hal/os's were) fail"
+
+ns=$(copy namespace)
+printf 'namespace nbvscout::net {\n}  // namespace nbvscout::net\n' >> "$ns/hal/os/poller.hpp"
+check 1 "$ns" "NAMESPACE: hal/os/poller.hpp opens nbvscout::net; its folder's namespace is nbvscout::hal::os" \
+  "a file that opens another folder's namespace fails"
+own=$(copy own)
+sed -i 's/nbvscout::hal::can/nbvscout::hal/' "$own/hal/can/can_bus.hpp"
+check 1 "$own" "NAMESPACE: hal/can/can_bus.hpp opens no nbvscout::hal::can" "a header outside its folder's namespace fails"
 
 gone=$(copy gone)
 sed -i 's/^KNOWN = {$/KNOWN = {\n    ("hal\/os", "offboard\/explorer"),/' "$gone/scripts/check-layers"
