@@ -2,7 +2,7 @@
 //
 // Two implementations: SocketCanBus (Linux CAN_RAW on a named interface) and
 // VirtualCanBus (processes on one machine, for kernels without CAN). The
-// contract, tested on both by tests/can/can_bus_contract.hpp:
+// contract, tested on both by tests/hal/can/can_bus_contract.hpp:
 //   - send() and receive() never block; an empty receive queue is kEmpty, a
 //     full send queue kWouldBlock;
 //   - a frame sent by one endpoint reaches every other open endpoint on the
@@ -27,7 +27,7 @@
 
 #include "core/can_frame.hpp"
 
-namespace nbvscout::hal {
+namespace nbvscout::hal::can {
 
 enum class BusState : std::uint8_t { kErrorActive, kErrorWarning, kErrorPassive, kBusOff };
 
@@ -69,4 +69,4 @@ class CanBus {
   [[nodiscard]] virtual int poll_fd() const noexcept = 0;
 };
 
-}  // namespace nbvscout::hal
+}  // namespace nbvscout::hal::can
