@@ -12,9 +12,29 @@ namespace {
 
 std::string join(const std::string& where, const std::string& key) { return where.empty() ? key : where + "." + key; }
 
+bool within(const std::string& path, const std::string& prefix) {
+  return prefix.empty() || path == prefix || (path.starts_with(prefix) && path[prefix.size()] == '.');
+}
+
+// `over` (origins of an override merged at the same level) wins over `into`:
+// each of its paths replaces that path, everything below it and every leaf
+// its ancestors were.
+void override_origins(Origins& into, const Origins& over) {
+  for (const auto& [path, file] : over) {
+    std::erase_if(into, [&](const auto& kv) { return within(kv.first, path) || within(path, kv.first); });
+  }
+  for (const auto& kv : over) into[kv.first] = kv.second;
+}
+
+void graft(Origins& into, const std::string& prefix, const Origins& from) {
+  for (const auto& [path, file] : from) into[path.empty() ? prefix : join(prefix, path)] = file;
+}
+
 // `node` is a mapping with `file:`: its file (includes expanded) merged with its other keys.
+// `origins` receives, relative to `node`, where each of its leaves came from;
+// the overrides beside `file:` are written in `self`.
 bool include(YAML::Node& node, const fs::path& dir, const std::string& where, std::string& error, int depth,
-             fs::path& file_dir, std::string& file_name) {
+             fs::path& file_dir, std::string& file_name, Origins& origins, const std::string& self) {
   const YAML::Node file = node["file"];
   const std::string at = join(where, "file");
   if (depth >= kMaxDepth) {
@@ -45,7 +65,8 @@ bool include(YAML::Node& node, const fs::path& dir, const std::string& where, st
   file_dir = p.parent_path();
   file_name = fragment.empty() ? p.string() : p.string() + "#" + fragment;
   std::string inner;
-  if (!expand_includes(doc, file_dir, "", inner, depth + 1)) {
+  Origins from_file;
+  if (!expand_includes(doc, file_dir, "", inner, depth + 1, &from_file, p.string())) {
     error = where.empty() ? p.string() + ": " + inner : where + " (" + p.string() + "): " + inner;
     return false;
   }
@@ -60,6 +81,7 @@ bool include(YAML::Node& node, const fs::path& dir, const std::string& where, st
     doc = YAML::Clone(doc[key]);
     from = dot + 1;
   }
+  origins = fragment.empty() ? from_file : origins_under(from_file, fragment);
   YAML::Node overrides(YAML::NodeType::Map);
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
@@ -70,8 +92,10 @@ bool include(YAML::Node& node, const fs::path& dir, const std::string& where, st
       error = at + ": " + file_name + " is not a mapping, so nothing beside file: can override it";
       return false;
     }
-    if (!expand_includes(overrides, dir, where, error, depth + 1)) return false;
+    Origins from_here;
+    if (!expand_includes(overrides, dir, where, error, depth + 1, &from_here, self)) return false;
     merge_into(doc, overrides);
+    override_origins(origins, from_here);
   }
   node = doc;
   return true;
@@ -91,26 +115,47 @@ void merge_into(YAML::Node target, const YAML::Node& over) {
   }
 }
 
-bool expand_includes(YAML::Node& node, const fs::path& dir, const std::string& where, std::string& error, int depth) {
-  if (!node.IsMap()) return true;
+Origins origins_under(const Origins& all, const std::string& prefix) {
+  Origins out;
+  for (const auto& [path, file] : all) {
+    if (within(path, prefix)) out[path.size() == prefix.size() ? std::string() : path.substr(prefix.size() + 1)] = file;
+  }
+  return out;
+}
+
+bool expand_includes(YAML::Node& node, const fs::path& dir, const std::string& where, std::string& error, int depth,
+                     Origins* origins, const std::string& file) {
+  Origins local;
+  Origins& out = origins != nullptr ? *origins : local;
+  if (!node.IsMap()) {
+    out[""] = file;
+    return true;
+  }
   if (node["file"]) {
     fs::path file_dir;
     std::string file_name;
-    return include(node, dir, where, error, depth, file_dir, file_name);
+    return include(node, dir, where, error, depth, file_dir, file_name, out, file);
   }
   std::vector<std::string> keys;
   for (const auto& kv : node) {
-    if (kv.second.IsMap()) keys.push_back(kv.first.as<std::string>());
+    const std::string key = kv.first.as<std::string>();
+    if (kv.second.IsMap()) {
+      keys.push_back(key);
+    } else {
+      out[key] = file;
+    }
   }
   for (const std::string& key : keys) {
     YAML::Node child = YAML::Clone(node[key]);
-    if (!expand_includes(child, dir, join(where, key), error, depth)) return false;
+    Origins below;
+    if (!expand_includes(child, dir, join(where, key), error, depth, &below, file)) return false;
+    graft(out, key, below);
     node[key] = child;
   }
   return true;
 }
 
-std::optional<YAML::Node> load_composed(const fs::path& path, std::string& error) {
+std::optional<YAML::Node> load_composed(const fs::path& path, std::string& error, Origins* origins) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path.string());
@@ -124,7 +169,7 @@ std::optional<YAML::Node> load_composed(const fs::path& path, std::string& error
   const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   std::string why;
   try {
-    if (!expand_includes(root, dir, "", why)) {
+    if (!expand_includes(root, dir, "", why, 0, origins, path.string())) {
       error = path.string() + ": " + why;
       return std::nullopt;
     }
@@ -136,7 +181,7 @@ std::optional<YAML::Node> load_composed(const fs::path& path, std::string& error
 }
 
 bool compose_section(const YAML::Node& root, const char* name, const fs::path& dir, Section& out,
-                     std::string& error) {
+                     std::string& error, const std::string& file) {
   out.where = name;
   out.dir = dir;
   const YAML::Node given = root[name];
@@ -149,11 +194,12 @@ bool compose_section(const YAML::Node& root, const char* name, const fs::path& d
     return false;
   }
   YAML::Node node = YAML::Clone(given);
+  out.origins.clear();
   if (node["file"]) {
     std::string file_name;
-    if (!include(node, dir, name, error, 0, out.dir, file_name)) return false;
+    if (!include(node, dir, name, error, 0, out.dir, file_name, out.origins, file)) return false;
     out.where = std::string(name) + " (" + file_name + ")";
-  } else if (!expand_includes(node, dir, name, error)) {
+  } else if (!expand_includes(node, dir, name, error, 0, &out.origins, file)) {
     return false;
   }
   out.node = node;

@@ -11,6 +11,11 @@
 // (`robot_radius_m: {file: robot_geometry.yaml#radius_m}`), which then
 // takes no overrides.
 //
+// The composer records, for every leaf key it merges, the file its value
+// came from (Origins: key path -> file); an override beside a `file:` wins
+// and is attributed to the file that holds the override. --print-config
+// prints it beside each value.
+//
 // Errors are one line, `FILE: section.key: what is wrong`; a section taken
 // from a file is named with it, as in `robot.yaml: base (config/base.yaml): ...`.
 // The small helpers every loader needs (text_of, the key check, typed reads)
@@ -24,6 +29,7 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -32,18 +38,28 @@ namespace nbvscout::yaml_config {
 
 inline constexpr int kMaxDepth = 16;
 
+// Key path ("a.b", relative to the node it describes) -> the file its value came from.
+using Origins = std::map<std::string, std::string>;
+
+// The origins under `prefix`, with the prefix taken off ("" for `prefix` itself).
+[[nodiscard]] Origins origins_under(const Origins& all, const std::string& prefix);
+
 // Mappings merge key by key; anything else in `over` replaces.
 void merge_into(YAML::Node target, const YAML::Node& over);
 
 // Replaces, recursively, every mapping of `node` holding `file:` by that
 // file (relative to `dir`) merged with the mapping's other keys. `where` is
-// the key path of `node` for messages ("" at the top).
+// the key path of `node` for messages ("" at the top). `origins`, if given,
+// receives where each leaf came from; keys written in `node` itself are
+// attributed to `file`.
 [[nodiscard]] bool expand_includes(YAML::Node& node, const std::filesystem::path& dir, const std::string& where,
-                                   std::string& error, int depth = 0);
+                                   std::string& error, int depth = 0, Origins* origins = nullptr,
+                                   const std::string& file = {});
 
 // Loads `path` with every include expanded; on failure `error` is
 // "PATH: key: what is wrong".
-[[nodiscard]] std::optional<YAML::Node> load_composed(const std::filesystem::path& path, std::string& error);
+[[nodiscard]] std::optional<YAML::Node> load_composed(const std::filesystem::path& path, std::string& error,
+                                                      Origins* origins = nullptr);
 
 // One section of a composed program file, for its own loader.
 struct Section {
@@ -51,12 +67,14 @@ struct Section {
   std::string text;              // ... as YAML text
   std::filesystem::path dir;     // where its relative paths start
   std::string where;             // "base" or "base (config/base.yaml)", for messages
+  Origins origins;               // where each leaf of `node` came from
 };
 
 // The section `name` of `root`: inline, or its `file:` merged with the
-// overrides beside it. `dir` is where `root` came from.
+// overrides beside it. `dir` is where `root` came from, `file` its name
+// (for the origins of the keys written in it).
 [[nodiscard]] bool compose_section(const YAML::Node& root, const char* name, const std::filesystem::path& dir,
-                                   Section& out, std::string& error);
+                                   Section& out, std::string& error, const std::string& file = {});
 
 // A number as the messages print it (shortest form, as iostream prints).
 [[nodiscard]] std::string text_of(double v);

@@ -123,6 +123,42 @@ TEST_F(Compose, ASectionNamesItsFile) {
   EXPECT_EQ(error_, "sick: section missing");
 }
 
+// Provenance: each leaf is attributed to the file its value came from; an
+// override beside file: wins and is attributed to the file holding it.
+TEST_F(Compose, EveryLeafNamesTheFileItCameFrom) {
+  write("sub/sensing.yaml", "max_range_m: 8.0\nmax_incidence_rad: 1.4\n");
+  write("sub/layout.yaml", "sensing:\n  file: sensing.yaml\nmerge:\n  k: 1\n  list: [1, 2]\n");
+  write("geometry.yaml", "radius_m: 0.25\nsensor_mount:\n  x_m: 0.1\n  y_m: 0.0\n");
+  write("top.yaml",
+        "layout:\n  file: sub/layout.yaml\n  sensing:\n    max_range_m: 5.0\n  merge: 3\n"
+        "robot_radius_m:\n  file: geometry.yaml#radius_m\nmount:\n  file: geometry.yaml#sensor_mount\n  y_m: 0.2\n"
+        "own: 1\n");
+  Origins o;
+  ASSERT_TRUE(load_composed(dir_ / "top.yaml", error_, &o)) << error_;
+  const std::string top = (dir_ / "top.yaml").string();
+  const Origins expected{
+      {"layout.sensing.max_range_m", top},                                      // the override beside file:
+      {"layout.sensing.max_incidence_rad", (dir_ / "sub/sensing.yaml").string()},  // a nested include
+      {"layout.merge", top},                       // a scalar override replaces the included mapping
+      {"robot_radius_m", (dir_ / "geometry.yaml").string()},  // FILE#key, a scalar
+      {"mount.x_m", (dir_ / "geometry.yaml").string()},
+      {"mount.y_m", top},
+      {"own", top},
+  };
+  EXPECT_EQ(o, expected);
+}
+
+TEST_F(Compose, ASectionsOriginsAreRelativeToIt) {
+  write("base.yaml", "can:\n  backend: socketcan\n  interface: can0\n");
+  const YAML::Node root = YAML::Load("base:\n  file: base.yaml\n  can:\n    backend: virtual\nlink:\n  a: 1\n");
+  Section s;
+  ASSERT_TRUE(compose_section(root, "base", dir_, s, error_, "robot.yaml")) << error_;
+  EXPECT_EQ(s.origins, (Origins{{"can.backend", "robot.yaml"}, {"can.interface", (dir_ / "base.yaml").string()}}));
+  ASSERT_TRUE(compose_section(root, "link", dir_, s, error_, "robot.yaml")) << error_;
+  EXPECT_EQ(s.origins, (Origins{{"a", "robot.yaml"}}));
+  EXPECT_EQ(origins_under(Origins{{"a.b", "x"}, {"ab", "y"}, {"a", "z"}}, "a"), (Origins{{"b", "x"}, {"", "z"}}));
+}
+
 TEST(UnknownKey, NamesTheFirstUnknownKey) {
   EXPECT_EQ(unknown_key(YAML::Load("a: 1\nb: 2\n"), "s", {"a", "b"}), "");
   EXPECT_EQ(unknown_key(YAML::Load("a: 1\nc: 2\n"), "s", {"a", "b"}), "s.c: unknown key");
