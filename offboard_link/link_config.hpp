@@ -2,7 +2,9 @@
 // allocates and uses yaml-cpp; nothing here runs in the loop).
 //
 // Every key is required and unknown keys are errors, so a typo is an error,
-// not a silent default; messages name the key and the value found.
+// not a silent default; messages name the key and the value found. The keys,
+// units, ranges and docs are one field table (link_config.cpp, read with
+// yaml_config/field_table.hpp); the checks across keys follow it as code.
 // Relative key_file paths are taken relative to the YAML file. The resend
 // ring sizes must fit the compile-time storage (kMaxRingRecords,
 // kMaxRingBytes) the onboard program reserves.
@@ -13,11 +15,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <optional>
 #include <string>
 
 #include "offboard_link/link_client.hpp"
 #include "offboard_link/link_server.hpp"
+#include "yaml_config/origins.hpp"
 
 namespace nbvscout::link {
 
@@ -42,5 +46,10 @@ struct LinkConfig {
 // key_file paths are taken relative to `base_dir`; `error` carries no file name.
 [[nodiscard]] std::optional<LinkConfig> parse_link_config(const std::string& yaml_text,
                                                           const std::filesystem::path& base_dir, std::string& error);
+
+// Every field, one line each with its unit and the file it came from
+// (`origins`, relative to the section), keys prefixed by `prefix`.
+void print_link_config(std::ostream& out, const LinkConfig& c, const std::string& prefix,
+                       const yaml_config::Origins& origins);
 
 }  // namespace nbvscout::link

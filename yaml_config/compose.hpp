@@ -29,17 +29,15 @@
 
 #include <filesystem>
 #include <initializer_list>
-#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "yaml_config/origins.hpp"
+
 namespace nbvscout::yaml_config {
 
 inline constexpr int kMaxDepth = 16;
-
-// Key path ("a.b", relative to the node it describes) -> the file its value came from.
-using Origins = std::map<std::string, std::string>;
 
 // The origins under `prefix`, with the prefix taken off ("" for `prefix` itself).
 [[nodiscard]] Origins origins_under(const Origins& all, const std::string& prefix);

@@ -23,7 +23,7 @@ std::string check_level(const YAML::Node& node, const std::string& where, const 
     const bool parent = std::any_of(keys.begin(), keys.end(), [&](std::string_view k) {
       return k.size() > path.size() && k.starts_with(path) && k[path.size()] == '.';
     });
-    if (!parent) return at + ": unknown key";
+    if (!parent) return at + (where.empty() && prefix.empty() ? ": unknown section" : ": unknown key");
     if (!kv.second || kv.second.IsNull()) continue;
     if (std::string e = check_level(kv.second, at, path, keys); !e.empty()) return e;
   }

@@ -118,7 +118,7 @@ TEST(LinkConfig, ErrorsNameTheKey) {
   };
   std::string error;
   EXPECT_FALSE(link::load_link_config(replaced("  rx_timeout_s: 3.0", ""), error));
-  EXPECT_NE(error.find("link.rx_timeout_s is missing"), std::string::npos) << error;
+  EXPECT_NE(error.find("link.rx_timeout_s: missing"), std::string::npos) << error;
   EXPECT_FALSE(link::load_link_config(replaced("rx_timeout_s: 3.0", "rx_timeout_s: fast"), error));
   EXPECT_NE(error.find("link.rx_timeout_s"), std::string::npos) << error;
   EXPECT_FALSE(link::load_link_config(replaced("status_period_s: 0.5", "status_period_s: 4.0"), error));
