@@ -2,62 +2,79 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cstdint>
+#include <array>
 #include <fstream>
-#include <initializer_list>
 #include <sstream>
-#include <string_view>
-#include <type_traits>
 
-#include "yaml_config/compose.hpp"
+#include "yaml_config/field_table.hpp"
 
 namespace nbvscout::base {
 
 namespace {
 
-// Rejects keys that the schema does not know (a typo must not silently
-// leave a default in place).
-std::string check_keys(const YAML::Node& node, const std::string& where,
-                       std::initializer_list<std::string_view> known) {
-  if (!node || node.IsNull()) return {};
-  if (!node.IsMap()) return where + " must be a mapping";
-  for (const auto& kv : node) {
-    const auto key = kv.first.as<std::string>();
-    bool ok = false;
-    for (const std::string_view k : known) ok = ok || key == k;
-    if (!ok) return where + "." + key + ": unknown key";
-  }
-  return {};
-}
+using yaml_config::field;
+using C = LoadedBaseConfig;
+using B = BaseConfig;
+using D = DriveConfig;
+using F = FollowerConfig;
 
-// A value of the wrong type, reported with its key (yaml-cpp's own message
-// names only the line).
-struct KeyError : YAML::Exception {
-  using YAML::Exception::Exception;
+constexpr yaml_config::Range kAny{};
+constexpr yaml_config::Range kByte{0, 255};
+constexpr std::array<yaml_config::Choice, 2> kBackends{{{"socketcan", 0}, {"virtual", 1}}};
+
+// base.yaml; every key optional (BaseConfig's initialisers are the
+// defaults); the ranges across keys are validate()'s, checked after the read.
+const std::array<yaml_config::Field<C>, 35> kFields{
+    field<&C::can, &CanBusSelection::backend>("can.backend", "", kAny, "socketcan (Linux CAN_RAW) or virtual",
+                                               kBackends),
+    field<&C::can, &CanBusSelection::interface>("can.interface", "", kAny, "SocketCAN interface or virtual bus name"),
+    field<&C::base, &B::left, &D::node_id>("drives.left.node_id", "", kByte, "CANopen node id"),
+    field<&C::base, &B::left, &D::inverted>("drives.left.inverted", "", kAny, "positive rotation drives backward"),
+    field<&C::base, &B::right, &D::node_id>("drives.right.node_id", "", kByte, "CANopen node id"),
+    field<&C::base, &B::right, &D::inverted>("drives.right.inverted", "", kAny, "positive rotation drives backward"),
+    field<&C::base, &B::master_node_id>("drives.master_node_id", "", kByte, "the controller's own heartbeat id"),
+    field<&C::base, &B::master_heartbeat_timeout_s>("drives.master_heartbeat_timeout_s", "s", kAny,
+                                                    "drives stop when it is missing this long; 0: off"),
+    field<&C::base, &B::heartbeat_period_s>("drives.heartbeat_period_s", "s", kAny, "drives' heartbeat (0x1017)"),
+    field<&C::base, &B::heartbeat_loss_periods>("drives.heartbeat_loss_periods", "", kAny,
+                                                "missing periods before a quick stop"),
+    field<&C::base, &B::sdo_timeout_s>("drives.sdo_timeout_s", "s", kAny, "SDO reply deadline"),
+    field<&C::base, &B::sdo_retries>("drives.sdo_retries", "", kAny, "SDO attempts after the first"),
+    field<&C::base, &B::boot_timeout_s>("drives.boot_timeout_s", "s", kAny, "wait for boot-up / operational"),
+    field<&C::base, &B::boot_retries>("drives.boot_retries", "", kAny, "NMT attempts after the first"),
+    field<&C::base, &B::quick_stop_decel_mps2>("drives.quick_stop_decel_mps2", "m/s^2", kAny,
+                                               "quick stop deceleration (0x6085)"),
+    field<&C::base, &B::profile_accel_mps2>("drives.profile_accel_mps2", "m/s^2", kAny, "drives' own ramp"),
+    field<&C::base, &B::wheel_radius_m>("kinematics.wheel_radius_m", "m", kAny, "wheel radius"),
+    field<&C::base, &B::track_width_m>("kinematics.track_width_m", "m", kAny, "distance between the wheels"),
+    field<&C::base, &B::counts_per_rev>("kinematics.encoder_counts_per_rev", "", kAny,
+                                        "counts per motor revolution"),
+    field<&C::base, &B::gear_ratio>("kinematics.gear_ratio", "", kAny, "motor revolutions per wheel revolution"),
+    field<&C::base, &B::max_linear_speed_mps>("limits.max_linear_speed_mps", "m/s", kAny, "speed limit"),
+    field<&C::base, &B::max_angular_speed_radps>("limits.max_angular_speed_radps", "rad/s", kAny, "turn rate limit"),
+    field<&C::base, &B::max_linear_accel_mps2>("limits.max_linear_accel_mps2", "m/s^2", kAny, "acceleration limit"),
+    field<&C::base, &B::max_angular_accel_radps2>("limits.max_angular_accel_radps2", "rad/s^2", kAny,
+                                                  "turn acceleration limit"),
+    field<&C::base, &B::max_wheel_speed_mps>("limits.max_wheel_speed_mps", "m/s", kAny, "either wheel's limit"),
+    field<&C::base, &B::loop_rate_hz>("control.loop_rate_hz", "Hz", kAny, "base-control loop rate"),
+    field<&C::base, &B::command_timeout_s>("control.command_timeout_s", "s", kAny,
+                                           "no motion command for this long: controlled stop"),
+    field<&C::base, &B::nodata_periods>("control.nodata_periods", "", kAny,
+                                        "loop periods without drive data: controlled stop"),
+    field<&C::base, &B::follower, &F::cruise_speed_mps>("follower.cruise_speed_mps", "m/s", kAny, "segment speed"),
+    field<&C::base, &B::follower, &F::rotate_speed_radps>("follower.rotate_speed_radps", "rad/s", kAny,
+                                                          "in-place rotation speed"),
+    field<&C::base, &B::follower, &F::position_tolerance_m>("follower.position_tolerance_m", "m", kAny,
+                                                            "a waypoint is reached within this"),
+    field<&C::base, &B::follower, &F::heading_tolerance_rad>("follower.heading_tolerance_rad", "rad", kAny,
+                                                             "a rotation is done within this"),
+    field<&C::base, &B::follower, &F::heading_gain_per_s>("follower.heading_gain_per_s", "1/s", kAny,
+                                                          "heading correction per rad of error"),
+    field<&C::base, &B::follower, &F::cross_track_gain_per_m2>("follower.cross_track_gain_per_m2", "1/m^2", kAny,
+                                                               "w correction = gain * v * cross-track error"),
+    field<&C::base, &B::follower, &F::realign_threshold_rad>("follower.realign_threshold_rad", "rad", kAny,
+                                                             "heading error that interrupts a segment"),
 };
-
-template <typename T>
-void read(const YAML::Node& node, const std::string& where, const char* key, T& value) {
-  if (!node || !node[key]) return;
-  const YAML::Node v = node[key];
-  try {
-    value = v.as<T>();
-  } catch (const YAML::Exception&) {
-    const char* kind = std::is_same_v<T, bool> ? "true or false"
-                       : std::is_same_v<T, std::string> ? "text"
-                       : std::is_integral_v<T>          ? "a whole number"
-                                                        : "a number";
-    throw KeyError(v.Mark(), where + "." + key + ": expected " + kind + ", got '" +
-                                        (v.IsScalar() ? v.Scalar() : std::string("a list or map")) + "'");
-  }
-}
-
-void read_u8(const YAML::Node& node, const std::string& where, const char* key, std::uint8_t& value) {
-  unsigned wide = value;
-  read(node, where, key, wide);
-  if (wide > 255) throw KeyError(node[key].Mark(), where + "." + key + ": must be 0..255, got " + std::to_string(wide));
-  value = static_cast<std::uint8_t>(wide);
-}
 
 using yaml_config::text_of;
 
@@ -103,97 +120,11 @@ std::string values_of(ConfigError e, const BaseConfig& c) {
 }
 
 std::string parse(const YAML::Node& root, LoadedBaseConfig& out) {
-  if (std::string e = check_keys(root, "base", {"can", "drives", "kinematics", "limits", "control", "follower"});
-      !e.empty()) {
+  if (std::string e = yaml_config::read_table<C>(root, kFields, out, "", yaml_config::Presence::kOptional); !e.empty()) {
     return e;
   }
-  BaseConfig& c = out.base;
-  const YAML::Node can = root["can"];
-  if (std::string e = check_keys(can, "can", {"backend", "interface"}); !e.empty()) return e;
-  read(can, "can", "backend", out.can.backend);
-  read(can, "can", "interface", out.can.interface);
-  if (out.can.backend != "socketcan" && out.can.backend != "virtual") {
-    return "can.backend must be socketcan or virtual";
-  }
-
-  const YAML::Node drives = root["drives"];
-  if (std::string e = check_keys(drives, "drives",
-                                 {"left", "right", "master_node_id", "master_heartbeat_timeout_s", "heartbeat_period_s", "heartbeat_loss_periods", "sdo_timeout_s",
-                                  "sdo_retries", "boot_timeout_s", "boot_retries", "quick_stop_decel_mps2",
-                                  "profile_accel_mps2"});
-      !e.empty()) {
-    return e;
-  }
-  for (const char* side : {"left", "right"}) {
-    const YAML::Node d = drives ? drives[side] : YAML::Node{};
-    if (std::string e = check_keys(d, std::string("drives.") + side, {"node_id", "inverted"}); !e.empty()) return e;
-    DriveConfig& dc = std::string_view(side) == "left" ? c.left : c.right;
-    read_u8(d, std::string("drives.") + side, "node_id", dc.node_id);
-    read(d, std::string("drives.") + side, "inverted", dc.inverted);
-  }
-  read_u8(drives, "drives", "master_node_id", c.master_node_id);
-  read(drives, "drives", "master_heartbeat_timeout_s", c.master_heartbeat_timeout_s);
-  read(drives, "drives", "heartbeat_period_s", c.heartbeat_period_s);
-  read(drives, "drives", "heartbeat_loss_periods", c.heartbeat_loss_periods);
-  read(drives, "drives", "sdo_timeout_s", c.sdo_timeout_s);
-  read(drives, "drives", "sdo_retries", c.sdo_retries);
-  read(drives, "drives", "boot_timeout_s", c.boot_timeout_s);
-  read(drives, "drives", "boot_retries", c.boot_retries);
-  read(drives, "drives", "quick_stop_decel_mps2", c.quick_stop_decel_mps2);
-  read(drives, "drives", "profile_accel_mps2", c.profile_accel_mps2);
-
-  const YAML::Node kin = root["kinematics"];
-  if (std::string e = check_keys(kin, "kinematics",
-                                 {"wheel_radius_m", "track_width_m", "encoder_counts_per_rev", "gear_ratio"});
-      !e.empty()) {
-    return e;
-  }
-  read(kin, "kinematics", "wheel_radius_m", c.wheel_radius_m);
-  read(kin, "kinematics", "track_width_m", c.track_width_m);
-  read(kin, "kinematics", "encoder_counts_per_rev", c.counts_per_rev);
-  read(kin, "kinematics", "gear_ratio", c.gear_ratio);
-
-  const YAML::Node lim = root["limits"];
-  if (std::string e = check_keys(lim, "limits",
-                                 {"max_linear_speed_mps", "max_angular_speed_radps", "max_linear_accel_mps2",
-                                  "max_angular_accel_radps2", "max_wheel_speed_mps"});
-      !e.empty()) {
-    return e;
-  }
-  read(lim, "limits", "max_linear_speed_mps", c.max_linear_speed_mps);
-  read(lim, "limits", "max_angular_speed_radps", c.max_angular_speed_radps);
-  read(lim, "limits", "max_linear_accel_mps2", c.max_linear_accel_mps2);
-  read(lim, "limits", "max_angular_accel_radps2", c.max_angular_accel_radps2);
-  read(lim, "limits", "max_wheel_speed_mps", c.max_wheel_speed_mps);
-
-  const YAML::Node ctl = root["control"];
-  if (std::string e = check_keys(ctl, "control", {"loop_rate_hz", "command_timeout_s", "nodata_periods"});
-      !e.empty()) {
-    return e;
-  }
-  read(ctl, "control", "loop_rate_hz", c.loop_rate_hz);
-  read(ctl, "control", "command_timeout_s", c.command_timeout_s);
-  read(ctl, "control", "nodata_periods", c.nodata_periods);
-
-  const YAML::Node fol = root["follower"];
-  if (std::string e = check_keys(fol, "follower",
-                                 {"cruise_speed_mps", "rotate_speed_radps", "position_tolerance_m",
-                                  "heading_tolerance_rad", "heading_gain_per_s", "cross_track_gain_per_m2",
-                                  "realign_threshold_rad"});
-      !e.empty()) {
-    return e;
-  }
-  FollowerConfig& f = c.follower;
-  read(fol, "follower", "cruise_speed_mps", f.cruise_speed_mps);
-  read(fol, "follower", "rotate_speed_radps", f.rotate_speed_radps);
-  read(fol, "follower", "position_tolerance_m", f.position_tolerance_m);
-  read(fol, "follower", "heading_tolerance_rad", f.heading_tolerance_rad);
-  read(fol, "follower", "heading_gain_per_s", f.heading_gain_per_s);
-  read(fol, "follower", "cross_track_gain_per_m2", f.cross_track_gain_per_m2);
-  read(fol, "follower", "realign_threshold_rad", f.realign_threshold_rad);
-
-  const ConfigError err = validate(c);
-  if (err != ConfigError::kOk) return std::string(describe(err)) + "; got " + values_of(err, c);
+  const ConfigError err = validate(out.base);
+  if (err != ConfigError::kOk) return std::string(describe(err)) + "; got " + values_of(err, out.base);
   return {};
 }
 
@@ -202,8 +133,6 @@ std::string parse(const YAML::Node& root, LoadedBaseConfig& out) {
 std::string parse_base_config(const std::string& yaml_text, LoadedBaseConfig& out) {
   try {
     return parse(YAML::Load(yaml_text), out);
-  } catch (const KeyError& e) {
-    return e.msg + " (line " + std::to_string(e.mark.line + 1) + ")";
   } catch (const YAML::Exception& e) {
     return std::string("base config: ") + e.what();
   }
@@ -216,6 +145,11 @@ std::string load_base_config(const std::string& path, LoadedBaseConfig& out) {
   text << in.rdbuf();
   std::string e = parse_base_config(text.str(), out);
   return e.empty() ? e : path + ": " + e;
+}
+
+void print_base_config(std::ostream& out, const LoadedBaseConfig& c, const std::string& prefix,
+                       const yaml_config::Origins& origins) {
+  yaml_config::print_table<C>(out, kFields, c, prefix, origins);
 }
 
 }  // namespace nbvscout::base

@@ -30,11 +30,11 @@ TEST(BaseConfigLoader, ErrorsNameTheProblem) {
   EXPECT_EQ(parse("kinematics: {wheel_radius_m: 5}"),
             "kinematics.wheel_radius_m must be in (0, 2) m and track_width_m in (0, 5) m; "
             "got wheel_radius_m 5, track_width_m 0.4");
-  EXPECT_EQ(parse("can: {backend: uart}"), "can.backend must be socketcan or virtual");
+  EXPECT_EQ(parse("can: {backend: uart}"), "can.backend: must be one of socketcan or virtual, got 'uart'");
   EXPECT_EQ(parse("control: {command_timeout_s: -1}").substr(0, 8), "control.");
   EXPECT_EQ(parse("limits: {max_linear_speed_mps: fast}"),
-            "limits.max_linear_speed_mps: expected a number, got 'fast' (line 1)");
-  EXPECT_EQ(parse("drives: {left: {node_id: 300}}"), "drives.left.node_id: must be 0..255, got 300 (line 1)");
+            "limits.max_linear_speed_mps: expected a number, got 'fast'");
+  EXPECT_EQ(parse("drives: {left: {node_id: 300}}"), "drives.left.node_id: must be in [0, 255], got 300");
   EXPECT_NE(parse("limits: [1, 2").find("base config:"), std::string::npos);
   LoadedBaseConfig c;
   EXPECT_NE(load_base_config("/nonexistent.yaml", c).find("cannot read"), std::string::npos);
