@@ -2,86 +2,87 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <initializer_list>
 #include <sstream>
-#include <string_view>
 
-#include "yaml_config/compose.hpp"
+#include "yaml_config/field_table.hpp"
 
 namespace nbvscout::sensor_server {
 
 namespace {
 
+using yaml_config::field;
 using yaml_config::text_of;
 
-// Reads keys of one section, keeping the first problem as text that names
-// the key.
-class Reader {
- public:
-  // Unknown keys of `node` (a mapping, or absent) are errors.
-  void known(const YAML::Node& node, const std::string& where, std::initializer_list<std::string_view> keys) {
-    if (!error.empty() || !node || node.IsNull()) return;
-    if (!node.IsMap()) {
-      error = (where.empty() ? std::string("the document") : where) + ": must be a mapping";
-      return;
-    }
-    for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
-      bool ok = false;
-      for (const std::string_view k : keys) ok = ok || key == k;
-      if (!ok) {
-        error = (where.empty() ? "" : where + ".") + key + ": unknown key";
-        return;
-      }
-    }
-  }
-
-  template <typename T>
-  void get(const YAML::Node& node, const std::string& where, const char* key, T& out) {
-    if (!error.empty() || !node || !node.IsMap() || !node[key]) return;
-    const YAML::Node v = node[key];
-    try {
-      out = v.as<T>();
-    } catch (const YAML::Exception&) {
-      error = where + "." + key + ": expected " + kind<T>() + ", got '" + (v.IsScalar() ? v.Scalar() : "a list or map") + "'";
-    }
-  }
-
-  void fail(const std::string& key, const std::string& what) {
-    if (error.empty()) error = key + ": " + what;
-  }
-
-  std::string error;
-
- private:
-  template <typename T>
-  static const char* kind() {
-    if constexpr (std::is_same_v<T, bool>) {
-      return "true or false";
-    } else if constexpr (std::is_same_v<T, std::string>) {
-      return "text";
-    } else if constexpr (std::is_integral_v<T>) {
-      return "a whole number";
-    } else {
-      return "a number";
-    }
-  }
+// The file's form of SickConfig: resolution in degrees and the start mode
+// as text, converted after the read.
+struct SickFile {
+  SickConfig c;
+  double resolution_deg = SickConfig{}.driver.session.resolution_cdeg / 100.0;
+  std::string mode = "continuous";
 };
 
-void check_baud(Reader& r, const std::string& key, std::uint32_t baud) {
-  if (sick::baud_mode_byte(baud) == 0) {
-    r.fail(key, "must be 9600, 38400 or 500000 baud, got " + std::to_string(baud));
-  }
-}
+using F = SickFile;
+using Dr = sick::DriverConfig;
+using S = sick::SessionConfig;
+using Sv = ServerConfig;
+using P = fit::FitParams;
 
-void check_positive(Reader& r, const char* key, double v, bool zero_ok = false) {
-  if (!std::isfinite(v) || v < 0.0 || (!zero_ok && v == 0.0)) {
-    r.fail(std::string("sick.") + key, std::string(zero_ok ? "must be >= 0" : "must be > 0") + " s, got " + text_of(v));
-  }
+constexpr yaml_config::Range kAny{};
+constexpr yaml_config::Range kPositive{0.0, yaml_config::kNoLimit, true};
+constexpr yaml_config::Range kNonNegative{0.0, yaml_config::kNoLimit};
+
+// sick.yaml; every key optional (the structs' initialisers are the defaults);
+// sick.probe_bauds (a list) and the checks across keys are code after the read.
+const std::array<yaml_config::Field<F>, 22> kFields{
+    field<&F::c, &SickConfig::driver, &Dr::device>("sick.device", "", kAny, "serial device path"),
+    field<&F::c, &SickConfig::driver, &Dr::session, &S::target_baud>("sick.baud", "baud", kAny,
+                                                                      "streaming rate: 9600, 38400 or 500000"),
+    field<&F::c, &SickConfig::driver, &Dr::session, &S::angle_deg>("sick.angle_deg", "deg", kAny,
+                                                                    "field of view: 180 or 100"),
+    field<&F::resolution_deg>("sick.resolution_deg", "deg", {0.0, 100.0}, "beam spacing: 0.5 or 1 (0.25 at 100 deg)"),
+    field<&F::c, &SickConfig::driver, &Dr::session, &S::reply_timeout_s>("sick.reply_timeout_s", "s", kPositive,
+                                                                          "wait for a reply, plus its wire time"),
+    field<&F::c, &SickConfig::driver, &Dr::session, &S::config_write_timeout_s>(
+        "sick.config_write_timeout_s", "s", kPositive, "wait for 0x77 (EEPROM write)"),
+    field<&F::c, &SickConfig::driver, &Dr::session, &S::max_retries>("sick.max_retries", "", {0, 10},
+                                                                      "resends after a NAK or a time-out"),
+    field<&F::c, &SickConfig::driver, &Dr::session, &S::baud_settle_s>("sick.baud_settle_s", "s", kNonNegative,
+                                                                        "wait after 0xA0 before switching the port"),
+    field<&F::c, &SickConfig::driver, &Dr::session, &S::reopen_interval_s>("sick.reopen_interval_s", "s", kPositive,
+                                                                            "retry period to reopen the device"),
+    field<&F::c, &SickConfig::driver, &Dr::session, &S::nodata_periods>("sick.nodata_periods", "scan periods",
+                                                                         {1.0, yaml_config::kNoLimit},
+                                                                         "without a valid telegram: NoData"),
+    field<&F::c, &SickConfig::driver, &Dr::session, &S::nodata_restart_s>(
+        "sick.nodata_restart_s", "s", kNonNegative, "further silence in NoData: restart the sequence"),
+    field<&F::c, &SickConfig::driver, &Dr::session, &S::fault_retry_s>("sick.fault_retry_s", "s", kPositive,
+                                                                        "wait in Fault before retrying"),
+    field<&F::c, &SickConfig::driver, &Dr::frame_gap_s>("sick.frame_gap_s", "s", kPositive,
+                                                         "silence that abandons a partial telegram"),
+    field<&F::c, &SickConfig::server, &Sv::fit, &P::epsilon_m>("fit.epsilon_m", "m", kAny, "polyline error bound"),
+    field<&F::c, &SickConfig::server, &Sv::fit, &P::breakpoint_lambda_rad>("fit.breakpoint_lambda_rad", "rad", kAny,
+                                                                           "breakpoint detector's grazing angle"),
+    field<&F::c, &SickConfig::server, &Sv::fit, &P::range_sigma_m>("fit.range_sigma_m", "m", kAny,
+                                                                   "range noise of the LMS"),
+    field<&F::c, &SickConfig::server, &Sv::fit, &P::max_gap_beams>("fit.max_gap_beams", "", kAny,
+                                                                   "invalid beams bridged inside a cluster"),
+    field<&F::c, &SickConfig::server, &Sv::fit, &P::min_cluster_points>("fit.min_cluster_points", "", kAny,
+                                                                        "smaller clusters are dropped"),
+    field<&F::c, &SickConfig::server, &Sv::fit, &P::refine_vertices>("fit.refine_vertices", "", kAny,
+                                                                      "refine the polyline vertices"),
+    field<&F::c, &SickConfig::server, &Sv::fit_polylines>("server.fit_polylines", "", kAny, "fit each scan handed out"),
+    field<&F::mode>("server.mode", "", kAny, "continuous, rate:N, batch:N or mean:N"),
+    field<&F::c, &SickConfig::server, &Sv::rate_tolerance_s>("server.rate_tolerance_s", "s", {0.0, 1.0, false, true},
+                                                             "read-stamp jitter a speed mode absorbs"),
+};
+
+std::string check_baud(const std::string& key, std::uint32_t baud) {
+  if (sick::baud_mode_byte(baud) != 0) return {};
+  return key + ": must be 9600, 38400 or 500000 baud, got " + std::to_string(baud);
 }
 
 std::string fit_value(fit::ParamError e, const fit::FitParams& p) {
@@ -102,117 +103,48 @@ std::string fit_value(fit::ParamError e, const fit::FitParams& p) {
   return {};
 }
 
-std::optional<SickConfig> parse(const YAML::Node& root, std::string& error) {
-  SickConfig c;
-  Reader r;
-  r.known(root, "", {"sick", "fit", "server"});
-  const YAML::Node sick = root["sick"];
-  if (r.error.empty() && !sick) r.fail("sick", "section missing");
-  r.known(sick, "sick",
-          {"device", "baud", "probe_bauds", "angle_deg", "resolution_deg", "reply_timeout_s",
-           "config_write_timeout_s", "max_retries", "baud_settle_s", "reopen_interval_s", "nodata_periods",
-           "nodata_restart_s", "fault_retry_s", "frame_gap_s"});
-  r.get(sick, "sick", "device", c.driver.device);
+std::string parse(const YAML::Node& root, SickConfig& out) {
+  SickFile f;
+  if (std::string e = yaml_config::read_table<F>(root, kFields, f, "", yaml_config::Presence::kOptional,
+                                                 {"sick.probe_bauds"});
+      !e.empty()) {
+    return e;
+  }
+  if (!root["sick"]) return "sick: section missing";
+  SickConfig& c = f.c;
   sick::SessionConfig& s = c.driver.session;
-  r.get(sick, "sick", "baud", s.target_baud);
-  if (r.error.empty() && sick["probe_bauds"]) {
-    const YAML::Node list = sick["probe_bauds"];
-    if (!list.IsSequence() || list.size() != 3) {
-      r.fail("sick.probe_bauds", "must list 3 rates (baud)");
-    } else {
-      for (std::size_t i = 0; i < 3 && r.error.empty(); ++i) {
-        try {
-          s.probe_bauds[i] = list[i].as<std::uint32_t>();
-        } catch (const YAML::Exception&) {
-          r.fail("sick.probe_bauds", "expected whole numbers (baud)");
-        }
+  if (const YAML::Node list = root["sick"]["probe_bauds"]) {
+    if (!list.IsSequence() || list.size() != 3) return "sick.probe_bauds: must list 3 rates (baud)";
+    for (std::size_t i = 0; i < 3; ++i) {
+      try {
+        s.probe_bauds[i] = list[i].as<std::uint32_t>();
+      } catch (const YAML::Exception&) {
+        return "sick.probe_bauds: expected whole numbers (baud)";
       }
     }
   }
-  r.get(sick, "sick", "angle_deg", s.angle_deg);
-  double resolution_deg = static_cast<double>(s.resolution_cdeg) / 100.0;
-  r.get(sick, "sick", "resolution_deg", resolution_deg);
-  r.get(sick, "sick", "reply_timeout_s", s.reply_timeout_s);
-  r.get(sick, "sick", "config_write_timeout_s", s.config_write_timeout_s);
-  int retries = s.max_retries;  // yaml-cpp would read a uint8_t as a character
-  r.get(sick, "sick", "max_retries", retries);
-  r.get(sick, "sick", "baud_settle_s", s.baud_settle_s);
-  r.get(sick, "sick", "reopen_interval_s", s.reopen_interval_s);
-  r.get(sick, "sick", "nodata_periods", s.nodata_periods);
-  r.get(sick, "sick", "nodata_restart_s", s.nodata_restart_s);
-  r.get(sick, "sick", "fault_retry_s", s.fault_retry_s);
-  r.get(sick, "sick", "frame_gap_s", c.driver.frame_gap_s);
-
-  const YAML::Node fit = root["fit"];
-  r.known(fit, "fit",
-          {"epsilon_m", "breakpoint_lambda_rad", "range_sigma_m", "max_gap_beams", "min_cluster_points",
-           "refine_vertices"});
-  r.get(fit, "fit", "epsilon_m", c.server.fit.epsilon_m);
-  r.get(fit, "fit", "breakpoint_lambda_rad", c.server.fit.breakpoint_lambda_rad);
-  r.get(fit, "fit", "range_sigma_m", c.server.fit.range_sigma_m);
-  r.get(fit, "fit", "max_gap_beams", c.server.fit.max_gap_beams);
-  r.get(fit, "fit", "min_cluster_points", c.server.fit.min_cluster_points);
-  r.get(fit, "fit", "refine_vertices", c.server.fit.refine_vertices);
-
-  const YAML::Node server = root["server"];
-  r.known(server, "server", {"fit_polylines", "mode", "rate_tolerance_s"});
-  r.get(server, "server", "fit_polylines", c.server.fit_polylines);
-  r.get(server, "server", "rate_tolerance_s", c.server.rate_tolerance_s);
-  std::string mode = "continuous";
-  r.get(server, "server", "mode", mode);
-
-  if (r.error.empty() && c.driver.device.empty()) r.fail("sick.device", "required (the serial device path)");
-  if (r.error.empty()) {
-    check_baud(r, "sick.baud", s.target_baud);
-    for (const std::uint32_t b : s.probe_bauds) check_baud(r, "sick.probe_bauds", b);
+  if (c.driver.device.empty()) return "sick.device: required (the serial device path)";
+  if (std::string e = check_baud("sick.baud", s.target_baud); !e.empty()) return e;
+  for (const std::uint32_t b : s.probe_bauds) {
+    if (std::string e = check_baud("sick.probe_bauds", b); !e.empty()) return e;
   }
-  if (r.error.empty()) {
-    s.resolution_cdeg = static_cast<std::uint16_t>(std::lround(std::clamp(resolution_deg, 0.0, 100.0) * 100.0));
-    if (s.angle_deg != 180 && s.angle_deg != 100) {
-      r.fail("sick.angle_deg", "must be 180 or 100 deg, got " + std::to_string(s.angle_deg));
-    } else if (sick::validate(s) == sick::SessionConfigError::kVariant) {
-      r.fail("sick.resolution_deg", std::string("must be 0.5 or 1 deg at 180 deg (0.25, 0.5 or 1 at 100 deg), got ") +
-                                        text_of(resolution_deg));
-    }
+  s.resolution_cdeg = static_cast<std::uint16_t>(std::lround(f.resolution_deg * 100.0));
+  if (s.angle_deg != 180 && s.angle_deg != 100) {
+    return "sick.angle_deg: must be 180 or 100 deg, got " + std::to_string(s.angle_deg);
   }
-  if (r.error.empty() && (retries < 0 || retries > 10)) {
-    r.fail("sick.max_retries", "must be 0..10, got " + std::to_string(retries));
+  if (sick::validate(s) == sick::SessionConfigError::kVariant) {
+    return "sick.resolution_deg: must be 0.5 or 1 deg at 180 deg (0.25, 0.5 or 1 at 100 deg), got " +
+           text_of(f.resolution_deg);
   }
-  s.max_retries = static_cast<std::uint8_t>(retries);
-  if (r.error.empty()) {
-    check_positive(r, "reply_timeout_s", s.reply_timeout_s);
-    check_positive(r, "config_write_timeout_s", s.config_write_timeout_s);
-    check_positive(r, "baud_settle_s", s.baud_settle_s, true);
-    check_positive(r, "reopen_interval_s", s.reopen_interval_s);
-    check_positive(r, "nodata_restart_s", s.nodata_restart_s, true);
-    check_positive(r, "fault_retry_s", s.fault_retry_s);
-    check_positive(r, "frame_gap_s", c.driver.frame_gap_s);
-    if (!(s.nodata_periods >= 1.0)) r.fail("sick.nodata_periods", "must be >= 1 scan period, got " + text_of(s.nodata_periods));
+  if (const auto e = fit::validate(c.server.fit); e != fit::ParamError::kOk) {
+    return std::string(fit::describe(e)) + ", got " + fit_value(e, c.server.fit);
   }
-  if (r.error.empty()) {
-    if (const auto e = fit::validate(c.server.fit); e != fit::ParamError::kOk) {
-      r.error = std::string(fit::describe(e)) + ", got " + fit_value(e, c.server.fit);
-    }
-  }
-  if (r.error.empty() && !(c.server.rate_tolerance_s >= 0.0 && c.server.rate_tolerance_s < 1.0)) {
-    r.fail("server.rate_tolerance_s", "must be in [0, 1) s, got " + text_of(c.server.rate_tolerance_s));
-  }
-  if (r.error.empty()) {
-    const auto start = parse_mode(mode);
-    if (!start) {
-      r.fail("server.mode", "must be continuous, rate:N, batch:N or mean:N, got '" + mode + "'");
-    } else {
-      c.start = *start;
-    }
-  }
-  if (r.error.empty()) {
-    if (const auto e = sick::validate(s); e != sick::SessionConfigError::kOk) r.error = sick::describe(e);
-  }
-  if (!r.error.empty()) {
-    error = r.error;
-    return std::nullopt;
-  }
-  return c;
+  const auto start = parse_mode(f.mode);
+  if (!start) return "server.mode: must be continuous, rate:N, batch:N or mean:N, got '" + f.mode + "'";
+  c.start = *start;
+  if (const auto e = sick::validate(s); e != sick::SessionConfigError::kOk) return sick::describe(e);
+  out = c;
+  return {};
 }
 
 }  // namespace
@@ -249,12 +181,43 @@ ServerStatus apply(const StartMode& m, SickSensorServer& server) noexcept {
 }
 
 std::optional<SickConfig> parse_sick_config(const std::string& yaml_text, std::string& error) {
+  SickConfig c;
   try {
-    return parse(YAML::Load(yaml_text), error);
+    error = parse(YAML::Load(yaml_text), c);
   } catch (const YAML::Exception& e) {
     error = e.what();
-    return std::nullopt;
   }
+  if (!error.empty()) return std::nullopt;
+  return c;
+}
+
+std::string mode_text(const StartMode& m) {
+  switch (m.mode) {
+    case Mode::kContinuous:
+      return "continuous";
+    case Mode::kRate:
+      return "rate:" + std::to_string(m.value);
+    case Mode::kBatch:
+      return "batch:" + std::to_string(m.value);
+    case Mode::kMean:
+      return "mean:" + std::to_string(m.value);
+  }
+  return "?";
+}
+
+void print_sick_config(std::ostream& out, const SickConfig& c, const std::string& prefix,
+                       const yaml_config::Origins& origins) {
+  SickFile f{c, c.driver.session.resolution_cdeg / 100.0, mode_text(c.start)};
+  const auto origin = [&](const char* key) {
+    const auto o = origins.find(key);
+    return o == origins.end() ? std::string("default") : o->second;
+  };
+  const std::uint32_t* b = c.driver.session.probe_bauds;
+  yaml_config::print_table<F>(out, std::span(kFields).first(3), f, prefix, origins);
+  yaml_config::print_line(out, yaml_config::key_path(prefix, "sick.probe_bauds"),
+                          "[" + std::to_string(b[0]) + ", " + std::to_string(b[1]) + ", " + std::to_string(b[2]) + "]",
+                          "baud", origin("sick.probe_bauds"), "rates tried at start-up, in order");
+  yaml_config::print_table<F>(out, std::span(kFields).subspan(3), f, prefix, origins);
 }
 
 std::optional<SickConfig> load_sick_config(const std::string& path, std::string& error) {

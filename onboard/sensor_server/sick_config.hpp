@@ -4,14 +4,18 @@
 // initialisation; it allocates and reports every problem as text, never by
 // exception. Every message names the key (section.key) and, for a value out
 // of range, the value found; a key the schema does not know is an error (a
-// misspelt or wrongly suffixed key must not leave a default in place).
+// misspelt or wrongly suffixed key must not leave a default in place). The
+// keys, units, ranges and docs are one field table (sick_config.cpp, read
+// with yaml_config/field_table.hpp); the checks across keys follow as code.
 #pragma once
 
+#include <iosfwd>
 #include <optional>
 #include <string>
 
 #include "onboard/sensor_server/sick_sensor_server.hpp"
 #include "onboard/sick/lms_driver.hpp"
+#include "yaml_config/origins.hpp"
 
 namespace nbvscout::sensor_server {
 
@@ -34,6 +38,14 @@ struct SickConfig {
 
 // Parses "continuous", "rate:N", "batch:N" or "mean:N".
 [[nodiscard]] std::optional<StartMode> parse_mode(const std::string& text);
+
+// "continuous", "rate:N", ...: the text parse_mode reads back.
+[[nodiscard]] std::string mode_text(const StartMode& m);
+
+// Every field, one line each with its unit and the file it came from
+// (`origins`, relative to the section), keys prefixed by `prefix`.
+void print_sick_config(std::ostream& out, const SickConfig& c, const std::string& prefix,
+                       const yaml_config::Origins& origins);
 
 // Applies a start mode to a server.
 [[nodiscard]] ServerStatus apply(const StartMode& m, SickSensorServer& server) noexcept;
