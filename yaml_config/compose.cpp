@@ -16,16 +16,6 @@ bool within(const std::string& path, const std::string& prefix) {
   return prefix.empty() || path == prefix || (path.starts_with(prefix) && path[prefix.size()] == '.');
 }
 
-// `over` (origins of an override merged at the same level) wins over `into`:
-// each of its paths replaces that path, everything below it and every leaf
-// its ancestors were.
-void override_origins(Origins& into, const Origins& over) {
-  for (const auto& [path, file] : over) {
-    std::erase_if(into, [&](const auto& kv) { return within(kv.first, path) || within(path, kv.first); });
-  }
-  for (const auto& kv : over) into[kv.first] = kv.second;
-}
-
 void graft(Origins& into, const std::string& prefix, const Origins& from) {
   for (const auto& [path, file] : from) into[path.empty() ? prefix : join(prefix, path)] = file;
 }
@@ -102,6 +92,13 @@ bool include(YAML::Node& node, const fs::path& dir, const std::string& where, st
 }
 
 }  // namespace
+
+void override_origins(Origins& into, const Origins& over) {
+  for (const auto& [path, file] : over) {
+    std::erase_if(into, [&](const auto& kv) { return within(kv.first, path) || within(path, kv.first); });
+  }
+  for (const auto& kv : over) into[kv.first] = kv.second;
+}
 
 void merge_into(YAML::Node target, const YAML::Node& over) {
   for (const auto& kv : over) {

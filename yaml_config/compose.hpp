@@ -42,6 +42,10 @@ inline constexpr int kMaxDepth = 16;
 // The origins under `prefix`, with the prefix taken off ("" for `prefix` itself).
 [[nodiscard]] Origins origins_under(const Origins& all, const std::string& prefix);
 
+// The origins of an override merged at the same level: each of its paths
+// replaces that path, everything below it and every ancestor leaf.
+void override_origins(Origins& into, const Origins& over);
+
 // Mappings merge key by key; anything else in `over` replaces.
 void merge_into(YAML::Node target, const YAML::Node& over);
 

@@ -1,8 +1,11 @@
 // nbvscout-onboard: the robot PC's program, one real-time loop over the
 // LMS serial link, the base's CAN bus and the radio link (OnboardLoop).
 //
-//   nbvscout-onboard --config config/robot.yaml [--duration S]
+//   nbvscout-onboard --config config/robot.yaml [--duration S] [--print-config]
 //
+// --print-config loads and validates the configuration as a run would,
+// prints every effective value (key = value unit   (file)   # doc) and exits
+// 0 without opening any device, socket or file but the configs.
 // A configuration error is one line on stderr naming the key, and exit
 // status 2, before any device is opened; so is a device whose lock another
 // process holds (another nbvscout-onboard on the same robot), naming its
@@ -13,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iostream>
 #include <memory>
 #include <string>
 
@@ -24,9 +28,10 @@ namespace {
 
 void usage(std::FILE* to) {
   std::fprintf(to,
-               "usage: nbvscout-onboard --config FILE [--duration S]\n"
+               "usage: nbvscout-onboard --config FILE [--duration S] [--print-config]\n"
                "  --config FILE   config/robot.yaml (sick, base, link, sensing, runtime)\n"
-               "  --duration S    stop as on SIGTERM after S seconds (default: run until a signal)\n");
+               "  --duration S    stop as on SIGTERM after S seconds (default: run until a signal)\n"
+               "  --print-config  print every effective value with its unit and file, then exit\n");
 }
 
 void warn(const char* what, nbvscout::hal::os::RealtimeResult r, int err) {
@@ -76,11 +81,16 @@ void print_report(const nbvscout::app::OnboardLoop& loop) {
 int main(int argc, char** argv) {
   std::string config_path;
   double duration_s = 0.0;
+  bool print_config = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       usage(stdout);
       return 0;
+    }
+    if (a == "--print-config") {
+      print_config = true;
+      continue;
     }
     if ((a == "--config" || a == "--duration") && i + 1 < argc) {
       const std::string v = argv[++i];
@@ -111,6 +121,10 @@ int main(int argc, char** argv) {
   if (!config) {
     std::fprintf(stderr, "nbvscout-onboard: %s\n", error.c_str());
     return 2;
+  }
+  if (print_config) {
+    nbvscout::app::print_robot_config(std::cout, *config);
+    return std::cout.flush() ? 0 : 1;
   }
   auto loop = std::make_unique<nbvscout::app::OnboardLoop>(*config);
   if (!loop->configure(error)) {

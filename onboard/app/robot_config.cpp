@@ -1,17 +1,13 @@
 #include "onboard/app/robot_config.hpp"
 
-#include <yaml-cpp/yaml.h>
-
+#include <array>
 #include <cmath>
-#include <initializer_list>
 #include <numbers>
 #include <string_view>
-#include <type_traits>
-#include <vector>
 
 #include "hal/net/socket_address.hpp"
 #include "onboard/runtime/schedule.hpp"
-#include "yaml_config/compose.hpp"
+#include "yaml_config/field_table.hpp"
 
 namespace nbvscout::app {
 
@@ -19,130 +15,67 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using yaml_config::field;
 using yaml_config::Section;
 using yaml_config::compose_section;
 using yaml_config::text_of;
+using R = RuntimeConfig;
+using S = SensingModel;
 
-// Reads the robot file's own sections; keeps the first problem, naming the
-// key. The section and each of its keys are required, as in link:.
-class Reader {
- public:
-  Reader(const YAML::Node& root, const char* section, std::initializer_list<std::string_view> keys)
-      : node_(root[section]), section_(section) {
-    if (!node_) {
-      error = section_ + ": section missing";
-      return;
-    }
-    if (!node_.IsMap()) {
-      error = section_ + ": must be a mapping";
-      return;
-    }
-    std::vector<std::string> seen;
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      bool ok = false;
-      for (const std::string_view k : keys) ok = ok || key == k;
-      if (!ok) {
-        error = section_ + "." + key + ": unknown key";
-        return;
-      }
-      for (const std::string& k : seen) {
-        if (k == key) {
-          error = section_ + "." + key + ": given twice";
-          return;
-        }
-      }
-      seen.push_back(key);
-    }
-  }
+constexpr yaml_config::Range kAny{};
 
-  template <typename T>
-  void get(const char* key, T& out) {
-    if (!error.empty()) return;
-    const YAML::Node v = node_[key];
-    if (!v || v.IsNull()) {
-      error = section_ + "." + key + ": missing";
-      return;
-    }
-    try {
-      out = v.as<T>();
-    } catch (const YAML::Exception&) {
-      const char* kind = std::is_same_v<T, bool>          ? "true or false"
-                         : std::is_same_v<T, std::string> ? "a path"
-                         : std::is_integral_v<T>          ? "a whole number"
-                                                          : "a number";
-      error = section_ + "." + key + ": expected " + kind + ", got '" + (v.IsScalar() ? v.Scalar() : "a list or map") + "'";
-    }
-  }
-
-  void range(const char* key, double v, double lo, double hi, const char* unit, bool lo_open = false) {
-    if (!error.empty()) return;
-    if (!std::isfinite(v) || v > hi || v < lo || (lo_open && v == lo)) {
-      error = section_ + "." + key + ": must be in " + (lo_open ? "(" : "[") + text_of(lo) + ", " + text_of(hi) + "]" +
-              (unit[0] != '\0' ? std::string(" ") + unit : std::string()) + ", got " + text_of(v);
-    }
-  }
-
-  std::string error;
-
- private:
-  YAML::Node node_;
-  std::string section_;
+// robot.yaml's own sections; every key required (issue 13).
+const std::array<yaml_config::Field<R>, 9> kRuntime{
+    field<&R::tick_period_s>("tick_period_s", "s", {0.0005, 0.02}, "timerfd period; divides 5, 10, 20 and 100 ms"),
+    field<&R::sched_fifo>("sched_fifo", "", kAny, "SCHED_FIFO when permitted"),
+    field<&R::sched_priority>("sched_priority", "", {1, 99}, "SCHED_FIFO priority"),
+    field<&R::mlockall>("mlockall", "", kAny, "lock every page when permitted"),
+    field<&R::cpu>("cpu", "", {-1, 1023}, "pin the loop to this CPU; -1: any"),
+    field<&R::scan_queue>("scan_queue", "scans", {1, 16}, "scans between the Sick intake and the fit"),
+    field<&R::stop_timeout_s>("stop_timeout_s", "s", {0.0, 30.0, true}, "longest wait for standstill on SIGTERM"),
+    field<&R::view_settle_s>("view_settle_s", "s", {0.0, 5.0}, "360 deg view: rest before each scan"),
+    field<&R::lock_dir>("lock_dir", "", kAny, "lock files of the serial device and the CAN node set"),
+};
+// max_range_m's lower end is min_range_m: checked after the read.
+const std::array<yaml_config::Field<S>, 3> kSensing{
+    field<&S::min_range_m>("min_range_m", "m", {0.0, 80.0}, "r: shorter returns are dropped"),
+    field<&S::max_range_m>("max_range_m", "m", kAny, "R: longest return trusted"),
+    field<&S::max_incidence_rad>("max_incidence_rad", "rad", {0.0, std::numbers::pi / 2.0, true},
+                                 "eta: most grazing incidence trusted"),
+};
+// fov_rad (alpha) is optional here, as each scan brings its own, but checked.
+struct Fov {
+  double fov_rad = std::numbers::pi;
+};
+const std::array<yaml_config::Field<Fov>, 1> kFov{
+    field<&Fov::fov_rad>("fov_rad", "rad", {0.0, 2.0 * std::numbers::pi, true}, "alpha: each scan's field of view"),
 };
 
-std::string check_runtime(const YAML::Node& root, RuntimeConfig& rt) {
-  Reader r(root, "runtime",
-           {"tick_period_s", "sched_fifo", "sched_priority", "mlockall", "cpu", "scan_queue", "stop_timeout_s",
-            "view_settle_s", "lock_dir"});
-  r.get("tick_period_s", rt.tick_period_s);
-  r.get("sched_fifo", rt.sched_fifo);
-  r.get("sched_priority", rt.sched_priority);
-  r.get("mlockall", rt.mlockall);
-  r.get("cpu", rt.cpu);
-  r.get("scan_queue", rt.scan_queue);
-  r.get("stop_timeout_s", rt.stop_timeout_s);
-  r.get("view_settle_s", rt.view_settle_s);
-  std::string lock_dir;
-  r.get("lock_dir", lock_dir);
-  if (r.error.empty()) {
-    rt.lock_dir = lock_dir;
-    if (!rt.lock_dir.is_absolute()) {
-      r.error = "runtime.lock_dir: must be an absolute directory path, got '" + lock_dir + "'";
-    }
+std::string check_runtime(const YAML::Node& node, RuntimeConfig& rt) {
+  if (std::string e = yaml_config::read_table<R>(node, kRuntime, rt, "runtime", yaml_config::Presence::kRequired);
+      !e.empty()) {
+    return e;
   }
-  r.range("tick_period_s", rt.tick_period_s, 0.0005, 0.02, "s");
-  if (r.error.empty()) {
-    const double us = rt.tick_period_s * 1e6;
-    if (std::abs(us - std::round(us)) > 1e-6 || !runtime::tick_fits(static_cast<std::uint32_t>(std::lround(us)))) {
-      r.error = "runtime.tick_period_s: must divide every timer-released task's period (5, 10, 20, 100 ms), got " +
-                text_of(rt.tick_period_s);
-    }
+  if (!rt.lock_dir.is_absolute()) {
+    return "runtime.lock_dir: must be an absolute directory path, got '" + rt.lock_dir.string() + "'";
   }
-  r.range("sched_priority", rt.sched_priority, 1, 99, "");
-  r.range("cpu", rt.cpu, -1, 1023, "");
-  r.range("scan_queue", static_cast<double>(rt.scan_queue), 1, 16, "scans");
-  r.range("stop_timeout_s", rt.stop_timeout_s, 0.0, 30.0, "s", true);
-  r.range("view_settle_s", rt.view_settle_s, 0.0, 5.0, "s");
-  return r.error;
+  const double us = rt.tick_period_s * 1e6;
+  if (std::abs(us - std::round(us)) > 1e-6 || !runtime::tick_fits(static_cast<std::uint32_t>(std::lround(us)))) {
+    return "runtime.tick_period_s: must divide every timer-released task's period (5, 10, 20, 100 ms), got " +
+           text_of(rt.tick_period_s);
+  }
+  return {};
 }
 
-// sensing: is usually `file: sensing.yaml`, the one declaration of the
-// sensing model; its fov_rad (alpha) is optional here, as each scan brings
-// its own, but checked.
-std::string check_sensing(const YAML::Node& root, SensingModel& s) {
-  Reader r(root, "sensing", {"fov_rad", "min_range_m", "max_range_m", "max_incidence_rad"});
-  if (r.error.empty() && root["sensing"]["fov_rad"]) {
-    double fov = 0.0;
-    r.get("fov_rad", fov);
-    r.range("fov_rad", fov, 0.0, 2.0 * std::numbers::pi, "rad", true);
-  }
-  r.get("min_range_m", s.min_range_m);
-  r.get("max_range_m", s.max_range_m);
-  r.get("max_incidence_rad", s.max_incidence_rad);
-  r.range("min_range_m", s.min_range_m, 0.0, 80.0, "m");
-  r.range("max_range_m", s.max_range_m, s.min_range_m, 81.9, "m", true);
-  r.range("max_incidence_rad", s.max_incidence_rad, 0.0, std::numbers::pi / 2.0, "rad", true);
-  return r.error;
+std::string check_sensing(const YAML::Node& node, SensingModel& s) {
+  Fov fov;
+  std::string e = yaml_config::read_table<S>(node, kSensing, s, "sensing", yaml_config::Presence::kRequired,
+                                             {"fov_rad"});
+  if (e.empty()) e = yaml_config::read_table<Fov>(node, kFov, fov, "sensing", yaml_config::Presence::kOptional,
+                                                  {"min_range_m", "max_range_m", "max_incidence_rad"});
+  if (e.empty()) e = yaml_config::out_of_range(s.max_range_m, {s.min_range_m, 81.9, true}, "m");
+  if (!e.empty() && !e.starts_with("sensing")) e = "sensing.max_range_m: " + e;
+  return e;
 }
 
 std::string check_start_mode(const sensor_server::StartMode& m) {
@@ -209,6 +142,8 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
     return std::nullopt;
   }
   fs::path dir = path.parent_path();
+  std::string file = name;          // whose keys the sections' own overrides are
+  yaml_config::Origins outer;       // with a file: at the top, the keys this file writes
   if (root["file"]) {
     // A robot file named at the top; this file's sections override its own
     // key by key, before any section's file: is read (a relative file: here
@@ -238,12 +173,20 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
         const fs::path f = section["file"].Scalar();
         if (f.is_relative()) section["file"] = (dir / f).string();
       }
+      YAML::Node own = YAML::Clone(section);
+      if (own.IsMap()) own.remove("file");
+      yaml_config::Origins written;
+      std::string ignored;  // a bad include is reported when the section is composed
+      if (yaml_config::expand_includes(own, dir, key, ignored, 0, &written, name)) {
+        for (const auto& [k, f] : written) outer[k.empty() ? key : key + "." + k] = f;
+      }
       YAML::Node one(YAML::NodeType::Map);
       one[key] = section;
       yaml_config::merge_into(base_root, one);
     }
     root = base_root;
     dir = inner.parent_path();
+    file = inner.string();
   }
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
@@ -255,62 +198,55 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
   RobotConfig c;
   c.path = path;
   std::string why;
-  Section s;
   try {
-    if (!compose_section(root, "sick", dir, s, why)) {
-      error = name + ": " + why;
-      return std::nullopt;
-    }
-    auto sick = sensor_server::parse_sick_config(s.text, why);
-    if (!sick) {
-      error = name + ": " + s.where + ": " + why;
-      return std::nullopt;
-    }
-    c.sick = *sick;
-
-    if (!compose_section(root, "base", dir, s, why)) {
-      error = name + ": " + why;
-      return std::nullopt;
-    }
-    if (std::string e = base::parse_base_config(s.text, c.base); !e.empty()) {
-      error = name + ": " + s.where + ": " + e;
-      return std::nullopt;
-    }
-
-    if (!compose_section(root, "link", dir, s, why)) {
-      error = name + ": " + why;
-      return std::nullopt;
-    }
-    auto link = link::parse_link_config(s.text, s.dir, why);
-    if (!link) {
-      error = name + ": " + s.where + ": " + why;
-      return std::nullopt;
-    }
-    c.link = *link;
-    if (!compose_section(root, "sensing", dir, s, why)) {
-      error = name + ": " + why;
-      return std::nullopt;
-    }
-    YAML::Node sensing(YAML::NodeType::Map);
-    sensing["sensing"] = s.node;
-    if (std::string e = check_sensing(sensing, c.sensing); !e.empty()) {
-      if (s.where != "sensing" && e.starts_with("sensing.")) e = s.where + ": " + e.substr(std::string("sensing.").size());
-      error = name + ": " + e;
-      return std::nullopt;
-    }
-    if (std::string e = check_runtime(root, c.runtime); !e.empty()) {
-      error = name + ": " + e;
-      return std::nullopt;
+    for (const char* section : {"sick", "base", "link", "sensing", "runtime"}) {
+      Section s;
+      if (!compose_section(root, section, dir, s, why, file)) {
+        error = name + ": " + why;
+        return std::nullopt;
+      }
+      const std::string_view n = section;
+      if (n == "sick") {
+        auto sick = sensor_server::parse_sick_config(s.text, why);
+        if (sick) c.sick = *sick;
+      } else if (n == "base") {
+        why = base::parse_base_config(s.text, c.base);
+      } else if (n == "link") {
+        auto link = link::parse_link_config(s.text, s.dir, why);
+        if (link) c.link = *link;
+      } else if (n == "sensing") {
+        why = check_sensing(s.node, c.sensing);
+        if (!why.empty() && s.where != "sensing") why = why.substr(std::string("sensing.").size());
+      } else {
+        why = check_runtime(s.node, c.runtime);
+        if (!why.empty()) s.where = "";
+      }
+      if (!why.empty()) {
+        error = name + ": " + (s.where.empty() || s.where == "sensing" ? "" : s.where + ": ") + why;
+        return std::nullopt;
+      }
+      for (const auto& [k, f] : s.origins) c.origins[std::string(section) + "." + k] = f;
     }
   } catch (const YAML::Exception& e) {
     error = name + ": " + e.what();
     return std::nullopt;
   }
+  yaml_config::override_origins(c.origins, outer);
   if (std::string e = check_composition(c); !e.empty()) {
     error = name + ": " + e;
     return std::nullopt;
   }
   return c;
+}
+
+void print_robot_config(std::ostream& out, const RobotConfig& c) {
+  using yaml_config::origins_under;
+  sensor_server::print_sick_config(out, c.sick, "sick", origins_under(c.origins, "sick"));
+  base::print_base_config(out, c.base, "base", origins_under(c.origins, "base"));
+  link::print_link_config(out, c.link, "link", origins_under(c.origins, "link"));
+  const yaml_config::Origins sensing = origins_under(c.origins, "sensing");
+  yaml_config::print_table<S>(out, kSensing, c.sensing, "sensing", sensing);
+  yaml_config::print_table<R>(out, kRuntime, c.runtime, "runtime", origins_under(c.origins, "runtime"));
 }
 
 }  // namespace nbvscout::app

@@ -23,12 +23,16 @@
 // the link's, the follower stays inside the link's command limits, the link
 // server address is numeric). Every error is one line naming robot.yaml,
 // the section and the key, and nothing here touches a device, so the
-// program exits before opening any.
+// program exits before opening any. Each section's keys, units, ranges and
+// docs are its loader's field table (yaml_config/field_table.hpp); the
+// composer records which file each value came from, and
+// print_robot_config lists them (--print-config).
 //
 // Start-up only: it allocates and uses yaml-cpp. O(file sizes).
 #pragma once
 
 #include <filesystem>
+#include <iosfwd>
 #include <optional>
 #include <string>
 
@@ -46,8 +50,13 @@ struct RobotConfig {
   link::LinkConfig link;
   RuntimeConfig runtime;
   SensingModel sensing;
+  yaml_config::Origins origins;  // "base.kinematics.wheel_radius_m" -> the file it came from
 };
 
 [[nodiscard]] std::optional<RobotConfig> load_robot_config(const std::filesystem::path& path, std::string& error);
+
+// Every effective value, one line each: key, value, unit, the file it came
+// from, a one-line doc (nbvscout-onboard --print-config).
+void print_robot_config(std::ostream& out, const RobotConfig& c);
 
 }  // namespace nbvscout::app

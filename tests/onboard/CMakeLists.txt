@@ -6,6 +6,10 @@ nbvscout_test(onboard_unit_tests
           scan_to_link_test.cpp device_lock_test.cpp event_log_test.cpp
   DEPS nbvscout_app nbvscout_hal_os nbvscout_runtime nbvscout_hal_serial nbvscout_hal_can
   LABELS unit onboard)
+# --print-config: the real program, no device.
+nbvscout_test(onboard_print_config_tests SOURCES print_config_program_test.cpp LABELS onboard)
+target_compile_definitions(onboard_print_config_tests PRIVATE NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>")
+add_dependencies(onboard_print_config_tests nbvscout-onboard)
 if(NOT TARGET nbvscout_lms_emulator_process)
   return()  # onboard-only (cross) build: the rest needs the emulators
 endif()
