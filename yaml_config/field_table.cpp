@@ -30,6 +30,12 @@ std::string check_level(const YAML::Node& node, const std::string& where, const 
   return {};
 }
 
+// As the messages print a number; whole numbers in full (a byte count, a port).
+std::string number(double v) {
+  if (std::isfinite(v) && v == std::round(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  return text_of(v);
+}
+
 }  // namespace
 
 std::string key_path(const std::string& where, std::string_view key) {
@@ -57,21 +63,34 @@ YAML::Node at_path(const YAML::Node& node, std::string_view path) {
   }
 }
 
+void set_path(YAML::Node& root, std::string_view path, const std::string& value) {
+  const std::size_t dot = path.find('.');
+  const std::string key(path.substr(0, dot));
+  if (dot == std::string_view::npos) {
+    root[key] = value;
+    return;
+  }
+  YAML::Node child = root[key];
+  if (!child.IsMap()) child = YAML::Node(YAML::NodeType::Map);
+  set_path(child, path.substr(dot + 1), value);
+  root[key] = child;
+}
+
 std::string out_of_range(double v, const Range& r, std::string_view unit) {
   const bool low = r.min_open ? !(v > r.min) : !(v >= r.min);
   const bool high = r.max_open ? !(v < r.max) : !(v <= r.max);
   if (std::isfinite(v) && !low && !high) return {};
   std::string what = "must be ";
   if (std::isinf(r.max)) {
-    what.append(r.min_open ? "> " : ">= ").append(text_of(r.min));
+    what.append(r.min_open ? "> " : ">= ").append(number(r.min));
   } else if (std::isinf(r.min)) {
-    what.append(r.max_open ? "< " : "<= ").append(text_of(r.max));
+    what.append(r.max_open ? "< " : "<= ").append(number(r.max));
   } else {
-    what.append("in ").append(r.min_open ? "(" : "[").append(text_of(r.min)).append(", ").append(text_of(r.max));
+    what.append("in ").append(r.min_open ? "(" : "[").append(number(r.min)).append(", ").append(number(r.max));
     what.append(r.max_open ? ")" : "]");
   }
   if (!unit.empty()) what.append(" ").append(unit);
-  return what + ", got " + text_of(v);
+  return what + ", got " + number(v);
 }
 
 std::string exact_text(double v) {

@@ -59,6 +59,9 @@ struct Range {
 // The node at key path "a.b" of `node` (invalid if absent).
 [[nodiscard]] YAML::Node at_path(const YAML::Node& node, std::string_view path);
 
+// Sets the value at key path "a.b" of `root` (a mapping), making the mappings on the way.
+void set_path(YAML::Node& root, std::string_view path, const std::string& value);
+
 // `key = value unit   (file)   # doc`, the --print-config line.
 void print_line(std::ostream& out, const std::string& key, const std::string& value, std::string_view unit,
                 const std::string& file, std::string_view doc);
@@ -243,6 +246,14 @@ void print_table(std::ostream& out, std::span<const Field<C>> table, const C& c,
     const auto o = origins.find(std::string(f.key));
     print_line(out, key_path(prefix, f.key), f.show(c, f), f.unit, o == origins.end() ? "default" : o->second, f.doc);
   }
+}
+
+// Every field's value as a YAML document that read_table reads back.
+template <class C>
+[[nodiscard]] std::string dump_table(std::span<const Field<C>> table, const C& c) {
+  YAML::Node root(YAML::NodeType::Map);
+  for (const Field<C>& f : table) set_path(root, f.key, f.show(c, f));
+  return emit(root) + "\n";
 }
 
 }  // namespace nbvscout::yaml_config

@@ -1,169 +1,89 @@
 #include "offboard/layout/layout_config.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include <array>
 
-#include <cstdint>
-#include <limits>
-#include <type_traits>
-#include <variant>
-#include <vector>
-
-#include "yaml_config/compose.hpp"
+#include "yaml_config/field_table.hpp"
 
 namespace nbvscout::layout {
 
 namespace {
 
-using Field = std::variant<double*, std::uint16_t*, std::uint32_t*, std::uint64_t*, bool*>;
+using yaml_config::field;
+using C = LayoutConfig;
+using P = LayoutParams;
 
-struct Key {
-  const char* name;
-  Field field;
+constexpr yaml_config::Range kAny{};
+
+// layout.yaml; every key optional (the structs' initialisers are the
+// defaults); the ranges are validate()'s and fit::validate()'s, after the read.
+const std::array<yaml_config::Field<C>, 55> kFields{
+    field<&C::layout, &P::sensing, &SensingModel::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: the scan's field of view"),
+    field<&C::layout, &P::sensing, &SensingModel::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
+    field<&C::layout, &P::sensing, &SensingModel::max_range_m>("sensing.max_range_m", "m", kAny, "R: longest return trusted"),
+    field<&C::layout, &P::sensing, &SensingModel::max_incidence_rad>("sensing.max_incidence_rad", "rad", kAny, "eta: most grazing incidence trusted"),
+    field<&C::layout, &P::local, &LocalModelParams::free_curve_step_rad>("local_model.free_curve_step_rad", "rad", kAny, "bearing step polygonising free arcs and spirals"),
+    field<&C::layout, &P::local, &LocalModelParams::min_valid_beams>("local_model.min_valid_beams", "", kAny, "fewer valid beams: empty safe region"),
+    field<&C::layout, &P::local, &LocalModelParams::real_end_jump_m>("local_model.real_end_jump_m", "m", kAny, "next beam this much farther: a real surface end"),
+    field<&C::layout, &P::local, &LocalModelParams::real_end_max_spacing_m>("local_model.real_end_max_spacing_m", "m", kAny, "... with beams this close along the surface"),
+    field<&C::layout, &P::local, &LocalModelParams::small_object_max_size_m>("local_model.small_object_max_size_m", "m", kAny, "widest small object"),
+    field<&C::layout, &P::local, &LocalModelParams::small_object_min_depth_m>("local_model.small_object_min_depth_m", "m", kAny, "neighbours this much farther around a small object"),
+    field<&C::layout, &P::local, &LocalModelParams::small_object_search_beams>("local_model.small_object_search_beams", "", kAny, "beams searched for those neighbours"),
+    field<&C::layout, &P::local, &LocalModelParams::small_object_join_m>("local_model.small_object_join_m", "m", kAny, "readings this close are one small-object run"),
+    field<&C::layout, &P::local, &LocalModelParams::clear_radius_m>("local_model.clear_radius_m", "m", kAny, "nothing nearer the laser (the robot's footprint)"),
+    field<&C::layout, &P::align, &AlignParams::recent_views>("alignment.recent_views", "", kAny, "reference: the last merged views"),
+    field<&C::layout, &P::align, &AlignParams::nearby_views>("alignment.nearby_views", "", kAny, "... and the merged views nearest the prior"),
+    field<&C::layout, &P::align, &AlignParams::min_segment_length_m>("alignment.min_segment_length_m", "m", kAny, "shorter local segments take no part"),
+    field<&C::layout, &P::align, &AlignParams::max_match_range_m>("alignment.max_match_range_m", "m", kAny, "farther local segments take no part"),
+    field<&C::layout, &P::align, &AlignParams::samples>("alignment.samples", "", kAny, "random segment pairs per alignment"),
+    field<&C::layout, &P::align, &AlignParams::single_segments>("alignment.single_segments", "", kAny, "longest local segments also matched alone"),
+    field<&C::layout, &P::align, &AlignParams::max_hypotheses>("alignment.max_hypotheses", "", kAny, "hypotheses scored at most"),
+    field<&C::layout, &P::align, &AlignParams::seed>("alignment.seed", "", kAny, "the aligner's random generator seed"),
+    field<&C::layout, &P::align, &AlignParams::min_pair_angle_rad>("alignment.min_pair_angle_rad", "rad", kAny, "pairs at least this far from parallel"),
+    field<&C::layout, &P::align, &AlignParams::pair_angle_tol_rad>("alignment.pair_angle_tol_rad", "rad", kAny, "pair angles agree within this"),
+    field<&C::layout, &P::align, &AlignParams::rotation_gate_rad>("alignment.rotation_gate_rad", "rad", kAny, "hypotheses rotated farther from the prior are dropped"),
+    field<&C::layout, &P::align, &AlignParams::translation_gate_m>("alignment.translation_gate_m", "m", kAny, "hypotheses moved farther from the prior are dropped"),
+    field<&C::layout, &P::align, &AlignParams::prior_rotation_sigma_rad>("alignment.prior_rotation_sigma_rad", "rad", kAny, "odometry's rotation uncertainty per step"),
+    field<&C::layout, &P::align, &AlignParams::prior_translation_sigma_m>("alignment.prior_translation_sigma_m", "m", kAny, "odometry's translation uncertainty per step"),
+    field<&C::layout, &P::align, &AlignParams::prior_weight_m>("alignment.prior_weight_m", "m", kAny, "the prior's weight when hypotheses compete"),
+    field<&C::layout, &P::align, &AlignParams::keep_hypotheses>("alignment.keep_hypotheses", "", kAny, "coarse hypotheses refined"),
+    field<&C::layout, &P::align, &AlignParams::refine_iterations>("alignment.refine_iterations", "", kAny, "end-to-line refinement iterations"),
+    field<&C::layout, &P::align, &AlignParams::point_iterations>("alignment.point_iterations", "", kAny, "point-to-line refinement iterations"),
+    field<&C::layout, &P::align, &AlignParams::coarse_match_distance_m>("alignment.coarse_match_distance_m", "m", kAny, "first matching tolerance"),
+    field<&C::layout, &P::align, &AlignParams::match_distance_m>("alignment.match_distance_m", "m", kAny, "last matching tolerance"),
+    field<&C::layout, &P::align, &AlignParams::match_angle_rad>("alignment.match_angle_rad", "rad", kAny, "matched directions agree within this"),
+    field<&C::layout, &P::align, &AlignParams::min_matched_length_m>("alignment.min_matched_length_m", "m", kAny, "reliable: matched local length at least this"),
+    field<&C::layout, &P::align, &AlignParams::min_quality>("alignment.min_quality", "", kAny, "reliable: matched share of the usable local length"),
+    field<&C::layout, &P::align, &AlignParams::max_rms_m>("alignment.max_rms_m", "m", kAny, "reliable: RMS residual at most this"),
+    field<&C::layout, &P::align, &AlignParams::min_along_information_m>("alignment.min_along_information_m", "m", kAny, "parallel case below this perpendicular length"),
+    field<&C::layout, &P::align, &AlignParams::endpoint_gate_m>("alignment.endpoint_gate_m", "m", kAny, "real polyline ends matched within this"),
+    field<&C::layout, &P::align, &AlignParams::use_endpoints>("alignment.use_endpoints", "", kAny, "the parallel case uses real ends"),
+    field<&C::layout, &P::align, &AlignParams::merge_unreliable>("alignment.merge_unreliable", "", kAny, "merge unreliable views at the odometry prior"),
+    field<&C::layout, &P::merge, &MergeParams::solid_fuse_tolerance_m>("merge.solid_fuse_tolerance_m", "m", kAny, "solid edges fused within this"),
+    field<&C::layout, &P::merge, &MergeParams::free_fuse_tolerance_m>("merge.free_fuse_tolerance_m", "m", kAny, "free edges fused within this"),
+    field<&C::layout, &P::merge, &MergeParams::min_ring_area_m2>("merge.min_ring_area_m2", "m^2", kAny, "smaller rings are dropped after a merge"),
+    field<&C::layout, &P::merge, &MergeParams::transient_margin_m>("merge.transient_margin_m", "m", kAny, "a solid edge seen through this deep is transient"),
+    field<&C::layout, &P::merge, &MergeParams::transient_min_length_m>("merge.transient_min_length_m", "m", kAny, "... over at least this length"),
+    field<&C::layout, &P::merge, &MergeParams::small_object_merge_radius_m>("merge.small_object_merge_radius_m", "m", kAny, "small-object sightings this close are one"),
+    field<&C::layout, &P::termination, &TerminationParams::max_free_edge_m>("termination.max_free_edge_m", "m", kAny, "complete when no free edge is longer"),
+    field<&C::layout, &P::robot_radius_m>("robot.radius_m", "m", kAny, "F shrunk by this is where the robot's centre may go"),
+    field<&C::fit, &fit::FitParams::epsilon_m>("fit.epsilon_m", "m", kAny, "polyline error bound"),
+    field<&C::fit, &fit::FitParams::breakpoint_lambda_rad>("fit.breakpoint_lambda_rad", "rad", kAny, "breakpoint detector's grazing angle"),
+    field<&C::fit, &fit::FitParams::range_sigma_m>("fit.range_sigma_m", "m", kAny, "range noise of the laser"),
+    field<&C::fit, &fit::FitParams::max_gap_beams>("fit.max_gap_beams", "", kAny, "invalid beams bridged inside a cluster"),
+    field<&C::fit, &fit::FitParams::min_cluster_points>("fit.min_cluster_points", "", kAny, "smaller clusters are dropped"),
+    field<&C::fit, &fit::FitParams::refine_vertices>("fit.refine_vertices", "", kAny, "refine the polyline vertices"),
 };
-
-struct Section {
-  const char* name;
-  std::vector<Key> keys;
-};
-
-// The one table of every configurable field, for reading and for dumping.
-std::vector<Section> sections(LayoutConfig& c) {
-  LayoutParams& p = c.layout;
-  return {
-      {"sensing",
-       {{"fov_rad", &p.sensing.fov_rad},
-        {"min_range_m", &p.sensing.min_range_m},
-        {"max_range_m", &p.sensing.max_range_m},
-        {"max_incidence_rad", &p.sensing.max_incidence_rad}}},
-      {"local_model",
-       {{"free_curve_step_rad", &p.local.free_curve_step_rad},
-        {"min_valid_beams", &p.local.min_valid_beams},
-        {"real_end_jump_m", &p.local.real_end_jump_m},
-        {"real_end_max_spacing_m", &p.local.real_end_max_spacing_m},
-        {"small_object_max_size_m", &p.local.small_object_max_size_m},
-        {"small_object_min_depth_m", &p.local.small_object_min_depth_m},
-        {"small_object_search_beams", &p.local.small_object_search_beams},
-        {"small_object_join_m", &p.local.small_object_join_m},
-        {"clear_radius_m", &p.local.clear_radius_m}}},
-      {"alignment",
-       {{"recent_views", &p.align.recent_views},
-        {"nearby_views", &p.align.nearby_views},
-        {"min_segment_length_m", &p.align.min_segment_length_m},
-        {"max_match_range_m", &p.align.max_match_range_m},
-        {"samples", &p.align.samples},
-        {"single_segments", &p.align.single_segments},
-        {"max_hypotheses", &p.align.max_hypotheses},
-        {"seed", &p.align.seed},
-        {"min_pair_angle_rad", &p.align.min_pair_angle_rad},
-        {"pair_angle_tol_rad", &p.align.pair_angle_tol_rad},
-        {"rotation_gate_rad", &p.align.rotation_gate_rad},
-        {"translation_gate_m", &p.align.translation_gate_m},
-        {"prior_rotation_sigma_rad", &p.align.prior_rotation_sigma_rad},
-        {"prior_translation_sigma_m", &p.align.prior_translation_sigma_m},
-        {"prior_weight_m", &p.align.prior_weight_m},
-        {"keep_hypotheses", &p.align.keep_hypotheses},
-        {"refine_iterations", &p.align.refine_iterations},
-        {"point_iterations", &p.align.point_iterations},
-        {"coarse_match_distance_m", &p.align.coarse_match_distance_m},
-        {"match_distance_m", &p.align.match_distance_m},
-        {"match_angle_rad", &p.align.match_angle_rad},
-        {"min_matched_length_m", &p.align.min_matched_length_m},
-        {"min_quality", &p.align.min_quality},
-        {"max_rms_m", &p.align.max_rms_m},
-        {"min_along_information_m", &p.align.min_along_information_m},
-        {"endpoint_gate_m", &p.align.endpoint_gate_m},
-        {"use_endpoints", &p.align.use_endpoints},
-        {"merge_unreliable", &p.align.merge_unreliable}}},
-      {"merge",
-       {{"solid_fuse_tolerance_m", &p.merge.solid_fuse_tolerance_m},
-        {"free_fuse_tolerance_m", &p.merge.free_fuse_tolerance_m},
-        {"min_ring_area_m2", &p.merge.min_ring_area_m2},
-        {"transient_margin_m", &p.merge.transient_margin_m},
-        {"transient_min_length_m", &p.merge.transient_min_length_m},
-        {"small_object_merge_radius_m", &p.merge.small_object_merge_radius_m}}},
-      {"termination", {{"max_free_edge_m", &p.termination.max_free_edge_m}}},
-      {"robot", {{"radius_m", &p.robot_radius_m}}},
-      {"fit",
-       {{"epsilon_m", &c.fit.epsilon_m},
-        {"breakpoint_lambda_rad", &c.fit.breakpoint_lambda_rad},
-        {"range_sigma_m", &c.fit.range_sigma_m},
-        {"max_gap_beams", &c.fit.max_gap_beams},
-        {"min_cluster_points", &c.fit.min_cluster_points},
-        {"refine_vertices", &c.fit.refine_vertices}}},
-  };
-}
-
-// Reads one value into its field; false if it is out of the field's range.
-bool read_value(const YAML::Node& value, const Field& field) {
-  return std::visit(
-      [&](auto* target) {
-        using T = std::remove_pointer_t<decltype(target)>;
-        if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, double>) {
-          *target = value.as<T>();
-        } else {
-          const auto v = value.as<long long>();
-          if (v < 0 || static_cast<unsigned long long>(v) > std::numeric_limits<T>::max()) return false;
-          *target = static_cast<T>(v);
-        }
-        return true;
-      },
-      field);
-}
 
 }  // namespace
 
 std::optional<LayoutConfig> parse_layout_config(std::string_view yaml, std::string& error) {
   LayoutConfig c;
-  const std::vector<Section> table = sections(c);
   try {
-    const YAML::Node root = YAML::Load(std::string(yaml));
-    if (root && !root.IsNull() && !root.IsMap()) {
-      error = "the configuration must be a mapping";
-      return std::nullopt;
-    }
-    for (const auto& item : root) {
-      const std::string name = item.first.as<std::string>();
-      const Section* section = nullptr;
-      for (const Section& s : table) {
-        if (name == s.name) section = &s;
-      }
-      if (section == nullptr) {
-        error = name + ": unknown section";
-        return std::nullopt;
-      }
-      if (!item.second.IsMap()) {
-        error = name + ": expected a mapping";
-        return std::nullopt;
-      }
-      for (const auto& entry : item.second) {
-        const std::string key = entry.first.as<std::string>();
-        const Key* k = nullptr;
-        for (const Key& candidate : section->keys) {
-          if (key == candidate.name) k = &candidate;
-        }
-        if (k == nullptr) {
-          error = name + "." + key + ": unknown key";
-          return std::nullopt;
-        }
-        if (!entry.second.IsScalar()) {
-          error = name + "." + key + ": expected a value";
-          return std::nullopt;
-        }
-        try {
-          if (!read_value(entry.second, k->field)) {
-            error = name + "." + key + ": out of range";
-            return std::nullopt;
-          }
-        } catch (const YAML::BadConversion&) {
-          error = name + "." + key + ": '" + entry.second.Scalar() + "' is not a valid value";
-          return std::nullopt;
-        }
-      }
-    }
+    error = yaml_config::read_table<C>(YAML::Load(std::string(yaml)), kFields, c, "", yaml_config::Presence::kOptional);
   } catch (const YAML::Exception& e) {
     error = std::string("YAML: ") + e.what();
-    return std::nullopt;
   }
+  if (!error.empty()) return std::nullopt;
   if (const std::string_view e = validate(c.layout); !e.empty()) {
     error = std::string(e);
     return std::nullopt;
@@ -183,30 +103,11 @@ std::optional<LayoutConfig> load_layout_config(const std::filesystem::path& path
   return c;
 }
 
-std::string dump_layout_config(const LayoutConfig& config) {
-  LayoutConfig copy = config;
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << YAML::BeginMap;
-  for (const Section& s : sections(copy)) {
-    out << YAML::Key << s.name << YAML::Value << YAML::BeginMap;
-    for (const Key& k : s.keys) {
-      out << YAML::Key << k.name << YAML::Value;
-      std::visit(
-          [&](auto* v) {
-            using T = std::remove_pointer_t<decltype(v)>;
-            if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, double>) {
-              out << *v;
-            } else {
-              out << static_cast<unsigned long long>(*v);
-            }
-          },
-          k.field);
-    }
-    out << YAML::EndMap;
-  }
-  out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
+std::string dump_layout_config(const LayoutConfig& config) { return yaml_config::dump_table<C>(kFields, config); }
+
+void print_layout_config(std::ostream& out, const LayoutConfig& c, const std::string& prefix,
+                         const yaml_config::Origins& origins) {
+  yaml_config::print_table<C>(out, kFields, c, prefix, origins);
 }
 
 }  // namespace nbvscout::layout

@@ -168,13 +168,13 @@ TEST(LayoutConfig, MistakesAreErrorsNotDefaults) {
   };
   EXPECT_NE(error_of("sensing:\n  max_rang_m: 5\n").find("sensing.max_rang_m: unknown key"), std::string::npos);
   EXPECT_NE(error_of("sensor:\n  max_range_m: 5\n").find("sensor: unknown section"), std::string::npos);
-  EXPECT_NE(error_of("sensing:\n  max_range_m: five\n").find("not a valid value"), std::string::npos);
-  EXPECT_NE(error_of("alignment:\n  samples: -3\n").find("out of range"), std::string::npos);
-  EXPECT_NE(error_of("alignment:\n  samples: 2.5\n").find("not a valid value"), std::string::npos);
+  EXPECT_NE(error_of("sensing:\n  max_range_m: five\n").find("sensing.max_range_m: expected a number, got 'five'"), std::string::npos);
+  EXPECT_NE(error_of("alignment:\n  samples: -3\n").find("alignment.samples: must be in [0, 4294967295], got -3"), std::string::npos);
+  EXPECT_NE(error_of("alignment:\n  samples: 2.5\n").find("alignment.samples: expected a whole number, got '2.5'"), std::string::npos);
   EXPECT_NE(error_of("sensing:\n  max_incidence_rad: 1.58\n").find("max_incidence_rad"), std::string::npos);
   EXPECT_NE(error_of("fit:\n  epsilon_m: 0\n").find("fit:"), std::string::npos);
-  EXPECT_NE(error_of("sensing: [1, 2]\n").find("expected a mapping"), std::string::npos);
-  EXPECT_NE(error_of("sensing:\n  fov_rad: [1]\n").find("expected a value"), std::string::npos);
+  EXPECT_NE(error_of("sensing: [1, 2]\n").find("sensing: must be a mapping"), std::string::npos);
+  EXPECT_NE(error_of("sensing:\n  fov_rad: [1]\n").find("sensing.fov_rad: expected a number, got 'a list or map'"), std::string::npos);
   EXPECT_NE(error_of("[: bad").find("YAML"), std::string::npos);
   std::string error;
   EXPECT_TRUE(parse_layout_config("", error)) << error;  // all defaults
