@@ -1,137 +1,57 @@
 #include "offboard/nbv/planner_config.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include <array>
 
-#include <cstdint>
-#include <limits>
-#include <variant>
-#include <vector>
-
-#include "yaml_config/compose.hpp"
+#include "yaml_config/field_table.hpp"
 
 namespace nbvscout::nbv {
 
 namespace {
 
-using Field = std::variant<double*, std::uint16_t*, std::uint32_t*, std::uint64_t*>;
+using yaml_config::field;
+using P = PlannerParams;
 
-struct Key {
-  const char* name;
-  Field field;
+constexpr yaml_config::Range kAny{};
+
+// planner.yaml; every key optional (the structs' initialisers are the
+// defaults); the ranges are validate()'s, after the read.
+const std::array<yaml_config::Field<P>, 23> kFields{
+    field<&P::sensing, &PlannerSensing::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: not used (a view is 360 deg)"),
+    field<&P::sensing, &PlannerSensing::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
+    field<&P::sensing, &PlannerSensing::max_range_m>("sensing.max_range_m", "m", kAny, "R: longest return trusted"),
+    field<&P::sensing, &PlannerSensing::max_incidence_rad>("sensing.max_incidence_rad", "rad", kAny, "eta: most grazing incidence trusted"),
+    field<&P::candidates, &CandidateParams::samples>("candidates.samples", "", kAny, "random positions drawn in shrunk F"),
+    field<&P::candidates, &CandidateParams::seed>("candidates.seed", "", kAny, "sampler seed"),
+    field<&P::candidates, &CandidateParams::rays>("candidates.rays", "", kAny, "rays of the new-space and overlap estimates"),
+    field<&P::candidates, &CandidateParams::min_overlap_m>("candidates.min_overlap_m", "m", kAny, "visible solid edges needed for alignment"),
+    field<&P::candidates, &CandidateParams::min_gain_m>("candidates.min_gain_m", "m", kAny, "new space a candidate must see"),
+    field<&P::candidates, &CandidateParams::lambda_per_m>("candidates.lambda_per_m", "1/m", kAny, "goodness = gain * exp(-lambda * path length)"),
+    field<&P::candidates, &CandidateParams::revisit_radius_m>("candidates.revisit_radius_m", "m", kAny, "samples this close to a past view or failed goal are dropped"),
+    field<&P::path, &PathParams::robot_radius_m>("path.robot_radius_m", "m", kAny, "F is shrunk by this for the robot's centre"),
+    field<&P::path, &PathParams::clearance_m>("path.clearance_m", "m", kAny, "extra distance from F's boundary"),
+    field<&P::path, &PathParams::simplify_m>("path.simplify_m", "m", kAny, "shrunk F's vertices this close to a chord are dropped"),
+    field<&P::max_free_edge_m>("termination.max_free_edge_m", "m", kAny, "complete when no free edge of F is longer"),
+    field<&P::frontier, &FrontierParams::min_length_m>("frontier.min_length_m", "m", kAny, "shorter frontiers are ignored"),
+    field<&P::frontier, &FrontierParams::potential_scale>("frontier.potential_scale", "", kAny, "explore-lite distance weight"),
+    field<&P::frontier, &FrontierParams::gain_scale>("frontier.gain_scale", "", kAny, "explore-lite size weight"),
+    field<&P::frontier, &FrontierParams::blacklist_radius_m>("frontier.blacklist_radius_m", "m", kAny, "frontier goals this close to a past view are not chosen"),
+    field<&P::exploration, &ExplorationParams::max_views>("exploration.max_views", "", kAny, "360 deg views before the run gives up"),
+    field<&P::exploration, &ExplorationParams::linear_speed_mps>("exploration.linear_speed_mps", "m/s", kAny, "simulated motion"),
+    field<&P::exploration, &ExplorationParams::angular_speed_radps>("exploration.angular_speed_radps", "rad/s", kAny, "simulated turn rate"),
+    field<&P::exploration, &ExplorationParams::beams>("exploration.beams", "", kAny, "beams per 180 deg scan"),
 };
-
-struct Section {
-  const char* name;
-  std::vector<Key> keys;
-};
-
-std::vector<Section> sections(PlannerParams& p) {
-  return {
-      {"sensing",
-       {{"fov_rad", &p.sensing.fov_rad},
-        {"min_range_m", &p.sensing.min_range_m},
-        {"max_range_m", &p.sensing.max_range_m},
-        {"max_incidence_rad", &p.sensing.max_incidence_rad}}},
-      {"candidates",
-       {{"samples", &p.candidates.samples},
-        {"seed", &p.candidates.seed},
-        {"rays", &p.candidates.rays},
-        {"min_overlap_m", &p.candidates.min_overlap_m},
-        {"min_gain_m", &p.candidates.min_gain_m},
-        {"lambda_per_m", &p.candidates.lambda_per_m},
-        {"revisit_radius_m", &p.candidates.revisit_radius_m}}},
-      {"path",
-       {{"robot_radius_m", &p.path.robot_radius_m},
-        {"clearance_m", &p.path.clearance_m},
-        {"simplify_m", &p.path.simplify_m}}},
-      {"termination", {{"max_free_edge_m", &p.max_free_edge_m}}},
-      {"frontier",
-       {{"min_length_m", &p.frontier.min_length_m},
-        {"potential_scale", &p.frontier.potential_scale},
-        {"gain_scale", &p.frontier.gain_scale},
-        {"blacklist_radius_m", &p.frontier.blacklist_radius_m}}},
-      {"exploration",
-       {{"max_views", &p.exploration.max_views},
-        {"linear_speed_mps", &p.exploration.linear_speed_mps},
-        {"angular_speed_radps", &p.exploration.angular_speed_radps},
-        {"beams", &p.exploration.beams}}},
-  };
-}
-
-template <typename T>
-bool read_integer(const YAML::Node& n, T* out) {
-  const auto v = n.as<long long>();
-  if (v < 0 || static_cast<unsigned long long>(v) > std::numeric_limits<T>::max()) return false;
-  *out = static_cast<T>(v);
-  return true;
-}
-
-bool read(const YAML::Node& n, Field f) {
-  try {
-    if (double* const* d = std::get_if<double*>(&f)) {
-      **d = n.as<double>();
-      return true;
-    }
-    if (std::uint16_t* const* u = std::get_if<std::uint16_t*>(&f)) return read_integer(n, *u);
-    if (std::uint32_t* const* u = std::get_if<std::uint32_t*>(&f)) return read_integer(n, *u);
-    return read_integer(n, std::get<std::uint64_t*>(f));
-  } catch (const YAML::Exception&) {
-    return false;
-  }
-}
 
 }  // namespace
 
 std::optional<PlannerParams> parse_planner_config(std::string_view yaml, std::string& error) {
   PlannerParams p;
-  YAML::Node root;
   try {
-    root = YAML::Load(std::string(yaml));
+    error = yaml_config::read_table<P>(YAML::Load(std::string(yaml)), kFields, p, "", yaml_config::Presence::kOptional);
   } catch (const YAML::Exception& e) {
     error = std::string("YAML: ") + e.what();
-    return std::nullopt;
   }
-  if (root.IsNull()) return p;
-  if (!root.IsMap()) {
-    error = "the top level must be a map of sections";
-    return std::nullopt;
-  }
-  std::vector<Section> table = sections(p);
-  for (const auto& sec : root) {
-    const std::string name = sec.first.as<std::string>();
-    Section* s = nullptr;
-    for (Section& t : table) {
-      if (name == t.name) s = &t;
-    }
-    if (s == nullptr) {
-      error = name + ": unknown section";
-      return std::nullopt;
-    }
-    if (sec.second.IsNull()) continue;
-    if (!sec.second.IsMap()) {
-      error = name + ": expected a mapping";
-      return std::nullopt;
-    }
-    for (const auto& kv : sec.second) {
-      const std::string key = kv.first.as<std::string>();
-      const Key* k = nullptr;
-      for (const Key& t : s->keys) {
-        if (key == t.name) k = &t;
-      }
-      if (k == nullptr) {
-        error = name + "." + key + ": unknown key";
-        return std::nullopt;
-      }
-      if (!kv.second.IsScalar() || !read(kv.second, k->field)) {
-        error = name + "." + key + ": must be a number in range";
-        return std::nullopt;
-      }
-    }
-  }
-  if (const std::string_view e = validate(p); !e.empty()) {
-    error = std::string(e);
-    return std::nullopt;
-  }
+  if (error.empty()) error = std::string(validate(p));
+  if (!error.empty()) return std::nullopt;
   return p;
 }
 
@@ -141,6 +61,11 @@ std::optional<PlannerParams> load_planner_config(const std::filesystem::path& pa
   std::optional<PlannerParams> p = parse_planner_config(yaml_config::emit(*root), error);
   if (!p) error = path.string() + ": " + error;
   return p;
+}
+
+void print_planner_config(std::ostream& out, const PlannerParams& p, const std::string& prefix,
+                          const yaml_config::Origins& origins) {
+  yaml_config::print_table<P>(out, kFields, p, prefix, origins);
 }
 
 }  // namespace nbvscout::nbv

@@ -37,10 +37,11 @@ TEST(PlannerConfig, ErrorsNameTheKey) {
   EXPECT_FALSE(parse_planner_config("candidates: {sampels: 3}\n", error).has_value());
   EXPECT_EQ(error, "candidates.sampels: unknown key");  // the one format, section.key: what is wrong
   EXPECT_FALSE(parse_planner_config("path: {robot_radius_m: fat}\n", error).has_value());
-  EXPECT_EQ(error, "path.robot_radius_m: must be a number in range");
+  EXPECT_EQ(error, "path.robot_radius_m: expected a number, got 'fat'");
   EXPECT_FALSE(parse_planner_config("paths: {a: 1}\n", error).has_value());
   EXPECT_EQ(error, "paths: unknown section");
   EXPECT_FALSE(parse_planner_config("candidates: {rays: -1}\n", error).has_value());
+  EXPECT_EQ(error, "candidates.rays: must be in [0, 4294967295], got -1");
   EXPECT_FALSE(parse_planner_config("sensing: {max_range_m: 0}\n", error).has_value());
   const std::optional<PlannerParams> ok = parse_planner_config("candidates: {lambda_per_m: 0.5}\n", error);
   ASSERT_TRUE(ok.has_value()) << error;
