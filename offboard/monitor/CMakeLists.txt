@@ -30,4 +30,5 @@ nbvscout_library(nbvscout_monitor
     queue_wait_pool.cpp
     monitor_server.cpp
     ${web_cpp}
-  DEPS nbvscout_layout PkgConfig::HTTPLIB nlohmann_json::nlohmann_json yaml-cpp nbvscout::sodium Threads::Threads)
+  DEPS nbvscout_layout nbvscout_yaml_config PkgConfig::HTTPLIB nlohmann_json::nlohmann_json yaml-cpp nbvscout::sodium
+       Threads::Threads)

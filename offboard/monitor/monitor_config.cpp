@@ -1,46 +1,36 @@
 #include "offboard/monitor/monitor_config.hpp"
 
-#include <yaml-cpp/yaml.h>
-
+#include <array>
 #include <cctype>
-#include <cmath>
 #include <fstream>
 #include <iterator>
+
+#include "yaml_config/field_table.hpp"
 
 namespace nbvscout::monitor {
 
 namespace {
 
-template <typename T>
-bool read_integer(const YAML::Node& v, const std::string& key, T min, T max, T& out, std::string& error) {
-  long long x = 0;
-  if (!v.IsScalar() || !YAML::convert<long long>::decode(v, x) || x < static_cast<long long>(min) ||
-      x > static_cast<long long>(max)) {
-    error = "monitor." + key + ": expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
-    return false;
-  }
-  out = static_cast<T>(x);
-  return true;
-}
+using yaml_config::field;
+using C = MonitorConfig;
 
-bool read_seconds(const YAML::Node& v, const std::string& key, double& out, std::string& error) {
-  double x = 0.0;
-  if (!v.IsScalar() || !YAML::convert<double>::decode(v, x) || !std::isfinite(x) || x <= 0.0 || x > 3600.0) {
-    error = "monitor." + key + ": expected seconds in (0, 3600]";
-    return false;
-  }
-  out = x;
-  return true;
-}
+constexpr yaml_config::Range kAny{};
+constexpr yaml_config::Range kSeconds{0.0, 3600.0, true};
 
-bool read_path(const YAML::Node& v, const std::string& key, std::filesystem::path& out, std::string& error) {
-  if (!v.IsScalar() || v.Scalar().empty()) {
-    error = "monitor." + key + ": expected a file path";
-    return false;
-  }
-  out = v.Scalar();
-  return true;
-}
+// The monitor: mapping; every key optional (MonitorConfig's initialisers are
+// the defaults); allowed_hosts (a list) and the token are code after the read.
+const std::array<yaml_config::Field<C>, 10> kFields{
+    field<&C::host>("host", "", kAny, "listen address"),
+    field<&C::port>("port", "", {0, 65535}, "TCP port; 0: any free port"),
+    field<&C::answer_timeout_s>("answer_timeout_s", "s", kSeconds, "how long a POST waits for the session's answer"),
+    field<&C::keepalive_s>("keepalive_s", "s", kSeconds, "event-stream comment interval"),
+    field<&C::threads>("threads", "", {2, 256}, "HTTP workers for the page and the API"),
+    field<&C::max_event_streams>("max_event_streams", "", {1, 256}, "open pages, each with a worker of its own"),
+    field<&C::max_pending_requests>("max_pending_requests", "", {1, 1024}, "queued requests beyond which a POST gets 503"),
+    field<&C::token_file>("token_file", "", kAny, "a fixed access token (mode 600); none: random per run"),
+    field<&C::tls_cert_file>("tls_cert_file", "", kAny, "PEM certificate: serve HTTPS"),
+    field<&C::tls_key_file>("tls_key_file", "", kAny, "PEM key"),
+};
 
 }  // namespace
 
@@ -75,65 +65,40 @@ std::optional<std::string> read_token_file(const std::filesystem::path& path, st
 
 std::optional<MonitorConfig> monitor_config_from_yaml(const YAML::Node& node, std::string& error) {
   MonitorConfig c;
-  if (!node || node.IsNull()) return c;
-  if (!node.IsMap()) {
-    error = "monitor: expected a mapping";
-    return std::nullopt;
+  error = yaml_config::read_table<C>(node, kFields, c, "monitor", yaml_config::Presence::kOptional, {"allowed_hosts"});
+  if (error.empty() && c.host.empty()) error = "monitor.host: must be an address, got ''";
+  if (error.empty() && !c.token_file.empty()) {
+    std::optional<std::string> token = read_token_file(c.token_file, error);
+    if (token) c.token = std::move(*token);
+    else error = "monitor.token_file: " + error;
   }
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>("");
-    const YAML::Node& v = kv.second;
-    bool ok = true;
-    if (key == "host") {
-      ok = v.IsScalar() && !v.Scalar().empty();
-      if (ok) c.host = v.Scalar();
-      else error = "monitor.host: expected an address";
-    } else if (key == "port") {
-      ok = read_integer<std::uint16_t>(v, key, 0, 65535, c.port, error);
-    } else if (key == "answer_timeout_s") {
-      ok = read_seconds(v, key, c.answer_timeout_s, error);
-    } else if (key == "keepalive_s") {
-      ok = read_seconds(v, key, c.keepalive_s, error);
-    } else if (key == "threads") {
-      ok = read_integer<std::uint32_t>(v, key, 2, 256, c.threads, error);
-    } else if (key == "max_event_streams") {
-      ok = read_integer<std::uint32_t>(v, key, 1, 256, c.max_event_streams, error);
-    } else if (key == "max_pending_requests") {
-      ok = read_integer<std::uint32_t>(v, key, 1, 1024, c.max_pending_requests, error);
-    } else if (key == "token_file") {
-      std::filesystem::path file;
-      ok = read_path(v, key, file, error);
-      if (ok) {
-        std::optional<std::string> token = read_token_file(file, error);
-        ok = token.has_value();
-        if (ok) c.token = std::move(*token);
-        else error = "monitor.token_file: " + error;
-      }
-    } else if (key == "allowed_hosts") {
-      ok = v.IsSequence();
-      for (std::size_t i = 0; ok && i < v.size(); ++i) {
-        const std::string name = v[i].IsScalar() ? v[i].Scalar() : std::string();
-        const bool bracketed = name.size() > 2 && name.front() == '[' && name.back() == ']';
-        ok = !name.empty() && name.find_first_of("/ \t") == std::string::npos &&
-             (name.find(':') == std::string::npos || bracketed);
-        if (ok) c.allowed_hosts.push_back(name);
-      }
-      if (!ok) error = "monitor.allowed_hosts: expected a list of host names without a port ([...] for IPv6)";
-    } else if (key == "tls_cert_file") {
-      ok = read_path(v, key, c.tls_cert_file, error);
-    } else if (key == "tls_key_file") {
-      ok = read_path(v, key, c.tls_key_file, error);
-    } else {
-      error = "monitor." + key + ": unknown key";
-      ok = false;
+  if (const YAML::Node v = node && node.IsMap() ? node["allowed_hosts"] : YAML::Node(YAML::NodeType::Undefined);
+      error.empty() && v) {
+    bool ok = v.IsSequence();
+    for (std::size_t i = 0; ok && i < v.size(); ++i) {
+      const std::string name = v[i].IsScalar() ? v[i].Scalar() : std::string();
+      const bool bracketed = name.size() > 2 && name.front() == '[' && name.back() == ']';
+      ok = !name.empty() && name.find_first_of("/ \t") == std::string::npos &&
+           (name.find(':') == std::string::npos || bracketed);
+      if (ok) c.allowed_hosts.push_back(name);
     }
-    if (!ok) return std::nullopt;
+    if (!ok) error = "monitor.allowed_hosts: expected a list of host names without a port ([...] for IPv6)";
   }
-  if (c.tls_cert_file.empty() != c.tls_key_file.empty()) {
+  if (error.empty() && c.tls_cert_file.empty() != c.tls_key_file.empty()) {
     error = "monitor: tls_cert_file and tls_key_file go together (both or neither)";
-    return std::nullopt;
   }
+  if (!error.empty()) return std::nullopt;
   return c;
+}
+
+void print_monitor_config(std::ostream& out, const MonitorConfig& c, const std::string& prefix,
+                          const yaml_config::Origins& origins) {
+  yaml_config::print_table<C>(out, kFields, c, prefix, origins);
+  std::string hosts;
+  for (const std::string& h : c.allowed_hosts) hosts += (hosts.empty() ? "" : ", ") + h;
+  const auto o = origins.find("allowed_hosts");
+  yaml_config::print_line(out, yaml_config::key_path(prefix, "allowed_hosts"), "[" + hosts + "]", "",
+                          o == origins.end() ? "default" : o->second, "Host names besides localhost and host");
 }
 
 std::optional<MonitorConfig> parse_monitor_config(std::string_view yaml, std::string& error) {

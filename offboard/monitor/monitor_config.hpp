@@ -2,7 +2,8 @@
 // Read from a YAML mapping (the `monitor:` section of the offboard process's
 // configuration, or a file of its own); keys state their units in their
 // names (_s seconds). Absent keys keep their defaults; unknown keys and
-// values of the wrong type are errors.
+// values of the wrong type are errors. The keys, units, ranges and docs are
+// one field table (monitor_config.cpp, yaml_config/field_table.hpp).
 //   host: 127.0.0.1          # listen address; loopback unless set otherwise
 //   port: 8080               # TCP port; 0 = any free port (MonitorServer::port())
 //   answer_timeout_s: 3.0    # how long a POST waits for the session's answer
@@ -24,10 +25,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "yaml_config/origins.hpp"
 
 namespace YAML {
 class Node;
@@ -43,7 +47,8 @@ struct MonitorConfig {
   std::uint32_t threads = 8;  // for everything but event streams
   std::uint32_t max_event_streams = 8;
   std::uint32_t max_pending_requests = 16;
-  std::string token;  // empty: a random one per start (token_file sets it)
+  std::filesystem::path token_file;  // empty: a random token per start
+  std::string token;                 // read from token_file
   std::vector<std::string> allowed_hosts;
   std::filesystem::path tls_cert_file;
   std::filesystem::path tls_key_file;
@@ -56,5 +61,10 @@ struct MonitorConfig {
 
 [[nodiscard]] std::optional<MonitorConfig> monitor_config_from_yaml(const YAML::Node& node, std::string& error);
 [[nodiscard]] std::optional<MonitorConfig> parse_monitor_config(std::string_view yaml, std::string& error);
+
+// Every field but the token itself, one line each with its unit and the file
+// it came from (`origins`, relative to the section), keys prefixed by `prefix`.
+void print_monitor_config(std::ostream& out, const MonitorConfig& c, const std::string& prefix,
+                          const yaml_config::Origins& origins);
 
 }  // namespace nbvscout::monitor
