@@ -1,13 +1,10 @@
 #include "offboard/nbv_app/offboard_config.hpp"
 
-#include <yaml-cpp/yaml.h>
-
-#include <cmath>
-#include <initializer_list>
-#include <string_view>
+#include <array>
+#include <ostream>
 
 #include "offboard/nbv/planner_config.hpp"
-#include "yaml_config/compose.hpp"
+#include "yaml_config/field_table.hpp"
 
 namespace nbvscout::nbv_app {
 
@@ -15,56 +12,45 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool only_keys(const YAML::Node& node, const std::string& where, std::initializer_list<std::string_view> keys,
-               std::string& error) {
-  error = yaml_config::unknown_key(node, where, keys);
-  return error.empty();
-}
+using yaml_config::field;
+using E = explorer::ExplorerParams;
+using C = OffboardConfig;
 
-template <typename T>
-bool get(const YAML::Node& node, const std::string& where, const char* key, T& out, std::string& error) {
-  if (!node[key]) return true;
-  try {
-    out = node[key].as<T>();
-  } catch (const YAML::Exception&) {
-    error = where + "." + key + ": not a valid value ('" + (node[key].IsScalar() ? node[key].Scalar() : "a map") + "')";
-    return false;
-  }
-  return true;
-}
+constexpr yaml_config::Range kAny{};
 
-bool read_explorer(const YAML::Node& n, explorer::ExplorerParams& p, std::string& error) {
-  const std::string w = "explorer";
-  if (!n) return true;
-  if (!only_keys(n, w,
-                 {"resend_period_s", "arrival_tolerance_m", "waypoint_pass_m", "goal_timeout_s", "stop_grace_s",
-                  "view_timeout_s", "view_rate_rad_s", "cruise_speed_m_s", "beam_increment_rad", "max_failed_in_row",
-                  "relocalise_window_m", "relocalise_min_quality", "relocalise_attempts", "path_record_m",
-                  "sensor_mount"},
-                 error)) {
-    return false;
-  }
-  bool ok = get(n, w, "resend_period_s", p.resend_period_s, error) &&
-            get(n, w, "arrival_tolerance_m", p.arrival_tolerance_m, error) &&
-            get(n, w, "waypoint_pass_m", p.waypoint_pass_m, error) && get(n, w, "goal_timeout_s", p.goal_timeout_s, error) &&
-            get(n, w, "stop_grace_s", p.stop_grace_s, error) && get(n, w, "view_timeout_s", p.view_timeout_s, error) &&
-            get(n, w, "view_rate_rad_s", p.view_rate_rad_s, error) &&
-            get(n, w, "cruise_speed_m_s", p.cruise_speed_m_s, error) &&
-            get(n, w, "beam_increment_rad", p.beam_increment_rad, error) &&
-            get(n, w, "max_failed_in_row", p.max_failed_in_row, error) &&
-            get(n, w, "relocalise_window_m", p.relocalise_window_m, error) &&
-            get(n, w, "relocalise_min_quality", p.relocalise_min_quality, error) &&
-            get(n, w, "relocalise_attempts", p.relocalise_attempts, error) &&
-            get(n, w, "path_record_m", p.path_record_m, error);
-  if (ok && n["sensor_mount"]) {
-    const YAML::Node m = n["sensor_mount"];
-    ok = only_keys(m, "explorer.sensor_mount", {"x_m", "y_m", "yaw_rad"}, error) &&
-         get(m, "explorer.sensor_mount", "x_m", p.sensor_mount.x, error) &&
-         get(m, "explorer.sensor_mount", "y_m", p.sensor_mount.y, error) &&
-         get(m, "explorer.sensor_mount", "yaw_rad", p.sensor_mount.theta, error);
-  }
-  return ok;
-}
+// explorer:, every key optional (ExplorerParams' initialisers are the
+// defaults; max_views is planner.exploration.max_views); the ranges are
+// explorer::validate()'s, after the read.
+const std::array<yaml_config::Field<E>, 17> kExplorer{
+    field<&E::resend_period_s>("resend_period_s", "s", kAny, "the remaining path is sent again this often"),
+    field<&E::arrival_tolerance_m>("arrival_tolerance_m", "m", kAny, "at the goal when the odometry is this close"),
+    field<&E::waypoint_pass_m>("waypoint_pass_m", "m", kAny, "a waypoint this close is passed"),
+    field<&E::goal_timeout_s>("goal_timeout_s", "s", kAny, "plus twice the path at cruise speed: goal given up"),
+    field<&E::stop_grace_s>("stop_grace_s", "s", kAny, "kStopped/kFault this long after a path fails the goal"),
+    field<&E::view_timeout_s>("view_timeout_s", "s", kAny, "a 360 deg view not finished in this is asked again"),
+    field<&E::view_rate_rad_s>("view_rate_rad_s", "rad/s", kAny, "turn rate between the view's scans"),
+    field<&E::cruise_speed_m_s>("cruise_speed_m_s", "m/s", kAny, "sent with each waypoint"),
+    field<&E::beam_increment_rad>("beam_increment_rad", "rad", kAny, "bearings at which polylines are cast"),
+    field<&E::max_failed_in_row>("max_failed_in_row", "", kAny, "goals given up in a row that end the run"),
+    field<&E::relocalise_window_m>("relocalise_window_m", "m", kAny, "after a reboot: search this near the last pose"),
+    field<&E::relocalise_min_quality>("relocalise_min_quality", "", kAny, "... accepted at this matched share"),
+    field<&E::relocalise_attempts>("relocalise_attempts", "", kAny, "failed relocalisation views that end the run"),
+    field<&E::path_record_m>("path_record_m", "m", kAny, "path_m is journaled each time it grows this much"),
+    field<&E::sensor_mount, &core::Pose2::x>("sensor_mount.x_m", "m", kAny, "the laser on the base, forward"),
+    field<&E::sensor_mount, &core::Pose2::y>("sensor_mount.y_m", "m", kAny, "the laser on the base, left"),
+    field<&E::sensor_mount, &core::Pose2::theta>("sensor_mount.yaw_rad", "rad", kAny, "the laser's yaw on the base"),
+};
+const std::array<yaml_config::Field<E>, 1> kMaxViews{
+    field<&E::max_views>("max_views", "", kAny, "360 deg views before the run gives up"),
+};
+// journal: and output:, every key but loop_period_s required.
+const std::array<yaml_config::Field<C>, 2> kFiles{
+    field<&C::journal_path>("journal.path", "", kAny, "write-ahead log of the session (relative: to the file)"),
+    field<&C::output_dir>("output.dir", "", kAny, "layout.json, layout.svg, report.json (relative: to the file)"),
+};
+const std::array<yaml_config::Field<C>, 1> kLoop{
+    field<&C::loop_period_s>("output.loop_period_s", "s", {0.0, 0.1, true}, "longest wait for the link per pass"),
+};
 
 }  // namespace
 
@@ -81,50 +67,69 @@ std::optional<OffboardConfig> load_offboard_config(const fs::path& path, std::st
     error = file + ": " + why;
     return std::nullopt;
   };
-  if (!only_keys(root, "(top level)", {"link", "layout", "planner", "explorer", "journal", "output", "monitor"}, error)) {
-    return fail(error);
-  }
+  error = yaml_config::unknown_key(root, "", {"link", "layout", "planner", "explorer", "journal", "output", "monitor"});
+  if (!error.empty()) return fail(error);
   const fs::path base = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   OffboardConfig c;
-  yaml_config::Section section;
-  if (!yaml_config::compose_section(root, "link", base, section, error)) return fail(error);
-  std::optional<link::LinkConfig> lc = link::parse_link_config(section.text, section.dir, error);
-  if (!lc) return fail(section.where + ": " + error);
+  yaml_config::Section s;
+  const auto compose = [&](const char* name) {
+    if (!yaml_config::compose_section(root, name, base, s, error, file)) return false;
+    for (const auto& [k, f] : s.origins) c.origins[std::string(name) + "." + k] = f;
+    return true;
+  };
+  if (!compose("link")) return fail(error);
+  std::optional<link::LinkConfig> lc = link::parse_link_config(s.text, s.dir, error);
+  if (!lc) return fail(s.where + ": " + error);
   c.link = *lc;
-  if (!yaml_config::compose_section(root, "layout", base, section, error)) return fail(error);
-  std::optional<layout::LayoutConfig> yc = layout::parse_layout_config(section.text, error);
-  if (!yc) return fail(section.where + ": " + error);
+  if (!compose("layout")) return fail(error);
+  std::optional<layout::LayoutConfig> yc = layout::parse_layout_config(s.text, error);
+  if (!yc) return fail(s.where + ": " + error);
   c.layout = *yc;
-  if (!yaml_config::compose_section(root, "planner", base, section, error)) return fail(error);
-  std::optional<nbv::PlannerParams> pc = nbv::parse_planner_config(section.text, error);
-  if (!pc) return fail(section.where + ": " + error);
+  if (!compose("planner")) return fail(error);
+  std::optional<nbv::PlannerParams> pc = nbv::parse_planner_config(s.text, error);
+  if (!pc) return fail(s.where + ": " + error);
   c.planner = *pc;
   c.explorer.max_views = c.planner.exploration.max_views;
   if (root["explorer"]) {
-    if (!yaml_config::compose_section(root, "explorer", base, section, error)) return fail(error);
-    if (!read_explorer(section.node, c.explorer, error)) return fail(error);
+    if (!compose("explorer")) return fail(error);
+    error = yaml_config::read_table<E>(s.node, kExplorer, c.explorer, "explorer", yaml_config::Presence::kOptional);
+    if (!error.empty()) return fail(error);
   }
   if (const std::string_view e = explorer::validate(c.explorer); !e.empty()) return fail(std::string(e));
-  const YAML::Node j = root["journal"];
-  std::string journal;
-  if (!j || !only_keys(j, "journal", {"path"}, error) || !get(j, "journal", "path", journal, error) || journal.empty()) {
-    return fail(error.empty() ? "journal.path: required" : error);
+  for (const char* name : {"journal", "output"}) {
+    if (root[name] && !compose(name)) return fail(error);
   }
-  c.journal_path = fs::path(journal).is_relative() ? base / journal : fs::path(journal);
-  const YAML::Node o = root["output"];
-  std::string out;
-  if (!o || !only_keys(o, "output", {"dir", "loop_period_s"}, error) || !get(o, "output", "dir", out, error) ||
-      !get(o, "output", "loop_period_s", c.loop_period_s, error) || out.empty()) {
-    return fail(error.empty() ? "output.dir: required" : error);
+  error = yaml_config::read_table<C>(root, kFiles, c, "", yaml_config::Presence::kRequired,
+                                     {"link", "layout", "planner", "explorer", "monitor", "output.loop_period_s"});
+  if (error.empty()) {
+    error = yaml_config::read_table<C>(root, kLoop, c, "", yaml_config::Presence::kOptional,
+                                       {"link", "layout", "planner", "explorer", "monitor", "journal.path", "output.dir"});
   }
-  if (!(c.loop_period_s > 0.0 && c.loop_period_s <= 0.1)) return fail("output.loop_period_s: must be in (0, 0.1] s");
-  c.output_dir = fs::path(out).is_relative() ? base / out : fs::path(out);
+  if (!error.empty()) return fail(error);
+  if (c.journal_path.is_relative()) c.journal_path = base / c.journal_path;
+  if (c.output_dir.is_relative()) c.output_dir = base / c.output_dir;
   if (root["monitor"]) {
-    std::optional<monitor::MonitorConfig> mc = monitor::monitor_config_from_yaml(root["monitor"], error);
-    if (!mc) return fail("monitor: " + error);
+    if (!compose("monitor")) return fail(error);
+    std::optional<monitor::MonitorConfig> mc = monitor::monitor_config_from_yaml(s.node, error);
+    if (!mc) return fail(error);
     c.monitor = *mc;
   }
   return c;
+}
+
+void print_offboard_config(std::ostream& out, const OffboardConfig& c) {
+  using yaml_config::origins_under;
+  link::print_link_config(out, c.link, "link", origins_under(c.origins, "link"));
+  layout::print_layout_config(out, c.layout, "layout", origins_under(c.origins, "layout"));
+  nbv::print_planner_config(out, c.planner, "planner", origins_under(c.origins, "planner"));
+  const yaml_config::Origins explorer = origins_under(c.origins, "explorer");
+  yaml_config::print_table<E>(out, kExplorer, c.explorer, "explorer", explorer);
+  const auto views = c.origins.find("planner.exploration.max_views");
+  yaml_config::print_table<E>(out, kMaxViews, c.explorer, "explorer",
+                              {{"max_views", views == c.origins.end() ? "default" : views->second}});
+  yaml_config::print_table<C>(out, kFiles, c, "", c.origins);
+  yaml_config::print_table<C>(out, kLoop, c, "", c.origins);
+  monitor::print_monitor_config(out, c.monitor, "monitor", origins_under(c.origins, "monitor"));
 }
 
 }  // namespace nbvscout::nbv_app

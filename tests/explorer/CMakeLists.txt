@@ -6,6 +6,12 @@ nbvscout_test(explorer_unit_tests
 if(TARGET nbvscout_nbv_app)
   nbvscout_test(explorer_config_tests SOURCES offboard_config_test.cpp DEPS nbvscout_nbv_app LABELS unit explorer)
 endif()
+# nbvscout-nbv --print-config: the real program, nothing opened.
+if(TARGET nbvscout-nbv)
+  nbvscout_test(nbv_print_config_tests SOURCES nbv_print_config_program_test.cpp LABELS explorer)
+  target_compile_definitions(nbv_print_config_tests PRIVATE NBVSCOUT_NBV="$<TARGET_FILE:nbvscout-nbv>")
+  add_dependencies(nbv_print_config_tests nbvscout-nbv)
+endif()
 # The real nbvscout-nbv against the real simulator and nbvscout-onboard (e2e).
 # Coverage from its layouts by sim/eval and nbvscout-eval.
 if(TARGET nbvscout-nbv AND TARGET nbvscout-sim AND TARGET nbvscout-onboard)

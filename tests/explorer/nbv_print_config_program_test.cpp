@@ -1,0 +1,85 @@
+// nbvscout-nbv --print-config: the real program on config/offboard.yaml
+// prints every effective value with its unit and the file it came from
+// (sensing.yaml through layout.yaml, an override beside planner's file:,
+// a command-line override), and exits 0 without opening the link's socket,
+// the journal or the output directory; a bad configuration exits 2.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kConfig = fs::path(NBVSCOUT_SOURCE_DIR) / "config";
+
+int run(const std::string& command, std::string& output) {
+  output.clear();
+  std::FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  if (p == nullptr) return -1;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) output.append(buf, n);
+  const int status = ::pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class NbvProgramPrintConfig : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("nbv-print-nbv-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(NbvProgramPrintConfig, PrintsEveryValueWithItsUnitAndFileAndOpensNothing) {
+  const fs::path journal = dir_ / "j.journal";
+  const fs::path out_dir = dir_ / "out";
+  std::string out;
+  ASSERT_EQ(run(std::string(NBVSCOUT_NBV) + " --config " + (kConfig / "offboard.yaml").string() +
+                    " --print-config --max-views 7 --journal " + journal.string() + " --out " + out_dir.string(),
+                out),
+            0)
+      << out;
+  const std::string offboard = (kConfig / "offboard.yaml").string();
+  const std::string sensing = (kConfig / "sensing.yaml").string();
+  EXPECT_NE(out.find("layout.sensing.max_incidence_rad = 1.0471975511965976 rad   (" + sensing + ")"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("planner.sensing.max_range_m = 8 m   (" + sensing + ")"), std::string::npos) << out;
+  EXPECT_NE(out.find("planner.path.clearance_m = 0.2 m   (" + offboard + ")"), std::string::npos) << out;
+  EXPECT_NE(out.find("planner.path.robot_radius_m = 0.25 m   (" + (kConfig / "robot_geometry.yaml").string() + ")"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("link.link.listen_host = 127.0.0.1   (" + offboard + ")"), std::string::npos) << out;
+  EXPECT_NE(out.find("link.link.server_port = 47800   (" + (kConfig / "link.yaml").string() + ")"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find("explorer.max_views = 7   (--max-views)"), std::string::npos) << out;
+  EXPECT_NE(out.find("journal.path = " + journal.string() + "   (--journal)"), std::string::npos) << out;
+  EXPECT_NE(out.find("monitor.port = 8080   (" + offboard + ")"), std::string::npos) << out;
+  EXPECT_NE(out.find("layout.alignment.samples = 40   ("), std::string::npos) << out;
+  std::size_t lines = 0;
+  for (std::size_t at = 0, end; (end = out.find('\n', at)) != std::string::npos; at = end + 1, ++lines) {
+    EXPECT_NE(out.substr(at, end - at).find("   ("), std::string::npos) << out.substr(at, end - at);
+  }
+  EXPECT_GT(lines, 100U);
+  // Nothing was opened: no journal, no output directory.
+  EXPECT_FALSE(fs::exists(journal));
+  EXPECT_FALSE(fs::exists(out_dir));
+}
+
+TEST_F(NbvProgramPrintConfig, ABadConfigIsTheUsualErrorAndExit2) {
+  const fs::path bad = dir_ / "offboard.yaml";
+  std::ofstream(bad) << "file_missing: 1\n";
+  std::string out;
+  EXPECT_EQ(run(std::string(NBVSCOUT_NBV) + " --config " + bad.string() + " --print-config", out), 2) << out;
+  EXPECT_NE(out.find(bad.string() + ": file_missing: unknown key"), std::string::npos) << out;
+}
+
+}  // namespace
