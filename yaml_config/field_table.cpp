@@ -81,7 +81,9 @@ std::string out_of_range(double v, const Range& r, std::string_view unit) {
   const bool high = r.max_open ? !(v < r.max) : !(v <= r.max);
   if (std::isfinite(v) && !low && !high) return {};
   std::string what = "must be ";
-  if (std::isinf(r.max)) {
+  if (std::isinf(r.min) && std::isinf(r.max)) {
+    what.append("finite");
+  } else if (std::isinf(r.max)) {
     what.append(r.min_open ? "> " : ">= ").append(number(r.min));
   } else if (std::isinf(r.min)) {
     what.append(r.max_open ? "< " : "<= ").append(number(r.max));

@@ -22,6 +22,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <initializer_list>
 #include <limits>
 #include <ostream>
 #include <span>

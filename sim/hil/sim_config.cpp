@@ -1,95 +1,67 @@
 #include "sim/hil/sim_config.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include <array>
 
-#include <cmath>
-#include <type_traits>
-
-#include "yaml_config/compose.hpp"
+#include "yaml_config/field_table.hpp"
 
 namespace nbvscout::hil {
 
 namespace {
 
-class Reader {
- public:
-  Reader(const YAML::Node& root, const std::filesystem::path& path, std::string& error)
-      : root_(root), path_(path), error_(error) {}
+using yaml_config::field;
+using C = SimConfig;
+using B = base::BaseConfig;
+using D = base::DriveConfig;
 
-  // Reads root[a][b] (and [c] when given) into `out`.
-  template <typename T>
-  bool get(T& out, const char* a, const char* b, const char* c = nullptr) {
-    // Fresh nodes only: assigning one yaml-cpp node to another rebinds the tree.
-    const auto child = [](const YAML::Node& parent, const char* key) {
-      return parent && parent.IsMap() ? parent[key] : YAML::Node(YAML::NodeType::Undefined);
-    };
-    std::string name = std::string(a) + "." + b + (c != nullptr ? std::string(".") + c : std::string());
-    const YAML::Node level2 = child(root_[a], b);
-    const YAML::Node node = c != nullptr ? child(level2, c) : level2;
-    if (!node || node.IsNull() || node.IsMap() || node.IsSequence()) {
-      error_ = path_.string() + ": " + name + ": missing";
-      return false;
-    }
-    try {
-      out = node.as<T>();
-    } catch (const YAML::Exception& e) {
-      error_ = path_.string() + ": " + name + ": malformed: " + e.what();
-      return false;
-    }
-    if constexpr (std::is_floating_point_v<T>) {
-      if (!std::isfinite(out)) {
-        error_ = path_.string() + ": " + name + ": must be finite";
-        return false;
-      }
-    }
-    return true;
-  }
+constexpr yaml_config::Range kFinite{-yaml_config::kNoLimit, yaml_config::kNoLimit, true, true};
+constexpr yaml_config::Range kSlip{0.0, 1.0, false, true};
 
-  bool fail(const std::string& what) {
-    error_ = path_.string() + ": " + what;
-    return false;
-  }
-
- private:
-  const YAML::Node& root_;
-  const std::filesystem::path& path_;
-  std::string& error_;
+// sim.yaml's own sections (laser:, robot:, map: are world.yaml's); every key
+// required; base::validate() and the LMS baud check follow the read.
+const std::array<yaml_config::Field<C>, 19> kFields{
+    field<&C::robot, &B::left, &D::node_id>("drives.left.node_id", "", {1, 127}, "CANopen node id"),
+    field<&C::robot, &B::left, &D::inverted>("drives.left.inverted", "", {}, "mounted mirrored"),
+    field<&C::robot, &B::right, &D::node_id>("drives.right.node_id", "", {1, 127}, "CANopen node id"),
+    field<&C::robot, &B::right, &D::inverted>("drives.right.inverted", "", {}, "mounted mirrored"),
+    field<&C::slip_left>("drives.slip_left", "", kSlip, "share of motor travel lost at the left wheel"),
+    field<&C::slip_right>("drives.slip_right", "", kSlip, "share of motor travel lost at the right wheel"),
+    field<&C::encoder_noise_counts>("drives.encoder_noise_counts", "counts", {0.0, yaml_config::kNoLimit, false, true},
+                                    "encoder noise standard deviation"),
+    field<&C::drive_seed>("drives.seed", "", {}, "drive noise seed"),
+    field<&C::robot, &B::wheel_radius_m>("kinematics.wheel_radius_m", "m", kFinite, "the true wheel radius"),
+    field<&C::robot, &B::track_width_m>("kinematics.track_width_m", "m", kFinite, "the true track width"),
+    field<&C::robot, &B::counts_per_rev>("kinematics.encoder_counts_per_rev", "", kFinite, "counts per motor turn"),
+    field<&C::robot, &B::gear_ratio>("kinematics.gear_ratio", "", kFinite, "motor turns per wheel turn"),
+    field<&C::lms_power_on_baud>("lms.power_on_baud", "baud", {}, "the emulated LMS's rate at power-on"),
+    field<&C::lms_eeprom_write_s>("lms.eeprom_write_s", "s", {0.0, 10.0}, "EEPROM write time"),
+    field<&C::lms_replug_after_s>("lms.replug_after_s", "s", {0.0, 3600.0, true}, "an unplugged LMS stays away this long"),
+    field<&C::sick_config>("onboard.sick_config", "", {}, "the onboard sick.yaml (relative: to this file)"),
+    field<&C::base_config>("onboard.base_config", "", {}, "the onboard base.yaml (relative: to this file)"),
+    field<&C::report_period_s>("periods.report_s", "s", {0.001, 60.0}, "state report period on stdout"),
+    field<&C::drive_step_s>("periods.drive_step_s", "s", {0.0001, 0.01}, "the drives' integration step"),
 };
+
+// base.yaml's drives: keys the simulated drives take over SDO from the
+// controller instead (sim.yaml includes base.yaml#drives whole).
+const std::initializer_list<std::string_view> kOthers{
+    "laser", "robot", "map", "drives.master_node_id", "drives.master_heartbeat_timeout_s",
+    "drives.heartbeat_period_s", "drives.heartbeat_loss_periods", "drives.sdo_timeout_s", "drives.sdo_retries",
+    "drives.boot_timeout_s", "drives.boot_retries", "drives.quick_stop_decel_mps2", "drives.profile_accel_mps2"};
 
 }  // namespace
 
-std::optional<SimConfig> load_sim_config(const std::filesystem::path& path, std::string& error) {
-  auto world = world::load_world_config(path, error);
-  if (!world) return std::nullopt;
-  const std::optional<YAML::Node> composed = yaml_config::load_composed(path, error);
-  if (!composed) return std::nullopt;
-  const YAML::Node root = *composed;
+std::optional<SimConfig> load_sim_config(const std::filesystem::path& path, std::string& error,
+                                         yaml_config::Origins* origins) {
+  const std::optional<YAML::Node> root = yaml_config::load_composed(path, error, origins);
+  if (!root) return std::nullopt;
   SimConfig c;
-  c.world = *world;
-  Reader r(root, path, error);
-  unsigned left_id = 0;
-  unsigned right_id = 0;
-  std::string sick_config;
-  std::string base_config;
-  const bool ok =
-      r.get(left_id, "drives", "left", "node_id") && r.get(c.robot.left.inverted, "drives", "left", "inverted") &&
-      r.get(right_id, "drives", "right", "node_id") && r.get(c.robot.right.inverted, "drives", "right", "inverted") &&
-      r.get(c.slip_left, "drives", "slip_left") && r.get(c.slip_right, "drives", "slip_right") &&
-      r.get(c.encoder_noise_counts, "drives", "encoder_noise_counts") && r.get(c.drive_seed, "drives", "seed") &&
-      r.get(c.robot.wheel_radius_m, "kinematics", "wheel_radius_m") &&
-      r.get(c.robot.track_width_m, "kinematics", "track_width_m") &&
-      r.get(c.robot.counts_per_rev, "kinematics", "encoder_counts_per_rev") &&
-      r.get(c.robot.gear_ratio, "kinematics", "gear_ratio") && r.get(c.lms_power_on_baud, "lms", "power_on_baud") &&
-      r.get(c.lms_eeprom_write_s, "lms", "eeprom_write_s") && r.get(c.lms_replug_after_s, "lms", "replug_after_s") &&
-      r.get(sick_config, "onboard", "sick_config") && r.get(base_config, "onboard", "base_config") &&
-      r.get(c.report_period_s, "periods", "report_s") && r.get(c.drive_step_s, "periods", "drive_step_s");
-  if (!ok) return std::nullopt;
-  if (left_id < 1 || left_id > 127 || right_id < 1 || right_id > 127 || left_id == right_id) {
-    r.fail("drives.left.node_id and drives.right.node_id must be distinct CANopen node ids 1..127");
-    return std::nullopt;
+  error = world::parse_world_config(*root, c.world, {"drives", "kinematics", "lms", "onboard", "periods"});
+  if (error.empty()) {
+    error = yaml_config::read_table<C>(*root, kFields, c, "", yaml_config::Presence::kRequired, kOthers);
   }
-  c.robot.left.node_id = static_cast<std::uint8_t>(left_id);
-  c.robot.right.node_id = static_cast<std::uint8_t>(right_id);
+  if (error.empty() && c.robot.left.node_id == c.robot.right.node_id) {
+    error = "drives.left.node_id and drives.right.node_id must be distinct CANopen node ids 1..127";
+  }
   // The master's id must differ from the drives' for validate(); it is the
   // controller's business, so any free id does.
   for (std::uint8_t id = 127; id > 0; --id) {
@@ -98,39 +70,24 @@ std::optional<SimConfig> load_sim_config(const std::filesystem::path& path, std:
       break;
     }
   }
-  if (const base::ConfigError e = base::validate(c.robot); e != base::ConfigError::kOk) {
-    r.fail(std::string(base::describe(e)));
+  if (error.empty()) {
+    if (const base::ConfigError e = base::validate(c.robot); e != base::ConfigError::kOk) error = base::describe(e);
+  }
+  if (error.empty() && c.lms_power_on_baud != 9600 && c.lms_power_on_baud != 38400 && c.lms_power_on_baud != 500000) {
+    error = "lms.power_on_baud: must be 9600, 38400 or 500000 baud, got " + std::to_string(c.lms_power_on_baud);
+  }
+  if (!error.empty()) {
+    error = path.string() + ": " + error;
     return std::nullopt;
   }
-  if (!(c.slip_left >= 0.0 && c.slip_left < 1.0 && c.slip_right >= 0.0 && c.slip_right < 1.0)) {
-    r.fail("drives.slip_left and drives.slip_right must be in [0, 1)");
-    return std::nullopt;
-  }
-  if (!(c.encoder_noise_counts >= 0.0)) {
-    r.fail("drives.encoder_noise_counts must be >= 0 counts");
-    return std::nullopt;
-  }
-  if (c.lms_power_on_baud != 9600 && c.lms_power_on_baud != 38400 && c.lms_power_on_baud != 500000) {
-    r.fail("lms.power_on_baud must be 9600, 38400 or 500000 baud");
-    return std::nullopt;
-  }
-  if (!(c.lms_eeprom_write_s >= 0.0 && c.lms_eeprom_write_s <= 10.0) ||
-      !(c.lms_replug_after_s > 0.0 && c.lms_replug_after_s <= 3600.0)) {
-    r.fail("lms.eeprom_write_s must be in [0, 10] s and lms.replug_after_s in (0, 3600] s");
-    return std::nullopt;
-  }
-  if (!(c.report_period_s >= 0.001 && c.report_period_s <= 60.0) ||
-      !(c.drive_step_s >= 0.0001 && c.drive_step_s <= 0.01)) {
-    r.fail("periods.report_s must be in [0.001, 60] s and periods.drive_step_s in [0.0001, 0.01] s");
-    return std::nullopt;
-  }
-  const auto relative = [&](const std::string& p) {
-    const std::filesystem::path file(p);
-    return file.is_absolute() ? file : path.parent_path() / file;
-  };
-  c.sick_config = relative(sick_config);
-  c.base_config = relative(base_config);
+  if (c.sick_config.is_relative()) c.sick_config = path.parent_path() / c.sick_config;
+  if (c.base_config.is_relative()) c.base_config = path.parent_path() / c.base_config;
   return c;
+}
+
+void print_sim_config(std::ostream& out, const SimConfig& c, const yaml_config::Origins& origins) {
+  world::print_world_config(out, c.world, origins);
+  yaml_config::print_table<C>(out, kFields, c, "", origins);
 }
 
 }  // namespace nbvscout::hil

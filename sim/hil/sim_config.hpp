@@ -22,11 +22,15 @@
 //   periods             state report period on stdout, and how often at least
 //                       the drives' bus is serviced (their integration step)
 //
+// The keys, units, ranges and docs are field tables (yaml_config/
+// field_table.hpp): world_config's and this loader's.
+//
 // Tool-side: yaml-cpp parses and allocates; O(file size).
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <optional>
 #include <string>
 
@@ -54,6 +58,10 @@ struct SimConfig {
   double drive_step_s = 0.001;
 };
 
-[[nodiscard]] std::optional<SimConfig> load_sim_config(const std::filesystem::path& path, std::string& error);
+// `origins`, if given, receives the file each key came from.
+[[nodiscard]] std::optional<SimConfig> load_sim_config(const std::filesystem::path& path, std::string& error,
+                                                       yaml_config::Origins* origins = nullptr);
+// Every field, one line each with its unit and the file it came from.
+void print_sim_config(std::ostream& out, const SimConfig& c, const yaml_config::Origins& origins);
 
 }  // namespace nbvscout::hil

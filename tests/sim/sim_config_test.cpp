@@ -73,7 +73,7 @@ TEST(SimConfig, AMissingKeyIsNamed) {
   EXPECT_NE(error.find("kinematics.track_width_m"), std::string::npos) << error;
   const fs::path q = write(replaced(shipped_text(), "  report_s: 0.1", "  report: 0.1"));
   EXPECT_FALSE(load_sim_config(q, error));
-  EXPECT_NE(error.find("periods.report_s"), std::string::npos) << error;
+  EXPECT_NE(error.find("periods.report: unknown key"), std::string::npos) << error;  // the misspelt key is named
   const fs::path r = write(replaced(shipped_text(), "  max_range_m: 8.0", ""));
   EXPECT_FALSE(load_sim_config(r, error));
   EXPECT_NE(error.find("laser.max_range_m"), std::string::npos) << error;

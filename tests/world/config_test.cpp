@@ -57,13 +57,14 @@ class EditedConfig : public ::testing::Test {
 
 TEST_F(EditedConfig, MissingKeysAndBadValuesAreNamed) {
   EXPECT_FALSE(load_with("max_range_m: 8.0", "max_range: 8.0"));
-  EXPECT_EQ(error_, path_.string() + ": laser.max_range_m: missing");  // FILE: section.key: what is wrong
+  // The misspelt key is named (the field table knows every key), before the one it leaves missing.
+  EXPECT_EQ(error_, path_.string() + ": laser.max_range: unknown key");  // FILE: section.key: what is wrong
   EXPECT_FALSE(load_with("max_range_m: 8.0", "max_range_m: -1"));
   EXPECT_NE(error_.find("max_range_m"), std::string::npos) << error_;
   EXPECT_FALSE(load_with("radius_m: 0.25", "radius_m: fat"));
   EXPECT_NE(error_.find("robot.radius_m"), std::string::npos) << error_;
   EXPECT_FALSE(load_with("    yaw_rad: 0.0", "    yaw: 0.0"));
-  EXPECT_NE(error_.find("robot.sensor_mount.yaw_rad"), std::string::npos) << error_;
+  EXPECT_NE(error_.find("robot.sensor_mount.yaw: unknown key"), std::string::npos) << error_;
   EXPECT_FALSE(load_with("grazing_dropout_probability: 1.0", "grazing_dropout_probability: 2.0"));
   EXPECT_NE(error_.find("grazing_dropout_probability"), std::string::npos) << error_;
   EXPECT_FALSE(load_with("index_cell_m: 0.5", "index_cell_m: 0"));
