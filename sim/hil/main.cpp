@@ -5,6 +5,11 @@
 //   nbvscout-sim --map sim/world/maps/office.yaml --start 10,7,0 [--config config/sim.yaml]
 //                [--speed-up K] [--link PATH] [--backend socketcan|virtual|auto] [--interface NAME]
 //                [--devices-out FILE] [--duration S] [LMS wire faults as nbvscout-lms-emulator]
+//   nbvscout-sim [--config config/sim.yaml] --print-config
+//
+// --print-config loads and validates the configuration, prints every
+// effective value (key = value unit   (file)   # doc) and exits 0 without
+// opening a pty, the bus or the map (--map and --start are then not needed).
 //
 // The pty link and the bus default to where the onboard program's config
 // files (config/sim.yaml: onboard.*) say its devices are. stdout carries one
@@ -28,6 +33,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <iostream>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -167,10 +173,11 @@ int run(int argc, char** argv) {
   double duration_s = 0.0;
   double replug_after_s = -1.0;
   nbvscout::lms_emulator::FaultOptions& faults = options.lms_faults;
-  app.add_option("--map", map_path, "floor plan: ROS map_server YAML or HouseExpo JSON")
-      ->required()
+  bool print_config = false;
+  app.add_option("--map", map_path, "floor plan: ROS map_server YAML or HouseExpo JSON (required)")
       ->check(CLI::ExistingFile);
-  app.add_option("--start", start_text, "the robot's start pose x,y,yaw (m, m, rad), world frame")->required();
+  app.add_option("--start", start_text, "the robot's start pose x,y,yaw (m, m, rad), world frame (required)");
+  app.add_flag("--print-config", print_config, "print every effective value with its unit and file, then exit");
   app.add_option("--config", config_path, "simulator configuration")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--speed-up", options.speed_up, "motion runs this many times faster than the wall clock")
       ->capture_default_str()
@@ -210,6 +217,15 @@ int run(int argc, char** argv) {
     return status;
   };
   std::string error;
+  if (print_config) {
+    nbvscout::yaml_config::Origins origins;
+    const auto config = hil::load_sim_config(config_path, error, &origins);
+    if (!config) return fail(2, error);
+    hil::print_sim_config(std::cout, *config, origins);
+    return std::cout.flush() ? 0 : 1;
+  }
+  if (map_path.empty()) return fail(2, "--map is required");
+  if (start_text.empty()) return fail(2, "--start is required");
   if (!parse_pose(start_text, options.start)) return fail(2, "--start must be x,y,yaw (m, m, rad)");
   auto config = hil::load_sim_config(config_path, error);
   if (!config) return fail(2, error);

@@ -11,6 +11,10 @@ nbvscout_test(sim_hil_tests
   LABELS hil TIMEOUT 120)
 target_compile_definitions(sim_hil_tests PRIVATE NBVSCOUT_SIM="$<TARGET_FILE:nbvscout-sim>")
 add_dependencies(sim_hil_tests nbvscout-sim)
+# nbvscout-sim --print-config: the real program, nothing opened.
+nbvscout_test(sim_print_config_tests SOURCES sim_print_config_program_test.cpp LABELS sim)
+target_compile_definitions(sim_print_config_tests PRIVATE NBVSCOUT_SIM="$<TARGET_FILE:nbvscout-sim>")
+add_dependencies(sim_print_config_tests nbvscout-sim)
 # The programs fed hostile inputs (floor plans, --link paths), as processes.
 if(TARGET nbvscout AND TARGET nbvscout-lms-emulator)
   nbvscout_test(sim_program_inputs_tests SOURCES program_inputs_test.cpp LABELS unit TIMEOUT 120)
