@@ -18,7 +18,7 @@ constexpr yaml_config::Range kSeconds{0.0, 3600.0, true};
 constexpr yaml_config::Range kAny{};
 
 // link.yaml; CommandLimits' own ranges are validate()'s, checked after the read.
-const std::array<yaml_config::Field<C>, 20> kFields{
+constexpr std::array<yaml_config::Field<C>, 20> kFields{
     field<&C::server_host>("link.server_host", "", kAny, "the base's numeric IPv4/IPv6 address"),
     field<&C::server_port>("link.server_port", "", {1, 65535}, "TCP port the base listens on"),
     field<&C::listen_host>("link.listen_host", "", kAny, "address the base binds"),

@@ -206,7 +206,7 @@ struct ClassOf<M S::*> {
 
 // A row: field<&Config::a, &A::b>("a.b", "m", {0, 1}, "what it is").
 template <auto First, auto... Rest>
-[[nodiscard]] auto field(std::string_view key, std::string_view unit, Range range, std::string_view doc,
+[[nodiscard]] constexpr auto field(std::string_view key, std::string_view unit, Range range, std::string_view doc,
                          std::span<const Choice> choices = {}) {
   using C = typename detail::ClassOf<decltype(First)>::type;
   return Field<C>{key, unit, range, doc, choices, &detail::read<C, First, Rest...>, &detail::show<C, First, Rest...>};

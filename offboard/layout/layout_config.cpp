@@ -16,7 +16,7 @@ constexpr yaml_config::Range kAny{};
 
 // layout.yaml; every key optional (the structs' initialisers are the
 // defaults); the ranges are validate()'s and fit::validate()'s, after the read.
-const std::array<yaml_config::Field<C>, 55> kFields{
+constexpr std::array<yaml_config::Field<C>, 55> kFields{
     field<&C::layout, &P::sensing, &SensingModel::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: the scan's field of view"),
     field<&C::layout, &P::sensing, &SensingModel::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
     field<&C::layout, &P::sensing, &SensingModel::max_range_m>("sensing.max_range_m", "m", kAny, "R: longest return trusted"),

@@ -19,7 +19,7 @@ constexpr yaml_config::Range kSeconds{0.0, 3600.0, true};
 
 // The monitor: mapping; every key optional (MonitorConfig's initialisers are
 // the defaults); allowed_hosts (a list) and the token are code after the read.
-const std::array<yaml_config::Field<C>, 10> kFields{
+constexpr std::array<yaml_config::Field<C>, 10> kFields{
     field<&C::host>("host", "", kAny, "listen address"),
     field<&C::port>("port", "", {0, 65535}, "TCP port; 0: any free port"),
     field<&C::answer_timeout_s>("answer_timeout_s", "s", kSeconds, "how long a POST waits for the session's answer"),

@@ -15,7 +15,7 @@ constexpr yaml_config::Range kAny{};
 
 // planner.yaml; every key optional (the structs' initialisers are the
 // defaults); the ranges are validate()'s, after the read.
-const std::array<yaml_config::Field<P>, 23> kFields{
+constexpr std::array<yaml_config::Field<P>, 23> kFields{
     field<&P::sensing, &PlannerSensing::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: not used (a view is 360 deg)"),
     field<&P::sensing, &PlannerSensing::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
     field<&P::sensing, &PlannerSensing::max_range_m>("sensing.max_range_m", "m", kAny, "R: longest return trusted"),

@@ -21,7 +21,7 @@ constexpr yaml_config::Range kAny{};
 // explorer:, every key optional (ExplorerParams' initialisers are the
 // defaults; max_views is planner.exploration.max_views); the ranges are
 // explorer::validate()'s, after the read.
-const std::array<yaml_config::Field<E>, 17> kExplorer{
+constexpr std::array<yaml_config::Field<E>, 17> kExplorer{
     field<&E::resend_period_s>("resend_period_s", "s", kAny, "the remaining path is sent again this often"),
     field<&E::arrival_tolerance_m>("arrival_tolerance_m", "m", kAny, "at the goal when the odometry is this close"),
     field<&E::waypoint_pass_m>("waypoint_pass_m", "m", kAny, "a waypoint this close is passed"),
@@ -40,15 +40,15 @@ const std::array<yaml_config::Field<E>, 17> kExplorer{
     field<&E::sensor_mount, &core::Pose2::y>("sensor_mount.y_m", "m", kAny, "the laser on the base, left"),
     field<&E::sensor_mount, &core::Pose2::theta>("sensor_mount.yaw_rad", "rad", kAny, "the laser's yaw on the base"),
 };
-const std::array<yaml_config::Field<E>, 1> kMaxViews{
+constexpr std::array<yaml_config::Field<E>, 1> kMaxViews{
     field<&E::max_views>("max_views", "", kAny, "360 deg views before the run gives up"),
 };
 // journal: and output:, every key but loop_period_s required.
-const std::array<yaml_config::Field<C>, 2> kFiles{
+constexpr std::array<yaml_config::Field<C>, 2> kFiles{
     field<&C::journal_path>("journal.path", "", kAny, "write-ahead log of the session (relative: to the file)"),
     field<&C::output_dir>("output.dir", "", kAny, "layout.json, layout.svg, report.json (relative: to the file)"),
 };
-const std::array<yaml_config::Field<C>, 1> kLoop{
+constexpr std::array<yaml_config::Field<C>, 1> kLoop{
     field<&C::loop_period_s>("output.loop_period_s", "s", {0.0, 0.1, true}, "longest wait for the link per pass"),
 };
 

@@ -25,7 +25,7 @@ using S = SensingModel;
 constexpr yaml_config::Range kAny{};
 
 // robot.yaml's own sections; every key required (issue 13).
-const std::array<yaml_config::Field<R>, 9> kRuntime{
+constexpr std::array<yaml_config::Field<R>, 9> kRuntime{
     field<&R::tick_period_s>("tick_period_s", "s", {0.0005, 0.02}, "timerfd period; divides 5, 10, 20 and 100 ms"),
     field<&R::sched_fifo>("sched_fifo", "", kAny, "SCHED_FIFO when permitted"),
     field<&R::sched_priority>("sched_priority", "", {1, 99}, "SCHED_FIFO priority"),
@@ -37,7 +37,7 @@ const std::array<yaml_config::Field<R>, 9> kRuntime{
     field<&R::lock_dir>("lock_dir", "", kAny, "lock files of the serial device and the CAN node set"),
 };
 // max_range_m's lower end is min_range_m: checked after the read.
-const std::array<yaml_config::Field<S>, 3> kSensing{
+constexpr std::array<yaml_config::Field<S>, 3> kSensing{
     field<&S::min_range_m>("min_range_m", "m", {0.0, 80.0}, "r: shorter returns are dropped"),
     field<&S::max_range_m>("max_range_m", "m", kAny, "R: longest return trusted"),
     field<&S::max_incidence_rad>("max_incidence_rad", "rad", {0.0, std::numbers::pi / 2.0, true},
@@ -47,7 +47,7 @@ const std::array<yaml_config::Field<S>, 3> kSensing{
 struct Fov {
   double fov_rad = std::numbers::pi;
 };
-const std::array<yaml_config::Field<Fov>, 1> kFov{
+constexpr std::array<yaml_config::Field<Fov>, 1> kFov{
     field<&Fov::fov_rad>("fov_rad", "rad", {0.0, 2.0 * std::numbers::pi, true}, "alpha: each scan's field of view"),
 };
 

@@ -24,7 +24,7 @@ constexpr std::array<yaml_config::Choice, 2> kBackends{{{"socketcan", 0}, {"virt
 
 // base.yaml; every key optional (BaseConfig's initialisers are the
 // defaults); the ranges across keys are validate()'s, checked after the read.
-const std::array<yaml_config::Field<C>, 35> kFields{
+constexpr std::array<yaml_config::Field<C>, 35> kFields{
     field<&C::can, &CanBusSelection::backend>("can.backend", "", kAny, "socketcan (Linux CAN_RAW) or virtual",
                                                kBackends),
     field<&C::can, &CanBusSelection::interface>("can.interface", "", kAny, "SocketCAN interface or virtual bus name"),

@@ -37,7 +37,7 @@ constexpr yaml_config::Range kNonNegative{0.0, yaml_config::kNoLimit};
 
 // sick.yaml; every key optional (the structs' initialisers are the defaults);
 // sick.probe_bauds (a list) and the checks across keys are code after the read.
-const std::array<yaml_config::Field<F>, 22> kFields{
+constexpr std::array<yaml_config::Field<F>, 22> kFields{
     field<&F::c, &SickConfig::driver, &Dr::device>("sick.device", "", kAny, "serial device path"),
     field<&F::c, &SickConfig::driver, &Dr::session, &S::target_baud>("sick.baud", "baud", kAny,
                                                                       "streaming rate: 9600, 38400 or 500000"),

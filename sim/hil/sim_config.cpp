@@ -18,7 +18,7 @@ constexpr yaml_config::Range kSlip{0.0, 1.0, false, true};
 
 // sim.yaml's own sections (laser:, robot:, map: are world.yaml's); every key
 // required; base::validate() and the LMS baud check follow the read.
-const std::array<yaml_config::Field<C>, 19> kFields{
+constexpr std::array<yaml_config::Field<C>, 19> kFields{
     field<&C::robot, &B::left, &D::node_id>("drives.left.node_id", "", {1, 127}, "CANopen node id"),
     field<&C::robot, &B::left, &D::inverted>("drives.left.inverted", "", {}, "mounted mirrored"),
     field<&C::robot, &B::right, &D::node_id>("drives.right.node_id", "", {1, 127}, "CANopen node id"),

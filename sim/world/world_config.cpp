@@ -16,7 +16,7 @@ constexpr yaml_config::Range kFinite{-yaml_config::kNoLimit, yaml_config::kNoLim
 
 // world.yaml (laser: is sensing.yaml's fov_rad, r, R, eta plus the noise);
 // every key required; the ranges across keys are validate()'s, after the read.
-const std::array<yaml_config::Field<C>, 15> kFields{
+constexpr std::array<yaml_config::Field<C>, 15> kFields{
     field<&C::laser, &L::field_of_view_rad>("laser.fov_rad", "rad", kFinite, "alpha, centred on the sensor's x axis"),
     field<&C::laser, &L::min_range_m>("laser.min_range_m", "m", kFinite, "r: shorter returns are dropped"),
     field<&C::laser, &L::max_range_m>("laser.max_range_m", "m", kFinite, "R: nothing returns from farther"),

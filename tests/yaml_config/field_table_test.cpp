@@ -27,7 +27,7 @@ struct Demo {
   std::chrono::duration<double> timeout{1.5};
 };
 
-const std::array<Field<Demo>, 7> kTable{
+constexpr std::array<Field<Demo>, 7> kTable{
     field<&Demo::speed_m_s>("speed_m_s", "m/s", {0.0, 2.0, true}, "cruise speed"),
     field<&Demo::count>("count", "", {1, 16}, "scans"),
     field<&Demo::on>("on", "", {}, "switch"),
