@@ -7,6 +7,10 @@ nbvscout_test(onboard_unit_tests
 if(NOT TARGET nbvscout_lms_emulator_process)
   return()  # onboard-only (cross) build: the rest needs the emulators
 endif()
+# --print-config: the real program, no device.
+nbvscout_test(onboard_print_config_tests SOURCES print_config_program_test.cpp LABELS onboard)
+target_compile_definitions(onboard_print_config_tests PRIVATE NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>")
+add_dependencies(onboard_print_config_tests nbvscout-onboard)
 set(onboard_emulators
   NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>"
   NBVSCOUT_DRIVE_EMULATOR="$<TARGET_FILE:nbvscout-drive-emulator>"
