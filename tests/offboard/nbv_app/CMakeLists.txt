@@ -8,6 +8,7 @@ if(TARGET nbvscout-nbv)
   nbvscout_test(nbv_print_config_tests SOURCES nbv_print_config_program_test.cpp LABELS explorer)
   target_compile_definitions(nbv_print_config_tests PRIVATE NBVSCOUT_NBV="$<TARGET_FILE:nbvscout-nbv>")
   add_dependencies(nbv_print_config_tests nbvscout-nbv)
+  target_include_directories(nbv_print_config_tests PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support
 endif()
 # The real nbvscout-nbv against the real simulator and nbvscout-onboard (e2e).
 # Coverage from its layouts by sim/eval and nbvscout-eval.

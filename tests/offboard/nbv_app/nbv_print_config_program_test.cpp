@@ -4,45 +4,34 @@
 // a command-line override), and exits 0 without opening the link's socket,
 // the journal or the output directory; a bad configuration exits 2.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "tests/support/run_command.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace nbvscout {
 namespace {
 
 namespace fs = std::filesystem;
 
 const fs::path kConfig = fs::path(NBVSCOUT_SOURCE_DIR) / "config";
 
-int run(const std::string& command, std::string& output) {
-  output.clear();
-  std::FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return -1;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) output.append(buf, n);
-  const int status = ::pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test_support::run_command;
 
 class NbvProgramPrintConfig : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("nbv-print-nbv-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  journal_test::TempDir temp_;
+  const fs::path dir_ = temp_.path();
 };
 
 TEST_F(NbvProgramPrintConfig, PrintsEveryValueWithItsUnitAndFileAndOpensNothing) {
   const fs::path journal = dir_ / "j.journal";
   const fs::path out_dir = dir_ / "out";
   std::string out;
-  ASSERT_EQ(run(std::string(NBVSCOUT_NBV) + " --config " + (kConfig / "offboard.yaml").string() +
+  ASSERT_EQ(run_command(std::string(NBVSCOUT_NBV) + " --config " + (kConfig / "offboard.yaml").string() +
                     " --print-config --max-views 7 --journal " + journal.string() + " --out " + out_dir.string(),
                 out),
             0)
@@ -78,8 +67,9 @@ TEST_F(NbvProgramPrintConfig, ABadConfigIsTheUsualErrorAndExit2) {
   const fs::path bad = dir_ / "offboard.yaml";
   std::ofstream(bad) << "file_missing: 1\n";
   std::string out;
-  EXPECT_EQ(run(std::string(NBVSCOUT_NBV) + " --config " + bad.string() + " --print-config", out), 2) << out;
+  EXPECT_EQ(run_command(std::string(NBVSCOUT_NBV) + " --config " + bad.string() + " --print-config", out), 2) << out;
   EXPECT_NE(out.find(bad.string() + ": file_missing: unknown key"), std::string::npos) << out;
 }
 
 }  // namespace
+}  // namespace nbvscout

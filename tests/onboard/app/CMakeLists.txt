@@ -11,6 +11,7 @@ endif()
 nbvscout_test(onboard_print_config_tests SOURCES print_config_program_test.cpp LABELS onboard)
 target_compile_definitions(onboard_print_config_tests PRIVATE NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>")
 add_dependencies(onboard_print_config_tests nbvscout-onboard)
+target_include_directories(onboard_print_config_tests PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support
 set(onboard_emulators
   NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>"
   NBVSCOUT_DRIVE_EMULATOR="$<TARGET_FILE:nbvscout-drive-emulator>"

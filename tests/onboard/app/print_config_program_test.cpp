@@ -3,44 +3,32 @@
 // and exits 0 without opening a device (the serial port it names does not
 // exist); a bad configuration is the usual one-line error and exit 2.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "tests/support/run_command.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace nbvscout {
 namespace {
 
 namespace fs = std::filesystem;
 
 const fs::path kConfig = fs::path(NBVSCOUT_SOURCE_DIR) / "config";
 
-// Runs `command`, returns its exit status and stdout+stderr.
-int run(const std::string& command, std::string& output) {
-  output.clear();
-  std::FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return -1;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) output.append(buf, n);
-  const int status = ::pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test_support::run_command;
 
 class OnboardProgramPrintConfig : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("nbv-print-onboard-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  journal_test::TempDir temp_;
+  const fs::path dir_ = temp_.path();
 };
 
 TEST_F(OnboardProgramPrintConfig, PrintsEveryValueWithItsUnitAndFile) {
   std::string out;
-  ASSERT_EQ(run(std::string(NBVSCOUT_ONBOARD) + " --config " + (kConfig / "robot.yaml").string() + " --print-config",
+  ASSERT_EQ(run_command(std::string(NBVSCOUT_ONBOARD) + " --config " + (kConfig / "robot.yaml").string() + " --print-config",
                 out),
             0)
       << out;
@@ -77,14 +65,15 @@ TEST_F(OnboardProgramPrintConfig, OpensNoDeviceAndABadConfigExits2) {
   std::ofstream(robot) << "file: " << (kConfig / "robot.yaml").string() << "\nsick:\n  sick:\n    device: " << tty
                        << "\nlink:\n  link:\n    key_file: " << (dir_ / "no-such.key").string() << "\n";
   std::string out;
-  ASSERT_EQ(run(std::string(NBVSCOUT_ONBOARD) + " --config " + robot.string() + " --print-config", out), 0) << out;
+  ASSERT_EQ(run_command(std::string(NBVSCOUT_ONBOARD) + " --config " + robot.string() + " --print-config", out), 0) << out;
   EXPECT_NE(out.find("sick.sick.device = " + tty + "   (" + robot.string() + ")"), std::string::npos) << out;
   EXPECT_NE(out.find("sick.sick.baud = 500000 baud   (" + (kConfig / "sick.yaml").string() + ")"), std::string::npos)
       << out;
   EXPECT_FALSE(fs::exists(tty));
   std::ofstream(robot) << "file: " << (kConfig / "robot.yaml").string() << "\nruntime:\n  view_settle_s: 9\n";
-  EXPECT_EQ(run(std::string(NBVSCOUT_ONBOARD) + " --config " + robot.string() + " --print-config", out), 2);
+  EXPECT_EQ(run_command(std::string(NBVSCOUT_ONBOARD) + " --config " + robot.string() + " --print-config", out), 2);
   EXPECT_EQ(out, "nbvscout-onboard: " + robot.string() + ": runtime.view_settle_s: must be in [0, 5] s, got 9\n");
 }
 
 }  // namespace
+}  // namespace nbvscout

@@ -15,6 +15,7 @@ add_dependencies(sim_hil_tests nbvscout-sim)
 nbvscout_test(sim_print_config_tests SOURCES sim_print_config_program_test.cpp LABELS sim)
 target_compile_definitions(sim_print_config_tests PRIVATE NBVSCOUT_SIM="$<TARGET_FILE:nbvscout-sim>")
 add_dependencies(sim_print_config_tests nbvscout-sim)
+target_include_directories(sim_print_config_tests PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support
 # The programs fed hostile inputs (floor plans, --link paths), as processes.
 if(TARGET nbvscout AND TARGET nbvscout-lms-emulator)
   nbvscout_test(sim_program_inputs_tests SOURCES program_inputs_test.cpp LABELS unit TIMEOUT 120)

@@ -3,33 +3,26 @@
 // (sensing.yaml through world.yaml, base.yaml#kinematics, sim.yaml's own),
 // and exits 0 without a map and without making its pty link.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
+#include "tests/support/run_command.hpp"
+
+namespace nbvscout {
 namespace {
 
 namespace fs = std::filesystem;
 
 const fs::path kConfig = fs::path(NBVSCOUT_SOURCE_DIR) / "config";
 
-int run(const std::string& command, std::string& output) {
-  output.clear();
-  std::FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return -1;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) output.append(buf, n);
-  const int status = ::pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test_support::run_command;
 
 TEST(SimProgramPrintConfig, PrintsEveryValueWithItsUnitAndFileAndOpensNothing) {
   const fs::path link = fs::temp_directory_path() / ("nbv-print-sim-" + std::to_string(::getpid()) + "-lms");
   std::string out;
-  ASSERT_EQ(run(std::string(NBVSCOUT_SIM) + " --config " + (kConfig / "sim.yaml").string() + " --link " +
+  ASSERT_EQ(run_command(std::string(NBVSCOUT_SIM) + " --config " + (kConfig / "sim.yaml").string() + " --link " +
                     link.string() + " --print-config",
                 out),
             0)
@@ -46,9 +39,10 @@ TEST(SimProgramPrintConfig, PrintsEveryValueWithItsUnitAndFileAndOpensNothing) {
       << out;
   EXPECT_FALSE(fs::exists(fs::symlink_status(link))) << "no pty link was made";
   // A bad configuration: the usual error, exit 2.
-  EXPECT_EQ(run(std::string(NBVSCOUT_SIM) + " --config " + (kConfig / "robot.yaml").string() + " --print-config", out),
+  EXPECT_EQ(run_command(std::string(NBVSCOUT_SIM) + " --config " + (kConfig / "robot.yaml").string() + " --print-config", out),
             2);
   EXPECT_NE(out.find("robot.yaml: "), std::string::npos) << out;
 }
 
 }  // namespace
+}  // namespace nbvscout
