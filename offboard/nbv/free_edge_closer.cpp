@@ -1,7 +1,6 @@
 #include "offboard/nbv/free_edge_closer.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
 #include <numbers>
 
@@ -41,9 +40,15 @@ void FreeEdgeCloser::decide(const layout::SafeRegion& region, FreeSpaceGraph& gr
   grid_.build(a_, b_);
   raster_.build(graph.goal_region(), params_.cell_m);
   component_reached_.assign(raster_.components() + 1, -1);
+  component_misses_.assign(raster_.components() + 1, 0);
+  // A component that holds a node the robot's paths reach is reached.
+  for (std::size_t n = 0; n < graph.node_count(); ++n) {
+    if (!graph.reached(n)) continue;
+    const std::uint32_t c = raster_.component(graph.node(n));
+    if (c != 0) component_reached_[c] = 1;
+  }
   for (const std::size_t i : long_free) {
     const double best = best_view(i, graph);
-    if (FILE* dbg = std::fopen("/tmp/dbg-closer.log", "a")) { std::fprintf(dbg, "DBG edge (%.2f,%.2f)-(%.2f,%.2f) best %.3f comps %u start (%.2f,%.2f) reached[1]=%d\n", a_[i].x, a_[i].y, b_[i].x, b_[i].y, best, raster_.components(), graph.start().x, graph.start().y, component_reached_.size() > 1 ? component_reached_[1] : 9); std::fclose(dbg); }
     if (best >= cos_eta_) {
       ++open_;
       continue;
@@ -98,7 +103,13 @@ double FreeEdgeCloser::best_view(std::size_t i, FreeSpaceGraph& graph) {
         if (c == 0) continue;
         if (component_reached_[c] < 0) {
           if (!graph.goal_region_interior(q)) continue;  // a cell at the region's rim: ask at a point inside
-          component_reached_[c] = graph.distance_to(q) != FreeSpaceGraph::kUnreachable ? 1 : 0;
+          if (graph.distance_to(q) != FreeSpaceGraph::kUnreachable) {
+            component_reached_[c] = 1;
+          } else if (++component_misses_[c] == kMissesToDecide) {
+            component_reached_[c] = 0;
+          } else {
+            continue;
+          }
         }
         if (component_reached_[c] == 1) {
           best = cos_inc;

@@ -18,10 +18,13 @@
 // from each probe into F at every `direction_step_rad` within 90 deg of the
 // normal (most head-on first), each cut at the first edge of F it meets and
 // at R, and walked at the raster's cell size for a point of the goal region
-// (RegionRaster, O(1) each). Whether the robot reaches a component of the
-// goal region is asked of the exact graph once, at the first point found in
-// it strictly inside the goal region (a finite path length; the graph also
-// moves a start that lies too near a wall). The
+// (RegionRaster, O(1) each). A component of the goal region is reached
+// when it holds a node of the graph that Dijkstra reached from the robot
+// (the start, moved off a wall if it was too near one, and the reflex
+// vertices). A component without one is asked of the exact graph at the
+// points found in it strictly inside the goal region: reached at the first
+// finite path length, not reached after kMissesToDecide points without one
+// (a point may be seen by no node although its component is reached). The
 // decision is remade at every plan, so an edge that more of F makes
 // observable opens again.
 //
@@ -29,8 +32,8 @@
 // the goal region (one byte per cell). Complexity per decide(): O(E) to
 // index, the raster build (see RegionRaster), and per free edge longer than
 // the threshold: probes * directions ray walks (cells crossed + edges in
-// them) plus R / cell raster tests each, and one distance_to query per
-// component of the goal region.
+// them) plus R / cell raster tests each, and at most kMissesToDecide
+// distance_to queries per component of the goal region without a node.
 #pragma once
 
 #include <cstddef>
@@ -57,6 +60,8 @@ struct CloserParams {
 
 class FreeEdgeCloser {
  public:
+  static constexpr std::uint8_t kMissesToDecide = 8;
+
   FreeEdgeCloser(const PlannerSensing& sensing, const CloserParams& params);
 
   // Decides every free edge of `region` longer than min_length_m; `graph`
@@ -81,7 +86,8 @@ class FreeEdgeCloser {
   std::vector<std::uint8_t> closed_;
   layout::SegmentGrid grid_;
   RegionRaster raster_;
-  std::vector<std::int8_t> component_reached_;  // per raster component: -1 not asked yet, 0 no, 1 yes
+  std::vector<std::int8_t> component_reached_;  // per raster component: -1 undecided, 0 no, 1 yes
+  std::vector<std::uint8_t> component_misses_;  // points strictly inside it that no reached node sees
   std::vector<double> directions_;  // offsets from the normal, most head-on first
   std::vector<ClosedEdge> closed_edges_;
   std::size_t open_ = 0;

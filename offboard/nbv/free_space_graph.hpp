@@ -80,6 +80,9 @@ class FreeSpaceGraph {
   [[nodiscard]] std::optional<core::Vec2> nearest_goal(core::Vec2 p) const;
 
   [[nodiscard]] std::size_t node_count() const noexcept { return nodes_.size(); }
+  // Node i (0 is the start), and whether Dijkstra reached it.
+  [[nodiscard]] core::Vec2 node(std::size_t i) const noexcept { return nodes_[i]; }
+  [[nodiscard]] bool reached(std::size_t i) const noexcept { return dist_[i] != kUnreachable; }
   [[nodiscard]] const ClipperLib::Paths& goal_region() const noexcept { return nodes_region_; }
   [[nodiscard]] core::Vec2 start() const noexcept { return start_; }
 

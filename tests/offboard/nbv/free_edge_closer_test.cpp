@@ -141,6 +141,28 @@ TEST(NbvPlanner, EndsCompleteWhenEveryLongFreeEdgeIsClosedAndSaysWhy) {
   EXPECT_TRUE(next.closed.empty());
 }
 
+TEST(FreeEdgeCloser, AnIncompleteViewWithTheRobotAtItsApexStillSeesItsOwnEdges) {
+  // Three of a view's four scans: F is a 270 deg sector of radius 3 m with
+  // the robot at its apex (a vertex of F, outside the goal region); the
+  // arc is solid, the two radii are free edges that the robot sees head-on
+  // once it has moved off the apex.
+  std::vector<Vec2> pts{{0.0, 0.0}};
+  std::vector<EdgeLabel> labels{F};
+  const int steps = 27;
+  for (int k = 0; k <= steps; ++k) {
+    const double a = 1.5 * std::numbers::pi * k / steps;
+    pts.push_back({3.0 * std::cos(a), 3.0 * std::sin(a)});
+    labels.push_back(k < steps ? S : F);
+  }
+  const layout::SafeRegion f = region(pts, labels);
+  FreeSpaceGraph graph(kPath);
+  graph.build(f, {0.0, 0.0});
+  FreeEdgeCloser closer(sensing(8.0, 60.0), kCloser);
+  closer.decide(f, graph);
+  EXPECT_EQ(closer.open_count(), 2U);
+  EXPECT_TRUE(closer.closed_edges().empty());
+}
+
 TEST(RegionRaster, LabelsEachComponent) {
   ClipperLib::Paths two{{{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}},
                         {{2000, 0}, {3000, 0}, {3000, 1000}, {2000, 1000}}};
