@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -34,7 +35,9 @@ TEST(BenchExplore, NbvCoversTheOfficeWithoutCollisions) {
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_EQ(run_bench_explore(o, log, &s), 0) << log.str();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(seconds, 60.0);
+  // Speed is bench-explore's own figure (plan_ms_p95, bench/), not asserted here:
+  // this test also runs under AddressSanitizer, 20 to 70 times slower.
+  std::printf("[ bench-explore ] office, nbv: %zu views, coverage %.3f, %.1f s\n", s.views, s.coverage, seconds);
   EXPECT_GE(s.coverage, 0.9) << log.str();
   EXPECT_EQ(s.collisions, 0U) << log.str();
   ASSERT_EQ(s.curve.size(), s.views);
