@@ -13,6 +13,7 @@ add_subdirectory(sick_link)
 add_subdirectory(can)
 add_subdirectory(canopen)
 add_subdirectory(base)
+add_subdirectory(safety)
 add_subdirectory(link)
 if(NOT NBVSCOUT_ONBOARD_ONLY)
   add_subdirectory(fuzz)  # host-side clang builds; not part of the cross builds
