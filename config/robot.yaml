@@ -3,7 +3,7 @@
 #
 # sick:, base: and link: each name a section file (relative to this file)
 # and may override any of its keys beside `file:`; mappings merge key by key.
-# Every section is required, and every key of sensing: (r, R, eta) and runtime:.
+# Every section is required, and every key of sensing: (r, R, eta), protective_stop: and runtime:.
 sick:
   file: sick.yaml            # the LMS link, the fitter, the sensor server's start mode
 base:
@@ -14,6 +14,8 @@ link:
   file: link.yaml            # the radio link: base address, key file, timeouts, command limits
 sensing:                     # the sensing model sent with every LocalModel (alpha: each scan's field of view)
   file: sensing.yaml         # r, R, eta: declared once for every program
+protective_stop:             # the onboard protective field: robot disc, sensor mount, margin
+  file: protective_stop.yaml
 runtime:
   tick_period_s: 0.005       # timerfd period; must divide 5, 10, 20 and 100 ms (the schedule's periods)
   sched_fifo: true           # SCHED_FIFO when permitted (CAP_SYS_NICE or RLIMIT_RTPRIO); else a warning

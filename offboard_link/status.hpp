@@ -28,7 +28,7 @@ enum class RobotState : std::uint8_t {
   kMoving = 1,
   kRotating = 2,
   kSensing = 3,
-  kStopped = 4,  // stopped by a Stop command or the motion watchdog
+  kStopped = 4,  // stopped by a Stop command, the motion watchdog or the protective stop
   kFault = 5,
 };
 
@@ -42,6 +42,11 @@ inline constexpr std::uint32_t kResendRingFull = 1U << 4U;
 // The LMS's own status byte (the last byte of its telegrams) reports a
 // warning or worse, implausible measured values or pollution.
 inline constexpr std::uint32_t kLaserUnhealthy = 1U << 5U;
+// The onboard protective stop holds the base: a return was inside the
+// robot's disc swept along its commanded motion for its stopping distance
+// (onboard/safety/protective_field.hpp); a new motion command whose first
+// segment is clear releases it.
+inline constexpr std::uint32_t kProtectiveStop = 1U << 6U;
 }  // namespace fault
 
 // Indices into Status::counters; the link client fills the link ones. New
@@ -76,6 +81,9 @@ enum class StatusCounter : std::uint8_t {
   kBaseCommandTimeouts,    // the motion watchdog stopped the base
   kBaseCommandsRefused,    // motion commands the base controller refused
   kTimerTicksMissed,       // the loop woke too late to see a timer tick
+  kOverrunProtectiveField, // overruns of the protective field's task (appended after the others)
+  kProtectiveStops,        // times the protective stop engaged
+  kProtectiveRefusals,     // motion commands refused while stopped: their first segment was not clear
   kCount,
 };
 static_assert(static_cast<std::size_t>(StatusCounter::kCount) <= kMaxStatusCounters);

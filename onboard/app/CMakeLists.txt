@@ -6,7 +6,7 @@ nbvscout_library(nbvscout_app
           onboard_loop.cpp
   DEPS nbvscout_yaml_config nbvscout_sick_config nbvscout_sick_driver nbvscout_sensor_server nbvscout_base_config nbvscout_base
        nbvscout_hal_can nbvscout_hal_os nbvscout_link_driver nbvscout_link nbvscout_link_config nbvscout_runtime
-       nbvscout::sodium)
+       nbvscout_safety nbvscout::sodium)
 add_executable(nbvscout-onboard main.cpp)
 nbvscout_defaults(nbvscout-onboard)
 target_link_libraries(nbvscout-onboard PRIVATE nbvscout_app)

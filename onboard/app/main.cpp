@@ -52,6 +52,11 @@ void print_report(const nbvscout::app::OnboardLoop& loop) {
               static_cast<unsigned long long>(c.models_submitted), static_cast<unsigned long long>(l.models_acked),
               static_cast<unsigned long long>(c.models_dropped), static_cast<unsigned long long>(c.commands),
               static_cast<unsigned long long>(c.commands_refused));
+  std::printf("\"field_checks\":%llu,\"field_blocked_scans\":%llu,\"protective_stops\":%llu,"
+              "\"protective_refusals\":%llu,",
+              static_cast<unsigned long long>(c.field_checks), static_cast<unsigned long long>(c.field_blocked_scans),
+              static_cast<unsigned long long>(c.protective_stops),
+              static_cast<unsigned long long>(c.protective_refusals));
   std::printf("\"can_rx\":%llu,\"can_tx\":%llu,\"base_ticks\":%llu,\"pose\":[%.4f,%.4f,%.4f],\"tasks\":{",
               static_cast<unsigned long long>(c.can_rx_frames), static_cast<unsigned long long>(c.can_tx_frames),
               static_cast<unsigned long long>(b.ticks), b.pose.x, b.pose.y, b.pose.theta);

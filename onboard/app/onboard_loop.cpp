@@ -13,6 +13,7 @@
 #include "hal/os/monotonic_clock.hpp"
 #include "offboard_link/driver/key_file.hpp"
 #include "onboard/app/scan_to_link.hpp"
+#include "onboard/sick/wire_timing.hpp"
 
 namespace nbvscout::app {
 
@@ -23,6 +24,9 @@ using runtime::spec;
 
 constexpr std::size_t kMaxCanFramesPerWake = 64;
 constexpr double kScanTimeoutS = 3.0;  // a 360-degree view's stop waits this long for its scan
+// An LMS 2xx measured-values telegram: 2 bytes a beam plus STX, address,
+// length (2), command, count (2), status and CRC (2).
+constexpr std::size_t kTelegramOverheadBytes = 10;
 
 std::int64_t us_to_ns(std::uint32_t us) { return static_cast<std::int64_t>(us) * 1000; }
 
@@ -72,6 +76,16 @@ bool OnboardLoop::configure(std::string& error) {
   }
   if (sodium_init() < 0) {
     error = "libsodium failed to initialise";
+    return false;
+  }
+
+  safety::ProtectiveFieldParams fp;
+  fp.robot_radius_m = config_.protective_stop.robot_radius_m;
+  fp.stop_decel_mps2 = config_.base.base.max_linear_accel_mps2;  // the limiter's ramp brakes the controlled stop
+  fp.margin_m = config_.protective_stop.margin_m;
+  if (field_.configure(fp) != safety::ProtectiveField::ConfigResult::kOk) {
+    error = where + "protective_stop: the robot's radius, base limits.max_linear_accel_mps2 and margin_m must be "
+                    "> 0, > 0 and >= 0";
     return false;
   }
 
@@ -340,7 +354,10 @@ void OnboardLoop::update() noexcept {
   fit_ran_ = false;
   if (releases_[runtime::index(Task::kBaseControl)].due(now_ns_)) run_base_control();
   if (releases_[runtime::index(Task::kSickIntake)].due(now_ns_)) run_intake();
-  if (!queue_.empty()) run_fit();
+  if (!queue_.empty()) {
+    run_protective_field();
+    run_fit();
+  }
   if (fit_ran_) run_sensor_server();
   if (link_ready_ || releases_[runtime::index(Task::kLinkIo)].due(now_ns_)) run_link();
   if (releases_[runtime::index(Task::kStatus)].due(now_ns_)) run_status();
@@ -390,6 +407,77 @@ void OnboardLoop::run_intake() noexcept {
   health_.on_sensor(*driver_, log_);
   driver_->request_output(server_->wanted_output());
   end(Task::kSickIntake, r);
+}
+
+double OnboardLoop::field_latency_s() const noexcept {
+  // From a beam's measurement to the control cycle that starts braking: the
+  // scan's own period (its first beam is that old), its telegram on the
+  // wire, the intake tick that reads it and one control cycle.
+  const sick::LmsSession& session = driver_->session();
+  const double wire = sick::wire_seconds(2 * session.beams() + kTelegramOverheadBytes, session.baud());
+  return session.scan_period_s() + wire + config_.runtime.tick_period_s + static_cast<double>(controller_->period_ns()) * 1e-9;
+}
+
+void OnboardLoop::run_protective_field() noexcept {
+  const sick::LmsScan& scan = queue_.front();
+  const Run r = begin(Task::kProtectiveField, true, scan.stamp_ns);
+  field_count_ = safety::to_robot_frame(scan.scan, config_.protective_stop.sensor_mount, field_points_);
+  const base::BaseStatus& b = controller_->status();
+  const safety::FieldCheck c = field_.check(std::span<const core::Vec2>(field_points_.data(), field_count_), b.commanded,
+                                            b.measured, field_latency_s());
+  ++counters_.field_checks;
+  if (c.blocked) {
+    ++counters_.field_blocked_scans;
+    if (!protective_stop_) {
+      protective_stop_ = true;
+      field_block_ = c;
+      stop_command_id_ = last_motion_command_id_;
+      ++counters_.protective_stops;
+      view_.cancel();
+      controller_->command_stop();
+      log_.add("protective stop engaged (%llu): a return at x %.3f m, y %.3f m (robot frame, %.3f m from the centre) "
+               "inside the %.3f m field at %.2f m/s commanded %.2f m/s %.2f rad/s; decelerating to rest, command %u "
+               "held",
+               static_cast<unsigned long long>(counters_.protective_stops), c.nearest.x, c.nearest.y,
+               c.nearest_range_m, c.length_m, b.measured.v, b.commanded.v, b.commanded.w,
+               static_cast<unsigned>(stop_command_id_));
+    }
+  }
+  end(Task::kProtectiveField, r);
+}
+
+bool OnboardLoop::release_protective_stop(const link::Command& c) noexcept {
+  if (c.command_id == stop_command_id_) return false;  // not a new command
+  const std::span<const core::Vec2> points(field_points_.data(), field_count_);
+  safety::FieldCheck check;
+  const char* what = "a rotation in place";
+  if (c.kind == link::CommandKind::kWaypointPath) {
+    // The first waypoint the follower will drive to (it skips those it is at).
+    const core::Pose2& pose = controller_->status().pose;
+    const double tolerance = config_.base.base.follower.position_tolerance_m;
+    std::size_t i = 0;
+    while (i < c.waypoint_count &&
+           std::hypot(c.waypoints[i].x_m - pose.x, c.waypoints[i].y_m - pose.y) <= tolerance) {
+      ++i;
+    }
+    if (i < c.waypoint_count) {
+      const double dx = c.waypoints[i].x_m - pose.x;
+      const double dy = c.waypoints[i].y_m - pose.y;
+      const double length = std::min(field_.sweep_length(config_.base.base.follower.cruise_speed_mps, field_latency_s()),
+                                     std::hypot(dx, dy) + config_.protective_stop.margin_m);
+      check = field_.check_straight(points, std::atan2(dy, dx) - pose.theta, length);
+      what = "its first segment";
+    } else {
+      check = field_.check_straight(points, 0.0, 0.0);
+    }
+  } else {
+    check = field_.check_straight(points, 0.0, 0.0);
+  }
+  if (check.blocked) return false;
+  protective_stop_ = false;
+  log_.add("protective stop cleared by command %u: %s is clear (%llu returns checked)",
+           static_cast<unsigned>(c.command_id), what, static_cast<unsigned long long>(field_count_));
+  return true;
 }
 
 void OnboardLoop::run_fit() noexcept {
@@ -450,6 +538,12 @@ void OnboardLoop::route(const link::LinkClient::ReceivedCommand& rc) noexcept {
     ++counters_.commands_refused;  // shutting down: only the stop runs
     return;
   }
+  const bool moves = link::is_motion(c.kind) && c.kind != link::CommandKind::kStop;
+  if (moves && protective_stop_ && !release_protective_stop(c)) {
+    ++counters_.commands_refused;
+    ++counters_.protective_refusals;
+    return;
+  }
   base::BaseController::CommandResult result = base::BaseController::CommandResult::kAccepted;
   switch (c.kind) {
     case link::CommandKind::kStop:
@@ -490,9 +584,10 @@ void OnboardLoop::route(const link::LinkClient::ReceivedCommand& rc) noexcept {
   }
   if (result != base::BaseController::CommandResult::kAccepted) {
     ++counters_.commands_refused;
-  } else if (link::is_motion(c.kind) && c.kind != link::CommandKind::kStop) {
+  } else if (moves) {
     stopped_by_command_ = false;
     watchdog_tripped_ = false;
+    last_motion_command_id_ = c.command_id;
   }
 }
 
@@ -520,7 +615,7 @@ void OnboardLoop::build_status(std::int64_t now) noexcept {
     s.state = link::RobotState::kSensing;
   } else if (b.state == base::BaseState::kMoving || b.state == base::BaseState::kStopping) {
     s.state = rotating ? link::RobotState::kRotating : link::RobotState::kMoving;
-  } else if (stopped_by_command_ || watchdog_tripped_ || b.state == base::BaseState::kHalted ||
+  } else if (stopped_by_command_ || watchdog_tripped_ || protective_stop_ || b.state == base::BaseState::kHalted ||
              phase_ != Phase::kActive) {
     s.state = link::RobotState::kStopped;
   } else {
@@ -536,6 +631,7 @@ void OnboardLoop::build_status(std::int64_t now) noexcept {
     faults |= link::fault::kBaseFault;
   }
   if (watchdog_tripped_) faults |= link::fault::kMotionWatchdog;
+  if (protective_stop_) faults |= link::fault::kProtectiveStop;
   s.faults = faults;
   using C = link::StatusCounter;
   s.set(C::kOverrunBaseControl, stats(Task::kBaseControl).overruns);
@@ -551,6 +647,9 @@ void OnboardLoop::build_status(std::int64_t now) noexcept {
   s.set(C::kBaseCommandTimeouts, b.safety.command_timeouts);
   s.set(C::kBaseCommandsRefused, counters_.commands_refused);
   s.set(C::kTimerTicksMissed, counters_.missed_ticks);
+  s.set(C::kOverrunProtectiveField, stats(Task::kProtectiveField).overruns);
+  s.set(C::kProtectiveStops, counters_.protective_stops);
+  s.set(C::kProtectiveRefusals, counters_.protective_refusals);
 }
 
 void OnboardLoop::run_status() noexcept {

@@ -20,8 +20,8 @@
 //                socket and the link socket (the loop's only wait), then
 //                takes timer ticks, signals and CAN frames in;
 //   update()     runs every task that is due, in table order: base control
-//                (50 Hz, the timer), Sick intake (every 5 ms), fit (one
-//                queued scan per wake-up), sensor server (after a fit:
+//                (50 Hz, the timer), Sick intake (every 5 ms), protective
+//                field and fit (one queued scan per wake-up), sensor server (after a fit:
 //                LocalModels and RawScans to the link), link I/O (socket
 //                ready, or every 10 ms), status (10 Hz);
 //   write()      sends the CAN frames of the control cycle.
@@ -60,6 +60,24 @@
 // follower's cruise and rotate speeds, which robot.yaml keeps within the
 // link's limits.
 //
+// Protective stop: every scan, before its fit, is checked by
+// safety::ProtectiveField (the robot's disc from config/protective_stop.yaml
+// swept along the base's commanded arc for its stopping distance at the
+// current speed, v^2 / (2 a) with a the limiter's deceleration, plus the
+// distance covered in the latency: one scan period, the telegram's wire
+// time, one intake tick and one control cycle, plus margin_m). A return
+// inside the field engages the stop: the base decelerates to rest (the
+// controlled stop of a Stop command), any 360-degree view is cancelled, and
+// the Status reports state stopped with fault::kProtectiveStop and the
+// counters. While it holds, a motion command is taken only if it is a new
+// command (a command id after the one that was running) whose first segment
+// is clear in the latest scan: a path's straight drive toward its first
+// waypoint (at cruise speed, up to the waypoint plus the margin), or a
+// rotation (the disc alone); a refused one is counted. The LMS sees only
+// its field of view, so a first segment behind the robot is checked once
+// the robot has turned to it, by the per-scan check. Engaging and clearing
+// are one stderr line each.
+//
 // SIGINT/SIGTERM (or request_stop()): the motors stop first. The base is
 // told to stop and the loop keeps running every task until the base stands
 // still (or runtime.stop_timeout_s passes, or a second signal comes); only
@@ -71,12 +89,13 @@
 // path string, hal/serial/serial_port.hpp). tests/onboard/allocation_test.cpp
 // checks this with counting allocators.
 //
-// Memory: about 400 KiB in the object (the sensor server 180 KiB, the task
-// histograms 170 KiB, the link client 38 KiB), which the caller puts on the
+// Memory: about 410 KiB in the object (the sensor server 180 KiB, the task
+// histograms 200 KiB, the link client 38 KiB, the protective field's beam
+// points 6.4 KiB), which the caller puts on the
 // heap, plus the resend ring (link.resend_ring_models * 16 B +
 // link.resend_ring_bytes) and runtime.scan_queue scans of 1.7 KiB.
 // Per wake-up: O(descriptors + bytes read + frames) plus one fit,
-// O(n log n) typical in the beams.
+// O(n log n) typical in the beams, and one protective field check, O(n).
 #pragma once
 
 #include <array>
@@ -113,6 +132,7 @@
 #include "onboard/runtime/pose_history.hpp"
 #include "onboard/runtime/schedule.hpp"
 #include "onboard/runtime/task_stats.hpp"
+#include "onboard/safety/protective_field.hpp"
 #include "onboard/sensor_server/sick_sensor_server.hpp"
 #include "onboard/sick/lms_driver.hpp"
 
@@ -144,7 +164,11 @@ class OnboardLoop {
     std::uint64_t raw_scans_sent = 0;
     std::uint64_t raw_scans_dropped = 0;
     std::uint64_t commands = 0;
-    std::uint64_t commands_refused = 0;  // by the base controller, or while stopping
+    std::uint64_t commands_refused = 0;  // by the base controller, while stopping, or by the protective stop
+    std::uint64_t field_checks = 0;         // scans checked by the protective field
+    std::uint64_t field_blocked_scans = 0;  // ... with a return inside the field
+    std::uint64_t protective_stops = 0;     // times the protective stop engaged
+    std::uint64_t protective_refusals = 0;  // motion commands refused while it held: first segment not clear
   };
 
   explicit OnboardLoop(const RobotConfig& config);
@@ -184,6 +208,9 @@ class OnboardLoop {
   [[nodiscard]] const link::Status& status() const noexcept { return status_; }
   [[nodiscard]] std::uint64_t scans_dropped() const noexcept { return queue_.drops(); }
   [[nodiscard]] bool at_rest() const noexcept;
+  // The protective stop holds the base (until a new command with a clear first segment).
+  [[nodiscard]] bool protective_stop() const noexcept { return protective_stop_; }
+  [[nodiscard]] const safety::FieldCheck& last_field_block() const noexcept { return field_block_; }
 
  private:
   struct Run {
@@ -197,11 +224,15 @@ class OnboardLoop {
   void on_signal(int signal_number) noexcept;
   void run_base_control() noexcept;
   void run_intake() noexcept;
+  void run_protective_field() noexcept;
   void run_fit() noexcept;
   void run_sensor_server() noexcept;
   void run_link() noexcept;
   void run_status() noexcept;
   void route(const link::LinkClient::ReceivedCommand& rc) noexcept;
+  [[nodiscard]] double field_latency_s() const noexcept;
+  // While the protective stop holds: true (and the stop cleared) if `c` may run.
+  [[nodiscard]] bool release_protective_stop(const link::Command& c) noexcept;
   void submit(const sensor_server::ServedScan& scan, std::uint8_t view_stop) noexcept;
   void build_status(std::int64_t now) noexcept;
   void drain_log() noexcept;
@@ -259,6 +290,15 @@ class OnboardLoop {
   EventLog log_;
   HealthLog health_;
   hal::os::NonBlockingOutput log_out_;
+
+  // The protective stop (the latest scan's beams in the robot frame).
+  safety::ProtectiveField field_;
+  std::array<core::Vec2, core::kMaxBeams> field_points_{};
+  std::size_t field_count_ = 0;
+  safety::FieldCheck field_block_{};  // what engaged the stop last
+  bool protective_stop_ = false;
+  std::uint32_t last_motion_command_id_ = 0;
+  std::uint32_t stop_command_id_ = 0;  // the motion command that was running when the stop engaged
 
   // Robot state for the Status.
   link::Status status_{};

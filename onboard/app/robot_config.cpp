@@ -145,6 +145,31 @@ std::string check_sensing(const YAML::Node& root, SensingModel& s) {
   return r.error;
 }
 
+// protective_stop: robot: {radius_m, sensor_mount: {x_m, y_m, yaw_rad}}
+// (robot_geometry.yaml) and margin_m.
+std::string check_protective_stop(const YAML::Node& root, ProtectiveStopConfig& p) {
+  Reader r(root, "protective_stop", {"robot", "margin_m"});
+  r.get("margin_m", p.margin_m);
+  r.range("margin_m", p.margin_m, 0.0, 1.0, "m");
+  if (!r.error.empty()) return r.error;
+  YAML::Node geometry(YAML::NodeType::Map);
+  geometry["protective_stop.robot"] = root["protective_stop"]["robot"];
+  Reader g(geometry, "protective_stop.robot", {"radius_m", "sensor_mount"});
+  g.get("radius_m", p.robot_radius_m);
+  g.range("radius_m", p.robot_radius_m, 0.0, 5.0, "m", true);
+  if (!g.error.empty()) return g.error;
+  YAML::Node mount(YAML::NodeType::Map);
+  mount["protective_stop.robot.sensor_mount"] = root["protective_stop"]["robot"]["sensor_mount"];
+  Reader m(mount, "protective_stop.robot.sensor_mount", {"x_m", "y_m", "yaw_rad"});
+  m.get("x_m", p.sensor_mount.x);
+  m.get("y_m", p.sensor_mount.y);
+  m.get("yaw_rad", p.sensor_mount.theta);
+  m.range("x_m", p.sensor_mount.x, -5.0, 5.0, "m");
+  m.range("y_m", p.sensor_mount.y, -5.0, 5.0, "m");
+  m.range("yaw_rad", p.sensor_mount.theta, -std::numbers::pi, std::numbers::pi, "rad");
+  return m.error;
+}
+
 std::string check_start_mode(const sensor_server::StartMode& m) {
   using sensor_server::Mode;
   const unsigned v = m.value;
@@ -205,7 +230,7 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
     return std::nullopt;
   }
   if (!root.IsMap()) {
-    error = name + ": must be a mapping with sick:, base:, link:, sensing: and runtime:";
+    error = name + ": must be a mapping with sick:, base:, link:, sensing:, protective_stop: and runtime:";
     return std::nullopt;
   }
   fs::path dir = path.parent_path();
@@ -247,7 +272,8 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
   }
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
-    if (key != "sick" && key != "base" && key != "link" && key != "sensing" && key != "runtime") {
+    if (key != "sick" && key != "base" && key != "link" && key != "sensing" && key != "protective_stop" &&
+        key != "runtime") {
       error = name + ": " + key + ": unknown section";
       return std::nullopt;
     }
@@ -299,6 +325,17 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
       return std::nullopt;
     }
     if (std::string e = check_runtime(root, c.runtime); !e.empty()) {
+      error = name + ": " + e;
+      return std::nullopt;
+    }
+    if (!compose_section(root, "protective_stop", dir, s, why)) {
+      error = name + ": " + why;
+      return std::nullopt;
+    }
+    YAML::Node stop(YAML::NodeType::Map);
+    stop["protective_stop"] = s.node;
+    if (std::string e = check_protective_stop(stop, c.protective_stop); !e.empty()) {
+      if (s.where != "protective_stop" && e.starts_with("protective_stop")) e = s.where + ": " + e;
       error = name + ": " + e;
       return std::nullopt;
     }

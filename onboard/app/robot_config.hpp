@@ -1,8 +1,10 @@
 // RobotConfig: config/robot.yaml, the onboard program's one configuration,
 // composed of the sections the existing loaders read (sick, base, link) and
-// its own runtime: and sensing: sections. Every section is required, and so
-// is every key of runtime: and sensing: (as every key of link: is): a robot
-// must not run on defaults nobody wrote down.
+// its own runtime:, sensing: and protective_stop: sections. Every section is
+// required, and so is every key of runtime:, sensing: and protective_stop:
+// (as every key of link: is): a robot must not run on defaults nobody wrote
+// down. protective_stop: is usually `file: protective_stop.yaml`, which
+// names robot_geometry.yaml for the disc's radius and the sensor mount.
 //
 // Each of sick:, base: and link: is a mapping that either holds the whole
 // section inline, or names a file with `file:` (relative to robot.yaml) and
@@ -46,6 +48,7 @@ struct RobotConfig {
   link::LinkConfig link;
   RuntimeConfig runtime;
   SensingModel sensing;
+  ProtectiveStopConfig protective_stop;
 };
 
 [[nodiscard]] std::optional<RobotConfig> load_robot_config(const std::filesystem::path& path, std::string& error);

@@ -1,7 +1,8 @@
-// The runtime: and sensing: sections of config/robot.yaml, in SI units:
-// how the onboard loop runs (timer tick, real-time requests, queue sizes,
-// shutdown and 360-degree-view timing) and the sensing model (the paper's
-// r, R and eta; alpha comes from each scan) sent with every LocalModel.
+// The runtime:, sensing: and protective_stop: sections of config/robot.yaml,
+// in SI units: how the onboard loop runs (timer tick, real-time requests,
+// queue sizes, shutdown and 360-degree-view timing), the sensing model (the
+// paper's r, R and eta; alpha comes from each scan) sent with every
+// LocalModel, and the protective stop's geometry (config/protective_stop.yaml).
 // robot.yaml must give every key (robot_config.hpp); the initial values
 // here are for code that builds a configuration itself (tests).
 //
@@ -10,6 +11,8 @@
 
 #include <cstddef>
 #include <filesystem>
+
+#include "core/pose2.hpp"
 
 namespace nbvscout::app {
 
@@ -29,6 +32,12 @@ struct SensingModel {
   double min_range_m = 0.0;          // r: shorter returns are not trusted
   double max_range_m = 8.0;          // R: the LMS 2xx in mm mode reaches 8.18 m
   double max_incidence_rad = 1.0471975511965976; // eta: most grazing incidence still trusted (60 deg, config/sensing.yaml)
+};
+
+struct ProtectiveStopConfig {
+  double robot_radius_m = 0.25;  // the disc that collides (config/robot_geometry.yaml radius_m)
+  core::Pose2 sensor_mount{};    // the laser's pose on the base (robot_geometry.yaml sensor_mount)
+  double margin_m = 0.05;        // clearance kept at rest beyond the stopping distance, >= 0
 };
 
 }  // namespace nbvscout::app

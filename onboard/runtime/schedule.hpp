@@ -4,8 +4,8 @@
 // one with a hard start requirement).
 //
 // A task is released either by the timer (kPeriodic: at start + k * period)
-// or by an event (kEvent: a scan queued for the fit, a fit finished for the
-// sensor server), or both (kPeriodicAndEvent: the link socket readable, and
+// or by an event (kEvent: a scan queued, checked by the protective field
+// and then fitted, a fit finished for the sensor server), or both (kPeriodicAndEvent: the link socket readable, and
 // at least every period for its protocol timers). The Sick intake is
 // periodic only: the serial port is read on the timer, not poll()ed
 // (onboard/app/onboard_loop.hpp says why).
@@ -21,9 +21,12 @@
 // the drives stop by themselves after 100 ms without the master heartbeat
 // (base.yaml master_heartbeat_timeout_s). The fit
 // budget is the paper's 32 ms scan period (a scan is fitted before the next
-// one of 360 points is complete).
+// one of 360 points is complete). The protective field runs on each scan
+// before its fit (onboard/safety/protective_field.hpp: O(n), a few us for
+// 361 beams); its 1 ms budget keeps the stop's reaction inside one intake
+// tick.
 //
-// Memory: the table is constexpr data (6 rows). Look-ups are O(1).
+// Memory: the table is constexpr data (7 rows). Look-ups are O(1).
 #pragma once
 
 #include <array>
@@ -33,8 +36,8 @@
 
 namespace nbvscout::runtime {
 
-enum class Task : std::uint8_t { kBaseControl, kSickIntake, kFit, kSensorServer, kLinkIo, kStatus };
-inline constexpr std::size_t kTaskCount = 6;
+enum class Task : std::uint8_t { kBaseControl, kSickIntake, kProtectiveField, kFit, kSensorServer, kLinkIo, kStatus };
+inline constexpr std::size_t kTaskCount = 7;
 
 enum class Trigger : std::uint8_t { kPeriodic, kEvent, kPeriodicAndEvent };
 
@@ -49,6 +52,7 @@ struct TaskSpec {
 inline constexpr std::array<TaskSpec, kTaskCount> kSchedule{{
     {Task::kBaseControl, "base_control", 20'000, 5'000, Trigger::kPeriodic},
     {Task::kSickIntake, "sick_intake", 5'000, 2'000, Trigger::kPeriodic},
+    {Task::kProtectiveField, "protective", 13'333, 1'000, Trigger::kEvent},
     {Task::kFit, "fit", 13'333, 32'000, Trigger::kEvent},
     {Task::kSensorServer, "sensor_server", 13'333, 2'000, Trigger::kEvent},
     {Task::kLinkIo, "link_io", 10'000, 5'000, Trigger::kPeriodicAndEvent},

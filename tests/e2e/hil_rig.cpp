@@ -102,6 +102,7 @@ bool HilRig::start_onboard(std::uint16_t server_port, std::string& error) {
     << "link:\n  file: " << kSrc << "/config/link.yaml\n  link:\n    server_host: 127.0.0.1\n    server_port: "
     << server_port << "\n    key_file: " << (dir_ / "link.key").string() << "\n"
     << "sensing:\n  file: " << kSrc << "/config/sensing.yaml\n"
+    << "protective_stop:\n  file: " << kSrc << "/config/protective_stop.yaml\n"
     << "runtime:\n  tick_period_s: 0.005\n  sched_fifo: false\n  sched_priority: 50\n  mlockall: false\n  cpu: -1\n"
     << "  scan_queue: 8\n  stop_timeout_s: 2.0\n  view_settle_s: 0.2\n  lock_dir: " << dir_.string() << "\n";
   r.close();

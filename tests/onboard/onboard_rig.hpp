@@ -78,6 +78,7 @@ class OnboardRig {
         << "link:\n  file: " << src << "/config/link.yaml\n  link:\n    server_host: 127.0.0.1\n"
         << "    server_port: " << link_base.port() << "\n    key_file: " << key.string() << "\n"
         << "sensing:\n  file: " << src << "/config/sensing.yaml\n"
+        << "protective_stop:\n  file: " << src << "/config/protective_stop.yaml\n"
         << "runtime:\n  tick_period_s: 0.005\n  sched_fifo: " << (o.sched_fifo ? "true" : "false")
         << "\n  sched_priority: 50\n  cpu: " << o.cpu << "\n  mlockall: false\n  scan_queue: " << o.scan_queue
         << "\n  stop_timeout_s: 2.0\n  view_settle_s: 0.2\n  lock_dir: " << dir_ << "\n"

@@ -32,6 +32,7 @@ const std::vector<std::pair<std::string, std::vector<std::pair<std::string, std:
       {"stop_timeout_s", "2.0"},
       {"view_settle_s", "0.2"},
       {"lock_dir", "/run/lock"}}},
+    {"protective_stop", {{"file", (kConfig / "protective_stop.yaml").string()}}},
 };
 
 // Both sections, with section.key set to `value` (raw YAML text), or left
@@ -97,6 +98,9 @@ TEST(RobotConfig, TheShippedFilesLoad) {
     EXPECT_EQ(c->sick.driver.device, "/tmp/lms0");
     EXPECT_DOUBLE_EQ(c->base.base.command_timeout_s, 1.0);  // robot.yaml's override of base.yaml
     EXPECT_DOUBLE_EQ(c->base.base.wheel_radius_m, 0.1);     // base.yaml's own value
+    EXPECT_DOUBLE_EQ(c->protective_stop.robot_radius_m, 0.25);  // robot_geometry.yaml, through protective_stop.yaml
+    EXPECT_DOUBLE_EQ(c->protective_stop.sensor_mount.x, 0.0);
+    EXPECT_DOUBLE_EQ(c->protective_stop.margin_m, 0.05);
     EXPECT_DOUBLE_EQ(c->runtime.tick_period_s, 0.005);
     EXPECT_NEAR(c->sensing.max_incidence_rad, 1.0471975511965976, 1e-15);  // config/sensing.yaml
   }
@@ -176,6 +180,9 @@ TEST_F(RobotYaml, EveryErrorNamesItsKey) {
 TEST_F(RobotYaml, EverySectionAndKeyIsRequired) {
   EXPECT_EQ(load("", "", "", own_sections("", "", "x", "runtime")), "runtime: section missing");
   EXPECT_EQ(load("", "", "", own_sections("", "", "x", "sensing")), "sensing: section missing");
+  EXPECT_EQ(load("", "", "", own_sections("", "", "x", "protective_stop")), "protective_stop: section missing");
+  EXPECT_NE(load("", "", "", own_sections("protective_stop", "margin_m", "-0.1")).find("margin_m: must be in [0, 1] m"),
+            std::string::npos);
   EXPECT_EQ(load("", "", "", own_sections("runtime", "view_settle_s", "")), "runtime.view_settle_s: missing");
   EXPECT_EQ(load("", "", "", own_sections("runtime", "lock_dir", "")), "runtime.lock_dir: missing");
   EXPECT_EQ(load("", "", "", own_sections("sensing", "min_range_m", "")), "sensing.min_range_m: missing");
