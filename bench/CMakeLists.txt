@@ -64,3 +64,8 @@ nbvscout_defaults(nbv_planner_bench)
 target_link_libraries(nbv_planner_bench PRIVATE nbvscout_cli_commands benchmark::benchmark)
 target_compile_definitions(nbv_planner_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_DATA_DIR}"
                                                      NBVSCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# protective_field_bench: the onboard protective stop's check of one scan.
+add_executable(protective_field_bench protective_field_bench.cpp)
+nbvscout_defaults(protective_field_bench)
+target_link_libraries(protective_field_bench PRIVATE nbvscout_safety benchmark::benchmark)

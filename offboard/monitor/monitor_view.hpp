@@ -43,6 +43,8 @@ struct MonitorView {
   bool paused = false;
   bool continuous = false;                      // laser in continuous mode
   bool robot_connected = false;
+  bool protective_stop = false;                 // the robot's onboard protective stop holds the base
+  std::uint64_t protective_stops = 0;           // times it engaged (the robot's Status counter)
   std::string message;                          // last event worth a line in the status bar
   // Latest continuous-mode scan as polylines in the world frame (none: empty).
   std::vector<std::vector<core::Vec2>> scan;

@@ -104,6 +104,7 @@ std::string monitor_state_json(const layout::LayoutModel& model, const MonitorVi
   j["paused"] = view.paused;
   j["continuous"] = view.continuous;
   j["robot_connected"] = view.robot_connected;
+  j["protective_stop"] = {{"active", view.protective_stop}, {"count", view.protective_stops}};
   j["message"] = view.message;
   json scan = json::array();
   Bounds ignored;  // a scan reaches far beyond the model; it does not widen the view

@@ -322,6 +322,8 @@ void NbvProcess::publish() {
   v.paused = session_->paused();
   v.continuous = session_->continuous();
   v.robot_connected = server_->robot_connected();
+  v.protective_stop = protective_stop_;
+  v.protective_stops = protective_stops_;
   v.message = session_->message();
   if (session_->continuous() && !session_->stream_model().segments.empty()) {
     const core::Pose2& p = session_->stream_pose();
@@ -390,6 +392,17 @@ int NbvProcess::run() {
     }
     while (const std::optional<link::Status> s = server_->pop_status()) {
       max_acked_seen_ = std::max<std::uint64_t>(max_acked_seen_, s->get(link::StatusCounter::kModelsAcked));
+      const bool protective = (s->faults & link::fault::kProtectiveStop) != 0;
+      protective_stops_ = s->get(link::StatusCounter::kProtectiveStops);
+      if (protective != protective_stop_) {
+        protective_stop_ = protective;
+        if (protective) {
+          spdlog::warn("robot protective stop engaged ({} so far): a return inside its stopping field, base at rest",
+                       protective_stops_);
+        } else {
+          spdlog::info("robot protective stop cleared by a new command");
+        }
+      }
       session_->on_status(t, explorer::StatusEvent{to_layout(s->odometry), s->state, s->faults}, out);
       handle(out, true);
       const core::Vec2 p = session_->robot_pose().translation();

@@ -99,6 +99,8 @@ class NbvProcess {
   Clock::time_point t0_;
   double last_publish_ = -1.0;
   bool connected_ = false;
+  bool protective_stop_ = false;         // the robot's last Status reported its protective stop
+  std::uint64_t protective_stops_ = 0;   // ... and this many engagements
   std::uint64_t connected_boot_ = 0;  // the robot boot of the connection the session was told of
   bool journal_failed_ = false;
   std::vector<core::Vec2> trail_;

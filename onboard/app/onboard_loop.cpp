@@ -435,7 +435,7 @@ void OnboardLoop::run_protective_field() noexcept {
       ++counters_.protective_stops;
       view_.cancel();
       controller_->command_stop();
-      log_.add("protective stop engaged (%llu): a return at x %.3f m, y %.3f m (robot frame, %.3f m from the centre) "
+      log_.add("nbvscout-onboard: protective stop: engaged (%llu): a return at x %.3f m, y %.3f m (robot frame, %.3f m from the centre) "
                "inside the %.3f m field at %.2f m/s commanded %.2f m/s %.2f rad/s; decelerating to rest, command %u "
                "held",
                static_cast<unsigned long long>(counters_.protective_stops), c.nearest.x, c.nearest.y,
@@ -475,7 +475,7 @@ bool OnboardLoop::release_protective_stop(const link::Command& c) noexcept {
   }
   if (check.blocked) return false;
   protective_stop_ = false;
-  log_.add("protective stop cleared by command %u: %s is clear (%llu returns checked)",
+  log_.add("nbvscout-onboard: protective stop: cleared by command %u: %s is clear (%llu returns checked)",
            static_cast<unsigned>(c.command_id), what, static_cast<unsigned long long>(field_count_));
   return true;
 }

@@ -16,6 +16,11 @@ nbvscout_test(e2e_hil_tests
   DEPS nbvscout_e2e_rig nbvscout_test_tcp_proxy
   LABELS e2e TIMEOUT 320)
 
+nbvscout_test(e2e_protective_stop_tests
+  SOURCES hil_protective_stop_test.cpp
+  DEPS nbvscout_e2e_rig nbvscout_link_driver
+  LABELS hil e2e TIMEOUT 120)
+
 if(TARGET nbvscout_webdriver_client)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(E2E_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)

@@ -108,6 +108,10 @@
     const link = document.getElementById('robot-link');
     link.textContent = s.robot_connected ? 'connected' : 'not connected';
     link.className = s.robot_connected ? '' : 'down';
+    const stop = document.getElementById('protective-stop');
+    const ps = s.protective_stop || {active: false, count: 0};
+    stop.textContent = (ps.active ? 'ENGAGED' : 'clear') + (ps.count > 0 ? ' (' + ps.count + ' so far)' : '');
+    stop.className = ps.active ? 'down' : '';
     text('message', s.message);
     document.getElementById('btn-pause').textContent = s.paused ? 'Resume' : 'Pause';
     document.getElementById('btn-continuous').textContent = s.continuous ? 'Continuous off' : 'Continuous on';
