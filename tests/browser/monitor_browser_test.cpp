@@ -185,6 +185,23 @@ TEST_F(MonitorBrowserTest, RobotMarkerFollowsPublishedPose) {
   EXPECT_EQ(run("return document.getElementById('phase').textContent;"), "driving");
 }
 
+TEST_F(MonitorBrowserTest, StatusShowsTheRobotsProtectiveStop) {
+  EXPECT_EQ(run("return document.getElementById('protective-stop').textContent;"), "clear");
+  view_.protective_stop = true;
+  view_.protective_stops = 2;
+  hub_.publish(model_, view_);
+  std::string error;
+  ASSERT_TRUE(web_->wait_until("return document.getElementById('protective-stop').textContent === 'ENGAGED (2 so far)';",
+                               5s, error))
+      << error;
+  EXPECT_EQ(run("return document.getElementById('protective-stop').className;"), "down");
+  view_.protective_stop = false;
+  hub_.publish(model_, view_);
+  ASSERT_TRUE(web_->wait_until("return document.getElementById('protective-stop').textContent === 'clear (2 so far)';",
+                               5s, error))
+      << error;
+}
+
 TEST_F(MonitorBrowserTest, ClickOnTheMapSendsGoTo) {
   const auto [px, py] = screen_of(2.5, 1.0);
   std::string error;

@@ -30,6 +30,8 @@ MonitorView tiny_view() {
   v.longest_free_edge_m = 3.0;
   v.phase = "driving";
   v.robot_connected = true;
+  v.protective_stop = true;
+  v.protective_stops = 3;
   v.message = "merged view 1";
   return v;
 }
@@ -61,6 +63,8 @@ TEST(StateJson, CarriesTheModelAndTheViewInMetres) {
   EXPECT_EQ(j["free_edges"]["count"], 1);
   EXPECT_EQ(j["phase"], "driving");
   EXPECT_TRUE(j["robot_connected"].get<bool>());
+  EXPECT_TRUE(j["protective_stop"]["active"].get<bool>());
+  EXPECT_EQ(j["protective_stop"]["count"], 3);
   // Bounds: the room, the small object's radius, everything else inside.
   ASSERT_TRUE(j["bounds"].is_array());
   EXPECT_NEAR(j["bounds"][0].get<double>(), 0.0, 1e-9);
