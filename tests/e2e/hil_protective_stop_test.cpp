@@ -24,7 +24,7 @@
 #include "sim/world/floor_plan.hpp"
 #include "sim/world/geometry.hpp"
 #include "tests/e2e/hil_rig.hpp"
-#include "tests/onboard/link_base.hpp"
+#include "tests/onboard/app/link_base.hpp"
 
 namespace {
 
