@@ -78,6 +78,18 @@ std::string check_sensing(const YAML::Node& node, SensingModel& s) {
   return e;
 }
 
+// protective_stop: robot: {radius_m, sensor_mount: {x_m, y_m, yaw_rad}}
+// (robot_geometry.yaml) and margin_m; every key required.
+using P = ProtectiveStopConfig;
+constexpr std::array<yaml_config::Field<P>, 5> kProtectiveStop{
+    field<&P::robot_radius_m>("robot.radius_m", "m", {0.0, 5.0, true}, "the disc that collides"),
+    field<&P::sensor_mount, &core::Pose2::x>("robot.sensor_mount.x_m", "m", {-5.0, 5.0}, "laser mount, forward"),
+    field<&P::sensor_mount, &core::Pose2::y>("robot.sensor_mount.y_m", "m", {-5.0, 5.0}, "laser mount, left"),
+    field<&P::sensor_mount, &core::Pose2::theta>("robot.sensor_mount.yaw_rad", "rad",
+                                                 {-std::numbers::pi, std::numbers::pi}, "laser mount, yaw"),
+    field<&P::margin_m>("margin_m", "m", {0.0, 1.0}, "clearance kept at rest beyond the stopping distance"),
+};
+
 std::string check_start_mode(const sensor_server::StartMode& m) {
   using sensor_server::Mode;
   const unsigned v = m.value;
@@ -138,7 +150,7 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
     return std::nullopt;
   }
   if (!root.IsMap()) {
-    error = name + ": must be a mapping with sick:, base:, link:, sensing: and runtime:";
+    error = name + ": must be a mapping with sick:, base:, link:, sensing:, protective_stop: and runtime:";
     return std::nullopt;
   }
   fs::path dir = path.parent_path();
@@ -190,7 +202,8 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
   }
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
-    if (key != "sick" && key != "base" && key != "link" && key != "sensing" && key != "runtime") {
+    if (key != "sick" && key != "base" && key != "link" && key != "sensing" && key != "protective_stop" &&
+        key != "runtime") {
       error = name + ": " + key + ": unknown section";
       return std::nullopt;
     }
@@ -199,7 +212,7 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
   c.path = path;
   std::string why;
   try {
-    for (const char* section : {"sick", "base", "link", "sensing", "runtime"}) {
+    for (const char* section : {"sick", "base", "link", "sensing", "protective_stop", "runtime"}) {
       Section s;
       if (!compose_section(root, section, dir, s, why, file)) {
         error = name + ": " + why;
@@ -217,12 +230,16 @@ std::optional<RobotConfig> load_robot_config(const fs::path& path, std::string& 
       } else if (n == "sensing") {
         why = check_sensing(s.node, c.sensing);
         if (!why.empty() && s.where != "sensing") why = why.substr(std::string("sensing.").size());
+      } else if (n == "protective_stop") {
+        why = yaml_config::read_table<P>(s.node, kProtectiveStop, c.protective_stop, "protective_stop",
+                                         yaml_config::Presence::kRequired);
+        if (!why.empty() && s.where != "protective_stop") why = why.substr(std::string("protective_stop.").size());
       } else {
         why = check_runtime(s.node, c.runtime);
         if (!why.empty()) s.where = "";
       }
       if (!why.empty()) {
-        error = name + ": " + (s.where.empty() || s.where == "sensing" ? "" : s.where + ": ") + why;
+        error = name + ": " + (s.where.empty() || s.where == "sensing" || s.where == "protective_stop" ? "" : s.where + ": ") + why;
         return std::nullopt;
       }
       for (const auto& [k, f] : s.origins) c.origins[std::string(section) + "." + k] = f;
@@ -246,6 +263,8 @@ void print_robot_config(std::ostream& out, const RobotConfig& c) {
   link::print_link_config(out, c.link, "link", origins_under(c.origins, "link"));
   const yaml_config::Origins sensing = origins_under(c.origins, "sensing");
   yaml_config::print_table<S>(out, kSensing, c.sensing, "sensing", sensing);
+  yaml_config::print_table<P>(out, kProtectiveStop, c.protective_stop, "protective_stop",
+                              origins_under(c.origins, "protective_stop"));
   yaml_config::print_table<R>(out, kRuntime, c.runtime, "runtime", origins_under(c.origins, "runtime"));
 }
 
