@@ -177,6 +177,11 @@ class BaseSystem : public ::testing::Test {
                 at(0.5), at(0.99), dev.back());
   }
 
+  // The longest loop period seen (0 before two wake-ups).
+  [[nodiscard]] std::int64_t max_period_ns() const {
+    return periods_.empty() ? 0 : *std::max_element(periods_.begin(), periods_.end());
+  }
+
   base::BaseConfig config_{};
   std::unique_ptr<hal::can::CanBus> master_bus_;
   std::unique_ptr<hal::can::CanBus> drive_bus_;
@@ -260,7 +265,20 @@ TEST_F(BaseSystem, QuickStopWithin100msOfAHeartbeatLoss) {
   print_jitter("heartbeat loss");
   EXPECT_LE(left_ms, 100.0);
   EXPECT_LE(right_ms, 100.0);
-  EXPECT_EQ(controller_.status().safety.heartbeat_losses, 1U);
+  // One silent drive is one loss. A loop that itself stalled longer than the
+  // loss window (heartbeat_loss_periods heartbeat periods; the canvm VM's
+  // emulated CPUs stalled 100 ms once) also sees the other drive's heartbeat
+  // late: then more losses are right, and the stall is named. The exact count
+  // on simulated time is controller_sim_test's.
+  const double window_ms = config_.heartbeat_period_s * config_.heartbeat_loss_periods * 1e3;
+  const double stall_ms = static_cast<double>(max_period_ns()) * 1e-6;
+  if (stall_ms <= window_ms) {
+    EXPECT_EQ(controller_.status().safety.heartbeat_losses, 1U);
+  } else {
+    EXPECT_GE(controller_.status().safety.heartbeat_losses, 1U);
+    std::printf("[figure] the loop stalled %.1f ms, longer than the %.0f ms loss window: %llu losses counted\n", stall_ms,
+                window_ms, static_cast<unsigned long long>(controller_.status().safety.heartbeat_losses));
+  }
   EXPECT_EQ(controller_.status().state, base::BaseState::kHalted);
   EXPECT_NEAR(v, 0.0, 1e-9) << "the robot is standing 400 ms after the stop";
 }
