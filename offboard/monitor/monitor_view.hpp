@@ -4,7 +4,7 @@
 // and hands it to MonitorHub::publish with the model; every position is in
 // the layout's world frame (REP-103, metres, radians counter-clockwise).
 //
-// Memory: O(trail + sensing + path + candidates + scan). A plain aggregate.
+// Memory: O(trail + sensing + path + candidates + closed edges + scan). A plain aggregate.
 #pragma once
 
 #include <cstddef>
@@ -27,6 +27,15 @@ struct ScoredCandidate {
   double goodness = 0.0;
 };
 
+// A free edge over the termination threshold that the planner closed as
+// unobservable (nbv::FreeEdgeCloser), with its reason: "grazing" or
+// "out-of-reach".
+struct ClosedFreeEdge {
+  core::Vec2 a;
+  core::Vec2 b;
+  std::string reason;
+};
+
 struct MonitorView {
   core::Pose2 robot;                          // latest robot pose
   std::vector<core::Vec2> trail;              // robot positions so far
@@ -38,6 +47,7 @@ struct MonitorView {
   double path_m = 0.0;                          // path length driven so far
   std::size_t free_edges_left = 0;              // free edges longer than the termination threshold
   double longest_free_edge_m = 0.0;
+  std::vector<ClosedFreeEdge> closed_edges;     // of those, the ones no reachable position observes
   // One of: waiting-for-robot, sensing, planning, driving, paused, complete, stopped.
   std::string phase = "waiting-for-robot";
   bool paused = false;

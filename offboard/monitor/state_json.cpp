@@ -99,7 +99,15 @@ std::string monitor_state_json(const layout::LayoutModel& model, const MonitorVi
   j["bounds"] = bounds.to_json();
   j["views"] = view.views;
   j["path_m"] = finite(view.path_m);
-  j["free_edges"] = {{"count", view.free_edges_left}, {"longest_m", finite(view.longest_free_edge_m)}};
+  json closed = json::array();
+  for (const ClosedFreeEdge& c : view.closed_edges) {
+    closed.push_back({{"a", json::array({finite(c.a.x), finite(c.a.y)})},
+                      {"b", json::array({finite(c.b.x), finite(c.b.y)})},
+                      {"reason", c.reason}});
+  }
+  j["free_edges"] = {{"count", view.free_edges_left},
+                     {"longest_m", finite(view.longest_free_edge_m)},
+                     {"closed", std::move(closed)}};
   j["phase"] = view.phase;
   j["paused"] = view.paused;
   j["continuous"] = view.continuous;

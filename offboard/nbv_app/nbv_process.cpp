@@ -319,6 +319,7 @@ void NbvProcess::publish() {
   const layout::TerminationReport term = session_->model().region.termination(config_.planner.max_free_edge_m);
   v.free_edges_left = term.free_edges_over;
   v.longest_free_edge_m = term.longest_free_edge_m;
+  for (const nbv::ClosedEdge& c : session_->closed_edges()) v.closed_edges.push_back({c.a, c.b, nbv::describe(c.reason)});
   v.phase = explorer::describe(session_->phase());
   v.paused = session_->paused();
   v.continuous = session_->continuous();

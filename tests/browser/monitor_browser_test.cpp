@@ -202,6 +202,19 @@ TEST_F(MonitorBrowserTest, StatusShowsTheRobotsProtectiveStop) {
       << error;
 }
 
+TEST_F(MonitorBrowserTest, ClosedFreeEdgesAreDrawnWithTheirReason) {
+  EXPECT_EQ(run("return document.querySelectorAll('#region line.edge.closed').length;"), 0);
+  view_.closed_edges.push_back({{0.0, 3.0}, {0.0, 0.0}, "grazing"});
+  hub_.publish(model_, view_);
+  std::string error;
+  ASSERT_TRUE(web_->wait_until("return document.querySelectorAll('#region line.edge.closed').length === 1;", 5s, error))
+      << error;
+  EXPECT_EQ(run("return document.querySelector('#region line.edge.closed').dataset.reason;"), "grazing");
+  EXPECT_EQ(run("return document.querySelector('#region line.edge.closed').getAttribute('y1');"), "3");
+  EXPECT_EQ(run("return document.getElementById('free-edges').textContent;"),
+            "1 (longest 3.00 m, 1 closed: unobservable)");
+}
+
 TEST_F(MonitorBrowserTest, ClickOnTheMapSendsGoTo) {
   const auto [px, py] = screen_of(2.5, 1.0);
   std::string error;

@@ -58,6 +58,15 @@
         g.appendChild(el('polyline', {points: pts(run.points)}, 'edge ' + (run.label === 'S' ? 'solid' : 'free')));
       }
     }
+    // Free edges the planner closed as unobservable, drawn over the free ones, the reason as a tooltip.
+    for (const c of (s.free_edges.closed || [])) {
+      const line = el('line', {x1: c.a[0], y1: c.a[1], x2: c.b[0], y2: c.b[1]}, 'edge closed');
+      line.dataset.reason = c.reason;
+      const title = el('title', {});
+      title.textContent = 'closed: ' + c.reason;
+      line.appendChild(title);
+      g.appendChild(line);
+    }
   }
 
   function drawObjects(s) {
@@ -104,7 +113,9 @@
     text('phase', s.phase + (s.paused && s.phase !== 'paused' ? ' (paused)' : ''));
     text('views', String(s.views));
     text('path-m', s.path_m.toFixed(2) + ' m');
-    text('free-edges', s.free_edges.count + (s.free_edges.count > 0 ? ' (longest ' + s.free_edges.longest_m.toFixed(2) + ' m)' : ''));
+    const closed = (s.free_edges.closed || []).length;
+    text('free-edges', s.free_edges.count + (s.free_edges.count > 0 ? ' (longest ' + s.free_edges.longest_m.toFixed(2) + ' m' +
+      (closed > 0 ? ', ' + closed + ' closed: unobservable' : '') + ')' : ''));
     const link = document.getElementById('robot-link');
     link.textContent = s.robot_connected ? 'connected' : 'not connected';
     link.className = s.robot_connected ? '' : 'down';

@@ -27,6 +27,7 @@ MonitorView tiny_view() {
   v.views = 1;
   v.path_m = 0.5;
   v.free_edges_left = 1;
+  v.closed_edges.push_back({{0.0, 3.0}, {0.0, 2.0}, "grazing"});
   v.longest_free_edge_m = 3.0;
   v.phase = "driving";
   v.robot_connected = true;
@@ -61,6 +62,10 @@ TEST(StateJson, CarriesTheModelAndTheViewInMetres) {
   EXPECT_NEAR(j["candidates"][0][2].get<double>(), 3.0, 1e-9);
   EXPECT_NEAR(j["candidates"][1][3].get<double>(), 0.2, 1e-9);
   EXPECT_EQ(j["free_edges"]["count"], 1);
+  ASSERT_EQ(j["free_edges"]["closed"].size(), 1U);
+  EXPECT_NEAR(j["free_edges"]["closed"][0]["a"][1].get<double>(), 3.0, 1e-9);
+  EXPECT_NEAR(j["free_edges"]["closed"][0]["b"][1].get<double>(), 2.0, 1e-9);
+  EXPECT_EQ(j["free_edges"]["closed"][0]["reason"], "grazing");
   EXPECT_EQ(j["phase"], "driving");
   EXPECT_TRUE(j["robot_connected"].get<bool>());
   EXPECT_TRUE(j["protective_stop"]["active"].get<bool>());
