@@ -244,6 +244,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   core::Pose2 estimate;   // last sensor pose estimate (F's frame)
   core::Pose2 odometry;   // the same pose by odometry
   double stamp = 0.0;
+  std::vector<layout::ModelSegment> walls;
   s.stop = "max-views";
   for (;;) {
     for (std::size_t k = 0; k < 4; ++k) {
@@ -287,8 +288,9 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     if (s.views >= pp.exploration.max_views) break;
 
     const auto t0 = std::chrono::steady_clock::now();
+    nbv::NbvPlanner::walls(builder.model(), walls);
     const nbv::Plan next = o.strategy == "nbv"
-                               ? nbv_planner.plan(region, robot_estimate.translation(), visited)
+                               ? nbv_planner.plan(region, robot_estimate.translation(), visited, walls)
                                : frontier_planner.plan(region, robot_estimate.translation(), visited);
     plan_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     if (next.status != nbv::PlanStatus::kGoal) {

@@ -368,7 +368,8 @@ void ExplorationSession::plan(double t, core::Vec2 from, Output& out) {
     complete("max-views", out);
     return;
   }
-  nbv::Plan p = planner_.plan(builder_.model().region, from, avoid_);
+  nbv::NbvPlanner::walls(builder_.model(), walls_);
+  nbv::Plan p = planner_.plan(builder_.model().region, from, avoid_, walls_);
   closed_edges_ = std::move(p.closed);
   if (p.status == nbv::PlanStatus::kComplete) {
     complete("complete", out);

@@ -168,6 +168,7 @@ class ExplorationSession {
   std::string stop_reason_;
   std::string message_;
   std::vector<nbv::ClosedEdge> closed_edges_;
+  std::vector<layout::ModelSegment> walls_;  // the layout's polylines, for the planner's wall-behind test
 
   bool have_frame_ = false;
   core::Pose2 estimate_;     // sensor, F's frame, of the latest view-stop model

@@ -10,7 +10,11 @@
 namespace nbvscout::nbv {
 
 FreeEdgeCloser::FreeEdgeCloser(const PlannerSensing& sensing, const CloserParams& params)
-    : sensing_(sensing), params_(params), cos_eta_(std::cos(sensing.max_incidence_rad)), grid_(kGridOptions) {
+    : sensing_(sensing),
+      params_(params),
+      cos_eta_(std::cos(sensing.max_incidence_rad)),
+      grid_(kGridOptions),
+      wall_grid_(kGridOptions) {
   const double step = params_.direction_step_rad > 0.0 ? params_.direction_step_rad : 0.1;
   directions_.push_back(0.0);
   for (double phi = step; phi < 0.5 * std::numbers::pi; phi += step) {
@@ -19,7 +23,8 @@ FreeEdgeCloser::FreeEdgeCloser(const PlannerSensing& sensing, const CloserParams
   }
 }
 
-void FreeEdgeCloser::decide(const layout::SafeRegion& region, FreeSpaceGraph& graph) {
+void FreeEdgeCloser::decide(const layout::SafeRegion& region, FreeSpaceGraph& graph,
+                            std::span<const layout::ModelSegment> walls) {
   a_.clear();
   b_.clear();
   closed_.clear();
@@ -36,6 +41,26 @@ void FreeEdgeCloser::decide(const layout::SafeRegion& region, FreeSpaceGraph& gr
       }
     }
   }
+  if (long_free.empty()) return;
+  wall_a_.clear();
+  wall_b_.clear();
+  if (params_.wall_behind_m > 0.0) {
+    for (const layout::ModelSegment& w : walls) {
+      wall_a_.push_back(w.a);
+      wall_b_.push_back(w.b);
+    }
+    if (!wall_a_.empty()) wall_grid_.build(wall_a_, wall_b_);
+  }
+  std::vector<std::size_t> searched;
+  for (const std::size_t i : long_free) {
+    if (!wall_behind(i)) {
+      searched.push_back(i);
+      continue;
+    }
+    closed_[i] = 1;
+    closed_edges_.push_back(ClosedEdge{a_[i], b_[i], ClosedReason::kWallBehind, 0.0});
+  }
+  long_free.swap(searched);
   if (long_free.empty()) return;
   grid_.build(a_, b_);
   raster_.build(graph.goal_region(), params_.cell_m);
@@ -61,6 +86,38 @@ void FreeEdgeCloser::decide(const layout::SafeRegion& region, FreeSpaceGraph& gr
     c.best_incidence_rad = best > 0.0 ? std::acos(std::min(1.0, best)) : 0.5 * std::numbers::pi;
     closed_edges_.push_back(c);
   }
+}
+
+bool FreeEdgeCloser::wall_behind(std::size_t i) {
+  if (wall_a_.empty()) return false;
+  const core::Vec2 a = a_[i];
+  const core::Vec2 e = b_[i] - a;
+  const double length = core::norm(e);
+  const core::Vec2 d = (1.0 / length) * e;
+  const core::Vec2 out{d.y, -d.x};  // away from F (free space lies on e's left)
+  const double depth = params_.wall_behind_m;
+  const double tolerance = 0.25 * depth;  // a wall fitted just inside F's boundary still stands behind it
+  const double reach = depth + tolerance;
+  const std::size_t probes = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / params_.probe_step_m)));
+  for (std::size_t k = 0; k < probes; ++k) {
+    const core::Vec2 p = a + ((static_cast<double>(k) + 0.5) / static_cast<double>(probes)) * e;
+    const core::Vec2 from = p - tolerance * out;
+    bool hit = false;
+    wall_grid_.walk(
+        from, from + reach * out,
+        [&](std::size_t j) {
+          const core::Vec2 f = wall_b_[j] - wall_a_[j];
+          const double den = core::cross(out, f);
+          if (den == 0.0) return;
+          const core::Vec2 w = wall_a_[j] - from;
+          const double t = core::cross(w, f) / den;
+          const double s = core::cross(w, out) / den;
+          if (t >= 0.0 && t <= reach && s >= 0.0 && s <= 1.0) hit = true;
+        },
+        [&](double) { return hit; });
+    if (!hit) return false;
+  }
+  return true;
 }
 
 double FreeEdgeCloser::best_view(std::size_t i, FreeSpaceGraph& graph) {

@@ -13,7 +13,17 @@
 //   * grazing: reachable positions see e, but only at incidences above eta
 //     (a sliver along a wall seen at a grazing angle; the best is reported);
 //   * out of reach: no reachable position sees e within R (a gap narrower
-//     than the robot, or space reached only through another closed edge).
+//     than the robot, or space reached only through another closed edge);
+//   * wall behind: a wall polyline that some view fitted (at any incidence,
+//     so also one too oblique to be solid) lies behind e, within
+//     wall_behind_m along e's outward normal at every probe. The unknown
+//     behind e is then a strip thinner than the band the robot's centre
+//     keeps from walls (the planner passes robot radius + clearance): the
+//     robot never enters it, and sensing it again could only move F's
+//     boundary within that band onto a wall already in the layout. This
+//     is the sliver that views along a corridor leave where they saw its
+//     walls beyond eta; without it a building's run spends its last views
+//     on them one by one (issue 16). Checked first, it needs no search.
 // The search runs from e: probes along e every `probe_step_m`, sight lines
 // from each probe into F at every `direction_step_rad` within 90 deg of the
 // normal (most head-on first), each cut at the first edge of F it meets and
@@ -28,10 +38,11 @@
 // decision is remade at every plan, so an edge that more of F makes
 // observable opens again.
 //
-// Memory: O(E) for F's E edges (their grid and flags) plus the raster of
-// the goal region (one byte per cell). Complexity per decide(): O(E) to
-// index, the raster build (see RegionRaster), and per free edge longer than
-// the threshold: probes * directions ray walks (cells crossed + edges in
+// Memory: O(E + W) for F's E edges and W walls (their grids and flags)
+// plus the raster of the goal region (one byte per cell). Complexity per
+// decide(): O(E + W) to index, the raster build (see RegionRaster), and per
+// free edge longer than the threshold: probes short wall walks, then
+// probes * directions ray walks (cells crossed + edges in
 // them) plus R / cell raster tests each, and at most kMissesToDecide
 // distance_to queries per component of the goal region without a node.
 #pragma once
@@ -56,6 +67,7 @@ struct CloserParams {
   double probe_step_m = 0.1;         // probes along an edge
   double direction_step_rad = 0.0872664625997165;  // 5 deg between sight lines from a probe
   double cell_m = 0.05;              // raster of the reachable goal region
+  double wall_behind_m = 0.0;        // a seen wall this near behind every probe closes the edge; 0: never
 };
 
 class FreeEdgeCloser {
@@ -65,8 +77,11 @@ class FreeEdgeCloser {
   FreeEdgeCloser(const PlannerSensing& sensing, const CloserParams& params);
 
   // Decides every free edge of `region` longer than min_length_m; `graph`
-  // must have been built on `region` from the robot's position.
-  void decide(const layout::SafeRegion& region, FreeSpaceGraph& graph);
+  // must have been built on `region` from the robot's position. `walls`:
+  // the layout's fitted polylines in F's frame (LayoutModel's views), for
+  // the wall-behind test; empty: no edge closes for that reason.
+  void decide(const layout::SafeRegion& region, FreeSpaceGraph& graph,
+              std::span<const layout::ModelSegment> walls = {});
 
   // One flag per edge of F, rings in order: 1 for a closed free edge.
   [[nodiscard]] std::span<const std::uint8_t> closed_flags() const noexcept { return closed_; }
@@ -77,6 +92,8 @@ class FreeEdgeCloser {
  private:
   // The best cosine of incidence of a confirmed sight line onto edge i; -1 if none.
   [[nodiscard]] double best_view(std::size_t i, FreeSpaceGraph& graph);
+  // A wall lies behind every probe of edge i within wall_behind_m.
+  [[nodiscard]] bool wall_behind(std::size_t i);
 
   PlannerSensing sensing_;
   CloserParams params_;
@@ -85,6 +102,9 @@ class FreeEdgeCloser {
   std::vector<core::Vec2> b_;
   std::vector<std::uint8_t> closed_;
   layout::SegmentGrid grid_;
+  std::vector<core::Vec2> wall_a_;  // the walls of the wall-behind test
+  std::vector<core::Vec2> wall_b_;
+  layout::SegmentGrid wall_grid_;
   RegionRaster raster_;
   std::vector<std::int8_t> component_reached_;  // per raster component: -1 undecided, 0 no, 1 yes
   std::vector<std::uint8_t> component_misses_;  // points strictly inside it that no reached node sees

@@ -17,9 +17,22 @@ NbvPlanner::NbvPlanner(const PlannerParams& params)
       closer_(params.sensing, CloserParams{.min_length_m = params.max_free_edge_m,
                                            .probe_step_m = std::max(0.05, 0.25 * params.max_free_edge_m),
                                            .direction_step_rad = 2.0 * std::numbers::pi / params.candidates.rays,
-                                           .cell_m = 0.5 * params.path.clearance_m}) {}
+                                           .cell_m = 0.5 * params.path.clearance_m,
+                                           .wall_behind_m = params.path.robot_radius_m + params.path.clearance_m}) {}
 
-Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> avoid) {
+void NbvPlanner::walls(const layout::LayoutModel& model, std::vector<layout::ModelSegment>& out) {
+  out.clear();
+  for (const layout::MergedView& v : model.views) {
+    for (const layout::LocalSegment& s : v.segments) {
+      if (s.small_object) continue;
+      out.push_back(layout::ModelSegment{v.pose.apply(s.a), v.pose.apply(s.b), s.a_real_end, s.b_real_end,
+                                         s.a_half_gap_m, s.b_half_gap_m});
+    }
+  }
+}
+
+Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> avoid,
+                      std::span<const layout::ModelSegment> walls) {
   Plan out;
   scored_.clear();
   if (region.termination(params_.max_free_edge_m).complete) {
@@ -27,7 +40,7 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     return out;
   }
   graph_.build(region, position);
-  closer_.decide(region, graph_);
+  closer_.decide(region, graph_, walls);
   out.closed = closer_.closed_edges();
   if (closer_.open_count() == 0) {
     out.status = PlanStatus::kComplete;

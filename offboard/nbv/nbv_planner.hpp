@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "offboard/layout/safe_region.hpp"
+#include "offboard/layout/layout_model.hpp"
 #include "offboard/nbv/free_edge_closer.hpp"
 #include "offboard/nbv/free_space_graph.hpp"
 #include "offboard/nbv/plan.hpp"
@@ -65,7 +66,13 @@ class NbvPlanner {
   explicit NbvPlanner(const PlannerParams& params);
 
   // `avoid`: past sensing positions and goals that could not be reached.
-  Plan plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> avoid = {});
+  // `walls`: the layout's fitted polylines in F's frame (walls()), for the
+  // closer's wall-behind test.
+  Plan plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> avoid = {},
+            std::span<const layout::ModelSegment> walls = {});
+
+  // The polylines of every merged view of `model` in F's frame, small objects left out.
+  static void walls(const layout::LayoutModel& model, std::vector<layout::ModelSegment>& out);
 
   [[nodiscard]] const std::vector<ScoredCandidate>& scored() const noexcept { return scored_; }
   [[nodiscard]] ViewEstimator& estimator() noexcept { return estimator_; }

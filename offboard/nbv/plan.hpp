@@ -36,6 +36,7 @@ enum class PlanStatus : std::uint8_t {
 enum class ClosedReason : std::uint8_t {
   kGrazing,     // seen from reachable positions only at incidences above eta
   kOutOfReach,  // no reachable position sees it within R
+  kWallBehind,  // a wall already seen lies behind it, nearer than the robot may come to a wall
 };
 
 [[nodiscard]] constexpr const char* describe(ClosedReason r) noexcept {
@@ -44,6 +45,8 @@ enum class ClosedReason : std::uint8_t {
       return "grazing";
     case ClosedReason::kOutOfReach:
       return "out-of-reach";
+    case ClosedReason::kWallBehind:
+      return "wall-behind";
   }
   return "unknown";
 }

@@ -65,6 +65,81 @@ Decided decide(const layout::SafeRegion& f, const PlannerSensing& s) {
   return {closer.open_count(), closer.closed_edges()};
 }
 
+// The room whose top wall is free from x = 0.5 to 3.5 (a wall seen only at
+// grazing angles, say), and a fitted wall polyline `depth` behind it.
+struct SliverCase {
+  layout::SafeRegion f;
+  std::vector<layout::ModelSegment> walls;
+};
+
+SliverCase sliver(double depth) {
+  SliverCase c{region({{0, 0}, {4, 0}, {4, 4}, {3.5, 4}, {0.5, 4}, {0, 4}}, {S, S, S, F, S, S}), {}};
+  c.walls.push_back({{0.2, 4.0 + depth}, {2.2, 4.0 + depth}});
+  c.walls.push_back({{2.2, 4.0 + depth}, {3.8, 4.0 + depth}});
+  return c;
+}
+
+Decided decide_with_walls(const SliverCase& c, double wall_behind_m) {
+  FreeSpaceGraph graph(kPath);
+  graph.build(c.f, {2.0, 2.0});
+  CloserParams p = kCloser;
+  p.wall_behind_m = wall_behind_m;
+  FreeEdgeCloser closer(sensing(8.0, 60.0), p);
+  closer.decide(c.f, graph, c.walls);
+  return {closer.open_count(), closer.closed_edges()};
+}
+
+TEST(FreeEdgeCloser, AFreeEdgeWithASeenWallJustBehindItIsClosed) {
+  const Decided d = decide_with_walls(sliver(0.2), 0.35);
+  EXPECT_EQ(d.open, 0U);
+  ASSERT_EQ(d.closed.size(), 1U);
+  EXPECT_EQ(d.closed[0].reason, ClosedReason::kWallBehind);
+  EXPECT_NEAR(d.closed[0].a.x, 3.5, 1e-3);
+  EXPECT_NEAR(d.closed[0].b.x, 0.5, 1e-3);
+  EXPECT_STREQ(describe(d.closed[0].reason), "wall-behind");
+}
+
+TEST(FreeEdgeCloser, AWallDeeperThanTheBandLeavesTheEdgeOpen) {
+  // 0.5 m behind: a strip the robot could need to know; it is seen head-on from the room.
+  const Decided d = decide_with_walls(sliver(0.5), 0.35);
+  EXPECT_EQ(d.open, 1U);
+  EXPECT_TRUE(d.closed.empty());
+}
+
+TEST(FreeEdgeCloser, AWallBehindOnlyPartOfTheEdgeLeavesItOpen) {
+  SliverCase c = sliver(0.2);
+  c.walls.pop_back();  // nothing behind x in [2.2, 3.5]
+  const Decided d = decide_with_walls(c, 0.35);
+  EXPECT_EQ(d.open, 1U);
+  EXPECT_TRUE(d.closed.empty());
+}
+
+TEST(FreeEdgeCloser, WithoutTheWallBehindTestTheSameEdgeStaysOpen) {
+  const Decided d = decide_with_walls(sliver(0.2), 0.0);
+  EXPECT_EQ(d.open, 1U);
+  EXPECT_TRUE(d.closed.empty());
+}
+
+TEST(NbvPlanner, WallsAreTheMergedViewsPolylinesInFsFrame) {
+  layout::LayoutModel model;
+  layout::MergedView v;
+  v.pose = {1.0, 2.0, 0.5 * std::numbers::pi};
+  layout::LocalSegment wall;
+  wall.a = {1.0, 0.0};
+  wall.b = {2.0, 0.0};
+  layout::LocalSegment object = wall;
+  object.small_object = true;
+  v.segments = {wall, object};
+  model.views.push_back(v);
+  std::vector<layout::ModelSegment> out;
+  NbvPlanner::walls(model, out);
+  ASSERT_EQ(out.size(), 1U);
+  EXPECT_NEAR(out[0].a.x, 1.0, 1e-12);
+  EXPECT_NEAR(out[0].a.y, 3.0, 1e-12);
+  EXPECT_NEAR(out[0].b.x, 1.0, 1e-12);
+  EXPECT_NEAR(out[0].b.y, 4.0, 1e-12);
+}
+
 TEST(FreeEdgeCloser, ADoorwaySeenHeadOnStaysOpen) {
   const Decided d = decide(doorway(), sensing(8.0, 60.0));
   EXPECT_EQ(d.open, 1U);
