@@ -30,8 +30,8 @@ explorer:                      # offboard/explorer/explorer_params.hpp
   path_record_m: 0.2           # path_m is journaled each time it grows this much (kept across an NBV restart)
   stop_grace_s: 2.0            # kStopped/kFault this long after a path was sent fails the goal
   view_timeout_s: 40.0         # a 360 deg view not finished in this time is asked for again
-  view_rate_rad_s: 0.8         # turn rate between the view's scans
-  cruise_speed_m_s: 0.3        # sent with each waypoint (the robot clamps it to its limits)
+  view_rate_rad_s: 1.2         # turn rate between the view's scans
+  cruise_speed_m_s: 0.5        # sent with each waypoint (the robot clamps it to its limits)
   beam_increment_rad: 0.008726646259971648  # 0.5 deg: bearings at which received polylines are cast
   sensor_mount:                # the laser's pose on the base, robot frame
     file: robot_geometry.yaml#sensor_mount

@@ -14,6 +14,7 @@ candidates:
   rays: 72                      # equally spaced rays of the new-space and overlap estimates (5 deg)
   min_overlap_m: 1.0            # solid edges visible from q must exceed this for alignment
   min_gain_m: 0.5               # a candidate must see at least this much new space (sum of ray lengths)
+  min_gain_m2: 1.0              # ... and this much new area (m^2); when every view that passes the other filters adds less, the free edges left close as negligible-gain
   lambda_per_m: 0.1             # goodness = gain * exp(-lambda * path length)
   revisit_radius_m: 0.3         # samples this close to a past sensing position or a failed goal are dropped
 

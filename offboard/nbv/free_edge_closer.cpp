@@ -51,16 +51,38 @@ void FreeEdgeCloser::decide(const layout::SafeRegion& region, FreeSpaceGraph& gr
     }
     if (!wall_a_.empty()) wall_grid_.build(wall_a_, wall_b_);
   }
-  std::vector<std::size_t> searched;
-  for (const std::size_t i : long_free) {
-    if (!wall_behind(i)) {
-      searched.push_back(i);
-      continue;
+  if (!wall_a_.empty()) {
+    // Each maximal chain of consecutive free edges, all of whose edges (the
+    // short ones too) have a wall behind them, is a sliver between solid
+    // edges: its long edges close.
+    std::size_t base = 0;
+    for (const layout::LabelledRing& ring : region.rings) {
+      const std::size_t n = ring.size();
+      std::size_t first = 0;  // a solid edge to start from; none: the whole ring is one chain
+      while (first < n && ring.labels[first] == layout::EdgeLabel::kFree) ++first;
+      const bool all_free = first == n;
+      for (std::size_t k = 0; k < n;) {
+        const std::size_t i = all_free ? k : (first + k) % n;
+        if (ring.labels[i] != layout::EdgeLabel::kFree) {
+          ++k;
+          continue;
+        }
+        std::size_t len = 0;
+        while (k + len < n && ring.labels[all_free ? k + len : (first + k + len) % n] == layout::EdgeLabel::kFree) ++len;
+        bool sliver = true;
+        for (std::size_t m = 0; m < len && sliver; ++m) sliver = wall_behind(base + (all_free ? k + m : (first + k + m) % n));
+        for (std::size_t m = 0; m < len && sliver; ++m) {
+          const std::size_t e = base + (all_free ? k + m : (first + k + m) % n);
+          if (core::norm(b_[e] - a_[e]) <= params_.min_length_m) continue;
+          closed_[e] = 1;
+          closed_edges_.push_back(ClosedEdge{a_[e], b_[e], ClosedReason::kWallBehind, 0.0});
+        }
+        k += len;
+      }
+      base += n;
     }
-    closed_[i] = 1;
-    closed_edges_.push_back(ClosedEdge{a_[i], b_[i], ClosedReason::kWallBehind, 0.0});
+    std::erase_if(long_free, [&](std::size_t i) { return closed_[i] != 0; });
   }
-  long_free.swap(searched);
   if (long_free.empty()) return;
   grid_.build(a_, b_);
   raster_.build(graph.goal_region(), params_.cell_m);
@@ -107,6 +129,7 @@ bool FreeEdgeCloser::wall_behind(std::size_t i) {
         from, from + reach * out,
         [&](std::size_t j) {
           const core::Vec2 f = wall_b_[j] - wall_a_[j];
+          if (core::dot(f, d) <= 0.0) return;  // the wall's back: not the surface that bounds F here
           const double den = core::cross(out, f);
           if (den == 0.0) return;
           const core::Vec2 w = wall_a_[j] - from;

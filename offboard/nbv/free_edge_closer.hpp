@@ -14,16 +14,23 @@
 //     (a sliver along a wall seen at a grazing angle; the best is reported);
 //   * out of reach: no reachable position sees e within R (a gap narrower
 //     than the robot, or space reached only through another closed edge);
-//   * wall behind: a wall polyline that some view fitted (at any incidence,
-//     so also one too oblique to be solid) lies behind e, within
-//     wall_behind_m along e's outward normal at every probe. The unknown
-//     behind e is then a strip thinner than the band the robot's centre
-//     keeps from walls (the planner passes robot radius + clearance): the
-//     robot never enters it, and sensing it again could only move F's
-//     boundary within that band onto a wall already in the layout. This
-//     is the sliver that views along a corridor leave where they saw its
-//     walls beyond eta; without it a building's run spends its last views
-//     on them one by one (issue 16). Checked first, it needs no search.
+//   * wall behind: e is in a chain of consecutive free edges between two
+//     solid edges, and behind every edge of the chain (the short ones too)
+//     a wall polyline that some view fitted (at any incidence, so also one
+//     too oblique to be solid), facing F (the sensor that fitted it on the
+//     same side: a polyline runs in increasing bearing, its sensor on its
+//     left, as F lies on a free edge's left; the far face of a thin wall,
+//     seen from the next room, does not count), lies within wall_behind_m
+//     along the edge's outward normal at every probe. The unknown behind the chain is then
+//     a strip, closed at both ends by solid edges, thinner than the band
+//     the robot's centre keeps from walls (the planner passes robot radius
+//     + clearance): the robot never enters it, and sensing it again could
+//     only move F's boundary within that band onto a wall already in the
+//     layout. This is the sliver that views along a corridor leave where
+//     they saw its walls beyond eta; without it a building's run spends its
+//     last views on them one by one (issue 16). A chain that leaves the
+//     wall anywhere (the occlusion edge of a wedge into a room running
+//     along a wall, then back) stays open. Checked first: no search.
 // The search runs from e: probes along e every `probe_step_m`, sight lines
 // from each probe into F at every `direction_step_rad` within 90 deg of the
 // normal (most head-on first), each cut at the first edge of F it meets and

@@ -87,6 +87,7 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     }
     return std::nullopt;
   };
+  std::size_t negligible = 0;  // samples past the overlap and new-space filters that add less than min_gain_m2
   for (std::uint32_t k = 0; k < c.samples; ++k) {
     std::optional<core::Vec2> q;
     if (k % 2 == 1 && total > 0.0) q = near_frontier();
@@ -98,7 +99,12 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     });
     if (revisit) continue;
     const ViewEstimate v = estimator_.evaluate(*q);
-    if (v.overlap_m > c.min_overlap_m && v.new_space_m > c.min_gain_m) candidates_.push_back({*q, v});
+    if (!(v.overlap_m > c.min_overlap_m && v.new_space_m > c.min_gain_m)) continue;
+    if (v.new_area_m2 < c.min_gain_m2) {
+      ++negligible;
+      continue;
+    }
+    candidates_.push_back({*q, v});
   }
   out.kept = candidates_.size();
   std::sort(candidates_.begin(), candidates_.end(),
@@ -117,7 +123,24 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
       out.score = goodness;
     }
   }
-  if (best == nullptr) return out;
+  if (best == nullptr) {
+    // Views that localise and see past the free edges exist, but none adds
+    // min_gain_m2: what is left open is not worth a view. Complete, with
+    // every open edge closed for that reason.
+    if (candidates_.empty() && negligible > 0) {
+      std::size_t e = 0;
+      for (const layout::LabelledRing& ring : region.rings) {
+        for (std::size_t i = 0; i < ring.size(); ++i, ++e) {
+          if (ring.labels[i] != layout::EdgeLabel::kFree || closed[e] != 0) continue;
+          const core::Vec2 a = layout::to_m(ring.path[i]);
+          const core::Vec2 b = layout::to_m(ring.next(i));
+          if (core::norm(b - a) > params_.max_free_edge_m) out.closed.push_back({a, b, ClosedReason::kNegligibleGain, 0.0});
+        }
+      }
+      out.status = PlanStatus::kComplete;
+    }
+    return out;
+  }
   out.status = PlanStatus::kGoal;
   out.goal = best->q;
   out.gain_m = best->view.new_space_m;

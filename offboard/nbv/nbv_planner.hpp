@@ -4,8 +4,9 @@
 //   1. stops when no free edge of F is longer than max_free_edge_m (the
 //      termination test, SafeRegion::termination), or when each longer one
 //      is closed because no reachable position can observe it under r, R and
-//      eta (FreeEdgeCloser: grazing slivers along walls, gaps narrower than
-//      the robot); closed edges are no gain and draw no samples;
+//      eta, or lies in front of a wall already fitted (FreeEdgeCloser:
+//      grazing slivers along walls, gaps narrower than the robot); closed
+//      edges are no gain and draw no samples;
 //   2. draws `samples` random positions in F shrunk by the robot radius plus
 //      clearance (FreeSpaceGraph), as an art-gallery sampler would: half
 //      uniformly in it, half within R / 2 of a point drawn uniformly along
@@ -13,7 +14,12 @@
 //      yields samples that see its few open frontiers);
 //   3. keeps a sample q only if the solid edges of F it sees under r, R, eta
 //      exceed min_overlap_m (so alignment will work at q) and its new-space
-//      estimate (summed ray length) exceeds min_gain_m (ViewEstimator);
+//      estimate (summed ray length) exceeds min_gain_m (ViewEstimator), and
+//      its new area reaches min_gain_m2; when samples pass the first two
+//      filters but none adds min_gain_m2, the run is complete, its open
+//      long free edges closed as negligible-gain: a view there would add
+//      less area than the threshold (a building's run otherwise spends its
+//      last tens of views on tenths of a square metre each);
 //   4. scores q by goodness = A * exp(-lambda * L), with A the unexplored
 //      area its rays' sectors see beyond F (coverage counts area, so area
 //      rather than the paper's summed ray length), L the shortest

@@ -37,6 +37,7 @@ enum class ClosedReason : std::uint8_t {
   kGrazing,     // seen from reachable positions only at incidences above eta
   kOutOfReach,  // no reachable position sees it within R
   kWallBehind,  // a wall already seen lies behind it, nearer than the robot may come to a wall
+  kNegligibleGain,  // the reachable views that pass the filters add less than min_gain_m2 of area
 };
 
 [[nodiscard]] constexpr const char* describe(ClosedReason r) noexcept {
@@ -47,6 +48,8 @@ enum class ClosedReason : std::uint8_t {
       return "out-of-reach";
     case ClosedReason::kWallBehind:
       return "wall-behind";
+    case ClosedReason::kNegligibleGain:
+      return "negligible-gain";
   }
   return "unknown";
 }

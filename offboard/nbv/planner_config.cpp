@@ -15,7 +15,7 @@ constexpr yaml_config::Range kAny{};
 
 // planner.yaml; every key optional (the structs' initialisers are the
 // defaults); the ranges are validate()'s, after the read.
-constexpr std::array<yaml_config::Field<P>, 23> kFields{
+constexpr std::array<yaml_config::Field<P>, 24> kFields{
     field<&P::sensing, &PlannerSensing::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: not used (a view is 360 deg)"),
     field<&P::sensing, &PlannerSensing::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
     field<&P::sensing, &PlannerSensing::max_range_m>("sensing.max_range_m", "m", kAny, "R: longest return trusted"),
@@ -25,6 +25,8 @@ constexpr std::array<yaml_config::Field<P>, 23> kFields{
     field<&P::candidates, &CandidateParams::rays>("candidates.rays", "", kAny, "rays of the new-space and overlap estimates"),
     field<&P::candidates, &CandidateParams::min_overlap_m>("candidates.min_overlap_m", "m", kAny, "visible solid edges needed for alignment"),
     field<&P::candidates, &CandidateParams::min_gain_m>("candidates.min_gain_m", "m", kAny, "new space a candidate must see"),
+    field<&P::candidates, &CandidateParams::min_gain_m2>("candidates.min_gain_m2", "m^2", kAny,
+                                                         "new area a candidate must see"),
     field<&P::candidates, &CandidateParams::lambda_per_m>("candidates.lambda_per_m", "1/m", kAny, "goodness = gain * exp(-lambda * path length)"),
     field<&P::candidates, &CandidateParams::revisit_radius_m>("candidates.revisit_radius_m", "m", kAny, "samples this close to a past view or failed goal are dropped"),
     field<&P::path, &PathParams::robot_radius_m>("path.robot_radius_m", "m", kAny, "F is shrunk by this for the robot's centre"),

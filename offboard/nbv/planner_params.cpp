@@ -18,6 +18,7 @@ std::string_view validate(const PlannerParams& p) noexcept {
   if (c.rays < 4 || c.rays > 3600) return "candidates.rays must be in 4..3600";
   if (!(c.min_overlap_m >= 0.0)) return "candidates.min_overlap_m must be >= 0 m";
   if (!(c.min_gain_m >= 0.0)) return "candidates.min_gain_m must be >= 0 m";
+  if (!(c.min_gain_m2 >= 0.0)) return "candidates.min_gain_m2 must be >= 0 m^2";
   if (!(c.lambda_per_m >= 0.0)) return "candidates.lambda_per_m must be >= 0 1/m";
   if (!(c.revisit_radius_m >= 0.0)) return "candidates.revisit_radius_m must be >= 0 m";
   const PathParams& a = p.path;

@@ -24,6 +24,7 @@ struct CandidateParams {
   std::uint32_t rays = 72;
   double min_overlap_m = 1.0;
   double min_gain_m = 0.5;
+  double min_gain_m2 = 1.0;  // new area a candidate must see; none that passes the other filters does: complete
   double lambda_per_m = 0.1;
   double revisit_radius_m = 0.3;  // samples this close to a past sensing position or a failed goal are dropped
 };

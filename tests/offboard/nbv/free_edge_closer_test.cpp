@@ -74,8 +74,9 @@ struct SliverCase {
 
 SliverCase sliver(double depth) {
   SliverCase c{region({{0, 0}, {4, 0}, {4, 4}, {3.5, 4}, {0.5, 4}, {0, 4}}, {S, S, S, F, S, S}), {}};
-  c.walls.push_back({{0.2, 4.0 + depth}, {2.2, 4.0 + depth}});
-  c.walls.push_back({{2.2, 4.0 + depth}, {3.8, 4.0 + depth}});
+  // Fitted from inside the room: in increasing bearing, right to left.
+  c.walls.push_back({{3.8, 4.0 + depth}, {2.2, 4.0 + depth}});
+  c.walls.push_back({{2.2, 4.0 + depth}, {0.2, 4.0 + depth}});
   return c;
 }
 
@@ -99,6 +100,15 @@ TEST(FreeEdgeCloser, AFreeEdgeWithASeenWallJustBehindItIsClosed) {
   EXPECT_STREQ(describe(d.closed[0].reason), "wall-behind");
 }
 
+TEST(FreeEdgeCloser, TheFarFaceOfAThinWallDoesNotCloseTheEdge) {
+  // The same polyline fitted from beyond it (reversed: that sensor sat on the other side).
+  SliverCase c = sliver(0.2);
+  for (layout::ModelSegment& w : c.walls) std::swap(w.a, w.b);
+  const Decided d = decide_with_walls(c, 0.35);
+  EXPECT_EQ(d.open, 1U);
+  EXPECT_TRUE(d.closed.empty());
+}
+
 TEST(FreeEdgeCloser, AWallDeeperThanTheBandLeavesTheEdgeOpen) {
   // 0.5 m behind: a strip the robot could need to know; it is seen head-on from the room.
   const Decided d = decide_with_walls(sliver(0.5), 0.35);
@@ -108,9 +118,20 @@ TEST(FreeEdgeCloser, AWallDeeperThanTheBandLeavesTheEdgeOpen) {
 
 TEST(FreeEdgeCloser, AWallBehindOnlyPartOfTheEdgeLeavesItOpen) {
   SliverCase c = sliver(0.2);
-  c.walls.pop_back();  // nothing behind x in [2.2, 3.5]
+  c.walls.erase(c.walls.begin());  // nothing behind x in [2.2, 3.5]
   const Decided d = decide_with_walls(c, 0.35);
   EXPECT_EQ(d.open, 1U);
+  EXPECT_TRUE(d.closed.empty());
+}
+
+TEST(FreeEdgeCloser, AWedgeAlongAWallStaysOpenWhereItLeavesTheWall) {
+  // The free chain runs 0.2 m below the top wall's polyline from x = 3.5 to
+  // 0.5, then back into the room to (2, 3): a wedge of unknown space whose
+  // second edge has no wall behind it. The first edge alone would pass.
+  SliverCase c{region({{0, 0}, {4, 0}, {4, 4}, {3.5, 4}, {0.5, 4}, {2, 3}, {0, 3}}, {S, S, S, F, F, S, S}), {}};
+  c.walls.push_back({{3.8, 4.2}, {0.2, 4.2}});
+  const Decided d = decide_with_walls(c, 0.35);
+  EXPECT_EQ(d.open, 2U);
   EXPECT_TRUE(d.closed.empty());
 }
 

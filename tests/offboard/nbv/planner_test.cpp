@@ -139,6 +139,31 @@ TEST(NbvPlanner, GoesTowardsTheOpenEndAndIsDeterministic) {
   EXPECT_GE(core::norm(pc.goal - pa.goal), p.candidates.revisit_radius_m);
 }
 
+TEST(NbvPlanner, CompleteWhenNoViewAddsTheMinimumArea) {
+  // The corridor open at x = 8: the best view sees a few m^2 through the
+  // 2 m opening within R = 5. Asking for more than any view can add ends
+  // the run, the opening closed as negligible-gain; asking for less plans it.
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{0, 0}, {8, 0}, {8, 2}, {0, 2}}, {S, F, S, S}));
+  PlannerParams p;
+  p.sensing = sensing(0.0, 5.0, 85.0);
+  const double reach = 0.5 * 5.0 * 5.0 * std::numbers::pi;  // no view sees more than half the disc of R beyond it
+  p.candidates.min_gain_m2 = reach;
+  NbvPlanner strict(p);
+  const Plan done = strict.plan(f, {1.0, 1.0});
+  EXPECT_EQ(done.status, PlanStatus::kComplete);
+  ASSERT_EQ(done.closed.size(), 1U);
+  EXPECT_EQ(done.closed[0].reason, ClosedReason::kNegligibleGain);
+  EXPECT_NEAR(done.closed[0].a.x, 8.0, 1e-3);
+  EXPECT_NEAR(core::norm(done.closed[0].b - done.closed[0].a), 2.0, 1e-3);
+  p.candidates.min_gain_m2 = 1.0;
+  NbvPlanner usual(p);
+  const Plan go = usual.plan(f, {1.0, 1.0});
+  ASSERT_EQ(go.status, PlanStatus::kGoal);
+  EXPECT_GE(go.gain_m2, 1.0);
+  EXPECT_LT(go.gain_m2, reach);
+}
+
 TEST(NbvPlanner, SamplesFindTheOneOpenWindowOfALargeRegion) {
   // A 60 m square hall, walled but for a 1 m window in its right wall at y in [0, 1];
   // robot at the left. With R = 5 m only ~1 % of the hall sees the window, so 20
