@@ -5,6 +5,8 @@
 # (tests/offboard/nbv/planner_config_test.cpp checks they agree). Every key is
 # optional; unknown keys are errors.
 
+strategy: nbv                   # the next position's planner: nbv, or a frontier baseline (nearest-frontier, explore-lite)
+
 sensing:                        # the planner's model of the sensor (r, R, eta); a 360 deg view
   file: sensing.yaml            # declared once (its fov_rad is not used: a view is 360 deg)
 

@@ -1,5 +1,6 @@
-// nbvscout: offline inspection of the onboard pipeline (fit, layout,
-// bench-explore). Exit status: 0 done; 1 an input cannot be read or used (a
+// nbvscout: offline inspection of the onboard pipeline (fit, layout; the
+// exploration benchmark is sim/explore_bench's nbvscout-bench-explore).
+// Exit status: 0 done; 1 an input cannot be read or used (a
 // log, a floor plan) or an output cannot be written, or an unexpected error;
 // 2 bad options or configuration, or an output that is one of the inputs;
 // 3 the log had bad lines or skipped scans, or no scans at all. No input ends
@@ -9,7 +10,6 @@
 #include <iostream>
 #include <new>
 
-#include "offboard/cli/bench_explore_command.hpp"
 #include "offboard/cli/fit_command.hpp"
 #include "offboard/cli/layout_command.hpp"
 
@@ -22,8 +22,6 @@ int run(int argc, char** argv) {
   CLI::App* fit_cmd = nbvscout::cli::add_fit_command(app, fit);
   nbvscout::cli::LayoutOptions layout;
   CLI::App* layout_cmd = nbvscout::cli::add_layout_command(app, layout);
-  nbvscout::cli::BenchExploreOptions bench;
-  CLI::App* bench_cmd = nbvscout::cli::add_bench_explore_command(app, bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -31,7 +29,6 @@ int run(int argc, char** argv) {
   }
   if (fit_cmd->parsed()) return nbvscout::cli::run_fit(fit, std::cerr);
   if (layout_cmd->parsed()) return nbvscout::cli::run_layout(layout, std::cerr);
-  if (bench_cmd->parsed()) return nbvscout::cli::run_bench_explore(bench, std::cerr);
   return 2;
 }
 

@@ -1,6 +1,7 @@
 #include "offboard/explorer/exploration_session.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -55,6 +56,8 @@ ExplorationSession::ExplorationSession(const ExplorerParams& params, const layou
       planner_params_(planner),
       builder_(layout),
       planner_(planner),
+      frontier_(planner, planner.strategy == nbv::Strategy::kExploreLite ? nbv::FrontierStrategy::kExploreLite
+                                                                         : nbv::FrontierStrategy::kNearest),
       relocaliser_(relocalisation_params(layout.align, params)) {}
 
 bool ExplorationSession::relocalising() const noexcept {
@@ -367,7 +370,12 @@ void ExplorationSession::plan(double t, core::Vec2 from, Output& out) {
     complete("max-views", out);
     return;
   }
-  const nbv::Plan p = planner_.plan(builder_.model().region, from, avoid_);
+  const auto t0 = std::chrono::steady_clock::now();
+  const nbv::Plan p = planner_params_.strategy == nbv::Strategy::kNbv
+                          ? planner_.plan(builder_.model().region, from, avoid_)
+                          : frontier_.plan(builder_.model().region, from, avoid_);
+  last_plan_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++plans_;
   if (p.status == nbv::PlanStatus::kComplete) {
     complete("complete", out);
     return;

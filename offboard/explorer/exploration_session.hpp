@@ -9,7 +9,8 @@
 //     odometry increment since its model), aligned and merged
 //     (LayoutBuilder::add_at), and its estimate kept;
 //   -> Planning: NbvPlanner on F from the robot's estimated position,
-//     avoiding past sensing positions and failed goals; the termination
+//     avoiding past sensing positions and failed goals (or a frontier
+//     baseline, FrontierPlanner, when the planner's strategy says so); the termination
 //     test, no candidate or max_views ends in Complete (kStop sent);
 //   -> Driving: the waypoint path is carried from F's frame into the
 //     robot's odometry frame by T = odometry(sensor) * estimate(sensor)^-1
@@ -75,6 +76,7 @@
 #include "offboard/layout/layout_builder.hpp"
 #include "offboard/layout/layout_params.hpp"
 #include "offboard/layout/model_aligner.hpp"
+#include "offboard/nbv/frontier_planner.hpp"
 #include "offboard/nbv/nbv_planner.hpp"
 #include "offboard/nbv/planner_params.hpp"
 
@@ -117,6 +119,9 @@ class ExplorationSession {
   // The remaining path in F's frame.
   [[nodiscard]] std::vector<core::Vec2> path() const;
   [[nodiscard]] const std::vector<nbv::ScoredCandidate>& candidates() const noexcept { return planner_.scored(); }
+  // Planning steps taken so far and the wall time of the latest (s).
+  [[nodiscard]] std::uint32_t plans() const noexcept { return plans_; }
+  [[nodiscard]] double last_plan_s() const noexcept { return last_plan_s_; }
   // The robot (centre and heading) in F's frame, from the latest Status.
   [[nodiscard]] core::Pose2 robot_pose() const noexcept;
   // F's frame to the odometry frame (identity before the first model).
@@ -157,6 +162,9 @@ class ExplorationSession {
   nbv::PlannerParams planner_params_;
   layout::LayoutBuilder builder_;
   nbv::NbvPlanner planner_;
+  nbv::FrontierPlanner frontier_;  // used instead of planner_ when planner_params_.strategy is a baseline
+  std::uint32_t plans_ = 0;
+  double last_plan_s_ = 0.0;
 
   Phase phase_ = Phase::kWaitingForRobot;
   Phase resume_phase_ = Phase::kSensing;  // what the first connection starts

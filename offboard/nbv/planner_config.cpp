@@ -13,9 +13,14 @@ using P = PlannerParams;
 
 constexpr yaml_config::Range kAny{};
 
+constexpr std::array<yaml_config::Choice, 3> kStrategies{{{"nbv", static_cast<int>(Strategy::kNbv)},
+                                                          {"nearest-frontier", static_cast<int>(Strategy::kNearestFrontier)},
+                                                          {"explore-lite", static_cast<int>(Strategy::kExploreLite)}}};
+
 // planner.yaml; every key optional (the structs' initialisers are the
 // defaults); the ranges are validate()'s, after the read.
-constexpr std::array<yaml_config::Field<P>, 23> kFields{
+constexpr std::array<yaml_config::Field<P>, 24> kFields{
+    field<&P::strategy>("strategy", "", kAny, "who picks the next position: nbv, nearest-frontier or explore-lite", kStrategies),
     field<&P::sensing, &PlannerSensing::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: not used (a view is 360 deg)"),
     field<&P::sensing, &PlannerSensing::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
     field<&P::sensing, &PlannerSensing::max_range_m>("sensing.max_range_m", "m", kAny, "R: longest return trusted"),

@@ -5,6 +5,9 @@
 namespace nbvscout::nbv {
 
 std::string_view validate(const PlannerParams& p) noexcept {
+  if (p.strategy != Strategy::kNbv && p.strategy != Strategy::kNearestFrontier && p.strategy != Strategy::kExploreLite) {
+    return "strategy must be nbv, nearest-frontier or explore-lite";
+  }
   const PlannerSensing& s = p.sensing;
   if (!(s.min_range_m >= 0.0 && s.max_range_m > s.min_range_m && s.max_range_m <= 1000.0)) {
     return "sensing: need 0 <= min_range_m < max_range_m <= 1000 m";

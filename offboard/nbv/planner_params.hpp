@@ -48,7 +48,24 @@ struct ExplorationParams {
   std::uint16_t beams = 361;
 };
 
+// Which planner chooses the next sensing position: the NBV planner, or one
+// of the frontier baselines (frontier_planner.hpp), all on the same F.
+enum class Strategy : std::uint8_t { kNbv, kNearestFrontier, kExploreLite };
+
+[[nodiscard]] constexpr const char* describe(Strategy s) noexcept {
+  switch (s) {
+    case Strategy::kNbv:
+      return "nbv";
+    case Strategy::kNearestFrontier:
+      return "nearest-frontier";
+    case Strategy::kExploreLite:
+      return "explore-lite";
+  }
+  return "unknown";
+}
+
 struct PlannerParams {
+  Strategy strategy = Strategy::kNbv;
   PlannerSensing sensing;
   CandidateParams candidates;
   PathParams path;

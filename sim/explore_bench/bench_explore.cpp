@@ -1,0 +1,366 @@
+#include "sim/explore_bench/bench_explore.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <ostream>
+#include <sstream>
+#include <utility>
+
+#include "offboard/cli/same_file_guard.hpp"
+#include "offboard/explorer/exploration_session.hpp"
+#include "offboard/explorer/link_model_adapter.hpp"
+#include "offboard/explorer/model_record.hpp"
+#include "offboard/layout/layout_config.hpp"
+#include "offboard/layout/millimetres.hpp"
+#include "offboard/layout/model_svg.hpp"
+#include "offboard/layout/relative_pose_error.hpp"
+#include "offboard/nbv/planner_config.hpp"
+#include "sim/explore_bench/simulated_robot.hpp"
+#include "sim/world/diff_drive_robot.hpp"
+#include "sim/world/floor_plan.hpp"
+#include "sim/world/reachable_area.hpp"
+#include "sim/world/simulated_laser.hpp"
+#include "sim/world/world_config.hpp"
+
+namespace nbvscout::explore_bench {
+
+namespace {
+
+constexpr std::uint64_t kRobotBoot = 1;       // one robot boot for the whole run
+constexpr double kSecondsPerView = 600.0;    // simulated-time budget per allowed view
+
+std::optional<core::Pose2> parse_start(const std::string& text) {
+  std::array<double, 3> v{};
+  std::istringstream in(text);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!(in >> v[i])) return std::nullopt;
+    if (i < 2 && in.get() != ',') return std::nullopt;
+  }
+  if (!in.eof() && in.peek() != std::char_traits<char>::eof()) return std::nullopt;
+  return core::Pose2{v[0], v[1], v[2]};
+}
+
+std::optional<nbv::Strategy> parse_strategy(const std::string& s) {
+  if (s == "nbv") return nbv::Strategy::kNbv;
+  if (s == "nearest-frontier") return nbv::Strategy::kNearestFrontier;
+  if (s == "explore-lite") return nbv::Strategy::kExploreLite;
+  return std::nullopt;
+}
+
+// F's rings in the map frame: F's frame is the odometry frame, whose origin is the power-on pose `start`.
+std::vector<world::Ring> region_rings(const layout::SafeRegion& region, const core::Pose2& start) {
+  std::vector<world::Ring> out;
+  for (const layout::LabelledRing& ring : region.rings) {
+    world::Ring r;
+    for (const ClipperLib::IntPoint& p : ring.path) r.push_back(start.apply(core::Vec2{layout::to_m(p.X), layout::to_m(p.Y)}));
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace
+
+void add_bench_explore_options(CLI::App& app, BenchExploreOptions& o) {
+  app.add_option("--map", o.map, "floor plan: ROS map_server YAML or HouseExpo JSON")->required()->check(CLI::ExistingFile);
+  app.add_option("--strategy", o.strategy, "nbv, nearest-frontier or explore-lite (default: the planner config's strategy)")
+      ->check(CLI::IsMember({"nbv", "nearest-frontier", "explore-lite"}));
+  app.add_option("--start", o.start, "start pose x,y,yaw (m, m, rad); default: the map's suggested start");
+  app.add_option("--seed", o.seed, "seed of the planner's sampler and the laser noise");
+  app.add_option("--out", o.out, "report JSON");
+  app.add_option("--svg", o.svg, "drawing of the final layout");
+  app.add_option("--world-config", o.world_config, "world YAML (default: built-in = config/world.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--layout-config", o.layout_config, "layout YAML (default: built-in = config/layout.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--planner-config", o.planner_config, "planner YAML (default: built-in = config/planner.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--max-range-m", o.max_range_m, "R for the laser, the layout and the planner (m)");
+  app.add_option("--incidence-rad", o.incidence_rad, "eta for the laser, the layout and the planner (rad)");
+  app.add_option("--max-views", o.max_views, "stop after this many 360 deg views");
+}
+
+int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExploreSummary* summary) {
+  const char* const me = "nbvscout-bench-explore: ";
+  if (const std::string e = cli::output_overwrites_input({{"--map", o.map},
+                                                          {"--world-config", o.world_config},
+                                                          {"--layout-config", o.layout_config},
+                                                          {"--planner-config", o.planner_config}},
+                                                         {{"--out", o.out}, {"--svg", o.svg}});
+      !e.empty()) {
+    log << me << e << "\n";
+    return 2;
+  }
+  std::string error;
+  world::WorldConfig wc;
+  if (!o.world_config.empty()) {
+    const std::optional<world::WorldConfig> c = world::load_world_config(o.world_config, error);
+    if (!c) {
+      log << me << error << "\n";
+      return 2;
+    }
+    wc = *c;
+  }
+  layout::LayoutConfig lc;
+  if (!o.layout_config.empty()) {
+    const std::optional<layout::LayoutConfig> c = layout::load_layout_config(o.layout_config, error);
+    if (!c) {
+      log << me << error << "\n";
+      return 2;
+    }
+    lc = *c;
+  }
+  nbv::PlannerParams pp;
+  if (!o.planner_config.empty()) {
+    const std::optional<nbv::PlannerParams> c = nbv::load_planner_config(o.planner_config, error);
+    if (!c) {
+      log << me << error << "\n";
+      return 2;
+    }
+    pp = *c;
+  }
+  if (!o.strategy.empty()) {
+    const std::optional<nbv::Strategy> s = parse_strategy(o.strategy);
+    if (!s) {
+      log << me << "--strategy must be nbv, nearest-frontier or explore-lite\n";
+      return 2;
+    }
+    pp.strategy = *s;
+  }
+  if (o.max_range_m) {
+    wc.laser.max_range_m = *o.max_range_m;
+    pp.sensing.max_range_m = *o.max_range_m;
+  }
+  if (o.incidence_rad) {
+    wc.laser.incidence_limit_rad = *o.incidence_rad;
+    lc.layout.sensing.max_incidence_rad = *o.incidence_rad;
+    pp.sensing.max_incidence_rad = *o.incidence_rad;
+  }
+  if (o.seed) {
+    wc.laser.seed = *o.seed;
+    pp.candidates.seed = *o.seed;
+  }
+  if (o.max_views) pp.exploration.max_views = *o.max_views;
+  lc.layout.sensing.fov_rad = wc.laser.field_of_view_rad;
+  lc.layout.sensing.min_range_m = wc.laser.min_range_m;
+  lc.layout.sensing.max_range_m = wc.laser.max_range_m;
+  pp.sensing.min_range_m = wc.laser.min_range_m;
+  pp.path.robot_radius_m = wc.robot_radius_m;
+  if (const world::LaserParamError e = world::validate(wc.laser); e != world::LaserParamError::kOk) {
+    log << me << world::describe(e) << "\n";
+    return 2;
+  }
+  if (const std::string_view e = layout::validate(lc.layout); !e.empty()) {
+    log << me << e << "\n";
+    return 2;
+  }
+  if (const std::string_view e = nbv::validate(pp); !e.empty()) {
+    log << me << e << "\n";
+    return 2;
+  }
+  // The NBV process's explorer section: its defaults (config/offboard.yaml),
+  // max_views from the planner's exploration.max_views as offboard_config
+  // takes it, the sensor mount the world's.
+  explorer::ExplorerParams ep;
+  ep.max_views = pp.exploration.max_views;
+  ep.sensor_mount = wc.sensor_mount;
+  if (const std::string_view e = explorer::validate(ep); !e.empty()) {
+    log << me << e << "\n";
+    return 2;
+  }
+
+  std::optional<world::FloorPlan> plan = world::FloorPlan::load(o.map, wc.map, error);
+  if (!plan) {
+    log << me << error << "\n";
+    return 1;
+  }
+  core::Pose2 start;
+  if (!o.start.empty()) {
+    const std::optional<core::Pose2> s = parse_start(o.start);
+    if (!s) {
+      log << me << "--start must be x,y,yaw (got '" << o.start << "')\n";
+      return 2;
+    }
+    start = *s;
+  } else {
+    const std::optional<core::Vec2> s = world::suggest_start(*plan, wc.robot_radius_m, 0.5 * wc.laser.max_range_m);
+    if (!s) {
+      log << me << "the robot fits nowhere in " << o.map.string() << "\n";
+      return 1;
+    }
+    start = {s->x, s->y, 0.0};
+  }
+  const std::optional<world::ReachableArea> truth =
+      world::ReachableArea::compute(*plan, {start.x, start.y}, wc.robot_radius_m, error);
+  if (!truth) {
+    log << me << error << "\n";
+    return 1;
+  }
+  world::DiffDriveRobot body(*plan, wc.robot_radius_m);
+  if (body.place(start) != world::PlaceStatus::kOk) {
+    log << me << "the robot does not fit at the start " << start.x << "," << start.y << "\n";
+    return 1;
+  }
+  world::SimulatedLaser laser(plan->index(), wc.laser);
+  SimulatedRobotParams rp;
+  rp.fit = lc.fit;
+  rp.sensing = app::SensingModel{wc.laser.min_range_m, wc.laser.max_range_m, wc.laser.incidence_limit_rad};
+  rp.sensor_mount = wc.sensor_mount;
+  rp.fov_rad = wc.laser.field_of_view_rad;
+  rp.beams = pp.exploration.beams;
+  SimulatedRobot robot(body, laser, rp);
+
+  explorer::ExplorationSession session(ep, lc.layout, pp);
+  explorer::LinkModelAdapter adapter(lc.layout.local, ep.beam_increment_rad);
+  auto model = std::make_unique<link::LocalModel>();
+  layout::LocalModel local;
+  std::vector<std::uint8_t> bytes;
+
+  BenchExploreSummary s;
+  std::vector<double> plan_s;
+  std::uint32_t plans_seen = 0;
+  std::uint32_t command_id = 0;
+  explorer::Output out;
+  RobotOutput robot_out;
+  // The session's output: commands to the robot, views done to the report.
+  const auto handle = [&]() {
+    if (session.plans() != plans_seen) {
+      plans_seen = session.plans();
+      plan_s.push_back(session.last_plan_s());
+    }
+    for (link::Command c : out.commands) {
+      c.command_id = ++command_id;  // as the LinkServer numbers them
+      robot.command(c);
+    }
+    for (const explorer::ViewDone& v : out.views_done) {
+      ++s.views;
+      const core::Pose2 odom = robot.odometry();
+      s.pose_error_max_m = std::max(s.pose_error_max_m, core::norm(v.position - odom.translation()));
+      s.positions.push_back(body.pose().translation());
+      s.sensing_positions.push_back(v.position);
+      s.coverage = truth->fraction_inside(region_rings(session.model().region, start));
+      s.curve.push_back({static_cast<double>(s.views), v.path_m, s.coverage});
+    }
+    out.clear();
+  };
+  session.on_connected(0.0, kRobotBoot, out);
+  handle();
+  const double budget_s = kSecondsPerView * static_cast<double>(ep.max_views);
+  s.stop = "timeout";
+  while (!session.finished() && robot.time_s() < budget_s) {
+    robot_out.clear();
+    const std::uint32_t collisions = robot.collisions();
+    robot.step(robot_out);
+    const double t = robot.time_s();
+    if (robot.collisions() != collisions) {
+      log << me << "collision at view " << s.views << " at " << body.pose().x << "," << body.pose().y << " (t " << t
+          << " s) driving to " << (session.goal() ? session.goal()->x : 0.0) << ","
+          << (session.goal() ? session.goal()->y : 0.0) << " (F's frame)\n";
+    }
+    for (const link::LocalModel& sent : robot_out.models) {
+      // What nbvscout-nbv does with a received model: the journal's bytes
+      // decoded, converted by the adapter, handed to the session.
+      std::uint64_t boot = 0;
+      if (!explorer::encode_model_record(kRobotBoot, sent, bytes, error) ||
+          !explorer::decode_model_record(bytes, boot, *model, error)) {
+        log << me << "model " << sent.model_seq << ": " << error << " (left out)\n";
+        continue;
+      }
+      if (!adapter.convert(*model, local)) {
+        if (model->view_stop != 0) {
+          log << me << "model " << model->model_seq << ": its sensing model is not usable (left out)\n";
+          continue;
+        }
+        local = layout::LocalModel{};
+      }
+      session.on_model(t, explorer::ModelEvent{model->model_seq, model->view_stop, model->odometry, &local, boot}, out);
+      handle();
+    }
+    for (const link::Status& st : robot_out.statuses) {
+      session.on_status(t, explorer::StatusEvent{st.odometry, st.state, st.faults}, out);
+      handle();
+    }
+    session.on_tick(t, out);
+    handle();
+  }
+  if (session.finished()) {
+    s.stop = session.stop_reason();
+  } else {
+    log << me << "simulated-time budget spent in phase " << explorer::describe(session.phase()) << ": "
+        << session.message() << "\n";
+  }
+  s.simulated_s = robot.time_s();
+  s.path_m = session.path_m();
+  s.collisions = robot.collisions();
+  s.protective_stops = robot.protective_stops();
+  if (!plan_s.empty()) s.plan_ms_p95 = layout::error_stats(plan_s).p95 * 1e3;
+
+  const auto points = [](const std::vector<core::Vec2>& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const core::Vec2& p : v) a.push_back({p.x, p.y});
+    return a;
+  };
+  nlohmann::json report;
+  report["map"] = o.map.filename().string();
+  report["strategy"] = nbv::describe(pp.strategy);
+  report["views"] = s.views;
+  report["path_m"] = s.path_m;
+  report["coverage"] = s.coverage;
+  report["curve"] = s.curve;
+  report["positions"] = points(s.positions);
+  report["sensing_positions"] = points(s.sensing_positions);
+  report["plan_ms_p95"] = s.plan_ms_p95;
+  report["collisions"] = s.collisions;
+  report["protective_stops"] = s.protective_stops;
+  report["stop"] = s.stop;
+  report["pose_error_max_m"] = s.pose_error_max_m;
+  report["simulated_s"] = s.simulated_s;
+  report["start"] = {start.x, start.y, start.theta};
+  report["max_range_m"] = wc.laser.max_range_m;
+  report["incidence_rad"] = wc.laser.incidence_limit_rad;
+  report["views_to_95"] = nullptr;
+  report["path_m_to_95"] = nullptr;
+  for (const std::vector<double>& c : s.curve) {
+    if (c[2] >= 0.95) {
+      report["views_to_95"] = c[0];
+      report["path_m_to_95"] = c[1];
+      break;
+    }
+  }
+  log << "bench-explore " << report["map"].get<std::string>() << " " << nbv::describe(pp.strategy) << ": " << s.views
+      << " views, " << s.path_m << " m, coverage " << s.coverage << ", plan p95 " << s.plan_ms_p95
+      << " ms, collisions " << s.collisions << ", protective stops " << s.protective_stops << ", stop " << s.stop << ", max pose error " << s.pose_error_max_m
+      << " m, simulated " << s.simulated_s << " s\n";
+  bool io_ok = true;
+  if (!o.out.empty()) {
+    std::ofstream f(o.out);
+    if (f) f << report.dump(1) << "\n";
+    if (!f) {
+      log << me << "cannot write " << o.out.string() << "\n";
+      io_ok = false;
+    }
+  }
+  if (!o.svg.empty()) {
+    std::ofstream f(o.svg);
+    if (f) layout::write_svg(session.model(), f);
+    if (!f) {
+      log << me << "cannot write " << o.svg.string() << "\n";
+      io_ok = false;
+    }
+  }
+  const int code = s.collisions > 0 ? 1 : (io_ok ? 0 : 1);
+  if (summary != nullptr) {
+    s.region = session.model().region;
+    s.position = session.robot_pose().translation();
+    s.visited = session.visited();
+    for (const core::Vec2& g : session.failed_goals()) s.visited.push_back(g);
+    *summary = std::move(s);
+  }
+  return code;
+}
+
+}  // namespace nbvscout::explore_bench

@@ -1,0 +1,91 @@
+// `nbvscout-bench-explore`: one exploration run of a simulated floor plan
+// through the production loop, in fast mode (no real-time pacing). The
+// NBV process's own ExplorationSession (offboard/explorer) plans, drives
+// and merges; the robot is SimulatedRobot (the onboard View360,
+// PathFollower, VelocityLimiter, fitter and wire conversion on a
+// DiffDriveRobot and a SimulatedLaser, collisions counted). Each model the
+// robot sends goes through the wire and journal encoding and
+// LinkModelAdapter, and each Status becomes a StatusEvent, exactly as
+// nbvscout-nbv does (offboard/nbv_app); the session's commands go back to
+// the robot; time advances by the robot's 20 ms control cycle, and the
+// session gets on_tick every cycle. The run ends when the session does
+// (its stop reason: complete, no-candidate, max-views, stuck), or after
+// a simulated-time budget (600 s per allowed view: "timeout").
+//
+// The planner's strategy (--strategy, else planner.yaml's `strategy`)
+// picks NbvPlanner or a frontier baseline inside the session. The
+// sensor's r, R and eta are the laser's (config/world.yaml) and go to the
+// robot's sensing model, the layout and the planner alike; --max-range-m
+// and --incidence-rad set them all. Coverage is ReachableArea::
+// fraction_inside(F) after each view. The JSON report: map, strategy,
+// views, path_m (the session's odometry path), coverage, curve [[views,
+// path_m, coverage], ...], positions (true x, y of each view, map frame),
+// sensing_positions (the session's view positions in F, whose frame is
+// the odometry frame at power-on, as nbvscout-nbv's report has them),
+// plan_ms_p95 (wall time of the session's planning steps), collisions,
+// protective_stops,
+// views_to_95 / path_m_to_95 (first curve point with coverage >= 0.95,
+// null if never), stop, pose_error_max_m (largest distance between a
+// view's estimate and the truth), start, max_range_m, incidence_rad.
+//
+// Memory: the floor plan, the session (layout and planner indexes) and one
+// record per view. Complexity: per control cycle O(1) plus the session's
+// tick; per view stop one ray-cast scan, fit, adapter cast and layout
+// step; per view one coverage clip and one plan.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/vec2.hpp"
+#include "offboard/layout/safe_region.hpp"
+
+namespace nbvscout::explore_bench {
+
+struct BenchExploreOptions {
+  std::filesystem::path map;
+  std::string strategy;                  // nbv | nearest-frontier | explore-lite; empty: the planner config's
+  std::string start;                     // "x,y,yaw" (m, m, rad); empty: the map's suggested start
+  std::optional<std::uint64_t> seed;     // planner sampler and laser noise; default: the configs'
+  std::filesystem::path out;             // report JSON (optional)
+  std::filesystem::path svg;             // final layout drawing (optional)
+  std::filesystem::path world_config;    // optional: built-in defaults = config/world.yaml
+  std::filesystem::path layout_config;   // optional: built-in defaults = config/layout.yaml
+  std::filesystem::path planner_config;  // optional: built-in defaults = config/planner.yaml
+  std::optional<double> max_range_m;     // overrides R of the laser, layout and planner
+  std::optional<double> incidence_rad;   // overrides eta of the laser, layout and planner
+  std::optional<std::uint32_t> max_views;
+};
+
+struct BenchExploreSummary {
+  std::size_t views = 0;
+  double path_m = 0.0;
+  double coverage = 0.0;
+  double plan_ms_p95 = 0.0;
+  std::uint32_t collisions = 0;
+  std::uint32_t protective_stops = 0;  // the simulated robot's onboard protective stop engaged
+  double pose_error_max_m = 0.0;  // largest distance between the layout's and the simulator's robot position
+  std::string stop;               // why the run ended
+  std::vector<std::vector<double>> curve;
+  std::vector<core::Vec2> positions;          // true view positions, map frame
+  std::vector<core::Vec2> sensing_positions;  // the session's view positions, F's frame
+  double simulated_s = 0.0;
+  layout::SafeRegion region;       // F when the run ended (the planner's input)
+  core::Vec2 position;             // the robot's last position estimate in F's frame
+  std::vector<core::Vec2> visited; // sensing positions and given-up goals, in F's frame
+};
+
+void add_bench_explore_options(CLI::App& app, BenchExploreOptions& options);
+
+// Runs it; the process exit code (0 done, 1 a collision or an input that
+// cannot be used, 2 a bad option or config). Messages go to `log`.
+[[nodiscard]] int run_bench_explore(const BenchExploreOptions& options, std::ostream& log,
+                                    BenchExploreSummary* summary = nullptr);
+
+}  // namespace nbvscout::explore_bench
