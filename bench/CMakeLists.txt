@@ -57,11 +57,11 @@ add_executable(journal_bench journal_bench.cpp)
 nbvscout_defaults(journal_bench)
 target_link_libraries(journal_bench PRIVATE nbvscout_journal nbvscout_link benchmark::benchmark)
 
-# nbv_planner_bench: one NbvPlanner::plan step on a model built by bench-explore
+# nbv_planner_bench: one NbvPlanner::plan step on a model built by nbvscout-bench-explore
 # (office, and hospital_section from NBVSCOUT_DATA_DIR); mean/p95/max in ms.
 add_executable(nbv_planner_bench nbv_planner_bench.cpp)
 nbvscout_defaults(nbv_planner_bench)
-target_link_libraries(nbv_planner_bench PRIVATE nbvscout_cli_commands benchmark::benchmark)
+target_link_libraries(nbv_planner_bench PRIVATE nbvscout_explore_bench benchmark::benchmark)
 target_compile_definitions(nbv_planner_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_DATA_DIR}"
                                                      NBVSCOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,6 +1,6 @@
 // One next-best-view planning step (NbvPlanner::plan) on a building-size
-// model. The model is built by `nbvscout bench-explore` itself (simulated
-// laser, onboard fitter, layout alignment and merge) on a floor plan, run
+// model. The model is built by `nbvscout-bench-explore` itself (the
+// production loop: simulated robot, onboard fitter, ExplorationSession) on a floor plan, run
 // for `views` 360 deg views with the nbv strategy and stopped before the
 // next plan; that F, robot position and visited set are then planned on
 // again and again, each iteration with a fresh planner (so nothing is
@@ -21,12 +21,12 @@
 #include <utility>
 #include <vector>
 
-#include "offboard/cli/bench_explore_command.hpp"
+#include "sim/explore_bench/bench_explore.hpp"
 #include "offboard/nbv/nbv_planner.hpp"
 
 namespace {
 
-namespace cli = nbvscout::cli;
+namespace cli = nbvscout::explore_bench;
 namespace nbv = nbvscout::nbv;
 
 std::filesystem::path map_path(std::int64_t map) {

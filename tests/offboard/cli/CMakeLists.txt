@@ -1,5 +1,5 @@
-# The offline nbvscout command: layout (unit, and on the real logs: data),
-# bench-explore, and the fit command run as a process.
+# The offline nbvscout command: layout (unit, and on the real logs: data)
+# and the fit command run as a process.
 nbvscout_test(layout_cli_tests
   SOURCES cli_test.cpp
   DEPS nbvscout_cli_commands
@@ -8,11 +8,6 @@ nbvscout_test(layout_data_tests
   SOURCES layout_data_test.cpp
   DEPS nbvscout_cli_commands
   LABELS data)
-nbvscout_test(nbv_explore_tests
-  SOURCES bench_explore_test.cpp
-  DEPS nbvscout_cli_commands
-  LABELS unit
-  TIMEOUT 120)
 nbvscout_test(fit_command_test SOURCES fit_command_test.cpp
   DEPS nbvscout_carmen nlohmann_json::nlohmann_json)
 target_compile_definitions(fit_command_test PRIVATE NBVSCOUT_CLI="$<TARGET_FILE:nbvscout>")

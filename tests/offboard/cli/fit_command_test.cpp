@@ -226,19 +226,6 @@ TEST_F(FitCommand, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
   EXPECT_EQ(read_all(config), config_text);
 }
 
-TEST_F(FitCommand, BenchExploreOutputsThatAreInputsAreRefused) {
-  const auto map = dir_ / "two_rooms.yaml";
-  std::filesystem::copy_file(NBVSCOUT_SOURCE_DIR "/sim/world/maps/two_rooms.yaml", map);
-  std::filesystem::copy_file(NBVSCOUT_SOURCE_DIR "/sim/world/maps/two_rooms.pgm", dir_ / "two_rooms.pgm");
-  const std::string text = read_all(map);
-  for (const std::string option : {"--out", "--svg"}) {
-    const CliRun r = run_cli("bench-explore --map " + map.string() + " --max-views 1 " + option + " " + map.string());
-    EXPECT_EQ(r.status, 2) << option << "\n" << r.output;
-    EXPECT_NE(r.output.find(option + " is the same file as --map"), std::string::npos) << r.output;
-    EXPECT_EQ(read_all(map), text);
-  }
-}
-
 TEST_F(FitCommand, RejectsOutOfRangeEpsilonAndMissingFile) {
   EXPECT_NE(run_cli("fit --carmen " + log_.string() + " --epsilon 5 --out /dev/null").status, 0);
   const CliRun missing = run_cli("fit --carmen /nonexistent.log.gz --out /dev/null");

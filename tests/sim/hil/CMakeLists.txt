@@ -17,12 +17,12 @@ target_compile_definitions(sim_print_config_tests PRIVATE NBVSCOUT_SIM="$<TARGET
 add_dependencies(sim_print_config_tests nbvscout-sim)
 target_include_directories(sim_print_config_tests PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support
 # The programs fed hostile inputs (floor plans, --link paths), as processes.
-if(TARGET nbvscout AND TARGET nbvscout-lms-emulator)
+if(TARGET nbvscout-bench-explore AND TARGET nbvscout-lms-emulator)
   nbvscout_test(sim_program_inputs_tests SOURCES program_inputs_test.cpp LABELS unit TIMEOUT 120)
   target_compile_definitions(sim_program_inputs_tests PRIVATE
     NBVSCOUT_SIM="$<TARGET_FILE:nbvscout-sim>"
-    NBVSCOUT_CLI="$<TARGET_FILE:nbvscout>"
+    NBVSCOUT_BENCH_EXPLORE="$<TARGET_FILE:nbvscout-bench-explore>"
     NBVSCOUT_LMS_EMULATOR="$<TARGET_FILE:nbvscout-lms-emulator>")
   target_include_directories(sim_program_inputs_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  add_dependencies(sim_program_inputs_tests nbvscout-sim nbvscout nbvscout-lms-emulator)
+  add_dependencies(sim_program_inputs_tests nbvscout-sim nbvscout-bench-explore nbvscout-lms-emulator)
 endif()

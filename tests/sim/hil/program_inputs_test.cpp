@@ -1,6 +1,6 @@
 // Hostile inputs to the programs, run as separate processes the way a user
 // runs them (issue 13): floor plans that would exhaust memory or crash
-// (bench-explore and nbvscout-sim, under a 1 GiB address-space limit so a
+// (nbvscout-bench-explore and nbvscout-sim, under a 1 GiB address-space limit so a
 // regression fails fast), and --link paths that are the user's own files
 // (nbvscout-sim and nbvscout-lms-emulator must refuse them and leave them
 // alone). No input may end a program by a signal; each gets its documented
@@ -102,9 +102,24 @@ void expect_clear_failure(const ProgramRun& run, int status, const BadMap& map) 
 TEST(ProgramInputs, BenchExploreRefusesHostileMapsWithStatus1) {
   TempDir dir;
   for (const BadMap& map : bad_maps(dir)) {
-    const ProgramRun run = run_program({NBVSCOUT_CLI, "bench-explore", "--map", map.map, "--max-views", "1"},
+    const ProgramRun run = run_program({NBVSCOUT_BENCH_EXPLORE, "--map", map.map, "--max-views", "1"},
                                        dir / "out.txt", kAddressSpace);
     expect_clear_failure(run, 1, map);
+  }
+}
+
+TEST(ProgramInputs, BenchExploreRefusesOutputsThatAreInputs) {
+  TempDir dir;
+  const std::string map = dir / "two_rooms.yaml";
+  fs::copy_file(kSource + "/sim/world/maps/two_rooms.yaml", map);
+  fs::copy_file(kSource + "/sim/world/maps/two_rooms.pgm", dir / "two_rooms.pgm");
+  const std::uintmax_t size = fs::file_size(map);
+  for (const std::string option : {"--out", "--svg"}) {
+    const ProgramRun run =
+        run_program({NBVSCOUT_BENCH_EXPLORE, "--map", map, "--max-views", "1", option, map}, dir / "out.txt");
+    EXPECT_EQ(run.exit_status, 2) << option << "\n" << run.describe();
+    EXPECT_NE(run.output.find(option + " is the same file as --map"), std::string::npos) << run.describe();
+    EXPECT_EQ(fs::file_size(map), size);
   }
 }
 

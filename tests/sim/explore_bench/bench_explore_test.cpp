@@ -1,6 +1,7 @@
-// bench-explore on the shipped office map (sim/world/maps/office.yaml): the
-// whole loop (simulated laser, fitter, layout, planner, robot) must cover
-// the reachable area without a collision, deterministically for a seed.
+// nbvscout-bench-explore on the shipped office map (sim/world/maps/office.yaml):
+// the production loop (ExplorationSession fed through the wire encoding and
+// LinkModelAdapter by the simulated robot) must cover the reachable area
+// without a collision, deterministically for a seed, with every strategy.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -10,9 +11,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "offboard/cli/bench_explore_command.hpp"
+#include "sim/explore_bench/bench_explore.hpp"
 
-namespace nbvscout::cli {
+namespace nbvscout::explore_bench {
 namespace {
 
 BenchExploreOptions office(const std::string& strategy) {
@@ -37,18 +38,26 @@ TEST(BenchExplore, NbvCoversTheOfficeWithoutCollisions) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Speed is bench-explore's own figure (plan_ms_p95, bench/), not asserted here:
   // this test also runs under AddressSanitizer, 20 to 70 times slower.
-  std::printf("[ bench-explore ] office, nbv: %zu views, coverage %.3f, %.1f s\n", s.views, s.coverage, seconds);
-  EXPECT_GE(s.coverage, 0.9) << log.str();
+  std::printf("[ bench-explore ] office, nbv: %zu views, %.1f m, coverage %.3f, stop %s, %.0f s simulated in %.1f s\n",
+              s.views, s.path_m, s.coverage, s.stop.c_str(), s.simulated_s, seconds);
+  EXPECT_GT(s.coverage, 0.95) << log.str();
   EXPECT_EQ(s.collisions, 0U) << log.str();
+  EXPECT_NE(s.stop, "timeout") << log.str();
+  EXPECT_GT(s.simulated_s, 10.0 * seconds) << "no real-time pacing";
   ASSERT_EQ(s.curve.size(), s.views);
   for (std::size_t i = 1; i < s.curve.size(); ++i) EXPECT_GE(s.curve[i][1], s.curve[i - 1][1]);  // path grows
   std::ifstream in(o.out);
   const nlohmann::json r = nlohmann::json::parse(in);
-  for (const char* key : {"map", "strategy", "views", "path_m", "coverage", "curve", "positions", "plan_ms_p95",
-                          "collisions"}) {
+  for (const char* key : {"map", "strategy", "views", "path_m", "coverage", "curve", "positions", "sensing_positions",
+                          "plan_ms_p95", "collisions", "stop", "pose_error_max_m", "views_to_95", "path_m_to_95",
+                          "start", "max_range_m", "incidence_rad"}) {
     EXPECT_TRUE(r.contains(key)) << key;
   }
   EXPECT_EQ(r["positions"].size(), s.views);
+  EXPECT_EQ(r["sensing_positions"].size(), s.views);
+  // The first view is taken where the robot powered on: F's origin.
+  EXPECT_NEAR(r["sensing_positions"][0][0].get<double>(), 0.0, 0.05);
+  EXPECT_NEAR(r["positions"][0][0].get<double>(), 2.0, 1e-9);
   EXPECT_EQ(r["strategy"], "nbv");
   std::filesystem::remove(o.out);
 }
@@ -62,6 +71,7 @@ TEST(BenchExplore, DeterministicForASeed) {
   ASSERT_EQ(run_bench_explore(o, log, &a), 0) << log.str();
   ASSERT_EQ(run_bench_explore(o, log, &b), 0) << log.str();
   EXPECT_EQ(a.curve, b.curve);
+  EXPECT_EQ(a.positions.size(), b.positions.size());
 }
 
 TEST(BenchExplore, BaselinesRunWithTheSameSensor) {
@@ -71,8 +81,10 @@ TEST(BenchExplore, BaselinesRunWithTheSameSensor) {
     std::ostringstream log;
     BenchExploreSummary s;
     EXPECT_EQ(run_bench_explore(o, log, &s), 0) << strategy << ": " << log.str();
-    EXPECT_EQ(s.collisions, 0U);
+    EXPECT_EQ(s.collisions, 0U) << strategy << ": " << log.str();
+    ASSERT_FALSE(s.curve.empty()) << strategy;
     EXPECT_GT(s.coverage, s.curve.front()[2]) << strategy;  // moving saw more than the first view
+    EXPECT_NE(log.str().find(strategy), std::string::npos) << "the session planned with " << strategy;
   }
 }
 
@@ -88,4 +100,4 @@ TEST(BenchExplore, BadInputIsReported) {
 }
 
 }  // namespace
-}  // namespace nbvscout::cli
+}  // namespace nbvscout::explore_bench
