@@ -456,6 +456,9 @@ bool NbvProcess::write_outputs(const std::string& ended) {
   r["wall_time_s"] = now();
   r["collisions"] = nullptr;  // unknown here: the simulator reports them
   r["failed_goals"] = session_->failed_goals().size();
+  nlohmann::json sensing = nlohmann::json::array();  // each 360 deg view's robot position, F's frame
+  for (const core::Vec2& p : session_->visited()) sensing.push_back({p.x, p.y});
+  r["sensing_positions"] = sensing;
   r["robot_boots"] = session_->robot_boots();
   r["relocalisations"] = session_->relocalisations();
   r["relocalisation_failures"] = session_->relocalisation_failures();

@@ -16,6 +16,12 @@ nbvscout_test(e2e_hil_tests
   DEPS nbvscout_e2e_rig nbvscout_test_tcp_proxy
   LABELS e2e TIMEOUT 320)
 
+# The benchmark and the HIL run choose the same sensing positions (issue 16).
+nbvscout_test(e2e_bench_agreement_tests
+  SOURCES hil_bench_agreement_test.cpp
+  DEPS nbvscout_e2e_rig nbvscout_explore_bench
+  LABELS e2e TIMEOUT 260)
+
 nbvscout_test(e2e_protective_stop_tests
   SOURCES hil_protective_stop_test.cpp
   DEPS nbvscout_e2e_rig nbvscout_link_driver

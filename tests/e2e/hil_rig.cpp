@@ -59,10 +59,17 @@ HilRig::~HilRig() {
   }
 }
 
+void HilRig::set_sim_overrides(const std::string& yaml) {
+  std::ofstream f(dir_ / "sim.yaml");
+  f << "file: " << kSrc << "/config/sim.yaml\n" << yaml;
+  sim_config_ = (dir_ / "sim.yaml").string();
+}
+
 bool HilRig::start_sim(std::string& error) {
   char start[96];
   std::snprintf(start, sizeof start, "%.6f,%.6f,%.6f", start_.x, start_.y, start_.theta);
-  if (!sim_.start({NBVSCOUT_SIM, "--config", kSrc + "/config/sim.yaml", "--map", map_, "--start", start, "--link",
+  const std::string config = sim_config_.empty() ? kSrc + "/config/sim.yaml" : sim_config_;
+  if (!sim_.start({NBVSCOUT_SIM, "--config", config, "--map", map_, "--start", start, "--link",
                    (dir_ / "lms0").string(), "--backend", "virtual", "--interface", bus_})) {
     error = "nbvscout-sim did not start";
     return false;
@@ -74,9 +81,11 @@ bool HilRig::start_sim(std::string& error) {
   return true;
 }
 
-bool HilRig::start_nbv(Child& nbv, std::uint16_t port, std::string& error) {
-  if (!nbv.start({NBVSCOUT_NBV, "--config", (dir_ / "offboard.yaml").string(), "--link-port", std::to_string(port)},
-                 true)) {
+bool HilRig::start_nbv(Child& nbv, std::uint16_t port, std::string& error, const std::vector<std::string>& extra) {
+  std::vector<std::string> argv{NBVSCOUT_NBV, "--config", (dir_ / "offboard.yaml").string(), "--link-port",
+                                std::to_string(port)};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  if (!nbv.start(argv, true)) {
     error = "nbvscout-nbv did not start";
     return false;
   }

@@ -21,6 +21,7 @@
 #include <ostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/pose2.hpp"
 #include "core/vec2.hpp"
@@ -46,11 +47,16 @@ class HilRig {
   // The last `bytes` of each child's output, for a failed test's log.
   void print_tails(std::ostream& out, std::size_t bytes = 3000);
 
+  // Keys that override config/sim.yaml for start_sim() (YAML text, e.g.
+  // "laser:\n  range_sigma_m: 0.0\n"); written into the rig's directory.
+  void set_sim_overrides(const std::string& yaml);
   // Each returns false (with the child's output in `error`) when the child
   // did not come up in time.
   [[nodiscard]] bool start_sim(std::string& error);
-  // nbvscout-nbv on link port `port` (0: any); link_port() then tells it.
-  [[nodiscard]] bool start_nbv(Child& nbv, std::uint16_t port, std::string& error);
+  // nbvscout-nbv on link port `port` (0: any), with `extra` arguments
+  // (e.g. --max-views 3); link_port() then tells it.
+  [[nodiscard]] bool start_nbv(Child& nbv, std::uint16_t port, std::string& error,
+                               const std::vector<std::string>& extra = {});
   [[nodiscard]] bool start_onboard(std::uint16_t server_port, std::string& error);
   // SIGKILLs nbvscout-onboard and reaps it (its output so far is kept);
   // start_onboard() then starts a new one: a new robot boot. Its exit status.
@@ -97,6 +103,7 @@ class HilRig {
   core::Pose2 start_;
   std::filesystem::path dir_;
   std::string bus_;
+  std::string sim_config_;
   std::uint16_t link_port_ = 0;
   Child sim_;
   Child onboard_;
