@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 
 #include "offboard/nbv/planner_config.hpp"
@@ -12,6 +13,8 @@ TEST(PlannerConfig, ShippedFileEqualsTheDefaults) {
   const std::optional<PlannerParams> p = load_planner_config(NBVSCOUT_SOURCE_DIR "/config/planner.yaml", error);
   ASSERT_TRUE(p.has_value()) << error;
   const PlannerParams d;
+  EXPECT_EQ(p->strategy, d.strategy);
+  EXPECT_EQ(p->strategy, Strategy::kNbv);
   EXPECT_EQ(p->sensing.max_range_m, d.sensing.max_range_m);
   EXPECT_EQ(p->sensing.max_incidence_rad, d.sensing.max_incidence_rad);
   EXPECT_EQ(p->candidates.samples, d.candidates.samples);
@@ -46,6 +49,25 @@ TEST(PlannerConfig, ErrorsNameTheKey) {
   const std::optional<PlannerParams> ok = parse_planner_config("candidates: {lambda_per_m: 0.5}\n", error);
   ASSERT_TRUE(ok.has_value()) << error;
   EXPECT_EQ(ok->candidates.lambda_per_m, 0.5);
+}
+
+TEST(PlannerConfig, TheStrategyIsOneOfThePlanners) {
+  std::string error;
+  const std::optional<PlannerParams> f = parse_planner_config("strategy: nearest-frontier\n", error);
+  ASSERT_TRUE(f.has_value()) << error;
+  EXPECT_EQ(f->strategy, Strategy::kNearestFrontier);
+  const std::optional<PlannerParams> e = parse_planner_config("strategy: explore-lite\n", error);
+  ASSERT_TRUE(e.has_value()) << error;
+  EXPECT_EQ(e->strategy, Strategy::kExploreLite);
+  EXPECT_FALSE(parse_planner_config("strategy: greedy\n", error).has_value());
+  EXPECT_NE(error.find("strategy: must be one of"), std::string::npos) << error;
+  EXPECT_NE(error.find("nearest-frontier"), std::string::npos) << error;
+  PlannerParams bad;
+  bad.strategy = static_cast<Strategy>(7);
+  EXPECT_EQ(validate(bad), "strategy must be nbv, nearest-frontier or explore-lite");
+  std::ostringstream printed;
+  print_planner_config(printed, PlannerParams{}, "planner", {});
+  EXPECT_NE(printed.str().find("planner.strategy = nbv"), std::string::npos) << printed.str();
 }
 
 }  // namespace

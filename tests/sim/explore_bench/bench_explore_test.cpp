@@ -74,7 +74,12 @@ TEST(BenchExplore, DeterministicForASeed) {
   EXPECT_EQ(a.positions.size(), b.positions.size());
 }
 
-TEST(BenchExplore, BaselinesRunWithTheSameSensor) {
+TEST(BenchExplore, BaselinesRunInTheSameSession) {
+  BenchExploreOptions n = office("nbv");
+  n.max_views = 6;
+  std::ostringstream nlog;
+  BenchExploreSummary nbv;
+  ASSERT_EQ(run_bench_explore(n, nlog, &nbv), 0) << nlog.str();
   for (const char* strategy : {"nearest-frontier", "explore-lite"}) {
     BenchExploreOptions o = office(strategy);
     o.max_views = 6;
@@ -82,9 +87,12 @@ TEST(BenchExplore, BaselinesRunWithTheSameSensor) {
     BenchExploreSummary s;
     EXPECT_EQ(run_bench_explore(o, log, &s), 0) << strategy << ": " << log.str();
     EXPECT_EQ(s.collisions, 0U) << strategy << ": " << log.str();
-    ASSERT_FALSE(s.curve.empty()) << strategy;
+    ASSERT_GE(s.curve.size(), 2U) << strategy;
     EXPECT_GT(s.coverage, s.curve.front()[2]) << strategy;  // moving saw more than the first view
-    EXPECT_NE(log.str().find(strategy), std::string::npos) << "the session planned with " << strategy;
+    // The session planned with the baseline, not the NBV planner: from the
+    // same first view it goes elsewhere.
+    ASSERT_GE(nbv.sensing_positions.size(), 2U);
+    EXPECT_GT(core::norm(s.sensing_positions[1] - nbv.sensing_positions[1]), 0.05) << strategy;
   }
 }
 
