@@ -1,5 +1,5 @@
 # Next-best-view planner (offboard/nbv) and the exploration benchmark
-# (`nbvscout bench-explore --planner-config`). Units are in the key names:
+# (`nbvscout-bench-explore --planner-config`). Units are in the key names:
 # _m metres, _rad radians (degrees in the comments), _per_m 1/metre; counts
 # are plain integers. These values are the built-in defaults as well
 # (tests/offboard/nbv/planner_config_test.cpp checks they agree). Every key is
@@ -34,8 +34,6 @@ frontier:                       # the baselines' frontiers (chains of free edges
   gain_scale: 1.0
   blacklist_radius_m: 0.3       # a frontier goal this close to a past sensing position is not chosen again
 
-exploration:                    # bench-explore's loop
+exploration:                    # the NBV process (offboard.yaml) and nbvscout-bench-explore
   max_views: 60                 # 360 deg views before the run gives up
-  linear_speed_mps: 0.5         # simulated motion (only the path matters: no real-time pacing)
-  angular_speed_radps: 1.0
-  beams: 361                    # beams per 180 deg scan (0.5 deg)
+  beams: 361                    # nbvscout-bench-explore: beams of the simulated robot's 180 deg scan (0.5 deg)

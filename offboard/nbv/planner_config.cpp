@@ -19,7 +19,7 @@ constexpr std::array<yaml_config::Choice, 3> kStrategies{{{"nbv", static_cast<in
 
 // planner.yaml; every key optional (the structs' initialisers are the
 // defaults); the ranges are validate()'s, after the read.
-constexpr std::array<yaml_config::Field<P>, 24> kFields{
+constexpr std::array<yaml_config::Field<P>, 22> kFields{
     field<&P::strategy>("strategy", "", kAny, "who picks the next position: nbv, nearest-frontier or explore-lite", kStrategies),
     field<&P::sensing, &PlannerSensing::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: not used (a view is 360 deg)"),
     field<&P::sensing, &PlannerSensing::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
@@ -41,8 +41,6 @@ constexpr std::array<yaml_config::Field<P>, 24> kFields{
     field<&P::frontier, &FrontierParams::gain_scale>("frontier.gain_scale", "", kAny, "explore-lite size weight"),
     field<&P::frontier, &FrontierParams::blacklist_radius_m>("frontier.blacklist_radius_m", "m", kAny, "frontier goals this close to a past view are not chosen"),
     field<&P::exploration, &ExplorationParams::max_views>("exploration.max_views", "", kAny, "360 deg views before the run gives up"),
-    field<&P::exploration, &ExplorationParams::linear_speed_mps>("exploration.linear_speed_mps", "m/s", kAny, "simulated motion"),
-    field<&P::exploration, &ExplorationParams::angular_speed_radps>("exploration.angular_speed_radps", "rad/s", kAny, "simulated turn rate"),
     field<&P::exploration, &ExplorationParams::beams>("exploration.beams", "", kAny, "beams per 180 deg scan"),
 };
 

@@ -34,7 +34,6 @@ std::string_view validate(const PlannerParams& p) noexcept {
   if (!(f.blacklist_radius_m >= 0.0)) return "frontier.blacklist_radius_m must be >= 0 m";
   const ExplorationParams& e = p.exploration;
   if (e.max_views == 0) return "exploration.max_views must be >= 1";
-  if (!(e.linear_speed_mps > 0.0 && e.angular_speed_radps > 0.0)) return "exploration speeds must be > 0";
   if (e.beams < 2 || e.beams > 401) return "exploration.beams must be in 2..401";
   return {};
 }

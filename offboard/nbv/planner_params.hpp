@@ -43,8 +43,6 @@ struct FrontierParams {
 
 struct ExplorationParams {
   std::uint32_t max_views = 60;
-  double linear_speed_mps = 0.5;
-  double angular_speed_radps = 1.0;
   std::uint16_t beams = 361;
 };
 
