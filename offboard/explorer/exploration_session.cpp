@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace nbvscout::explorer {
 
@@ -371,13 +372,16 @@ void ExplorationSession::plan(double t, core::Vec2 from, Output& out) {
     return;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const nbv::Plan p = planner_params_.strategy == nbv::Strategy::kNbv
-                          ? planner_.plan(builder_.model().region, from, avoid_)
-                          : frontier_.plan(builder_.model().region, from, avoid_);
+  nbv::Plan p = planner_params_.strategy == nbv::Strategy::kNbv ? planner_.plan(builder_.model().region, from, avoid_)
+                                                                : frontier_.plan(builder_.model().region, from, avoid_);
   last_plan_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++plans_;
+  closed_edges_ = std::move(p.closed);
   if (p.status == nbv::PlanStatus::kComplete) {
     complete("complete", out);
+    if (!closed_edges_.empty()) {
+      message_ += " (" + std::to_string(closed_edges_.size()) + " free edges closed: no reachable position observes them)";
+    }
     return;
   }
   if (p.status != nbv::PlanStatus::kGoal) {

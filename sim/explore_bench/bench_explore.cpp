@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <numbers>
 #include <ostream>
 #include <sstream>
 #include <utility>
@@ -322,6 +323,13 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   report["start"] = {start.x, start.y, start.theta};
   report["max_range_m"] = wc.laser.max_range_m;
   report["incidence_rad"] = wc.laser.incidence_limit_rad;
+  nlohmann::json closed = nlohmann::json::array();  // as nbvscout-nbv's report.json (F's frame)
+  for (const nbv::ClosedEdge& c : session.closed_edges()) {
+    closed.push_back({{"a", {c.a.x, c.a.y}}, {"b", {c.b.x, c.b.y}}, {"length_m", core::norm(c.b - c.a)},
+                      {"reason", nbv::describe(c.reason)},
+                      {"best_incidence_deg", c.best_incidence_rad * 180.0 / std::numbers::pi}});
+  }
+  report["closed_free_edges"] = closed;
   report["views_to_95"] = nullptr;
   report["path_m_to_95"] = nullptr;
   for (const std::vector<double>& c : s.curve) {

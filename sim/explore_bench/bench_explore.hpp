@@ -26,7 +26,8 @@
 // protective_stops,
 // views_to_95 / path_m_to_95 (first curve point with coverage >= 0.95,
 // null if never), stop, pose_error_max_m (largest distance between a
-// view's estimate and the truth), start, max_range_m, incidence_rad.
+// view's estimate and the truth), start, max_range_m, incidence_rad,
+// simulated_s, closed_free_edges (the session's, as nbvscout-nbv's report).
 //
 // Memory: the floor plan, the session (layout and planner indexes) and one
 // record per view. Complexity: per control cycle O(1) plus the session's

@@ -50,7 +50,7 @@ TEST(BenchExplore, NbvCoversTheOfficeWithoutCollisions) {
   const nlohmann::json r = nlohmann::json::parse(in);
   for (const char* key : {"map", "strategy", "views", "path_m", "coverage", "curve", "positions", "sensing_positions",
                           "plan_ms_p95", "collisions", "stop", "pose_error_max_m", "views_to_95", "path_m_to_95",
-                          "start", "max_range_m", "incidence_rad"}) {
+                          "start", "max_range_m", "incidence_rad", "closed_free_edges", "protective_stops"}) {
     EXPECT_TRUE(r.contains(key)) << key;
   }
   EXPECT_EQ(r["positions"].size(), s.views);
