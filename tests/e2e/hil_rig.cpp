@@ -40,11 +40,21 @@ HilRig::HilRig(std::string map, core::Pose2 start) : map_(std::move(map)), start
   }
   ::chmod((dir_ / "link.key").c_str(), 0600);
   bus_ = "nbvscout-e2e-" + std::to_string(::getpid()) + "-" + std::to_string(rng() % 100000U);
+  write_offboard_config();
+}
+
+void HilRig::set_planner_strategy(const std::string& strategy) {
+  strategy_ = strategy;
+  write_offboard_config();
+}
+
+void HilRig::write_offboard_config() {
   std::ofstream off(dir_ / "offboard.yaml");
   off << "link:\n  file: " << kSrc << "/config/link.yaml\n  link:\n    listen_host: 127.0.0.1\n    key_file: "
       << (dir_ / "link.key").string() << "\n"
       << "layout:\n  file: " << kSrc << "/config/layout.yaml\n"
       << "planner:\n  file: " << kSrc << "/config/planner.yaml\n  path:\n    clearance_m: 0.2\n"
+      << (strategy_.empty() ? std::string() : "  strategy: " + strategy_ + "\n")
       << "explorer:\n  goal_timeout_s: 40.0\n"
       << "journal:\n  path: " << (dir_ / "journal").string() << "\n"
       << "output:\n  dir: " << (dir_ / "out").string() << "\n"

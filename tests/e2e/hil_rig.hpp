@@ -50,6 +50,8 @@ class HilRig {
   // Keys that override config/sim.yaml for start_sim() (YAML text, e.g.
   // "laser:\n  range_sigma_m: 0.0\n"); written into the rig's directory.
   void set_sim_overrides(const std::string& yaml);
+  // nbvscout-nbv's planner strategy (planner.yaml's `strategy`), before start_nbv().
+  void set_planner_strategy(const std::string& strategy);
   // Each returns false (with the child's output in `error`) when the child
   // did not come up in time.
   [[nodiscard]] bool start_sim(std::string& error);
@@ -99,11 +101,13 @@ class HilRig {
   void stop_all();
 
  private:
+  void write_offboard_config();
   std::string map_;
   core::Pose2 start_;
   std::filesystem::path dir_;
   std::string bus_;
   std::string sim_config_;
+  std::string strategy_;  // empty: planner.yaml's
   std::uint16_t link_port_ = 0;
   Child sim_;
   Child onboard_;
