@@ -1,6 +1,7 @@
 #include "offboard/explorer/exploration_session.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -56,6 +57,8 @@ ExplorationSession::ExplorationSession(const ExplorerParams& params, const layou
       planner_params_(planner),
       builder_(layout),
       planner_(planner),
+      frontier_(planner, planner.strategy == nbv::Strategy::kExploreLite ? nbv::FrontierStrategy::kExploreLite
+                                                                         : nbv::FrontierStrategy::kNearest),
       relocaliser_(relocalisation_params(layout.align, params)) {}
 
 bool ExplorationSession::relocalising() const noexcept {
@@ -368,13 +371,21 @@ void ExplorationSession::plan(double t, core::Vec2 from, Output& out) {
     complete("max-views", out);
     return;
   }
-  nbv::NbvPlanner::walls(builder_.model(), walls_);
-  nbv::Plan p = planner_.plan(builder_.model().region, from, avoid_, walls_);
+  const auto t0 = std::chrono::steady_clock::now();
+  nbv::Plan p;
+  if (planner_params_.strategy == nbv::Strategy::kNbv) {
+    nbv::NbvPlanner::walls(builder_.model(), walls_);
+    p = planner_.plan(builder_.model().region, from, avoid_, walls_);
+  } else {
+    p = frontier_.plan(builder_.model().region, from, avoid_);
+  }
+  last_plan_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++plans_;
   closed_edges_ = std::move(p.closed);
   if (p.status == nbv::PlanStatus::kComplete) {
     complete("complete", out);
     if (!closed_edges_.empty()) {
-      message_ += " (" + std::to_string(closed_edges_.size()) + " free edges closed: no reachable position observes them)";
+      message_ += " (" + std::to_string(closed_edges_.size()) + " free edges closed: unobservable, or no view adds the minimum area)";
     }
     return;
   }

@@ -5,6 +5,9 @@
 namespace nbvscout::nbv {
 
 std::string_view validate(const PlannerParams& p) noexcept {
+  if (p.strategy != Strategy::kNbv && p.strategy != Strategy::kNearestFrontier && p.strategy != Strategy::kExploreLite) {
+    return "strategy must be nbv, nearest-frontier or explore-lite";
+  }
   const PlannerSensing& s = p.sensing;
   if (!(s.min_range_m >= 0.0 && s.max_range_m > s.min_range_m && s.max_range_m <= 1000.0)) {
     return "sensing: need 0 <= min_range_m < max_range_m <= 1000 m";
@@ -32,7 +35,6 @@ std::string_view validate(const PlannerParams& p) noexcept {
   if (!(f.blacklist_radius_m >= 0.0)) return "frontier.blacklist_radius_m must be >= 0 m";
   const ExplorationParams& e = p.exploration;
   if (e.max_views == 0) return "exploration.max_views must be >= 1";
-  if (!(e.linear_speed_mps > 0.0 && e.angular_speed_radps > 0.0)) return "exploration speeds must be > 0";
   if (e.beams < 2 || e.beams > 401) return "exploration.beams must be in 2..401";
   return {};
 }

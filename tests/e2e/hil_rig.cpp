@@ -40,11 +40,21 @@ HilRig::HilRig(std::string map, core::Pose2 start) : map_(std::move(map)), start
   }
   ::chmod((dir_ / "link.key").c_str(), 0600);
   bus_ = "nbvscout-e2e-" + std::to_string(::getpid()) + "-" + std::to_string(rng() % 100000U);
+  write_offboard_config();
+}
+
+void HilRig::set_planner_strategy(const std::string& strategy) {
+  strategy_ = strategy;
+  write_offboard_config();
+}
+
+void HilRig::write_offboard_config() {
   std::ofstream off(dir_ / "offboard.yaml");
   off << "link:\n  file: " << kSrc << "/config/link.yaml\n  link:\n    listen_host: 127.0.0.1\n    key_file: "
       << (dir_ / "link.key").string() << "\n"
       << "layout:\n  file: " << kSrc << "/config/layout.yaml\n"
       << "planner:\n  file: " << kSrc << "/config/planner.yaml\n  path:\n    clearance_m: 0.2\n"
+      << (strategy_.empty() ? std::string() : "  strategy: " + strategy_ + "\n")
       << "explorer:\n  goal_timeout_s: 40.0\n"
       << "journal:\n  path: " << (dir_ / "journal").string() << "\n"
       << "output:\n  dir: " << (dir_ / "out").string() << "\n"
@@ -59,10 +69,17 @@ HilRig::~HilRig() {
   }
 }
 
+void HilRig::set_sim_overrides(const std::string& yaml) {
+  std::ofstream f(dir_ / "sim.yaml");
+  f << "file: " << kSrc << "/config/sim.yaml\n" << yaml;
+  sim_config_ = (dir_ / "sim.yaml").string();
+}
+
 bool HilRig::start_sim(std::string& error) {
   char start[96];
   std::snprintf(start, sizeof start, "%.6f,%.6f,%.6f", start_.x, start_.y, start_.theta);
-  if (!sim_.start({NBVSCOUT_SIM, "--config", kSrc + "/config/sim.yaml", "--map", map_, "--start", start, "--link",
+  const std::string config = sim_config_.empty() ? kSrc + "/config/sim.yaml" : sim_config_;
+  if (!sim_.start({NBVSCOUT_SIM, "--config", config, "--map", map_, "--start", start, "--link",
                    (dir_ / "lms0").string(), "--backend", "virtual", "--interface", bus_})) {
     error = "nbvscout-sim did not start";
     return false;
@@ -74,9 +91,11 @@ bool HilRig::start_sim(std::string& error) {
   return true;
 }
 
-bool HilRig::start_nbv(Child& nbv, std::uint16_t port, std::string& error) {
-  if (!nbv.start({NBVSCOUT_NBV, "--config", (dir_ / "offboard.yaml").string(), "--link-port", std::to_string(port)},
-                 true)) {
+bool HilRig::start_nbv(Child& nbv, std::uint16_t port, std::string& error, const std::vector<std::string>& extra) {
+  std::vector<std::string> argv{NBVSCOUT_NBV, "--config", (dir_ / "offboard.yaml").string(), "--link-port",
+                                std::to_string(port)};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  if (!nbv.start(argv, true)) {
     error = "nbvscout-nbv did not start";
     return false;
   }
