@@ -447,7 +447,7 @@ void ExplorationSession::send_path(double t, Output& out) {
   emit(out, c);
 }
 
-void ExplorationSession::fail_goal(double t, const std::string& why, Output& out) {
+void ExplorationSession::fail_goal(double t, const std::string& why, Output& out, bool look_again) {
   if (goal_) {
     SessionRecord rec;
     rec.kind = SessionRecordKind::kGoalFailed;
@@ -463,6 +463,14 @@ void ExplorationSession::fail_goal(double t, const std::string& why, Output& out
   command(out, link::CommandKind::kStop);
   if (++failed_in_row_ >= params_.max_failed_in_row) {
     complete("stuck: " + std::to_string(failed_in_row_) + " goals given up in a row", out);
+    return;
+  }
+  if (look_again) {
+    // The robot's own laser saw the path blocked where the layout says it
+    // is clear: the layout (or the robot's place in it) is off here. A new
+    // 360 deg view from where the robot stands is aligned and merged before
+    // the next plan, instead of planning again on the same model.
+    enter_sensing(t, out);
     return;
   }
   phase_ = Phase::kPlanning;
@@ -507,6 +515,7 @@ void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) 
     path_recorded_m_ = path_m_;
   }
   robot_fault_ = s.state == link::RobotState::kFault;
+  protective_stop_ = (s.faults & link::fault::kProtectiveStop) != 0;
   if (phase_ == Phase::kPlanning && !robot_fault_ && !paused_ && connected_) {
     plan(t, robot_position(), out);  // a fault held the plan back
     return;
@@ -541,6 +550,10 @@ void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) 
   }
   if ((s.state == link::RobotState::kStopped || s.state == link::RobotState::kFault) &&
       t - path_sent_t_ >= params_.stop_grace_s) {
+    if ((s.faults & link::fault::kProtectiveStop) != 0) {
+      fail_goal(t, "protective stop: the robot's laser saw the path blocked", out, true);
+      return;
+    }
     fail_goal(t, s.state == link::RobotState::kFault ? "the robot reported a fault" : "the robot stopped", out);
   }
 }
@@ -554,6 +567,18 @@ void ExplorationSession::on_tick(double t, Output& out) {
     }
     if (t - last_send_t_ >= params_.resend_period_s) send_path(t, out);
   } else if (phase_ == Phase::kSensing && t - view_started_t_ > params_.view_timeout_s) {
+    if (protective_stop_) {
+      // The robot refuses to turn: a return inside its disc. Counted as a
+      // goal given up, so that a robot wedged somewhere ends the run as stuck.
+      if (++failed_in_row_ >= params_.max_failed_in_row) {
+        complete("stuck: " + std::to_string(failed_in_row_) + " goals given up in a row", out);
+        return;
+      }
+      message_ = "the 360 deg view did not finish under the protective stop: planning from here";
+      phase_ = Phase::kPlanning;
+      if (!robot_fault_) plan(t, robot_position(), out);
+      return;
+    }
     message_ = "the 360 deg view did not finish: sent again";
     enter_sensing(t, out);
   } else if (phase_ == Phase::kRelocalising && t - view_started_t_ > params_.view_timeout_s) {

@@ -27,7 +27,11 @@
 //   -> Sensing ... Complete, or Stopped (stop()).
 // While the robot reports kFault (e.g. its drives faulted on a wall) no new
 // goal is planned; planning resumes when the fault clears. max_failed_in_row
-// goals given up in a row end the run as "stuck".
+// goals given up in a row end the run as "stuck". A goal given up because
+// the robot's protective stop holds it (Status fault kProtectiveStop: its
+// laser saw the path blocked where F is clear) is followed by a new 360 deg
+// view where the robot stands, not by a plan on the same model; a view
+// that times out while the protective stop holds counts as a goal given up.
 // Pause holds the robot (kStop) without leaving the phase; resume re-issues
 // the phase's command. Commands are never queued while the robot is gone;
 // on reconnect the phase resumes: the path is sent again, or View360 if the
@@ -149,7 +153,7 @@ class ExplorationSession {
   void start_goal(double t, core::Vec2 goal, const std::vector<core::Vec2>& path, bool user, Output& out);
   void send_path(double t, Output& out);
   void set_budget();
-  void fail_goal(double t, const std::string& why, Output& out);
+  void fail_goal(double t, const std::string& why, Output& out, bool look_again = false);
   void complete(const std::string& reason, Output& out);
   void resume(double t, Output& out);
   void robot_boot(std::uint64_t boot, Output& out);
@@ -193,6 +197,7 @@ class ExplorationSession {
   std::vector<core::Vec2> avoid_;
 
   bool robot_fault_ = false;         // the latest Status said kFault
+  bool protective_stop_ = false;     // the latest Status said the protective stop holds the base
   std::uint32_t failed_in_row_ = 0;
   std::optional<core::Vec2> goal_;   // F's frame
   core::Vec2 goal_odom_;

@@ -237,6 +237,12 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
       c.command_id = ++command_id;  // as the LinkServer numbers them
       robot.command(c);
     }
+    for (const explorer::SessionRecord& r : out.records) {
+      if (r.kind == explorer::SessionRecordKind::kGoalFailed) {
+        log << me << "goal (" << r.point.x << ", " << r.point.y << ") given up after view " << s.views << " (t "
+            << robot.time_s() << " s): " << r.reason << "\n";
+      }
+    }
     for (const explorer::ViewDone& v : out.views_done) {
       ++s.views;
       const core::Pose2 odom = robot.odometry();
