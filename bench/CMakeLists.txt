@@ -29,7 +29,7 @@ target_link_libraries(nbvscout_bench_base PRIVATE nbvscout_base_loop nbvscout_dr
 # telegram for every CARMEN log, and encode/verify timings.
 add_executable(link_bandwidth_bench link_bandwidth_bench.cpp)
 nbvscout_defaults(link_bandwidth_bench)
-target_link_libraries(link_bandwidth_bench PRIVATE nbvscout_link nbvscout_fit nbvscout_carmen nbvscout_sick
+target_link_libraries(link_bandwidth_bench PRIVATE nbvscout_link nbvscout_fit nbvscout_fit_link nbvscout_carmen nbvscout_sick
                                                    benchmark::benchmark)
 target_include_directories(link_bandwidth_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(link_bandwidth_bench PRIVATE NBVSCOUT_DATA_DIR="${NBVSCOUT_DATA_DIR}")

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "onboard/fit/scan_fitter.hpp"
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 
 namespace {
 

@@ -18,7 +18,7 @@
 #include "offboard/layout/layout_builder.hpp"
 #include "offboard/layout/local_model_builder.hpp"
 #include "onboard/fit/scan_fitter.hpp"
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 
 namespace {
 

@@ -24,7 +24,7 @@
 #include "offboard_link/raw_scan.hpp"
 #include "onboard/fit/scan_fitter.hpp"
 #include "onboard/sick/telegram.hpp"
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 #include "tests/offboard_link/fit_to_model.hpp"
 
 namespace {

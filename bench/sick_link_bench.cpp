@@ -31,7 +31,7 @@
 #include "onboard/sick/lms_driver.hpp"
 #include "onboard/sick/measured_values.hpp"
 #include "onboard/sick/telegram_framer.hpp"
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 #include "sim/lms_emulator/emulator_process.hpp"
 
 namespace {

@@ -3,7 +3,7 @@
 # desk exactly what the robot sends.
 nbvscout_library(nbvscout_cli_commands SOURCES fit_command.cpp layout_command.cpp carmen_odometry.cpp bench_explore_command.cpp
   same_file_guard.cpp
-  DEPS nbvscout_fit nbvscout_carmen nbvscout_layout nbvscout_nbv nbvscout_world CLI11::CLI11 nlohmann_json::nlohmann_json)
+  DEPS nbvscout_fit nbvscout_fit_link nbvscout_carmen nbvscout_layout nbvscout_nbv nbvscout_explorer nbvscout_world CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(nbvscout main.cpp)
 nbvscout_defaults(nbvscout)
 target_link_libraries(nbvscout PRIVATE nbvscout_cli_commands)

@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 
 namespace nbvscout::cli {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "onboard/fit/fit_params.hpp"
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 
 namespace nbvscout::cli {
 

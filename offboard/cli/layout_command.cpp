@@ -7,16 +7,22 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <span>
+#include <cstdint>
 #include <ostream>
 #include <vector>
 
 #include "offboard/cli/same_file_guard.hpp"
+#include "offboard/explorer/explorer_params.hpp"
+#include "offboard/explorer/link_model_adapter.hpp"
 #include "offboard/layout/layout_builder.hpp"
 #include "offboard/layout/layout_config.hpp"
-#include "offboard/layout/local_model_builder.hpp"
 #include "offboard/layout/model_json.hpp"
 #include "offboard/layout/model_svg.hpp"
+#include "offboard_link/local_model.hpp"
 #include "onboard/fit/scan_fitter.hpp"
+#include "onboard/fit_link/fit_to_link.hpp"
 
 namespace nbvscout::cli {
 
@@ -97,8 +103,9 @@ double shrunk_area_m2(const layout::SafeRegion& region, double radius_m) {
 CLI::App* add_layout_command(CLI::App& app, LayoutOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "layout",
-      "Build the layout model of a building from a CARMEN log: scans through the onboard\n"
-      "fitter, local models (safe regions), alignment seeded by the log's raw ODOM lines,\n"
+      "Build the layout model of a building from a CARMEN log through the production input\n"
+      "path: scans through the onboard fitter, the link models the robot sends, the NBV\n"
+      "process's local models (safe regions), alignment seeded by the log's raw ODOM lines,\n"
       "merging. Prints the per-step relative pose error against the corrected poses, next to\n"
       "raw odometry's. Parameters come from --config (YAML, see config/layout.yaml, whose\n"
       "values are also the built-in defaults).");
@@ -179,12 +186,24 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
   }
   const PairedOdometry odometry = pair_odometry(*data, options.pairing);
 
+  // The production input path: the robot's fitter, the wire model as the
+  // robot builds it (onboard/fit_link), encoded and decoded as the link
+  // carries it, then the NBV process's LinkModelAdapter (at offboard.yaml's
+  // default bearing step) and the session's merge (add_at at the estimate
+  // composed with the odometry increment).
   auto fitter = std::make_unique<fit::ScanFitter>(config.fit);
   auto fitted = std::make_unique<fit::FitResult>();
   auto scan = std::make_unique<core::Scan>();
-  layout::LocalModelBuilder local_builder(config.layout.sensing, config.layout.local);
+  auto sent = std::make_unique<link::LocalModel>();
+  auto received = std::make_unique<link::LocalModel>();
+  std::vector<std::uint8_t> wire(link::max_local_model_bytes());
+  const fit_link::SensingLimits sensing{config.layout.sensing.min_range_m, config.layout.sensing.max_range_m,
+                                        config.layout.sensing.max_incidence_rad};
+  explorer::LinkModelAdapter adapter(config.layout.local, explorer::ExplorerParams{}.beam_increment_rad);
   layout::LayoutBuilder builder(config.layout);
   layout::LocalModel local;
+  std::optional<core::Pose2> estimate_pose;
+  core::Pose2 previous_odometry;
 
   LayoutSummary s;
   s.odometry_missing = odometry.missing;
@@ -216,8 +235,24 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
       continue;
     }
     fitter->fit(*scan, *fitted);
-    local_builder.build(*scan, *fitted, local);
-    const layout::StepReport r = builder.add(local, to_pose(*last_odometry));
+    if (!fit_link::to_local_model(*scan, *fitted, rec.timestamp, *last_odometry, sensing, 0, *sent)) {
+      ++s.truncated;
+    }
+    const link::EncodeResult encoded = link::encode_local_model(*sent, wire);
+    if (encoded.status != link::CodecStatus::kOk ||
+        link::decode_local_model(std::span<const std::uint8_t>(wire.data(), encoded.size), *received) !=
+            link::CodecStatus::kOk ||
+        !adapter.convert(*received, local)) {
+      log << options.carmen.string() << ":" << rec.line << ": the scan's link model cannot be sent or used\n";
+      ++s.skipped;
+      continue;
+    }
+    const core::Pose2 odometry_pose = to_pose(received->odometry);
+    const core::Pose2 prior =
+        estimate_pose ? estimate_pose->compose(previous_odometry.between(odometry_pose)) : odometry_pose;
+    const layout::StepReport r = builder.add_at(local, prior, estimate_pose.has_value());
+    estimate_pose = r.alignment.pose;
+    previous_odometry = odometry_pose;
     reports.push_back(r);
     ++s.scans;
     stamps.push_back(rec.timestamp);
@@ -295,7 +330,7 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
   log << "nbvscout layout: " << options.carmen.filename().string() << ": " << s.scans << " scans (odometry paired by "
       << describe(odometry.used) << ", " << s.odometry_missing << " without), " << s.merged << " merged, "
       << s.unreliable << " unreliable alignments (" << (config.layout.align.merge_unreliable ? "merged" : "not merged")
-      << ", flagged in the path), " << s.skipped << " skipped, " << data->errors.size() << " bad lines ("
+      << ", flagged in the path), " << s.skipped << " skipped, " << s.truncated << " link models truncated, " << data->errors.size() << " bad lines ("
       << carmen::describe_dropped(*data) << ")\n";
   for (const auto& [reason, count] : reasons) log << "  unreliable: " << count << " x " << reason << "\n";
   log << "  parallel case: " << s.parallel_endpoints << " steps fixed by endpoints, " << s.parallel_odometry

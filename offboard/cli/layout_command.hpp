@@ -1,14 +1,17 @@
 // `nbvscout layout`: the layout of a building from a CARMEN log's scans, with
-// the log's raw ODOM lines as the odometry prior. Each scan goes through the
-// onboard fitter, becomes a local model, is aligned with the layout and
-// merged. Writes the model (JSON), its drawing (SVG) and the estimated pose
+// the log's raw ODOM lines as the odometry prior. Each scan takes the
+// production input path: the onboard fitter, the link model the robot would
+// send (onboard/fit_link, through the wire codec), the NBV process's
+// LinkModelAdapter (polylines cast at 0.5 deg to rebuild the local model),
+// then alignment with the layout and merging at the estimate composed with
+// the odometry increment, as ExplorationSession merges. Writes the model (JSON), its drawing (SVG) and the estimated pose
 // of every scan (TUM: timestamp x y z qx qy qz qw, z = 0), and prints the
 // per-step relative pose error against the log's corrected poses next to
 // the same figures for raw odometry. The corrected poses are used for those
 // figures (and --groundtruth) only, never by the layout.
 //
 // Memory: the whole log, the model and one record per scan. Complexity: one
-// fit, one local model, one alignment and one merge per scan.
+// fit, one link model, one cast local model, one alignment and one merge per scan.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -20,7 +23,7 @@
 
 #include "offboard/cli/carmen_odometry.hpp"
 #include "offboard/layout/relative_pose_error.hpp"
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 
 namespace nbvscout::cli {
 
@@ -49,6 +52,7 @@ struct LayoutSummary {
   std::size_t parallel_endpoints = 0;
   std::size_t parallel_odometry = 0;
   std::size_t skipped = 0;         // records the fitter cannot take
+  std::size_t truncated = 0;       // scans whose polylines did not all fit the link model
   std::size_t odometry_missing = 0;
   layout::RelativePoseError estimate;
   layout::RelativePoseError odometry;

@@ -1,5 +1,6 @@
 // The onboard conversion of a served scan to what the radio link carries:
-// a LocalModel (the polylines of the local model of Gonzalez-Banos et al.
+// a LocalModel (built by onboard/fit_link, the one conversion the offline
+// tools replay too: the polylines of the local model of Gonzalez-Banos et al.
 // 1999, in the sensor frame, with the odometry pose at the scan's time and
 // the sensing model alpha, r, R, eta) and, when the base asks, a RawScan.
 // alpha is the scan's own field of view; r, R and eta come from

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 #include "sim/lms_emulator/scan_source.hpp"
 
 namespace nbvscout::lms_emulator {

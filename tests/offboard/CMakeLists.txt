@@ -1,3 +1,4 @@
+add_subdirectory(carmen)
 add_subdirectory(layout)
 add_subdirectory(nbv)
 add_subdirectory(explorer)

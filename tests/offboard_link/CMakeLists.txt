@@ -9,7 +9,7 @@ nbvscout_test(link_unit_tests
 if(TARGET nbvscout_carmen)  # not in onboard-only (cross) builds
   nbvscout_test(link_data_tests
     SOURCES local_model_data_test.cpp
-    DEPS nbvscout_link nbvscout_fit nbvscout_carmen
+    DEPS nbvscout_link nbvscout_fit nbvscout_fit_link nbvscout_carmen
     LABELS data link)
 endif()
 add_subdirectory(driver)

@@ -8,7 +8,7 @@
 #include "offboard_link/local_model.hpp"
 #include "offboard_link/wire_format.hpp"
 #include "onboard/fit/scan_fitter.hpp"
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 #include "tests/offboard_link/fit_to_model.hpp"
 
 namespace nbvscout::link {

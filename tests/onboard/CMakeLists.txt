@@ -1,5 +1,6 @@
 add_subdirectory(sick)
 add_subdirectory(fit)
+add_subdirectory(fit_link)
 add_subdirectory(sensor_server)
 add_subdirectory(canopen)
 add_subdirectory(base)

@@ -1,4 +1,3 @@
-add_subdirectory(carmen)
 add_subdirectory(world)
 add_subdirectory(lms_emulator)
 add_subdirectory(drive_emulator)

@@ -31,7 +31,7 @@
 #include "onboard/runtime/latency_histogram.hpp"
 #include "onboard/runtime/schedule.hpp"
 #include "onboard/sensor_server/sick_sensor_server.hpp"
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 #include "tests/onboard/app/onboard_rig.hpp"
 
 namespace nbvscout::onboard_test {

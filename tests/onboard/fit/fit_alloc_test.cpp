@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "onboard/fit/scan_fitter.hpp"
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 #include "tests/support/heap_counter.hpp"
 #include "tests/onboard/fit/synthetic_scan.hpp"
 

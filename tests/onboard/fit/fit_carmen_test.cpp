@@ -9,7 +9,7 @@
 
 #include "onboard/fit/scan_fitter.hpp"
 #include "onboard/fit/segment_distance.hpp"
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 #include "tests/onboard/fit/fit_properties.hpp"
 
 namespace nbvscout::fit {

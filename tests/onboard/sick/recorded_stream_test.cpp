@@ -11,7 +11,7 @@
 #include "onboard/sick/measured_values.hpp"
 #include "onboard/sick/telegram.hpp"
 #include "onboard/sick/telegram_framer.hpp"
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 
 namespace nbvscout::sick {
 namespace {

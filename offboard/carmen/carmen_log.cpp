@@ -1,4 +1,4 @@
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 
 #include <zlib.h>
 

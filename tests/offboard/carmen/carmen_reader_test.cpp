@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "sim/carmen/carmen_log.hpp"
+#include "offboard/carmen/carmen_log.hpp"
 
 namespace nbvscout::carmen {
 namespace {

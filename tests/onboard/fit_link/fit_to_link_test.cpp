@@ -1,0 +1,60 @@
+// A fitted scan to the link's LocalModel (onboard/fit_link), the conversion
+// the robot sends and `nbvscout layout` replays: every polyline of two or
+// more vertices in order, the scan's field of view with the given r, R and
+// eta, the stamp and odometry given. (A FitResult never exceeds the model's
+// capacity: tests/onboard/app/scan_to_link_test.cpp shows the largest fits.)
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "onboard/fit_link/fit_to_link.hpp"
+
+namespace nbvscout::fit_link {
+namespace {
+
+std::unique_ptr<core::Scan> scan_of(std::uint16_t beams, double fov) {
+  auto s = std::make_unique<core::Scan>();
+  s->count = beams;
+  s->angle_min = static_cast<float>(-0.5 * fov);
+  s->angle_increment = static_cast<float>(fov / (beams - 1));
+  return s;
+}
+
+void add(fit::FitResult& f, std::size_t vertices, float x) {
+  const auto begin = static_cast<std::uint16_t>(f.vertices.size());
+  for (std::size_t v = 0; v < vertices; ++v) ASSERT_TRUE(f.vertices.push_back(core::Point2f{x, 0.25F * static_cast<float>(v)}));
+  ASSERT_TRUE(f.polylines.push_back(fit::Polyline{0, 1, begin, static_cast<std::uint16_t>(vertices)}));
+}
+
+TEST(FitToLink, CopiesThePolylinesWithThePoseStampAndSensingModel) {
+  const auto s = scan_of(181, std::numbers::pi);
+  auto f = std::make_unique<fit::FitResult>();
+  add(*f, 3, 1.0F);
+  add(*f, 1, 2.0F);  // a single vertex is no polyline: left out
+  add(*f, 2, 3.0F);
+  auto m = std::make_unique<link::LocalModel>();
+  m->apex_count = 7;
+  m->model_seq = 9;
+  ASSERT_TRUE(to_local_model(*s, *f, 4.5, core::Pose2{1.0, -2.0, 0.25}, SensingLimits{0.1, 7.5, 0.9}, 2, *m));
+  EXPECT_EQ(m->model_seq, 0U);
+  EXPECT_EQ(m->apex_count, 0U);
+  EXPECT_EQ(m->view_stop, 2);
+  EXPECT_NEAR(m->stamp_s, 4.5, 1e-12);
+  EXPECT_NEAR(m->odometry.y, -2.0, 1e-12);
+  EXPECT_NEAR(m->odometry.theta, 0.25, 1e-12);
+  EXPECT_NEAR(m->sensor.fov_rad, std::numbers::pi, 1e-6);
+  EXPECT_NEAR(m->sensor.min_range_m, 0.1, 1e-12);
+  EXPECT_NEAR(m->sensor.max_range_m, 7.5, 1e-12);
+  EXPECT_NEAR(m->sensor.max_incidence_rad, 0.9, 1e-12);
+  ASSERT_EQ(m->polyline_count, 2);
+  EXPECT_EQ(m->vertex_count, 5);
+  const auto second = m->polyline(1);
+  ASSERT_EQ(second.size(), 2U);
+  EXPECT_FLOAT_EQ(second[1].x, 3.0F);
+  EXPECT_FLOAT_EQ(second[1].y, 0.25F);
+}
+
+}  // namespace
+}  // namespace nbvscout::fit_link
