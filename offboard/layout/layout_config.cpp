@@ -16,7 +16,7 @@ constexpr yaml_config::Range kAny{};
 
 // layout.yaml; every key optional (the structs' initialisers are the
 // defaults); the ranges are validate()'s and fit::validate()'s, after the read.
-constexpr std::array<yaml_config::Field<C>, 55> kFields{
+constexpr std::array<yaml_config::Field<C>, 56> kFields{
     field<&C::layout, &P::sensing, &SensingModel::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: the scan's field of view"),
     field<&C::layout, &P::sensing, &SensingModel::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
     field<&C::layout, &P::sensing, &SensingModel::max_range_m>("sensing.max_range_m", "m", kAny, "R: longest return trusted"),
@@ -56,6 +56,7 @@ constexpr std::array<yaml_config::Field<C>, 55> kFields{
     field<&C::layout, &P::align, &AlignParams::max_rms_m>("alignment.max_rms_m", "m", kAny, "reliable: RMS residual at most this"),
     field<&C::layout, &P::align, &AlignParams::min_along_information_m>("alignment.min_along_information_m", "m", kAny, "parallel case below this perpendicular length"),
     field<&C::layout, &P::align, &AlignParams::endpoint_gate_m>("alignment.endpoint_gate_m", "m", kAny, "real polyline ends matched within this"),
+    field<&C::layout, &P::align, &AlignParams::endpoint_sigma_m>("alignment.endpoint_sigma_m", "m", kAny, "uncertainty of one matched real end along the degenerate direction"),
     field<&C::layout, &P::align, &AlignParams::use_endpoints>("alignment.use_endpoints", "", kAny, "the parallel case uses real ends"),
     field<&C::layout, &P::align, &AlignParams::merge_unreliable>("alignment.merge_unreliable", "", kAny, "merge unreliable views at the odometry prior"),
     field<&C::layout, &P::merge, &MergeParams::solid_fuse_tolerance_m>("merge.solid_fuse_tolerance_m", "m", kAny, "solid edges fused within this"),

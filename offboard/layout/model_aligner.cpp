@@ -285,7 +285,7 @@ void ModelAligner::sample_hypotheses(const core::Pose2& prior) {
   }
 }
 
-bool ModelAligner::endpoint_offset(const core::Pose2& pose, core::Vec2 direction, double& offset) {
+bool ModelAligner::endpoint_offset(const core::Pose2& pose, core::Vec2 direction, double& offset, std::size_t& count) {
   offsets_.clear();
   const double gate = params_.endpoint_gate_m;
   for (const Seg& u : local_) {
@@ -307,6 +307,7 @@ bool ModelAligner::endpoint_offset(const core::Pose2& pose, core::Vec2 direction
       }
     }
   }
+  count = offsets_.size();
   if (offsets_.empty()) return false;
   const auto mid = offsets_.begin() + static_cast<std::ptrdiff_t>(offsets_.size() / 2);
   std::nth_element(offsets_.begin(), mid, offsets_.end());
@@ -317,18 +318,31 @@ bool ModelAligner::endpoint_offset(const core::Pose2& pose, core::Vec2 direction
 void ModelAligner::pin_weak_direction(const core::Pose2& pose, const core::Pose2& prior, std::optional<core::Vec2>& pin,
                                       double& target, bool& parallel, AlongSource& along) {
   const TranslationInformation info = solver_.information();
-  parallel = info.weak < params_.min_along_information_m;
+  const double half = std::tan(0.5 * params_.min_pair_angle_rad);
+  const bool free = info.weak < params_.min_along_information_m;
+  const bool spread_thin = info.normal_weak < half * half * info.normal_strong;
+  parallel = free || spread_thin;
   along = AlongSource::kLines;
   pin.reset();
   if (!parallel) return;
-  const core::Vec2 d = info.weak_direction;
+  // The lines leave d free, or fix it less than the weakest pair the sampler
+  // accepts would: their estimate along d is dropped. Odometry and the matched real
+  // ends, if any, give it, each weighted by its inverse variance.
+  const core::Vec2 d = free ? info.weak_direction : info.normal_weak_direction;
+  const double odometry = dot(d, prior.translation());
+  const double odometry_information =
+      1.0 / (params_.prior_translation_sigma_m * params_.prior_translation_sigma_m);
+  target = odometry;
+  along = AlongSource::kOdometry;
   double off = 0.0;
-  if (params_.use_endpoints && endpoint_offset(pose, d, off)) {
-    target = dot(d, pose.translation()) + off;
-    along = AlongSource::kEndpoints;
-  } else {
-    target = dot(d, prior.translation());
-    along = AlongSource::kOdometry;
+  std::size_t ends = 0;
+  if (params_.use_endpoints && endpoint_offset(pose, d, off, ends)) {
+    const double ends_information =
+        static_cast<double>(ends) / (params_.endpoint_sigma_m * params_.endpoint_sigma_m);
+    const double from_ends = dot(d, pose.translation()) + off;
+    target = (odometry_information * odometry + ends_information * from_ends) /
+             (odometry_information + ends_information);
+    if (ends_information >= odometry_information) along = AlongSource::kEndpoints;
   }
   pin = d;
 }

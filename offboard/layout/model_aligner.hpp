@@ -28,10 +28,23 @@
 //      is reliable only when the matched length, the quality and the RMS
 //      residual all pass their thresholds. An unreliable result reports why
 //      and keeps the prior pose; the caller must not merge it silently.
-//   Parallel case: when the matched lines leave the translation along their
-//   common direction nearly free (information below min_along_information),
-//   that component comes from real polyline ends matched to the layout's
-//   real ends (median offset), or, without any, from odometry.
+//   Degenerate directions (the parallel case: a corridor's parallel walls
+//   leave the translation along them free, a single wall along it): at
+//   every refinement step the eigen-decomposition of the matched lines'
+//   translation information (LinePoseSolver::information: with rotation
+//   eliminated, and the sum of w n n^T of their normals) gives its weakest
+//   direction d. d is degenerate when its eigenvalue is below
+//   min_along_information, or when the normals' smallest eigenvalue is
+//   below tan^2(min_pair_angle / 2) times their largest (0.031 at 20 deg):
+//   the ratio of two equal lines min_pair_angle apart, the weakest geometry
+//   the sampler accepts as fixing a translation. The test is relative, so a
+//   short cross piece (a door frame) beside many metres of wall does not
+//   count as fixing d: matched to a neighbouring frame in the layout it
+//   would move the pose by their spacing. The lines' (and so the sampled hypothesis') estimate
+//   along d is then dropped: the component is the inverse-variance mean of
+//   odometry's (sigma prior_translation_sigma) and of the matched real
+//   polyline ends' median offset (sigma endpoint_sigma / sqrt(ends)), and
+//   the rest of the pose is solved with it held.
 //
 // The random generator belongs to the aligner and is seeded from the
 // parameters, so runs are reproducible.
@@ -125,12 +138,14 @@ class ModelAligner {
   // Point-to-line refinement with the local readings; returns the pose and the points' RMS.
   [[nodiscard]] core::Pose2 refine_points(const core::Pose2& start, const core::Pose2& prior, bool& parallel, AlongSource& along,
                                     double& rms);
-  // Pins the weak direction when the solver's constraints leave it free.
+  // Detects a degenerate translation direction of the solver's constraints
+  // and sets `pin` to it, with the component fused from odometry and real ends.
   void pin_weak_direction(const core::Pose2& pose, const core::Pose2& prior, std::optional<core::Vec2>& pin, double& target,
                           bool& parallel, AlongSource& along);
   double match_segment(const Seg& u, const core::Pose2& pose, double tol, LinePoseSolver* solver, double& sq_sum,
                        double& weight_sum);
-  [[nodiscard]] bool endpoint_offset(const core::Pose2& pose, core::Vec2 direction, double& offset);
+  // Median along `direction` of the matched real ends' offsets; `count` of them.
+  [[nodiscard]] bool endpoint_offset(const core::Pose2& pose, core::Vec2 direction, double& offset, std::size_t& count);
 
   AlignParams params_;
   std::mt19937_64 rng_;

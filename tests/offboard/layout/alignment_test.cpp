@@ -1,5 +1,7 @@
 // Alignment on hand-made scenes: a known transform recovered from a poor
-// prior, and the parallel-corridor case (odometry and endpoints).
+// prior, and the degenerate directions: a corridor (odometry and endpoints),
+// a corridor whose only cross structure is too short to fix the along
+// component, a single wall, and a corner that is not degenerate.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -124,6 +126,87 @@ TEST(Alignment, ParallelCorridorTakesTheAlongComponentFromRealEnds) {
   EXPECT_NEAR(r.alignment.pose.x, b.x, 0.02);
   EXPECT_NEAR(r.alignment.pose.y, b.y, 0.015);
   EXPECT_NEAR(r.alignment.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+// View A is merged at its true pose in scene `seen_a`, then view B, taken in
+// `seen_b`, is aligned from `prior` (the two scenes differ where the layout
+// and the new view disagree).
+AlignmentResult align_across(const Scene& seen_a, const Scene& seen_b, const core::Pose2& a, const core::Pose2& b,
+                             const core::Pose2& prior, LayoutParams params = {}, std::size_t beams = 181) {
+  std::mt19937 rng(7);
+  test::ScanSpec spec;
+  spec.beams = beams;
+  spec.noise_sigma_m = 0.01;
+  LayoutBuilder builder(params);
+  (void)builder.add_at(test::local_model(seen_a, a, params, spec, &rng), a, false);
+  const StepReport r = builder.add_at(test::local_model(seen_b, b, params, spec, &rng), prior, true);
+  EXPECT_TRUE(r.aligned);
+  return r.alignment;
+}
+
+Scene corridor_with_cross_piece(double at_x) {
+  Scene s;
+  s.walls.push_back({{-30.0, -2.0}, {30.0, -2.0}});
+  s.walls.push_back({{30.0, 2.0}, {-30.0, 2.0}});
+  s.walls.push_back({{at_x, -2.0}, {at_x, -1.6}});  // a 40 cm door frame on the right wall
+  return s;
+}
+
+TEST(Alignment, CorridorWithAShortCrossPieceTakesTheAlongComponentFromOdometry) {
+  // The layout holds a 40 cm cross piece at x = 2; the new view sees one at
+  // x = 2.1 (another frame, or the same one moved). Matched to each other
+  // they offer a hypothesis 10 cm wrong along the corridor. The lines'
+  // normals then spread less (about 0.4 m across against some 20 m of
+  // walls, measured 0.017) than two equal lines min_pair_angle apart would
+  // (tan^2(10 deg) = 0.031), though more than min_along_information_m: the
+  // along component must come from odometry, across and rotation from the
+  // walls. (Before the relative test, the frame set it: x 0.60, not 0.73.)
+  // The frames' free ends are real ends, as misleading as the frames, so
+  // endpoints are off here; the scans have 361 beams, to see the frame.
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.7, 0.1, 0.02};
+  const core::Pose2 prior{b.x + 0.03, b.y - 0.06, b.theta + 2.0 * kDegree};
+  LayoutParams params;
+  params.align.use_endpoints = false;
+  const AlignmentResult r =
+      align_across(corridor_with_cross_piece(2.0), corridor_with_cross_piece(2.1), a, b, prior, params, 361);
+  ASSERT_TRUE(r.reliable) << r.reason;
+  EXPECT_TRUE(r.parallel);
+  EXPECT_EQ(r.along, AlongSource::kOdometry);
+  EXPECT_NEAR(r.pose.x, prior.x, 0.01);
+  EXPECT_NEAR(r.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+TEST(Alignment, ASingleWallTakesTheAlongComponentFromOdometry) {
+  Scene s;
+  s.walls.push_back({{30.0, 1.2}, {-30.0, 1.2}});
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.6, -0.1, -0.03};
+  const core::Pose2 prior{b.x - 0.12, b.y + 0.07, b.theta - 2.5 * kDegree};
+  const AlignmentResult r = align_across(s, s, a, b, prior);
+  ASSERT_TRUE(r.reliable) << r.reason;
+  EXPECT_TRUE(r.parallel);
+  EXPECT_EQ(r.along, AlongSource::kOdometry);
+  EXPECT_NEAR(r.pose.x, prior.x, 0.01);
+  EXPECT_NEAR(r.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+TEST(Alignment, AWellConstrainedCornerIsNotDegenerateAndTheLinesDecide) {
+  Scene s;
+  s.walls.push_back({{-2.0, -3.0}, {4.0, -3.0}});
+  s.walls.push_back({{4.0, -3.0}, {4.0, 3.0}});
+  const core::Pose2 a{0.0, 0.0, -0.3};
+  const core::Pose2 b{0.5, 0.2, -0.25};
+  const core::Pose2 prior{b.x + 0.12, b.y - 0.1, b.theta + 3.0 * kDegree};
+  const AlignmentResult r = align_across(s, s, a, b, prior);
+  ASSERT_TRUE(r.reliable) << r.reason;
+  EXPECT_FALSE(r.parallel);
+  EXPECT_EQ(r.along, AlongSource::kLines);
+  EXPECT_NEAR(r.pose.x, b.x, 0.015);
+  EXPECT_NEAR(r.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
 }
 
 TEST(Alignment, AlignsWithTheSafeRegionsSolidEdgesAsThePaperDoes) {
