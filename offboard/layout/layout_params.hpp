@@ -97,17 +97,17 @@ struct AlignParams {
   double min_matched_length_m = 1.0;
   double min_quality = 0.1;
   double max_rms_m = 0.04;
-  // Parallel case (a degenerate direction): the translation information of
-  // the matched lines (ModelAligner) is weakest along one direction, and
-  // there it is below min_along_information_m (m of perpendicular length) or
-  // below tan^2(min_pair_angle_rad / 2) times the strongest direction's
-  // (0.031 at 20 deg: what two equal lines min_pair_angle apart give, the
-  // weakest pair the sampler accepts). The lines' estimate along it is then
-  // not used: the component comes from odometry (sigma
-  // prior_translation_sigma_m) and, if use_endpoints, from real polyline ends
-  // matched within endpoint_gate_m (each end sigma endpoint_sigma_m),
-  // weighted by their inverse variances.
-  double min_along_information_m = 0.1;
+  // Parallel case (a degenerate direction, ModelAligner): the matched
+  // lines fix the translation along their weakest direction less well than
+  // odometry does (sigma prior_translation_sigma_m), counting each matched
+  // metre as one offset measurement of standard deviation the measured RMS,
+  // at least line_sigma_m; or with under min_along_information_m (m) of
+  // perpendicular length. The lines' estimate along it is then not used:
+  // the component comes from odometry and, if use_endpoints, from real
+  // polyline ends matched within endpoint_gate_m (each end sigma
+  // endpoint_sigma_m), weighted by their inverse variances.
+  double min_along_information_m = 0.001;
+  double line_sigma_m = 0.01;
   double endpoint_gate_m = 0.3;
   double endpoint_sigma_m = 0.03;
   bool use_endpoints = true;

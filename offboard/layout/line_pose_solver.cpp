@@ -30,10 +30,6 @@ TranslationInformation LinePoseSolver::information() const noexcept {
   info.weak = eig.eigenvalues()(0);
   info.strong = eig.eigenvalues()(1);
   info.weak_direction = core::Vec2{eig.eigenvectors()(0, 0), eig.eigenvectors()(1, 0)};
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> normals(h_.topLeftCorner<2, 2>());
-  info.normal_weak = normals.eigenvalues()(0);
-  info.normal_strong = normals.eigenvalues()(1);
-  info.normal_weak_direction = core::Vec2{normals.eigenvectors()(0, 0), normals.eigenvectors()(1, 0)};
   return info;
 }
 

@@ -9,12 +9,9 @@
 // complement S = Htt - Htr Hrr^-1 Hrt, in metres of weighted perpendicular
 // length when weights are lengths) tells whether the lines fix the
 // translation: in a corridor of parallel walls S has one small eigenvalue,
-// along the walls. Htt itself, sum w n n^T over the constraints' normals,
-// tells how the lines' directions spread, whatever the rotation: its
-// eigenvalue ratio is what a relative test of degeneracy needs, since S
-// also shrinks when the lines are seen on one side of the sensor only.
-// solve() can pin the degenerate direction to a target (from endpoints
-// and odometry) with a stiff prior instead of leaving it to the lines.
+// along the walls. solve() can then pin that direction to a target (from
+// endpoints and odometry, ModelAligner) with a stiff prior instead of
+// leaving it to the lines.
 //
 // Memory: O(1) (the normal equations are accumulated as constraints come).
 // Complexity: add O(1), solve O(1).
@@ -33,11 +30,6 @@ struct TranslationInformation {
   double weak = 0.0;    // smallest eigenvalue of S
   double strong = 0.0;  // largest eigenvalue of S
   core::Vec2 weak_direction{1.0, 0.0};
-  // The same of the lines' normals alone, N = sum w n n^T (Htt, rotation
-  // not eliminated): how the matched lines' directions spread.
-  double normal_weak = 0.0;
-  double normal_strong = 0.0;
-  core::Vec2 normal_weak_direction{1.0, 0.0};
 };
 
 class LinePoseSolver {

@@ -318,20 +318,24 @@ bool ModelAligner::endpoint_offset(const core::Pose2& pose, core::Vec2 direction
 void ModelAligner::pin_weak_direction(const core::Pose2& pose, const core::Pose2& prior, std::optional<core::Vec2>& pin,
                                       double& target, bool& parallel, AlongSource& along) {
   const TranslationInformation info = solver_.information();
-  const double half = std::tan(0.5 * params_.min_pair_angle_rad);
-  const bool free = info.weak < params_.min_along_information_m;
-  const bool spread_thin = info.normal_weak < half * half * info.normal_strong;
-  parallel = free || spread_thin;
+  // The lines' information along their weakest direction, in 1/m^2: the
+  // Schur eigenvalue (metres of matched length) over the variance of one
+  // metre's offset (the measured RMS, at least line_sigma_m). Degenerate
+  // when it is below odometry's, 1 / prior_translation_sigma_m^2.
+  const double rms = solver_.weight() > 0.0 ? std::sqrt(solver_.weighted_squared_residual() / solver_.weight()) : 0.0;
+  const double line_sigma = std::max(params_.line_sigma_m, rms);
+  const double odometry_information =
+      1.0 / (params_.prior_translation_sigma_m * params_.prior_translation_sigma_m);
+  parallel = info.weak < params_.min_along_information_m ||
+             info.weak / (line_sigma * line_sigma) < odometry_information;
   along = AlongSource::kLines;
   pin.reset();
   if (!parallel) return;
-  // The lines leave d free, or fix it less than the weakest pair the sampler
-  // accepts would: their estimate along d is dropped. Odometry and the matched real
-  // ends, if any, give it, each weighted by its inverse variance.
-  const core::Vec2 d = free ? info.weak_direction : info.normal_weak_direction;
+  // The lines know d less well than odometry does: their estimate along d
+  // (and so the sampled hypothesis') is dropped. Odometry and the matched
+  // real ends, if any, give it, each weighted by its inverse variance.
+  const core::Vec2 d = info.weak_direction;
   const double odometry = dot(d, prior.translation());
-  const double odometry_information =
-      1.0 / (params_.prior_translation_sigma_m * params_.prior_translation_sigma_m);
   target = odometry;
   along = AlongSource::kOdometry;
   double off = 0.0;

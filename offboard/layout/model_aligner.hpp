@@ -31,20 +31,23 @@
 //   Degenerate directions (the parallel case: a corridor's parallel walls
 //   leave the translation along them free, a single wall along it): at
 //   every refinement step the eigen-decomposition of the matched lines'
-//   translation information (LinePoseSolver::information: with rotation
-//   eliminated, and the sum of w n n^T of their normals) gives its weakest
-//   direction d. d is degenerate when its eigenvalue is below
-//   min_along_information, or when the normals' smallest eigenvalue is
-//   below tan^2(min_pair_angle / 2) times their largest (0.031 at 20 deg):
-//   the ratio of two equal lines min_pair_angle apart, the weakest geometry
-//   the sampler accepts as fixing a translation. The test is relative, so a
-//   short cross piece (a door frame) beside many metres of wall does not
-//   count as fixing d: matched to a neighbouring frame in the layout it
-//   would move the pose by their spacing. The lines' (and so the sampled hypothesis') estimate
-//   along d is then dropped: the component is the inverse-variance mean of
-//   odometry's (sigma prior_translation_sigma) and of the matched real
-//   polyline ends' median offset (sigma endpoint_sigma / sqrt(ends)), and
-//   the rest of the pose is solved with it held.
+//   translation information (LinePoseSolver::information, the Schur
+//   complement of sum w J J^T: their normals' n n^T with the rotation
+//   eliminated) gives its weakest direction d and eigenvalue l (metres of
+//   perpendicular length). The lines then know the translation along d to
+//   a variance s^2 / l, s the standard deviation of one matched metre's
+//   offset (the measured RMS, at least line_sigma); d is degenerate when
+//   that exceeds odometry's prior_translation_sigma^2, that is when
+//   l / L < (s^2 / L) / prior_translation_sigma^2 with L the largest
+//   eigenvalue: the along variance against the across one, in odometry's
+//   units (or when l is below min_along_information, a numerical floor).
+//   The lines' (and so the sampled hypothesis') estimate along d is then
+//   dropped: the component is the inverse-variance mean of odometry's and
+//   of the matched real polyline ends' median offset (sigma endpoint_sigma
+//   / sqrt(ends)), and the rest of the pose is solved with it held. A
+//   direction the lines fix better than odometry is left to them, however
+//   small its share: on real logs a door frame beside a corridor's walls
+//   places the robot along it better than odometry does.
 //
 // The random generator belongs to the aligner and is seeded from the
 // parameters, so runs are reproducible.

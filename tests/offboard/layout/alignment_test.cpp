@@ -1,7 +1,8 @@
 // Alignment on hand-made scenes: a known transform recovered from a poor
 // prior, and the degenerate directions: a corridor (odometry and endpoints),
-// a corridor whose only cross structure is too short to fix the along
-// component, a single wall, and a corner that is not degenerate.
+// a corridor whose short door frame fixes the along component better than
+// odometry (not degenerate), a single wall, and a corner that is not
+// degenerate.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -144,36 +145,59 @@ AlignmentResult align_across(const Scene& seen_a, const Scene& seen_b, const cor
   return r.alignment;
 }
 
-Scene corridor_with_cross_piece(double at_x) {
+Scene corridor_without_features() {
   Scene s;
-  s.walls.push_back({{-30.0, -2.0}, {30.0, -2.0}});
-  s.walls.push_back({{30.0, 2.0}, {-30.0, 2.0}});
-  s.walls.push_back({{at_x, -2.0}, {at_x, -1.6}});  // a 40 cm door frame on the right wall
+  s.walls.push_back({{-30.0, -1.2}, {30.0, -1.2}});
+  s.walls.push_back({{30.0, 1.4}, {-30.0, 1.4}});
   return s;
 }
 
-TEST(Alignment, CorridorWithAShortCrossPieceTakesTheAlongComponentFromOdometry) {
-  // The layout holds a 40 cm cross piece at x = 2; the new view sees one at
-  // x = 2.1 (another frame, or the same one moved). Matched to each other
-  // they offer a hypothesis 10 cm wrong along the corridor. The lines'
-  // normals then spread less (about 0.4 m across against some 20 m of
-  // walls, measured 0.017) than two equal lines min_pair_angle apart would
-  // (tan^2(10 deg) = 0.031), though more than min_along_information_m: the
-  // along component must come from odometry, across and rotation from the
-  // walls. (Before the relative test, the frame set it: x 0.60, not 0.73.)
-  // The frames' free ends are real ends, as misleading as the frames, so
-  // endpoints are off here; the scans have 361 beams, to see the frame.
+Scene corridor_with_door_frame() {
+  Scene s;
+  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
+  s.walls.push_back({{30.0, 1.0}, {-30.0, 1.0}});
+  s.walls.push_back({{2.0, -1.0}, {2.0, -0.88}});  // a 12 cm door frame on the right wall
+  return s;
+}
+
+TEST(Alignment, ADoorFrameThatFixesTheCorridorBetterThanOdometryDecides) {
+  // A 2 m corridor and a 12 cm door frame: the frame's face gives the along
+  // direction under 0.1 m of perpendicular length (measured 0.097; the
+  // parallel case once required 0.1), yet, with 1 cm of range noise, places
+  // the robot along the corridor far better than odometry's 15 cm sigma.
+  // Odometry is 10 cm wrong along it: the frame must decide, the walls
+  // across and in rotation. (Endpoints are off, so that only the lines and
+  // odometry compete; the scans have 361 beams, to see the frame.)
+  // Before the uncertainty test, odometry set it: x 0.80, not 0.70.
   const core::Pose2 a{0.0, 0.0, 0.0};
   const core::Pose2 b{0.7, 0.1, 0.02};
-  const core::Pose2 prior{b.x + 0.03, b.y - 0.06, b.theta + 2.0 * kDegree};
+  const core::Pose2 prior{b.x + 0.1, b.y - 0.06, b.theta + 2.0 * kDegree};
   LayoutParams params;
   params.align.use_endpoints = false;
-  const AlignmentResult r =
-      align_across(corridor_with_cross_piece(2.0), corridor_with_cross_piece(2.1), a, b, prior, params, 361);
+  const AlignmentResult r = align_across(corridor_with_door_frame(), corridor_with_door_frame(), a, b, prior, params, 361);
+  ASSERT_TRUE(r.reliable) << r.reason;
+  EXPECT_FALSE(r.parallel);
+  EXPECT_EQ(r.along, AlongSource::kLines);
+  EXPECT_NEAR(r.pose.x, b.x, 0.015);
+  EXPECT_NEAR(r.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+TEST(Alignment, TwoParallelWallsOverrideAWrongAlongHypothesisWithOdometry) {
+  // A pure corridor: every hypothesis' along component is a guess (here the
+  // refinement starts from the prior and from pairs that cannot exist), so
+  // the along component is odometry's exactly, across and rotation the
+  // walls', with odometry 12 cm wrong along and 8 cm across.
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.9, -0.2, -0.03};
+  const core::Pose2 prior{b.x - 0.12, b.y + 0.08, b.theta + 2.5 * kDegree};
+  LayoutParams params;
+  params.align.use_endpoints = false;
+  const AlignmentResult r = align_across(corridor_without_features(), corridor_without_features(), a, b, prior, params);
   ASSERT_TRUE(r.reliable) << r.reason;
   EXPECT_TRUE(r.parallel);
   EXPECT_EQ(r.along, AlongSource::kOdometry);
-  EXPECT_NEAR(r.pose.x, prior.x, 0.01);
+  EXPECT_NEAR(r.pose.x, prior.x, 0.005);
   EXPECT_NEAR(r.pose.y, b.y, 0.015);
   EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
 }
