@@ -77,7 +77,8 @@ struct AlignParams {
   double translation_gate_m = 1.2;
   // Odometry's uncertainty per step and the weight of the prior when
   // hypotheses compete: score = matched length - prior_weight_m * d^2 / 2,
-  // d the hypothesis' distance from the prior in these sigmas.
+  // d the hypothesis' distance from the prior in these sigmas. The
+  // translation sigma also weighs odometry in degenerate directions (below).
   double prior_rotation_sigma_rad = 15.0 * kDegree;
   double prior_translation_sigma_m = 0.15;
   double prior_weight_m = 0.2;
