@@ -44,8 +44,7 @@ alignment:
   min_matched_length_m: 1.0    # reliability thresholds
   min_quality: 0.1             # matched fraction of the usable local length
   max_rms_m: 0.04
-  min_along_information_m: 0.001 # parallel case (degenerate direction) below this perpendicular length (a numerical floor) ...
-  line_sigma_m: 0.01           # ... or where the lines fix the translation worse than odometry (prior_translation_sigma_m), one matched metre's offset having this sigma at least (the LMS range noise)
+  min_along_information_m: 0.001 # parallel case (degenerate direction) below this perpendicular length (a numerical floor), or where the lines fix the translation worse than odometry (prior_translation_sigma_m), a matched metre known to match_distance_m
   endpoint_gate_m: 0.3
   endpoint_sigma_m: 0.03       # one matched real end's sigma along the degenerate direction (odometry's: prior_translation_sigma_m)
   use_endpoints: true

@@ -16,7 +16,7 @@ constexpr yaml_config::Range kAny{};
 
 // layout.yaml; every key optional (the structs' initialisers are the
 // defaults); the ranges are validate()'s and fit::validate()'s, after the read.
-constexpr std::array<yaml_config::Field<C>, 57> kFields{
+constexpr std::array<yaml_config::Field<C>, 56> kFields{
     field<&C::layout, &P::sensing, &SensingModel::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: the scan's field of view"),
     field<&C::layout, &P::sensing, &SensingModel::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
     field<&C::layout, &P::sensing, &SensingModel::max_range_m>("sensing.max_range_m", "m", kAny, "R: longest return trusted"),
@@ -55,7 +55,6 @@ constexpr std::array<yaml_config::Field<C>, 57> kFields{
     field<&C::layout, &P::align, &AlignParams::min_quality>("alignment.min_quality", "", kAny, "reliable: matched share of the usable local length"),
     field<&C::layout, &P::align, &AlignParams::max_rms_m>("alignment.max_rms_m", "m", kAny, "reliable: RMS residual at most this"),
     field<&C::layout, &P::align, &AlignParams::min_along_information_m>("alignment.min_along_information_m", "m", kAny, "parallel case below this perpendicular length (a numerical floor)"),
-    field<&C::layout, &P::align, &AlignParams::line_sigma_m>("alignment.line_sigma_m", "m", kAny, "least standard deviation of one matched metre of line's offset"),
     field<&C::layout, &P::align, &AlignParams::endpoint_gate_m>("alignment.endpoint_gate_m", "m", kAny, "real polyline ends matched within this"),
     field<&C::layout, &P::align, &AlignParams::endpoint_sigma_m>("alignment.endpoint_sigma_m", "m", kAny, "uncertainty of one matched real end along the degenerate direction"),
     field<&C::layout, &P::align, &AlignParams::use_endpoints>("alignment.use_endpoints", "", kAny, "the parallel case uses real ends"),

@@ -55,8 +55,7 @@ std::string_view validate(const LayoutParams& p) noexcept {
       !positive(a.max_rms_m)) {
     return "align reliability thresholds out of range";
   }
-  if (!positive(a.min_along_information_m) || !positive(a.line_sigma_m) || !positive(a.endpoint_gate_m) ||
-      !positive(a.endpoint_sigma_m)) {
+  if (!positive(a.min_along_information_m) || !positive(a.endpoint_gate_m) || !positive(a.endpoint_sigma_m)) {
     return "align parallel-case parameters must be > 0";
   }
   const MergeParams& m = p.merge;

@@ -101,14 +101,13 @@ struct AlignParams {
   // Parallel case (a degenerate direction, ModelAligner): the matched
   // lines fix the translation along their weakest direction less well than
   // odometry does (sigma prior_translation_sigma_m), counting each matched
-  // metre as one offset measurement of standard deviation the measured RMS,
-  // at least line_sigma_m; or with under min_along_information_m (m) of
-  // perpendicular length. The lines' estimate along it is then not used:
+  // metre as one offset measurement known to match_distance_m (the
+  // association's uncertainty); or with under min_along_information_m (m)
+  // of perpendicular length. The lines' estimate along it is then not used:
   // the component comes from odometry and, if use_endpoints, from real
   // polyline ends matched within endpoint_gate_m (each end sigma
   // endpoint_sigma_m), weighted by their inverse variances.
   double min_along_information_m = 0.001;
-  double line_sigma_m = 0.01;
   double endpoint_gate_m = 0.3;
   double endpoint_sigma_m = 0.03;
   bool use_endpoints = true;

@@ -320,10 +320,10 @@ void ModelAligner::pin_weak_direction(const core::Pose2& pose, const core::Pose2
   const TranslationInformation info = solver_.information();
   // The lines' information along their weakest direction, in 1/m^2: the
   // Schur eigenvalue (metres of matched length) over the variance of one
-  // metre's offset (the measured RMS, at least line_sigma_m). Degenerate
-  // when it is below odometry's, 1 / prior_translation_sigma_m^2.
-  const double rms = solver_.weight() > 0.0 ? std::sqrt(solver_.weighted_squared_residual() / solver_.weight()) : 0.0;
-  const double line_sigma = std::max(params_.line_sigma_m, rms);
+  // matched metre's offset, match_distance_m^2 (a line that close would
+  // have matched as well). Degenerate when it is below odometry's,
+  // 1 / prior_translation_sigma_m^2.
+  const double line_sigma = params_.match_distance_m;
   const double odometry_information =
       1.0 / (params_.prior_translation_sigma_m * params_.prior_translation_sigma_m);
   parallel = info.weak < params_.min_along_information_m ||

@@ -35,19 +35,18 @@
 //   complement of sum w J J^T: their normals' n n^T with the rotation
 //   eliminated) gives its weakest direction d and eigenvalue l (metres of
 //   perpendicular length). The lines then know the translation along d to
-//   a variance s^2 / l, s the standard deviation of one matched metre's
-//   offset (the measured RMS, at least line_sigma); d is degenerate when
-//   that exceeds odometry's prior_translation_sigma^2, that is when
+//   a variance s^2 / l, s the uncertainty of one matched metre's offset:
+//   not the range noise but the association, match_distance (any line that
+//   close would have matched as well). d is degenerate when that variance
+//   exceeds odometry's prior_translation_sigma^2, that is when
 //   l / L < (s^2 / L) / prior_translation_sigma^2 with L the largest
-//   eigenvalue: the along variance against the across one, in odometry's
-//   units (or when l is below min_along_information, a numerical floor).
+//   eigenvalue (the threshold relative to L is the across variance over
+//   odometry's), or when l is below min_along_information, a numerical
+//   floor. With the defaults (5 cm, 15 cm) l must reach 0.11 m.
 //   The lines' (and so the sampled hypothesis') estimate along d is then
 //   dropped: the component is the inverse-variance mean of odometry's and
 //   of the matched real polyline ends' median offset (sigma endpoint_sigma
-//   / sqrt(ends)), and the rest of the pose is solved with it held. A
-//   direction the lines fix better than odometry is left to them, however
-//   small its share: on real logs a door frame beside a corridor's walls
-//   places the robot along it better than odometry does.
+//   / sqrt(ends)), and the rest of the pose is solved with it held.
 //
 // The random generator belongs to the aligner and is seeded from the
 // parameters, so runs are reproducible.

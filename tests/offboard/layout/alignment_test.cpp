@@ -156,19 +156,18 @@ Scene corridor_with_door_frame() {
   Scene s;
   s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
   s.walls.push_back({{30.0, 1.0}, {-30.0, 1.0}});
-  s.walls.push_back({{2.0, -1.0}, {2.0, -0.88}});  // a 12 cm door frame on the right wall
+  s.walls.push_back({{2.0, -1.0}, {2.0, -0.8}});  // a 20 cm door frame on the right wall
   return s;
 }
 
 TEST(Alignment, ADoorFrameThatFixesTheCorridorBetterThanOdometryDecides) {
-  // A 2 m corridor and a 12 cm door frame: the frame's face gives the along
-  // direction under 0.1 m of perpendicular length (measured 0.097; the
-  // parallel case once required 0.1), yet, with 1 cm of range noise, places
-  // the robot along the corridor far better than odometry's 15 cm sigma.
-  // Odometry is 10 cm wrong along it: the frame must decide, the walls
-  // across and in rotation. (Endpoints are off, so that only the lines and
-  // odometry compete; the scans have 361 beams, to see the frame.)
-  // Before the uncertainty test, odometry set it: x 0.80, not 0.70.
+  // A 2 m corridor and a 20 cm door frame: the frame's face gives the along
+  // direction about 0.19 m of perpendicular length, which known to the 5 cm
+  // matching tolerance places the robot along the corridor to 11 cm, better
+  // than odometry's 15 cm sigma. Odometry is 10 cm wrong along it: the
+  // frame must decide, the walls across and in rotation. (Endpoints are
+  // off, so that only the lines and odometry compete; the scans have 361
+  // beams, to see the frame.)
   const core::Pose2 a{0.0, 0.0, 0.0};
   const core::Pose2 b{0.7, 0.1, 0.02};
   const core::Pose2 prior{b.x + 0.1, b.y - 0.06, b.theta + 2.0 * kDegree};
@@ -229,6 +228,32 @@ TEST(Alignment, AWellConstrainedCornerIsNotDegenerateAndTheLinesDecide) {
   EXPECT_FALSE(r.parallel);
   EXPECT_EQ(r.along, AlongSource::kLines);
   EXPECT_NEAR(r.pose.x, b.x, 0.015);
+  EXPECT_NEAR(r.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+TEST(Alignment, ParallelCorridorWeighsRealEndsAndOdometryByTheirUncertainties) {
+  // The corridor with an opening of ParallelCorridorTakesTheAlongComponentFromRealEnds,
+  // odometry 15 cm wrong along it, and real ends trusted no more than
+  // odometry (endpoint_sigma_m = prior_translation_sigma_m): the along
+  // component is their inverse-variance mean, strictly between the two
+  // (n ends against odometry: 1/(n + 1) of odometry's error remains), not
+  // the ends' alone. (Before the weighting, the ends set it alone: x 2.60.)
+  Scene s;
+  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
+  s.walls.push_back({{3.0, 1.0}, {-30.0, 1.0}});
+  s.walls.push_back({{30.0, 1.0}, {4.0, 1.0}});
+  s.walls.push_back({{30.0, 6.0}, {-30.0, 6.0}});
+  const core::Pose2 a{2.0, 0.0, 0.0};
+  const core::Pose2 b{2.6, 0.05, 0.0};
+  const core::Pose2 prior{b.x + 0.15, b.y - 0.05, b.theta - 2.0 * kDegree};
+  LayoutParams params;
+  params.align.endpoint_sigma_m = params.align.prior_translation_sigma_m;
+  const AlignmentResult r = align_across(s, s, a, b, prior, params);
+  ASSERT_TRUE(r.reliable) << r.reason;
+  EXPECT_TRUE(r.parallel);
+  EXPECT_GT(r.pose.x, b.x + 0.02);
+  EXPECT_LT(r.pose.x, prior.x - 0.05);
   EXPECT_NEAR(r.pose.y, b.y, 0.015);
   EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
 }
