@@ -77,7 +77,8 @@ struct AlignParams {
   double translation_gate_m = 1.2;
   // Odometry's uncertainty per step and the weight of the prior when
   // hypotheses compete: score = matched length - prior_weight_m * d^2 / 2,
-  // d the hypothesis' distance from the prior in these sigmas.
+  // d the hypothesis' distance from the prior in these sigmas. The
+  // translation sigma also weighs odometry in degenerate directions (below).
   double prior_rotation_sigma_rad = 15.0 * kDegree;
   double prior_translation_sigma_m = 0.15;
   double prior_weight_m = 0.2;
@@ -97,12 +98,18 @@ struct AlignParams {
   double min_matched_length_m = 1.0;
   double min_quality = 0.1;
   double max_rms_m = 0.04;
-  // Parallel case: the matched lines constrain the translation along their
-  // common direction with less than this much perpendicular length (m); the
-  // missing component then comes from real polyline ends matched within
-  // endpoint_gate_m (if use_endpoints) or else from odometry.
-  double min_along_information_m = 0.1;
+  // Parallel case (a degenerate direction, ModelAligner): the matched
+  // lines fix the translation along their weakest direction less well than
+  // odometry does (sigma prior_translation_sigma_m), counting each matched
+  // metre as one offset measurement known to match_distance_m (the
+  // association's uncertainty); or with under min_along_information_m (m)
+  // of perpendicular length. The lines' estimate along it is then not used:
+  // the component comes from odometry and, if use_endpoints, from real
+  // polyline ends matched within endpoint_gate_m (each end sigma
+  // endpoint_sigma_m), weighted by their inverse variances.
+  double min_along_information_m = 0.001;
   double endpoint_gate_m = 0.3;
+  double endpoint_sigma_m = 0.03;
   bool use_endpoints = true;
   // What happens to a local model whose alignment is unreliable: false, it is
   // left out; true, it is merged at the odometry prior. Either way it is

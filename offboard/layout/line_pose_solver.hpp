@@ -10,7 +10,8 @@
 // length when weights are lengths) tells whether the lines fix the
 // translation: in a corridor of parallel walls S has one small eigenvalue,
 // along the walls. solve() can then pin that direction to a target (from
-// endpoints or odometry) with a stiff prior instead of leaving it free.
+// endpoints and odometry, ModelAligner) with a stiff prior instead of
+// leaving it to the lines.
 //
 // Memory: O(1) (the normal equations are accumulated as constraints come).
 // Complexity: add O(1), solve O(1).

@@ -1,5 +1,8 @@
 // Alignment on hand-made scenes: a known transform recovered from a poor
-// prior, and the parallel-corridor case (odometry and endpoints).
+// prior, and the degenerate directions: a corridor (odometry and endpoints),
+// a corridor whose short door frame fixes the along component better than
+// odometry (not degenerate), a single wall, and a corner that is not
+// degenerate.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -124,6 +127,135 @@ TEST(Alignment, ParallelCorridorTakesTheAlongComponentFromRealEnds) {
   EXPECT_NEAR(r.alignment.pose.x, b.x, 0.02);
   EXPECT_NEAR(r.alignment.pose.y, b.y, 0.015);
   EXPECT_NEAR(r.alignment.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+// View A is merged at its true pose in scene `seen_a`, then view B, taken in
+// `seen_b`, is aligned from `prior` (the two scenes differ where the layout
+// and the new view disagree).
+AlignmentResult align_across(const Scene& seen_a, const Scene& seen_b, const core::Pose2& a, const core::Pose2& b,
+                             const core::Pose2& prior, LayoutParams params = {}, std::size_t beams = 181) {
+  std::mt19937 rng(7);
+  test::ScanSpec spec;
+  spec.beams = beams;
+  spec.noise_sigma_m = 0.01;
+  LayoutBuilder builder(params);
+  (void)builder.add_at(test::local_model(seen_a, a, params, spec, &rng), a, false);
+  const StepReport r = builder.add_at(test::local_model(seen_b, b, params, spec, &rng), prior, true);
+  EXPECT_TRUE(r.aligned);
+  return r.alignment;
+}
+
+Scene corridor_without_features() {
+  Scene s;
+  s.walls.push_back({{-30.0, -1.2}, {30.0, -1.2}});
+  s.walls.push_back({{30.0, 1.4}, {-30.0, 1.4}});
+  return s;
+}
+
+Scene corridor_with_door_frame() {
+  Scene s;
+  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
+  s.walls.push_back({{30.0, 1.0}, {-30.0, 1.0}});
+  s.walls.push_back({{2.0, -1.0}, {2.0, -0.8}});  // a 20 cm door frame on the right wall
+  return s;
+}
+
+TEST(Alignment, ADoorFrameThatFixesTheCorridorBetterThanOdometryDecides) {
+  // A 2 m corridor and a 20 cm door frame: the frame's face gives the along
+  // direction about 0.19 m of perpendicular length, which known to the 5 cm
+  // matching tolerance places the robot along the corridor to 11 cm, better
+  // than odometry's 15 cm sigma. Odometry is 10 cm wrong along it: the
+  // frame must decide, the walls across and in rotation. (Endpoints are
+  // off, so that only the lines and odometry compete; the scans have 361
+  // beams, to see the frame.)
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.7, 0.1, 0.02};
+  const core::Pose2 prior{b.x + 0.1, b.y - 0.06, b.theta + 2.0 * kDegree};
+  LayoutParams params;
+  params.align.use_endpoints = false;
+  const AlignmentResult r = align_across(corridor_with_door_frame(), corridor_with_door_frame(), a, b, prior, params, 361);
+  ASSERT_TRUE(r.reliable) << r.reason;
+  EXPECT_FALSE(r.parallel);
+  EXPECT_EQ(r.along, AlongSource::kLines);
+  EXPECT_NEAR(r.pose.x, b.x, 0.015);
+  EXPECT_NEAR(r.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+TEST(Alignment, TwoParallelWallsOverrideAWrongAlongHypothesisWithOdometry) {
+  // A pure corridor: every hypothesis' along component is a guess (here the
+  // refinement starts from the prior and from pairs that cannot exist), so
+  // the along component is odometry's exactly, across and rotation the
+  // walls', with odometry 12 cm wrong along and 8 cm across.
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.9, -0.2, -0.03};
+  const core::Pose2 prior{b.x - 0.12, b.y + 0.08, b.theta + 2.5 * kDegree};
+  LayoutParams params;
+  params.align.use_endpoints = false;
+  const AlignmentResult r = align_across(corridor_without_features(), corridor_without_features(), a, b, prior, params);
+  ASSERT_TRUE(r.reliable) << r.reason;
+  EXPECT_TRUE(r.parallel);
+  EXPECT_EQ(r.along, AlongSource::kOdometry);
+  EXPECT_NEAR(r.pose.x, prior.x, 0.005);
+  EXPECT_NEAR(r.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+TEST(Alignment, ASingleWallTakesTheAlongComponentFromOdometry) {
+  Scene s;
+  s.walls.push_back({{30.0, 1.2}, {-30.0, 1.2}});
+  const core::Pose2 a{0.0, 0.0, 0.0};
+  const core::Pose2 b{0.6, -0.1, -0.03};
+  const core::Pose2 prior{b.x - 0.12, b.y + 0.07, b.theta - 2.5 * kDegree};
+  const AlignmentResult r = align_across(s, s, a, b, prior);
+  ASSERT_TRUE(r.reliable) << r.reason;
+  EXPECT_TRUE(r.parallel);
+  EXPECT_EQ(r.along, AlongSource::kOdometry);
+  EXPECT_NEAR(r.pose.x, prior.x, 0.01);
+  EXPECT_NEAR(r.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+TEST(Alignment, AWellConstrainedCornerIsNotDegenerateAndTheLinesDecide) {
+  Scene s;
+  s.walls.push_back({{-2.0, -3.0}, {4.0, -3.0}});
+  s.walls.push_back({{4.0, -3.0}, {4.0, 3.0}});
+  const core::Pose2 a{0.0, 0.0, -0.3};
+  const core::Pose2 b{0.5, 0.2, -0.25};
+  const core::Pose2 prior{b.x + 0.12, b.y - 0.1, b.theta + 3.0 * kDegree};
+  const AlignmentResult r = align_across(s, s, a, b, prior);
+  ASSERT_TRUE(r.reliable) << r.reason;
+  EXPECT_FALSE(r.parallel);
+  EXPECT_EQ(r.along, AlongSource::kLines);
+  EXPECT_NEAR(r.pose.x, b.x, 0.015);
+  EXPECT_NEAR(r.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+TEST(Alignment, ParallelCorridorWeighsRealEndsAndOdometryByTheirUncertainties) {
+  // The corridor with an opening of ParallelCorridorTakesTheAlongComponentFromRealEnds,
+  // odometry 15 cm wrong along it, and real ends trusted no more than
+  // odometry (endpoint_sigma_m = prior_translation_sigma_m): the along
+  // component is their inverse-variance mean, strictly between the two
+  // (n ends against odometry: 1/(n + 1) of odometry's error remains), not
+  // the ends' alone. (Before the weighting, the ends set it alone: x 2.60.)
+  Scene s;
+  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
+  s.walls.push_back({{3.0, 1.0}, {-30.0, 1.0}});
+  s.walls.push_back({{30.0, 1.0}, {4.0, 1.0}});
+  s.walls.push_back({{30.0, 6.0}, {-30.0, 6.0}});
+  const core::Pose2 a{2.0, 0.0, 0.0};
+  const core::Pose2 b{2.6, 0.05, 0.0};
+  const core::Pose2 prior{b.x + 0.15, b.y - 0.05, b.theta - 2.0 * kDegree};
+  LayoutParams params;
+  params.align.endpoint_sigma_m = params.align.prior_translation_sigma_m;
+  const AlignmentResult r = align_across(s, s, a, b, prior, params);
+  ASSERT_TRUE(r.reliable) << r.reason;
+  EXPECT_TRUE(r.parallel);
+  EXPECT_GT(r.pose.x, b.x + 0.02);
+  EXPECT_LT(r.pose.x, prior.x - 0.05);
+  EXPECT_NEAR(r.pose.y, b.y, 0.015);
+  EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
 }
 
 TEST(Alignment, AlignsWithTheSafeRegionsSolidEdgesAsThePaperDoes) {
