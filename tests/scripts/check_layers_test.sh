@@ -68,7 +68,7 @@ sed -i 's/nbvscout::hal::can/nbvscout::hal/' "$own/hal/can/can_bus.hpp"
 check 1 "$own" "NAMESPACE: hal/can/can_bus.hpp opens no nbvscout::hal::can" "a header outside its folder's namespace fails"
 
 gone=$(copy gone)
-sed -i 's/^KNOWN = {$/KNOWN = {\n    ("hal\/os", "offboard\/explorer"),/' "$gone/scripts/check-layers"
+sed -i 's/^KNOWN = set()$/KNOWN = {("hal\/os", "offboard\/explorer")}/' "$gone/scripts/check-layers"
 check 1 "$gone" "STALE: hal/os -> offboard/explorer" "a known violation that has gone must leave KNOWN"
 
 if [ "$fails" -ne 0 ]; then echo "$fails check(s) failed"; exit 1; fi
