@@ -145,6 +145,43 @@ TEST(ExplorationSession, GoalTimeoutAndRobotStopFailTheGoal) {
   EXPECT_EQ(s.failed_goals().size(), 2U);
 }
 
+TEST(ExplorationSession, AProtectiveStopOnThePathIsFollowedByANewViewWhereTheRobotStands) {
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, s, out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  const core::Vec2 g1 = *s.goal();
+  out.clear();
+  StatusEvent held = rig.status(link::RobotState::kStopped);
+  held.faults = link::fault::kProtectiveStop;
+  s.on_status(rig.t + rig.params.stop_grace_s + 0.1, held, out);
+  EXPECT_EQ(count_records(out, SessionRecordKind::kGoalFailed), 1U);
+  ASSERT_EQ(s.failed_goals().size(), 1U);
+  EXPECT_EQ(s.failed_goals()[0], g1);
+  // Not a new plan on the same model: a 360 deg view from here first.
+  EXPECT_EQ(s.phase(), Phase::kSensing);
+  EXPECT_EQ(count_of(out, CommandKind::kView360), 1U);
+  EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 0U);
+  EXPECT_FALSE(s.goal().has_value());
+  // If the robot cannot even turn (a return inside its disc), the view times
+  // out: that counts as a goal given up, and a plan follows instead of
+  // sending the view again.
+  out.clear();
+  s.on_status(rig.t + rig.params.stop_grace_s + 0.2, held, out);
+  s.on_tick(rig.t + rig.params.stop_grace_s + rig.params.view_timeout_s + 1.0, out);
+  EXPECT_EQ(count_of(out, CommandKind::kView360), 0U);
+  EXPECT_NE(s.phase(), Phase::kSensing);
+  // Each such view counts towards max_failed_in_row: a wedged robot ends the run as stuck.
+  for (std::uint32_t k = 2; k < rig.params.max_failed_in_row && !s.finished(); ++k) {
+    const double t = rig.t + rig.params.stop_grace_s + rig.params.view_timeout_s * static_cast<double>(k + 1);
+    if (s.phase() == Phase::kDriving) s.on_status(t, held, out);
+    s.on_tick(t + rig.params.view_timeout_s + 1.0, out);
+  }
+  EXPECT_TRUE(s.finished());
+  EXPECT_NE(s.stop_reason().find("stuck"), std::string::npos) << s.stop_reason();
+}
+
 TEST(ExplorationSession, PauseHoldsTheRobotAndResumeResendsThePath) {
   Rig rig;
   ExplorationSession s(rig.params, rig.layout, rig.planner);
