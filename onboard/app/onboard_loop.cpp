@@ -449,30 +449,16 @@ void OnboardLoop::run_protective_field() noexcept {
 bool OnboardLoop::release_protective_stop(const link::Command& c) noexcept {
   if (c.command_id == stop_command_id_) return false;  // not a new command
   const std::span<const core::Vec2> points(field_points_.data(), field_count_);
-  safety::FieldCheck check;
-  const char* what = "a rotation in place";
+  std::array<base::Waypoint, link::kMaxWaypoints> path{};
+  std::size_t n = 0;
   if (c.kind == link::CommandKind::kWaypointPath) {
-    // The first waypoint the follower will drive to (it skips those it is at).
-    const core::Pose2& pose = controller_->status().pose;
-    const double tolerance = config_.base.base.follower.position_tolerance_m;
-    std::size_t i = 0;
-    while (i < c.waypoint_count &&
-           std::hypot(c.waypoints[i].x_m - pose.x, c.waypoints[i].y_m - pose.y) <= tolerance) {
-      ++i;
-    }
-    if (i < c.waypoint_count) {
-      const double dx = c.waypoints[i].x_m - pose.x;
-      const double dy = c.waypoints[i].y_m - pose.y;
-      const double length = std::min(field_.sweep_length(config_.base.base.follower.cruise_speed_mps, field_latency_s()),
-                                     std::hypot(dx, dy) + config_.protective_stop.margin_m);
-      check = field_.check_straight(points, std::atan2(dy, dx) - pose.theta, length);
-      what = "its first segment";
-    } else {
-      check = field_.check_straight(points, 0.0, 0.0);
-    }
-  } else {
-    check = field_.check_straight(points, 0.0, 0.0);
+    n = std::min<std::size_t>(c.waypoint_count, path.size());
+    for (std::size_t i = 0; i < n; ++i) path[i] = base::Waypoint{c.waypoints[i].x_m, c.waypoints[i].y_m};
   }
+  const char* what = n > 0 ? "its first segment" : "a rotation in place";
+  const safety::FieldCheck check = field_.check_release(
+      points, std::span<const base::Waypoint>(path.data(), n), controller_->status().pose,
+      config_.base.base.follower.position_tolerance_m, config_.base.base.follower.cruise_speed_mps, field_latency_s());
   if (check.blocked) return false;
   protective_stop_ = false;
   log_.add("nbvscout-onboard: protective stop: cleared by command %u: %s is clear (%llu returns checked)",

@@ -63,6 +63,19 @@ FieldCheck ProtectiveField::check_straight(std::span<const core::Vec2> points, d
   return sweep(points, length_m > 0.0 ? 1.0 : 0.0, 0.0, std::max(length_m, 0.0), bearing_rad);
 }
 
+FieldCheck ProtectiveField::check_release(std::span<const core::Vec2> points, std::span<const base::Waypoint> path,
+                                          const core::Pose2& pose, double tolerance_m, double cruise_speed_mps,
+                                          double latency_s) const noexcept {
+  for (const base::Waypoint& w : path) {
+    const double dx = w.x - pose.x;
+    const double dy = w.y - pose.y;
+    if (std::hypot(dx, dy) <= tolerance_m) continue;
+    const double length = std::min(sweep_length(cruise_speed_mps, latency_s), std::hypot(dx, dy) + params_.margin_m);
+    return check_straight(points, std::atan2(dy, dx) - pose.theta, length);
+  }
+  return check_straight(points, 0.0, 0.0);
+}
+
 FieldCheck ProtectiveField::sweep(std::span<const core::Vec2> points, double direction, double kappa,
                                   double length_m, double bearing_rad) const noexcept {
   FieldCheck out;

@@ -33,6 +33,7 @@
 #include "core/pose2.hpp"
 #include "core/scan.hpp"
 #include "core/vec2.hpp"
+#include "onboard/base/path_follower.hpp"
 #include "onboard/base/twist2d.hpp"
 
 namespace nbvscout::safety {
@@ -71,6 +72,15 @@ class ProtectiveField {
   // robot's heading rotated by `bearing_rad`: a command's first segment.
   [[nodiscard]] FieldCheck check_straight(std::span<const core::Vec2> points, double bearing_rad,
                                           double length_m) const noexcept;
+
+  // The release test of a new motion command while the stop holds: for a
+  // path (odometry frame, the robot at `pose`), the straight drive to the
+  // first waypoint farther than `tolerance_m` (the follower skips nearer
+  // ones), of length min(L at `cruise_speed_mps`, that distance + margin);
+  // for a rotation in place or a path with no such waypoint, the disc.
+  [[nodiscard]] FieldCheck check_release(std::span<const core::Vec2> points, std::span<const base::Waypoint> path,
+                                         const core::Pose2& pose, double tolerance_m, double cruise_speed_mps,
+                                         double latency_s) const noexcept;
 
  private:
   [[nodiscard]] FieldCheck sweep(std::span<const core::Vec2> points, double direction, double kappa,

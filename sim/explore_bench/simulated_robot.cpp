@@ -66,24 +66,16 @@ bool SimulatedRobot::release_protective_stop(const link::Command& c) {
   cast(*field_scan_);
   field_count_ = safety::to_robot_frame(*field_scan_, params_.sensor_mount, field_points_);
   const std::span<const core::Vec2> points(field_points_.data(), field_count_);
-  safety::FieldCheck check;
+  std::array<base::Waypoint, link::kMaxWaypoints> path{};
+  std::size_t n = 0;
   if (c.kind == link::CommandKind::kWaypointPath) {
-    const core::Pose2 pose = odometry();
-    const double tolerance = params_.base.follower.position_tolerance_m;
-    std::size_t i = 0;
-    while (i < c.waypoint_count && std::hypot(c.waypoints[i].x_m - pose.x, c.waypoints[i].y_m - pose.y) <= tolerance) ++i;
-    if (i < c.waypoint_count) {
-      const double dx = c.waypoints[i].x_m - pose.x;
-      const double dy = c.waypoints[i].y_m - pose.y;
-      const double length = std::min(field_.sweep_length(params_.base.follower.cruise_speed_mps, params_.field_latency_s),
-                                     std::hypot(dx, dy) + params_.protective_margin_m);
-      check = field_.check_straight(points, std::atan2(dy, dx) - pose.theta, length);
-    } else {
-      check = field_.check_straight(points, 0.0, 0.0);
-    }
-  } else {
-    check = field_.check_straight(points, 0.0, 0.0);
+    n = std::min<std::size_t>(c.waypoint_count, path.size());
+    for (std::size_t i = 0; i < n; ++i) path[i] = base::Waypoint{c.waypoints[i].x_m, c.waypoints[i].y_m};
   }
+  const safety::FieldCheck check =
+      field_.check_release(points, std::span<const base::Waypoint>(path.data(), n), odometry(),
+                           params_.base.follower.position_tolerance_m, params_.base.follower.cruise_speed_mps,
+                           params_.field_latency_s);
   if (check.blocked) return false;
   protective_stop_ = false;
   return true;

@@ -1,6 +1,7 @@
 // ProtectiveField on tiny hand-made scans: returns just inside and just
 // outside the swept disc, straight and on an arc, forward and reverse,
-// rotation in place, and a return behind the robot while driving forward.
+// rotation in place, a return behind the robot while driving forward, and
+// the release test of a new command.
 #include "onboard/safety/protective_field.hpp"
 
 #include <gtest/gtest.h>
@@ -154,6 +155,30 @@ TEST(ProtectiveFieldTest, StraightCheckAlongABearing) {
   EXPECT_FALSE(f.check_straight(std::vector<Vec2>{{0.0, 0.76}}, std::numbers::pi / 2.0, 0.5).blocked);
   EXPECT_FALSE(f.check_straight(std::vector<Vec2>{{0.7, 0.0}}, std::numbers::pi / 2.0, 0.5).blocked);
   EXPECT_FALSE(f.check_straight(std::vector<Vec2>{}, 0.0, 0.5).blocked);
+}
+
+TEST(ProtectiveFieldTest, ReleaseChecksTheFirstWaypointTheFollowerDrivesTo) {
+  const ProtectiveField f = field();
+  // The robot at (1, 1) facing +y (odometry frame); a wall return 0.4 m
+  // ahead of it (robot frame x 0.4) and one 0.3 m to its right (y -0.3).
+  const nbvscout::core::Pose2 pose{1.0, 1.0, std::numbers::pi / 2.0};
+  const std::vector<Vec2> ahead{{0.4, 0.0}};
+  const std::vector<Vec2> right{{0.0, -0.3}};
+  // The first waypoint (1, 1.05) is within the 0.1 m tolerance: skipped; the
+  // next (2, 1) lies to the robot's right, 1 m away: L at 0.3 m/s = 0.11 m.
+  const std::vector<nbvscout::base::Waypoint> path{{1.0, 1.05}, {2.0, 1.0}};
+  EXPECT_FALSE(f.check_release(ahead, path, pose, 0.1, 0.3, kLatency).blocked);
+  const FieldCheck r = f.check_release(right, path, pose, 0.1, 0.3, kLatency);
+  EXPECT_TRUE(r.blocked);
+  EXPECT_NEAR(r.length_m, kL, 1e-12);
+  // A waypoint nearer than L minus the margin: the sweep is its distance plus the margin.
+  const std::vector<nbvscout::base::Waypoint> near{{1.0, 1.04}};
+  EXPECT_NEAR(f.check_release(ahead, near, pose, 0.02, 0.3, kLatency).length_m, 0.04 + kMargin, 1e-9);
+  // No path (a rotation in place) or only waypoints within tolerance: the disc alone.
+  EXPECT_FALSE(f.check_release(ahead, {}, pose, 0.1, 0.3, kLatency).blocked);
+  EXPECT_TRUE(f.check_release(std::vector<Vec2>{{0.2, 0.0}}, {}, pose, 0.1, 0.3, kLatency).blocked);
+  const std::vector<nbvscout::base::Waypoint> here{{1.02, 1.0}};
+  EXPECT_NEAR(f.check_release(ahead, here, pose, 0.1, 0.3, kLatency).length_m, 0.0, 1e-12);
 }
 
 TEST(ProtectiveFieldTest, ScanToRobotFrameAppliesTheMount) {
