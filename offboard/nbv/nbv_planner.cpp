@@ -88,6 +88,7 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     return std::nullopt;
   };
   std::size_t negligible = 0;  // samples past the overlap and new-space filters that add less than min_gain_m2
+  std::size_t unlocalised = 0;  // samples that would add min_gain_m2 but see too little solid edge to align
   for (std::uint32_t k = 0; k < c.samples; ++k) {
     std::optional<core::Vec2> q;
     if (k % 2 == 1 && total > 0.0) q = near_frontier();
@@ -99,7 +100,10 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     });
     if (revisit) continue;
     const ViewEstimate v = estimator_.evaluate(*q);
-    if (!(v.overlap_m > c.min_overlap_m && v.new_space_m > c.min_gain_m)) continue;
+    if (!(v.overlap_m > c.min_overlap_m && v.new_space_m > c.min_gain_m)) {
+      if (v.new_area_m2 >= c.min_gain_m2 && v.new_space_m > c.min_gain_m) ++unlocalised;
+      continue;
+    }
     if (v.new_area_m2 < c.min_gain_m2) {
       ++negligible;
       continue;
@@ -126,8 +130,9 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
   if (best == nullptr) {
     // Views that localise and see past the free edges exist, but none adds
     // min_gain_m2: what is left open is not worth a view. Complete, with
-    // every open edge closed for that reason.
-    if (candidates_.empty() && negligible > 0) {
+    // every open edge closed for that reason. Not when some place would add
+    // that much but could not be aligned there: that is no-candidate.
+    if (candidates_.empty() && negligible > 0 && unlocalised == 0) {
       std::size_t e = 0;
       for (const layout::LabelledRing& ring : region.rings) {
         for (std::size_t i = 0; i < ring.size(); ++i, ++e) {

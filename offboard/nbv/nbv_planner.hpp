@@ -16,7 +16,8 @@
 //      exceed min_overlap_m (so alignment will work at q) and its new-space
 //      estimate (summed ray length) exceeds min_gain_m (ViewEstimator), and
 //      its new area reaches min_gain_m2; when samples pass the first two
-//      filters but none adds min_gain_m2, the run is complete, its open
+//      filters but none adds min_gain_m2 (and no sample that would add it
+//      failed only the overlap filter), the run is complete, its open
 //      long free edges closed as negligible-gain: a view there would add
 //      less area than the threshold (a building's run otherwise spends its
 //      last tens of views on tenths of a square metre each);

@@ -164,6 +164,32 @@ TEST(NbvPlanner, CompleteWhenNoViewAddsTheMinimumArea) {
   EXPECT_LT(go.gain_m2, reach);
 }
 
+TEST(NbvPlanner, AnAreaThatOnlyUnalignablePlacesSeeIsNoCandidateNotComplete) {
+  // [-2, 2]^2 with only its left wall solid, R = 2: near the left wall a view
+  // aligns but adds little; near the right corners it would add more but
+  // sees no wall within R to align with. min_gain_m2 between the two.
+  const layout::SafeRegion f = square(2.0, F, F, S, F);
+  PlannerParams p;
+  p.sensing = sensing(0.0, 2.0, 85.0);
+  ViewEstimator estimator(p.sensing, p.candidates.rays, p.max_free_edge_m);
+  estimator.build(f);
+  double aligned = 0.0;
+  double unaligned = 0.0;
+  for (double x = -1.6; x <= 1.6; x += 0.1) {
+    for (double y = -1.6; y <= 1.6; y += 0.1) {
+      const ViewEstimate v = estimator.evaluate({x, y});
+      double& best = v.overlap_m > p.candidates.min_overlap_m ? aligned : unaligned;
+      best = std::max(best, v.new_area_m2);
+    }
+  }
+  ASSERT_GT(unaligned, aligned + 0.5);
+  p.candidates.min_gain_m2 = 0.5 * (aligned + unaligned);
+  NbvPlanner planner(p);
+  const Plan r = planner.plan(f, {-1.0, 0.0});
+  EXPECT_EQ(r.status, PlanStatus::kNoCandidate);
+  EXPECT_EQ(r.kept, 0U);
+}
+
 TEST(NbvPlanner, SamplesFindTheOneOpenWindowOfALargeRegion) {
   // A 60 m square hall, walled but for a 1 m window in its right wall at y in [0, 1];
   // robot at the left. With R = 5 m only ~1 % of the hall sees the window, so 20
