@@ -12,6 +12,7 @@
 #include "hal/net/socket_address.hpp"
 #include "hal/os/monotonic_clock.hpp"
 #include "offboard_link/driver/key_file.hpp"
+#include "onboard/app/command_path.hpp"
 #include "onboard/app/scan_to_link.hpp"
 #include "onboard/sick/wire_timing.hpp"
 
@@ -449,15 +450,11 @@ void OnboardLoop::run_protective_field() noexcept {
 bool OnboardLoop::release_protective_stop(const link::Command& c) noexcept {
   if (c.command_id == stop_command_id_) return false;  // not a new command
   const std::span<const core::Vec2> points(field_points_.data(), field_count_);
-  std::array<base::Waypoint, link::kMaxWaypoints> path{};
-  std::size_t n = 0;
-  if (c.kind == link::CommandKind::kWaypointPath) {
-    n = std::min<std::size_t>(c.waypoint_count, path.size());
-    for (std::size_t i = 0; i < n; ++i) path[i] = base::Waypoint{c.waypoints[i].x_m, c.waypoints[i].y_m};
-  }
-  const char* what = n > 0 ? "its first segment" : "a rotation in place";
+  CommandPath storage{};
+  const std::span<const base::Waypoint> path = command_path(c, storage);
+  const char* what = path.empty() ? "a rotation in place" : "its first segment";
   const safety::FieldCheck check = field_.check_release(
-      points, std::span<const base::Waypoint>(path.data(), n), controller_->status().pose,
+      points, path, controller_->status().pose,
       config_.base.base.follower.position_tolerance_m, config_.base.base.follower.cruise_speed_mps, field_latency_s());
   if (check.blocked) return false;
   protective_stop_ = false;
@@ -539,10 +536,8 @@ void OnboardLoop::route(const link::LinkClient::ReceivedCommand& rc) noexcept {
       break;
     case link::CommandKind::kWaypointPath: {
       view_.cancel();
-      std::array<base::Waypoint, link::kMaxWaypoints> path{};
-      const std::size_t n = std::min<std::size_t>(c.waypoint_count, path.size());
-      for (std::size_t i = 0; i < n; ++i) path[i] = base::Waypoint{c.waypoints[i].x_m, c.waypoints[i].y_m};
-      result = controller_->command_path(std::span<const base::Waypoint>(path.data(), n), std::nullopt, t);
+      CommandPath storage{};
+      result = controller_->command_path(command_path(c, storage), std::nullopt, t);
       break;
     }
     case link::CommandKind::kRotate:

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <span>
 
+#include "onboard/app/command_path.hpp"
 #include "onboard/app/scan_to_link.hpp"
 #include "sim/world/geometry.hpp"
 
@@ -66,14 +67,9 @@ bool SimulatedRobot::release_protective_stop(const link::Command& c) {
   cast(*field_scan_);
   field_count_ = safety::to_robot_frame(*field_scan_, params_.sensor_mount, field_points_);
   const std::span<const core::Vec2> points(field_points_.data(), field_count_);
-  std::array<base::Waypoint, link::kMaxWaypoints> path{};
-  std::size_t n = 0;
-  if (c.kind == link::CommandKind::kWaypointPath) {
-    n = std::min<std::size_t>(c.waypoint_count, path.size());
-    for (std::size_t i = 0; i < n; ++i) path[i] = base::Waypoint{c.waypoints[i].x_m, c.waypoints[i].y_m};
-  }
+  app::CommandPath storage{};
   const safety::FieldCheck check =
-      field_.check_release(points, std::span<const base::Waypoint>(path.data(), n), odometry(),
+      field_.check_release(points, app::command_path(c, storage), odometry(),
                            params_.base.follower.position_tolerance_m, params_.base.follower.cruise_speed_mps,
                            params_.field_latency_s);
   if (check.blocked) return false;
@@ -108,10 +104,8 @@ void SimulatedRobot::command(const link::Command& c) {
       break;
     case link::CommandKind::kWaypointPath: {
       view_.cancel();
-      std::array<base::Waypoint, link::kMaxWaypoints> path{};
-      const std::size_t n = std::min<std::size_t>(c.waypoint_count, path.size());
-      for (std::size_t i = 0; i < n; ++i) path[i] = base::Waypoint{c.waypoints[i].x_m, c.waypoints[i].y_m};
-      accepted = follower_.follow(std::span<const base::Waypoint>(path.data(), n), std::nullopt, odometry()) ==
+      app::CommandPath storage{};
+      accepted = follower_.follow(app::command_path(c, storage), std::nullopt, odometry()) ==
                  base::PathFollower::LoadResult::kOk;
       break;
     }
