@@ -58,21 +58,22 @@ void FreeEdgeCloser::decide(const layout::SafeRegion& region, FreeSpaceGraph& gr
     std::size_t base = 0;
     for (const layout::LabelledRing& ring : region.rings) {
       const std::size_t n = ring.size();
-      std::size_t first = 0;  // a solid edge to start from; none: the whole ring is one chain
+      // From a solid edge, so that no chain wraps past the start; a ring with
+      // none is one chain ((n + k) % n is k).
+      std::size_t first = 0;
       while (first < n && ring.labels[first] == layout::EdgeLabel::kFree) ++first;
-      const bool all_free = first == n;
+      const auto at = [&](std::size_t k) { return (first + k) % n; };
       for (std::size_t k = 0; k < n;) {
-        const std::size_t i = all_free ? k : (first + k) % n;
-        if (ring.labels[i] != layout::EdgeLabel::kFree) {
+        if (ring.labels[at(k)] != layout::EdgeLabel::kFree) {
           ++k;
           continue;
         }
         std::size_t len = 0;
-        while (k + len < n && ring.labels[all_free ? k + len : (first + k + len) % n] == layout::EdgeLabel::kFree) ++len;
+        while (k + len < n && ring.labels[at(k + len)] == layout::EdgeLabel::kFree) ++len;
         bool sliver = true;
-        for (std::size_t m = 0; m < len && sliver; ++m) sliver = wall_behind(base + (all_free ? k + m : (first + k + m) % n));
+        for (std::size_t m = 0; m < len && sliver; ++m) sliver = wall_behind(base + at(k + m));
         for (std::size_t m = 0; m < len && sliver; ++m) {
-          const std::size_t e = base + (all_free ? k + m : (first + k + m) % n);
+          const std::size_t e = base + at(k + m);
           if (core::norm(b_[e] - a_[e]) <= params_.min_length_m) continue;
           closed_[e] = 1;
           closed_edges_.push_back(ClosedEdge{a_[e], b_[e], ClosedReason::kWallBehind, 0.0});

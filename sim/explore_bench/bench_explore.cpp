@@ -97,32 +97,20 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     return 2;
   }
   std::string error;
+  // Each config file given replaces the built-in default (= the file in config/).
+  const auto load = [&](const std::filesystem::path& file, auto loader, auto& out) {
+    if (file.empty()) return true;
+    auto c = loader(file, error);
+    if (c) out = std::move(*c);
+    return c.has_value();
+  };
   world::WorldConfig wc;
-  if (!o.world_config.empty()) {
-    const std::optional<world::WorldConfig> c = world::load_world_config(o.world_config, error);
-    if (!c) {
-      log << me << error << "\n";
-      return 2;
-    }
-    wc = *c;
-  }
   layout::LayoutConfig lc;
-  if (!o.layout_config.empty()) {
-    const std::optional<layout::LayoutConfig> c = layout::load_layout_config(o.layout_config, error);
-    if (!c) {
-      log << me << error << "\n";
-      return 2;
-    }
-    lc = *c;
-  }
   nbv::PlannerParams pp;
-  if (!o.planner_config.empty()) {
-    const std::optional<nbv::PlannerParams> c = nbv::load_planner_config(o.planner_config, error);
-    if (!c) {
-      log << me << error << "\n";
-      return 2;
-    }
-    pp = *c;
+  if (!load(o.world_config, world::load_world_config, wc) || !load(o.layout_config, layout::load_layout_config, lc) ||
+      !load(o.planner_config, nbv::load_planner_config, pp)) {
+    log << me << error << "\n";
+    return 2;
   }
   if (!o.strategy.empty()) {
     const std::optional<nbv::Strategy> s = parse_strategy(o.strategy);
