@@ -58,6 +58,21 @@ merge:
   transient_min_length_m: 0.3
   small_object_merge_radius_m: 0.25
 
+graph:                         # the pose graph of the merged views (loop closure, optimisation, re-merge)
+  enabled: true
+  odometry_sigma_m: 0.05       # odometry edge: translation sigma = this + per_m * distance travelled (15 cm per metre, as alignment's prior)
+  odometry_sigma_per_m: 0.1
+  odometry_sigma_rad: 0.03490658503988659    # 2 deg; rotation sigma = this + per_rad * turn + per_m * distance
+  odometry_sigma_rad_per_rad: 0.1
+  odometry_sigma_rad_per_m: 0.08726646259971647   # 5 deg per metre
+  loop_candidates: 3           # earlier views (not the recent predecessors) a new view is aligned with, at most
+  loop_min_overlap_m: 2.0      # polyline the two views share within R of each other's position
+  loop_min_travel_m: 0.5       # search again after moving this far ...
+  loop_min_turn_rad: 1.0       # ... or turning this far (57 deg)
+  loop_min_quality: 0.3        # a loop edge's alignment matches at least this share of its usable length
+  max_iterations: 50           # Levenberg-Marquardt
+  robust_scale: 2.0            # Cauchy scale on every edge, in sigmas
+
 termination:
   max_free_edge_m: 0.5         # complete when no free edge is longer
 

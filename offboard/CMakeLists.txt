@@ -1,4 +1,5 @@
 add_subdirectory(carmen)
+add_subdirectory(posegraph)
 add_subdirectory(layout)
 add_subdirectory(nbv)
 add_subdirectory(explorer)

@@ -106,13 +106,14 @@ CLI::App* add_layout_command(CLI::App& app, LayoutOptions& options) {
       "Build the layout model of a building from a CARMEN log through the production input\n"
       "path: scans through the onboard fitter, the link models the robot sends, the NBV\n"
       "process's local models (safe regions), alignment seeded by the log's raw ODOM lines,\n"
-      "merging. Prints the per-step relative pose error against the corrected poses, next to\n"
-      "raw odometry's. Parameters come from --config (YAML, see config/layout.yaml, whose\n"
+      "merging, the pose graph of the views (loop closures, optimisation, re-merge). Prints\n"
+      "the per-step relative pose error and the absolute trajectory error against the\n"
+      "corrected poses, online and after the optimisation, next to raw odometry's. Parameters come from --config (YAML, see config/layout.yaml, whose\n"
       "values are also the built-in defaults).");
   cmd->add_option("--carmen", options.carmen, "CARMEN log, plain or .gz")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", options.out, "model, JSON");
   cmd->add_option("--svg", options.svg, "drawing of the model, SVG");
-  cmd->add_option("--trajectory", options.trajectory, "estimated pose of every scan, TUM format");
+  cmd->add_option("--trajectory", options.trajectory, "estimated pose of every scan after the optimisation, TUM format");
   cmd->add_option("--groundtruth", options.groundtruth, "the log's corrected pose of every scan, TUM format");
   cmd->add_option("--config", options.config, "parameters, YAML")->check(CLI::ExistingFile);
   cmd->add_option("--steps", options.steps,
@@ -214,6 +215,7 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
   std::vector<double> align_s;
   std::vector<double> merge_s;
   std::vector<double> step_s;
+  std::vector<double> loop_s;
   std::map<std::string, std::size_t> reasons;
   std::vector<layout::StepReport> reports;
   double rms_sum = 0.0;
@@ -253,6 +255,15 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
     const layout::StepReport r = builder.add_at(local, prior, estimate_pose.has_value());
     estimate_pose = r.alignment.pose;
     previous_odometry = odometry_pose;
+    if (r.merged && builder.graph_enabled()) loop_s.push_back(r.loop_s);
+    if (builder.optimisation_due()) {
+      // A loop closed: the views move now (later alignments use them); F is
+      // rebuilt once, at the end.
+      const layout::GraphReport g = builder.optimise(false);
+      ++s.optimisations;
+      s.optimise_total_s += g.solve.seconds;
+      estimate_pose = builder.model().path.back().pose;
+    }
     reports.push_back(r);
     ++s.scans;
     stamps.push_back(rec.timestamp);
@@ -279,9 +290,31 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
     if (r.merged) merge_s.push_back(r.merge_s);
     if (r.aligned) step_s.push_back(r.align_s + r.merge_s);
   }
+  std::string final_solve;
+  if (builder.graph_enabled()) {
+    const layout::GraphReport g = builder.optimise(true);
+    final_solve = g.solve.message;
+    ++s.optimisations;
+    s.optimise_total_s += g.solve.seconds;
+    s.final_optimise_s = g.solve.seconds;
+    s.final_remerge_s = g.remerge_s;
+    s.final_max_shift_m = g.max_shift_m;
+    s.graph_nodes = builder.graph().nodes();
+    s.graph_edges = builder.graph().edges().size();
+    s.loop_edges = builder.graph().loop_edges();
+    if (!g.solve.ok) log << "nbvscout layout: the pose graph optimisation failed: " << g.solve.message << "\n";
+  }
   const layout::LayoutModel& model = builder.model();
+  // One path entry per add_at, so per kept scan: the poses after the last optimisation.
+  std::vector<core::Pose2> optimised;
+  for (const layout::SensingPosition& p : model.path) optimised.push_back(p.pose);
   s.estimate = layout::relative_pose_error(estimate, truth);
+  s.optimised = layout::relative_pose_error(optimised, truth);
   s.odometry = layout::relative_pose_error(odo, truth);
+  s.estimate_ate = layout::absolute_trajectory_error(estimate, truth);
+  s.optimised_ate = layout::absolute_trajectory_error(optimised, truth);
+  s.odometry_ate = layout::absolute_trajectory_error(odo, truth);
+  s.loop_median_ms = median_ms(loop_s);
   s.mean_rms_m = rms_n > 0 ? rms_sum / static_cast<double>(rms_n) : 0.0;
   s.align_median_ms = median_ms(align_s);
   s.merge_median_ms = median_ms(merge_s);
@@ -313,7 +346,7 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
       io_ok = false;
     }
   }
-  if (!options.trajectory.empty() && !write_tum(options.trajectory, stamps, estimate)) {
+  if (!options.trajectory.empty() && !write_tum(options.trajectory, stamps, optimised)) {
     log << "nbvscout layout: cannot write " << options.trajectory.string() << "\n";
     io_ok = false;
   }
@@ -337,8 +370,24 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
       << " by odometry; mean alignment RMS " << s.mean_rms_m * 100.0 << " cm\n";
   log << "  per-step relative pose error against the corrected poses (" << s.estimate.translation_m.count
       << " steps):\n";
-  print_rpe(log, "estimate", s.estimate);
+  print_rpe(log, "online", s.estimate);
+  if (builder.graph_enabled()) print_rpe(log, "optimised", s.optimised);
   print_rpe(log, "odometry", s.odometry);
+  log << "  absolute trajectory error (RMSE, max) against the corrected poses: online " << s.estimate_ate.rmse_m * 100.0
+      << " cm, " << s.estimate_ate.translation_m.max * 100.0 << " cm";
+  if (builder.graph_enabled()) {
+    log << " | optimised " << s.optimised_ate.rmse_m * 100.0 << " cm, " << s.optimised_ate.translation_m.max * 100.0
+        << " cm";
+  }
+  log << " | odometry " << s.odometry_ate.rmse_m * 100.0 << " cm, " << s.odometry_ate.translation_m.max * 100.0
+      << " cm\n";
+  if (builder.graph_enabled()) {
+    log << "  pose graph: " << s.graph_nodes << " views, " << s.graph_edges << " edges (" << s.loop_edges
+        << " loop closures), " << s.optimisations << " optimisations in " << s.optimise_total_s * 1e3
+        << " ms; the last: solve " << s.final_optimise_s * 1e3 << " ms, re-merge " << s.final_remerge_s * 1e3
+        << " ms, views moved up to " << s.final_max_shift_m * 100.0 << " cm; loop search median "
+        << s.loop_median_ms << " ms per view\n  last solve: " << final_solve << "\n";
+  }
   log << "  layout: " << model.region.rings.size() << " rings, " << s.edges << " edges (" << s.solid_edges
       << " solid), safe region " << s.area_m2 << " m^2 (" << shrunk_area_m2(model.region, config.layout.robot_radius_m)
       << " m^2 shrunk by the robot radius " << config.layout.robot_radius_m << " m)"

@@ -54,8 +54,21 @@ struct LayoutSummary {
   std::size_t skipped = 0;         // records the fitter cannot take
   std::size_t truncated = 0;       // scans whose polylines did not all fit the link model
   std::size_t odometry_missing = 0;
-  layout::RelativePoseError estimate;
+  layout::RelativePoseError estimate;   // each scan's pose as estimated when it came (online)
+  layout::RelativePoseError optimised;  // the final poses, after the last graph optimisation
   layout::RelativePoseError odometry;
+  layout::AbsoluteTrajectoryError estimate_ate;
+  layout::AbsoluteTrajectoryError optimised_ate;
+  layout::AbsoluteTrajectoryError odometry_ate;
+  std::size_t graph_nodes = 0;
+  std::size_t graph_edges = 0;
+  std::size_t loop_edges = 0;
+  std::size_t optimisations = 0;
+  double optimise_total_s = 0.0;   // every solve of the run
+  double final_optimise_s = 0.0;   // the last one's solve ...
+  double final_remerge_s = 0.0;    // ... and its re-merge
+  double final_max_shift_m = 0.0;  // how far it moved the views
+  double loop_median_ms = 0.0;     // the loop-closure search per merged view
   double mean_rms_m = 0.0;         // mean alignment residual of reliable steps
   double align_median_ms = 0.0;
   double merge_median_ms = 0.0;

@@ -20,9 +20,10 @@ nbvscout_library(nbvscout_layout
     transient_detector.cpp
     line_pose_solver.cpp
     model_aligner.cpp
+    view_graph.cpp
     layout_builder.cpp
     relative_pose_error.cpp
     model_svg.cpp
     model_json.cpp
     layout_config.cpp
-  DEPS nbvscout_core nbvscout_fit Eigen3::Eigen PkgConfig::POLYCLIPPING nlohmann_json::nlohmann_json nbvscout_yaml_config yaml-cpp)
+  DEPS nbvscout_core nbvscout_fit nbvscout_posegraph Eigen3::Eigen PkgConfig::POLYCLIPPING nlohmann_json::nlohmann_json nbvscout_yaml_config yaml-cpp)

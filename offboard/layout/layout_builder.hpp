@@ -20,12 +20,27 @@
 // the layout is still empty. A prior that is not finite (NaN odometry) is
 // reported and its local model left out.
 //
+// With graph.enabled (the default) every merged view is also a node of a
+// pose graph (ViewGraph): odometry and alignment edges to the previous
+// merged view, and loop closures to earlier views it overlaps. optimise()
+// solves the graph and moves every view, the path and the estimate to the
+// optimised poses; with `remerge` it rebuilds F, the small objects and the
+// transient objects from the local models at those poses, in merge order,
+// with the same union and fusion, and swaps them in at once. The caller
+// chooses when (optimisation_due() says a loop closed): the NBV session
+// after a view, `nbvscout layout` on loop closures and at the end.
+//
 // Memory: the model plus the aligner's and merger's indexes, O(N) for a
-// layout of N edges. Complexity per step: alignment (see ModelAligner) plus
-// O(N log N) for the merge, plus O(V) to pick the reference views among V.
+// layout of N edges, plus the graph: every merged local model and its
+// edges. Complexity per step: alignment (see ModelAligner) plus
+// O(N log N) for the merge, plus O(V) to pick the reference views among V,
+// plus the loop-closure search (ViewGraph::close_loops); optimise one
+// PoseGraph::optimise plus, with remerge, V merges.
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -35,6 +50,8 @@
 #include "offboard/layout/model_aligner.hpp"
 #include "offboard/layout/region_merger.hpp"
 #include "offboard/layout/transient_detector.hpp"
+#include "offboard/layout/view_graph.hpp"
+#include "offboard/posegraph/pose_graph.hpp"
 
 namespace nbvscout::layout {
 
@@ -49,6 +66,23 @@ struct StepReport {
   std::size_t small_objects_seen = 0;
   double align_s = 0.0;       // wall time of the alignment (s)
   double merge_s = 0.0;       // wall time of transient detection, merge and re-indexing (s)
+  // With the graph: the merged view's node and the edges it added
+  // (odometry, alignment, loop closures; journaled for replay).
+  std::uint32_t node = 0;
+  std::vector<posegraph::Edge> edges;
+  std::size_t loops = 0;      // loop-closure edges among them
+  double loop_s = 0.0;        // wall time of the loop-closure search (s)
+};
+
+struct GraphReport {
+  posegraph::OptimiseReport solve;
+  bool remerged = false;
+  double remerge_s = 0.0;     // wall time of the re-merge (s)
+  double max_shift_m = 0.0;   // how far the views moved: the largest ...
+  double mean_shift_m = 0.0;  // ... and the mean
+  std::size_t nodes = 0;
+  std::size_t edges = 0;
+  std::size_t loops = 0;      // loop-closure edges in the graph
 };
 
 class LayoutBuilder {
@@ -62,6 +96,22 @@ class LayoutBuilder {
   // A local model with its prior pose in the world frame; `align` false
   // merges it there without alignment.
   StepReport add_at(const LocalModel& local, const core::Pose2& prior, bool align);
+  // A journaled local model merged at its journaled estimate, with its
+  // journaled graph edges (journal replay: the model and graph as they were).
+  StepReport replay_at(const LocalModel& local, const core::Pose2& estimate, std::span<const posegraph::Edge> edges);
+  // The next prior is not the last estimate composed with odometry (the
+  // robot restarted): no odometry edge to the next merged view.
+  void break_odometry() noexcept { since_node_.reset(); }
+
+  [[nodiscard]] bool graph_enabled() const noexcept { return params_.graph.enabled; }
+  [[nodiscard]] bool optimisation_due() const noexcept { return params_.graph.enabled && graph_.optimisation_due(); }
+  // Optimises the graph and moves the views, the path and the estimate;
+  // `remerge` rebuilds F from the local models at the new poses.
+  GraphReport optimise(bool remerge);
+  // Puts node i at poses[i] (a journaled optimisation) and re-merges; false
+  // if the count is not the graph's.
+  bool apply_poses(std::span<const core::Pose2> poses);
+  [[nodiscard]] const ViewGraph& graph() const noexcept { return graph_; }
 
   [[nodiscard]] const LayoutModel& model() const noexcept { return model_; }
   [[nodiscard]] LayoutModel& model() noexcept { return model_; }
@@ -78,8 +128,22 @@ class LayoutBuilder {
   std::uint32_t step_ = 0;
   std::vector<ModelSegment> reference_;
   std::vector<std::pair<double, std::size_t>> nearest_;
+  ViewGraph graph_;
+  // The odometry since the last merged view (nullopt: broken, or none yet).
+  std::optional<core::Pose2> since_node_;
+  // Per path entry: the node it is (is_node) or the last node before it (-1: none).
+  struct PathLink {
+    std::int64_t node = -1;
+    bool is_node = false;
+  };
+  std::vector<PathLink> path_links_;
 
+  StepReport step(const LocalModel& local, const core::Pose2& prior, bool align,
+                  const std::span<const posegraph::Edge>* journaled);
   void select_reference(const core::Pose2& prior);
+  // Moves views, path and estimate to the graph's poses.
+  GraphReport move_to_graph();
+  void remerge();
 };
 
 }  // namespace nbvscout::layout

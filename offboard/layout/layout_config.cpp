@@ -16,7 +16,7 @@ constexpr yaml_config::Range kAny{};
 
 // layout.yaml; every key optional (the structs' initialisers are the
 // defaults); the ranges are validate()'s and fit::validate()'s, after the read.
-constexpr std::array<yaml_config::Field<C>, 56> kFields{
+constexpr std::array<yaml_config::Field<C>, 69> kFields{
     field<&C::layout, &P::sensing, &SensingModel::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: the scan's field of view"),
     field<&C::layout, &P::sensing, &SensingModel::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
     field<&C::layout, &P::sensing, &SensingModel::max_range_m>("sensing.max_range_m", "m", kAny, "R: longest return trusted"),
@@ -65,6 +65,19 @@ constexpr std::array<yaml_config::Field<C>, 56> kFields{
     field<&C::layout, &P::merge, &MergeParams::transient_margin_m>("merge.transient_margin_m", "m", kAny, "a solid edge seen through this deep is transient"),
     field<&C::layout, &P::merge, &MergeParams::transient_min_length_m>("merge.transient_min_length_m", "m", kAny, "... over at least this length"),
     field<&C::layout, &P::merge, &MergeParams::small_object_merge_radius_m>("merge.small_object_merge_radius_m", "m", kAny, "small-object sightings this close are one"),
+    field<&C::layout, &P::graph, &GraphParams::enabled>("graph.enabled", "", kAny, "keep a pose graph of the views, close loops, optimise and re-merge"),
+    field<&C::layout, &P::graph, &GraphParams::odometry_sigma_m>("graph.odometry_sigma_m", "m", kAny, "odometry edge: translation sigma floor"),
+    field<&C::layout, &P::graph, &GraphParams::odometry_sigma_per_m>("graph.odometry_sigma_per_m", "m/m", kAny, "... plus this per metre travelled"),
+    field<&C::layout, &P::graph, &GraphParams::odometry_sigma_rad>("graph.odometry_sigma_rad", "rad", kAny, "odometry edge: rotation sigma floor"),
+    field<&C::layout, &P::graph, &GraphParams::odometry_sigma_rad_per_rad>("graph.odometry_sigma_rad_per_rad", "rad/rad", kAny, "... plus this per radian turned"),
+    field<&C::layout, &P::graph, &GraphParams::odometry_sigma_rad_per_m>("graph.odometry_sigma_rad_per_m", "rad/m", kAny, "... plus this per metre travelled"),
+    field<&C::layout, &P::graph, &GraphParams::loop_candidates>("graph.loop_candidates", "", kAny, "earlier views a new view is aligned with for loop closure, at most"),
+    field<&C::layout, &P::graph, &GraphParams::loop_min_overlap_m>("graph.loop_min_overlap_m", "m", kAny, "polyline two views share within R, at least"),
+    field<&C::layout, &P::graph, &GraphParams::loop_min_travel_m>("graph.loop_min_travel_m", "m", kAny, "search again after moving this far ..."),
+    field<&C::layout, &P::graph, &GraphParams::loop_min_turn_rad>("graph.loop_min_turn_rad", "rad", kAny, "... or turning this far"),
+    field<&C::layout, &P::graph, &GraphParams::loop_min_quality>("graph.loop_min_quality", "", kAny, "a loop edge's alignment matches at least this share"),
+    field<&C::layout, &P::graph, &GraphParams::max_iterations>("graph.max_iterations", "", kAny, "Levenberg-Marquardt iterations at most"),
+    field<&C::layout, &P::graph, &GraphParams::robust_scale>("graph.robust_scale", "", kAny, "Cauchy scale of alignment and loop edges, in sigmas"),
     field<&C::layout, &P::termination, &TerminationParams::max_free_edge_m>("termination.max_free_edge_m", "m", kAny, "complete when no free edge is longer"),
     field<&C::layout, &P::robot_radius_m>("robot.radius_m", "m", kAny, "F shrunk by this is where the robot's centre may go"),
     field<&C::fit, &fit::FitParams::epsilon_m>("fit.epsilon_m", "m", kAny, "polyline error bound"),

@@ -65,6 +65,16 @@ std::string_view validate(const LayoutParams& p) noexcept {
       !positive(m.small_object_merge_radius_m)) {
     return "merge transient and small-object distances must be > 0";
   }
+  const GraphParams& g = p.graph;
+  if (!positive(g.odometry_sigma_m) || !non_negative(g.odometry_sigma_per_m) || !positive(g.odometry_sigma_rad) ||
+      !non_negative(g.odometry_sigma_rad_per_rad) || !non_negative(g.odometry_sigma_rad_per_m)) {
+    return "graph odometry sigmas must be > 0 (floors) and >= 0 (rates)";
+  }
+  if (!non_negative(g.loop_min_overlap_m) || !non_negative(g.loop_min_travel_m) || !non_negative(g.loop_min_turn_rad)) {
+    return "graph.loop_min_* must be >= 0";
+  }
+  if (!(g.loop_min_quality >= 0.0 && g.loop_min_quality <= 1.0)) return "graph.loop_min_quality must be in [0, 1]";
+  if (g.max_iterations == 0 || !positive(g.robust_scale)) return "graph.max_iterations and robust_scale must be > 0";
   if (!positive(p.termination.max_free_edge_m)) return "termination.max_free_edge_m must be > 0";
   if (!non_negative(p.robot_radius_m)) return "robot_radius_m must be >= 0";
   return {};

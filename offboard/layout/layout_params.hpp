@@ -135,6 +135,43 @@ struct MergeParams {
   double small_object_merge_radius_m = 0.25;
 };
 
+// The pose graph of the merged views (ViewGraph, LayoutBuilder::optimise):
+// odometry edges between consecutive views, an alignment edge for each
+// aligned view, loop-closure edges to earlier views it overlaps, optimised
+// with a robust loss and the views re-merged at the optimised poses.
+struct GraphParams {
+  // false: every view stays where it was merged, as the paper has it.
+  bool enabled = true;
+  // Odometry edge sigmas: translation floor + per metre travelled; rotation
+  // floor + per radian turned + per metre travelled. A 1 m step has 15 cm,
+  // as alignment.prior_translation_sigma_m says, and a 1 m step turning
+  // 90 deg 16 deg, about alignment.prior_rotation_sigma_rad: the graph
+  // trusts odometry as much as the aligner does, no more (odometry that
+  // would outweigh alignments bends the views between loop closures).
+  double odometry_sigma_m = 0.05;
+  double odometry_sigma_per_m = 0.1;
+  double odometry_sigma_rad = 2.0 * kDegree;
+  double odometry_sigma_rad_per_rad = 0.1;
+  double odometry_sigma_rad_per_m = 5.0 * kDegree;
+  // Loop closure: a merged view that moved loop_min_travel_m or turned
+  // loop_min_turn_rad since the last search is aligned alone with each of
+  // up to loop_candidates earlier views (not its alignment.recent_views
+  // predecessors) whose sensing positions lie within the sensing range R
+  // and that share at least loop_min_overlap_m of polyline: the length of
+  // each view's polylines within R of the other's position, the smaller of
+  // the two. The edge is added when that alignment is reliable with at
+  // least loop_min_quality of its usable length matched.
+  std::uint16_t loop_candidates = 3;
+  double loop_min_overlap_m = 2.0;
+  double loop_min_travel_m = 0.5;
+  double loop_min_turn_rad = 1.0;
+  double loop_min_quality = 0.3;
+  // Levenberg-Marquardt iterations, and Cauchy's scale (sigmas) on every
+  // edge (odometry slips too: these logs' turns are 10-40 deg wrong at times).
+  std::uint32_t max_iterations = 50;
+  double robust_scale = 2.0;
+};
+
 struct TerminationParams {
   double max_free_edge_m = 0.5;  // the layout is complete when no free edge is longer (m)
 };
@@ -144,6 +181,7 @@ struct LayoutParams {
   LocalModelParams local;
   AlignParams align;
   MergeParams merge;
+  GraphParams graph;
   TerminationParams termination;
   double robot_radius_m = 0.25;  // the safe region shrunk by this is where the robot's centre may go
 };

@@ -39,6 +39,8 @@ class LinePoseSolver {
   void add(core::Vec2 local_point, core::Vec2 normal, double c, double weight) noexcept;
 
   [[nodiscard]] TranslationInformation information() const noexcept;
+  // The normal equations' matrix sum w J J^T of (x, y, theta) at the linearisation pose.
+  [[nodiscard]] const Eigen::Matrix3d& hessian() const noexcept { return h_; }
   [[nodiscard]] double weight() const noexcept { return weight_; }
   [[nodiscard]] double weighted_squared_residual() const noexcept { return chi2_; }
 

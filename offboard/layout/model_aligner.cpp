@@ -514,8 +514,36 @@ AlignmentResult ModelAligner::align(const LocalModel& local, const core::Pose2& 
   } else {
     res.reliable = true;
   }
-  if (!res.reliable) res.pose = prior;  // what matched is too little to trust over odometry
+  if (!res.reliable) {
+    res.pose = prior;  // what matched is too little to trust over odometry
+    return res;
+  }
+  res.information = information_at(res.pose, res.parallel);
   return res;
+}
+
+Eigen::Matrix3d ModelAligner::information_at(const core::Pose2& pose, bool parallel) {
+  solver_.reset(pose);
+  double sq = 0.0;
+  double w = 0.0;
+  for (const Seg& u : local_) (void)match_segment(u, pose, params_.match_distance_m, &solver_, sq, w);
+  Eigen::Matrix3d info = solver_.hessian() / (params_.match_distance_m * params_.match_distance_m);
+  if (!parallel) return info;
+  const core::Vec2 dv = solver_.information().weak_direction;
+  double along = 0.0;
+  double off = 0.0;
+  std::size_t ends = 0;
+  if (params_.use_endpoints && endpoint_offset(pose, dv, off, ends)) {
+    along = static_cast<double>(ends) / (params_.endpoint_sigma_m * params_.endpoint_sigma_m);
+  }
+  const Eigen::Vector2d d(dv.x, dv.y);
+  const Eigen::Matrix2d p = Eigen::Matrix2d::Identity() - d * d.transpose();
+  const Eigen::Matrix2d tt = info.topLeftCorner<2, 2>();
+  const Eigen::Vector2d tr = info.topRightCorner<2, 1>();
+  info.topLeftCorner<2, 2>() = p * tt * p + along * d * d.transpose();
+  info.topRightCorner<2, 1>() = p * tr;
+  info.bottomLeftCorner<1, 2>() = (p * tr).transpose();
+  return info;
 }
 
 }  // namespace nbvscout::layout

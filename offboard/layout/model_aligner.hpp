@@ -47,6 +47,12 @@
 //   dropped: the component is the inverse-variance mean of odometry's and
 //   of the matched real polyline ends' median offset (sigma endpoint_sigma
 //   / sqrt(ends)), and the rest of the pose is solved with it held.
+//   4. A reliable result carries its information matrix, for the pose
+//   graph: the matched lines' sum w J J^T at the pose found over
+//   match_distance^2 (each matched metre one offset known to that), and,
+//   along a degenerate direction d, only what the real ends know
+//   (ends / endpoint_sigma^2) or nothing: odometry's part there is
+//   odometry's own edge, not the alignment's.
 //
 // The random generator belongs to the aligner and is seeded from the
 // parameters, so runs are reproducible.
@@ -57,6 +63,8 @@
 // direction bucket, H <= max_hypotheses scored hypotheses, k local segments
 // and q layout segments near each.
 #pragma once
+
+#include <Eigen/Dense>
 
 #include <cstddef>
 #include <cstdint>
@@ -89,6 +97,8 @@ struct AlignmentResult {
   bool parallel = false;      // the parallel-corridor case
   AlongSource along = AlongSource::kLines;
   std::size_t hypotheses = 0; // distinct hypotheses scored
+  // Of (x, y, theta) in the world frame (1/m^2, 1/(m rad), 1/rad^2); zero unless reliable.
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
 };
 
 class ModelAligner {
@@ -147,6 +157,8 @@ class ModelAligner {
   double match_segment(const Seg& u, const core::Pose2& pose, double tol, LinePoseSolver* solver, double& sq_sum,
                        double& weight_sum);
   // Median along `direction` of the matched real ends' offsets; `count` of them.
+  // The information of a reliable `pose` (step 4 above).
+  [[nodiscard]] Eigen::Matrix3d information_at(const core::Pose2& pose, bool parallel);
   [[nodiscard]] bool endpoint_offset(const core::Pose2& pose, core::Vec2 direction, double& offset, std::size_t& count);
 
   AlignParams params_;

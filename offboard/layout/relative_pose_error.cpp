@@ -34,4 +34,41 @@ RelativePoseError relative_pose_error(std::span<const core::Pose2> estimate, std
   return RelativePoseError{error_stats(std::move(t)), error_stats(std::move(r))};
 }
 
+AbsoluteTrajectoryError absolute_trajectory_error(std::span<const core::Pose2> estimate,
+                                                  std::span<const core::Pose2> reference) {
+  AbsoluteTrajectoryError out;
+  const std::size_t n = std::min(estimate.size(), reference.size());
+  if (n == 0) return out;
+  core::Vec2 me{0.0, 0.0};
+  core::Vec2 mr{0.0, 0.0};
+  for (std::size_t i = 0; i < n; ++i) {
+    me = me + estimate[i].translation();
+    mr = mr + reference[i].translation();
+  }
+  me = (1.0 / static_cast<double>(n)) * me;
+  mr = (1.0 / static_cast<double>(n)) * mr;
+  // The rotation that best carries the centred estimate onto the centred
+  // reference: atan2 of the summed cross and dot products.
+  double sc = 0.0;
+  double ss = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const core::Vec2 e = estimate[i].translation() - me;
+    const core::Vec2 r = reference[i].translation() - mr;
+    sc += dot(e, r);
+    ss += e.x * r.y - e.y * r.x;
+  }
+  const core::Pose2 rotation{0.0, 0.0, std::atan2(ss, sc)};
+  std::vector<double> d;
+  double sq = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const core::Vec2 e = rotation.rotate(estimate[i].translation() - me) + mr;
+    const double err = norm(e - reference[i].translation());
+    d.push_back(err);
+    sq += err * err;
+  }
+  out.rmse_m = std::sqrt(sq / static_cast<double>(n));
+  out.translation_m = error_stats(std::move(d));
+  return out;
+}
+
 }  // namespace nbvscout::layout

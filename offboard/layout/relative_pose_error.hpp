@@ -6,6 +6,11 @@
 // (radians). Relative errors do not depend on the frames the two
 // trajectories are expressed in, so no alignment is needed.
 //
+// Absolute trajectory error (ATE, Sturm et al. 2012): the estimate's
+// positions carried onto the reference's by the rigid planar transform that
+// fits them best in least squares (Umeyama 1991 without scale), then the
+// statistics and the RMS of the remaining position differences (metres).
+//
 // Memory: O(n). Complexity: O(n log n) (the sort for the percentiles).
 #pragma once
 
@@ -32,8 +37,16 @@ struct RelativePoseError {
 
 [[nodiscard]] ErrorStats error_stats(std::vector<double> values);
 
+struct AbsoluteTrajectoryError {
+  ErrorStats translation_m;
+  double rmse_m = 0.0;
+};
+
 // Pairs estimate[i] with reference[i]; the shorter length counts.
 [[nodiscard]] RelativePoseError relative_pose_error(std::span<const core::Pose2> estimate,
                                                     std::span<const core::Pose2> reference);
+// Pairs estimate[i] with reference[i]; the shorter length counts.
+[[nodiscard]] AbsoluteTrajectoryError absolute_trajectory_error(std::span<const core::Pose2> estimate,
+                                                                std::span<const core::Pose2> reference);
 
 }  // namespace nbvscout::layout

@@ -1,0 +1,130 @@
+#include "offboard/layout/view_graph.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace nbvscout::layout {
+
+namespace {
+
+// An information matrix of the world frame (x, y, theta) seen in the frame of
+// a pose rotated by `theta`: the relative edge's residual is R^T dp there.
+Eigen::Matrix3d to_frame(const Eigen::Matrix3d& world, double theta) {
+  Eigen::Matrix3d a = Eigen::Matrix3d::Identity();
+  a.topLeftCorner<2, 2>() = Eigen::Rotation2Dd(theta).toRotationMatrix();
+  return a.transpose() * world * a;
+}
+
+}  // namespace
+
+ViewGraph::ViewGraph(const LayoutParams& params) : params_(params), loop_aligner_(params.align) {}
+
+Eigen::Matrix3d ViewGraph::odometry_information(const core::Pose2& increment) const {
+  const GraphParams& g = params_.graph;
+  const double d = std::hypot(increment.x, increment.y);
+  const double st = g.odometry_sigma_m + g.odometry_sigma_per_m * d;
+  const double sr = g.odometry_sigma_rad + g.odometry_sigma_rad_per_rad * std::abs(core::wrap_angle(increment.theta)) +
+                    g.odometry_sigma_rad_per_m * d;
+  return Eigen::Vector3d(1.0 / (st * st), 1.0 / (st * st), 1.0 / (sr * sr)).asDiagonal();
+}
+
+std::uint32_t ViewGraph::add_view(const LocalModel& local, const core::Pose2& pose,
+                                  const std::optional<core::Pose2>& odometry, const AlignmentResult* alignment,
+                                  std::vector<posegraph::Edge>& added) {
+  const std::uint32_t node = graph_.add_node(pose);
+  locals_.push_back(local);
+  if (node == 0) return node;
+  const std::uint32_t prev = node - 1;
+  const core::Pose2& prev_pose = graph_.poses()[prev];
+  if (odometry) {
+    posegraph::Edge e{prev, node, *odometry, odometry_information(*odometry), posegraph::EdgeKind::kOdometry};
+    if (graph_.add_edge(e)) added.push_back(e);
+  }
+  if (alignment != nullptr && alignment->reliable) {
+    posegraph::Edge e{prev, node, prev_pose.between(pose), to_frame(alignment->information, prev_pose.theta),
+                      posegraph::EdgeKind::kAlignment};
+    if (graph_.add_edge(e)) added.push_back(e);
+  }
+  return node;
+}
+
+std::uint32_t ViewGraph::replay_view(const LocalModel& local, const core::Pose2& pose,
+                                     std::span<const posegraph::Edge> edges) {
+  const std::uint32_t node = graph_.add_node(pose);
+  locals_.push_back(local);
+  for (const posegraph::Edge& e : edges) {
+    if (graph_.add_edge(e) && e.kind == posegraph::EdgeKind::kLoop) {
+      ++loops_;
+      ++loops_since_;
+    }
+  }
+  return node;
+}
+
+double ViewGraph::overlap_m(const MergedView& a, const MergedView& b) const {
+  const double r = params_.sensing.max_range_m;
+  const auto within = [r](const MergedView& v, const core::Vec2 centre) {
+    double length = 0.0;
+    for (const LocalSegment& s : v.segments) {
+      const core::Vec2 pa = v.pose.apply(s.a);
+      const core::Vec2 pb = v.pose.apply(s.b);
+      if (norm(pa - centre) <= r && norm(pb - centre) <= r) length += norm(pb - pa);
+    }
+    return length;
+  };
+  return std::min(within(a, b.pose.translation()), within(b, a.pose.translation()));
+}
+
+std::size_t ViewGraph::close_loops(std::span<const MergedView> views, std::vector<posegraph::Edge>& added) {
+  const GraphParams& g = params_.graph;
+  const std::size_t n = graph_.nodes();
+  if (n == 0 || views.size() != n) return 0;
+  const std::uint32_t node = static_cast<std::uint32_t>(n - 1);
+  const MergedView& latest = views[node];
+  if (last_search_) {
+    const core::Pose2 moved = last_search_->between(latest.pose);
+    if (std::hypot(moved.x, moved.y) < g.loop_min_travel_m && std::abs(moved.theta) < g.loop_min_turn_rad) return 0;
+  }
+  last_search_ = latest.pose;
+  const std::size_t recent = params_.align.recent_views;
+  if (n <= recent + 1) return 0;
+  candidates_.clear();
+  for (std::uint32_t j = 0; j + recent < node; ++j) {
+    if (norm(views[j].pose.translation() - latest.pose.translation()) > params_.sensing.max_range_m) continue;
+    const double overlap = overlap_m(views[j], latest);
+    if (overlap >= g.loop_min_overlap_m) candidates_.emplace_back(overlap, j);
+  }
+  const std::size_t keep = std::min<std::size_t>(g.loop_candidates, candidates_.size());
+  std::partial_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(keep), candidates_.end(),
+                    [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::size_t found = 0;
+  for (std::size_t c = 0; c < keep; ++c) {
+    const MergedView& v = views[candidates_[c].second];
+    reference_.clear();
+    for (const LocalSegment& s : v.segments) {
+      reference_.push_back(
+          ModelSegment{v.pose.apply(s.a), v.pose.apply(s.b), s.a_real_end, s.b_real_end, s.a_half_gap_m, s.b_half_gap_m});
+    }
+    loop_aligner_.set_model(reference_);
+    const AlignmentResult a = loop_aligner_.align(locals_[node], latest.pose);
+    if (!a.reliable || a.quality < g.loop_min_quality) continue;
+    posegraph::Edge e{candidates_[c].second, node, v.pose.between(a.pose), to_frame(a.information, v.pose.theta),
+                      posegraph::EdgeKind::kLoop};
+    if (!graph_.add_edge(e)) continue;
+    added.push_back(e);
+    ++found;
+  }
+  loops_ += found;
+  loops_since_ += found;
+  return found;
+}
+
+posegraph::OptimiseReport ViewGraph::optimise() {
+  posegraph::OptimiseParams p;
+  p.max_iterations = params_.graph.max_iterations;
+  p.robust_scale = params_.graph.robust_scale;
+  loops_since_ = 0;
+  return graph_.optimise(p);
+}
+
+}  // namespace nbvscout::layout

@@ -1,0 +1,84 @@
+// ViewGraph: the pose graph of a layout's merged views, after the graph
+// SLAM of Karto and Cartographer, answering the paper's section 6 (a
+// matching transform computed locally and never revised lets error pile up
+// along corridors and around loops). Every merged view is a node, kept with
+// its local model; its edges:
+//   - odometry from the previous merged view: the increment the prior was
+//     made with, sigma growing with the distance travelled and the turn
+//     (GraphParams);
+//   - its alignment (ModelAligner) with the previous merged view: the two
+//     poses' relative pose, with the alignment's information carried into
+//     that view's frame; along a degenerate direction it knows nothing but
+//     the real ends, so there odometry decides;
+//   - loop closures (close_loops): the view aligned alone with each of a
+//     few earlier, non-recent views that share polylines within R with it,
+//     kept when reliable and well matched.
+// Every edge carries Cauchy's loss (posegraph::PoseGraph), so a wrong match
+// or a wheel slip cannot bend the building. optimise() solves the graph; the
+// caller (LayoutBuilder) re-merges the views at the new poses.
+//
+// Memory: O(V) local models and O(E) edges. Complexity: add_view O(1);
+// close_loops O(V + sum of candidate segments) to pick candidates plus up
+// to loop_candidates ModelAligner::align; optimise see PoseGraph.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "core/pose2.hpp"
+#include "offboard/layout/layout_model.hpp"
+#include "offboard/layout/layout_params.hpp"
+#include "offboard/layout/local_model.hpp"
+#include "offboard/layout/model_aligner.hpp"
+#include "offboard/posegraph/pose_graph.hpp"
+
+namespace nbvscout::layout {
+
+class ViewGraph {
+ public:
+  explicit ViewGraph(const LayoutParams& params);
+
+  // A merged view at `pose`; `odometry` the increment from the previous
+  // merged view (nullopt: none, e.g. the robot restarted), `alignment` the
+  // reliable alignment that placed it (nullptr: not aligned). Returns its
+  // node and appends the edges added to `added`.
+  std::uint32_t add_view(const LocalModel& local, const core::Pose2& pose, const std::optional<core::Pose2>& odometry,
+                         const AlignmentResult* alignment, std::vector<posegraph::Edge>& added);
+  // A merged view and its journaled edges, as they were (replay).
+  std::uint32_t replay_view(const LocalModel& local, const core::Pose2& pose, std::span<const posegraph::Edge> edges);
+  // Loop closures of the latest node against earlier merged `views` (the
+  // layout's, node i at views[i]); appends the edges added to `added` and
+  // returns their number.
+  std::size_t close_loops(std::span<const MergedView> views, std::vector<posegraph::Edge>& added);
+
+  // Loop edges were added since the last optimise().
+  [[nodiscard]] bool optimisation_due() const noexcept { return loops_since_ > 0; }
+  [[nodiscard]] posegraph::OptimiseReport optimise();
+  void set_pose(std::uint32_t node, const core::Pose2& pose) { graph_.set_pose(node, pose); }
+
+  [[nodiscard]] std::size_t nodes() const noexcept { return graph_.nodes(); }
+  [[nodiscard]] std::span<const core::Pose2> poses() const noexcept { return graph_.poses(); }
+  [[nodiscard]] std::span<const posegraph::Edge> edges() const noexcept { return graph_.edges(); }
+  [[nodiscard]] const LocalModel& local(std::uint32_t node) const { return locals_.at(node); }
+  [[nodiscard]] std::size_t loop_edges() const noexcept { return loops_; }
+
+  // The odometry edge's information for an increment (GraphParams' sigmas).
+  [[nodiscard]] Eigen::Matrix3d odometry_information(const core::Pose2& increment) const;
+
+ private:
+  LayoutParams params_;
+  posegraph::PoseGraph graph_;
+  std::vector<LocalModel> locals_;
+  ModelAligner loop_aligner_;
+  std::vector<ModelSegment> reference_;
+  std::vector<std::pair<double, std::uint32_t>> candidates_;
+  std::optional<core::Pose2> last_search_;
+  std::size_t loops_ = 0;
+  std::size_t loops_since_ = 0;
+
+  [[nodiscard]] double overlap_m(const MergedView& a, const MergedView& b) const;
+};
+
+}  // namespace nbvscout::layout

@@ -1,0 +1,193 @@
+// The pose graph of the views on hand-made scenes: the alignment's
+// information (none along a corridor), the edges a view adds, loop closures
+// in a room walked around, the optimisation and re-merge, and a replay from
+// the journaled edges and poses that rebuilds the same model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "offboard/layout/layout_builder.hpp"
+#include "tests/support/scene.hpp"
+
+namespace nbvscout::layout {
+namespace {
+
+using test::Scene;
+
+Scene room() {
+  Scene s;
+  s.box({-3.0, -2.0}, {5.0, 3.0});
+  s.box({1.0, 0.8}, {1.6, 1.4});                // a pillar
+  s.walls.push_back({{3.0, -2.0}, {3.0, -1.0}});  // a partition
+  s.walls.push_back({{3.0, -1.0}, {3.3, -1.0}});
+  return s;
+}
+
+Scene corridor() {
+  Scene s;
+  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
+  s.walls.push_back({{30.0, 1.0}, {-30.0, 1.0}});
+  return s;
+}
+
+StepReport second_view(const Scene& scene, const core::Pose2& b, const core::Pose2& prior) {
+  LayoutParams params;
+  std::mt19937 rng(3);
+  test::ScanSpec spec;
+  spec.noise_sigma_m = 0.01;
+  LayoutBuilder builder(params);
+  (void)builder.add_at(test::local_model(scene, core::Pose2{}, params, spec, &rng), core::Pose2{}, false);
+  return builder.add_at(test::local_model(scene, b, params, spec, &rng), prior, true);
+}
+
+TEST(ViewGraph, CorridorAlignmentCarriesNoInformationAlongTheCorridor) {
+  const core::Pose2 b{0.7, 0.1, 0.02};
+  const StepReport r = second_view(corridor(), b, core::Pose2{b.x + 0.15, b.y - 0.05, b.theta + 2.0 * kDegree});
+  ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;
+  ASSERT_TRUE(r.alignment.parallel);
+  const Eigen::Matrix3d& info = r.alignment.information;
+  // Across: tens of matched metres, each known to 5 cm.
+  EXPECT_GT(info(1, 1), 1.0 / (0.02 * 0.02));
+  // Along: the translation's information with the rotation eliminated (its
+  // Schur complement) has a null direction, along the walls.
+  const Eigen::Matrix2d s = info.topLeftCorner<2, 2>() - info.topRightCorner<2, 1>() * info.bottomLeftCorner<1, 2>() / info(2, 2);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(s);
+  EXPECT_LT(eig.eigenvalues()(0), 1e-9 * eig.eigenvalues()(1));
+  EXPECT_GT(std::abs(eig.eigenvectors()(0, 0)), 0.999);
+  // The view's edges: odometry and alignment, from view 0.
+  ASSERT_EQ(r.edges.size(), 2U);
+  EXPECT_EQ(r.edges[0].kind, posegraph::EdgeKind::kOdometry);
+  EXPECT_EQ(r.edges[1].kind, posegraph::EdgeKind::kAlignment);
+  EXPECT_EQ(r.edges[1].from, 0U);
+  EXPECT_EQ(r.edges[1].to, 1U);
+  EXPECT_NEAR(r.edges[1].measurement.y, r.alignment.pose.y, 1e-9);
+}
+
+TEST(ViewGraph, ConstrainedAlignmentInformationIsFullRank) {
+  const core::Pose2 b{0.8, 0.3, 0.35};
+  const StepReport r = second_view(room(), b, core::Pose2{b.x + 0.2, b.y - 0.1, b.theta - 5.0 * kDegree});
+  ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;
+  ASSERT_FALSE(r.alignment.parallel);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(r.alignment.information.topLeftCorner<2, 2>());
+  // Every direction known at least as well as one matched metre knows it (5 cm).
+  EXPECT_GT(eig.eigenvalues()(0), 1.0 / (0.05 * 0.05));
+  EXPECT_GT(r.alignment.information(2, 2), 0.0);
+}
+
+// Twelve views walked around the room's pillar, each step's odometry 6%
+// long and 2 deg left; the walk ends where it began.
+struct Walk {
+  std::vector<core::Pose2> truth;
+  std::vector<LocalModel> models;
+  std::vector<core::Pose2> odometry;
+};
+
+Walk walk_around(const LayoutParams& params) {
+  Walk w;
+  std::mt19937 rng(11);
+  test::ScanSpec spec;
+  spec.noise_sigma_m = 0.01;
+  const Scene scene = room();
+  for (int k = 0; k < 12; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 12.0;
+    w.truth.push_back(core::Pose2{1.3 + 2.2 * std::cos(a), 0.5 + 1.4 * std::sin(a), a + 0.5 * std::numbers::pi});
+  }
+  core::Pose2 odo = w.truth[0];
+  w.odometry.push_back(odo);
+  for (std::size_t k = 1; k < w.truth.size(); ++k) {
+    const core::Pose2 step = w.truth[k - 1].between(w.truth[k]);
+    odo = odo.compose(core::Pose2{1.06 * step.x, 1.06 * step.y, step.theta + 2.0 * kDegree});
+    w.odometry.push_back(odo);
+  }
+  for (const core::Pose2& t : w.truth) w.models.push_back(test::local_model(scene, t, params, spec, &rng));
+  return w;
+}
+
+double worst_view_error_m(const LayoutModel& model, const Walk& w) {
+  double worst = 0.0;
+  for (const MergedView& v : model.views) {
+    worst = std::max(worst, norm(v.pose.translation() - w.truth[v.step].translation()));
+  }
+  return worst;
+}
+
+TEST(ViewGraph, WalkAroundThePillarClosesLoopsAndTheOptimisedViewsAreTrue) {
+  LayoutParams params;
+  const Walk w = walk_around(params);
+  LayoutBuilder builder(params);
+  std::size_t loops = 0;
+  for (std::size_t k = 0; k < w.models.size(); ++k) {
+    const StepReport r = builder.add(w.models[k], w.odometry[k]);
+    ASSERT_TRUE(r.merged) << "view " << k;
+    loops += r.loops;
+    for (const posegraph::Edge& e : r.edges) {
+      if (e.kind != posegraph::EdgeKind::kLoop) continue;
+      // A loop edge measures what the truth says, to the aligner's accuracy.
+      const core::Pose2 truth = w.truth[e.from].between(w.truth[e.to]);
+      EXPECT_NEAR(e.measurement.x, truth.x, 0.05) << e.from << " -> " << e.to;
+      EXPECT_NEAR(e.measurement.y, truth.y, 0.05) << e.from << " -> " << e.to;
+    }
+  }
+  EXPECT_GT(loops, 0U);
+  EXPECT_TRUE(builder.optimisation_due());
+  const GraphReport g = builder.optimise(true);
+  ASSERT_TRUE(g.solve.ok) << g.solve.message;
+  EXPECT_FALSE(builder.optimisation_due());
+  EXPECT_TRUE(g.remerged);
+  EXPECT_EQ(g.nodes, 12U);
+  EXPECT_EQ(g.loops, loops);
+  EXPECT_LT(worst_view_error_m(builder.model(), w), 0.03);
+  // The path follows the views, and F is rebuilt with every view in it.
+  EXPECT_NEAR(builder.model().path.back().pose.x, builder.model().views.back().pose.x, 1e-9);
+  EXPECT_GT(builder.model().region.area_m2(), 30.0);
+}
+
+TEST(ViewGraph, ReplayOfTheJournaledEdgesAndPosesRebuildsTheSameModel) {
+  LayoutParams params;
+  const Walk w = walk_around(params);
+  LayoutBuilder live(params);
+  std::vector<std::vector<posegraph::Edge>> journal;
+  std::vector<core::Pose2> estimates;
+  for (std::size_t k = 0; k < w.models.size(); ++k) {
+    const StepReport r = live.add(w.models[k], w.odometry[k]);
+    journal.push_back(r.edges);
+    estimates.push_back(r.alignment.pose);
+  }
+  ASSERT_TRUE(live.optimise(true).solve.ok);
+  std::vector<core::Pose2> optimised(live.graph().poses().begin(), live.graph().poses().end());
+
+  LayoutBuilder replayed(params);
+  for (std::size_t k = 0; k < w.models.size(); ++k) (void)replayed.replay_at(w.models[k], estimates[k], journal[k]);
+  EXPECT_EQ(replayed.graph().edges().size(), live.graph().edges().size());
+  EXPECT_EQ(replayed.graph().loop_edges(), live.graph().loop_edges());
+  ASSERT_TRUE(replayed.apply_poses(optimised));
+  ASSERT_EQ(replayed.model().views.size(), live.model().views.size());
+  for (std::size_t i = 0; i < live.model().views.size(); ++i) {
+    EXPECT_DOUBLE_EQ(replayed.model().views[i].pose.x, live.model().views[i].pose.x);
+    EXPECT_DOUBLE_EQ(replayed.model().views[i].pose.theta, live.model().views[i].pose.theta);
+  }
+  EXPECT_EQ(replayed.model().region.edge_count(), live.model().region.edge_count());
+  EXPECT_DOUBLE_EQ(replayed.model().region.area_m2(), live.model().region.area_m2());
+  EXPECT_FALSE(replayed.apply_poses(std::vector<core::Pose2>(3)));
+}
+
+TEST(ViewGraph, DisabledKeepsEveryViewWhereItWasMerged) {
+  LayoutParams params;
+  params.graph.enabled = false;
+  const Walk w = walk_around(params);
+  LayoutBuilder builder(params);
+  for (std::size_t k = 0; k < w.models.size(); ++k) {
+    const StepReport r = builder.add(w.models[k], w.odometry[k]);
+    EXPECT_TRUE(r.edges.empty());
+  }
+  EXPECT_FALSE(builder.optimisation_due());
+  EXPECT_EQ(builder.graph().nodes(), 0U);
+  const GraphReport g = builder.optimise(true);
+  EXPECT_FALSE(g.remerged);
+}
+
+}  // namespace
+}  // namespace nbvscout::layout
