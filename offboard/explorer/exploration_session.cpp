@@ -245,8 +245,27 @@ void ExplorationSession::merge_stop(const ModelEvent& m, const core::Pose2& prio
   rec.estimate = estimate_;
   rec.merged = r.merged;
   rec.reliable = r.alignment.reliable;
+  rec.edges = r.edges;
   out.records.push_back(rec);
   if (!r.alignment.reliable) message_ = "view stop " + std::to_string(m.view_stop) + ": alignment unreliable";
+}
+
+void ExplorationSession::optimise_graph(Output& out) {
+  if (!builder_.optimisation_due()) return;
+  const layout::GraphReport g = builder_.optimise(true);
+  if (!g.solve.ok) {
+    message_ = "pose graph optimisation failed (" + g.solve.message + "): the views stay where they were";
+    return;
+  }
+  ++optimisations_;
+  last_graph_ = g;
+  estimate_ = builder_.estimate();
+  SessionRecord rec;
+  rec.kind = SessionRecordKind::kGraph;
+  rec.poses.assign(builder_.graph().poses().begin(), builder_.graph().poses().end());
+  rec.count = static_cast<std::uint32_t>(g.loops);
+  rec.shift_m = g.max_shift_m;
+  out.records.push_back(rec);
 }
 
 void ExplorationSession::relocalise(double t, Output& out) {
@@ -308,9 +327,11 @@ void ExplorationSession::relocalise(double t, Output& out) {
     start_relocalisation_view(t, out);
     return;
   }
-  // Found: each stop merged from the pose found (and aligned once more).
+  // Found: each stop merged from the pose found (and aligned once more),
+  // with no odometry edge across the reboot.
   const std::vector<HeldStop> stops = std::move(held_);
   held_.clear();
+  builder_.break_odometry();
   for (const HeldStop& h : stops) {
     const core::Pose2 prior = a.pose.compose(s1.between(sensor_pose(h.odometry)));
     merge_stop(ModelEvent{h.model_seq, h.view_stop, h.odometry, &h.local, boot_}, prior, true, out);
@@ -348,6 +369,7 @@ void ExplorationSession::relocalise(double t, Output& out) {
 }
 
 void ExplorationSession::view_done(double t, Output& out) {
+  optimise_graph(out);
   ++views_;
   const core::Vec2 at = estimate_.compose(params_.sensor_mount.inverse()).translation();
   visited_.push_back(at);
@@ -671,7 +693,7 @@ void ExplorationSession::replay_model(const ModelEvent& m, const SessionRecord& 
   if (m.robot_boot_id != 0) boot_ = m.robot_boot_id;
   layout::LocalModel empty;
   empty.stamp_s = m.local->stamp_s;
-  static_cast<void>(builder_.add_at(r.merged ? *m.local : empty, r.estimate, false));
+  static_cast<void>(builder_.replay_at(r.merged ? *m.local : empty, r.estimate, r.edges));
   layout::LayoutModel& model = builder_.model();
   if (!model.path.empty()) model.path.back().reliable = r.reliable;
   have_frame_ = true;
@@ -748,6 +770,17 @@ void ExplorationSession::replay_record(const SessionRecord& r) {
       if (r.robot_boot_id == boot_) {
         status_odom_ = r.pose;
         have_status_ = true;
+      }
+      break;
+    case SessionRecordKind::kGraph:
+      if (builder_.apply_poses(r.poses)) {
+        ++optimisations_;
+        last_graph_.nodes = r.poses.size();
+        last_graph_.loops = r.count;
+        last_graph_.max_shift_m = r.shift_m;
+        estimate_ = builder_.estimate();
+      } else {
+        message_ = "journal: a pose graph record does not match the replayed views; the views stay where they were";
       }
       break;
   }

@@ -55,6 +55,15 @@
 //     gets a new path from where the robot is). Otherwise the view is
 //     dropped, kRelocalisationFailed journaled and a new view taken, still
 //     without motion; relocalise_attempts failures end the run.
+// Pose graph (issue 17, layout::ViewGraph): every merged stop is a node;
+// its edges are journaled with its kModel record. When a view is done and
+// a loop closed since the last optimisation, the graph is optimised and
+// the layout re-merged at the new poses (LayoutBuilder::optimise) before
+// the next plan, so the planner, the monitor and the outputs see the new
+// model at once; kGraph journals the poses. The estimate moves with its
+// view, and so the transform to the odometry frame: the robot is sent
+// targets corrected by the optimisation. A relocalisation breaks the
+// odometry chain (no odometry edge across a reboot).
 // Path length: path_m sums the Status odometry's increments within one
 // boot, and is journaled (kPath) every path_record_m.
 // Restart: replay_model()/replay_record() rebuild the layout and the
@@ -133,6 +142,10 @@ class ExplorationSession {
   // F's frame to the odometry frame (identity before the first model).
   [[nodiscard]] core::Pose2 to_odometry() const noexcept;
   [[nodiscard]] std::uint64_t models_merged() const noexcept { return models_merged_; }
+  // Pose graph optimisations so far and the latest one's report.
+  [[nodiscard]] std::uint32_t optimisations() const noexcept { return optimisations_; }
+  [[nodiscard]] const layout::ViewGraph& graph() const noexcept { return builder_.graph(); }
+  [[nodiscard]] const layout::GraphReport& last_optimisation() const noexcept { return last_graph_; }
   [[nodiscard]] bool relocalising() const noexcept;
   [[nodiscard]] std::uint32_t relocalisations() const noexcept { return relocalisations_; }
   [[nodiscard]] std::uint32_t relocalisation_failures() const noexcept { return relocalisation_failures_; }
@@ -161,6 +174,8 @@ class ExplorationSession {
   void start_relocalisation_view(double t, Output& out);
   void relocalise(double t, Output& out);
   void merge_stop(const ModelEvent& m, const core::Pose2& prior, bool align, Output& out);
+  // Optimises the pose graph if a loop closed, journals kGraph, moves the estimate.
+  void optimise_graph(Output& out);
   [[nodiscard]] core::Vec2 robot_position() const noexcept;
   [[nodiscard]] core::Pose2 sensor_pose(const core::Pose2& robot) const noexcept;
 
@@ -228,6 +243,8 @@ class ExplorationSession {
   double path_recorded_m_ = 0.0;      // path_m at the last kPath / kViewDone record
 
   std::uint64_t models_merged_ = 0;
+  std::uint32_t optimisations_ = 0;
+  layout::GraphReport last_graph_;
   std::uint64_t models_streamed_ = 0;
   layout::LocalModel stream_;
   core::Pose2 stream_pose_;

@@ -9,10 +9,53 @@ namespace nbvscout::explorer {
 
 namespace {
 
-constexpr std::array<std::string_view, 10> kNames = {"model",     "goal",        "goal_failed",
+constexpr std::array<std::string_view, 11> kNames = {"model",     "goal",        "goal_failed",
                                                      "arrived",   "view_done",   "complete",
                                                      "robot_boot", "relocalised", "relocalisation_failed",
-                                                     "path"};
+                                                     "path",      "graph"};
+
+constexpr std::array<std::string_view, 3> kEdgeKinds = {"odometry", "alignment", "loop"};
+
+// An edge as {"from", "to", "z": [x, y, theta], "info": the upper triangle
+// of the information row by row (6 numbers), "kind"}.
+nlohmann::json edge_json(const posegraph::Edge& e) {
+  const Eigen::Matrix3d& m = e.information;
+  return nlohmann::json{{"from", e.from},
+                        {"to", e.to},
+                        {"z", {e.measurement.x, e.measurement.y, e.measurement.theta}},
+                        {"info", {m(0, 0), m(0, 1), m(0, 2), m(1, 1), m(1, 2), m(2, 2)}},
+                        {"kind", kEdgeKinds[static_cast<std::size_t>(e.kind)]}};
+}
+
+bool numbers(const nlohmann::json& a, std::size_t n, double* out) {
+  if (!a.is_array() || a.size() != n) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!a[i].is_number()) return false;
+    out[i] = a[i].get<double>();
+  }
+  return true;
+}
+
+bool parse_edge(const nlohmann::json& j, posegraph::Edge& e) {
+  if (!j.is_object() || !j.contains("from") || !j["from"].is_number_unsigned() || !j.contains("to") ||
+      !j["to"].is_number_unsigned() || !j.contains("z") || !j.contains("info") || !j.contains("kind") ||
+      !j["kind"].is_string()) {
+    return false;
+  }
+  std::array<double, 3> z{};
+  std::array<double, 6> u{};
+  if (!numbers(j["z"], 3, z.data()) || !numbers(j["info"], 6, u.data())) return false;
+  const std::string kind = j["kind"].get<std::string>();
+  std::size_t k = 0;
+  while (k < kEdgeKinds.size() && kEdgeKinds[k] != kind) ++k;
+  if (k == kEdgeKinds.size()) return false;
+  e.from = j["from"].get<std::uint32_t>();
+  e.to = j["to"].get<std::uint32_t>();
+  e.measurement = core::Pose2{z[0], z[1], z[2]};
+  e.information << u[0], u[1], u[2], u[1], u[3], u[4], u[2], u[4], u[5];
+  e.kind = static_cast<posegraph::EdgeKind>(k);
+  return true;
+}
 
 // A u64 boot id as 16 hex digits: JSON numbers are read back as doubles.
 std::string boot_text(std::uint64_t boot) {
@@ -50,6 +93,11 @@ std::vector<std::uint8_t> encode_session_record(const SessionRecord& r) {
       j["estimate"] = {r.estimate.x, r.estimate.y, r.estimate.theta};
       j["merged"] = r.merged;
       j["reliable"] = r.reliable;
+      if (!r.edges.empty()) {
+        nlohmann::json edges = nlohmann::json::array();
+        for (const posegraph::Edge& e : r.edges) edges.push_back(edge_json(e));
+        j["edges"] = std::move(edges);
+      }
       break;
     case SessionRecordKind::kGoal:
       j["point"] = {r.point.x, r.point.y};
@@ -90,6 +138,14 @@ std::vector<std::uint8_t> encode_session_record(const SessionRecord& r) {
       j["boot"] = boot_text(r.robot_boot_id);
       j["pose"] = {r.pose.x, r.pose.y, r.pose.theta};
       break;
+    case SessionRecordKind::kGraph: {
+      nlohmann::json poses = nlohmann::json::array();
+      for (const core::Pose2& p : r.poses) poses.push_back({p.x, p.y, p.theta});
+      j["poses"] = std::move(poses);
+      j["count"] = r.count;
+      j["shift_m"] = r.shift_m;
+      break;
+    }
   }
   const std::string text = j.dump();
   return {text.begin(), text.end()};
@@ -157,6 +213,14 @@ std::optional<SessionRecord> decode_session_record(std::span<const std::uint8_t>
       r.model_seq = static_cast<std::uint32_t>(seq);
       r.view_stop = static_cast<std::uint8_t>(stop);
       r.estimate = core::Pose2{pose[0], pose[1], pose[2]};
+      if (ok && j.contains("edges")) {
+        ok = j["edges"].is_array();
+        for (std::size_t i = 0; ok && i < j["edges"].size(); ++i) {
+          posegraph::Edge e;
+          ok = parse_edge(j["edges"][i], e);
+          r.edges.push_back(e);
+        }
+      }
       break;
     case SessionRecordKind::kGoal:
       ok = array("point", 2, point.data()) && flag("user", r.user);
@@ -185,6 +249,14 @@ std::optional<SessionRecord> decode_session_record(std::span<const std::uint8_t>
       break;
     case SessionRecordKind::kPath:
       ok = number("path_m", r.path_m) && boot(r.robot_boot_id) && pose3("pose", r.pose);
+      break;
+    case SessionRecordKind::kGraph:
+      ok = number("count", count) && number("shift_m", r.shift_m) && j.contains("poses") && j["poses"].is_array();
+      for (std::size_t i = 0; ok && i < j["poses"].size(); ++i) {
+        std::array<double, 3> p{};
+        ok = numbers(j["poses"][i], 3, p.data());
+        r.poses.push_back(core::Pose2{p[0], p[1], p[2]});
+      }
       break;
   }
   r.count = static_cast<std::uint32_t>(count);

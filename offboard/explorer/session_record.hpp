@@ -2,7 +2,9 @@
 // journal's kSession records) so that a restarted process resumes exactly:
 //   kModel       a view-stop LocalModel was processed: its model_seq, view
 //                stop, the sensor pose estimate it was merged at (the
-//                computed transform) and whether it was merged;
+//                computed transform), whether it was merged, and the pose
+//                graph edges its merge added (none in journals from before
+//                the graph: they replay without);
 //   kGoal        the next sensing position chosen (F's frame) and whether
 //                the user chose it;
 //   kGoalFailed  that goal was given up (timeout, or the robot stopped);
@@ -21,6 +23,10 @@
 //                fraction;
 //   kRelocalisationFailed  such a view did not align well enough (`count`
 //                failures so far, `quality`, `reason`);
+//   kGraph       the pose graph was optimised (LayoutBuilder::optimise):
+//                `poses` of its nodes (the merged views, in merge order),
+//                `count` loop-closure edges in it, `shift_m` the farthest a
+//                view moved; replay puts the views there and re-merges;
 //   kPath        the odometry path length so far (`path_m`), written every
 //                ExplorerParams::path_record_m, with the robot's odometry
 //                `pose` under `robot_boot_id`, so that a restarted process
@@ -40,6 +46,7 @@
 
 #include "core/pose2.hpp"
 #include "core/vec2.hpp"
+#include "offboard/posegraph/pose_graph.hpp"
 
 namespace nbvscout::explorer {
 
@@ -54,6 +61,7 @@ enum class SessionRecordKind : std::uint8_t {
   kRelocalised,
   kRelocalisationFailed,
   kPath,
+  kGraph,
 };
 
 struct SessionRecord {
@@ -71,8 +79,11 @@ struct SessionRecord {
   std::uint64_t robot_boot_id = 0;  // kRobotBoot, kPath
   bool relocalise = false;        // kRobotBoot
   core::Pose2 pose;             // kRobotBoot: last known robot pose (F); kPath: robot pose (odometry frame)
-  std::uint32_t count = 0;        // kRelocalised, kRelocalisationFailed
+  std::uint32_t count = 0;        // kRelocalised, kRelocalisationFailed, kGraph
   double quality = 0.0;           // kRelocalised, kRelocalisationFailed
+  std::vector<posegraph::Edge> edges;  // kModel
+  std::vector<core::Pose2> poses;      // kGraph
+  double shift_m = 0.0;                // kGraph
 };
 
 [[nodiscard]] std::vector<std::uint8_t> encode_session_record(const SessionRecord& r);

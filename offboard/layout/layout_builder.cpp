@@ -37,14 +37,16 @@ void LayoutBuilder::select_reference(const core::Pose2& prior) {
   nearest_.resize(nearby);
   for (std::size_t i = n - recent; i < n; ++i) nearest_.emplace_back(0.0, i);
   reference_.clear();
+  reference_owner_.clear();
   for (const auto& [distance, i] : nearest_) {
     const MergedView& v = views[i];
     for (const LocalSegment& s : v.segments) {
       reference_.push_back(ModelSegment{v.pose.apply(s.a), v.pose.apply(s.b), s.a_real_end, s.b_real_end,
                                         s.a_half_gap_m, s.b_half_gap_m});
+      reference_owner_.push_back(static_cast<std::uint32_t>(i));
     }
   }
-  aligner_.set_model(reference_);
+  aligner_.set_model(reference_, reference_owner_);
 }
 
 StepReport LayoutBuilder::add(const LocalModel& local, const core::Pose2& odometry) {

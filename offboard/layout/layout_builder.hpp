@@ -112,6 +112,8 @@ class LayoutBuilder {
   // if the count is not the graph's.
   bool apply_poses(std::span<const core::Pose2> poses);
   [[nodiscard]] const ViewGraph& graph() const noexcept { return graph_; }
+  // The latest step's pose estimate (moved by optimise() with its view).
+  [[nodiscard]] const core::Pose2& estimate() const noexcept { return estimate_; }
 
   [[nodiscard]] const LayoutModel& model() const noexcept { return model_; }
   [[nodiscard]] LayoutModel& model() noexcept { return model_; }
@@ -127,6 +129,7 @@ class LayoutBuilder {
   core::Pose2 odometry_;
   std::uint32_t step_ = 0;
   std::vector<ModelSegment> reference_;
+  std::vector<std::uint32_t> reference_owner_;  // the view (= graph node) of each reference segment
   std::vector<std::pair<double, std::size_t>> nearest_;
   ViewGraph graph_;
   // The odometry since the last merged view (nullopt: broken, or none yet).

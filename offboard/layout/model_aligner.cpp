@@ -45,12 +45,26 @@ void ModelAligner::set_model(const SafeRegion& region) {
   set_model(segs);
 }
 
-void ModelAligner::set_model(std::span<const ModelSegment> segs) {
+void ModelAligner::set_model(std::span<const ModelSegment> segs, std::span<const std::uint32_t> owners) {
   model_.clear();
   model_a_.clear();
   model_b_.clear();
-  for (const ModelSegment& m : segs) {
+  model_slot_.clear();
+  owners_.clear();
+  const bool owned = owners.size() == segs.size() && !segs.empty();
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    const ModelSegment& m = segs[k];
     if (norm(m.b - m.a) < kMinModelSegment) continue;
+    if (owned) {
+      // Owners come in runs (a view's segments together): a linear search from the back is short.
+      auto it = std::find(owners_.rbegin(), owners_.rend(), owners[k]);
+      if (it == owners_.rend()) {
+        owners_.push_back(owners[k]);
+        model_slot_.push_back(static_cast<std::uint32_t>(owners_.size() - 1));
+      } else {
+        model_slot_.push_back(static_cast<std::uint32_t>(std::distance(it, owners_.rend()) - 1));
+      }
+    }
     Seg s;
     s.a = m.a;
     s.b = m.b;
@@ -111,7 +125,7 @@ void ModelAligner::gather_candidates(const core::Pose2& prior) {
 }
 
 double ModelAligner::match_segment(const Seg& u, const core::Pose2& pose, double tol, LinePoseSolver* solver,
-                                   double& sq_sum, double& weight_sum) {
+                                   double& sq_sum, double& weight_sum, std::vector<LinePoseSolver>* by_owner) {
   const core::PoseTrig trig(pose);
   const core::Vec2 pa = trig.apply(u.a);
   const core::Vec2 pb = trig.apply(u.b);
@@ -147,9 +161,18 @@ double ModelAligner::match_segment(const Seg& u, const core::Pose2& pose, double
       const core::Vec2 p1 = u.a + l1 * (u.b - u.a);
       const core::Vec2 pm = 0.5 * (p0 + p1);
       const double scale = 0.5 * tol;
-      solver->add(p0, v.n, v.c, overlap / 6.0 * cauchy(d0, scale));
-      solver->add(pm, v.n, v.c, 4.0 * overlap / 6.0 * cauchy(0.5 * (d0 + d1), scale));
-      solver->add(p1, v.n, v.c, overlap / 6.0 * cauchy(d1, scale));
+      const double w0 = overlap / 6.0 * cauchy(d0, scale);
+      const double wm = 4.0 * overlap / 6.0 * cauchy(0.5 * (d0 + d1), scale);
+      const double w1 = overlap / 6.0 * cauchy(d1, scale);
+      solver->add(p0, v.n, v.c, w0);
+      solver->add(pm, v.n, v.c, wm);
+      solver->add(p1, v.n, v.c, w1);
+      if (by_owner != nullptr && i < model_slot_.size()) {
+        LinePoseSolver& o = (*by_owner)[model_slot_[i]];
+        o.add(p0, v.n, v.c, w0);
+        o.add(pm, v.n, v.c, wm);
+        o.add(p1, v.n, v.c, w1);
+      }
     }
   }
   return std::min(matched, u.length);
@@ -518,32 +541,49 @@ AlignmentResult ModelAligner::align(const LocalModel& local, const core::Pose2& 
     res.pose = prior;  // what matched is too little to trust over odometry
     return res;
   }
-  res.information = information_at(res.pose, res.parallel);
+  information_at(res.pose, res.parallel, res);
   return res;
 }
 
-Eigen::Matrix3d ModelAligner::information_at(const core::Pose2& pose, bool parallel) {
+void ModelAligner::information_at(const core::Pose2& pose, bool parallel, AlignmentResult& res) {
   solver_.reset(pose);
+  owner_solvers_.resize(owners_.size());
+  for (LinePoseSolver& o : owner_solvers_) o.reset(pose);
   double sq = 0.0;
   double w = 0.0;
-  for (const Seg& u : local_) (void)match_segment(u, pose, params_.match_distance_m, &solver_, sq, w);
-  Eigen::Matrix3d info = solver_.hessian() / (params_.match_distance_m * params_.match_distance_m);
-  if (!parallel) return info;
-  const core::Vec2 dv = solver_.information().weak_direction;
-  double along = 0.0;
-  double off = 0.0;
-  std::size_t ends = 0;
-  if (params_.use_endpoints && endpoint_offset(pose, dv, off, ends)) {
-    along = static_cast<double>(ends) / (params_.endpoint_sigma_m * params_.endpoint_sigma_m);
+  for (const Seg& u : local_) {
+    (void)match_segment(u, pose, params_.match_distance_m, &solver_, sq, w, owners_.empty() ? nullptr : &owner_solvers_);
   }
-  const Eigen::Vector2d d(dv.x, dv.y);
-  const Eigen::Matrix2d p = Eigen::Matrix2d::Identity() - d * d.transpose();
-  const Eigen::Matrix2d tt = info.topLeftCorner<2, 2>();
-  const Eigen::Vector2d tr = info.topRightCorner<2, 1>();
-  info.topLeftCorner<2, 2>() = p * tt * p + along * d * d.transpose();
-  info.topRightCorner<2, 1>() = p * tr;
-  info.bottomLeftCorner<1, 2>() = (p * tr).transpose();
-  return info;
+  const double s2 = params_.match_distance_m * params_.match_distance_m;
+  // Along a degenerate direction d: the real ends' information only.
+  Eigen::Matrix3d q = Eigen::Matrix3d::Identity();
+  double along = 0.0;
+  Eigen::Vector2d d = Eigen::Vector2d::Zero();
+  if (parallel) {
+    const core::Vec2 dv = solver_.information().weak_direction;
+    d = Eigen::Vector2d(dv.x, dv.y);
+    q.topLeftCorner<2, 2>() = Eigen::Matrix2d::Identity() - d * d.transpose();
+    double off = 0.0;
+    std::size_t ends = 0;
+    if (params_.use_endpoints && endpoint_offset(pose, dv, off, ends)) {
+      along = static_cast<double>(ends) / (params_.endpoint_sigma_m * params_.endpoint_sigma_m);
+    }
+  }
+  const auto project = [&](const Eigen::Matrix3d& h, double ends) {
+    Eigen::Matrix3d info = q * (h / s2) * q;
+    info.topLeftCorner<2, 2>() += ends * d * d.transpose();
+    return info;
+  };
+  res.information = project(solver_.hessian(), along);
+  res.information_by_owner.clear();
+  std::size_t most = 0;
+  for (std::size_t k = 0; k < owner_solvers_.size(); ++k) {
+    if (owner_solvers_[k].weight() > owner_solvers_[most].weight()) most = k;
+  }
+  for (std::size_t k = 0; k < owner_solvers_.size(); ++k) {
+    if (owner_solvers_[k].weight() <= 0.0) continue;
+    res.information_by_owner.emplace_back(owners_[k], project(owner_solvers_[k].hessian(), k == most ? along : 0.0));
+  }
 }
 
 }  // namespace nbvscout::layout

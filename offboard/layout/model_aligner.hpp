@@ -52,7 +52,11 @@
 //   match_distance^2 (each matched metre one offset known to that), and,
 //   along a degenerate direction d, only what the real ends know
 //   (ends / endpoint_sigma^2) or nothing: odometry's part there is
-//   odometry's own edge, not the alignment's.
+//   odometry's own edge, not the alignment's. When the model segments
+//   were given owners (the views they come from), the same information is
+//   also split by owner: the lines each view's segments matched (the real
+//   ends' part goes to the owner that matched most), one pose graph edge
+//   from each view.
 //
 // The random generator belongs to the aligner and is seeded from the
 // parameters, so runs are reproducible.
@@ -99,6 +103,8 @@ struct AlignmentResult {
   std::size_t hypotheses = 0; // distinct hypotheses scored
   // Of (x, y, theta) in the world frame (1/m^2, 1/(m rad), 1/rad^2); zero unless reliable.
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  // The same split by the owners given to set_model (empty without owners).
+  std::vector<std::pair<std::uint32_t, Eigen::Matrix3d>> information_by_owner;
 };
 
 class ModelAligner {
@@ -107,8 +113,9 @@ class ModelAligner {
 
   // Indexes the layout's solid edges (call after every merge).
   void set_model(const SafeRegion& region);
-  // Indexes these segments (world frame, free space on their left) instead.
-  void set_model(std::span<const ModelSegment> segments);
+  // Indexes these segments (world frame, free space on their left) instead;
+  // `owners` (empty, or one per segment) names the view each comes from.
+  void set_model(std::span<const ModelSegment> segments, std::span<const std::uint32_t> owners = {});
 
   [[nodiscard]] AlignmentResult align(const LocalModel& local, const core::Pose2& prior);
 
@@ -154,11 +161,12 @@ class ModelAligner {
   // and sets `pin` to it, with the component fused from odometry and real ends.
   void pin_weak_direction(const core::Pose2& pose, const core::Pose2& prior, std::optional<core::Vec2>& pin, double& target,
                           bool& parallel, AlongSource& along);
+  // With `by_owner`, each match's constraints also go to its owner's solver.
   double match_segment(const Seg& u, const core::Pose2& pose, double tol, LinePoseSolver* solver, double& sq_sum,
-                       double& weight_sum);
+                       double& weight_sum, std::vector<LinePoseSolver>* by_owner = nullptr);
   // Median along `direction` of the matched real ends' offsets; `count` of them.
-  // The information of a reliable `pose` (step 4 above).
-  [[nodiscard]] Eigen::Matrix3d information_at(const core::Pose2& pose, bool parallel);
+  // The information of a reliable `pose` (step 4 above), split by owner into `res`.
+  void information_at(const core::Pose2& pose, bool parallel, AlignmentResult& res);
   [[nodiscard]] bool endpoint_offset(const core::Pose2& pose, core::Vec2 direction, double& offset, std::size_t& count);
 
   AlignParams params_;
@@ -178,6 +186,9 @@ class ModelAligner {
   std::vector<double> offsets_;
   std::vector<std::uint32_t> near_;
   LinePoseSolver solver_;
+  std::vector<std::uint32_t> model_slot_;   // per model segment: its owner's slot
+  std::vector<std::uint32_t> owners_;       // per slot: the owner
+  std::vector<LinePoseSolver> owner_solvers_;
 };
 
 }  // namespace nbvscout::layout

@@ -41,9 +41,19 @@ std::uint32_t ViewGraph::add_view(const LocalModel& local, const core::Pose2& po
     if (graph_.add_edge(e)) added.push_back(e);
   }
   if (alignment != nullptr && alignment->reliable) {
-    posegraph::Edge e{prev, node, prev_pose.between(pose), to_frame(alignment->information, prev_pose.theta),
-                      posegraph::EdgeKind::kAlignment};
-    if (graph_.add_edge(e)) added.push_back(e);
+    // One edge from each reference view whose lines the alignment matched
+    // (its share of the information), or from the previous view with all of it.
+    if (alignment->information_by_owner.empty()) {
+      posegraph::Edge e{prev, node, prev_pose.between(pose), to_frame(alignment->information, prev_pose.theta),
+                        posegraph::EdgeKind::kAlignment};
+      if (graph_.add_edge(e)) added.push_back(e);
+    }
+    for (const auto& [owner, information] : alignment->information_by_owner) {
+      if (owner >= node) continue;
+      const core::Pose2& from = graph_.poses()[owner];
+      posegraph::Edge e{owner, node, from.between(pose), to_frame(information, from.theta), posegraph::EdgeKind::kAlignment};
+      if (graph_.add_edge(e)) added.push_back(e);
+    }
   }
   return node;
 }

@@ -6,10 +6,14 @@
 //   - odometry from the previous merged view: the increment the prior was
 //     made with, sigma growing with the distance travelled and the turn
 //     (GraphParams);
-//   - its alignment (ModelAligner) with the previous merged view: the two
-//     poses' relative pose, with the alignment's information carried into
-//     that view's frame; along a degenerate direction it knows nothing but
-//     the real ends, so there odometry decides;
+//   - its alignment (ModelAligner): one edge from each reference view
+//     whose polylines it matched, the two poses' relative pose with that
+//     view's share of the alignment's information carried into its frame
+//     (the views the alignment used hold the new one where the layout
+//     has it, not only its predecessor: a chain of relative edges alone
+//     lets the graph rotate about its first view); along a degenerate
+//     direction it knows nothing but the real ends, so there odometry
+//     decides;
 //   - loop closures (close_loops): the view aligned alone with each of a
 //     few earlier, non-recent views that share polylines within R with it,
 //     kept when reliable and well matched.
@@ -63,6 +67,7 @@ class ViewGraph {
   [[nodiscard]] std::span<const posegraph::Edge> edges() const noexcept { return graph_.edges(); }
   [[nodiscard]] const LocalModel& local(std::uint32_t node) const { return locals_.at(node); }
   [[nodiscard]] std::size_t loop_edges() const noexcept { return loops_; }
+  [[nodiscard]] double graph_chi2(const posegraph::Edge& e) const noexcept { return graph_.chi2(e); }
 
   // The odometry edge's information for an increment (GraphParams' sigmas).
   [[nodiscard]] Eigen::Matrix3d odometry_information(const core::Pose2& increment) const;

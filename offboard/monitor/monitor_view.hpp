@@ -4,7 +4,7 @@
 // and hands it to MonitorHub::publish with the model; every position is in
 // the layout's world frame (REP-103, metres, radians counter-clockwise).
 //
-// Memory: O(trail + sensing + path + candidates + closed edges + scan). A plain aggregate.
+// Memory: O(trail + sensing + path + candidates + closed edges + loop closures + scan). A plain aggregate.
 #pragma once
 
 #include <cstddef>
@@ -36,6 +36,13 @@ struct ClosedFreeEdge {
   std::string reason;
 };
 
+// A loop closure of the pose graph: the sensor positions of the two views
+// whose alignment it is (layout::ViewGraph), at their optimised poses.
+struct LoopClosure {
+  core::Vec2 a;
+  core::Vec2 b;
+};
+
 struct MonitorView {
   core::Pose2 robot;                          // latest robot pose
   std::vector<core::Vec2> trail;              // robot positions so far
@@ -48,6 +55,9 @@ struct MonitorView {
   std::size_t free_edges_left = 0;              // free edges longer than the termination threshold
   double longest_free_edge_m = 0.0;
   std::vector<ClosedFreeEdge> closed_edges;     // of those, the ones no reachable position observes
+  std::vector<LoopClosure> loop_closures;       // the pose graph's loop-closure edges
+  std::size_t optimisations = 0;                // pose graph optimisations so far
+  double graph_shift_m = 0.0;                   // the farthest the latest one moved a view
   // One of: waiting-for-robot, sensing, planning, driving, paused, complete, stopped.
   std::string phase = "waiting-for-robot";
   bool paused = false;

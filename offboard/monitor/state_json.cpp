@@ -108,6 +108,13 @@ std::string monitor_state_json(const layout::LayoutModel& model, const MonitorVi
   j["free_edges"] = {{"count", view.free_edges_left},
                      {"longest_m", finite(view.longest_free_edge_m)},
                      {"closed", std::move(closed)}};
+  json loops = json::array();
+  for (const LoopClosure& l : view.loop_closures) {
+    loops.push_back(json::array({finite(l.a.x), finite(l.a.y), finite(l.b.x), finite(l.b.y)}));
+  }
+  j["graph"] = {{"loops", std::move(loops)},
+                {"optimisations", view.optimisations},
+                {"max_shift_m", finite(view.graph_shift_m)}};
   j["phase"] = view.phase;
   j["paused"] = view.paused;
   j["continuous"] = view.continuous;

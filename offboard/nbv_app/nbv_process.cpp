@@ -320,6 +320,13 @@ void NbvProcess::publish() {
   v.free_edges_left = term.free_edges_over;
   v.longest_free_edge_m = term.longest_free_edge_m;
   for (const nbv::ClosedEdge& c : session_->closed_edges()) v.closed_edges.push_back({c.a, c.b, nbv::describe(c.reason)});
+  const layout::ViewGraph& graph = session_->graph();
+  for (const posegraph::Edge& e : graph.edges()) {
+    if (e.kind != posegraph::EdgeKind::kLoop) continue;
+    v.loop_closures.push_back({graph.poses()[e.from].translation(), graph.poses()[e.to].translation()});
+  }
+  v.optimisations = session_->optimisations();
+  v.graph_shift_m = session_->last_optimisation().max_shift_m;
   v.phase = explorer::describe(session_->phase());
   v.paused = session_->paused();
   v.continuous = session_->continuous();
@@ -495,6 +502,12 @@ bool NbvProcess::write_outputs(const std::string& ended) {
                       {"best_incidence_deg", c.best_incidence_rad * 180.0 / std::numbers::pi}});
   }
   r["closed_free_edges"] = closed;
+  // The pose graph of the views (layout::ViewGraph, issue 17).
+  r["pose_graph"] = {{"views", session_->graph().nodes()},
+                     {"edges", session_->graph().edges().size()},
+                     {"loop_closures", session_->graph().loop_edges()},
+                     {"optimisations", session_->optimisations()},
+                     {"last_max_shift_m", session_->last_optimisation().max_shift_m}};
   {
     std::ofstream f(out_dir_ / "report.json");
     f << r.dump(1) << "\n";

@@ -216,6 +216,8 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   explorer::Output out;
   RobotOutput robot_out;
   // The session's output: commands to the robot, views done to the report.
+  // The true sensor pose of every view-stop model the session took, by layout step.
+  std::vector<core::Pose2> stop_truth;
   const auto handle = [&]() {
     if (session.plans() != plans_seen) {
       plans_seen = session.plans();
@@ -272,6 +274,9 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
         }
         local = layout::LocalModel{};
       }
+      if (model->view_stop != 0 && !session.relocalising()) {
+        stop_truth.push_back(core::Pose2{model->odometry.x, model->odometry.y, model->odometry.theta}.compose(ep.sensor_mount));
+      }
       session.on_model(t, explorer::ModelEvent{model->model_seq, model->view_stop, model->odometry, &local, boot}, out);
       handle();
     }
@@ -288,6 +293,14 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     log << me << "simulated-time budget spent in phase " << explorer::describe(session.phase()) << ": "
         << session.message() << "\n";
   }
+  // The final layout's views (after the pose graph's last optimisation) against the truth.
+  for (const layout::MergedView& v : session.model().views) {
+    if (v.step < stop_truth.size()) {
+      s.view_error_max_m = std::max(s.view_error_max_m, core::norm(v.pose.translation() - stop_truth[v.step].translation()));
+    }
+  }
+  s.optimisations = session.optimisations();
+  s.loop_closures = session.graph().loop_edges();
   s.simulated_s = robot.time_s();
   s.path_m = session.path_m();
   s.collisions = robot.collisions();
@@ -313,6 +326,9 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   report["protective_stops"] = s.protective_stops;
   report["stop"] = s.stop;
   report["pose_error_max_m"] = s.pose_error_max_m;
+  report["view_error_max_m"] = s.view_error_max_m;
+  report["loop_closures"] = s.loop_closures;
+  report["optimisations"] = s.optimisations;
   report["simulated_s"] = s.simulated_s;
   report["start"] = {start.x, start.y, start.theta};
   report["max_range_m"] = wc.laser.max_range_m;
@@ -335,7 +351,8 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   }
   log << "bench-explore " << report["map"].get<std::string>() << " " << nbv::describe(pp.strategy) << ": " << s.views
       << " views, " << s.path_m << " m, coverage " << s.coverage << ", plan p95 " << s.plan_ms_p95
-      << " ms, collisions " << s.collisions << ", protective stops " << s.protective_stops << ", stop " << s.stop << ", max pose error " << s.pose_error_max_m
+      << " ms, collisions " << s.collisions << ", protective stops " << s.protective_stops << ", stop " << s.stop << ", max pose error " << s.pose_error_max_m << " m, max view error " << s.view_error_max_m
+      << " m, loop closures " << s.loop_closures << ", optimisations " << s.optimisations
       << " m, simulated " << s.simulated_s << " s\n";
   bool io_ok = true;
   if (!o.out.empty()) {

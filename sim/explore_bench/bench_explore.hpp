@@ -26,8 +26,11 @@
 // protective_stops,
 // views_to_95 / path_m_to_95 (first curve point with coverage >= 0.95,
 // null if never), stop, pose_error_max_m (largest distance between a
-// view's estimate and the truth), start, max_range_m, incidence_rad,
-// simulated_s, closed_free_edges (the session's, as nbvscout-nbv's report).
+// view's estimate and the truth), view_error_max_m (the same for every
+// view of the final layout, after the pose graph's last optimisation),
+// loop_closures and optimisations (the pose graph's), start, max_range_m,
+// incidence_rad, simulated_s, closed_free_edges (the session's, as
+// nbvscout-nbv's report).
 //
 // Memory: the floor plan, the session (layout and planner indexes) and one
 // record per view. Complexity: per control cycle O(1) plus the session's
@@ -72,6 +75,9 @@ struct BenchExploreSummary {
   std::uint32_t collisions = 0;
   std::uint32_t protective_stops = 0;  // the simulated robot's onboard protective stop engaged
   double pose_error_max_m = 0.0;  // largest distance between the layout's and the simulator's robot position
+  double view_error_max_m = 0.0;  // largest distance between a final view pose and its true sensor position
+  std::size_t loop_closures = 0;  // pose graph loop-closure edges
+  std::uint32_t optimisations = 0;
   std::string stop;               // why the run ended
   std::vector<std::vector<double>> curve;
   std::vector<core::Vec2> positions;          // true view positions, map frame

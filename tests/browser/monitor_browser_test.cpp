@@ -215,6 +215,21 @@ TEST_F(MonitorBrowserTest, ClosedFreeEdgesAreDrawnWithTheirReason) {
             "1 (longest 3.00 m, 1 closed: unobservable)");
 }
 
+TEST_F(MonitorBrowserTest, LoopClosuresAreDrawnAndCounted) {
+  EXPECT_EQ(run("return document.querySelectorAll('#loops line.loop-closure').length;"), 0);
+  view_.loop_closures.push_back({{0.5, 1.5}, {3.0, 2.5}});
+  view_.loop_closures.push_back({{1.0, 1.0}, {3.0, 1.0}});
+  view_.optimisations = 3;
+  view_.graph_shift_m = 0.042;
+  hub_.publish(model_, view_);
+  std::string error;
+  ASSERT_TRUE(web_->wait_until("return document.querySelectorAll('#loops line.loop-closure').length === 2;", 5s, error))
+      << error;
+  EXPECT_EQ(run("return document.querySelector('#loops line.loop-closure').getAttribute('x2');"), "3");
+  EXPECT_EQ(run("return document.getElementById('graph').textContent;"),
+            "2 loop closures, 3 optimisations (last moved a view 4.2 cm)");
+}
+
 TEST_F(MonitorBrowserTest, ClickOnTheMapSendsGoTo) {
   const auto [px, py] = screen_of(2.5, 1.0);
   std::string error;

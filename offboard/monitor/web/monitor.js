@@ -77,6 +77,15 @@
     for (const line of s.scan) sc.appendChild(el('polyline', {points: pts(line)}, 'scan'));
   }
 
+  // The pose graph's loop closures: a line between the two views' sensing positions.
+  function drawGraph(s) {
+    const g = clear('loops');
+    const graph = s.graph || {loops: [], optimisations: 0, max_shift_m: 0};
+    for (const l of graph.loops) g.appendChild(el('line', {x1: l[0], y1: l[1], x2: l[2], y2: l[3]}, 'loop-closure'));
+    text('graph', graph.loops.length + ' loop closures, ' + graph.optimisations + ' optimisations' +
+      (graph.optimisations > 0 ? ' (last moved a view ' + (100 * graph.max_shift_m).toFixed(1) + ' cm)' : ''));
+  }
+
   function drawRobot(s) {
     const trail = clear('trail');
     if (s.trail.length > 1) trail.appendChild(el('polyline', {points: pts(s.trail)}));
@@ -133,6 +142,7 @@
     fitView(s.bounds);
     drawRegion(s);
     drawObjects(s);
+    drawGraph(s);
     drawRobot(s);
     drawStatus(s);
     document.body.dataset.seq = s.seq;

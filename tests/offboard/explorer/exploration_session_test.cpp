@@ -400,6 +400,37 @@ TEST(ExplorationSession, ReplayRebuildsTheSameModelAndResumes) {
   EXPECT_EQ(count_of(ob, CommandKind::kView360), 1U);
 }
 
+TEST(ExplorationSession, AnOptimisedPoseGraphReplaysToTheSamePoses) {
+  Rig rig;
+  ExplorationSession a(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, a, out);
+  ASSERT_EQ(a.phase(), Phase::kDriving);
+  const link::Command path = *last_of(out, CommandKind::kWaypointPath);
+  rig.drive_to_odometry({path.waypoints[path.waypoint_count - 1].x_m, path.waypoints[path.waypoint_count - 1].y_m});
+  out.clear();
+  rig.feed_status(a, link::RobotState::kIdle, out);
+  rig.drift = core::Pose2{0.08, -0.04, 0.015};
+  rig.view(a, out);  // the second view overlaps the first: loops close, the graph is optimised
+  ASSERT_GT(a.graph().loop_edges(), 0U);
+  ASSERT_GE(a.optimisations(), 1U);
+  ASSERT_EQ(count_records(out, SessionRecordKind::kGraph), 1U);
+  // Killed here and restarted on the journal: the same poses, the same model.
+  ExplorationSession b(rig.params, rig.layout, rig.planner);
+  rig.replay(b);
+  EXPECT_EQ(b.optimisations(), a.optimisations());
+  ASSERT_EQ(b.graph().nodes(), a.graph().nodes());
+  EXPECT_EQ(b.graph().edges().size(), a.graph().edges().size());
+  for (std::size_t i = 0; i < a.graph().nodes(); ++i) {
+    EXPECT_DOUBLE_EQ(b.graph().poses()[i].x, a.graph().poses()[i].x) << "node " << i;
+    EXPECT_DOUBLE_EQ(b.graph().poses()[i].y, a.graph().poses()[i].y) << "node " << i;
+    EXPECT_DOUBLE_EQ(b.graph().poses()[i].theta, a.graph().poses()[i].theta) << "node " << i;
+  }
+  EXPECT_EQ(json_of(b.model()), json_of(a.model()));
+  EXPECT_NEAR(b.to_odometry().x, a.to_odometry().x, 1e-12);
+  EXPECT_NEAR(b.to_odometry().theta, a.to_odometry().theta, 1e-12);
+}
+
 TEST(ExplorationSession, ReplayedGoalGetsItsPathFromTheRobotsPosition) {
   Rig rig;
   ExplorationSession a(rig.params, rig.layout, rig.planner);
@@ -449,6 +480,33 @@ TEST(SessionRecord, RoundTripsAndRejectsBadBytes) {
   EXPECT_EQ(vb->views, 5U);
   EXPECT_NEAR(vb->path_m, 12.5, 1e-12);
   EXPECT_NEAR(vb->point.x, 3.5, 1e-12);
+  // A model record with its pose graph edges, and a graph record.
+  r.edges.push_back(posegraph::Edge{2, 7, core::Pose2{0.5, -0.25, 0.125}, Eigen::Matrix3d::Identity(), posegraph::EdgeKind::kLoop});
+  r.edges.back().information(0, 1) = r.edges.back().information(1, 0) = 0.375;
+  r.edges.back().information(2, 2) = 1e4;
+  const auto re = decode_session_record(encode_session_record(r), error);
+  ASSERT_TRUE(re.has_value()) << error;
+  ASSERT_EQ(re->edges.size(), 1U);
+  EXPECT_EQ(re->edges[0].from, 2U);
+  EXPECT_EQ(re->edges[0].to, 7U);
+  EXPECT_EQ(re->edges[0].kind, posegraph::EdgeKind::kLoop);
+  EXPECT_DOUBLE_EQ(re->edges[0].measurement.y, -0.25);
+  EXPECT_DOUBLE_EQ(re->edges[0].information(1, 0), 0.375);
+  EXPECT_DOUBLE_EQ(re->edges[0].information(2, 2), 1e4);
+  SessionRecord g;
+  g.kind = SessionRecordKind::kGraph;
+  g.poses = {core::Pose2{0.0, 0.0, 0.0}, core::Pose2{1.0 / 3.0, -2.0, 3.0}};
+  g.count = 4;
+  g.shift_m = 0.02;
+  const auto gb = decode_session_record(encode_session_record(g), error);
+  ASSERT_TRUE(gb.has_value()) << error;
+  ASSERT_EQ(gb->poses.size(), 2U);
+  EXPECT_DOUBLE_EQ(gb->poses[1].x, 1.0 / 3.0);  // exactly: a replay must give the same poses
+  EXPECT_EQ(gb->count, 4U);
+  const std::string bad_edge = "{\"kind\":\"model\",\"model_seq\":1,\"view_stop\":1,\"estimate\":[0,0,0],"
+                               "\"merged\":true,\"reliable\":true,\"edges\":[{\"from\":0,\"to\":1,\"kind\":\"wormhole\"}]}";
+  EXPECT_FALSE(
+      decode_session_record(std::span(reinterpret_cast<const std::uint8_t*>(bad_edge.data()), bad_edge.size()), error));
   const std::string junk = "{\"kind\":\"model\",\"model_seq\":1}";
   EXPECT_FALSE(decode_session_record(std::span(reinterpret_cast<const std::uint8_t*>(junk.data()), junk.size()), error));
   EXPECT_NE(error.find("missing"), std::string::npos);

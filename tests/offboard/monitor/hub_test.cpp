@@ -28,6 +28,9 @@ MonitorView tiny_view() {
   v.path_m = 0.5;
   v.free_edges_left = 1;
   v.closed_edges.push_back({{0.0, 3.0}, {0.0, 2.0}, "grazing"});
+  v.loop_closures.push_back({{0.5, 1.5}, {3.25, 2.0}});
+  v.optimisations = 2;
+  v.graph_shift_m = 0.0625;
   v.longest_free_edge_m = 3.0;
   v.phase = "driving";
   v.robot_connected = true;
@@ -66,6 +69,11 @@ TEST(StateJson, CarriesTheModelAndTheViewInMetres) {
   EXPECT_NEAR(j["free_edges"]["closed"][0]["a"][1].get<double>(), 3.0, 1e-9);
   EXPECT_NEAR(j["free_edges"]["closed"][0]["b"][1].get<double>(), 2.0, 1e-9);
   EXPECT_EQ(j["free_edges"]["closed"][0]["reason"], "grazing");
+  ASSERT_EQ(j["graph"]["loops"].size(), 1U);
+  EXPECT_NEAR(j["graph"]["loops"][0][2].get<double>(), 3.25, 1e-9);
+  EXPECT_NEAR(j["graph"]["loops"][0][3].get<double>(), 2.0, 1e-9);
+  EXPECT_EQ(j["graph"]["optimisations"], 2);
+  EXPECT_NEAR(j["graph"]["max_shift_m"].get<double>(), 0.0625, 1e-12);
   EXPECT_EQ(j["phase"], "driving");
   EXPECT_TRUE(j["robot_connected"].get<bool>());
   EXPECT_TRUE(j["protective_stop"]["active"].get<bool>());
