@@ -5,6 +5,7 @@
 // copy of that state (not timed) and adds the next scan's local model:
 // alignment with the layout, transient detection, union, labels, fusion.
 // The counters give the model's size (edges of F, views) at that point.
+// Then the pose graph's optimisation and re-merge (BM_OptimiseAndRemerge).
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -121,6 +122,57 @@ BENCHMARK(BM_AlignAndMerge)
     ->Args({1, 400})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(60);
+
+// The pose graph's optimisation and re-merge (LayoutBuilder::optimise(true))
+// on the views of the first `views` scans of a log, merged without any
+// optimisation so that every loop closure found on the way is still open:
+// the solve moves the views, the re-merge rebuilds F from all of them.
+// Issue 17's budget is 200 ms for 100 views; the counters split it.
+void BM_OptimiseAndRemerge(benchmark::State& state) {
+  const std::optional<Replay>& replay = replay_of(state.range(0));
+  if (!replay) {
+    state.SkipWithError("the log was not found under NBVSCOUT_DATA_DIR/carmen");
+    return;
+  }
+  const auto views = static_cast<std::size_t>(state.range(1));
+  if (views > replay->locals.size()) {
+    state.SkipWithError("the log is shorter than the requested prefix");
+    return;
+  }
+  LayoutBuilder base{LayoutParams{}};
+  for (std::size_t i = 0; i < views; ++i) (void)base.add(replay->locals[i], replay->odometry[i]);
+  double solve_s = 0.0;
+  double remerge_s = 0.0;
+  double shift_m = 0.0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    LayoutBuilder b = base;
+    state.ResumeTiming();
+    const nbvscout::layout::GraphReport g = b.optimise(true);
+    benchmark::DoNotOptimize(g.max_shift_m);
+    solve_s += g.solve.seconds;
+    remerge_s += g.remerge_s;
+    shift_m = g.max_shift_m;
+    ++k;
+  }
+  const auto n = static_cast<double>(k);
+  state.counters["nodes"] = static_cast<double>(base.graph().nodes());
+  state.counters["edges"] = static_cast<double>(base.graph().edges().size());
+  state.counters["loops"] = static_cast<double>(base.graph().loop_edges());
+  state.counters["solve_ms"] = 1e3 * solve_s / n;
+  state.counters["remerge_ms"] = 1e3 * remerge_s / n;
+  state.counters["max_shift_m"] = shift_m;
+}
+
+// Arguments: log (0 intel, 1 aces), scans merged (= views of the graph).
+BENCHMARK(BM_OptimiseAndRemerge)
+    ->ArgNames({"log", "views"})
+    ->Args({0, 100})
+    ->Args({0, 400})
+    ->Args({1, 100})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(10);
 
 }  // namespace
 

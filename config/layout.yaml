@@ -70,6 +70,8 @@ graph:                         # the pose graph of the merged views (loop closur
   loop_min_travel_m: 0.5       # search again after moving this far ...
   loop_min_turn_rad: 1.0       # ... or turning this far (57 deg)
   loop_min_quality: 0.3        # a loop edge's alignment matches at least this share of its usable length
+  loop_window_m: 1.2           # the loop aligner searches this far around the current estimate
+  loop_samples: 40             # random segment pairs per loop alignment
   max_iterations: 50           # Levenberg-Marquardt
   robust_scale: 2.0            # Cauchy scale on every edge, in sigmas
 

@@ -141,6 +141,11 @@ CLI::App* add_layout_command(CLI::App& app, LayoutOptions& options) {
       ->check(CLI::Range(0.1, 1000.0));
   cmd->add_option("--first", options.first, "first scan to use")->capture_default_str();
   cmd->add_option("--limit", options.limit, "number of scans to use (0: all)")->capture_default_str();
+  cmd->add_option("--optimise-every", options.optimise_every,
+                  "optimise the pose graph on a loop closure once this many scans were merged since the last time "
+                  "(and at the end)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
   cmd->add_flag("--verbose", options.verbose, "print every unreliable alignment");
   cmd->add_flag("--print-config", options.print_config, "print the parameters in effect (YAML) and stop");
   return cmd;
@@ -216,6 +221,7 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
   std::vector<double> merge_s;
   std::vector<double> step_s;
   std::vector<double> loop_s;
+  std::size_t merged_since_optimisation = 0;
   std::map<std::string, std::size_t> reasons;
   std::vector<layout::StepReport> reports;
   double rms_sum = 0.0;
@@ -256,7 +262,9 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
     estimate_pose = r.alignment.pose;
     previous_odometry = odometry_pose;
     if (r.merged && builder.graph_enabled()) loop_s.push_back(r.loop_s);
-    if (builder.optimisation_due()) {
+    if (r.merged) ++merged_since_optimisation;
+    if (builder.optimisation_due() && merged_since_optimisation >= options.optimise_every) {
+      merged_since_optimisation = 0;
       // A loop closed: the views move now (later alignments use them); F is
       // rebuilt once, at the end.
       const layout::GraphReport g = builder.optimise(false);

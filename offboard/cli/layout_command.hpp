@@ -40,6 +40,10 @@ struct LayoutOptions {
   double max_range_m = carmen::kDefaultMaxValidRange;
   std::size_t first = 0;  // first scan used
   std::size_t limit = 0;  // scans used (0: all)
+  // A closed loop is optimised once this many scans were merged since the
+  // last optimisation (and always at the end): a log's scans come every
+  // metre or so, a robot's views every few metres.
+  std::size_t optimise_every = 10;
   bool verbose = false;   // one line per unreliable step
   bool print_config = false;
 };

@@ -16,7 +16,7 @@ constexpr yaml_config::Range kAny{};
 
 // layout.yaml; every key optional (the structs' initialisers are the
 // defaults); the ranges are validate()'s and fit::validate()'s, after the read.
-constexpr std::array<yaml_config::Field<C>, 69> kFields{
+constexpr std::array<yaml_config::Field<C>, 71> kFields{
     field<&C::layout, &P::sensing, &SensingModel::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: the scan's field of view"),
     field<&C::layout, &P::sensing, &SensingModel::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
     field<&C::layout, &P::sensing, &SensingModel::max_range_m>("sensing.max_range_m", "m", kAny, "R: longest return trusted"),
@@ -76,6 +76,8 @@ constexpr std::array<yaml_config::Field<C>, 69> kFields{
     field<&C::layout, &P::graph, &GraphParams::loop_min_travel_m>("graph.loop_min_travel_m", "m", kAny, "search again after moving this far ..."),
     field<&C::layout, &P::graph, &GraphParams::loop_min_turn_rad>("graph.loop_min_turn_rad", "rad", kAny, "... or turning this far"),
     field<&C::layout, &P::graph, &GraphParams::loop_min_quality>("graph.loop_min_quality", "", kAny, "a loop edge's alignment matches at least this share"),
+    field<&C::layout, &P::graph, &GraphParams::loop_window_m>("graph.loop_window_m", "m", kAny, "the loop aligner searches this far around the estimate"),
+    field<&C::layout, &P::graph, &GraphParams::loop_samples>("graph.loop_samples", "", kAny, "random segment pairs per loop alignment"),
     field<&C::layout, &P::graph, &GraphParams::max_iterations>("graph.max_iterations", "", kAny, "Levenberg-Marquardt iterations at most"),
     field<&C::layout, &P::graph, &GraphParams::robust_scale>("graph.robust_scale", "", kAny, "Cauchy scale of alignment and loop edges, in sigmas"),
     field<&C::layout, &P::termination, &TerminationParams::max_free_edge_m>("termination.max_free_edge_m", "m", kAny, "complete when no free edge is longer"),

@@ -166,6 +166,11 @@ struct GraphParams {
   double loop_min_travel_m = 0.5;
   double loop_min_turn_rad = 1.0;
   double loop_min_quality = 0.3;
+  // The loop aligner searches this far (m) around the current estimate
+  // (alignment's own gate is translation_gate_m), with loop_samples random
+  // pairs: the drift a loop closes is larger than one step's.
+  double loop_window_m = 1.2;
+  std::uint32_t loop_samples = 40;
   // Levenberg-Marquardt iterations, and Cauchy's scale (sigmas) on every
   // edge (odometry slips too: these logs' turns are 10-40 deg wrong at times).
   std::uint32_t max_iterations = 50;

@@ -17,7 +17,19 @@ Eigen::Matrix3d to_frame(const Eigen::Matrix3d& world, double theta) {
 
 }  // namespace
 
-ViewGraph::ViewGraph(const LayoutParams& params) : params_(params), loop_aligner_(params.align) {}
+namespace {
+
+AlignParams loop_params(const LayoutParams& p) {
+  AlignParams a = p.align;
+  a.translation_gate_m = std::max(a.translation_gate_m, p.graph.loop_window_m);
+  a.samples = std::max(a.samples, p.graph.loop_samples);
+  a.max_hypotheses = std::max<std::uint32_t>(a.max_hypotheses, 5 * a.samples);
+  return a;
+}
+
+}  // namespace
+
+ViewGraph::ViewGraph(const LayoutParams& params) : params_(params), loop_aligner_(loop_params(params)) {}
 
 Eigen::Matrix3d ViewGraph::odometry_information(const core::Pose2& increment) const {
   const GraphParams& g = params_.graph;
@@ -100,7 +112,9 @@ std::size_t ViewGraph::close_loops(std::span<const MergedView> views, std::vecto
   if (n <= recent + 1) return 0;
   candidates_.clear();
   for (std::uint32_t j = 0; j + recent < node; ++j) {
-    if (norm(views[j].pose.translation() - latest.pose.translation()) > params_.sensing.max_range_m) continue;
+    if (norm(views[j].pose.translation() - latest.pose.translation()) > params_.sensing.max_range_m + g.loop_window_m) {
+      continue;
+    }
     const double overlap = overlap_m(views[j], latest);
     if (overlap >= g.loop_min_overlap_m) candidates_.emplace_back(overlap, j);
   }

@@ -83,6 +83,11 @@ void add_bench_explore_options(CLI::App& app, BenchExploreOptions& o) {
   app.add_option("--max-range-m", o.max_range_m, "R for the laser, the layout and the planner (m)");
   app.add_option("--incidence-rad", o.incidence_rad, "eta for the laser, the layout and the planner (rad)");
   app.add_option("--max-views", o.max_views, "stop after this many 360 deg views");
+  app.add_option("--odometry-scale-error", o.odometry_scale_error,
+                 "odometry reads every metre 1 + this long (default 0: the HIL drives' exact odometry)");
+  app.add_option("--odometry-turn-error", o.odometry_turn_error, "odometry reads every turn 1 + this large");
+  app.add_option("--odometry-drift-rad-per-m", o.odometry_drift_rad_per_m,
+                 "odometry's heading creeps this much per metre driven (rad/m)");
 }
 
 int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExploreSummary* summary) {
@@ -201,6 +206,9 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   rp.sensor_mount = wc.sensor_mount;
   rp.fov_rad = wc.laser.field_of_view_rad;
   rp.beams = pp.exploration.beams;
+  rp.odometry_scale_error = o.odometry_scale_error;
+  rp.odometry_turn_error = o.odometry_turn_error;
+  rp.odometry_drift_rad_per_m = o.odometry_drift_rad_per_m;
   SimulatedRobot robot(body, laser, rp);
 
   explorer::ExplorationSession session(ep, lc.layout, pp);
@@ -216,6 +224,9 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   explorer::Output out;
   RobotOutput robot_out;
   // The session's output: commands to the robot, views done to the report.
+  std::vector<double> optimise_s;  // solve + re-merge of every pose graph optimisation
+  std::uint32_t optimisations_seen = 0;
+  std::size_t optimise_nodes = 0;
   // The true sensor pose of every view-stop model the session took, by layout step.
   std::vector<core::Pose2> stop_truth;
   const auto handle = [&]() {
@@ -233,9 +244,15 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
             << robot.time_s() << " s): " << r.reason << "\n";
       }
     }
+    if (session.optimisations() != optimisations_seen) {
+      optimisations_seen = session.optimisations();
+      const layout::GraphReport& g = session.last_optimisation();
+      optimise_s.push_back(g.solve.seconds + g.remerge_s);
+      optimise_nodes = g.nodes;
+    }
     for (const explorer::ViewDone& v : out.views_done) {
       ++s.views;
-      const core::Pose2 odom = robot.odometry();
+      const core::Pose2 odom = robot.true_odometry();
       s.pose_error_max_m = std::max(s.pose_error_max_m, core::norm(v.position - odom.translation()));
       s.positions.push_back(body.pose().translation());
       s.sensing_positions.push_back(v.position);
@@ -275,7 +292,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
         local = layout::LocalModel{};
       }
       if (model->view_stop != 0 && !session.relocalising()) {
-        stop_truth.push_back(core::Pose2{model->odometry.x, model->odometry.y, model->odometry.theta}.compose(ep.sensor_mount));
+        stop_truth.push_back(robot.true_odometry().compose(ep.sensor_mount));  // view stops are taken at rest
       }
       session.on_model(t, explorer::ModelEvent{model->model_seq, model->view_stop, model->odometry, &local, boot}, out);
       handle();
@@ -300,6 +317,12 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     }
   }
   s.optimisations = session.optimisations();
+  if (!optimise_s.empty()) {
+    const layout::ErrorStats st = layout::error_stats(optimise_s);
+    s.optimise_ms_p95 = st.p95 * 1e3;
+    s.optimise_ms_max = st.max * 1e3;
+    s.optimise_nodes = optimise_nodes;
+  }
   s.loop_closures = session.graph().loop_edges();
   s.simulated_s = robot.time_s();
   s.path_m = session.path_m();
@@ -329,6 +352,9 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   report["view_error_max_m"] = s.view_error_max_m;
   report["loop_closures"] = s.loop_closures;
   report["optimisations"] = s.optimisations;
+  report["optimise_ms_p95"] = s.optimise_ms_p95;
+  report["optimise_ms_max"] = s.optimise_ms_max;
+  report["optimise_nodes"] = s.optimise_nodes;
   report["simulated_s"] = s.simulated_s;
   report["start"] = {start.x, start.y, start.theta};
   report["max_range_m"] = wc.laser.max_range_m;
@@ -352,8 +378,9 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   log << "bench-explore " << report["map"].get<std::string>() << " " << nbv::describe(pp.strategy) << ": " << s.views
       << " views, " << s.path_m << " m, coverage " << s.coverage << ", plan p95 " << s.plan_ms_p95
       << " ms, collisions " << s.collisions << ", protective stops " << s.protective_stops << ", stop " << s.stop << ", max pose error " << s.pose_error_max_m << " m, max view error " << s.view_error_max_m
-      << " m, loop closures " << s.loop_closures << ", optimisations " << s.optimisations
-      << " m, simulated " << s.simulated_s << " s\n";
+      << " m, loop closures " << s.loop_closures << ", optimisations " << s.optimisations << " (solve + re-merge p95 "
+      << s.optimise_ms_p95 << " ms, max " << s.optimise_ms_max << " ms, last on " << s.optimise_nodes
+      << " views), simulated " << s.simulated_s << " s\n";
   bool io_ok = true;
   if (!o.out.empty()) {
     std::ofstream f(o.out);

@@ -28,7 +28,8 @@
 // null if never), stop, pose_error_max_m (largest distance between a
 // view's estimate and the truth), view_error_max_m (the same for every
 // view of the final layout, after the pose graph's last optimisation),
-// loop_closures and optimisations (the pose graph's), start, max_range_m,
+// loop_closures, optimisations and optimise_ms_p95 / optimise_ms_max /
+// optimise_nodes (the pose graph's, solve + re-merge), start, max_range_m,
 // incidence_rad, simulated_s, closed_free_edges (the session's, as
 // nbvscout-nbv's report).
 //
@@ -65,6 +66,10 @@ struct BenchExploreOptions {
   std::optional<double> max_range_m;     // overrides R of the laser, layout and planner
   std::optional<double> incidence_rad;   // overrides eta of the laser, layout and planner
   std::optional<std::uint32_t> max_views;
+  // The simulated robot's odometry error (SimulatedRobotParams); 0: exact.
+  double odometry_scale_error = 0.0;
+  double odometry_turn_error = 0.0;
+  double odometry_drift_rad_per_m = 0.0;
 };
 
 struct BenchExploreSummary {
@@ -78,6 +83,9 @@ struct BenchExploreSummary {
   double view_error_max_m = 0.0;  // largest distance between a final view pose and its true sensor position
   std::size_t loop_closures = 0;  // pose graph loop-closure edges
   std::uint32_t optimisations = 0;
+  double optimise_ms_p95 = 0.0;   // solve + re-merge per optimisation (wall time)
+  double optimise_ms_max = 0.0;
+  std::size_t optimise_nodes = 0; // graph views at the last optimisation
   std::string stop;               // why the run ended
   std::vector<std::vector<double>> curve;
   std::vector<core::Vec2> positions;          // true view positions, map frame

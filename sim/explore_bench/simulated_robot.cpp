@@ -77,7 +77,9 @@ bool SimulatedRobot::release_protective_stop(const link::Command& c) {
   return true;
 }
 
-core::Pose2 SimulatedRobot::odometry() const noexcept {
+core::Pose2 SimulatedRobot::odometry() const noexcept { return odometry_; }
+
+core::Pose2 SimulatedRobot::true_odometry() const noexcept {
   // As the onboard odometry: the heading is integrated, never wrapped.
   const core::Pose2& p = body_.pose();
   const double dx = p.x - power_on_.x;
@@ -195,6 +197,21 @@ void SimulatedRobot::step(RobotOutput& out) {
         break;
     }
   }
+  // Odometry integrates the true increment as the encoders read it.
+  const core::Pose2 truth = true_odometry();
+  if (params_.odometry_scale_error == 0.0 && params_.odometry_turn_error == 0.0 &&
+      params_.odometry_drift_rad_per_m == 0.0) {
+    odometry_ = truth;
+  } else {
+    const core::Pose2 d = last_truth_.between(truth);
+    const double turn = core::wrap_angle(truth.theta - last_truth_.theta);
+    const double s = 1.0 + params_.odometry_scale_error;
+    const core::Vec2 t = odometry_.rotate(core::Vec2{s * d.x, s * d.y});
+    odometry_ = core::Pose2{odometry_.x + t.x, odometry_.y + t.y,
+                            odometry_.theta + (1.0 + params_.odometry_turn_error) * turn +
+                                params_.odometry_drift_rad_per_m * std::hypot(d.x, d.y)};
+  }
+  last_truth_ = truth;
   if (cycles_ % status_every_ == 0) {
     link::Status st;
     st.stamp_s = now;

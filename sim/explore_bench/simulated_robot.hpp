@@ -73,6 +73,13 @@ struct SimulatedRobotParams {
   double robot_radius_m = 0.25;     // the disc the field sweeps
   double scan_period_s = 1.0 / 37.5;  // the LMS 2xx at 0.5 deg, 500 kbaud
   double field_latency_s = 0.066;   // beam to braking: scan period + wire + intake tick + control cycle
+  // Odometry error (none by default, as the HIL drives have no slip): the
+  // encoders read every metre 1 + odometry_scale_error long and every
+  // turn 1 + odometry_turn_error, and the heading creeps by
+  // odometry_drift_rad_per_m per metre driven (a wheel diameter mismatch).
+  double odometry_scale_error = 0.0;
+  double odometry_turn_error = 0.0;
+  double odometry_drift_rad_per_m = 0.0;
 };
 
 struct RobotOutput {
@@ -98,6 +105,8 @@ class SimulatedRobot {
   [[nodiscard]] double time_s() const noexcept { return static_cast<double>(cycles_) * params_.control_period_s; }
   // The robot's pose in its odometry frame (the power-on pose is the origin).
   [[nodiscard]] core::Pose2 odometry() const noexcept;
+  // The true pose in the odometry frame's coordinates (what odometry would read without error).
+  [[nodiscard]] core::Pose2 true_odometry() const noexcept;
   [[nodiscard]] std::uint32_t collisions() const noexcept { return collisions_; }
   [[nodiscard]] bool view_active() const noexcept { return view_.active(); }
   [[nodiscard]] bool at_rest() const noexcept;
@@ -118,6 +127,8 @@ class SimulatedRobot {
   world::SimulatedLaser& laser_;
   SimulatedRobotParams params_;
   core::Pose2 power_on_;
+  core::Pose2 odometry_;     // integrated with the odometry error (params_.odometry_*)
+  core::Pose2 last_truth_;   // true_odometry() when odometry_ was last integrated
   base::PathFollower follower_;
   base::VelocityLimiter limiter_;
   app::View360 view_;

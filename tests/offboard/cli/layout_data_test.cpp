@@ -180,6 +180,16 @@ TEST(LayoutData, IntelMeetsTheRelativePoseErrorTargets) {
   EXPECT_LT(s.estimate.translation_m.median, s.odometry.translation_m.median / 3.0);
   EXPECT_LT(s.estimate.rotation_rad.median, s.odometry.rotation_rad.median / 3.0);
   EXPECT_LT(s.unreliable, s.scans / 20);
+  // The pose graph (issue 17): loops close; after the optimisation the
+  // per-step error still meets 3 cm and half of odometry's, and the whole
+  // trajectory is nearer the corrected one than the online estimate.
+  // Measured: 583 loop closures; RPE median 2.43 cm (online 2.35); ATE
+  // RMSE 7.8 cm (online 13.3 cm, raw odometry 7.9 cm).
+  EXPECT_GT(s.loop_edges, 100U);
+  EXPECT_LE(s.optimised.translation_m.median, 0.03);
+  EXPECT_LE(s.optimised.translation_m.median, s.odometry.translation_m.median / 2.0);
+  EXPECT_LE(s.optimised.rotation_rad.median, 0.4 * kDeg);
+  EXPECT_LT(s.optimised_ate.rmse_m, s.estimate_ate.rmse_m);
   // The outputs: one TUM line per scan, z = 0; a model that imports again.
   std::ifstream tum(o.trajectory);
   std::size_t lines = 0;
@@ -234,6 +244,9 @@ TEST(LayoutData, AcesMeetsTheRotationTargetsAndHalvesOdometrysTranslationError) 
   EXPECT_LE(s.estimate.rotation_rad.p95, 1.4 * kDeg);
   EXPECT_LT(s.estimate.translation_m.median, s.odometry.translation_m.median / 1.75);
   EXPECT_LT(s.estimate.rotation_rad.median, s.odometry.rotation_rad.median / 3.0);
+  // The pose graph: measured ATE RMSE 1.36 m after against 1.65 m online
+  // (raw odometry 7 cm: these logs' ODOM does not drift like a robot's).
+  EXPECT_LE(s.optimised_ate.rmse_m, s.estimate_ate.rmse_m);
   double estimate = 0.0;
   double corrected = 0.0;
   consecutive_residuals("aces", o.trajectory, estimate, corrected);
