@@ -20,6 +20,7 @@
 #include "offboard/layout/millimetres.hpp"
 #include "offboard/layout/model_svg.hpp"
 #include "offboard/layout/relative_pose_error.hpp"
+#include "sim/explore_bench/wall_deviation.hpp"
 #include "offboard/nbv/planner_config.hpp"
 #include "sim/explore_bench/simulated_robot.hpp"
 #include "sim/world/diff_drive_robot.hpp"
@@ -316,6 +317,12 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
       s.view_error_max_m = std::max(s.view_error_max_m, core::norm(v.pose.translation() - stop_truth[v.step].translation()));
     }
   }
+  {
+    // The final layout's walls against the floor plan's (2 cm samples; 5 cm, issue 16's bound).
+    const WallDeviationResult w = WallDeviation(*plan, start, 0.02).measure(session.model(), 0.05);
+    s.wall_deviation_max_m = w.max_m;
+    s.wall_beyond_5cm_m = w.beyond_m;
+  }
   s.optimisations = session.optimisations();
   if (!optimise_s.empty()) {
     const layout::ErrorStats st = layout::error_stats(optimise_s);
@@ -350,6 +357,8 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   report["stop"] = s.stop;
   report["pose_error_max_m"] = s.pose_error_max_m;
   report["view_error_max_m"] = s.view_error_max_m;
+  report["wall_deviation_max_m"] = s.wall_deviation_max_m;
+  report["wall_beyond_5cm_m"] = s.wall_beyond_5cm_m;
   report["loop_closures"] = s.loop_closures;
   report["optimisations"] = s.optimisations;
   report["optimise_ms_p95"] = s.optimise_ms_p95;
@@ -377,8 +386,8 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   }
   log << "bench-explore " << report["map"].get<std::string>() << " " << nbv::describe(pp.strategy) << ": " << s.views
       << " views, " << s.path_m << " m, coverage " << s.coverage << ", plan p95 " << s.plan_ms_p95
-      << " ms, collisions " << s.collisions << ", protective stops " << s.protective_stops << ", stop " << s.stop << ", max pose error " << s.pose_error_max_m << " m, max view error " << s.view_error_max_m
-      << " m, loop closures " << s.loop_closures << ", optimisations " << s.optimisations << " (solve + re-merge p95 "
+      << " ms, collisions " << s.collisions << ", protective stops " << s.protective_stops << ", stop " << s.stop << ", max pose error " << s.pose_error_max_m << " m, max view error " << s.view_error_max_m << " m, wall deviation max " << s.wall_deviation_max_m
+      << " m (" << s.wall_beyond_5cm_m << " m of wall beyond 5 cm), loop closures " << s.loop_closures << ", optimisations " << s.optimisations << " (solve + re-merge p95 "
       << s.optimise_ms_p95 << " ms, max " << s.optimise_ms_max << " ms, last on " << s.optimise_nodes
       << " views), simulated " << s.simulated_s << " s\n";
   bool io_ok = true;

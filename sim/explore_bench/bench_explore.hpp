@@ -28,6 +28,8 @@
 // null if never), stop, pose_error_max_m (largest distance between a
 // view's estimate and the truth), view_error_max_m (the same for every
 // view of the final layout, after the pose graph's last optimisation),
+// wall_deviation_max_m and wall_beyond_5cm_m (its solid edges against the
+// floor plan's walls, WallDeviation),
 // loop_closures, optimisations and optimise_ms_p95 / optimise_ms_max /
 // optimise_nodes (the pose graph's, solve + re-merge), start, max_range_m,
 // incidence_rad, simulated_s, closed_free_edges (the session's, as
@@ -81,6 +83,8 @@ struct BenchExploreSummary {
   std::uint32_t protective_stops = 0;  // the simulated robot's onboard protective stop engaged
   double pose_error_max_m = 0.0;  // largest distance between the layout's and the simulator's robot position
   double view_error_max_m = 0.0;  // largest distance between a final view pose and its true sensor position
+  double wall_deviation_max_m = 0.0;  // the final layout's solid edges against the floor plan's walls (WallDeviation)
+  double wall_beyond_5cm_m = 0.0;     // solid length farther than 5 cm from a true wall
   std::size_t loop_closures = 0;  // pose graph loop-closure edges
   std::uint32_t optimisations = 0;
   double optimise_ms_p95 = 0.0;   // solve + re-merge per optimisation (wall time)

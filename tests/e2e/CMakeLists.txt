@@ -2,8 +2,8 @@
 # nbvscout-nbv as real processes on the real pty, CAN bus and TCP link (e2e),
 # and a real headless Chromium on the monitor of such a run (browser).
 nbvscout_library(nbvscout_e2e_rig
-  SOURCES hil_rig.cpp wall_deviation.cpp
-  DEPS nbvscout_world nbvscout_layout nbvscout_eval nbvscout_nbv_app nlohmann_json::nlohmann_json)
+  SOURCES hil_rig.cpp
+  DEPS nbvscout_world nbvscout_layout nbvscout_eval nbvscout_nbv_app nbvscout_explore_bench nlohmann_json::nlohmann_json)
 target_compile_definitions(nbvscout_e2e_rig PRIVATE
   NBVSCOUT_SIM="$<TARGET_FILE:nbvscout-sim>"
   NBVSCOUT_ONBOARD="$<TARGET_FILE:nbvscout-onboard>"
@@ -37,4 +37,3 @@ if(TARGET nbvscout_webdriver_client)
   target_compile_definitions(e2e_browser_tests PRIVATE NBVSCOUT_BROWSER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 endif()
 
-nbvscout_test(e2e_tooling_tests SOURCES wall_deviation_test.cpp DEPS nbvscout_e2e_rig LABELS unit e2e)

@@ -25,7 +25,7 @@
 #include "sim/world/floor_plan.hpp"
 #include "tests/e2e/hil_rig.hpp"
 #include "tests/e2e/proxy_thread.hpp"
-#include "tests/e2e/wall_deviation.hpp"
+#include "sim/explore_bench/wall_deviation.hpp"
 
 namespace {
 
@@ -57,8 +57,8 @@ class HilExplorationTest : public ::testing::Test {
     ASSERT_TRUE(nbvscout::layout::read_model_json(in, model, error)) << error;
     double wall_length_m = 0.0;
     for (const nbvscout::world::Segment& w : plan->walls()) wall_length_m += nbvscout::core::norm(w.b - w.a);
-    const nbvscout::e2e_test::WallDeviation deviation(*plan, rig_.start(), 0.02);
-    const nbvscout::e2e_test::WallDeviationResult r = deviation.measure(model, tolerance_m);
+    const nbvscout::explore_bench::WallDeviation deviation(*plan, rig_.start(), 0.02);
+    const nbvscout::explore_bench::WallDeviationResult r = deviation.measure(model, tolerance_m);
     std::cout << "walls: " << r.samples << " samples every 0.02 m on " << r.solid_length_m
               << " m of solid edges (true walls " << wall_length_m << " m); largest distance " << r.max_m
               << " m at (" << r.worst.x << ", " << r.worst.y << "); beyond " << tolerance_m << " m: " << r.beyond_m

@@ -25,7 +25,7 @@
 #include "tests/browser/temp_dir.hpp"
 #include "tests/browser/webdriver.hpp"
 #include "tests/e2e/hil_rig.hpp"
-#include "tests/e2e/wall_deviation.hpp"
+#include "sim/explore_bench/wall_deviation.hpp"
 
 namespace {
 
@@ -220,7 +220,7 @@ TEST_F(SystemBrowserTest, ThePageFollowsTheRobotAndAClickSendsItThere) {
   const std::optional<nbvscout::world::FloorPlan> plan =
       nbvscout::world::FloorPlan::load(kMap, nbvscout::world::MapLoadParams{}, gt_error);
   ASSERT_TRUE(plan) << gt_error;
-  const nbvscout::e2e_test::WallDeviation walls(*plan, kStart, 0.02);
+  const nbvscout::explore_bench::WallDeviation walls(*plan, kStart, 0.02);
   std::optional<nbvscout::core::Vec2> target;
   double best = std::numeric_limits<double>::infinity();
   const json& b = state["bounds"];

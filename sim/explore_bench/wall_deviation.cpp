@@ -1,10 +1,10 @@
-#include "tests/e2e/wall_deviation.hpp"
+#include "sim/explore_bench/wall_deviation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace nbvscout::e2e_test {
+namespace nbvscout::explore_bench {
 
 double WallDeviation::distance_to_walls(core::Vec2 p) const {
   double best = std::numeric_limits<double>::infinity();
@@ -42,4 +42,4 @@ WallDeviationResult WallDeviation::measure(const layout::LayoutModel& model, dou
   return r;
 }
 
-}  // namespace nbvscout::e2e_test
+}  // namespace nbvscout::explore_bench

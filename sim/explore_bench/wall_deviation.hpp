@@ -8,7 +8,7 @@
 // largest distance and where it is, the number of samples, the solid length,
 // and how much of it lies beyond a tolerance.
 //
-// Test tooling. Memory: O(1) beyond the inputs. Complexity: O(S * W) for S
+// Benchmark and test tooling (nbvscout-bench-explore, the e2e tests). Memory: O(1) beyond the inputs. Complexity: O(S * W) for S
 // samples and W wall segments (a few hundred each on the test maps).
 #pragma once
 
@@ -17,7 +17,7 @@
 #include "offboard/layout/layout_model.hpp"
 #include "sim/world/floor_plan.hpp"
 
-namespace nbvscout::e2e_test {
+namespace nbvscout::explore_bench {
 
 struct WallDeviationResult {
   double max_m = 0.0;          // largest sample-to-wall distance
@@ -42,4 +42,4 @@ class WallDeviation {
   double step_m_;
 };
 
-}  // namespace nbvscout::e2e_test
+}  // namespace nbvscout::explore_bench

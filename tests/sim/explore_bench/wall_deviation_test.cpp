@@ -6,11 +6,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "tests/e2e/wall_deviation.hpp"
+#include "sim/explore_bench/wall_deviation.hpp"
 
 namespace {
 
-using nbvscout::e2e_test::WallDeviation;
+using nbvscout::explore_bench::WallDeviation;
 using nbvscout::layout::EdgeLabel;
 using nbvscout::layout::LabelledRing;
 using nbvscout::layout::LayoutModel;
