@@ -71,12 +71,19 @@ const std::optional<Replay>& replay_of(std::int64_t log) {
   return log == 0 ? intel : aces;
 }
 
-void BM_AlignAndMerge(benchmark::State& state) {
+// The log named by the benchmark's first argument, or a skip.
+const Replay* replay_or_skip(benchmark::State& state) {
   const std::optional<Replay>& replay = replay_of(state.range(0));
   if (!replay) {
     state.SkipWithError("the log was not found under NBVSCOUT_DATA_DIR/carmen");
-    return;
+    return nullptr;
   }
+  return &*replay;
+}
+
+void BM_AlignAndMerge(benchmark::State& state) {
+  const Replay* replay = replay_or_skip(state);
+  if (replay == nullptr) return;
   const auto first = static_cast<std::size_t>(state.range(1));
   const std::size_t steps = 20;  // the scans after `first`, in turn
   if (first + steps >= replay->locals.size()) {
@@ -129,11 +136,8 @@ BENCHMARK(BM_AlignAndMerge)
 // the solve moves the views, the re-merge rebuilds F from all of them.
 // Issue 17's budget is 200 ms for 100 views; the counters split it.
 void BM_OptimiseAndRemerge(benchmark::State& state) {
-  const std::optional<Replay>& replay = replay_of(state.range(0));
-  if (!replay) {
-    state.SkipWithError("the log was not found under NBVSCOUT_DATA_DIR/carmen");
-    return;
-  }
+  const Replay* replay = replay_or_skip(state);
+  if (replay == nullptr) return;
   const auto views = static_cast<std::size_t>(state.range(1));
   if (views > replay->locals.size()) {
     state.SkipWithError("the log is shorter than the requested prefix");

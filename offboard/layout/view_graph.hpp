@@ -67,7 +67,6 @@ class ViewGraph {
   [[nodiscard]] std::span<const posegraph::Edge> edges() const noexcept { return graph_.edges(); }
   [[nodiscard]] const LocalModel& local(std::uint32_t node) const { return locals_.at(node); }
   [[nodiscard]] std::size_t loop_edges() const noexcept { return loops_; }
-  [[nodiscard]] double graph_chi2(const posegraph::Edge& e) const noexcept { return graph_.chi2(e); }
 
   // The odometry edge's information for an increment (GraphParams' sigmas).
   [[nodiscard]] Eigen::Matrix3d odometry_information(const core::Pose2& increment) const;

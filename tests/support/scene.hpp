@@ -33,6 +33,24 @@ struct Scene {
   }
 };
 
+// An 8 m x 5 m room with a pillar and a partition: every direction constrained.
+inline Scene room_with_features() {
+  Scene s;
+  s.box({-3.0, -2.0}, {5.0, 3.0});
+  s.box({1.0, 0.8}, {1.6, 1.4});                // a pillar
+  s.walls.push_back({{3.0, -2.0}, {3.0, -1.0}});  // a partition
+  s.walls.push_back({{3.0, -1.0}, {3.3, -1.0}});
+  return s;
+}
+
+// Two parallel walls 2 m apart along x, longer than any range: x is degenerate.
+inline Scene long_corridor() {
+  Scene s;
+  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
+  s.walls.push_back({{30.0, 1.0}, {-30.0, 1.0}});
+  return s;
+}
+
 struct ScanSpec {
   std::size_t beams = 181;
   double fov_rad = 180.0 * kDegree;

@@ -23,6 +23,15 @@ void first_view(Rig& rig, ExplorationSession& s, Output& out) {
   rig.view(s, out);
 }
 
+// Drives to the end of the latest path sent and reports the robot idle
+// there; `out` is cleared first, so it then holds what arrival caused.
+void arrive(Rig& rig, ExplorationSession& s, Output& out) {
+  const link::Command path = *last_of(out, CommandKind::kWaypointPath);
+  rig.drive_to_odometry({path.waypoints[path.waypoint_count - 1].x_m, path.waypoints[path.waypoint_count - 1].y_m});
+  out.clear();
+  rig.feed_status(s, link::RobotState::kIdle, out);
+}
+
 TEST(ExplorationSession, ConnectSensePlanDrive) {
   Rig rig;
   ExplorationSession s(rig.params, rig.layout, rig.planner);
@@ -370,16 +379,31 @@ std::string json_of(const layout::LayoutModel& m) {
   return o.str();
 }
 
+// b, replayed from the journal, holds what a held: the model, the views,
+// the pose graph (edges and poses, exactly) and the transform to odometry.
+void expect_replayed_alike(const ExplorationSession& a, const ExplorationSession& b) {
+  EXPECT_EQ(json_of(b.model()), json_of(a.model()));
+  EXPECT_EQ(b.views(), a.views());
+  EXPECT_EQ(b.visited().size(), a.visited().size());
+  EXPECT_EQ(b.optimisations(), a.optimisations());
+  ASSERT_EQ(b.graph().nodes(), a.graph().nodes());
+  EXPECT_EQ(b.graph().edges().size(), a.graph().edges().size());
+  for (std::size_t i = 0; i < a.graph().nodes(); ++i) {
+    EXPECT_DOUBLE_EQ(b.graph().poses()[i].x, a.graph().poses()[i].x) << "node " << i;
+    EXPECT_DOUBLE_EQ(b.graph().poses()[i].y, a.graph().poses()[i].y) << "node " << i;
+    EXPECT_DOUBLE_EQ(b.graph().poses()[i].theta, a.graph().poses()[i].theta) << "node " << i;
+  }
+  EXPECT_NEAR(b.to_odometry().x, a.to_odometry().x, 1e-12);
+  EXPECT_NEAR(b.to_odometry().theta, a.to_odometry().theta, 1e-12);
+}
+
 TEST(ExplorationSession, ReplayRebuildsTheSameModelAndResumes) {
   Rig rig;
   ExplorationSession a(rig.params, rig.layout, rig.planner);
   Output out;
   first_view(rig, a, out);
   ASSERT_EQ(a.phase(), Phase::kDriving);
-  const link::Command path = *last_of(out, CommandKind::kWaypointPath);
-  rig.drive_to_odometry({path.waypoints[path.waypoint_count - 1].x_m, path.waypoints[path.waypoint_count - 1].y_m});
-  out.clear();
-  rig.feed_status(a, link::RobotState::kIdle, out);
+  arrive(rig, a, out);
   rig.drift = core::Pose2{0.1, 0.05, -0.02};
   rig.view(a, out, 2);  // killed in the middle of the second view
   ASSERT_EQ(a.phase(), Phase::kSensing);
@@ -388,11 +412,7 @@ TEST(ExplorationSession, ReplayRebuildsTheSameModelAndResumes) {
   rig.replay(b);
   const std::size_t records = rig.journal.size();
   EXPECT_GT(records, 6U);
-  EXPECT_EQ(json_of(b.model()), json_of(a.model()));
-  EXPECT_EQ(b.views(), a.views());
-  EXPECT_EQ(b.visited().size(), a.visited().size());
-  EXPECT_NEAR(b.to_odometry().x, a.to_odometry().x, 1e-12);
-  EXPECT_NEAR(b.to_odometry().theta, a.to_odometry().theta, 1e-12);
+  expect_replayed_alike(a, b);
   // On connecting, the restored session resumes the incomplete view.
   Output ob;
   b.on_connected(0.0, ob);
@@ -406,10 +426,7 @@ TEST(ExplorationSession, AnOptimisedPoseGraphReplaysToTheSamePoses) {
   Output out;
   first_view(rig, a, out);
   ASSERT_EQ(a.phase(), Phase::kDriving);
-  const link::Command path = *last_of(out, CommandKind::kWaypointPath);
-  rig.drive_to_odometry({path.waypoints[path.waypoint_count - 1].x_m, path.waypoints[path.waypoint_count - 1].y_m});
-  out.clear();
-  rig.feed_status(a, link::RobotState::kIdle, out);
+  arrive(rig, a, out);
   rig.drift = core::Pose2{0.08, -0.04, 0.015};
   rig.view(a, out);  // the second view overlaps the first: loops close, the graph is optimised
   ASSERT_GT(a.graph().loop_edges(), 0U);
@@ -418,17 +435,7 @@ TEST(ExplorationSession, AnOptimisedPoseGraphReplaysToTheSamePoses) {
   // Killed here and restarted on the journal: the same poses, the same model.
   ExplorationSession b(rig.params, rig.layout, rig.planner);
   rig.replay(b);
-  EXPECT_EQ(b.optimisations(), a.optimisations());
-  ASSERT_EQ(b.graph().nodes(), a.graph().nodes());
-  EXPECT_EQ(b.graph().edges().size(), a.graph().edges().size());
-  for (std::size_t i = 0; i < a.graph().nodes(); ++i) {
-    EXPECT_DOUBLE_EQ(b.graph().poses()[i].x, a.graph().poses()[i].x) << "node " << i;
-    EXPECT_DOUBLE_EQ(b.graph().poses()[i].y, a.graph().poses()[i].y) << "node " << i;
-    EXPECT_DOUBLE_EQ(b.graph().poses()[i].theta, a.graph().poses()[i].theta) << "node " << i;
-  }
-  EXPECT_EQ(json_of(b.model()), json_of(a.model()));
-  EXPECT_NEAR(b.to_odometry().x, a.to_odometry().x, 1e-12);
-  EXPECT_NEAR(b.to_odometry().theta, a.to_odometry().theta, 1e-12);
+  expect_replayed_alike(a, b);
 }
 
 TEST(ExplorationSession, ReplayedGoalGetsItsPathFromTheRobotsPosition) {

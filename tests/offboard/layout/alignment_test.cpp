@@ -16,14 +16,8 @@ namespace {
 
 using test::Scene;
 
-Scene room_with_features() {
-  Scene s;
-  s.box({-3.0, -2.0}, {5.0, 3.0});
-  s.box({1.0, 0.8}, {1.6, 1.4});                // a pillar
-  s.walls.push_back({{3.0, -2.0}, {3.0, -1.0}});  // a partition
-  s.walls.push_back({{3.0, -1.0}, {3.3, -1.0}});
-  return s;
-}
+using test::long_corridor;
+using test::room_with_features;
 
 struct Result {
   AlignmentResult alignment;
@@ -87,13 +81,6 @@ TEST(Alignment, NothingInCommonIsUnreliableAndKeepsThePrior) {
   EXPECT_DOUBLE_EQ(r.alignment.pose.x, prior.x);
   EXPECT_DOUBLE_EQ(r.alignment.pose.y, prior.y);
   EXPECT_FALSE(builder.model().path.back().reliable);
-}
-
-Scene long_corridor() {
-  Scene s;
-  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
-  s.walls.push_back({{30.0, 1.0}, {-30.0, 1.0}});
-  return s;
 }
 
 TEST(Alignment, ParallelCorridorTakesTheAlongComponentFromOdometry) {

@@ -17,21 +17,8 @@ namespace {
 
 using test::Scene;
 
-Scene room() {
-  Scene s;
-  s.box({-3.0, -2.0}, {5.0, 3.0});
-  s.box({1.0, 0.8}, {1.6, 1.4});                // a pillar
-  s.walls.push_back({{3.0, -2.0}, {3.0, -1.0}});  // a partition
-  s.walls.push_back({{3.0, -1.0}, {3.3, -1.0}});
-  return s;
-}
-
-Scene corridor() {
-  Scene s;
-  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
-  s.walls.push_back({{30.0, 1.0}, {-30.0, 1.0}});
-  return s;
-}
+Scene room() { return test::room_with_features(); }
+Scene corridor() { return test::long_corridor(); }
 
 StepReport second_view(const Scene& scene, const core::Pose2& b, const core::Pose2& prior) {
   LayoutParams params;
