@@ -295,13 +295,7 @@ void ExplorationSession::relocalise(double t, Output& out) {
   const std::size_t n = std::min(kRelocalisationViews, nearest.size());
   std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(n), nearest.end());
   reference_.clear();
-  for (std::size_t k = 0; k < n; ++k) {
-    const layout::MergedView& v = views[nearest[k].second];
-    for (const layout::LocalSegment& seg : v.segments) {
-      reference_.push_back(layout::ModelSegment{v.pose.apply(seg.a), v.pose.apply(seg.b), seg.a_real_end,
-                                                seg.b_real_end, seg.a_half_gap_m, seg.b_half_gap_m});
-    }
-  }
+  for (std::size_t k = 0; k < n; ++k) views[nearest[k].second].append_world_segments(reference_);
   relocaliser_.set_model(reference_);
   // The search's centre: the robot where it was last known, since the new
   // odometry frame's origin is where the robot stood at power-on.

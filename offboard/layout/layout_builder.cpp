@@ -39,12 +39,8 @@ void LayoutBuilder::select_reference(const core::Pose2& prior) {
   reference_.clear();
   reference_owner_.clear();
   for (const auto& [distance, i] : nearest_) {
-    const MergedView& v = views[i];
-    for (const LocalSegment& s : v.segments) {
-      reference_.push_back(ModelSegment{v.pose.apply(s.a), v.pose.apply(s.b), s.a_real_end, s.b_real_end,
-                                        s.a_half_gap_m, s.b_half_gap_m});
-      reference_owner_.push_back(static_cast<std::uint32_t>(i));
-    }
+    views[i].append_world_segments(reference_);
+    reference_owner_.resize(reference_.size(), static_cast<std::uint32_t>(i));
   }
   aligner_.set_model(reference_, reference_owner_);
 }

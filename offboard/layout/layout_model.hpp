@@ -37,6 +37,15 @@ struct MergedView {
   std::uint32_t step = 0;
   core::Pose2 pose;
   std::vector<LocalSegment> segments;
+
+  // Appends its segments (small objects left out) carried into the world by `pose`.
+  void append_world_segments(std::vector<ModelSegment>& out) const {
+    for (const LocalSegment& s : segments) {
+      if (s.small_object) continue;
+      out.push_back(ModelSegment{pose.apply(s.a), pose.apply(s.b), s.a_real_end, s.b_real_end, s.a_half_gap_m,
+                                 s.b_half_gap_m});
+    }
+  }
 };
 
 struct LayoutModel {

@@ -15,10 +15,6 @@ Eigen::Matrix3d to_frame(const Eigen::Matrix3d& world, double theta) {
   return a.transpose() * world * a;
 }
 
-}  // namespace
-
-namespace {
-
 AlignParams loop_params(const LayoutParams& p) {
   AlignParams a = p.align;
   a.translation_gate_m = std::max(a.translation_gate_m, p.graph.loop_window_m);
@@ -125,10 +121,7 @@ std::size_t ViewGraph::close_loops(std::span<const MergedView> views, std::vecto
   for (std::size_t c = 0; c < keep; ++c) {
     const MergedView& v = views[candidates_[c].second];
     reference_.clear();
-    for (const LocalSegment& s : v.segments) {
-      reference_.push_back(
-          ModelSegment{v.pose.apply(s.a), v.pose.apply(s.b), s.a_real_end, s.b_real_end, s.a_half_gap_m, s.b_half_gap_m});
-    }
+    v.append_world_segments(reference_);
     loop_aligner_.set_model(reference_);
     const AlignmentResult a = loop_aligner_.align(locals_[node], latest.pose);
     if (!a.reliable || a.quality < g.loop_min_quality) continue;

@@ -22,13 +22,7 @@ NbvPlanner::NbvPlanner(const PlannerParams& params)
 
 void NbvPlanner::walls(const layout::LayoutModel& model, std::vector<layout::ModelSegment>& out) {
   out.clear();
-  for (const layout::MergedView& v : model.views) {
-    for (const layout::LocalSegment& s : v.segments) {
-      if (s.small_object) continue;
-      out.push_back(layout::ModelSegment{v.pose.apply(s.a), v.pose.apply(s.b), s.a_real_end, s.b_real_end,
-                                         s.a_half_gap_m, s.b_half_gap_m});
-    }
-  }
+  for (const layout::MergedView& v : model.views) v.append_world_segments(out);
 }
 
 Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> avoid,
