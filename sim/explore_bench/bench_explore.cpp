@@ -242,7 +242,8 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     for (const explorer::SessionRecord& r : out.records) {
       if (r.kind == explorer::SessionRecordKind::kGoalFailed) {
         log << me << "goal (" << r.point.x << ", " << r.point.y << ") given up after view " << s.views << " (t "
-            << robot.time_s() << " s): " << r.reason << "\n";
+            << robot.time_s() << " s, the robot at " << body.pose().x << "," << body.pose().y << " true): " << r.reason
+            << "\n";
       }
     }
     if (session.optimisations() != optimisations_seen) {
