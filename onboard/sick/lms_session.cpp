@@ -68,6 +68,12 @@ const char* describe(Refusal r) noexcept {
       return "the LMS refused the variant (0x3B scan angle and resolution)";
     case Refusal::kConfigRefused:
       return "the LMS refused the configuration write (0x77, units)";
+    case Refusal::kOperatingModeMismatch:
+      return "after configuring, the LMS status reports another operating mode than the one set (0x25, or 0x00 "
+             "after a configuration write): another host may be driving it";
+    case Refusal::kUnsupportedVariant:
+      return "the LMS status reports a variant other than 0, the standard LMS 2xx type 6 (1: LMS211-/221-S19/-S20); "
+             "this driver knows the standard device's telegrams only";
   }
   return "unknown";
 }
@@ -216,6 +222,7 @@ void LmsSession::send(LinkState next, std::size_t n, std::uint8_t expected_reply
 
 void LmsSession::begin_probe(std::size_t index, double now) noexcept {
   probe_index_ = index;
+  installation_ = false;
   const std::uint32_t b = probe_order_[index];
   if (b != baud_) {
     push(Action::Kind::kSetBaud, b, nullptr, 0);
@@ -245,6 +252,19 @@ void LmsSession::restart_sequence(double now) noexcept {
   configured_ = false;
   build_probe_order(baud_);
   begin_probe(0, now);
+}
+
+// What the status block itself refuses, at the probe and after configuring.
+bool LmsSession::status_refused(double now) noexcept {
+  if (status_.device_status != 0) {
+    enter_fault(Refusal::kDeviceError, now);
+    return true;
+  }
+  if (status_.variant != kVariantStandard) {
+    enter_fault(Refusal::kUnsupportedVariant, now);
+    return true;
+  }
+  return false;
 }
 
 void LmsSession::enter_fault(Refusal why, double now) noexcept {
@@ -333,10 +353,8 @@ void LmsSession::on_reply(const TelegramView& telegram, double now) noexcept {
     case LinkState::kReadingErrors: {
       const int listed = decode_errors(data, errors_);
       error_count_ = listed < 0 ? 0 : static_cast<std::size_t>(listed);
-      if (status_.device_status != 0) {
-        enter_fault(Refusal::kDeviceError, now);
-        return;
-      }
+      ++counters_.error_lists;
+      if (status_refused(now)) return;
       const std::size_t n = encode_type_request(scratch_);
       send(LinkState::kIdentifying, n, reply::kType, kTypeReplyData, config_.reply_timeout_s, now);
       return;
@@ -347,13 +365,15 @@ void LmsSession::on_reply(const TelegramView& telegram, double now) noexcept {
         enter_fault(Refusal::kBadStatusBlock, now);
         return;
       }
-      if (status_.device_status != 0) {
-        enter_fault(Refusal::kDeviceError, now);
-        return;
-      }
+      if (status_refused(now)) return;
       if (status_.angle_deg != config_.angle_deg || status_.resolution_cdeg != config_.resolution_cdeg ||
           status_.units != kConfigUnitsMillimetres) {
         enter_fault(Refusal::kStatusMismatch, now);
+        return;
+      }
+      if (status_.operating_mode != mode::kStopStreaming &&
+          !(installation_ && status_.operating_mode == mode::kInstallation)) {
+        enter_fault(Refusal::kOperatingModeMismatch, now);
         return;
       }
       after_configuration(now);
@@ -405,6 +425,7 @@ void LmsSession::on_reply(const TelegramView& telegram, double now) noexcept {
         enter_fault(Refusal::kModeRefused, now);
         return;
       }
+      installation_ = true;
       configuration_[kConfigUnitsOffset] = kConfigUnitsMillimetres;
       const std::size_t n = encode_write_configuration(configuration_, scratch_);
       send(LinkState::kWritingConfig, n, reply::kConfigurationWritten, 1 + kConfigBytes,

@@ -15,7 +15,12 @@
 //   mid-stream) -> 0x3B variant -> 0x74 read configuration; if the units
 //   are not mm: 0x20 0x00 "SICK_LMS" installation mode, 0x77 the same block
 //   with mm -> 0x31 again: device status, scan angle, resolution and units
-//   must be what was set (else Fault, Refusal::kStatusMismatch) -> 0x20 0x48
+//   must be what was set (else Fault, Refusal::kStatusMismatch), and the
+//   operating mode the one this sequence set (0x25, or 0x00 after a
+//   configuration write, which leaves the LMS in installation mode as
+//   sicktoolbox assumes; else Refusal::kOperatingModeMismatch); a variant
+//   byte other than the standard type 6 is refused at the probe and here
+//   (Refusal::kUnsupportedVariant) -> 0x20 0x48
 //   (reply 0xA0 0x00 at the old rate), wait baud_settle_s, set the port to
 //   500000 -> 0x20 0x24 continuous (or 0x20 0x26 n mean values, 0x20 0x27
 //   a subrange, 0x20 0x28 n a mean subrange) -> Streaming.
@@ -82,6 +87,8 @@ enum class Refusal : std::uint8_t {
   kModeRefused,     // a 0x20 mode change was refused
   kVariantRefused,  // 0x3B was refused or echoed another variant
   kConfigRefused,   // 0x77 was refused or did not take the units
+  kOperatingModeMismatch,  // after configuring, the status reports a mode this sequence did not set
+  kUnsupportedVariant,     // the status block's variant is not the standard LMS 2xx type 6
 };
 [[nodiscard]] const char* describe(Refusal r) noexcept;
 
@@ -148,6 +155,7 @@ class LmsSession {
     std::uint64_t refusals = 0;      // entries into Fault
     std::uint64_t unexpected = 0;    // valid telegrams nobody asked for
     std::uint64_t dropped_actions = 0;
+    std::uint64_t error_lists = 0;   // 0xB2 replies read (errors() is the last one)
   };
 
   // `config` must have passed validate().
@@ -226,6 +234,7 @@ class LmsSession {
   [[nodiscard]] std::size_t encode_output(OutputMode mode) noexcept;
   void send_mode_change(double now) noexcept;
   void build_probe_order(std::uint32_t first) noexcept;
+  [[nodiscard]] bool status_refused(double now) noexcept;
 
   SessionConfig config_;
   LinkState state_ = LinkState::kClosed;
@@ -245,6 +254,7 @@ class LmsSession {
   OutputMode switching_to_{};
   bool mode_change_pending_ = false;
   bool configured_ = false;  // the sequence reached streaming since the last restart
+  bool installation_ = false;  // this sequence put the LMS in installation mode (0x20 0x00)
   double timer_ = 0.0;       // settle / reopen / restart deadline
   double last_scan_ = 0.0;   // time of the last valid scan telegram
   Counters counters_{};

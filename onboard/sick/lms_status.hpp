@@ -76,6 +76,9 @@ inline constexpr std::size_t kPromVersion = 123;  // 7 bytes
 }  // namespace status_offset
 
 inline constexpr std::size_t kVersionChars = 7;
+// The variant byte (status_offset::kVariant): 0 the standard LMS 2xx type 6,
+// 1 a special LMS211-/221-S19/-S20 [ST] (sick_lms_2xx_variant_t).
+inline constexpr std::uint8_t kVariantStandard = 0x00;
 inline constexpr std::uint8_t kStatusByteOk = 0x10;  // what a sound LMS 200 sends
 
 struct LmsStatus {

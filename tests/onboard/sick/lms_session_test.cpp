@@ -48,9 +48,11 @@ std::vector<std::uint8_t> config_block(std::uint8_t units) {
 // A status block as lms_status.hpp lays it out (offsets checked against
 // sicktoolbox in tests/onboard/sick/lms_layouts_test.cpp).
 std::vector<std::uint8_t> status_block(std::uint16_t angle, std::uint16_t res, std::uint8_t units,
-                                       std::uint8_t device_status = 0) {
+                                       std::uint8_t device_status = 0, std::uint8_t operating_mode = mode::kStopStreaming,
+                                       std::uint8_t variant = kVariantStandard) {
   LmsStatus st;
-  st.operating_mode = mode::kStopStreaming;
+  st.operating_mode = operating_mode;
+  st.variant = variant;
   st.device_status = device_status;
   st.angle_deg = angle;
   st.resolution_cdeg = res;
@@ -308,6 +310,81 @@ TEST(LmsSession, RefusesWhenTheStatusAfterConfiguringDisagreesWithWhatWasSet) {
   EXPECT_EQ(h.session.state(), LinkState::kFault);
   EXPECT_EQ(h.session.refusal(), Refusal::kStatusMismatch);
   EXPECT_EQ(h.session.sensor_status().resolution_cdeg, 100);
+}
+
+// The operating mode in the verifying status must be one this sequence set:
+// 0x25 (values on request, after the stop) or, after a configuration
+// write, 0x00 (installation: sicktoolbox switches back to 0x25 after 0x77,
+// so the LMS stays in installation mode). A sensor still streaming (0x24)
+// is driven by someone else, or did not take the stop.
+TEST(LmsSession, RefusesAnOperatingModeAfterConfiguringThatItDidNotSet) {
+  const auto configure = [](Harness& h, std::uint8_t units) {
+    h.session.start(h.t);
+    (void)h.drain();
+    h.session.on_port_opened(h.t);
+    (void)h.drain();
+    answer_probe(h);
+    (void)h.sent();
+    EXPECT_FALSE(h.reply(reply::kType, std::vector<std::uint8_t>(kTypeReplyData, ' ')));
+    (void)h.sent();
+    EXPECT_FALSE(h.reply(reply::kModeChange, {kModeChangeDone}));
+    (void)h.sent();
+    EXPECT_FALSE(h.reply(reply::kVariant, {1, 180, 0, 50, 0}));
+    (void)h.sent();
+    EXPECT_FALSE(h.reply(reply::kConfiguration, config_block(units)));
+    if (units == kConfigUnitsCentimetres) {
+      (void)h.sent();
+      EXPECT_FALSE(h.reply(reply::kModeChange, {kModeChangeDone}));
+      (void)h.sent();
+      std::vector<std::uint8_t> written{1};
+      const auto mm = config_block(kConfigUnitsMillimetres);
+      written.insert(written.end(), mm.begin(), mm.end());
+      EXPECT_FALSE(h.reply(reply::kConfigurationWritten, written));
+    }
+    EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kStatus}));
+    EXPECT_EQ(h.session.state(), LinkState::kVerifying);
+  };
+  {
+    Harness h;
+    configure(h, kConfigUnitsMillimetres);
+    EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 50, kConfigUnitsMillimetres, 0, mode::kContinuous)));
+    EXPECT_EQ(h.session.state(), LinkState::kFault);
+    EXPECT_EQ(h.session.refusal(), Refusal::kOperatingModeMismatch);
+    EXPECT_NE(std::string(describe(h.session.refusal())).find("operating mode"), std::string::npos);
+    EXPECT_TRUE(h.drain().empty());
+  }
+  {
+    Harness h;  // no configuration write: installation mode was never entered
+    configure(h, kConfigUnitsMillimetres);
+    EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 50, kConfigUnitsMillimetres, 0, mode::kInstallation)));
+    EXPECT_EQ(h.session.refusal(), Refusal::kOperatingModeMismatch);
+  }
+  {
+    Harness h;  // after writing mm: installation mode is what it set
+    configure(h, kConfigUnitsCentimetres);
+    EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 50, kConfigUnitsMillimetres, 0, mode::kInstallation)));
+    EXPECT_EQ(h.session.state(), LinkState::kSwitchingBaud);
+    EXPECT_EQ(h.session.refusal(), Refusal::kNone);
+  }
+}
+
+// A variant byte other than 0 (sicktoolbox: 1 is a special LMS211-/221-
+// S19/-S20) is refused at the probe, before anything is configured.
+TEST(LmsSession, RefusesASpecialVariantBeforeConfiguringIt) {
+  Harness h;
+  h.session.start(h.t);
+  (void)h.drain();
+  h.session.on_port_opened(h.t);
+  (void)h.drain();
+  EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 50, kConfigUnitsCentimetres, 0, mode::kStopStreaming, 0x01)));
+  EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kErrors}));
+  EXPECT_FALSE(h.reply(reply::kErrors, {}));
+  EXPECT_EQ(h.session.state(), LinkState::kFault);
+  EXPECT_EQ(h.session.refusal(), Refusal::kUnsupportedVariant);
+  EXPECT_NE(std::string(describe(h.session.refusal())).find("standard LMS 2xx type 6"), std::string::npos);
+  EXPECT_EQ(h.session.sensor_status().variant, 0x01);
+  EXPECT_EQ(h.session.counters().error_lists, 1U);
+  EXPECT_TRUE(h.drain().empty());  // no 0x3A, no 0x3B, no 0x77
 }
 
 TEST(LmsSession, TheTrailingStatusByteIsTheSensorsHealth) {
