@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <span>
 
 namespace nbvscout::app {
 
@@ -132,10 +133,42 @@ void HealthLog::log_link(LinkReason r, const link::LinkClient& client, const lin
 
 // --- LMS ---------------------------------------------------------------------
 
+// The 0x32 list the last start-up read, when it is the first or differs
+// from the one logged before; ahead of the refusal it may explain.
+void HealthLog::log_errors(const sick::LmsSession& s, EventLog& log) noexcept {
+  error_lists_seen_ = s.counters().error_lists;
+  const std::span<const sick::LmsError> errors = s.errors();
+  bool same = errors_logged_ && s.error_count() == error_count_;
+  for (std::size_t i = 0; same && i < errors.size(); ++i) {
+    same = errors[i].type == errors_[i].type && errors[i].number == errors_[i].number;
+  }
+  if (same) return;
+  errors_logged_ = true;
+  error_count_ = s.error_count();
+  for (std::size_t i = 0; i < errors.size(); ++i) errors_[i] = errors[i];
+  if (errors.empty()) {
+    log.add("nbvscout-onboard: LMS: error list (0x32) of %s: none", device_.data());
+    return;
+  }
+  // "0xTT/0xNN " per error: at most kMaxLoggedErrors * 10 characters.
+  std::array<char, sick::LmsSession::kMaxLoggedErrors * 10 + 1> text{};
+  std::size_t at = 0;
+  for (const sick::LmsError& e : errors) {
+    const int n = std::snprintf(text.data() + at, text.size() - at, " 0x%02X/0x%02X", static_cast<unsigned>(e.type),
+                                static_cast<unsigned>(e.number));
+    if (n <= 0 || static_cast<std::size_t>(n) >= text.size() - at) break;
+    at += static_cast<std::size_t>(n);
+  }
+  const std::size_t more = s.error_count() - errors.size();
+  log.add("nbvscout-onboard: LMS: error list (0x32) of %s: %zu error(s), type/number:%s%s", device_.data(),
+          s.error_count(), text.data(), more > 0 ? " (and more, not kept)" : "");
+}
+
 void HealthLog::on_sensor(const sick::LmsDriver& driver, EventLog& log) noexcept {
   using sick::LinkState;
   const sick::LmsSession& s = driver.session();
   const sick::LmsDriver::Counters& c = driver.counters();
+  if (s.counters().error_lists != error_lists_seen_) log_errors(s, log);
   SensorReason r = SensorReason::kNone;
   switch (s.state()) {
     case LinkState::kStreaming:

@@ -9,6 +9,9 @@
 //   LMS     streaming; cannot open the device; the device vanished; no
 //           answer at any probed rate; no scan telegram (NoData); a fault
 //           (the sensor refused the configuration or reports an error);
+//           the sensor's 0x32 error list as the start-up read it (once,
+//           before a device-error refusal it explains, and again only when
+//           a later start-up reads a different list);
 //   drives  operational; bring-up failed (which nodes, SDO counters);
 //           halted (heartbeat loss, drive fault, bus-off, no data);
 //           bus-off; no process data; waiting for heartbeats.
@@ -19,7 +22,8 @@
 // differs from the one it reported last. Retries that fail the same way
 // are therefore one line, and a recovery is one line.
 //
-// Memory: the counters it last saw and two short names, about 300 bytes.
+// Memory: the counters it last saw, the error list it last logged and two
+// short names, about 350 bytes.
 // Every call O(1); no allocation after configure(), no exceptions.
 #pragma once
 
@@ -63,6 +67,7 @@ class HealthLog {
     kNone, kUp, kBringUpFailed, kHalted, kBusOff, kNoData, kReconnecting,
   };
 
+  void log_errors(const sick::LmsSession& session, EventLog& log) noexcept;
   void log_link(LinkReason r, const link::LinkClient& client, const link::LinkClientDriver& driver,
                 EventLog& log) noexcept;
 
@@ -77,6 +82,10 @@ class HealthLog {
 
   SensorReason sensor_reported_ = SensorReason::kNone;
   sick::LmsDriver::Counters sensor_seen_{};
+  std::uint64_t error_lists_seen_ = 0;  // LmsSession::Counters::error_lists
+  bool errors_logged_ = false;
+  std::array<sick::LmsError, sick::LmsSession::kMaxLoggedErrors> errors_{};  // the list last logged
+  std::size_t error_count_ = 0;
 
   DrivesReason drives_reported_ = DrivesReason::kNone;
   base::HaltReason halt_reported_ = base::HaltReason::kNone;

@@ -255,13 +255,41 @@ TEST(OnboardProgram, UpThenTheSimulatorDiesEachChangeSaidOnce) {
   EXPECT_EQ(count(out, "LMS: streaming on " + rig.dir() + "/lms at 500000 baud"), 1U) << out;
   EXPECT_EQ(count(out, "drives: operational (nodes 1 and 2)"), 1U) << out;
   EXPECT_EQ(count(out, "LMS: lost: " + rig.dir() + "/lms vanished"), 1U) << out;
+  // issue 14: the start-up's 0x32 error list, empty for a sound LMS.
+  EXPECT_EQ(count(out, "LMS: error list (0x32) of " + rig.dir() + "/lms: none"), 1U) << out;
   // On a loaded machine the start-up probe may time out once before the
   // LMS answers: that change is said too, once however often it retries.
   EXPECT_LE(count(out, "LMS: no answer"), 1U) << out;
-  EXPECT_EQ(count(out, "LMS: ") - count(out, "LMS: no answer"), 2U) << out;
+  EXPECT_EQ(count(out, "LMS: ") - count(out, "LMS: no answer"), 3U) << out;
   EXPECT_EQ(count(out, "drives: halted: a drive's heartbeat was lost"), 1U) << out;
   EXPECT_EQ(count(out, "link: lost: "), 1U) << out;
   EXPECT_LE(count(out, "link: "), 3U) << "lost, then at most one line for the failing reconnects: " << out;
+}
+
+// issue 14: the refusal of a sensor whose status reports a device error
+// pointed at "its 0x32 error list in the start-up log", and the program
+// logged no such list. The list now comes first, once, and the refusal
+// after it, once, however often the fault retries (fault_retry_s 5 s).
+TEST(OnboardProgram, ADeviceErrorIsRefusedOnceAfterItsErrorList) {
+  OnboardRig rig;
+  std::string error;
+  RigOptions o;
+  o.lms_args.push_back("--device-error");  // status device byte 1, and 0x32 lists type 0x04 number 0x01
+  ASSERT_TRUE(rig.start(o, error)) << error;
+  Child program;
+  ASSERT_TRUE(program.start({NBVSCOUT_ONBOARD, "--config", rig.config_path(), "--duration", "8"}, true));
+  ASSERT_TRUE(program.wait(30.0).has_value()) << program.output();
+  const std::string& out = program.output();
+  const std::string list = "LMS: error list (0x32) of " + rig.dir() + "/lms: 1 error(s), type/number: 0x04/0x01\n";
+  const std::string refusal = "LMS: fault: the LMS reports a device error in its status";
+  EXPECT_EQ(count(out, list), 1U) << out;
+  EXPECT_EQ(count(out, "LMS: error list"), 1U) << out;
+  EXPECT_EQ(count(out, refusal), 1U) << out;
+  EXPECT_LT(out.find("LMS: error list"), out.find(refusal)) << out;
+  EXPECT_EQ(count(out, "LMS: streaming"), 0U) << out;
+  const std::string lms = rig.lms.stop();
+  EXPECT_GE(json_number(lms, "requests"), 4U) << "probed twice (0x31, 0x32 each): " << lms;
+  EXPECT_EQ(json_number(lms, "config_writes"), 0U) << lms;
 }
 
 TEST(OnboardProgram, SigtermStopsTheMotorsBeforeItExits) {
