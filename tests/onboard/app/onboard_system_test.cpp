@@ -52,6 +52,35 @@ link::Command command(link::CommandKind kind) {
   return c;
 }
 
+// issue 14: the status byte ending every LMS telegram is the sensor's
+// health. An emulator whose trailer reports pollution (0x90: bit 7, severity
+// 0) must reach the base as the Status fault kLaserUnhealthy, while the
+// scans still stream and are fitted (a dirty window is not a stop).
+TEST(OnboardSystem, ATrailerStatusByteReportingPollutionIsTheLaserUnhealthyFault) {
+  Running r;
+  std::string error;
+  RigOptions o;
+  o.lms_args.insert(o.lms_args.end(), {"--status-byte", "144"});
+  ASSERT_TRUE(r.start(o, error)) << error;
+  ASSERT_TRUE(r.run_until(
+      [&] {
+        const auto s = r.rig.link_base.last_status();
+        return r.ready() && r.rig.link_base.model_count() >= 5 && s &&
+               s->get(link::StatusCounter::kScansReceived) > 5;
+      },
+      25.0))
+      << "LMS " << sick::describe(r.loop->sick_driver().session().state()) << ", models "
+      << r.rig.link_base.model_count();
+  const sick::SensorHealth& health = r.loop->sick_driver().session().health();
+  EXPECT_EQ(health.last_status_byte, 0x90);
+  EXPECT_FALSE(health.healthy());
+  EXPECT_GE(health.unhealthy_telegrams, 5U);
+  const link::Status s = *r.rig.link_base.last_status();
+  EXPECT_NE(s.faults & link::fault::kLaserUnhealthy, 0U) << "faults 0x" << std::hex << s.faults;
+  EXPECT_EQ(s.faults & (link::fault::kLaserNoData | link::fault::kLaserReconnecting), 0U)
+      << "streaming: only the health bit; faults 0x" << std::hex << s.faults;
+}
+
 TEST(OnboardSystem, ServesTheLinkAndCarriesOutItsCommands) {
   Running r;
   std::string error;
@@ -83,6 +112,7 @@ TEST(OnboardSystem, ServesTheLinkAndCarriesOutItsCommands) {
     const link::Status s = *r.rig.link_base.last_status();
     EXPECT_GE(s.counter_count, static_cast<std::size_t>(link::StatusCounter::kCount));
     EXPECT_EQ(s.state, link::RobotState::kIdle);
+    EXPECT_EQ(s.faults & link::fault::kLaserUnhealthy, 0U) << "the emulator's trailer is 0x10, sound";
   }
 
   // Rotate 0.4 rad: the odometry, and the emulator's ground truth, turn by it.
