@@ -21,7 +21,7 @@ planner:
 explorer:                      # offboard/explorer/explorer_params.hpp
   resend_period_s: 0.4         # the remaining path is sent again this often (the robot's watchdog: 1 s)
   arrival_tolerance_m: 0.15    # at the goal when the robot's odometry is this close
-  waypoint_pass_m: 0.15        # a waypoint this close is passed and left out of resends
+  waypoint_pass_m: 0.05        # a waypoint this close is passed and left out of resends; at most half of path clearance_m (a waypoint is a corner: passing it early cuts the corner)
   goal_timeout_s: 30.0         # a goal not reached in this time plus twice its path at cruise_speed_m_s is given up and avoided
   max_failed_in_row: 5         # this many goals given up in a row end the run ("stuck")
   relocalise_window_m: 1.5     # after a robot reboot: a 360 deg view is aligned with no odometry prior within this of the last known pose

@@ -33,4 +33,11 @@ std::string_view validate(const ExplorerParams& p) noexcept {
   return {};
 }
 
+std::string validate_with_path_clearance(const ExplorerParams& p, double clearance_m) {
+  if (p.waypoint_pass_m <= 0.5 * clearance_m) return {};
+  return "explorer.waypoint_pass_m (" + std::to_string(p.waypoint_pass_m) +
+         " m) must be at most half of planner path.clearance_m (" + std::to_string(0.5 * clearance_m) +
+         " m): a waypoint is a corner of the path, and passing it that early cuts the corner into the wall";
+}
+
 }  // namespace nbvscout::explorer

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "core/pose2.hpp"
@@ -16,7 +17,7 @@ namespace nbvscout::explorer {
 struct ExplorerParams {
   double resend_period_s = 0.4;       // the remaining path is sent again this often (< the robot's 1 s watchdog)
   double arrival_tolerance_m = 0.15;  // at the goal when the odometry is this close to it
-  double waypoint_pass_m = 0.15;      // a waypoint this close to the odometry is passed (left out of resends)
+  double waypoint_pass_m = 0.05;      // a waypoint this close to the odometry is passed (left out of resends); <= half the path clearance
   double goal_timeout_s = 30.0;       // a goal not reached in this time, plus twice the path at cruise speed, is given up
   double stop_grace_s = 2.0;          // kStopped / kFault this long after a path was sent fails the goal
   double view_timeout_s = 40.0;       // a 360 deg view not finished in this time is sent again
@@ -39,5 +40,14 @@ struct ExplorerParams {
 
 // Empty when valid, else what is wrong.
 [[nodiscard]] std::string_view validate(const ExplorerParams& p) noexcept;
+
+// The explorer against the planner's path clearance (nbv::PathParams::
+// clearance_m). A waypoint is a corner of a path that keeps half that
+// clearance beyond the robot's radius from F's walls; dropping it while the
+// robot is still waypoint_pass_m short sends the robot straight on to the
+// next one, cutting the corner by up to that much. More than the half
+// clearance brings the disc onto the corner's wall (the protective stop then
+// holds the robot there). Empty when consistent, else what is wrong.
+[[nodiscard]] std::string validate_with_path_clearance(const ExplorerParams& p, double clearance_m);
 
 }  // namespace nbvscout::explorer

@@ -96,6 +96,9 @@ std::optional<OffboardConfig> load_offboard_config(const fs::path& path, std::st
     if (!error.empty()) return fail(error);
   }
   if (const std::string_view e = explorer::validate(c.explorer); !e.empty()) return fail(std::string(e));
+  if (const std::string e = explorer::validate_with_path_clearance(c.explorer, c.planner.path.clearance_m); !e.empty()) {
+    return fail(e);
+  }
   for (const char* name : {"journal", "output"}) {
     if (root[name] && !compose(name)) return fail(error);
   }

@@ -167,6 +167,10 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     log << me << e << "\n";
     return 2;
   }
+  if (const std::string e = explorer::validate_with_path_clearance(ep, pp.path.clearance_m); !e.empty()) {
+    log << me << e << "\n";
+    return 2;
+  }
 
   std::optional<world::FloorPlan> plan = world::FloorPlan::load(o.map, wc.map, error);
   if (!plan) {

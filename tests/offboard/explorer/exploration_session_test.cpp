@@ -83,16 +83,42 @@ TEST(ExplorationSession, PathIsResentAndPassedWaypointsDropped) {
   s.on_tick(t0 + 1.01 * rig.params.resend_period_s, out);
   ASSERT_EQ(count_of(out, CommandKind::kWaypointPath), 1U);
   EXPECT_EQ(last_of(out, CommandKind::kWaypointPath)->waypoint_count, first.waypoint_count);
-  if (first.waypoint_count >= 2) {
-    rig.drive_to_odometry({first.waypoints[0].x_m, first.waypoints[0].y_m});
-    s.on_status(t0 + 0.5, rig.status(), out);
-    out.clear();
-    s.on_tick(t0 + 1.0, out);
-    const link::Command* again = last_of(out, CommandKind::kWaypointPath);
-    ASSERT_NE(again, nullptr);
-    EXPECT_EQ(again->waypoint_count, first.waypoint_count - 1);
-    EXPECT_NEAR(again->waypoints[0].x_m, first.waypoints[1].x_m, 1e-12);
-  }
+  // The first goal is in the second room: the path turns at the door.
+  ASSERT_GE(first.waypoint_count, 2U);
+  const core::Vec2 corner{first.waypoints[0].x_m, first.waypoints[0].y_m};
+  const core::Vec2 from = rig.status().odometry.translation();
+  const core::Vec2 along = (1.0 / core::norm(corner - from)) * (corner - from);
+  // Short of the corner by more than half the path clearance (the margin the
+  // path keeps from the walls there), still on the leg: the corner stays the
+  // first waypoint, so the robot turns there instead of cutting it.
+  rig.drive_to_odometry(corner - 0.75 * rig.planner.path.clearance_m * along);
+  s.on_status(t0 + 0.5, rig.status(), out);
+  out.clear();
+  s.on_tick(t0 + 0.9, out);
+  const link::Command* near = last_of(out, CommandKind::kWaypointPath);
+  ASSERT_NE(near, nullptr);
+  EXPECT_EQ(near->waypoint_count, first.waypoint_count);
+  EXPECT_NEAR(near->waypoints[0].x_m, corner.x, 1e-12);
+  rig.drive_to_odometry(corner - 0.5 * rig.params.waypoint_pass_m * along);
+  s.on_status(t0 + 1.0, rig.status(), out);
+  out.clear();
+  s.on_tick(t0 + 1.4, out);
+  const link::Command* again = last_of(out, CommandKind::kWaypointPath);
+  ASSERT_NE(again, nullptr);
+  EXPECT_EQ(again->waypoint_count, first.waypoint_count - 1);
+  EXPECT_NEAR(again->waypoints[0].x_m, first.waypoints[1].x_m, 1e-12);
+}
+
+TEST(ExplorationSession, AWaypointIsPassedNoEarlierThanHalfThePathClearance) {
+  // Explorer and planner defaults agree, and a pass radius beyond half the
+  // clearance is refused with both values named.
+  const Rig rig;
+  EXPECT_EQ(validate_with_path_clearance(rig.params, rig.planner.path.clearance_m), "");
+  ExplorerParams wide = rig.params;
+  wide.waypoint_pass_m = 0.15;
+  const std::string e = validate_with_path_clearance(wide, 0.1);
+  EXPECT_NE(e.find("waypoint_pass_m (0.150000 m)"), std::string::npos) << e;
+  EXPECT_NE(e.find("(0.050000 m)"), std::string::npos) << e;
 }
 
 TEST(ExplorationSession, ArrivalStartsTheNextViewAndTheTransformFollowsTheDrift) {

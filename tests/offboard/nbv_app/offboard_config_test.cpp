@@ -67,6 +67,10 @@ TEST_F(BadConfig, ErrorsNameTheKey) {
   EXPECT_NE(load("  relocalise_window_m: 0\n").find("explorer.relocalise_window_m must be in (0, 10]"),
             std::string::npos);
   EXPECT_NE(load("  relocalise_attempts: 0\n").find("explorer.relocalise_attempts must be >= 1"), std::string::npos);
+  // planner.yaml's clearance_m is 0.1: waypoints may be passed 0.05 m short, not more.
+  EXPECT_EQ(load("  waypoint_pass_m: 0.05\n"), "");
+  EXPECT_NE(load("  waypoint_pass_m: 0.15\n").find("explorer.waypoint_pass_m (0.150000 m) must be at most half of planner path.clearance_m (0.050000 m)"),
+            std::string::npos);
   EXPECT_NE(load("  sensor_mount:\n    z_m: 1\n").find("explorer.sensor_mount.z_m: unknown key"), std::string::npos);
   EXPECT_NE(load("  goal_timeout_s: 10\n", "extra: 1\n").find("extra: unknown key"), std::string::npos);
   EXPECT_NE(load("  goal_timeout_s: 10\n", "monitor:\n  port: many\n").find("monitor"), std::string::npos);
