@@ -444,15 +444,18 @@ void ExplorationSession::set_budget() {
   goal_budget_s_ = params_.goal_timeout_s + 2.0 * length / params_.cruise_speed_m_s;
 }
 
+void ExplorationSession::drop_passed_waypoints() {
+  if (!have_status_) return;
+  const core::Vec2 at = status_odom_.translation();
+  while (path_odom_.size() > 1 && core::norm(path_odom_.front() - at) < params_.waypoint_pass_m) {
+    path_odom_.erase(path_odom_.begin());
+  }
+}
+
 void ExplorationSession::send_path(double t, Output& out) {
   last_send_t_ = t;
   if (paused_ || path_odom_.empty()) return;
-  if (have_status_) {
-    const core::Vec2 at = status_odom_.translation();
-    while (path_odom_.size() > 1 && core::norm(path_odom_.front() - at) < params_.waypoint_pass_m) {
-      path_odom_.erase(path_odom_.begin());
-    }
-  }
+  drop_passed_waypoints();
   link::Command c;
   c.kind = link::CommandKind::kWaypointPath;
   const std::size_t n = std::min(path_odom_.size(), link::kMaxWaypoints);
@@ -537,6 +540,7 @@ void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) 
     return;
   }
   if (phase_ != Phase::kDriving || paused_ || !connected_ || !goal_) return;
+  drop_passed_waypoints();  // on every status, however briefly the robot stands at a corner
   if (path_pending_) {
     nbv::FreeSpaceGraph& graph = planner_.graph();
     graph.build(builder_.model().region, robot_position());

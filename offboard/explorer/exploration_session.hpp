@@ -174,6 +174,9 @@ class ExplorationSession {
   void start_relocalisation_view(double t, Output& out);
   void relocalise(double t, Output& out);
   void merge_stop(const ModelEvent& m, const core::Pose2& prior, bool align, Output& out);
+  // Leaves out of the path the waypoints the robot (its latest status) is
+  // within waypoint_pass_m of, never the last.
+  void drop_passed_waypoints();
   // Optimises the pose graph if a loop closed, journals kGraph, moves the estimate.
   void optimise_graph(Output& out);
   [[nodiscard]] core::Vec2 robot_position() const noexcept;
