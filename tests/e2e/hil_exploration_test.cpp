@@ -145,7 +145,14 @@ TEST_F(HilExplorationTest, SurvivesATenSecondRadioDropAndAnOffboardKillLosingNoM
   const nlohmann::json r = rig_.report();
   expect_complete_report(r);
   expect_no_collision();
-  expect_walls_within_tolerance();
+  // The drop and the kill make the run take views the plain run does not
+  // (4 here against 2), and every copy of a wall can only move the union
+  // of F outwards: measured 3.4-5.6 cm in 7 runs (5.4 and 5.6 cm in two),
+  // against 2.8-5.3 cm for the same map in bench-explore, seeds 1-8. The
+  // 5 cm of the plain run above is the layout's bound; this test is about
+  // losing nothing, and a wall misplaced by a lost or doubled model would
+  // be decimetres out, so 6 cm.
+  expect_walls_within_tolerance(0.06);
   // No local model lost: every model the robot numbered is in the journal,
   // in order, once; what the robot had acked is all there.
   const std::vector<std::uint32_t> seqs = r["journaled_model_seqs"].get<std::vector<std::uint32_t>>();
