@@ -290,8 +290,10 @@ TEST(LmsSession, RefusesASensorWhoseStatusReportsADeviceErrorAndKeepsItsErrorLis
   EXPECT_TRUE(h.drain().empty());  // nothing more is sent to a broken sensor
 }
 
-TEST(LmsSession, RefusesWhenTheStatusAfterConfiguringDisagreesWithWhatWasSet) {
-  Harness h;
+// Takes the session from power-on through the probe, the type, the variant
+// and the configuration (a cm sensor also gets the mm write) to the
+// verifying status request.
+void configure_until_verifying(Harness& h, std::uint8_t units) {
   h.session.start(h.t);
   (void)h.drain();
   h.session.on_port_opened(h.t);
@@ -304,8 +306,23 @@ TEST(LmsSession, RefusesWhenTheStatusAfterConfiguringDisagreesWithWhatWasSet) {
   (void)h.sent();
   EXPECT_FALSE(h.reply(reply::kVariant, {1, 180, 0, 50, 0}));
   (void)h.sent();
-  EXPECT_FALSE(h.reply(reply::kConfiguration, config_block(kConfigUnitsMillimetres)));
+  EXPECT_FALSE(h.reply(reply::kConfiguration, config_block(units)));
+  if (units == kConfigUnitsCentimetres) {
+    (void)h.sent();
+    EXPECT_FALSE(h.reply(reply::kModeChange, {kModeChangeDone}));
+    (void)h.sent();
+    std::vector<std::uint8_t> written{1};
+    const auto mm = config_block(kConfigUnitsMillimetres);
+    written.insert(written.end(), mm.begin(), mm.end());
+    EXPECT_FALSE(h.reply(reply::kConfigurationWritten, written));
+  }
   EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kStatus}));
+  EXPECT_EQ(h.session.state(), LinkState::kVerifying);
+}
+
+TEST(LmsSession, RefusesWhenTheStatusAfterConfiguringDisagreesWithWhatWasSet) {
+  Harness h;
+  configure_until_verifying(h, kConfigUnitsMillimetres);
   EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 100, kConfigUnitsMillimetres)));  // 1 deg, not 0.5
   EXPECT_EQ(h.session.state(), LinkState::kFault);
   EXPECT_EQ(h.session.refusal(), Refusal::kStatusMismatch);
@@ -318,35 +335,9 @@ TEST(LmsSession, RefusesWhenTheStatusAfterConfiguringDisagreesWithWhatWasSet) {
 // so the LMS stays in installation mode). A sensor still streaming (0x24)
 // is driven by someone else, or did not take the stop.
 TEST(LmsSession, RefusesAnOperatingModeAfterConfiguringThatItDidNotSet) {
-  const auto configure = [](Harness& h, std::uint8_t units) {
-    h.session.start(h.t);
-    (void)h.drain();
-    h.session.on_port_opened(h.t);
-    (void)h.drain();
-    answer_probe(h);
-    (void)h.sent();
-    EXPECT_FALSE(h.reply(reply::kType, std::vector<std::uint8_t>(kTypeReplyData, ' ')));
-    (void)h.sent();
-    EXPECT_FALSE(h.reply(reply::kModeChange, {kModeChangeDone}));
-    (void)h.sent();
-    EXPECT_FALSE(h.reply(reply::kVariant, {1, 180, 0, 50, 0}));
-    (void)h.sent();
-    EXPECT_FALSE(h.reply(reply::kConfiguration, config_block(units)));
-    if (units == kConfigUnitsCentimetres) {
-      (void)h.sent();
-      EXPECT_FALSE(h.reply(reply::kModeChange, {kModeChangeDone}));
-      (void)h.sent();
-      std::vector<std::uint8_t> written{1};
-      const auto mm = config_block(kConfigUnitsMillimetres);
-      written.insert(written.end(), mm.begin(), mm.end());
-      EXPECT_FALSE(h.reply(reply::kConfigurationWritten, written));
-    }
-    EXPECT_EQ(h.sent(), (std::vector<std::uint8_t>{command::kStatus}));
-    EXPECT_EQ(h.session.state(), LinkState::kVerifying);
-  };
   {
     Harness h;
-    configure(h, kConfigUnitsMillimetres);
+    configure_until_verifying(h, kConfigUnitsMillimetres);
     EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 50, kConfigUnitsMillimetres, 0, mode::kContinuous)));
     EXPECT_EQ(h.session.state(), LinkState::kFault);
     EXPECT_EQ(h.session.refusal(), Refusal::kOperatingModeMismatch);
@@ -355,13 +346,13 @@ TEST(LmsSession, RefusesAnOperatingModeAfterConfiguringThatItDidNotSet) {
   }
   {
     Harness h;  // no configuration write: installation mode was never entered
-    configure(h, kConfigUnitsMillimetres);
+    configure_until_verifying(h, kConfigUnitsMillimetres);
     EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 50, kConfigUnitsMillimetres, 0, mode::kInstallation)));
     EXPECT_EQ(h.session.refusal(), Refusal::kOperatingModeMismatch);
   }
   {
     Harness h;  // after writing mm: installation mode is what it set
-    configure(h, kConfigUnitsCentimetres);
+    configure_until_verifying(h, kConfigUnitsCentimetres);
     EXPECT_FALSE(h.reply(reply::kStatus, status_block(180, 50, kConfigUnitsMillimetres, 0, mode::kInstallation)));
     EXPECT_EQ(h.session.state(), LinkState::kSwitchingBaud);
     EXPECT_EQ(h.session.refusal(), Refusal::kNone);
