@@ -10,7 +10,7 @@ sensing:                       # the paper's sensing model (alpha, r, R, eta)
 
 local_model:
   free_curve_step_rad: 0.017453292519943295  # 1 deg, polygonisation of arcs and spirals
-  min_valid_beams: 10          # fewer valid beams: empty safe region
+  min_valid_beams: 10          # fewer valid (or beyond-R) beams: empty safe region
   real_end_jump_m: 0.15        # a polyline end is a real surface end if the next beam is this much farther
   real_end_max_spacing_m: 0.05 # ... and beams there are this close along the surface
   small_object_max_size_m: 0.3

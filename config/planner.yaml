@@ -15,6 +15,7 @@ candidates:
   seed: 1                       # sampler seed (a run is deterministic for a seed)
   rays: 72                      # equally spaced rays of the new-space and overlap estimates (5 deg)
   min_overlap_m: 1.0            # solid edges visible from q must exceed this for alignment
+  overlap_range_m: 8.0          # ... counting the views' polylines up to this range (at least R): the laser's physical range, to which the robot fits them (LMS 2xx mm mode: 8.18 m)
   min_gain_m: 0.5               # a candidate must see at least this much new space (sum of ray lengths)
   min_gain_m2: 1.0              # ... and this much new area (m^2); when every view that passes the other filters adds less, the free edges left close as negligible-gain
   lambda_per_m: 0.1             # goodness = gain * exp(-lambda * path length)

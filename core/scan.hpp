@@ -6,6 +6,11 @@
 // 180 deg scan).
 //
 // Invalid beams (no echo, dazzle, max range, NaN/inf/negative input) hold NaN.
+// A beam known to have returned beyond the sensing model's R holds +inf, as
+// in ROS REP-117 ("no object within range"): it is not valid (no reading to
+// fit or align), but it says the ray is free up to R. Only the base's
+// rebuild of a local model from the link's polylines makes such beams
+// (offboard/explorer/link_model_adapter.hpp); raw scans never hold +inf.
 // Capacity is fixed: the largest LMS 2xx scan has 401 values (100 deg at
 // 0.25 deg). Memory: 8 + 4 * N + 16 bytes (about 1.6 kB for kMaxBeams),
 // preallocated; every call O(1).
@@ -33,6 +38,7 @@ struct BasicScan {
     return static_cast<double>(angle_min) + static_cast<double>(i) * angle_increment;
   }
   [[nodiscard]] bool valid(std::size_t i) const noexcept { return std::isfinite(range[i]); }
+  [[nodiscard]] bool beyond(std::size_t i) const noexcept { return std::isinf(range[i]) && range[i] > 0.0F; }
 };
 
 using Scan = BasicScan<kMaxBeams>;

@@ -60,7 +60,8 @@ bool LinkModelAdapter::convert(const link::LocalModel& in, layout::LocalModel& o
       for (std::size_t k = 0; k + 1 < n; ++k) best = std::min(best, ray_hit(c, s, in.vertices[v + k], in.vertices[v + k + 1]));
       v += n;
     }
-    scan.range[i] = core::sanitize_range(best, sp.min_range_m, sp.max_range_m);
+    scan.range[i] = std::isfinite(best) && best >= sp.max_range_m ? std::numeric_limits<float>::infinity()
+                                                                   : core::sanitize_range(best, sp.min_range_m, sp.max_range_m);
     if (scan.valid(i)) ++fit.valid_beams;
   }
   const double lo = scan.angle_min;

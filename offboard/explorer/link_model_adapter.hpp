@@ -5,8 +5,13 @@
 // so the base rebuilds it with the same LocalModelBuilder the offline tools
 // use: the polylines are cast at regularly spaced bearings across alpha
 // (beam_increment_rad) to give the readings a scan would have had on them,
-// beams that meet no polyline within [r, R) carry no reading, and each
-// polyline covers the beams between its end bearings. Readings the robot's
+// beams that meet no polyline carry no reading, beams whose first polyline
+// is at R or farther returned beyond R (+inf, core/scan.hpp: free up to R,
+// as the robot's laser saw a surface there), and each polyline covers the
+// beams between its end bearings. So the robot sends its polylines to the
+// laser's physical range, not cut at R: a room wider than 2R is then still
+// known free in its middle, and a wall that leaves the range circle is not
+// taken for a wall's real end. Readings the robot's
 // fitter left out of every polyline are not sent and so bound nothing here:
 // f may reach farther past a gap than the robot's own scan would allow,
 // within the spiral bound the builder draws from the neighbouring readings.

@@ -22,7 +22,7 @@ constexpr std::array<yaml_config::Field<C>, 71> kFields{
     field<&C::layout, &P::sensing, &SensingModel::max_range_m>("sensing.max_range_m", "m", kAny, "R: longest return trusted"),
     field<&C::layout, &P::sensing, &SensingModel::max_incidence_rad>("sensing.max_incidence_rad", "rad", kAny, "eta: most grazing incidence trusted"),
     field<&C::layout, &P::local, &LocalModelParams::free_curve_step_rad>("local_model.free_curve_step_rad", "rad", kAny, "bearing step polygonising free arcs and spirals"),
-    field<&C::layout, &P::local, &LocalModelParams::min_valid_beams>("local_model.min_valid_beams", "", kAny, "fewer valid beams: empty safe region"),
+    field<&C::layout, &P::local, &LocalModelParams::min_valid_beams>("local_model.min_valid_beams", "", kAny, "fewer valid (or beyond-R) beams: empty safe region"),
     field<&C::layout, &P::local, &LocalModelParams::real_end_jump_m>("local_model.real_end_jump_m", "m", kAny, "next beam this much farther: a real surface end"),
     field<&C::layout, &P::local, &LocalModelParams::real_end_max_spacing_m>("local_model.real_end_max_spacing_m", "m", kAny, "... with beams this close along the surface"),
     field<&C::layout, &P::local, &LocalModelParams::small_object_max_size_m>("local_model.small_object_max_size_m", "m", kAny, "widest small object"),

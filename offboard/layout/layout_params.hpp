@@ -28,7 +28,8 @@ struct LocalModelParams {
   // Free curves (arcs at R, spirals, the arc at r) are polygonised with at
   // most this bearing step (rad); beam bearings are always vertices as well.
   double free_curve_step_rad = 1.0 * kDegree;
-  // A scan with fewer valid beams yields an empty safe region.
+  // A scan with fewer valid beams (or beams that returned beyond R) yields
+  // an empty safe region.
   std::uint16_t min_valid_beams = 10;
   // A polyline end is a real end of a surface (a wall end, a door jamb) when
   // the next valid beam beyond it is farther by at least this (m) or there is

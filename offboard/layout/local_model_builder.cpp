@@ -69,21 +69,23 @@ void LocalModelBuilder::build(const core::Scan& scan, const fit::FitResult& fit,
   if (!window(scan, first, last)) return;
   flat_rad_ = std::abs(static_cast<double>(scan.angle_increment));
   std::uint16_t valid = 0;
+  std::uint16_t beyond = 0;
   for (std::size_t i = first; i <= last; ++i) {
     if (scan.valid(i)) ++valid;
+    if (scan.beyond(i)) ++beyond;
   }
   out.valid_beams = valid;
   small_beam_.assign(scan.count, 0);
   find_small_objects(scan, first, last, out);
   add_segments(scan, fit, first, last, scan.bearing(first), scan.bearing(last), out);
-  if (valid < params_.min_valid_beams) return;
+  if (valid + beyond < params_.min_valid_beams) return;
   sources_.clear();
   add_scan_sources(scan, first, last, 0.0);
   // A field-of-view edge beam that saw nothing: a wall may cross that ray
   // anywhere beyond the robot's clear radius and run into the fov grazing.
   const double clear_log = std::log(std::max(sensing_.min_range_m, params_.clear_radius_m));
   for (const std::size_t edge : {first, last}) {
-    if (!scan.valid(edge)) sources_.push_back(Source{scan.bearing(edge), clear_log});
+    if (!scan.valid(edge) && !scan.beyond(edge)) sources_.push_back(Source{scan.bearing(edge), clear_log});
   }
   for (const Piece& p : pieces_) {
     sources_.push_back(Source{p.t0, std::log(norm(p.p0))});
@@ -121,6 +123,7 @@ bool LocalModelBuilder::build_view(std::span<const core::Scan* const> scans, std
     }
   }
   std::uint32_t valid = 0;
+  std::uint32_t beyond = 0;
   flat_rad_ = 0.0;
   std::uint16_t polylines = 0;
   for (std::size_t a = 0; a < k; ++a) {
@@ -131,6 +134,7 @@ bool LocalModelBuilder::build_view(std::span<const core::Scan* const> scans, std
     flat_rad_ = std::max(flat_rad_, std::abs(static_cast<double>(scan.angle_increment)));
     for (std::size_t i = first; i <= last; ++i) {
       if (scan.valid(i)) ++valid;
+      if (scan.beyond(i)) ++beyond;
     }
     const std::size_t seg0 = out.segments.size();
     const std::size_t pt0 = out.points.size();
@@ -186,7 +190,7 @@ bool LocalModelBuilder::build_view(std::span<const core::Scan* const> scans, std
     }
   }
   out.valid_beams = static_cast<std::uint16_t>(std::min<std::uint32_t>(valid, UINT16_MAX));
-  if (valid < params_.min_valid_beams) return true;
+  if (valid + beyond < params_.min_valid_beams) return true;
   for (const Piece& p : pieces_) {
     sources_.push_back(Source{p.t0, std::log(norm(p.p0))});
     sources_.push_back(Source{p.t1, std::log(norm(p.p1))});
@@ -212,6 +216,7 @@ void LocalModelBuilder::find_small_objects(const core::Scan& scan, std::size_t f
       const auto nb = static_cast<std::ptrdiff_t>(beam) + step * static_cast<std::ptrdiff_t>(k);
       if (nb < static_cast<std::ptrdiff_t>(first) || nb > static_cast<std::ptrdiff_t>(last)) return false;
       const auto b = static_cast<std::size_t>(nb);
+      if (scan.beyond(b)) return sensing_.max_range_m >= range + params_.small_object_min_depth_m;
       if (scan.valid(b)) return static_cast<double>(scan.range[b]) >= range + params_.small_object_min_depth_m;
     }
     return true;
@@ -277,6 +282,8 @@ bool LocalModelBuilder::real_end(const core::Scan& scan, std::size_t beam, int s
     const auto nb = static_cast<std::ptrdiff_t>(beam) + step * static_cast<std::ptrdiff_t>(k);
     if (nb < static_cast<std::ptrdiff_t>(first) || nb > static_cast<std::ptrdiff_t>(last)) return false;
     const auto b = static_cast<std::size_t>(nb);
+    // A beam that returned beyond R is at least R away: the surface may go on out of range.
+    if (scan.beyond(b)) return sensing_.max_range_m >= re + params_.real_end_jump_m;
     if (scan.valid(b)) return static_cast<double>(scan.range[b]) >= re + params_.real_end_jump_m;
   }
   return true;

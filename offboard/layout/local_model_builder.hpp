@@ -35,6 +35,11 @@
 //     range and run into the fov at more than eta, seen by no beam. So such
 //     an edge is a spiral source at max(r, clear_radius_m), the robot's own
 //     footprint around the laser; a 360 deg view's other scans see there.
+//   * A beam that returned beyond R (+inf, core/scan.hpp) is free up to R:
+//     no spiral source, a field-of-view edge that bounds nothing, a
+//     neighbour at range R for the real-end and small-object tests below,
+//     and it counts with the valid beams towards min_valid_beams (a scan in
+//     a room wider than 2R still says the room's middle is free).
 // The lower envelope of spirals is computed in ln rho by one forward and one
 // backward sweep. Free curves are polygonised with the beam bearings and at
 // most free_curve_step_rad between vertices.
@@ -58,7 +63,9 @@
 // flagged, never solid, and their readings still bound f.
 //
 // p also says which polyline ends are real ends of a surface: the next valid
-// beam beyond is farther by real_end_jump_m (or there is none), the end is
+// beam beyond is farther by real_end_jump_m (or there is none; a beam that
+// returned beyond R counts as one at R, so a wall that leaves the range
+// circle is no real end), the end is
 // seen at incidence <= eta, and beams there are at most
 // real_end_max_spacing_m apart along the surface (r dphi / cos incidence),
 // half of which is kept as the end's uncertainty. The readings on polylines

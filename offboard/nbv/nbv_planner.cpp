@@ -12,7 +12,7 @@ namespace nbvscout::nbv {
 NbvPlanner::NbvPlanner(const PlannerParams& params)
     : params_(params),
       rng_(params.candidates.seed),
-      estimator_(params.sensing, params.candidates.rays, params.max_free_edge_m),
+      estimator_(params.sensing, params.candidates.rays, params.max_free_edge_m, params.candidates.overlap_range_m),
       graph_(params.path),
       closer_(params.sensing, CloserParams{.min_length_m = params.max_free_edge_m,
                                            .probe_step_m = std::max(0.05, 0.25 * params.max_free_edge_m),
@@ -40,7 +40,7 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     out.status = PlanStatus::kComplete;
     return out;
   }
-  estimator_.build(region, closer_.closed_flags());
+  estimator_.build(region, closer_.closed_flags(), walls);
   candidates_.clear();
   const CandidateParams& c = params_.candidates;
   // The open free edges longer than the termination threshold, by cumulative length.

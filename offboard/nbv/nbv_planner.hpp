@@ -12,7 +12,8 @@
 //      uniformly in it, half within R / 2 of a point drawn uniformly along
 //      the free edges still open (so a large, mostly explored F still
 //      yields samples that see its few open frontiers);
-//   3. keeps a sample q only if the solid edges of F it sees under r, R, eta
+//   3. keeps a sample q only if the known walls it sees under r, eta and
+//      the laser's range (the merged views' polylines, ViewEstimator)
 //      exceed min_overlap_m (so alignment will work at q) and its new-space
 //      estimate (summed ray length) exceeds min_gain_m (ViewEstimator), and
 //      its new area reaches min_gain_m2; when samples pass the first two
@@ -74,7 +75,7 @@ class NbvPlanner {
 
   // `avoid`: past sensing positions and goals that could not be reached.
   // `walls`: the layout's fitted polylines in F's frame (walls()), for the
-  // closer's wall-behind test.
+  // closer's wall-behind test and the overlap estimate (F's solid edges without them).
   Plan plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> avoid = {},
             std::span<const layout::ModelSegment> walls = {});
 

@@ -20,6 +20,7 @@ std::string_view validate(const PlannerParams& p) noexcept {
   if (c.samples == 0 || c.samples > 100000) return "candidates.samples must be in 1..100000";
   if (c.rays < 4 || c.rays > 3600) return "candidates.rays must be in 4..3600";
   if (!(c.min_overlap_m >= 0.0)) return "candidates.min_overlap_m must be >= 0 m";
+  if (!(c.overlap_range_m >= 0.0 && c.overlap_range_m <= 1000.0)) return "candidates.overlap_range_m must be in [0, 1000] m";
   if (!(c.min_gain_m >= 0.0)) return "candidates.min_gain_m must be >= 0 m";
   if (!(c.min_gain_m2 >= 0.0)) return "candidates.min_gain_m2 must be >= 0 m^2";
   if (!(c.lambda_per_m >= 0.0)) return "candidates.lambda_per_m must be >= 0 1/m";

@@ -23,6 +23,10 @@ struct CandidateParams {
   std::uint64_t seed = 1;
   std::uint32_t rays = 72;
   double min_overlap_m = 1.0;
+  // Known walls count towards the overlap up to this range (m, at least R):
+  // the laser's physical range, to which the robot fits the polylines the
+  // aligner matches (the LMS 2xx reaches 8.18 m in mm mode).
+  double overlap_range_m = 8.0;
   double min_gain_m = 0.5;
   double min_gain_m2 = 1.0;  // new area a candidate must see; none that passes the other filters does: complete
   double lambda_per_m = 0.1;

@@ -10,10 +10,22 @@ namespace nbvscout::nbv {
 
 using core::Vec2;
 
-ViewEstimator::ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m)
-    : sensing_(sensing), rays_(rays), min_gap_m_(min_gap_m), cos_eta_(std::cos(sensing.max_incidence_rad)) {}
+ViewEstimator::ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m, double overlap_range_m)
+    : sensing_(sensing),
+      rays_(rays),
+      min_gap_m_(min_gap_m),
+      overlap_range_m_(std::max(sensing.max_range_m, overlap_range_m)),
+      cos_eta_(std::cos(sensing.max_incidence_rad)) {}
 
-void ViewEstimator::build(const layout::SafeRegion& region, std::span<const std::uint8_t> closed) {
+void ViewEstimator::build(const layout::SafeRegion& region, std::span<const std::uint8_t> closed,
+                          std::span<const layout::ModelSegment> walls) {
+  wall_a_.clear();
+  wall_b_.clear();
+  for (const layout::ModelSegment& w : walls) {
+    wall_a_.push_back(w.a);
+    wall_b_.push_back(w.b);
+  }
+  wall_grid_.build(wall_a_, wall_b_);
   a_.clear();
   b_.clear();
   solid_.clear();
@@ -54,6 +66,32 @@ void ViewEstimator::build(const layout::SafeRegion& region, std::span<const std:
   grid_.build(a_, b_);
 }
 
+double ViewEstimator::wall_overlap(core::Vec2 q, core::Vec2 d, double dtheta) {
+  double best = INFINITY;
+  std::size_t hit = 0;
+  wall_grid_.walk(
+      q, q + overlap_range_m_ * d,
+      [&](std::size_t i) {
+        const core::Vec2 e = wall_b_[i] - wall_a_[i];
+        const double den = core::cross(d, e);
+        if (den == 0.0) return;
+        const core::Vec2 w = wall_a_[i] - q;
+        const double t = core::cross(w, e) / den;
+        const double s = core::cross(w, d) / den;
+        if (t > 0.0 && t <= overlap_range_m_ && s >= 0.0 && s <= 1.0 && t < best) {
+          best = t;
+          hit = i;
+        }
+      },
+      [&](double t_exit) { return best <= t_exit * overlap_range_m_; });
+  if (!(best < INFINITY) || best < sensing_.min_range_m) return 0.0;
+  const core::Vec2 e = wall_b_[hit] - wall_a_[hit];
+  const double len = core::norm(e);
+  const bool front = core::cross(e, q - wall_a_[hit]) > 0.0;
+  const double cos_inc = len > 0.0 ? std::abs(core::cross(e, d)) / len : 0.0;
+  return front && cos_inc >= cos_eta_ && cos_inc > 0.0 ? best * dtheta / cos_inc : 0.0;
+}
+
 ViewEstimate ViewEstimator::evaluate(core::Vec2 q) {
   ViewEstimate out;
   const double r_min = sensing_.min_range_m;
@@ -61,6 +99,8 @@ ViewEstimate ViewEstimator::evaluate(core::Vec2 q) {
   const double dtheta = 2.0 * std::numbers::pi / static_cast<double>(rays_);
   for (std::size_t k = 0; k < rays_; ++k) {
     const core::Vec2 d = core::polar(1.0, dtheta * static_cast<double>(k));
+    const bool walls = !wall_a_.empty();
+    if (walls) out.overlap_m += wall_overlap(q, d, dtheta);
     const core::Vec2 end = q + r_max * d;
     crossings_.clear();
     double first_opaque = INFINITY;
@@ -100,7 +140,7 @@ ViewEstimate ViewEstimator::evaluate(core::Vec2 q) {
         const double len = core::norm(e);
         const bool front = core::cross(e, q - a_[c.edge]) > 0.0;
         const double cos_inc = len > 0.0 ? std::abs(core::cross(e, d)) / len : 0.0;
-        if (front && c.t >= r_min && cos_inc >= cos_eta_ && cos_inc > 0.0) {
+        if (!walls && front && c.t >= r_min && cos_inc >= cos_eta_ && cos_inc > 0.0) {
           out.overlap_m += c.t * dtheta / cos_inc;
         }
         break;

@@ -7,11 +7,16 @@
 //     ray's sector (width 2 pi / rays) over those parts, dtheta / 2 *
 //     (t1^2 - t0^2): the unexplored area q may see through F's free edges,
 //     which is what coverage counts (far space weighs more than near);
-//   * overlap: the length of F's solid edges seen from q under r, R and eta,
-//     estimated from the same rays: a ray whose first solid hit lies in
-//     [r, R], on the edge's front side, at incidence <= eta, adds the wall
-//     length it stands for, d * dtheta / cos(incidence). Alignment at q needs
-//     this to exceed a threshold.
+//   * overlap: the length of known walls seen from q, estimated from the
+//     same rays: a ray whose first wall hit lies in [r, overlap range], on
+//     the wall's front side, at incidence <= eta, adds the wall length it
+//     stands for, d * dtheta / cos(incidence). Alignment at q needs this to
+//     exceed a threshold. The walls are the merged views' polylines when the
+//     caller gives them, since those are what ModelAligner matches, and the
+//     robot fits them to the laser's physical range: the overlap range is
+//     that range (candidates.overlap_range_m, at least R), so a position in
+//     a room wider than 2R, whose walls F has not reached, still counts the
+//     walls its laser will see. Without them, F's solid edges within R.
 // A chain of consecutive free edges no longer than a gap threshold (the
 // termination test's) blocks rays like a solid edge: the layout leaves such
 // slits between walls that are seen from both sides, and counting the space
@@ -22,8 +27,9 @@
 // in a uniform grid (layout::SegmentGrid); each ray walks the cells it passes through
 // and stops after the cell holding its first solid (or closed) hit.
 //
-// Memory: O(E) for E edges of F, plus a crossing buffer reused between calls.
-// Complexity: build O(E); evaluate O(rays * (cells to the first hit + edges in them) * log).
+// Memory: O(E + W) for E edges of F and W wall segments, plus a crossing
+// buffer reused between calls. Complexity: build O(E + W); evaluate
+// O(rays * (cells to the first hit + edges in them) * log), twice with walls.
 #pragma once
 
 #include <cstddef>
@@ -47,12 +53,15 @@ struct ViewEstimate {
 class ViewEstimator {
  public:
   // Chains of consecutive free edges no longer than `min_gap_m` count as
-  // solid for the new-space estimate (not for the overlap).
-  ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m = 0.0);
+  // solid for the new-space estimate (not for the overlap). Walls count for
+  // the overlap up to max(R, overlap_range_m).
+  ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m = 0.0, double overlap_range_m = 0.0);
 
   // `closed`: empty, or one flag per edge of F (rings in order), 1 for a
-  // free edge closed as unobservable.
-  void build(const layout::SafeRegion& region, std::span<const std::uint8_t> closed = {});
+  // free edge closed as unobservable. `walls`: the merged views' polylines
+  // in F's frame (free space on their left), or empty for F's solid edges.
+  void build(const layout::SafeRegion& region, std::span<const std::uint8_t> closed = {},
+             std::span<const layout::ModelSegment> walls = {});
   [[nodiscard]] ViewEstimate evaluate(core::Vec2 q);
   [[nodiscard]] std::size_t edges() const noexcept { return a_.size(); }
 
@@ -62,9 +71,13 @@ class ViewEstimator {
     std::size_t edge = 0;
   };
 
+  // Overlap along direction d from the walls: the first wall hit, if it counts.
+  [[nodiscard]] double wall_overlap(core::Vec2 q, core::Vec2 d, double dtheta);
+
   PlannerSensing sensing_;
   std::size_t rays_;
   double min_gap_m_;
+  double overlap_range_m_;
   double cos_eta_;
   std::vector<core::Vec2> a_;
   std::vector<core::Vec2> b_;
@@ -72,6 +85,9 @@ class ViewEstimator {
   std::vector<bool> opaque_;  // solid, or part of a free chain no longer than min_gap_m
   layout::SegmentGrid grid_{kGridOptions};
   std::vector<Crossing> crossings_;
+  std::vector<core::Vec2> wall_a_;
+  std::vector<core::Vec2> wall_b_;
+  layout::SegmentGrid wall_grid_{kGridOptions};
 };
 
 }  // namespace nbvscout::nbv

@@ -81,7 +81,9 @@ void add_bench_explore_options(CLI::App& app, BenchExploreOptions& o) {
       ->check(CLI::ExistingFile);
   app.add_option("--planner-config", o.planner_config, "planner YAML (default: built-in = config/planner.yaml)")
       ->check(CLI::ExistingFile);
-  app.add_option("--max-range-m", o.max_range_m, "R for the laser, the layout and the planner (m)");
+  app.add_option("--max-range-m", o.max_range_m,
+                 "R of the sensing model: the robot's, the layout's and the planner's; the laser keeps its physical "
+                 "range (m)");
   app.add_option("--incidence-rad", o.incidence_rad, "eta for the laser, the layout and the planner (rad)");
   app.add_option("--max-views", o.max_views, "stop after this many 360 deg views");
   app.add_option("--odometry-scale-error", o.odometry_scale_error,
@@ -126,10 +128,10 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     }
     pp.strategy = *s;
   }
-  if (o.max_range_m) {
-    wc.laser.max_range_m = *o.max_range_m;
-    pp.sensing.max_range_m = *o.max_range_m;
-  }
+  // R: the sensing model's range. The laser keeps world.yaml's physical
+  // range, as an LMS configured for a shorter R still sees beyond it.
+  const double max_range_m = o.max_range_m ? *o.max_range_m : wc.laser.max_range_m;
+  pp.sensing.max_range_m = max_range_m;
   if (o.incidence_rad) {
     wc.laser.incidence_limit_rad = *o.incidence_rad;
     lc.layout.sensing.max_incidence_rad = *o.incidence_rad;
@@ -142,7 +144,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   if (o.max_views) pp.exploration.max_views = *o.max_views;
   lc.layout.sensing.fov_rad = wc.laser.field_of_view_rad;
   lc.layout.sensing.min_range_m = wc.laser.min_range_m;
-  lc.layout.sensing.max_range_m = wc.laser.max_range_m;
+  lc.layout.sensing.max_range_m = max_range_m;
   pp.sensing.min_range_m = wc.laser.min_range_m;
   pp.path.robot_radius_m = wc.robot_radius_m;
   if (const world::LaserParamError e = world::validate(wc.laser); e != world::LaserParamError::kOk) {
@@ -186,7 +188,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     }
     start = *s;
   } else {
-    const std::optional<core::Vec2> s = world::suggest_start(*plan, wc.robot_radius_m, 0.5 * wc.laser.max_range_m);
+    const std::optional<core::Vec2> s = world::suggest_start(*plan, wc.robot_radius_m, 0.5 * max_range_m);
     if (!s) {
       log << me << "the robot fits nowhere in " << o.map.string() << "\n";
       return 1;
@@ -207,7 +209,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   world::SimulatedLaser laser(plan->index(), wc.laser);
   SimulatedRobotParams rp;
   rp.fit = lc.fit;
-  rp.sensing = app::SensingModel{wc.laser.min_range_m, wc.laser.max_range_m, wc.laser.incidence_limit_rad};
+  rp.sensing = app::SensingModel{wc.laser.min_range_m, max_range_m, lc.layout.sensing.max_incidence_rad};
   rp.sensor_mount = wc.sensor_mount;
   rp.fov_rad = wc.laser.field_of_view_rad;
   rp.beams = pp.exploration.beams;
@@ -371,7 +373,8 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   report["optimise_nodes"] = s.optimise_nodes;
   report["simulated_s"] = s.simulated_s;
   report["start"] = {start.x, start.y, start.theta};
-  report["max_range_m"] = wc.laser.max_range_m;
+  report["max_range_m"] = max_range_m;
+  report["laser_max_range_m"] = wc.laser.max_range_m;
   report["incidence_rad"] = wc.laser.incidence_limit_rad;
   nlohmann::json closed = nlohmann::json::array();  // as nbvscout-nbv's report.json (F's frame)
   for (const nbv::ClosedEdge& c : session.closed_edges()) {

@@ -15,8 +15,12 @@
 // The planner's strategy (--strategy, else planner.yaml's `strategy`)
 // picks NbvPlanner or a frontier baseline inside the session. The
 // sensor's r, R and eta are the laser's (config/world.yaml) and go to the
-// robot's sensing model, the layout and the planner alike; --max-range-m
-// and --incidence-rad set them all. Coverage is ReachableArea::
+// robot's sensing model, the layout and the planner alike. --incidence-rad
+// sets eta for all of them and the laser (how grazing a return the
+// simulated laser gives back); --max-range-m sets R of the sensing model
+// only: the laser keeps its physical range, as a real LMS does when the
+// robot is configured for a shorter R, and the polylines it fits beyond R
+// tell the base those beams are free up to R (LinkModelAdapter). Coverage is ReachableArea::
 // fraction_inside(F) after each view. The JSON report: map, strategy,
 // views, path_m (the session's odometry path), coverage, curve [[views,
 // path_m, coverage], ...], positions (true x, y of each view, map frame),
@@ -31,8 +35,8 @@
 // wall_deviation_max_m and wall_beyond_5cm_m (its solid edges against the
 // floor plan's walls, WallDeviation),
 // loop_closures, optimisations and optimise_ms_p95 / optimise_ms_max /
-// optimise_nodes (the pose graph's, solve + re-merge), start, max_range_m,
-// incidence_rad, simulated_s, closed_free_edges (the session's, as
+// optimise_nodes (the pose graph's, solve + re-merge), start, max_range_m
+// (R), laser_max_range_m, incidence_rad, simulated_s, closed_free_edges (the session's, as
 // nbvscout-nbv's report).
 //
 // Memory: the floor plan, the session (layout and planner indexes) and one
@@ -65,7 +69,7 @@ struct BenchExploreOptions {
   std::filesystem::path world_config;    // optional: built-in defaults = config/world.yaml
   std::filesystem::path layout_config;   // optional: built-in defaults = config/layout.yaml
   std::filesystem::path planner_config;  // optional: built-in defaults = config/planner.yaml
-  std::optional<double> max_range_m;     // overrides R of the laser, layout and planner
+  std::optional<double> max_range_m;     // overrides R of the sensing model (robot, layout, planner), not the laser
   std::optional<double> incidence_rad;   // overrides eta of the laser, layout and planner
   std::optional<std::uint32_t> max_views;
   // The simulated robot's odometry error (SimulatedRobotParams); 0: exact.

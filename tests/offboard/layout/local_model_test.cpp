@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <span>
 #include <memory>
 #include <numbers>
@@ -313,6 +314,85 @@ TEST(LocalModel, TooFewValidBeamsGiveAnEmptyRegion) {
   const LocalModel m = test::local_model(nothing, core::Pose2{}, params_with(70.0));
   EXPECT_TRUE(m.empty());
   EXPECT_EQ(m.valid_beams, 0);
+}
+
+// Beams that returned beyond R (+inf, as the base rebuilds them from the
+// link's polylines) are free up to R: with no valid beam at all, f is the
+// half disc of radius R, the fov edges included (they saw a surface).
+TEST(LocalModel, BeamsThatReturnedBeyondRMakeTheRegionFreeUpToR) {
+  const LayoutParams p = params_with(60.0, 3.0);
+  core::Scan scan;
+  scan.count = 181;
+  scan.angle_min = static_cast<float>(-0.5 * std::numbers::pi);
+  scan.angle_increment = static_cast<float>(kDegree);
+  for (std::size_t i = 0; i < scan.count; ++i) scan.range[i] = std::numeric_limits<float>::infinity();
+  auto fit = std::make_unique<fit::FitResult>();
+  LocalModel m;
+  LocalModelBuilder builder(p.sensing, p.local);
+  builder.build(scan, *fit, m);
+  ASSERT_FALSE(m.empty());
+  EXPECT_EQ(m.valid_beams, 0);
+  EXPECT_TRUE(edges(m, EdgeLabel::kSolid).empty());
+  for (const core::Vec2& v : m.region) EXPECT_LE(norm(v), 3.0 + 1e-6);
+  EXPECT_NEAR(as_region(m).area_m2(), 0.5 * std::numbers::pi * 9.0, 0.01 * 0.5 * std::numbers::pi * 9.0);
+  // The same beams without a return (NaN) say nothing: no region.
+  for (std::size_t i = 0; i < scan.count; ++i) scan.range[i] = std::nanf("");
+  builder.build(scan, *fit, m);
+  EXPECT_TRUE(m.empty());
+}
+
+// A wall x = 2 for y in [-0.5, 2.1], a far wall x = 6 behind it, R = 3. Its
+// upper end is at 2.9 m, within real_end_jump_m of R: the beam past it that
+// returned beyond R may have met the same wall going on out of range, so
+// that end is not real. Its lower end (2.06 m) is: the beam past it is
+// farther by more than the jump. Taken as no return (NaN), the beams past
+// both ends would make both real.
+TEST(LocalModel, AWallEndNearRIsRealOnlyIfTheBeamBeyondRIsFartherByTheJump) {
+  Scene s;
+  s.walls.push_back({{2.0, -0.5}, {2.0, 2.1}});
+  s.walls.push_back({{6.0, -20.0}, {6.0, 20.0}});
+  const LayoutParams p = params_with(70.0, 3.0);
+  core::Scan scan = test::cast(s, core::Pose2{}, test::ScanSpec{361, 180.0 * kDegree, 50.0, 0.0});
+  auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
+  auto fit = std::make_unique<fit::FitResult>();
+  fitter->fit(scan, *fit);
+  const auto ends_of_the_near_wall = [&](bool& lower_real, bool& upper_real) {
+    LocalModel m;
+    LocalModelBuilder builder(p.sensing, p.local);
+    builder.build(scan, *fit, m);
+    ASSERT_FALSE(m.empty());
+    double lowest = 1e9;
+    double highest = -1e9;
+    for (const LocalSegment& sg : m.segments) {
+      if (std::abs(sg.a.x - 2.0) > 0.05 || std::abs(sg.b.x - 2.0) > 0.05) continue;
+      if (sg.a.y < lowest) {
+        lowest = sg.a.y;
+        lower_real = sg.a_real_end;
+      }
+      if (sg.b.y > highest) {
+        highest = sg.b.y;
+        upper_real = sg.b_real_end;
+      }
+    }
+    EXPECT_NEAR(lowest, -0.5, 0.05);
+    EXPECT_NEAR(highest, 2.1, 0.05);
+  };
+  for (std::size_t i = 0; i < scan.count; ++i) {
+    if (scan.valid(i) && scan.range[i] >= 3.0F) scan.range[i] = std::numeric_limits<float>::infinity();
+  }
+  bool lower = false;
+  bool upper = true;
+  ends_of_the_near_wall(lower, upper);
+  EXPECT_TRUE(lower);
+  EXPECT_FALSE(upper);
+  for (std::size_t i = 0; i < scan.count; ++i) {
+    if (scan.beyond(i)) scan.range[i] = std::nanf("");
+  }
+  lower = false;
+  upper = false;
+  ends_of_the_near_wall(lower, upper);
+  EXPECT_TRUE(lower);
+  EXPECT_TRUE(upper);
 }
 
 }  // namespace

@@ -96,6 +96,31 @@ TEST(ViewEstimator, OverlapIsVisibleSolidLengthUnderEta) {
   EXPECT_NEAR(short_range.evaluate({0.0, 0.0}).overlap_m, 0.0, 1e-12);
 }
 
+TEST(ViewEstimator, OverlapCountsTheViewsPolylinesUpToTheLasersRange) {
+  // F is the 2 m square, all free (R = 1.5 m reaches no wall). A fitted
+  // wall x = 5, y in [-1, 1], free space on its left (towards the origin),
+  // lies beyond R but within the laser's 8 m: it counts, 2 m.
+  const std::vector<layout::ModelSegment> wall{{.a = {5.0, -1.0}, .b = {5.0, 1.0}}};
+  const layout::SafeRegion f = square(1.0, F, F, F, F);
+  ViewEstimator est(sensing(0.0, 1.5, 85.0), 3600, 0.0, 8.0);
+  est.build(f, {}, wall);
+  EXPECT_NEAR(est.evaluate({0.0, 0.0}).overlap_m, 2.0, 0.01);
+  // Without the polylines, F has no solid edge: nothing.
+  est.build(f);
+  EXPECT_NEAR(est.evaluate({0.0, 0.0}).overlap_m, 0.0, 1e-12);
+  // Beyond the laser's range, or seen from behind, it does not count.
+  ViewEstimator near(sensing(0.0, 1.5, 85.0), 3600, 0.0, 4.0);
+  near.build(f, {}, wall);
+  EXPECT_NEAR(near.evaluate({0.0, 0.0}).overlap_m, 0.0, 1e-12);
+  const std::vector<layout::ModelSegment> back{{.a = {5.0, 1.0}, .b = {5.0, -1.0}}};
+  est.build(f, {}, back);
+  EXPECT_NEAR(est.evaluate({0.0, 0.0}).overlap_m, 0.0, 1e-12);
+  // A nearer 0.4 m wall at 3 m hides 0.4 * 5 / 3 m of it.
+  const std::vector<layout::ModelSegment> both{{.a = {5.0, -1.0}, .b = {5.0, 1.0}}, {.a = {3.0, -0.2}, .b = {3.0, 0.2}}};
+  est.build(f, {}, both);
+  EXPECT_NEAR(est.evaluate({0.0, 0.0}).overlap_m, 0.4 + (2.0 - 0.4 * 5.0 / 3.0), 0.02);
+}
+
 TEST(NbvPlanner, OverlapFilterRejectsSamplesThatSeeNoSolidEdge) {
   PlannerParams p;
   p.sensing = sensing(0.0, 8.0, 85.0);
