@@ -62,10 +62,27 @@ bool LinkModelAdapter::convert(const link::LocalModel& in, layout::LocalModel& o
     }
     scan.range[i] = std::isfinite(best) && best >= sp.max_range_m ? std::numeric_limits<float>::infinity()
                                                                    : core::sanitize_range(best, sp.min_range_m, sp.max_range_m);
-    if (scan.valid(i)) ++fit.valid_beams;
   }
   const double lo = scan.angle_min;
   const double step = scan.angle_increment;
+  // An apex is a reading on the beam nearest its bearing, unless a polyline is nearer there.
+  for (std::size_t a = 0; a < in.apex_count; ++a) {
+    const double x = in.apexes[a].x;
+    const double y = in.apexes[a].y;
+    const double i = std::round((std::atan2(y, x) - lo) / step);
+    if (!(i >= 0.0 && i <= static_cast<double>(count - 1))) continue;
+    const auto beam = static_cast<std::size_t>(i);
+    const double range = std::hypot(x, y);
+    if (range >= sp.max_range_m) {
+      if (!scan.valid(beam)) scan.range[beam] = std::numeric_limits<float>::infinity();
+      continue;
+    }
+    const float r = core::sanitize_range(range, sp.min_range_m, sp.max_range_m);
+    if (std::isfinite(r) && !(scan.valid(beam) && scan.range[beam] <= r)) scan.range[beam] = r;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    if (scan.valid(i)) ++fit.valid_beams;
+  }
   std::size_t v = 0;
   for (std::size_t p = 0; p < in.polyline_count; ++p) {
     const std::size_t n = in.polyline_vertices[p];

@@ -11,11 +11,13 @@
 // beams between its end bearings. So the robot sends its polylines to the
 // laser's physical range, not cut at R: a room wider than 2R is then still
 // known free in its middle, and a wall that leaves the range circle is not
-// taken for a wall's real end. Readings the robot's
-// fitter left out of every polyline are not sent and so bound nothing here:
-// f may reach farther past a gap than the robot's own scan would allow,
-// within the spiral bound the builder draws from the neighbouring readings.
-// Apexes are not used: the builder finds small objects in the readings.
+// taken for a wall's real end. The readings the robot's fitter left out of
+// every polyline come as apexes (onboard/fit_link: the ends of each run of
+// discarded beams); each is a reading on the beam nearest its bearing,
+// unless a polyline is nearer there. They bound f but claim no surface:
+// the builder finds small objects in the readings. Without them, a thin
+// wall seen end-on (its faces grazing, its end too short to fit) left f
+// free through the wall.
 //
 // Memory: a core::Scan and fit::FitResult (about 10 KiB) and the builder's
 // vectors, reused. Complexity: O(beams * segments) ray casts per model plus

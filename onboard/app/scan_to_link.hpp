@@ -4,8 +4,8 @@
 // 1999, in the sensor frame, with the odometry pose at the scan's time and
 // the sensing model alpha, r, R, eta) and, when the base asks, a RawScan.
 // alpha is the scan's own field of view; r, R and eta come from
-// config/robot.yaml (sensing:). Small-object apexes are not produced by the
-// fitter yet, so none are sent. view_stop tells the base which stop of a
+// config/robot.yaml (sensing:). The readings the fitter left out of every
+// polyline go as apexes (fit_to_link.hpp). view_stop tells the base which stop of a
 // 360-degree view the scan is (1..4), 0 for any other scan.
 //
 // Memory: none; the caller's LocalModel (4.1 KiB) and RawScan (1.6 KiB) are

@@ -1,5 +1,7 @@
 #include "onboard/fit_link/fit_to_link.hpp"
 
+#include <cmath>
+
 namespace nbvscout::fit_link {
 
 bool to_local_model(const core::Scan& scan, const fit::FitResult& fit, double stamp_s, const core::Pose2& odometry,
@@ -23,6 +25,20 @@ bool to_local_model(const core::Scan& scan, const fit::FitResult& fit, double st
     }
     out.polyline_vertices[out.polyline_count++] = static_cast<std::uint16_t>(v.size());
     for (const core::Point2f& q : v) out.vertices[out.vertex_count++] = core::Point2f{q.x, q.y};
+  }
+  // Each run of consecutive discarded beams: its first and last readings.
+  const auto apex = [&](std::uint16_t beam) {
+    const double r = static_cast<double>(scan.range[beam]);
+    const double b = scan.bearing(beam);
+    static_cast<void>(out.add_apex(core::Point2f{static_cast<float>(r * std::cos(b)), static_cast<float>(r * std::sin(b))}));
+  };
+  const auto& discarded = fit.discarded;
+  for (std::size_t i = 0; i < discarded.size();) {
+    std::size_t e = i;
+    while (e + 1 < discarded.size() && discarded[e + 1] == discarded[e] + 1) ++e;
+    if (discarded[i] < scan.count && scan.valid(discarded[i])) apex(discarded[i]);
+    if (e > i && discarded[e] < scan.count && scan.valid(discarded[e])) apex(discarded[e]);
+    i = e + 1;
   }
   return complete;
 }

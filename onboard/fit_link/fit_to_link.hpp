@@ -5,15 +5,21 @@
 // view (angle_increment * (count - 1)); r, R and eta are the caller's
 // (config/sensing.yaml). The polylines are copied in the fitter's order;
 // one with under 2 vertices is left out, and the first that does not fit
-// the model's capacity ends the copy (the rest is reported lost). Small-
-// object apexes are not produced by the fitter, so none are set.
+// the model's capacity ends the copy (the rest is reported lost). The
+// readings the fitter left out of every polyline (clusters too short to
+// fit: a partition's end seen head-on, a table leg, a mixed pixel) are
+// sent as apexes, the paper's small-object points: the first and the last
+// reading of each run of consecutive discarded beams, up to kMaxApexes in
+// bearing order (the rest are not sent). They claim no surface, but the
+// base's rebuilt safe region must not reach past them: without them a thin
+// wall seen end-on, its faces grazing, left f free through the wall.
 //
 // It is one unit so that the robot program (onboard/app, on every fitted
 // scan) and the offline tools (offboard/cli, replaying logs through the
 // production input path) build the wire model the same way.
 //
 // Memory: none; the caller's LocalModel (4.1 KiB) is overwritten.
-// Complexity: O(vertices). noexcept, no allocation: safe in the onboard loop.
+// Complexity: O(vertices + discarded beams). noexcept, no allocation: safe in the onboard loop.
 #pragma once
 
 #include <cstdint>

@@ -77,5 +77,43 @@ TEST(LinkModelAdapter, APolylineBeyondRMakesItsBeamsFreeUpToR) {
   EXPECT_TRUE(m.empty());
 }
 
+// A thin wall seen end-on: its faces are grazing (no polyline), its 10 cm
+// end too short for the fitter, which sends that reading as an apex. The
+// far wall 4 m ahead is fitted on either side of the end's shadow. The
+// rebuilt f must stop at the apex (2 m ahead), not run on to the far wall
+// through the thin wall.
+TEST(LinkModelAdapter, AnApexIsAReadingThatBoundsTheRegion) {
+  link::LocalModel lm;
+  lm.sensor = link::SensorParams{std::numbers::pi, 0.0, 8.0, 60.0 * layout::kDegree};
+  const std::array<core::Point2f, 2> right{core::Point2f{4.0F, -20.0F}, core::Point2f{4.0F, -0.1F}};
+  const std::array<core::Point2f, 2> left{core::Point2f{4.0F, 0.1F}, core::Point2f{4.0F, 20.0F}};
+  ASSERT_TRUE(lm.add_polyline(right));
+  ASSERT_TRUE(lm.add_polyline(left));
+  LinkModelAdapter adapter(layout::LocalModelParams{}, 0.5 * layout::kDegree);
+  layout::LocalModel m;
+  const auto reach_ahead = [&]() {
+    double reach = 0.0;  // f's farthest vertex within 1 deg of straight ahead
+    for (const core::Vec2& v : m.region) {
+      if (std::abs(std::atan2(v.y, v.x)) <= layout::kDegree) reach = std::max(reach, core::norm(v));
+    }
+    return reach;
+  };
+  ASSERT_TRUE(adapter.convert(lm, m));
+  EXPECT_GT(reach_ahead(), 2.5);  // through the end: the spirals of the polylines either side
+  ASSERT_TRUE(lm.add_apex(core::Point2f{2.0F, 0.0F}));
+  ASSERT_TRUE(adapter.convert(lm, m));
+  EXPECT_NEAR(reach_ahead(), 2.0, 0.05);
+  // An apex behind a polyline changes nothing.
+  link::LocalModel hidden = lm;
+  hidden.apex_count = 0;
+  ASSERT_TRUE(hidden.add_apex(core::Point2f{6.0F, -1.0F}));
+  ASSERT_TRUE(adapter.convert(hidden, m));
+  double reach = 0.0;  // f's farthest vertex within 1 deg of the apex's bearing
+  for (const core::Vec2& v : m.region) {
+    if (std::abs(std::atan2(v.y, v.x) - std::atan2(-1.0, 6.0)) <= layout::kDegree) reach = std::max(reach, core::norm(v));
+  }
+  EXPECT_NEAR(reach, std::hypot(4.0, 4.0 / 6.0), 0.02);
+}
+
 }  // namespace
 }  // namespace nbvscout::explorer

@@ -5,6 +5,7 @@
 // capacity: tests/onboard/app/scan_to_link_test.cpp shows the largest fits.)
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -39,7 +40,7 @@ TEST(FitToLink, CopiesThePolylinesWithThePoseStampAndSensingModel) {
   m->model_seq = 9;
   ASSERT_TRUE(to_local_model(*s, *f, 4.5, core::Pose2{1.0, -2.0, 0.25}, SensingLimits{0.1, 7.5, 0.9}, 2, *m));
   EXPECT_EQ(m->model_seq, 0U);
-  EXPECT_EQ(m->apex_count, 0U);
+  EXPECT_EQ(m->apex_count, 0U);  // nothing discarded
   EXPECT_EQ(m->view_stop, 2);
   EXPECT_NEAR(m->stamp_s, 4.5, 1e-12);
   EXPECT_NEAR(m->odometry.y, -2.0, 1e-12);
@@ -54,6 +55,28 @@ TEST(FitToLink, CopiesThePolylinesWithThePoseStampAndSensingModel) {
   ASSERT_EQ(second.size(), 2U);
   EXPECT_FLOAT_EQ(second[1].x, 3.0F);
   EXPECT_FLOAT_EQ(second[1].y, 0.25F);
+}
+
+// The readings the fitter left out go as apexes: the first and last of each
+// run of consecutive discarded beams (one for a run of one), in the sensor
+// frame, in bearing order.
+TEST(FitToLink, SendsTheEndsOfEachRunOfDiscardedBeamsAsApexes) {
+  const auto s = scan_of(181, std::numbers::pi);  // 1 deg beams, beam 90 straight ahead
+  constexpr std::array<std::uint16_t, 6> kDiscarded{10, 11, 12, 90, 120, 121};
+  auto f = std::make_unique<fit::FitResult>();
+  for (const std::uint16_t b : kDiscarded) {
+    s->range[b] = 2.0F;
+    ASSERT_TRUE(f->discarded.push_back(b));
+  }
+  auto m = std::make_unique<link::LocalModel>();
+  EXPECT_TRUE(to_local_model(*s, *f, 0.0, core::Pose2{}, SensingLimits{}, 0, *m));
+  ASSERT_EQ(m->apex_count, 5U);
+  const std::array<double, 5> bearings{-80.0, -78.0, 0.0, 30.0, 31.0};
+  for (std::size_t k = 0; k < bearings.size(); ++k) {
+    const double b = bearings[k] * std::numbers::pi / 180.0;
+    EXPECT_NEAR(m->apexes[k].x, 2.0 * std::cos(b), 1e-5) << k;
+    EXPECT_NEAR(m->apexes[k].y, 2.0 * std::sin(b), 1e-5) << k;
+  }
 }
 
 }  // namespace
