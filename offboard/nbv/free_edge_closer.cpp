@@ -85,6 +85,12 @@ void FreeEdgeCloser::decide(const layout::SafeRegion& region, FreeSpaceGraph& gr
     std::erase_if(long_free, [&](std::size_t i) { return closed_[i] != 0; });
   }
   if (long_free.empty()) return;
+  // From a start that reaches nothing, every edge would look out of reach:
+  // that says the robot's estimate is off F, not that F is done.
+  if (!graph.start_usable()) {
+    open_ += long_free.size();
+    return;
+  }
   grid_.build(a_, b_);
   raster_.build(graph.goal_region(), params_.cell_m);
   component_reached_.assign(raster_.components() + 1, -1);

@@ -31,6 +31,11 @@
 //     last views on them one by one (issue 16). A chain that leaves the
 //     wall anywhere (the occlusion edge of a wedge into a room running
 //     along a wall, then back) stays open. Checked first: no search.
+// When the robot's position could not be moved into the walls' region
+// (FreeSpaceGraph::start_usable: after an alignment error or a protective
+// stop against a wall), nothing is reachable and every edge would close as
+// out of reach, ending the run `complete` with rooms unexplored: then no
+// edge is closed by the search, and the planner says it has no candidate.
 // The search runs from e: probes along e every `probe_step_m`, sight lines
 // from each probe into F at every `direction_step_rad` within 90 deg of the
 // normal (most head-on first), each cut at the first edge of F it meets and

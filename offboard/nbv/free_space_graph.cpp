@@ -143,6 +143,7 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start) {
       start_ok = false;
     }
   }
+  start_usable_ = start_ok;
   nodes_.assign(1, graph_start);
   tangent_u_.assign(1, graph_start);
   tangent_w_.assign(1, graph_start);

@@ -85,6 +85,10 @@ class FreeSpaceGraph {
   [[nodiscard]] bool reached(std::size_t i) const noexcept { return dist_[i] != kUnreachable; }
   [[nodiscard]] const ClipperLib::Paths& goal_region() const noexcept { return nodes_region_; }
   [[nodiscard]] core::Vec2 start() const noexcept { return start_; }
+  // False when the start could not be moved into the walls' region without
+  // crossing a solid edge of F: then nothing is reachable from it, which
+  // says where the robot's estimate is, not what F holds.
+  [[nodiscard]] bool start_usable() const noexcept { return start_usable_; }
 
  private:
   [[nodiscard]] std::size_t best_parent(core::Vec2 q, double& length);
@@ -111,6 +115,7 @@ class FreeSpaceGraph {
   core::Vec2 hi_;
   core::Vec2 start_;
   double snap_m_ = 0.0;  // a start too near the walls is first moved to the goal region's nearest point
+  bool start_usable_ = false;
 };
 
 }  // namespace nbvscout::nbv

@@ -197,6 +197,29 @@ TEST(FreeEdgeCloser, EdgesFartherThanRFromEveryReachablePlaceAreOutOfReach) {
   }
 }
 
+TEST(FreeEdgeCloser, FromAStartThatReachesNothingNoEdgeIsOutOfReach) {
+  // The out-of-reach case above, with the robot's estimate outside the
+  // room's walls (an alignment error): no move into F crosses no solid edge,
+  // so nothing is reachable. The edges stay open and the planner does not
+  // call the run complete.
+  const layout::SafeRegion f = slit_corridor();
+  FreeSpaceGraph graph(kPath);
+  graph.build(f, {2.0, 5.0});
+  EXPECT_FALSE(graph.start_usable());
+  FreeEdgeCloser closer(sensing(1.2, 60.0), kCloser);
+  closer.decide(f, graph);
+  EXPECT_EQ(closer.open_count(), 2U);
+  EXPECT_TRUE(closer.closed_edges().empty());
+  graph.build(f, {2.0, 2.0});
+  EXPECT_TRUE(graph.start_usable());
+  PlannerParams p;
+  p.sensing = sensing(1.2, 60.0);
+  p.path = kPath;
+  NbvPlanner planner(p);
+  EXPECT_EQ(planner.plan(f, {2.0, 2.0}).status, PlanStatus::kComplete);
+  EXPECT_NE(planner.plan(f, {2.0, 5.0}).status, PlanStatus::kComplete);
+}
+
 TEST(FreeEdgeCloser, AnEdgeBeyondANarrowGapIsNotSeenFromTheOtherSide) {
   // Two rooms joined by a 0.3 m slit in a 0.2 m thick wall; the far room's
   // right wall is free. From the near room, sight lines through the slit
