@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/line_crossing.hpp"
 #include "offboard/layout/millimetres.hpp"
 #include "offboard/nbv/grid_options.hpp"
 
@@ -135,14 +136,9 @@ bool FreeEdgeCloser::wall_behind(std::size_t i) {
     wall_grid_.walk(
         from, from + reach * out,
         [&](std::size_t j) {
-          const core::Vec2 f = wall_b_[j] - wall_a_[j];
-          if (core::dot(f, d) <= 0.0) return;  // the wall's back: not the surface that bounds F here
-          const double den = core::cross(out, f);
-          if (den == 0.0) return;
-          const core::Vec2 w = wall_a_[j] - from;
-          const double t = core::cross(w, f) / den;
-          const double s = core::cross(w, out) / den;
-          if (t >= 0.0 && t <= reach && s >= 0.0 && s <= 1.0) hit = true;
+          if (core::dot(wall_b_[j] - wall_a_[j], d) <= 0.0) return;  // the wall's back: not the surface that bounds F here
+          const auto c = core::line_crossing(from, out, wall_a_[j], wall_b_[j]);
+          if (c && c->t >= 0.0 && c->t <= reach && c->s >= 0.0 && c->s <= 1.0) hit = true;
         },
         [&](double) { return hit; });
     if (!hit) return false;
@@ -175,13 +171,8 @@ double FreeEdgeCloser::best_view(std::size_t i, FreeSpaceGraph& graph) {
           p, end,
           [&](std::size_t j) {
             if (j == i) return;
-            const core::Vec2 f = b_[j] - a_[j];
-            const double den = core::cross(u, f);
-            if (den == 0.0) return;
-            const core::Vec2 w = a_[j] - p;
-            const double t = core::cross(w, f) / den;
-            const double s = core::cross(w, u) / den;
-            if (t > 1e-9 && t < t_hit && s >= 0.0 && s <= 1.0) t_hit = t;
+            const auto c = core::line_crossing(p, u, a_[j], b_[j]);
+            if (c && c->t > 1e-9 && c->t < t_hit && c->s >= 0.0 && c->s <= 1.0) t_hit = c->t;
           },
           [&](double t_exit) { return t_hit <= t_exit * r_max; });
       for (double t = std::max(r_min, h); t < t_hit; t += h) {

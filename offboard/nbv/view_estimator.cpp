@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/line_crossing.hpp"
 #include "offboard/layout/millimetres.hpp"
 
 namespace nbvscout::nbv {
@@ -72,14 +73,9 @@ double ViewEstimator::wall_overlap(core::Vec2 q, core::Vec2 d, double dtheta) {
   wall_grid_.walk(
       q, q + overlap_range_m_ * d,
       [&](std::size_t i) {
-        const core::Vec2 e = wall_b_[i] - wall_a_[i];
-        const double den = core::cross(d, e);
-        if (den == 0.0) return;
-        const core::Vec2 w = wall_a_[i] - q;
-        const double t = core::cross(w, e) / den;
-        const double s = core::cross(w, d) / den;
-        if (t > 0.0 && t <= overlap_range_m_ && s >= 0.0 && s <= 1.0 && t < best) {
-          best = t;
+        const auto c = core::line_crossing(q, d, wall_a_[i], wall_b_[i]);
+        if (c && c->t > 0.0 && c->t <= overlap_range_m_ && c->s >= 0.0 && c->s <= 1.0 && c->t < best) {
+          best = c->t;
           hit = i;
         }
       },
@@ -107,15 +103,10 @@ ViewEstimate ViewEstimator::evaluate(core::Vec2 q) {
     grid_.walk(
         q, end,
         [&](std::size_t i) {
-          const core::Vec2 e = b_[i] - a_[i];
-          const double den = core::cross(d, e);
-          if (den == 0.0) return;
-          const core::Vec2 w = a_[i] - q;
-          const double t = core::cross(w, e) / den;
-          const double s = core::cross(w, d) / den;
-          if (t > 0.0 && t <= r_max && s >= 0.0 && s < 1.0) {
-            crossings_.push_back({t, i});
-            if (opaque_[i]) first_opaque = std::min(first_opaque, t);
+          const auto c = core::line_crossing(q, d, a_[i], b_[i]);
+          if (c && c->t > 0.0 && c->t <= r_max && c->s >= 0.0 && c->s < 1.0) {
+            crossings_.push_back({c->t, i});
+            if (opaque_[i]) first_opaque = std::min(first_opaque, c->t);
           }
         },
         [&](double t_exit) { return first_opaque <= t_exit * r_max; });

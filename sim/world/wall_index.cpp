@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/line_crossing.hpp"
+
 namespace nbvscout::world {
 
 WallIndex::WallIndex(std::span<const Segment> segments, double cell_size)
@@ -28,16 +30,11 @@ RayHit WallIndex::raycast(core::Vec2 origin, core::Vec2 direction, double max_ra
                    [&](std::span<const std::uint32_t> cell, double exit_t) {
                      for (const std::uint32_t i : cell) {
                        const Segment& s = segments_[i];
-                       const core::Vec2 e = s.b - s.a;
-                       const double denom = cross(direction, e);
-                       if (denom == 0.0) continue;  // parallel: the neighbouring segments catch it
-                       const core::Vec2 w = s.a - origin;
-                       const double t = cross(w, e) / denom;
-                       const double u = cross(w, direction) / denom;
-                       if (t < 0.0 || t > max_range || u < 0.0 || u > 1.0 || t >= best_t) continue;
-                       best_t = t;
+                       const auto c = core::line_crossing(origin, direction, s.a, s.b);
+                       if (!c || c->t < 0.0 || c->t > max_range || c->s < 0.0 || c->s > 1.0 || c->t >= best_t) continue;
+                       best_t = c->t;
                        best.segment = i;
-                       best.cos_incidence = std::min(1.0, std::abs(denom) / norm(e));
+                       best.cos_incidence = std::min(1.0, std::abs(c->den) / norm(s.b - s.a));
                      }
                      return best_t <= exit_t;
                    });

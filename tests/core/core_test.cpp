@@ -8,6 +8,7 @@
 
 #include "core/angle.hpp"
 #include "core/can_frame.hpp"
+#include "core/line_crossing.hpp"
 #include "core/pose2.hpp"
 #include "core/pose_trig.hpp"
 #include "core/scan.hpp"
@@ -63,6 +64,30 @@ TEST(Angle, PositiveWrapStaysInOneTurnFromZero) {
   EXPECT_NEAR(wrap_angle_positive(-0.5 * kPi), 1.5 * kPi, 1e-12);
   EXPECT_NEAR(wrap_angle_positive(4.5 * kPi), 0.5 * kPi, 1e-12);
   EXPECT_LT(wrap_angle_positive(-1e-300), kTwoPi + 1e-12);
+}
+
+TEST(LineCrossing, GivesTheParametersAlongTheRayAndTheSegment) {
+  // A ray from the origin along x, and a wall from (2, -1) to (2, 3): it is
+  // met at t = 2 (twice the ray's direction length 1), a quarter along the wall.
+  const auto c = line_crossing({0.0, 0.0}, {1.0, 0.0}, {2.0, -1.0}, {2.0, 3.0});
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(c->t, 2.0, 1e-12);
+  EXPECT_NEAR(c->s, 0.25, 1e-12);
+  EXPECT_NEAR(c->den, 4.0, 1e-12);  // cross(d, b - a): head-on, |den| = |d| |b - a|
+  // t is in units of d: a direction twice as long meets it at t = 1.
+  EXPECT_NEAR(line_crossing({0.0, 0.0}, {2.0, 0.0}, {2.0, -1.0}, {2.0, 3.0})->t, 1.0, 1e-12);
+  // Behind the ray and off the segment the parameters say so; the caller bounds them.
+  const auto behind = line_crossing({3.0, 5.0}, {1.0, 0.0}, {2.0, -1.0}, {2.0, 3.0});
+  ASSERT_TRUE(behind.has_value());
+  EXPECT_NEAR(behind->t, -1.0, 1e-12);
+  EXPECT_NEAR(behind->s, 1.5, 1e-12);
+  // At 30 deg of incidence from the wall's normal, |den| / |e| is cos 30 deg.
+  const auto oblique = line_crossing({0.0, 0.0}, polar(1.0, kPi / 6.0), {2.0, -1.0}, {2.0, 3.0});
+  ASSERT_TRUE(oblique.has_value());
+  EXPECT_NEAR(std::abs(oblique->den) / 4.0, std::cos(kPi / 6.0), 1e-12);
+  // Parallel lines have no crossing, even when they overlap.
+  EXPECT_FALSE(line_crossing({0.0, 0.0}, {1.0, 0.0}, {1.0, 0.0}, {3.0, 0.0}).has_value());
+  EXPECT_FALSE(line_crossing({0.0, 0.0}, {1.0, 1.0}, {1.0, 0.0}, {2.0, 1.0}).has_value());
 }
 
 TEST(Vocabulary, OnboardValueTypesKeepTheirFixedSizes) {
