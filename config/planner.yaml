@@ -16,6 +16,9 @@ candidates:
   rays: 72                      # equally spaced rays of the new-space and overlap estimates (5 deg)
   min_overlap_m: 1.0            # solid edges visible from q must exceed this for alignment
   overlap_range_m: 8.0          # ... counting the views' polylines up to this range (at least R): the laser's physical range, to which the robot fits them (LMS 2xx mm mode: 8.18 m)
+  wall_gap_m: 0.2               # gaps between the views' polylines narrower than this stop the new-space rays (walls' fitted ends fall short of the corners they meet at)
+  refine_rays: 720              # the best candidates are estimated again with this many rays (0.5 deg, the laser's beam spacing; 0: not) ...
+  refine_top: 10                # ... this many, by goodness, before one is chosen: a coarse ray through a crack no longer wins
   min_gain_m: 0.5               # a candidate must see at least this much new space (sum of ray lengths)
   min_gain_m2: 1.0              # ... and this much new area (m^2); when every view that passes the other filters adds less, the free edges left close as negligible-gain
   lambda_per_m: 0.1             # goodness = gain * exp(-lambda * path length)

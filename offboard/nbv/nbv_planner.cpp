@@ -12,7 +12,10 @@ namespace nbvscout::nbv {
 NbvPlanner::NbvPlanner(const PlannerParams& params)
     : params_(params),
       rng_(params.candidates.seed),
-      estimator_(params.sensing, params.candidates.rays, params.max_free_edge_m, params.candidates.overlap_range_m),
+      estimator_(params.sensing, params.candidates.rays, params.max_free_edge_m, params.candidates.overlap_range_m,
+                 params.candidates.wall_gap_m),
+      refined_(params.sensing, std::max<std::size_t>(params.candidates.refine_rays, 4), params.max_free_edge_m,
+               params.candidates.overlap_range_m, params.candidates.wall_gap_m),
       graph_(params.path),
       closer_(params.sensing, CloserParams{.min_length_m = params.max_free_edge_m,
                                            .probe_step_m = std::max(0.05, 0.25 * params.max_free_edge_m),
@@ -41,6 +44,9 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     return out;
   }
   estimator_.build(region, closer_.closed_flags(), walls);
+  if (params_.candidates.refine_rays > 0 && params_.candidates.refine_top > 0) {
+    refined_.build(region, closer_.closed_flags(), walls);
+  }
   candidates_.clear();
   const CandidateParams& c = params_.candidates;
   // The open free edges longer than the termination threshold, by cumulative length.
@@ -107,18 +113,61 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
   out.kept = candidates_.size();
   std::sort(candidates_.begin(), candidates_.end(),
             [](const Candidate& a, const Candidate& b) { return a.view.new_area_m2 > b.view.new_area_m2; });
+  // The refine_top best by coarse goodness are estimated again with
+  // refine_rays rays, and the best of those by refined goodness is chosen;
+  // if none of them still adds min_gain_m2, they are dropped and the next
+  // ones are taken. Without refinement, the best by coarse goodness.
+  const bool refine = c.refine_rays > 0 && c.refine_top > 0;
+  const std::size_t top = refine ? c.refine_top : 1;
+  length_.assign(candidates_.size(), -1.0);  // -1: not computed yet
+  dropped_.assign(candidates_.size(), 0);
+  std::size_t dropped_for_gain = 0;
   const Candidate* best = nullptr;
   double best_length = 0.0;
-  for (const Candidate& cand : candidates_) {
-    if (best != nullptr && cand.view.new_area_m2 <= out.score) break;
-    const double length = graph_.distance_to(cand.q);
-    if (length == FreeSpaceGraph::kUnreachable) continue;
-    const double goodness = cand.view.new_area_m2 * std::exp(-c.lambda_per_m * length);
-    scored_.push_back({cand.q, cand.view.new_area_m2, goodness});
-    if (best == nullptr || goodness > out.score) {
-      best = &cand;
-      best_length = length;
-      out.score = goodness;
+  ViewEstimate best_view;
+  while (best == nullptr) {
+    top_.clear();
+    for (std::size_t i = 0; i < candidates_.size(); ++i) {
+      if (dropped_[i] != 0) continue;
+      const Candidate& cand = candidates_[i];
+      // exp(-lambda L) <= 1: an area no larger than the top's last goodness cannot enter it.
+      if (top_.size() == top && cand.view.new_area_m2 <= top_.back().goodness) break;
+      if (length_[i] < 0.0) {
+        length_[i] = graph_.distance_to(cand.q);
+        if (length_[i] != FreeSpaceGraph::kUnreachable) {
+          scored_.push_back({cand.q, cand.view.new_area_m2, cand.view.new_area_m2 * std::exp(-c.lambda_per_m * length_[i])});
+        }
+      }
+      if (length_[i] == FreeSpaceGraph::kUnreachable) {
+        dropped_[i] = 1;
+        continue;
+      }
+      const Ranked r{cand.view.new_area_m2 * std::exp(-c.lambda_per_m * length_[i]), i};
+      top_.insert(std::upper_bound(top_.begin(), top_.end(), r,
+                                   [](const Ranked& x, const Ranked& y) { return x.goodness > y.goodness; }),
+                  r);
+      if (top_.size() > top) top_.pop_back();
+    }
+    if (top_.empty()) break;
+    for (const Ranked& r : top_) {
+      const Candidate& cand = candidates_[r.index];
+      ViewEstimate v = cand.view;
+      if (refine) {
+        v = refined_.evaluate(cand.q);
+        if (!(v.new_area_m2 >= c.min_gain_m2 && v.new_space_m > c.min_gain_m)) {
+          dropped_[r.index] = 1;
+          ++dropped_for_gain;
+          ++negligible;
+          continue;
+        }
+      }
+      const double goodness = v.new_area_m2 * std::exp(-c.lambda_per_m * length_[r.index]);
+      if (best == nullptr || goodness > out.score) {
+        best = &cand;
+        best_length = length_[r.index];
+        best_view = v;
+        out.score = goodness;
+      }
     }
   }
   if (best == nullptr) {
@@ -126,7 +175,7 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     // min_gain_m2: what is left open is not worth a view. Complete, with
     // every open edge closed for that reason. Not when some place would add
     // that much but could not be aligned there: that is no-candidate.
-    if (candidates_.empty() && negligible > 0 && unlocalised == 0) {
+    if (dropped_for_gain == candidates_.size() && negligible > 0 && unlocalised == 0) {
       std::size_t e = 0;
       for (const layout::LabelledRing& ring : region.rings) {
         for (std::size_t i = 0; i < ring.size(); ++i, ++e) {
@@ -142,8 +191,8 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
   }
   out.status = PlanStatus::kGoal;
   out.goal = best->q;
-  out.gain_m = best->view.new_space_m;
-  out.gain_m2 = best->view.new_area_m2;
+  out.gain_m = best_view.new_space_m;
+  out.gain_m2 = best_view.new_area_m2;
   out.path_length_m = best_length;
   out.path = graph_.path_to(best->q);
   return out;

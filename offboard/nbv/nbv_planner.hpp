@@ -28,13 +28,22 @@
 //      path length from the robot to q inside shrunk F (visibility graph +
 //      Dijkstra), so the robot does not go back and forth between regions
 //      of similar potential;
-//   5. returns the best q and its waypoint path.
+//   5. estimates the refine_top best by goodness again with refine_rays
+//      rays (the laser's 0.5 deg) and takes the best by that goodness,
+//      dropping those that no longer add min_gain_m2 (the next ones are
+//      taken then). The argmax over hundreds of coarse 5 deg estimates is
+//      biased: it picks the sample one of whose rays slipped through a
+//      crack in F's boundary and the walls out to R, a whole 5 deg sector
+//      that the crack's real width does not open (late in a building's run
+//      such views were chosen one after another, for a hundredth of their
+//      estimate); the finer fan measures the crack;
+//   6. returns the best q and its waypoint path.
 // Samples within revisit_radius_m of a past sensing position or of a goal
 // the robot failed to reach are dropped: a view from the same place adds
 // nothing, and a failed goal would be chosen again.
 // Candidates are scored in decreasing area, and scoring stops when an area
-// falls below the best goodness found (exp(-lambda L) <= 1), so the paths
-// of most candidates are never computed. The sampler is a Mersenne Twister
+// falls below the refine_top-th best goodness found (exp(-lambda L) <= 1),
+// so the paths of most candidates are never computed. The sampler is a Mersenne Twister
 // seeded once, so a run is deterministic for a seed.
 //
 // scored() keeps, for a monitor, the candidates of the last plan whose
@@ -45,9 +54,13 @@
 // O(E log E) for the indexes, the graph build (see FreeSpaceGraph), the
 // closer's decision (see FreeEdgeCloser),
 // samples * rays ray casts, at most 50 point-in-region tests per
-// near-frontier sample, and one distance query per candidate scored.
+// near-frontier sample, one distance query per candidate scored, and
+// refine_rays ray casts per refined candidate (refine_top per round; a
+// round drops them all or ends the choice).
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <random>
 #include <span>
 #include <vector>
@@ -91,10 +104,15 @@ class NbvPlanner {
     core::Vec2 q;
     ViewEstimate view;
   };
+  struct Ranked {
+    double goodness = 0.0;
+    std::size_t index = 0;  // into candidates_
+  };
 
   PlannerParams params_;
   std::mt19937_64 rng_;
   ViewEstimator estimator_;
+  ViewEstimator refined_;  // refine_rays rays, for the best candidates only
   FreeSpaceGraph graph_;
   FreeEdgeCloser closer_;
   std::vector<Candidate> candidates_;
@@ -102,6 +120,9 @@ class NbvPlanner {
   std::vector<core::Vec2> frontier_b_;
   std::vector<double> frontier_cum_;      // their cumulative length
   std::vector<ScoredCandidate> scored_;
+  std::vector<double> length_;        // per candidate: path length, -1 until computed
+  std::vector<std::uint8_t> dropped_;  // per candidate: unreachable, or refined below the gain threshold
+  std::vector<Ranked> top_;           // the best refine_top by coarse goodness
 };
 
 }  // namespace nbvscout::nbv

@@ -19,7 +19,7 @@ constexpr std::array<yaml_config::Choice, 3> kStrategies{{{"nbv", static_cast<in
 
 // planner.yaml; every key optional (the structs' initialisers are the
 // defaults); the ranges are validate()'s, after the read.
-constexpr std::array<yaml_config::Field<P>, 24> kFields{
+constexpr std::array<yaml_config::Field<P>, 27> kFields{
     field<&P::strategy>("strategy", "", kAny, "who picks the next position: nbv, nearest-frontier or explore-lite", kStrategies),
     field<&P::sensing, &PlannerSensing::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: not used (a view is 360 deg)"),
     field<&P::sensing, &PlannerSensing::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
@@ -30,6 +30,9 @@ constexpr std::array<yaml_config::Field<P>, 24> kFields{
     field<&P::candidates, &CandidateParams::rays>("candidates.rays", "", kAny, "rays of the new-space and overlap estimates"),
     field<&P::candidates, &CandidateParams::min_overlap_m>("candidates.min_overlap_m", "m", kAny, "visible solid edges needed for alignment"),
     field<&P::candidates, &CandidateParams::overlap_range_m>("candidates.overlap_range_m", "m", kAny, "known walls count for the overlap up to this range"),
+    field<&P::candidates, &CandidateParams::wall_gap_m>("candidates.wall_gap_m", "m", kAny, "gaps between fitted walls this narrow block the estimate's rays"),
+    field<&P::candidates, &CandidateParams::refine_rays>("candidates.refine_rays", "", kAny, "rays of the best candidates' second estimate (0: none)"),
+    field<&P::candidates, &CandidateParams::refine_top>("candidates.refine_top", "", kAny, "candidates estimated again before one is chosen"),
     field<&P::candidates, &CandidateParams::min_gain_m>("candidates.min_gain_m", "m", kAny, "new space a candidate must see"),
     field<&P::candidates, &CandidateParams::min_gain_m2>("candidates.min_gain_m2", "m^2", kAny,
                                                          "new area a candidate must see"),

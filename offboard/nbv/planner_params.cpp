@@ -21,6 +21,9 @@ std::string_view validate(const PlannerParams& p) noexcept {
   if (c.rays < 4 || c.rays > 3600) return "candidates.rays must be in 4..3600";
   if (!(c.min_overlap_m >= 0.0)) return "candidates.min_overlap_m must be >= 0 m";
   if (!(c.overlap_range_m >= 0.0 && c.overlap_range_m <= 1000.0)) return "candidates.overlap_range_m must be in [0, 1000] m";
+  if (!(c.wall_gap_m >= 0.0 && c.wall_gap_m <= 1.0)) return "candidates.wall_gap_m must be in [0, 1] m";
+  if (c.refine_rays != 0 && (c.refine_rays < 4 || c.refine_rays > 7200)) return "candidates.refine_rays must be 0 or in 4..7200";
+  if (c.refine_top > 1000) return "candidates.refine_top must be in 0..1000";
   if (!(c.min_gain_m >= 0.0)) return "candidates.min_gain_m must be >= 0 m";
   if (!(c.min_gain_m2 >= 0.0)) return "candidates.min_gain_m2 must be >= 0 m^2";
   if (!(c.lambda_per_m >= 0.0)) return "candidates.lambda_per_m must be >= 0 1/m";

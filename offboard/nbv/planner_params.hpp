@@ -27,6 +27,15 @@ struct CandidateParams {
   // the laser's physical range, to which the robot fits the polylines the
   // aligner matches (the LMS 2xx reaches 8.18 m in mm mode).
   double overlap_range_m = 8.0;
+  // Gaps between fitted walls narrower than this block the new-space
+  // estimate's rays (m): polylines end short of the corners they meet at.
+  double wall_gap_m = 0.2;
+  // The best `refine_top` candidates by goodness are estimated again with
+  // `refine_rays` rays before one is chosen (0: no refinement): the argmax
+  // over hundreds of coarse estimates picks the one whose few rays slipped
+  // through a crack most, and a finer fan measures how wide the crack is.
+  std::uint32_t refine_rays = 720;
+  std::uint32_t refine_top = 10;
   double min_gain_m = 0.5;
   double min_gain_m2 = 1.0;  // new area a candidate must see; none that passes the other filters does: complete
   double lambda_per_m = 0.1;

@@ -11,11 +11,13 @@ namespace nbvscout::nbv {
 
 using core::Vec2;
 
-ViewEstimator::ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m, double overlap_range_m)
+ViewEstimator::ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m, double overlap_range_m,
+                             double wall_gap_m)
     : sensing_(sensing),
       rays_(rays),
       min_gap_m_(min_gap_m),
       overlap_range_m_(std::max(sensing.max_range_m, overlap_range_m)),
+      wall_gap_m_(wall_gap_m),
       cos_eta_(std::cos(sensing.max_incidence_rad)) {}
 
 void ViewEstimator::build(const layout::SafeRegion& region, std::span<const std::uint8_t> closed,
@@ -23,8 +25,11 @@ void ViewEstimator::build(const layout::SafeRegion& region, std::span<const std:
   wall_a_.clear();
   wall_b_.clear();
   for (const layout::ModelSegment& w : walls) {
-    wall_a_.push_back(w.a);
-    wall_b_.push_back(w.b);
+    const double len = core::norm(w.b - w.a);
+    if (!(len > 0.0)) continue;
+    const core::Vec2 grow = (0.5 * wall_gap_m_ / len) * (w.b - w.a);
+    wall_a_.push_back(w.a - grow);
+    wall_b_.push_back(w.b + grow);
   }
   wall_grid_.build(wall_a_, wall_b_);
   a_.clear();
@@ -32,42 +37,20 @@ void ViewEstimator::build(const layout::SafeRegion& region, std::span<const std:
   solid_.clear();
   opaque_.clear();
   for (const layout::LabelledRing& ring : region.rings) {
-    const std::size_t base = a_.size();
-    const std::size_t n = ring.size();
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
       a_.push_back(layout::to_m(ring.path[i]));
       b_.push_back(layout::to_m(ring.next(i)));
       solid_.push_back(ring.labels[i] == layout::EdgeLabel::kSolid);
-      opaque_.push_back(solid_.back() || (a_.size() <= closed.size() && closed[a_.size() - 1] != 0));
-    }
-    // Chains of free edges no longer than min_gap_m are closed for the estimate.
-    std::size_t first = 0;
-    while (first < n && ring.labels[first] == layout::EdgeLabel::kFree) ++first;
-    if (first == n) continue;
-    std::size_t k = 0;
-    while (k < n) {
-      const std::size_t i0 = (first + k) % n;
-      if (ring.labels[i0] == layout::EdgeLabel::kSolid) {
-        ++k;
-        continue;
-      }
-      double length = 0.0;
-      std::size_t m = k;
-      while (m < n && ring.labels[(first + m) % n] == layout::EdgeLabel::kFree) {
-        const std::size_t i = base + (first + m) % n;
-        length += core::norm(b_[i] - a_[i]);
-        ++m;
-      }
-      if (length <= min_gap_m_) {
-        for (std::size_t j = k; j < m; ++j) opaque_[base + (first + j) % n] = true;
-      }
-      k = m;
+      // A free edge no longer than min_gap_m is what the termination test
+      // leaves open: no gain is counted behind it.
+      opaque_.push_back(solid_.back() || (a_.size() <= closed.size() && closed[a_.size() - 1] != 0) ||
+                        core::norm(b_.back() - a_.back()) <= min_gap_m_);
     }
   }
   grid_.build(a_, b_);
 }
 
-double ViewEstimator::wall_overlap(core::Vec2 q, core::Vec2 d, double dtheta) {
+ViewEstimator::WallHit ViewEstimator::first_wall(core::Vec2 q, core::Vec2 d, double dtheta) {
   double best = INFINITY;
   std::size_t hit = 0;
   wall_grid_.walk(
@@ -80,12 +63,12 @@ double ViewEstimator::wall_overlap(core::Vec2 q, core::Vec2 d, double dtheta) {
         }
       },
       [&](double t_exit) { return best <= t_exit * overlap_range_m_; });
-  if (!(best < INFINITY) || best < sensing_.min_range_m) return 0.0;
+  if (!(best < INFINITY) || best < sensing_.min_range_m) return {best, 0.0};
   const core::Vec2 e = wall_b_[hit] - wall_a_[hit];
   const double len = core::norm(e);
   const bool front = core::cross(e, q - wall_a_[hit]) > 0.0;
   const double cos_inc = len > 0.0 ? std::abs(core::cross(e, d)) / len : 0.0;
-  return front && cos_inc >= cos_eta_ && cos_inc > 0.0 ? best * dtheta / cos_inc : 0.0;
+  return {best, front && cos_inc >= cos_eta_ && cos_inc > 0.0 ? best * dtheta / cos_inc : 0.0};
 }
 
 ViewEstimate ViewEstimator::evaluate(core::Vec2 q) {
@@ -96,20 +79,27 @@ ViewEstimate ViewEstimator::evaluate(core::Vec2 q) {
   for (std::size_t k = 0; k < rays_; ++k) {
     const core::Vec2 d = core::polar(1.0, dtheta * static_cast<double>(k));
     const bool walls = !wall_a_.empty();
-    if (walls) out.overlap_m += wall_overlap(q, d, dtheta);
-    const core::Vec2 end = q + r_max * d;
+    // The ray ends at R, or at the first wall the views fitted if nearer.
+    double r_end = r_max;
+    if (walls) {
+      const WallHit w = first_wall(q, d, dtheta);
+      out.overlap_m += w.overlap_m;
+      r_end = std::min(r_end, w.t);
+      if (r_end <= r_min) continue;  // a wall within r: this ray sees nothing new
+    }
+    const core::Vec2 end = q + r_end * d;
     crossings_.clear();
     double first_opaque = INFINITY;
     grid_.walk(
         q, end,
         [&](std::size_t i) {
           const auto c = core::line_crossing(q, d, a_[i], b_[i]);
-          if (c && c->t > 0.0 && c->t <= r_max && c->s >= 0.0 && c->s < 1.0) {
+          if (c && c->t > 0.0 && c->t <= r_end && c->s >= 0.0 && c->s < 1.0) {
             crossings_.push_back({c->t, i});
             if (opaque_[i]) first_opaque = std::min(first_opaque, c->t);
           }
         },
-        [&](double t_exit) { return first_opaque <= t_exit * r_max; });
+        [&](double t_exit) { return first_opaque <= t_exit * r_end; });
     std::sort(crossings_.begin(), crossings_.end(), [](const Crossing& x, const Crossing& y) { return x.t < y.t; });
     // The part [t0, t1] of the ray outside F: its length, and its sector's area.
     const auto add = [&](double t0, double t1) {
@@ -138,7 +128,7 @@ ViewEstimate ViewEstimator::evaluate(core::Vec2 q) {
       }
       inside = !inside;
     }
-    if (!blocked && !inside) add(std::max(last, r_min), r_max);
+    if (!blocked && !inside) add(std::max(last, r_min), r_end);
   }
   return out;
 }

@@ -7,6 +7,15 @@
 //     ray's sector (width 2 pi / rays) over those parts, dtheta / 2 *
 //     (t1^2 - t0^2): the unexplored area q may see through F's free edges,
 //     which is what coverage counts (far space weighs more than near);
+//     With the merged views' polylines (below), each ray is also cut at
+//     the first of them it meets, on either side and at any incidence: a
+//     wall the robot has already fitted hides what lies behind it, so a
+//     free edge left along a wall seen too obliquely to be solid (a sliver
+//     between F and that wall) promises no new space behind the wall. Each
+//     polyline segment grows by half a gap threshold at both ends: where
+//     walls meet at a corner their fitted ends fall a few centimetres short
+//     of it, and a ray through that crack would count the whole sector out
+//     to R outside the building;
 //   * overlap: the length of known walls seen from q, estimated from the
 //     same rays: a ray whose first wall hit lies in [r, overlap range], on
 //     the wall's front side, at incidence <= eta, adds the wall length it
@@ -17,12 +26,14 @@
 //     that range (candidates.overlap_range_m, at least R), so a position in
 //     a room wider than 2R, whose walls F has not reached, still counts the
 //     walls its laser will see. Without them, F's solid edges within R.
-// A chain of consecutive free edges no longer than a gap threshold (the
-// termination test's) blocks rays like a solid edge: the layout leaves such
-// slits between walls that are seen from both sides, and counting the space
-// behind them as new made the robot circle around them. So does a free edge
-// closed as unobservable (FreeEdgeCloser): what lies behind it will not be
-// sensed, so it is no gain.
+// A free edge no longer than a gap threshold (the termination test's)
+// blocks rays like a solid edge: the run ends with such edges open, so what
+// lies behind them is no gain. They are the slits the layout leaves between
+// walls seen from both sides (counting the space behind them made the robot
+// circle around them), and the corners that views cut short, through which
+// a single ray could reach R outside the building and weigh more than the
+// rest of a late view. So does a free edge closed as unobservable
+// (FreeEdgeCloser): what lies behind it will not be sensed.
 // F's edges (metres, free space on their left, labelled solid or free) sit
 // in a uniform grid (layout::SegmentGrid); each ray walks the cells it passes through
 // and stops after the cell holding its first solid (or closed) hit.
@@ -52,10 +63,12 @@ struct ViewEstimate {
 
 class ViewEstimator {
  public:
-  // Chains of consecutive free edges no longer than `min_gap_m` count as
-  // solid for the new-space estimate (not for the overlap). Walls count for
-  // the overlap up to max(R, overlap_range_m).
-  ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m = 0.0, double overlap_range_m = 0.0);
+  // Free edges no longer than `min_gap_m` count as solid for the new-space
+  // estimate (not for the overlap). Walls count for
+  // the overlap up to max(R, overlap_range_m); each grows by wall_gap_m / 2
+  // at both ends, so that gaps between walls narrower than wall_gap_m block.
+  ViewEstimator(const PlannerSensing& sensing, std::size_t rays, double min_gap_m = 0.0, double overlap_range_m = 0.0,
+                double wall_gap_m = 0.0);
 
   // `closed`: empty, or one flag per edge of F (rings in order), 1 for a
   // free edge closed as unobservable. `walls`: the merged views' polylines
@@ -71,18 +84,24 @@ class ViewEstimator {
     std::size_t edge = 0;
   };
 
-  // Overlap along direction d from the walls: the first wall hit, if it counts.
-  [[nodiscard]] double wall_overlap(core::Vec2 q, core::Vec2 d, double dtheta);
+  // Along direction d from q: the first wall hit within the overlap range
+  // (infinity if none), and the overlap it stands for, if it counts.
+  struct WallHit {
+    double t = 0.0;
+    double overlap_m = 0.0;
+  };
+  [[nodiscard]] WallHit first_wall(core::Vec2 q, core::Vec2 d, double dtheta);
 
   PlannerSensing sensing_;
   std::size_t rays_;
   double min_gap_m_;
   double overlap_range_m_;
+  double wall_gap_m_;
   double cos_eta_;
   std::vector<core::Vec2> a_;
   std::vector<core::Vec2> b_;
   std::vector<bool> solid_;
-  std::vector<bool> opaque_;  // solid, or part of a free chain no longer than min_gap_m
+  std::vector<bool> opaque_;  // solid, closed, or a free edge no longer than min_gap_m
   layout::SegmentGrid grid_{kGridOptions};
   std::vector<Crossing> crossings_;
   std::vector<core::Vec2> wall_a_;

@@ -1,5 +1,6 @@
 // The waypoints of a link::Command as the base's path: the wire's
-// waypoints (odometry frame, metres) as base::Waypoint, for the path
+// waypoints (odometry frame, metres, with each segment's speed) as
+// base::Waypoint, for the path
 // follower and for the protective stop's release test. A command of any
 // other kind has none. Used by the onboard loop and by the exploration
 // benchmark's simulated robot, which runs the same onboard logic.
@@ -24,7 +25,7 @@ using CommandPath = std::array<base::Waypoint, link::kMaxWaypoints>;
 [[nodiscard]] inline std::span<const base::Waypoint> command_path(const link::Command& c, CommandPath& out) noexcept {
   if (c.kind != link::CommandKind::kWaypointPath) return {};
   const std::size_t n = std::min<std::size_t>(c.waypoint_count, out.size());
-  for (std::size_t i = 0; i < n; ++i) out[i] = base::Waypoint{c.waypoints[i].x_m, c.waypoints[i].y_m};
+  for (std::size_t i = 0; i < n; ++i) out[i] = base::Waypoint{c.waypoints[i].x_m, c.waypoints[i].y_m, c.waypoints[i].speed_m_s};
   return {out.data(), n};
 }
 

@@ -120,7 +120,10 @@ Twist2D PathFollower::update(const core::Pose2& pose) noexcept {
         phase_ = Phase::kRotating;
         return {};
       }
-      const double v = std::min(config_.cruise_speed_mps, std::sqrt(2.0 * profile_accel_ * along_left));
+      const double cruise = goal.speed_mps > 0.0 && std::isfinite(goal.speed_mps)
+                                ? std::min(goal.speed_mps, config_.cruise_speed_mps)
+                                : config_.cruise_speed_mps;
+      const double v = std::min(cruise, std::sqrt(2.0 * profile_accel_ * along_left));
       const double w = config_.heading_gain_per_s * heading_error - config_.cross_track_gain_per_m2 * cross * v;
       return {v, w};
     }

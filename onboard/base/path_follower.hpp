@@ -9,8 +9,10 @@
 // bearing is below heading_tolerance, then drive along the segment from the
 // previous waypoint with
 //   v = min(cruise, sqrt(2 * a * d)),   w = k_h * heading_error - k_c * cross_track
-// (d the distance left along the segment, a 80 % of the limiter's
-// acceleration, so the stop needs no more braking than the limiter allows).
+// (cruise the waypoint's speed, capped by the configured cruise speed, or
+// that speed when the waypoint gives none; d the distance left along the
+// segment; a 80 % of the limiter's acceleration, so the stop needs no more
+// braking than the limiter allows).
 // A heading error above realign_threshold interrupts the segment for a new
 // rotation. A rotation commands w = sign(e) * min(rotate_speed,
 // sqrt(alpha * |e|)) on the continuous (unwrapped) heading error e, so
@@ -36,6 +38,9 @@ namespace nbvscout::base {
 struct Waypoint {
   double x = 0.0;  // m, odometry frame
   double y = 0.0;  // m
+  // m/s: the planner's cruise speed on the segment ending here, capped by
+  // the follower's cruise_speed_mps; 0 (or not finite): that cap.
+  double speed_mps = 0.0;
 };
 
 class PathFollower {

@@ -76,6 +76,22 @@ TEST(ViewEstimator, ShortFreeGapsBlockLikeWalls) {
   EXPECT_NEAR(v.overlap_m, 3.0 * std::numbers::pi / 2.0, 1e-9);  // the three walls; a closed gap is no wall
 }
 
+TEST(ViewEstimator, ShortFreeEdgesBlockEvenInALongerChain) {
+  // A corner the views cut short: two free edges of 0.39 m each (0.78 m in
+  // all) bulge out of the square's right wall at y in [0.4, 1]. Each is
+  // shorter than the termination test's 0.5 m, so the run may end with them
+  // open: the 0 deg ray from (0, 0.55), which leaves F through the first at
+  // x = 1.125, counts nothing behind it.
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{1, -1}, {1, 0.4}, {1.25, 0.7}, {1, 1}, {-1, 1}, {-1, -1}}, {S, F, F, S, S, S}));
+  ViewEstimator open(sensing(0.0, 3.0, 85.0), 4, 0.0);
+  open.build(f);
+  EXPECT_NEAR(open.evaluate({0.0, 0.55}).new_space_m, 3.0 - 1.125, 1e-9);
+  ViewEstimator closed(sensing(0.0, 3.0, 85.0), 4, 0.5);
+  closed.build(f);
+  EXPECT_NEAR(closed.evaluate({0.0, 0.55}).new_space_m, 0.0, 1e-12);
+}
+
 TEST(ViewEstimator, OverlapIsVisibleSolidLengthUnderEta) {
   // One solid wall x = 1 from y = -1 to 1, seen from the origin. With
   // 4 rays only the head-on one hits: d * dtheta = pi / 2.
@@ -94,6 +110,30 @@ TEST(ViewEstimator, OverlapIsVisibleSolidLengthUnderEta) {
   ViewEstimator short_range(sensing(0.0, 0.9, 85.0), 3600);
   short_range.build(square(1.0, S, F, F, F));
   EXPECT_NEAR(short_range.evaluate({0.0, 0.0}).overlap_m, 0.0, 1e-12);
+}
+
+TEST(ViewEstimator, AFittedWallBehindAFreeEdgeHidesWhatLiesBehindIt) {
+  // The 2 m square, its right edge free and the others solid; R = 3 m. The
+  // rays through the free edge (within 45 deg of +x) see the wedge beyond
+  // x = 1: 3600 rays approximate its area within R.
+  const layout::SafeRegion f = square(1.0, F, S, S, S);
+  ViewEstimator open(sensing(0.0, 3.0, 85.0), 3600, 0.0, 8.0);
+  open.build(f);
+  const double wedge = open.evaluate({0.0, 0.0}).new_area_m2;
+  EXPECT_NEAR(wedge, 0.5 * (std::numbers::pi / 2.0) * 9.0 - 1.0, 0.02);  // quarter disc of R less the triangle inside F
+  // A wall fitted 0.2 m behind the free edge, seen too obliquely to be solid
+  // in F: only the strip x in [1, 1.2] of the wedge is new, a trapezoid of
+  // 0.2 * (2 + 2.4) / 2 m^2; its back face does the same.
+  const std::vector<layout::ModelSegment> wall{{.a = {1.2, -2.0}, .b = {1.2, 2.0}}};
+  open.build(f, {}, wall);
+  EXPECT_NEAR(open.evaluate({0.0, 0.0}).new_area_m2, 0.44, 0.01);
+  const std::vector<layout::ModelSegment> back{{.a = {1.2, 2.0}, .b = {1.2, -2.0}}};
+  open.build(f, {}, back);
+  EXPECT_NEAR(open.evaluate({0.0, 0.0}).new_area_m2, 0.44, 0.01);
+  // Beyond R the wall changes nothing.
+  const std::vector<layout::ModelSegment> far{{.a = {5.0, -6.0}, .b = {5.0, 6.0}}};
+  open.build(f, {}, far);
+  EXPECT_NEAR(open.evaluate({0.0, 0.0}).new_area_m2, wedge, 1e-9);
 }
 
 TEST(ViewEstimator, OverlapCountsTheViewsPolylinesUpToTheLasersRange) {

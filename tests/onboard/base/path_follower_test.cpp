@@ -81,6 +81,32 @@ TEST(PathFollower, RotationsBeyondHalfATurn) {
   EXPECT_NEAR(u.pose.x, 0.0, 1e-9);
 }
 
+TEST(PathFollower, CruisesAtEachSegmentsSpeedCappedByTheConfiguredCruise) {
+  BaseConfig c;
+  c.follower.cruise_speed_mps = 0.4;
+  PathFollower f;
+  f.configure(c);
+  // Two 3 m segments along x: the first asks 0.2 m/s, the second 0.9 m/s
+  // (above the cap: 0.4); the speed in the middle of each is that cruise.
+  const std::vector<Waypoint> path{{3.0, 0.0, 0.2}, {6.0, 0.0, 0.9}};
+  core::Pose2 pose{0.0, 0.0, 0.0};
+  ASSERT_EQ(f.follow(path, std::nullopt, pose), PathFollower::LoadResult::kOk);
+  (void)f.update(pose);  // aligned: the first update starts the segment
+  pose.x = 1.5;
+  EXPECT_NEAR(f.update(pose).v, 0.2, 1e-9);
+  pose.x = 3.0;
+  (void)f.update(pose);  // the first waypoint reached
+  (void)f.update(pose);
+  pose.x = 4.5;
+  EXPECT_NEAR(f.update(pose).v, 0.4, 1e-9);
+  // No speed on the waypoint: the configured cruise.
+  const std::vector<Waypoint> plain{{9.0, 0.0}};
+  ASSERT_EQ(f.follow(plain, std::nullopt, pose), PathFollower::LoadResult::kOk);
+  (void)f.update(pose);
+  pose.x = 6.0;
+  EXPECT_NEAR(f.update(pose).v, 0.4, 1e-9);
+}
+
 TEST(PathFollower, RefusesBadPaths) {
   const BaseConfig c;
   PathFollower f;
