@@ -39,8 +39,8 @@ control:
   command_timeout_s: 0.5    # no motion command or keep-alive for this long: controlled stop
   nodata_periods: 5         # loop periods without process data from a drive: controlled stop
 follower:
-  cruise_speed_mps: 0.3
-  rotate_speed_radps: 1.0
+  cruise_speed_mps: 0.5     # m/s: the cap on each waypoint's speed (the planner sends its own, the link clamps it)
+  rotate_speed_radps: 1.5   # rad/s: rotations in place (the view's four quarter turns)
   position_tolerance_m: 0.01
   heading_tolerance_rad: 0.01
   heading_gain_per_s: 3.0

@@ -23,9 +23,9 @@ link:
   resend_ring_models: 1024
   resend_ring_bytes: 1048576
 limits:                       # every received command is clamped to these
-  max_speed_m_s: 0.4
+  max_speed_m_s: 0.5
   max_accel_m_s2: 0.5
-  max_turn_rate_rad_s: 1.0
+  max_turn_rate_rad_s: 1.5
   max_turn_accel_rad_s2: 1.5
   max_rotate_angle_rad: 6.283185307179586
   max_batch: 100              # scans per batch request

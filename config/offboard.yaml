@@ -14,8 +14,6 @@ layout:
   file: layout.yaml            # alignment, merging, termination; sensing: is config/sensing.yaml (each LocalModel brings its own r, R, eta too)
 planner:
   file: planner.yaml           # the NBV planner: samples, gain, path, termination
-  path:
-    clearance_m: 0.2           # paths keep radius + 0.1 m from F: misaligned views push F's walls outwards
   exploration:
     max_views: 40              # 360 deg views before the run gives up (--max-views overrides)
 explorer:                      # offboard/explorer/explorer_params.hpp

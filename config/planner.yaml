@@ -27,7 +27,7 @@ candidates:
 path:
   robot_radius_m:               # F is shrunk by this for the robot's centre
     file: robot_geometry.yaml#radius_m
-  clearance_m: 0.1              # samples and graph vertices keep this much more from F's boundary (paths half of it)
+  clearance_m: 0.1              # samples and graph vertices keep this much more from F's boundary (paths half of it); nbvscout-nbv and the benchmark alike (0.2 closed 0.8 m doors to the goal region: 3 of 8 office runs complete, against 6 of 8)
   simplify_m: 0.02              # shrunk F's vertices closer than this to a chord are dropped
 
 termination:

@@ -21,8 +21,8 @@ struct DriveConfig {
 };
 
 struct FollowerConfig {
-  double cruise_speed_mps = 0.3;        // straight-segment speed
-  double rotate_speed_radps = 1.0;      // in-place rotation speed
+  double cruise_speed_mps = 0.5;        // straight-segment speed (the cap on each waypoint's speed)
+  double rotate_speed_radps = 1.5;      // in-place rotation speed
   double position_tolerance_m = 0.01;   // a waypoint is reached within this distance along the segment
   double heading_tolerance_rad = 0.01;  // a rotation is done within this angle
   double heading_gain_per_s = 3.0;      // rad/s of correction per rad of heading error while driving

@@ -3,7 +3,7 @@
 // once hardware in the loop (nbvscout-sim, nbvscout-onboard and
 // nbvscout-nbv as real processes, in real time) and once by
 // nbvscout-bench-explore's simulated robot in fast simulated time, both
-// with nbvscout-nbv's planner settings (offboard.yaml's clearance 0.2 m).
+// with nbvscout-nbv's planner settings (config/planner.yaml).
 // Both choose their sensing positions with the same ExplorationSession on
 // layouts built from the same onboard fitter's polylines, so the first
 // three sensing positions (the power-on pose and the first two planned
@@ -80,15 +80,15 @@ std::vector<double> distances(const std::string& strategy) {
     return {};
   }
 
-  // The benchmark with nbvscout-nbv's planner section (planner.yaml with
-  // offboard.yaml's override, as the rig writes it) and the simulator's
-  // world (sim.yaml is world.yaml plus the emulators), noise-free alike.
+  // The benchmark with nbvscout-nbv's planner section (planner.yaml, as the
+  // rig writes it) and the simulator's world (sim.yaml is world.yaml plus
+  // the emulators), noise-free alike.
   const std::string tag = std::to_string(::getpid());
   const fs::path planner = fs::temp_directory_path() / ("nbvscout-agreement-planner-" + tag + ".yaml");
   const fs::path world = fs::temp_directory_path() / ("nbvscout-agreement-world-" + tag + ".yaml");
   {
     std::ofstream f(planner);
-    f << "file: " << kSrc << "/config/planner.yaml\npath:\n  clearance_m: 0.2\n";
+    f << "file: " << kSrc << "/config/planner.yaml\n";
     std::ofstream w(world);
     w << "file: " << kSrc << "/config/world.yaml\n" << kQuiet;
   }

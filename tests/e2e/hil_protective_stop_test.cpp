@@ -42,7 +42,7 @@ link::Command path_to(double x, double y) {
   link::Command c;
   c.kind = link::CommandKind::kWaypointPath;
   c.waypoint_count = 1;
-  c.waypoints[0] = link::Waypoint{x, y, 0.3};
+  c.waypoints[0] = link::Waypoint{x, y, 0.5};
   return c;
 }
 

@@ -98,7 +98,7 @@ TEST(LinkConfig, TheShippedFileLoads) {
   EXPECT_EQ(c->ring_models, 1024U);
   EXPECT_EQ(c->key_file, fs::path("/etc/nbvscout/link.key"));
   EXPECT_DOUBLE_EQ(link::to_seconds(c->client.rx_timeout), 3.0);
-  EXPECT_DOUBLE_EQ(c->client.limits.max_speed_m_s, 0.4);
+  EXPECT_DOUBLE_EQ(c->client.limits.max_speed_m_s, 0.5);
   EXPECT_EQ(c->client.limits.max_averaging, 250);
   EXPECT_DOUBLE_EQ(link::to_seconds(c->server.rx_timeout), 3.0);
   link::ResendRingStorage<4, 8192> s;
@@ -123,7 +123,7 @@ TEST(LinkConfig, ErrorsNameTheKey) {
   EXPECT_NE(error.find("link.rx_timeout_s"), std::string::npos) << error;
   EXPECT_FALSE(link::load_link_config(replaced("status_period_s: 0.5", "status_period_s: 4.0"), error));
   EXPECT_NE(error.find("status_period_s"), std::string::npos) << error;
-  EXPECT_FALSE(link::load_link_config(replaced("max_speed_m_s: 0.4", "max_speed_m_s: -1"), error));
+  EXPECT_FALSE(link::load_link_config(replaced("max_speed_m_s: 0.5", "max_speed_m_s: -1"), error));
   EXPECT_NE(error.find("max_speed_m_s"), std::string::npos) << error;
   EXPECT_FALSE(link::load_link_config(replaced("resend_ring_models: 1024", "resend_ring_models: 100000"), error));
   EXPECT_NE(error.find("resend_ring_models"), std::string::npos) << error;

@@ -42,7 +42,8 @@ TEST_F(NbvProgramPrintConfig, PrintsEveryValueWithItsUnitAndFileAndOpensNothing)
             std::string::npos)
       << out;
   EXPECT_NE(out.find("planner.sensing.max_range_m = 8 m   (" + sensing + ")"), std::string::npos) << out;
-  EXPECT_NE(out.find("planner.path.clearance_m = 0.2 m   (" + offboard + ")"), std::string::npos) << out;
+  EXPECT_NE(out.find("planner.path.clearance_m = 0.1 m   (" + (kConfig / "planner.yaml").string() + ")"), std::string::npos)
+      << out;
   EXPECT_NE(out.find("planner.strategy = nbv   (" + (kConfig / "planner.yaml").string() + ")"), std::string::npos) << out;
   EXPECT_NE(out.find("planner.path.robot_radius_m = 0.25 m   (" + (kConfig / "robot_geometry.yaml").string() + ")"),
             std::string::npos)

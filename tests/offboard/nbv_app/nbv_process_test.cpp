@@ -59,7 +59,7 @@ class NbvProcessTest : public ::testing::Test {
     off << "link:\n  file: " << kSrc << "/config/link.yaml\n  link:\n    listen_host: 127.0.0.1\n    key_file: "
         << (dir_ / "link.key").string() << "\n"
         << "layout:\n  file: " << kSrc << "/config/layout.yaml\n"
-        << "planner:\n  file: " << kSrc << "/config/planner.yaml\n  path:\n    clearance_m: 0.2\n"
+        << "planner:\n  file: " << kSrc << "/config/planner.yaml\n"
         << "explorer:\n  goal_timeout_s: 40.0\n"
         << "journal:\n  path: " << (dir_ / "journal").string() << "\n"
         << "output:\n  dir: " << (dir_ / "out").string() << "\n"

@@ -205,8 +205,8 @@ TEST_F(RobotYaml, TheSectionsMustAgree) {
   EXPECT_EQ(load("", "", "  limits:\n    motion_timeout_s: 2.0\n", ""),
             "base.control.command_timeout_s: must equal link limits.motion_timeout_s (2 s): both are the motion "
             "watchdog, got 1");
-  EXPECT_EQ(load("", "  follower:\n    cruise_speed_mps: 0.45\n", "", ""),
-            "base.follower.cruise_speed_mps: must not exceed link limits.max_speed_m_s (0.4 m/s), got 0.45");
+  EXPECT_EQ(load("", "  follower:\n    cruise_speed_mps: 0.55\n", "", ""),
+            "base.follower.cruise_speed_mps: must not exceed link limits.max_speed_m_s (0.5 m/s), got 0.55");
   EXPECT_EQ(load("", "", "  link:\n    server_host: base.local\n", ""),
             "link.link.server_host: must be a numeric IPv4 or IPv6 address (no DNS on the robot), got 'base.local'");
   EXPECT_EQ(load("  server:\n    mode: batch:40\n", "", "", ""), "sick.server.mode: batch:N takes 1..16 scans, got 40");
