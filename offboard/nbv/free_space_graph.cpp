@@ -98,9 +98,45 @@ ClipperLib::Paths keep_off(const ClipperLib::Paths& free, const ClipperLib::Path
 
 }  // namespace
 
-void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start) {
+void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
+                           std::span<const layout::ModelSegment> walls) {
   start_ = start;
-  const ClipperLib::Paths chains = solid_chains(region);
+  ClipperLib::Paths chains = solid_chains(region);
+  if (!walls.empty()) {
+    // Only the polylines that stand off F's boundary and inside F can leak:
+    // most lie on the boundary (they bound their own view's f) or beyond it.
+    ea_.clear();
+    eb_.clear();
+    for (const layout::LabelledRing& ring : region.rings) {
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        ea_.push_back(layout::to_m(ring.path[i]));
+        eb_.push_back(layout::to_m(ring.next(i)));
+      }
+    }
+    edge_grid_.build(ea_, eb_);
+    constexpr double kOnBoundaryM = 0.02;
+    const Vec2 pad{kOnBoundaryM, kOnBoundaryM};
+    const auto on_boundary = [&](Vec2 p) {
+      bool near = false;
+      edge_grid_.query(p - pad, p + pad, [&](std::size_t i) {
+        const Vec2 e = eb_[i] - ea_[i];
+        const double t = std::clamp(core::dot(p - ea_[i], e) / std::max(core::dot(e, e), 1e-12), 0.0, 1.0);
+        if (core::norm(p - (ea_[i] + t * e)) <= kOnBoundaryM) near = true;
+      });
+      return near;
+    };
+    for (const layout::ModelSegment& w : walls) {
+      bool leaks_here = false;
+      for (const double f : {0.25, 0.5, 0.75}) {
+        const Vec2 p = w.a + f * (w.b - w.a);
+        if (!on_boundary(p) && region.contains(p)) {
+          leaks_here = true;
+          break;
+        }
+      }
+      if (leaks_here) chains.push_back({layout::to_mm(w.a), layout::to_mm(w.b)});
+    }
+  }
   const ClipperLib::Paths leaked = leaks(region, chains);
   const double walls_m = params_.robot_radius_m + 0.5 * params_.clearance_m;
   const double nodes_m = params_.robot_radius_m + params_.clearance_m;

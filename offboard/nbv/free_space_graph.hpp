@@ -4,11 +4,14 @@
 //     (SafeRegion::shrunk, Clipper's offset in integer mm); the half
 //     clearance absorbs the layout's fitting and alignment errors. Where
 //     misaligned views let F leak through a thin wall, a solid edge lies
-//     inside F rather than on its boundary: those parts of F's solid chains
-//     (Clipper's open-path intersection with F shrunk by 1 cm) get a band of
-//     the same width cut out (Clipper's open-path offset), so that the robot
-//     still keeps off every wall it has seen. A straight move is safe when
-//     it crosses no edge of this region.
+//     inside F rather than on its boundary, or no edge is left there at all
+//     (the two rooms' f overlap across the wall, and the union drops both
+//     faces): those parts of F's solid chains and of the views' fitted
+//     polylines (Clipper's open-path intersection with F shrunk by 1 cm) get
+//     a band of the same width cut out (Clipper's open-path offset), so that
+//     the robot still keeps off every wall it has seen, and no path or goal
+//     lies through one. A straight move is safe when it crosses no edge of
+//     this region.
 //   * Nodes: the walls' region shrunk by the other half clearance (eroding
 //     by a then b is eroding by a + b), simplified (Clipper's CleanPolygons
 //     to simplify_m). Candidate goals are drawn in it, and its reflex
@@ -41,6 +44,7 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -58,7 +62,9 @@ class FreeSpaceGraph {
   explicit FreeSpaceGraph(const PathParams& params) : params_(params) {}
 
   // Builds the regions and the graph, and runs Dijkstra from `start`.
-  void build(const layout::SafeRegion& region, core::Vec2 start);
+  // `walls`: the views' fitted polylines in F's frame (NbvPlanner::walls),
+  // or empty; their parts deep inside F are kept off as F's solid edges are.
+  void build(const layout::SafeRegion& region, core::Vec2 start, std::span<const layout::ModelSegment> walls = {});
 
   [[nodiscard]] bool empty() const noexcept { return nodes_region_.empty(); }
   // q strictly inside the walls' region (the robot's centre may be there).
@@ -105,6 +111,9 @@ class FreeSpaceGraph {
   std::vector<core::Vec2> sa_;  // F's solid edges
   std::vector<core::Vec2> sb_;
   layout::SegmentGrid solid_grid_{kGridOptions};
+  std::vector<core::Vec2> ea_;  // every edge of F, to find the polylines off its boundary
+  std::vector<core::Vec2> eb_;
+  layout::SegmentGrid edge_grid_{kGridOptions};
   std::vector<core::Vec2> nodes_;  // nodes_[0] is the start
   std::vector<core::Vec2> tangent_u_;  // each reflex node's neighbours on its ring
   std::vector<core::Vec2> tangent_w_;

@@ -312,6 +312,39 @@ bool crosses_solid(const layout::SafeRegion& f, core::Vec2 a, core::Vec2 b) {
   return false;
 }
 
+TEST(FreeSpaceGraph, AFittedWallInsideFIsKeptOffLikeAnEdge) {
+  // Two 4 m rooms side by side, x in [0, 4] and [4, 8], whose f overlapped
+  // across the wall x = 4 between them (misaligned views): F is one 8 x 4 m
+  // rectangle. The views fitted the wall's faces, x = 3.95 for y in [0, 3]
+  // and x = 4.05 for y in [0, 3] (a 1 m door at the top, y in [3, 4]).
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{0, 0}, {8, 0}, {8, 4}, {0, 4}}, {S, S, S, S}));
+  const std::vector<layout::ModelSegment> walls{{.a = {3.95, 0.0}, .b = {3.95, 3.0}},
+                                                {.a = {4.05, 3.0}, .b = {4.05, 0.0}}};
+  PathParams params;
+  const core::Vec2 start{2.0, 1.0};
+  const core::Vec2 goal{6.0, 1.0};
+  FreeSpaceGraph blind(params);
+  blind.build(f, start);
+  EXPECT_NEAR(blind.distance_to(goal), 4.0, 1e-6);  // straight through the wall
+  FreeSpaceGraph g(params);
+  g.build(f, start, walls);
+  EXPECT_FALSE(g.visible(start, goal));
+  EXPECT_FALSE(g.safe({4.0, 1.0}));
+  // Through the door: up to y = 3 + the wall's band, across, and down.
+  const double band = params.robot_radius_m + 0.5 * params.clearance_m;
+  EXPECT_GT(g.distance_to(goal), 2.0 * (3.0 + band - 1.0));
+  EXPECT_LT(g.distance_to(goal), 2.0 * std::hypot(2.0, 3.0 + band + params.clearance_m));
+  const std::vector<core::Vec2> path = g.path_to(goal);
+  ASSERT_GE(path.size(), 3U);
+  for (const core::Vec2& p : path) EXPECT_TRUE(p.x < 3.95 - band + 1e-3 || p.x > 4.05 + band - 1e-3 || p.y > 3.0);
+  // A polyline on F's boundary (the outer wall, fitted 1 cm inside) changes nothing.
+  FreeSpaceGraph outer(params);
+  const std::vector<layout::ModelSegment> boundary{{.a = {0.0, 0.01}, .b = {8.0, 0.01}}};
+  outer.build(f, start, boundary);
+  EXPECT_NEAR(outer.distance_to(goal), 4.0, 1e-6);
+}
+
 TEST(FreeSpaceGraph, FirstMoveFromAStartTooNearAWallIsChecked) {
   // Room [0, 4]^2 and, 0.1 m beyond its top wall, a 0.4 m pocket [0, 4] x [4.1, 4.5]
   // (narrower than the robot: no goal region), both walled all round.
