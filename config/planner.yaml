@@ -21,7 +21,7 @@ candidates:
   refine_top: 10                # ... this many, by goodness, before one is chosen: a coarse ray through a crack no longer wins
   min_gain_m: 0.5               # a candidate must see at least this much new space (sum of ray lengths)
   min_gain_m2: 1.0              # ... and this much new area (m^2); when every view that passes the other filters adds less, the free edges left close as negligible-gain
-  lambda_per_m: 0.1             # goodness = gain * exp(-lambda * path length)
+  lambda_per_m: 0.2             # goodness = gain * exp(-lambda * path length): 5 m more path must promise e = 2.7 times the area (0.1 drove the office runs back and forth: 104-154 m against 73-110 m at 0.2, 16 of 16 complete)
   revisit_radius_m: 0.3         # samples this close to a past sensing position or a failed goal are dropped
 
 path:

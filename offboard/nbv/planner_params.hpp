@@ -38,7 +38,7 @@ struct CandidateParams {
   std::uint32_t refine_top = 10;
   double min_gain_m = 0.5;
   double min_gain_m2 = 1.0;  // new area a candidate must see; none that passes the other filters does: complete
-  double lambda_per_m = 0.1;
+  double lambda_per_m = 0.2;
   double revisit_radius_m = 0.3;  // samples this close to a past sensing position or a failed goal are dropped
 };
 

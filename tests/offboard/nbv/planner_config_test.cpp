@@ -21,7 +21,12 @@ TEST(PlannerConfig, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(p->candidates.seed, d.candidates.seed);
   EXPECT_EQ(p->candidates.rays, d.candidates.rays);
   EXPECT_EQ(p->candidates.min_overlap_m, d.candidates.min_overlap_m);
+  EXPECT_EQ(p->candidates.overlap_range_m, d.candidates.overlap_range_m);
+  EXPECT_EQ(p->candidates.wall_gap_m, d.candidates.wall_gap_m);
+  EXPECT_EQ(p->candidates.refine_rays, d.candidates.refine_rays);
+  EXPECT_EQ(p->candidates.refine_top, d.candidates.refine_top);
   EXPECT_EQ(p->candidates.min_gain_m, d.candidates.min_gain_m);
+  EXPECT_EQ(p->candidates.min_gain_m2, d.candidates.min_gain_m2);
   EXPECT_EQ(p->candidates.lambda_per_m, d.candidates.lambda_per_m);
   EXPECT_EQ(p->candidates.revisit_radius_m, d.candidates.revisit_radius_m);
   EXPECT_EQ(p->path.robot_radius_m, d.path.robot_radius_m);
