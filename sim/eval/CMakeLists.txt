@@ -6,4 +6,4 @@ nbvscout_library(nbvscout_eval
   DEPS nbvscout_world nbvscout_layout)
 add_executable(nbvscout-eval main.cpp)
 nbvscout_defaults(nbvscout-eval)
-target_link_libraries(nbvscout-eval PRIVATE nbvscout_eval nbvscout_nbv_app CLI11::CLI11)
+target_link_libraries(nbvscout-eval PRIVATE nbvscout_eval nbvscout_explore_bench nbvscout_nbv_app CLI11::CLI11)

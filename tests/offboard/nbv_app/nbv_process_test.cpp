@@ -245,6 +245,25 @@ TEST_F(NbvProcessTest, ExploresTheTwoRoomsToCompletion) {
                          true));
   ASSERT_EQ(eval.wait(30.0).value_or(-1), 0) << eval.output();
   EXPECT_EQ(eval.output(), "coverage " + std::to_string(final_coverage) + "\n");
+  // ... and the walls' figure the demo prints last: every solid edge within
+  // a robot radius of a true wall, and the solid length about the rooms'.
+  Child walls;
+  ASSERT_TRUE(walls.start({NBVSCOUT_EVAL, "walls", "--map", kMap, "--start", kStart, "--layout",
+                           (dir_ / "out" / "layout.json").string()},
+                          true));
+  ASSERT_EQ(walls.wait(30.0).value_or(-1), 0) << walls.output();
+  double max_m = -1.0;
+  double beyond_m = -1.0;
+  double solid_m = -1.0;
+  ASSERT_EQ(std::sscanf(walls.output().c_str(), "wall_deviation_max_m %lf beyond_tolerance_m %lf solid_m %lf", &max_m,
+                        &beyond_m, &solid_m),
+            3)
+      << walls.output();
+  EXPECT_GE(max_m, 0.0);
+  EXPECT_LT(max_m, 0.25);
+  EXPECT_GE(beyond_m, 0.0);
+  EXPECT_LE(beyond_m, solid_m);
+  EXPECT_GT(solid_m, 5.0);
   EXPECT_EQ(r["models_bad"], 0);
   EXPECT_TRUE(fs::file_size(dir_ / "out" / "layout.json") > 100);
   EXPECT_TRUE(fs::file_size(dir_ / "out" / "layout.svg") > 100);
