@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "offboard/layout/millimetres.hpp"
+#include "onboard/fit/segment_distance.hpp"
 
 namespace nbvscout::nbv {
 
@@ -119,9 +120,10 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
     const auto on_boundary = [&](Vec2 p) {
       bool near = false;
       edge_grid_.query(p - pad, p + pad, [&](std::size_t i) {
-        const Vec2 e = eb_[i] - ea_[i];
-        const double t = std::clamp(core::dot(p - ea_[i], e) / std::max(core::dot(e, e), 1e-12), 0.0, 1.0);
-        if (core::norm(p - (ea_[i] + t * e)) <= kOnBoundaryM) near = true;
+        if (fit::squared_distance_to_segment(p.x, p.y, ea_[i].x, ea_[i].y, eb_[i].x, eb_[i].y) <=
+            kOnBoundaryM * kOnBoundaryM) {
+          near = true;
+        }
       });
       return near;
     };
