@@ -204,6 +204,36 @@ TEST(NbvPlanner, GoesTowardsTheOpenEndAndIsDeterministic) {
   EXPECT_GE(core::norm(pc.goal - pa.goal), p.candidates.revisit_radius_m);
 }
 
+TEST(NbvPlanner, TheChosenViewCarriesItsRefinedEstimate) {
+  // The corridor [0, 8] x [0, 2] open at x = 8, the robot at (1, 1). The
+  // goal's gain is the 720-ray estimate at the goal, not its 72-ray one,
+  // and its score that gain discounted by the path.
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{0, 0}, {8, 0}, {8, 2}, {0, 2}}, {S, F, S, S}));
+  PlannerParams p;
+  p.sensing = sensing(0.0, 5.0, 85.0);
+  ASSERT_EQ(p.candidates.rays, 72U);
+  ASSERT_EQ(p.candidates.refine_rays, 720U);
+  NbvPlanner planner(p);
+  const Plan plan = planner.plan(f, {1.0, 1.0});
+  ASSERT_EQ(plan.status, PlanStatus::kGoal);
+  ASSERT_TRUE(plan.closed.empty());
+  ViewEstimator fine(p.sensing, 720, p.max_free_edge_m, p.candidates.overlap_range_m, p.candidates.wall_gap_m);
+  fine.build(f);
+  ViewEstimator coarse(p.sensing, 72, p.max_free_edge_m, p.candidates.overlap_range_m, p.candidates.wall_gap_m);
+  coarse.build(f);
+  EXPECT_NEAR(plan.gain_m2, fine.evaluate(plan.goal).new_area_m2, 1e-9);
+  EXPECT_GT(std::abs(plan.gain_m2 - coarse.evaluate(plan.goal).new_area_m2), 1e-6);
+  EXPECT_NEAR(plan.score, plan.gain_m2 * std::exp(-p.candidates.lambda_per_m * plan.path_length_m), 1e-9);
+  // Without refinement the coarse estimate is the goal's.
+  PlannerParams q = p;
+  q.candidates.refine_rays = 0;
+  NbvPlanner unrefined(q);
+  const Plan plain = unrefined.plan(f, {1.0, 1.0});
+  ASSERT_EQ(plain.status, PlanStatus::kGoal);
+  EXPECT_NEAR(plain.gain_m2, coarse.evaluate(plain.goal).new_area_m2, 1e-9);
+}
+
 TEST(NbvPlanner, CompleteWhenNoViewAddsTheMinimumArea) {
   // The corridor open at x = 8: the best view sees a few m^2 through the
   // 2 m opening within R = 5. Asking for more than any view can add ends
