@@ -26,6 +26,7 @@ explorer:                      # offboard/explorer/explorer_params.hpp
   relocalise_min_quality: 0.4  # ... and accepted only if reliable and matching at least this share of its usable length
   relocalise_attempts: 3       # this many relocalisation views failing end the run ("relocalisation failed")
   path_record_m: 0.2           # path_m is journaled each time it grows this much (kept across an NBV restart)
+  view_turn_translation_sigma_m: 0.01  # odometry's translation uncertainty between two stops of a 360 deg view (the base turns in place); alignment weighs it in a corridor's axis
   stop_grace_s: 2.0            # kStopped/kFault this long after a path was sent fails the goal
   view_timeout_s: 40.0         # a 360 deg view not finished in this time is asked for again
   view_rate_rad_s: 1.2         # turn rate between the view's scans

@@ -223,17 +223,20 @@ void ExplorationSession::on_model(double t, const ModelEvent& m, Output& out) {
     return;
   }
   const core::Pose2 prior = have_frame_ ? estimate_.compose(odom_sensor_.between(sensor_odom)) : sensor_odom;
-  merge_stop(m, prior, have_frame_, out);
   // Before the first connection only replay's left-over model arrives here:
   // it belongs to the view the journal was taking.
   const bool sensing = phase_ == Phase::kSensing || (phase_ == Phase::kWaitingForRobot && resume_phase_ == Phase::kSensing);
+  const bool after_stop = sensing && m.view_stop >= 2 && m.view_stop <= 4 && (stops_ & (1U << (m.view_stop - 2U))) != 0;
+  merge_stop(m, prior, have_frame_, after_stop, out);
   if (!sensing || m.view_stop > 4) return;
   stops_ = static_cast<std::uint8_t>(stops_ | (1U << (m.view_stop - 1U)));
   if (m.view_stop == 4) view_done(t, out);
 }
 
-void ExplorationSession::merge_stop(const ModelEvent& m, const core::Pose2& prior, bool align, Output& out) {
-  const layout::StepReport r = builder_.add_at(*m.local, prior, align);
+void ExplorationSession::merge_stop(const ModelEvent& m, const core::Pose2& prior, bool align, bool turned_in_place,
+                                    Output& out) {
+  const layout::StepReport r =
+      builder_.add_at(*m.local, prior, align, turned_in_place ? params_.view_turn_translation_sigma_m : 0.0);
   have_frame_ = true;
   estimate_ = r.alignment.pose;
   odom_sensor_ = sensor_pose(m.odometry);
@@ -326,9 +329,10 @@ void ExplorationSession::relocalise(double t, Output& out) {
   const std::vector<HeldStop> stops = std::move(held_);
   held_.clear();
   builder_.break_odometry();
-  for (const HeldStop& h : stops) {
+  for (std::size_t k = 0; k < stops.size(); ++k) {
+    const HeldStop& h = stops[k];
     const core::Pose2 prior = a.pose.compose(s1.between(sensor_pose(h.odometry)));
-    merge_stop(ModelEvent{h.model_seq, h.view_stop, h.odometry, &h.local, boot_}, prior, true, out);
+    merge_stop(ModelEvent{h.model_seq, h.view_stop, h.odometry, &h.local, boot_}, prior, true, k > 0, out);
   }
   ++relocalisations_;
   reloc_failed_views_ = 0;

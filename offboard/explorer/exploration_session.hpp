@@ -173,7 +173,9 @@ class ExplorationSession {
   void begin_relocalisation(Phase interrupted, const core::Pose2& last_known);
   void start_relocalisation_view(double t, Output& out);
   void relocalise(double t, Output& out);
-  void merge_stop(const ModelEvent& m, const core::Pose2& prior, bool align, Output& out);
+  // `turned_in_place`: the prior comes from the view's previous stop
+  // (explorer.view_turn_translation_sigma_m weighs it).
+  void merge_stop(const ModelEvent& m, const core::Pose2& prior, bool align, bool turned_in_place, Output& out);
   // Leaves out of the path the waypoints the robot (its latest status) is
   // within waypoint_pass_m of, never the last.
   void drop_passed_waypoints();

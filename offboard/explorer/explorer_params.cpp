@@ -19,6 +19,7 @@ std::string_view validate(const ExplorerParams& p) noexcept {
   if (!positive(p.relocalise_window_m) || p.relocalise_window_m > 10.0) {
     return "explorer.relocalise_window_m must be in (0, 10]";
   }
+  if (!positive(p.view_turn_translation_sigma_m)) return "explorer.view_turn_translation_sigma_m must be > 0";
   if (!positive(p.relocalise_min_quality) || p.relocalise_min_quality > 1.0) {
     return "explorer.relocalise_min_quality must be in (0, 1]";
   }

@@ -34,6 +34,12 @@ struct ExplorerParams {
   double relocalise_min_quality = 0.4;
   std::uint32_t relocalise_attempts = 3;
   double path_record_m = 0.2;         // path_m is journaled each time it grows this much
+  // Odometry's translation uncertainty from one stop of a 360 deg view to
+  // the next: the base turns in place, and its centre moves a few
+  // millimetres. It weighs odometry against the lines' and real ends' in a
+  // degenerate direction (a corridor's axis), where the default,
+  // alignment.prior_translation_sigma_m, is a whole step's.
+  double view_turn_translation_sigma_m = 0.01;
   double beam_increment_rad = 0.008726646259971648;  // bearings at which received polylines are cast (0.5 deg)
   core::Pose2 sensor_mount;         // the laser's pose on the base, robot frame (m, rad)
 };

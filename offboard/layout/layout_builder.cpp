@@ -51,8 +51,9 @@ StepReport LayoutBuilder::add(const LocalModel& local, const core::Pose2& odomet
   return add_at(local, prior, started_);
 }
 
-StepReport LayoutBuilder::add_at(const LocalModel& local, const core::Pose2& prior, bool align) {
-  return step(local, prior, align, nullptr);
+StepReport LayoutBuilder::add_at(const LocalModel& local, const core::Pose2& prior, bool align,
+                                  double translation_sigma_m) {
+  return step(local, prior, align, nullptr, translation_sigma_m);
 }
 
 StepReport LayoutBuilder::replay_at(const LocalModel& local, const core::Pose2& estimate,
@@ -61,7 +62,7 @@ StepReport LayoutBuilder::replay_at(const LocalModel& local, const core::Pose2& 
 }
 
 StepReport LayoutBuilder::step(const LocalModel& local, const core::Pose2& prior, bool align,
-                               const std::span<const posegraph::Edge>* journaled) {
+                               const std::span<const posegraph::Edge>* journaled, double translation_sigma_m) {
   StepReport report;
   report.step = step_++;
   report.prior = prior;
@@ -80,7 +81,7 @@ StepReport LayoutBuilder::step(const LocalModel& local, const core::Pose2& prior
   if (align && !model_.views.empty()) {
     const auto t0 = std::chrono::steady_clock::now();
     select_reference(prior);
-    report.alignment = aligner_.align(local, prior);
+    report.alignment = aligner_.align(local, prior, translation_sigma_m);
     report.align_s = seconds_since(t0);
     report.aligned = true;
   } else {

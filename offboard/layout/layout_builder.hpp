@@ -94,8 +94,11 @@ class LayoutBuilder {
   // of odometry are used).
   StepReport add(const LocalModel& local, const core::Pose2& odometry);
   // A local model with its prior pose in the world frame; `align` false
-  // merges it there without alignment.
-  StepReport add_at(const LocalModel& local, const core::Pose2& prior, bool align);
+  // merges it there without alignment. `translation_sigma_m` > 0 is the
+  // prior's translation uncertainty for this step where the caller knows it
+  // (ModelAligner::align weighs odometry with it in a degenerate
+  // direction); otherwise alignment.prior_translation_sigma_m.
+  StepReport add_at(const LocalModel& local, const core::Pose2& prior, bool align, double translation_sigma_m = 0.0);
   // A journaled local model merged at its journaled estimate, with its
   // journaled graph edges (journal replay: the model and graph as they were).
   StepReport replay_at(const LocalModel& local, const core::Pose2& estimate, std::span<const posegraph::Edge> edges);
@@ -142,7 +145,7 @@ class LayoutBuilder {
   std::vector<PathLink> path_links_;
 
   StepReport step(const LocalModel& local, const core::Pose2& prior, bool align,
-                  const std::span<const posegraph::Edge>* journaled);
+                  const std::span<const posegraph::Edge>* journaled, double translation_sigma_m = 0.0);
   void select_reference(const core::Pose2& prior);
   // Moves views, path and estimate to the graph's poses.
   GraphReport move_to_graph();

@@ -277,6 +277,18 @@ bool LocalModelBuilder::real_end(const core::Scan& scan, std::size_t beam, int s
   if (cos_incidence < std::cos(sensing_.max_incidence_rad)) return false;
   const double spacing = re * std::abs(static_cast<double>(scan.angle_increment)) / cos_incidence;
   if (spacing > params_.real_end_max_spacing_m) return false;
+  // The surface going straight on must have been observable on the next
+  // beam: within eta and within R. Beyond eta a beam returns nothing, as
+  // beyond R, so an end at the incidence limit says nothing of the surface.
+  const double next_bearing = scan.bearing(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(beam) + step));
+  const core::Vec2 ray{std::cos(next_bearing), std::sin(next_bearing)};
+  const core::Vec2 u = (1.0 / len) * along;
+  const double cos_next = std::abs(cross(ray, u));
+  const double den = cross(ray, u);
+  const double t_next = std::abs(den) > 1e-12 ? cross(end, u) / den : -1.0;  // range of the continuation on that beam
+  if (cos_next < std::cos(sensing_.max_incidence_rad) || !(t_next > 0.0) || t_next > sensing_.max_range_m) {
+    return false;
+  }
   half_gap = 0.5 * spacing;
   for (std::size_t k = 1; k <= params_.small_object_search_beams; ++k) {
     const auto nb = static_cast<std::ptrdiff_t>(beam) + step * static_cast<std::ptrdiff_t>(k);

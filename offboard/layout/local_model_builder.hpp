@@ -66,7 +66,9 @@
 // beam beyond is farther by real_end_jump_m (or there is none; a beam that
 // returned beyond R counts as one at R, so a wall that leaves the range
 // circle is no real end), the end is
-// seen at incidence <= eta, and beams there are at most
+// seen at incidence <= eta, the surface going straight on would have been
+// seen on the next beam (within eta and R: an end at the incidence limit,
+// where beams return nothing, is no real end), and beams there are at most
 // real_end_max_spacing_m apart along the surface (r dphi / cos incidence),
 // half of which is kept as the end's uncertainty. The readings on polylines
 // are kept with their segment's direction, for the alignment's last step.

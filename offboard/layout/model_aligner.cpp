@@ -345,10 +345,9 @@ void ModelAligner::pin_weak_direction(const core::Pose2& pose, const core::Pose2
   // Schur eigenvalue (metres of matched length) over the variance of one
   // matched metre's offset, match_distance_m^2 (a line that close would
   // have matched as well). Degenerate when it is below odometry's,
-  // 1 / prior_translation_sigma_m^2.
+  // 1 / translation_sigma_m_^2.
   const double line_sigma = params_.match_distance_m;
-  const double odometry_information =
-      1.0 / (params_.prior_translation_sigma_m * params_.prior_translation_sigma_m);
+  const double odometry_information = 1.0 / (translation_sigma_m_ * translation_sigma_m_);
   parallel = info.weak < params_.min_along_information_m ||
              info.weak / (line_sigma * line_sigma) < odometry_information;
   along = AlongSource::kLines;
@@ -363,10 +362,15 @@ void ModelAligner::pin_weak_direction(const core::Pose2& pose, const core::Pose2
   along = AlongSource::kOdometry;
   double off = 0.0;
   std::size_t ends = 0;
-  if (params_.use_endpoints && endpoint_offset(pose, d, off, ends)) {
+  // The ends are associated where odometry puts the view along d, not
+  // where the hypothesis does: a corridor's door jambs repeat, and ends
+  // matched from a hypothesis shifted along it confirm the shift.
+  const core::Vec2 shift = (odometry - dot(d, pose.translation())) * d;
+  const core::Pose2 at{pose.x + shift.x, pose.y + shift.y, pose.theta};
+  if (params_.use_endpoints && endpoint_offset(at, d, off, ends)) {
     const double ends_information =
         static_cast<double>(ends) / (params_.endpoint_sigma_m * params_.endpoint_sigma_m);
-    const double from_ends = dot(d, pose.translation()) + off;
+    const double from_ends = odometry + off;
     target = (odometry_information * odometry + ends_information * from_ends) /
              (odometry_information + ends_information);
     if (ends_information >= odometry_information) along = AlongSource::kEndpoints;
@@ -453,6 +457,11 @@ core::Pose2 ModelAligner::refine(const core::Pose2& start, const core::Pose2& pr
 }
 
 AlignmentResult ModelAligner::align(const LocalModel& local, const core::Pose2& prior) {
+  return align(local, prior, params_.prior_translation_sigma_m);
+}
+
+AlignmentResult ModelAligner::align(const LocalModel& local, const core::Pose2& prior, double translation_sigma_m) {
+  translation_sigma_m_ = translation_sigma_m > 0.0 ? translation_sigma_m : params_.prior_translation_sigma_m;
   AlignmentResult res;
   res.pose = prior;
   prepare_local(local);

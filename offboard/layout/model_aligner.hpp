@@ -38,15 +38,19 @@
 //   a variance s^2 / l, s the uncertainty of one matched metre's offset:
 //   not the range noise but the association, match_distance (any line that
 //   close would have matched as well). d is degenerate when that variance
-//   exceeds odometry's prior_translation_sigma^2, that is when
-//   l / L < (s^2 / L) / prior_translation_sigma^2 with L the largest
-//   eigenvalue (the threshold relative to L is the across variance over
-//   odometry's), or when l is below min_along_information, a numerical
-//   floor. With the defaults (5 cm, 15 cm) l must reach 0.11 m.
+//   exceeds odometry's, sigma_t^2, that is when l < s^2 / sigma_t^2, or
+//   when l is below min_along_information, a numerical floor. sigma_t is
+//   prior_translation_sigma, a whole step's, unless the caller knows
+//   better (ExplorationSession: the stops of one 360 deg view, turned in
+//   place, explorer.view_turn_translation_sigma_m). With the defaults
+//   (5 cm, 15 cm) l must reach 0.11 m.
 //   The lines' (and so the sampled hypothesis') estimate along d is then
 //   dropped: the component is the inverse-variance mean of odometry's and
 //   of the matched real polyline ends' median offset (sigma endpoint_sigma
-//   / sqrt(ends)), and the rest of the pose is solved with it held.
+//   / sqrt(ends)), and the rest of the pose is solved with it held. The
+//   ends are matched with the view placed where odometry puts it along d,
+//   not where the hypothesis does: a corridor's door jambs repeat, and ends
+//   matched from a hypothesis shifted along it would confirm the shift.
 //   4. A reliable result carries its information matrix, for the pose
 //   graph: the matched lines' sum w J J^T at the pose found over
 //   match_distance^2 (each matched metre one offset known to that), and,
@@ -117,7 +121,11 @@ class ModelAligner {
   // `owners` (empty, or one per segment) names the view each comes from.
   void set_model(std::span<const ModelSegment> segments, std::span<const std::uint32_t> owners = {});
 
+  // `translation_sigma_m`: odometry's translation uncertainty for this
+  // step, which weighs it in a degenerate direction (the parallel case);
+  // alignment.prior_translation_sigma_m when not given.
   [[nodiscard]] AlignmentResult align(const LocalModel& local, const core::Pose2& prior);
+  [[nodiscard]] AlignmentResult align(const LocalModel& local, const core::Pose2& prior, double translation_sigma_m);
 
  private:
   struct Seg {
@@ -170,6 +178,7 @@ class ModelAligner {
   [[nodiscard]] bool endpoint_offset(const core::Pose2& pose, core::Vec2 direction, double& offset, std::size_t& count);
 
   AlignParams params_;
+  double translation_sigma_m_ = 0.0;  // this alignment's odometry sigma (align)
   std::mt19937_64 rng_;
   std::vector<Seg> model_;
   std::vector<core::Vec2> model_a_;

@@ -21,7 +21,7 @@ constexpr yaml_config::Range kAny{};
 // explorer:, every key optional (ExplorerParams' initialisers are the
 // defaults; max_views is planner.exploration.max_views); the ranges are
 // explorer::validate()'s, after the read.
-constexpr std::array<yaml_config::Field<E>, 17> kExplorer{
+constexpr std::array<yaml_config::Field<E>, 18> kExplorer{
     field<&E::resend_period_s>("resend_period_s", "s", kAny, "the remaining path is sent again this often"),
     field<&E::arrival_tolerance_m>("arrival_tolerance_m", "m", kAny, "at the goal when the odometry is this close"),
     field<&E::waypoint_pass_m>("waypoint_pass_m", "m", kAny, "a waypoint this close is passed"),
@@ -36,6 +36,7 @@ constexpr std::array<yaml_config::Field<E>, 17> kExplorer{
     field<&E::relocalise_min_quality>("relocalise_min_quality", "", kAny, "... accepted at this matched share"),
     field<&E::relocalise_attempts>("relocalise_attempts", "", kAny, "failed relocalisation views that end the run"),
     field<&E::path_record_m>("path_record_m", "m", kAny, "path_m is journaled each time it grows this much"),
+    field<&E::view_turn_translation_sigma_m>("view_turn_translation_sigma_m", "m", kAny, "odometry's translation sigma between a view's stops"),
     field<&E::sensor_mount, &core::Pose2::x>("sensor_mount.x_m", "m", kAny, "the laser on the base, forward"),
     field<&E::sensor_mount, &core::Pose2::y>("sensor_mount.y_m", "m", kAny, "the laser on the base, left"),
     field<&E::sensor_mount, &core::Pose2::theta>("sensor_mount.yaw_rad", "rad", kAny, "the laser's yaw on the base"),

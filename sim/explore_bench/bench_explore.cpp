@@ -322,6 +322,8 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   for (const layout::MergedView& v : session.model().views) {
     if (v.step < stop_truth.size()) {
       s.view_error_max_m = std::max(s.view_error_max_m, core::norm(v.pose.translation() - stop_truth[v.step].translation()));
+      const core::Pose2& t = stop_truth[v.step];
+      s.view_errors.push_back({static_cast<double>(v.step), v.pose.x - t.x, v.pose.y - t.y, core::wrap_angle(v.pose.theta - t.theta)});
     }
   }
   {
@@ -364,6 +366,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   report["stop"] = s.stop;
   report["pose_error_max_m"] = s.pose_error_max_m;
   report["view_error_max_m"] = s.view_error_max_m;
+  report["view_errors"] = s.view_errors;  // [step, dx m, dy m, dtheta rad] per final view
   report["wall_deviation_max_m"] = s.wall_deviation_max_m;
   report["wall_beyond_5cm_m"] = s.wall_beyond_5cm_m;
   report["loop_closures"] = s.loop_closures;

@@ -52,6 +52,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <array>
 #include <vector>
 
 #include "core/vec2.hpp"
@@ -87,6 +88,8 @@ struct BenchExploreSummary {
   std::uint32_t protective_stops = 0;  // the simulated robot's onboard protective stop engaged
   double pose_error_max_m = 0.0;  // largest distance between the layout's and the simulator's robot position
   double view_error_max_m = 0.0;  // largest distance between a final view pose and its true sensor position
+  // Per final view: layout step, its pose minus the true sensor pose (x m, y m, theta rad).
+  std::vector<std::array<double, 4>> view_errors;
   double wall_deviation_max_m = 0.0;  // the final layout's solid edges against the floor plan's walls (WallDeviation)
   double wall_beyond_5cm_m = 0.0;     // solid length farther than 5 cm from a true wall
   std::size_t loop_closures = 0;  // pose graph loop-closure edges

@@ -120,14 +120,16 @@ TEST(Alignment, ParallelCorridorTakesTheAlongComponentFromRealEnds) {
 // `seen_b`, is aligned from `prior` (the two scenes differ where the layout
 // and the new view disagree).
 AlignmentResult align_across(const Scene& seen_a, const Scene& seen_b, const core::Pose2& a, const core::Pose2& b,
-                             const core::Pose2& prior, LayoutParams params = {}, std::size_t beams = 181) {
+                             const core::Pose2& prior, LayoutParams params = {}, std::size_t beams = 181,
+                             double translation_sigma_m = 0.0) {
   std::mt19937 rng(7);
   test::ScanSpec spec;
   spec.beams = beams;
   spec.noise_sigma_m = 0.01;
   LayoutBuilder builder(params);
   (void)builder.add_at(test::local_model(seen_a, a, params, spec, &rng), a, false);
-  const StepReport r = builder.add_at(test::local_model(seen_b, b, params, spec, &rng), prior, true);
+  const StepReport r =
+      builder.add_at(test::local_model(seen_b, b, params, spec, &rng), prior, true, translation_sigma_m);
   EXPECT_TRUE(r.aligned);
   return r.alignment;
 }
@@ -243,6 +245,34 @@ TEST(Alignment, ParallelCorridorWeighsRealEndsAndOdometryByTheirUncertainties) {
   EXPECT_LT(r.pose.x, prior.x - 0.05);
   EXPECT_NEAR(r.pose.y, b.y, 0.015);
   EXPECT_NEAR(r.pose.theta, b.theta, 0.3 * kDegree);
+}
+
+TEST(Alignment, AStepsOwnOdometrySigmaWeighsItAgainstTheRealEnds) {
+  // The corridor with an opening, odometry 4 cm wrong along it. With a whole
+  // step's sigma (alignment.prior_translation_sigma_m, 15 cm) the real ends
+  // decide; with the 5 mm of a turn in place (what ExplorationSession passes
+  // between the stops of one view) odometry does, less a 1/(1 + 4 n) share
+  // of its error per n ends of 3 cm.
+  Scene s;
+  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
+  s.walls.push_back({{3.0, 1.0}, {-30.0, 1.0}});
+  s.walls.push_back({{30.0, 1.0}, {4.0, 1.0}});
+  s.walls.push_back({{30.0, 6.0}, {-30.0, 6.0}});
+  const core::Pose2 a{2.0, 0.0, 0.0};
+  const core::Pose2 b{2.6, 0.05, 0.0};
+  const core::Pose2 prior{b.x + 0.04, b.y - 0.03, b.theta - 1.0 * kDegree};
+  const AlignmentResult step = align_across(s, s, a, b, prior);
+  ASSERT_TRUE(step.reliable) << step.reason;
+  EXPECT_TRUE(step.parallel);
+  EXPECT_EQ(step.along, AlongSource::kEndpoints);
+  EXPECT_NEAR(step.pose.x, b.x, 0.02);
+  const AlignmentResult turn = align_across(s, s, a, b, prior, LayoutParams{}, 181, 0.005);
+  ASSERT_TRUE(turn.reliable) << turn.reason;
+  EXPECT_TRUE(turn.parallel);
+  EXPECT_EQ(turn.along, AlongSource::kOdometry);
+  EXPECT_NEAR(turn.pose.x, prior.x, 0.01);
+  EXPECT_NEAR(turn.pose.y, b.y, 0.015);
+  EXPECT_NEAR(turn.pose.theta, b.theta, 0.3 * kDegree);
 }
 
 TEST(Alignment, AlignsWithTheSafeRegionsSolidEdgesAsThePaperDoes) {

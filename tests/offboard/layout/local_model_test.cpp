@@ -395,5 +395,61 @@ TEST(LocalModel, AWallEndNearRIsRealOnlyIfTheBeamBeyondRIsFartherByTheJump) {
   EXPECT_TRUE(upper);
 }
 
+// A wall x = 2 for y in [-0.5, 3.5], a far wall x = 6 behind it, eta 50 deg,
+// beams beyond eta returning nothing (as the LMS and the simulator do). The
+// wall's last return is at the incidence limit (y = 2 tan 50 deg = 2.38 m),
+// and the wall going on beyond it could not have been seen: that end says
+// nothing of the surface and is not real. The lower end is real (the beam
+// past it meets the far wall), and so is the upper end of the same wall cut
+// at y = 2.2, inside the limit, where the beam past it meets the far wall.
+TEST(LocalModel, AnEndAtTheIncidenceLimitIsNotRealButOneInsideItIs) {
+  const LayoutParams p = params_with(50.0);
+  const auto ends_of = [&](double top, bool& lower_real, bool& upper_real, double& highest) {
+    Scene s;
+    s.walls.push_back({{2.0, -0.5}, {2.0, top}});
+    s.walls.push_back({{6.0, -20.0}, {6.0, 20.0}});
+    core::Scan scan = test::cast(s, core::Pose2{}, test::ScanSpec{361, 180.0 * kDegree, 50.0, 0.0});
+    for (std::size_t i = 0; i < scan.count; ++i) {
+      const double b = scan.bearing(i);
+      const core::Vec2 hit{scan.range[i] * std::cos(b), scan.range[i] * std::sin(b)};
+      if (scan.valid(i) && hit.x < 2.05 && std::abs(b) > p.sensing.max_incidence_rad) scan.range[i] = std::nanf("");
+    }
+    auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
+    auto fit = std::make_unique<fit::FitResult>();
+    fitter->fit(scan, *fit);
+    LocalModel m;
+    LocalModelBuilder builder(p.sensing, p.local);
+    builder.build(scan, *fit, m);
+    ASSERT_FALSE(m.empty());
+    double lowest = 1e9;
+    highest = -1e9;
+    for (const LocalSegment& sg : m.segments) {
+      if (std::abs(sg.a.x - 2.0) > 0.05 || std::abs(sg.b.x - 2.0) > 0.05) continue;
+      if (sg.a.y < lowest) {
+        lowest = sg.a.y;
+        lower_real = sg.a_real_end;
+      }
+      if (sg.b.y > highest) {
+        highest = sg.b.y;
+        upper_real = sg.b_real_end;
+      }
+    }
+    EXPECT_NEAR(lowest, -0.5, 0.05);
+  };
+  bool lower = false;
+  bool upper = true;
+  double highest = 0.0;
+  ends_of(3.5, lower, upper, highest);
+  EXPECT_NEAR(highest, 2.0 * std::tan(p.sensing.max_incidence_rad), 0.05);
+  EXPECT_TRUE(lower);
+  EXPECT_FALSE(upper);
+  lower = false;
+  upper = false;
+  ends_of(2.2, lower, upper, highest);
+  EXPECT_NEAR(highest, 2.2, 0.05);
+  EXPECT_TRUE(lower);
+  EXPECT_TRUE(upper);
+}
+
 }  // namespace
 }  // namespace nbvscout::layout
