@@ -395,7 +395,11 @@ void ExplorationSession::plan(double t, core::Vec2 from, Output& out) {
   nbv::Plan p;
   if (planner_params_.strategy == nbv::Strategy::kNbv) {
     nbv::NbvPlanner::walls(builder_.model(), walls_);
-    p = planner_.plan(builder_.model().region, from, avoid_, walls_);
+    sensed_from_.clear();
+    for (const layout::MergedView& v : builder_.model().views) {
+      sensed_from_.push_back(v.pose.compose(params_.sensor_mount.inverse()).translation());
+    }
+    p = planner_.plan(builder_.model().region, from, avoid_, walls_, sensed_from_);
   } else {
     p = frontier_.plan(builder_.model().region, from, avoid_);
   }

@@ -201,6 +201,7 @@ class ExplorationSession {
   std::string message_;
   std::vector<nbv::ClosedEdge> closed_edges_;
   std::vector<layout::ModelSegment> walls_;  // the layout's polylines, for the planner's wall-behind test
+  std::vector<core::Vec2> sensed_from_;      // the robot's centre at every merged view, F's frame as it is now
 
   bool have_frame_ = false;
   core::Pose2 estimate_;     // sensor, F's frame, of the latest view-stop model

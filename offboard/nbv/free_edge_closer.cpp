@@ -25,7 +25,7 @@ FreeEdgeCloser::FreeEdgeCloser(const PlannerSensing& sensing, const CloserParams
 }
 
 void FreeEdgeCloser::decide(const layout::SafeRegion& region, FreeSpaceGraph& graph,
-                            std::span<const layout::ModelSegment> walls) {
+                            std::span<const layout::ModelSegment> walls, std::span<const core::Vec2> visited) {
   a_.clear();
   b_.clear();
   closed_.clear();
@@ -100,6 +100,11 @@ void FreeEdgeCloser::decide(const layout::SafeRegion& region, FreeSpaceGraph& gr
   for (std::size_t n = 0; n < graph.node_count(); ++n) {
     if (!graph.reached(n)) continue;
     const std::uint32_t c = raster_.component(graph.node(n));
+    if (c != 0) component_reached_[c] = 1;
+  }
+  // So is one the robot has sensed from.
+  for (const core::Vec2 p : visited) {
+    const std::uint32_t c = raster_.component(p);
     if (c != 0) component_reached_[c] = 1;
   }
   for (const std::size_t i : long_free) {

@@ -43,7 +43,9 @@
 // (RegionRaster, O(1) each). A component of the goal region is reached
 // when it holds a node of the graph that Dijkstra reached from the robot
 // (the start, moved off a wall if it was too near one, and the reflex
-// vertices). A component without one is asked of the exact graph at the
+// vertices), or a place the robot sensed from (a passage F lost since does
+// not put what the robot saw from there out of reach: the run then ends
+// no-candidate, not complete). A component without one is asked of the exact graph at the
 // points found in it strictly inside the goal region: reached at the first
 // finite path length, not reached after kMissesToDecide points without one
 // (a point may be seen by no node although its component is reached). The
@@ -92,8 +94,12 @@ class FreeEdgeCloser {
   // must have been built on `region` from the robot's position. `walls`:
   // the layout's fitted polylines in F's frame (LayoutModel's views), for
   // the wall-behind test; empty: no edge closes for that reason.
+  // `visited`: where the robot has sensed from (F's frame). A component of
+  // the goal region that holds one is reachable, whatever the graph says:
+  // the robot stood there, and a passage F lost since (views moved by the
+  // pose graph, a misaligned view) does not make what it sees out of reach.
   void decide(const layout::SafeRegion& region, FreeSpaceGraph& graph,
-              std::span<const layout::ModelSegment> walls = {});
+              std::span<const layout::ModelSegment> walls = {}, std::span<const core::Vec2> visited = {});
 
   // One flag per edge of F, rings in order: 1 for a closed free edge.
   [[nodiscard]] std::span<const std::uint8_t> closed_flags() const noexcept { return closed_; }

@@ -29,7 +29,7 @@ void NbvPlanner::walls(const layout::LayoutModel& model, std::vector<layout::Mod
 }
 
 Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> avoid,
-                      std::span<const layout::ModelSegment> walls) {
+                      std::span<const layout::ModelSegment> walls, std::span<const core::Vec2> visited) {
   Plan out;
   scored_.clear();
   if (region.termination(params_.max_free_edge_m).complete) {
@@ -37,7 +37,7 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     return out;
   }
   graph_.build(region, position, walls);
-  closer_.decide(region, graph_, walls);
+  closer_.decide(region, graph_, walls, visited);
   out.closed = closer_.closed_edges();
   if (closer_.open_count() == 0) {
     out.status = PlanStatus::kComplete;

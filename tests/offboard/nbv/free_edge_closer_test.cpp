@@ -245,6 +245,34 @@ TEST(FreeEdgeCloser, AnEdgeBeyondANarrowGapIsNotSeenFromTheOtherSide) {
   EXPECT_GT(d.closed[0].best_incidence_rad, 60.0 * kDeg);
 }
 
+TEST(FreeEdgeCloser, WhatAPlaceTheRobotSensedFromSeesIsNotOutOfReach) {
+  // The two rooms of the test above, the slit blocked by the pillar: the
+  // far room's free wall is closed. Had the robot sensed from the far room
+  // (F lost the passage since: a misaligned view, views moved by the pose
+  // graph), that room is reachable and its wall, head-on from there, stays
+  // open: the planner cannot call the run complete on it. A place outside
+  // the goal region (too near a wall) changes nothing.
+  const std::vector<Vec2> pts{{0, 0},   {4, 0},   {4, 1.85}, {4.2, 1.85}, {4.2, 0},  {8, 0},
+                              {8, 4},   {4.2, 4}, {4.2, 2.15}, {4, 2.15}, {4, 4},    {0, 4}};
+  const std::vector<EdgeLabel> labels{S, S, S, S, S, F, S, S, S, S, S, S};
+  layout::SafeRegion f = region(pts, labels);
+  layout::LabelledRing pillar;
+  for (const Vec2& p : std::vector<Vec2>{{5.0, 1.5}, {5.0, 2.5}, {5.2, 2.5}, {5.2, 1.5}}) pillar.path.push_back(layout::to_mm(p));
+  pillar.labels = {S, S, S, S};
+  f.rings.push_back(pillar);
+  const auto open_with = [&](std::vector<Vec2> visited) {
+    FreeSpaceGraph graph(kPath);
+    graph.build(f, {2.0, 2.0});
+    FreeEdgeCloser closer(sensing(8.0, 60.0), kCloser);
+    closer.decide(f, graph, {}, visited);
+    return closer.open_count();
+  };
+  EXPECT_EQ(open_with({}), 0U);
+  EXPECT_EQ(open_with({{2.0, 2.0}}), 0U);
+  EXPECT_EQ(open_with({{6.5, 3.0}}), 1U);
+  EXPECT_EQ(open_with({{6.5, 3.9}}), 0U);
+}
+
 TEST(NbvPlanner, EndsCompleteWhenEveryLongFreeEdgeIsClosedAndSaysWhy) {
   PlannerParams p;
   p.sensing = sensing(8.0, 60.0);
