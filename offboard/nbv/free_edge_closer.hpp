@@ -43,9 +43,9 @@
 // (RegionRaster, O(1) each). A component of the goal region is reached
 // when it holds a node of the graph that Dijkstra reached from the robot
 // (the start, moved off a wall if it was too near one, and the reflex
-// vertices), or a place the robot sensed from (a passage F lost since does
-// not put what the robot saw from there out of reach: the run then ends
-// no-candidate, not complete). A component without one is asked of the exact graph at the
+// vertices), or, when the caller gives them, a place the robot sensed from
+// (a passage F lost since does not put what the robot saw from there out
+// of reach: NbvPlanner asks this before it calls a run complete). A component without one is asked of the exact graph at the
 // points found in it strictly inside the goal region: reached at the first
 // finite path length, not reached after kMissesToDecide points without one
 // (a point may be seen by no node although its component is reached). The

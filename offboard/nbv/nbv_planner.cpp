@@ -37,9 +37,19 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     return out;
   }
   graph_.build(region, position, walls);
-  closer_.decide(region, graph_, walls, visited);
+  closer_.decide(region, graph_, walls);
   out.closed = closer_.closed_edges();
   if (closer_.open_count() == 0) {
+    // Complete only if what is closed stays closed seen from everywhere the
+    // robot has sensed from: a place it stood in, cut off from it now by a
+    // passage F lost, is no proof that what that place sees is out of reach.
+    // Planning goes on around such places (F may open the passage again);
+    // the end it would make is no-candidate, not complete.
+    if (!visited.empty()) {
+      closer_.decide(region, graph_, walls, visited);
+      if (closer_.open_count() > 0) return out;  // kNoCandidate
+      out.closed = closer_.closed_edges();
+    }
     out.status = PlanStatus::kComplete;
     return out;
   }

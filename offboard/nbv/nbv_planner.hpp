@@ -89,8 +89,9 @@ class NbvPlanner {
   // `avoid`: past sensing positions and goals that could not be reached.
   // `walls`: the layout's fitted polylines in F's frame (walls()), for the
   // closer's wall-behind test and the overlap estimate (F's solid edges without them).
-  // `visited`: where the views were sensed from, in F's frame as it is now
-  // (FreeEdgeCloser::decide: what they see is not out of reach).
+  // `visited`: where the views were sensed from, in F's frame as it is now:
+  // the run is complete only if no closed edge would open seen from them
+  // (FreeEdgeCloser::decide), else the plan says no-candidate.
   Plan plan(const layout::SafeRegion& region, core::Vec2 position, std::span<const core::Vec2> avoid = {},
             std::span<const layout::ModelSegment> walls = {}, std::span<const core::Vec2> visited = {});
 

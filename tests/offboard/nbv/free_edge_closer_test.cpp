@@ -250,8 +250,9 @@ TEST(FreeEdgeCloser, WhatAPlaceTheRobotSensedFromSeesIsNotOutOfReach) {
   // far room's free wall is closed. Had the robot sensed from the far room
   // (F lost the passage since: a misaligned view, views moved by the pose
   // graph), that room is reachable and its wall, head-on from there, stays
-  // open: the planner cannot call the run complete on it. A place outside
-  // the goal region (too near a wall) changes nothing.
+  // open: the planner does not call the run complete on it (no-candidate:
+  // the robot cannot get there now). A place outside the goal region (too
+  // near a wall) changes nothing.
   const std::vector<Vec2> pts{{0, 0},   {4, 0},   {4, 1.85}, {4.2, 1.85}, {4.2, 0},  {8, 0},
                               {8, 4},   {4.2, 4}, {4.2, 2.15}, {4, 2.15}, {4, 4},    {0, 4}};
   const std::vector<EdgeLabel> labels{S, S, S, S, S, F, S, S, S, S, S, S};
@@ -271,6 +272,14 @@ TEST(FreeEdgeCloser, WhatAPlaceTheRobotSensedFromSeesIsNotOutOfReach) {
   EXPECT_EQ(open_with({{2.0, 2.0}}), 0U);
   EXPECT_EQ(open_with({{6.5, 3.0}}), 1U);
   EXPECT_EQ(open_with({{6.5, 3.9}}), 0U);
+  PlannerParams p;
+  p.sensing = sensing(8.0, 60.0);
+  p.path = kPath;
+  NbvPlanner planner(p);
+  const std::vector<Vec2> near{{2.0, 2.0}};
+  const std::vector<Vec2> far{{2.0, 2.0}, {6.5, 3.0}};
+  EXPECT_EQ(planner.plan(f, {2.0, 2.0}, {}, {}, near).status, PlanStatus::kComplete);
+  EXPECT_EQ(planner.plan(f, {2.0, 2.0}, {}, {}, far).status, PlanStatus::kNoCandidate);
 }
 
 TEST(NbvPlanner, EndsCompleteWhenEveryLongFreeEdgeIsClosedAndSaysWhy) {
