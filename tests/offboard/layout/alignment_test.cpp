@@ -97,12 +97,19 @@ TEST(Alignment, ParallelCorridorTakesTheAlongComponentFromOdometry) {
   EXPECT_NEAR(r.alignment.pose.x, prior.x, 0.02);
 }
 
-TEST(Alignment, ParallelCorridorTakesTheAlongComponentFromRealEnds) {
+// A corridor whose left wall has an opening from x = 3 to 4, and a far wall
+// seen through it.
+Scene corridor_with_opening() {
   Scene s;
   s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
-  s.walls.push_back({{3.0, 1.0}, {-30.0, 1.0}});  // the left wall has an opening from x = 3 to 4
+  s.walls.push_back({{3.0, 1.0}, {-30.0, 1.0}});
   s.walls.push_back({{30.0, 1.0}, {4.0, 1.0}});
-  s.walls.push_back({{30.0, 6.0}, {-30.0, 6.0}});  // seen through the opening, farther
+  s.walls.push_back({{30.0, 6.0}, {-30.0, 6.0}});
+  return s;
+}
+
+TEST(Alignment, ParallelCorridorTakesTheAlongComponentFromRealEnds) {
+  const Scene s = corridor_with_opening();
   // Close to the opening, so its ends are seen with beams ~2 cm apart.
   const core::Pose2 a{2.0, 0.0, 0.0};
   const core::Pose2 b{2.6, 0.05, 0.0};
@@ -228,11 +235,7 @@ TEST(Alignment, ParallelCorridorWeighsRealEndsAndOdometryByTheirUncertainties) {
   // component is their inverse-variance mean, strictly between the two
   // (n ends against odometry: 1/(n + 1) of odometry's error remains), not
   // the ends' alone. (Before the weighting, the ends set it alone: x 2.60.)
-  Scene s;
-  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
-  s.walls.push_back({{3.0, 1.0}, {-30.0, 1.0}});
-  s.walls.push_back({{30.0, 1.0}, {4.0, 1.0}});
-  s.walls.push_back({{30.0, 6.0}, {-30.0, 6.0}});
+  const Scene s = corridor_with_opening();
   const core::Pose2 a{2.0, 0.0, 0.0};
   const core::Pose2 b{2.6, 0.05, 0.0};
   const core::Pose2 prior{b.x + 0.15, b.y - 0.05, b.theta - 2.0 * kDegree};
@@ -253,11 +256,7 @@ TEST(Alignment, AStepsOwnOdometrySigmaWeighsItAgainstTheRealEnds) {
   // decide; with the 5 mm of a turn in place (what ExplorationSession passes
   // between the stops of one view) odometry does, less a 1/(1 + 4 n) share
   // of its error per n ends of 3 cm.
-  Scene s;
-  s.walls.push_back({{-30.0, -1.0}, {30.0, -1.0}});
-  s.walls.push_back({{3.0, 1.0}, {-30.0, 1.0}});
-  s.walls.push_back({{30.0, 1.0}, {4.0, 1.0}});
-  s.walls.push_back({{30.0, 6.0}, {-30.0, 6.0}});
+  const Scene s = corridor_with_opening();
   const core::Pose2 a{2.0, 0.0, 0.0};
   const core::Pose2 b{2.6, 0.05, 0.0};
   const core::Pose2 prior{b.x + 0.04, b.y - 0.03, b.theta - 1.0 * kDegree};

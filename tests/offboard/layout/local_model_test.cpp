@@ -341,6 +341,38 @@ TEST(LocalModel, BeamsThatReturnedBeyondRMakeTheRegionFreeUpToR) {
   EXPECT_TRUE(m.empty());
 }
 
+// The lowest and highest ends of the fitted segments on the wall x = 2 of
+// `scan`, and whether each is a real end.
+struct NearWallEnds {
+  double lowest = 1e9;
+  double highest = -1e9;
+  bool lower_real = false;
+  bool upper_real = false;
+};
+
+NearWallEnds near_wall_ends(const core::Scan& scan, const LayoutParams& p) {
+  auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
+  auto fit = std::make_unique<fit::FitResult>();
+  fitter->fit(scan, *fit);
+  LocalModel m;
+  LocalModelBuilder builder(p.sensing, p.local);
+  builder.build(scan, *fit, m);
+  EXPECT_FALSE(m.empty());
+  NearWallEnds e;
+  for (const LocalSegment& sg : m.segments) {
+    if (std::abs(sg.a.x - 2.0) > 0.05 || std::abs(sg.b.x - 2.0) > 0.05) continue;
+    if (sg.a.y < e.lowest) {
+      e.lowest = sg.a.y;
+      e.lower_real = sg.a_real_end;
+    }
+    if (sg.b.y > e.highest) {
+      e.highest = sg.b.y;
+      e.upper_real = sg.b_real_end;
+    }
+  }
+  return e;
+}
+
 // A wall x = 2 for y in [-0.5, 2.1], a far wall x = 6 behind it, R = 3. Its
 // upper end is at 2.9 m, within real_end_jump_m of R: the beam past it that
 // returned beyond R may have met the same wall going on out of range, so
@@ -353,46 +385,22 @@ TEST(LocalModel, AWallEndNearRIsRealOnlyIfTheBeamBeyondRIsFartherByTheJump) {
   s.walls.push_back({{6.0, -20.0}, {6.0, 20.0}});
   const LayoutParams p = params_with(70.0, 3.0);
   core::Scan scan = test::cast(s, core::Pose2{}, test::ScanSpec{361, 180.0 * kDegree, 50.0, 0.0});
-  auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
-  auto fit = std::make_unique<fit::FitResult>();
-  fitter->fit(scan, *fit);
-  const auto ends_of_the_near_wall = [&](bool& lower_real, bool& upper_real) {
-    LocalModel m;
-    LocalModelBuilder builder(p.sensing, p.local);
-    builder.build(scan, *fit, m);
-    ASSERT_FALSE(m.empty());
-    double lowest = 1e9;
-    double highest = -1e9;
-    for (const LocalSegment& sg : m.segments) {
-      if (std::abs(sg.a.x - 2.0) > 0.05 || std::abs(sg.b.x - 2.0) > 0.05) continue;
-      if (sg.a.y < lowest) {
-        lowest = sg.a.y;
-        lower_real = sg.a_real_end;
-      }
-      if (sg.b.y > highest) {
-        highest = sg.b.y;
-        upper_real = sg.b_real_end;
-      }
-    }
-    EXPECT_NEAR(lowest, -0.5, 0.05);
-    EXPECT_NEAR(highest, 2.1, 0.05);
-  };
   for (std::size_t i = 0; i < scan.count; ++i) {
     if (scan.valid(i) && scan.range[i] >= 3.0F) scan.range[i] = std::numeric_limits<float>::infinity();
   }
-  bool lower = false;
-  bool upper = true;
-  ends_of_the_near_wall(lower, upper);
-  EXPECT_TRUE(lower);
-  EXPECT_FALSE(upper);
+  NearWallEnds e = near_wall_ends(scan, p);
+  EXPECT_NEAR(e.lowest, -0.5, 0.05);
+  EXPECT_NEAR(e.highest, 2.1, 0.05);
+  EXPECT_TRUE(e.lower_real);
+  EXPECT_FALSE(e.upper_real);
   for (std::size_t i = 0; i < scan.count; ++i) {
     if (scan.beyond(i)) scan.range[i] = std::nanf("");
   }
-  lower = false;
-  upper = false;
-  ends_of_the_near_wall(lower, upper);
-  EXPECT_TRUE(lower);
-  EXPECT_TRUE(upper);
+  e = near_wall_ends(scan, p);
+  EXPECT_NEAR(e.lowest, -0.5, 0.05);
+  EXPECT_NEAR(e.highest, 2.1, 0.05);
+  EXPECT_TRUE(e.lower_real);
+  EXPECT_TRUE(e.upper_real);
 }
 
 // A wall x = 2 for y in [-0.5, 3.5], a far wall x = 6 behind it, eta 50 deg,
@@ -404,7 +412,7 @@ TEST(LocalModel, AWallEndNearRIsRealOnlyIfTheBeamBeyondRIsFartherByTheJump) {
 // at y = 2.2, inside the limit, where the beam past it meets the far wall.
 TEST(LocalModel, AnEndAtTheIncidenceLimitIsNotRealButOneInsideItIs) {
   const LayoutParams p = params_with(50.0);
-  const auto ends_of = [&](double top, bool& lower_real, bool& upper_real, double& highest) {
+  const auto ends_of = [&](double top) {
     Scene s;
     s.walls.push_back({{2.0, -0.5}, {2.0, top}});
     s.walls.push_back({{6.0, -20.0}, {6.0, 20.0}});
@@ -414,41 +422,18 @@ TEST(LocalModel, AnEndAtTheIncidenceLimitIsNotRealButOneInsideItIs) {
       const core::Vec2 hit{scan.range[i] * std::cos(b), scan.range[i] * std::sin(b)};
       if (scan.valid(i) && hit.x < 2.05 && std::abs(b) > p.sensing.max_incidence_rad) scan.range[i] = std::nanf("");
     }
-    auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
-    auto fit = std::make_unique<fit::FitResult>();
-    fitter->fit(scan, *fit);
-    LocalModel m;
-    LocalModelBuilder builder(p.sensing, p.local);
-    builder.build(scan, *fit, m);
-    ASSERT_FALSE(m.empty());
-    double lowest = 1e9;
-    highest = -1e9;
-    for (const LocalSegment& sg : m.segments) {
-      if (std::abs(sg.a.x - 2.0) > 0.05 || std::abs(sg.b.x - 2.0) > 0.05) continue;
-      if (sg.a.y < lowest) {
-        lowest = sg.a.y;
-        lower_real = sg.a_real_end;
-      }
-      if (sg.b.y > highest) {
-        highest = sg.b.y;
-        upper_real = sg.b_real_end;
-      }
-    }
-    EXPECT_NEAR(lowest, -0.5, 0.05);
+    return near_wall_ends(scan, p);
   };
-  bool lower = false;
-  bool upper = true;
-  double highest = 0.0;
-  ends_of(3.5, lower, upper, highest);
-  EXPECT_NEAR(highest, 2.0 * std::tan(p.sensing.max_incidence_rad), 0.05);
-  EXPECT_TRUE(lower);
-  EXPECT_FALSE(upper);
-  lower = false;
-  upper = false;
-  ends_of(2.2, lower, upper, highest);
-  EXPECT_NEAR(highest, 2.2, 0.05);
-  EXPECT_TRUE(lower);
-  EXPECT_TRUE(upper);
+  NearWallEnds e = ends_of(3.5);
+  EXPECT_NEAR(e.lowest, -0.5, 0.05);
+  EXPECT_NEAR(e.highest, 2.0 * std::tan(p.sensing.max_incidence_rad), 0.05);
+  EXPECT_TRUE(e.lower_real);
+  EXPECT_FALSE(e.upper_real);
+  e = ends_of(2.2);
+  EXPECT_NEAR(e.lowest, -0.5, 0.05);
+  EXPECT_NEAR(e.highest, 2.2, 0.05);
+  EXPECT_TRUE(e.lower_real);
+  EXPECT_TRUE(e.upper_real);
 }
 
 }  // namespace
