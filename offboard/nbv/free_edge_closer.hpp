@@ -45,7 +45,8 @@
 // (the start, moved off a wall if it was too near one, and the reflex
 // vertices), or, when the caller gives them, a place the robot sensed from
 // (a passage F lost since does not put what the robot saw from there out
-// of reach: NbvPlanner asks this before it calls a run complete). A component without one is asked of the exact graph at the
+// of reach: NbvPlanner asks this before it calls a run complete). A
+// component without either is asked of the exact graph at the
 // points found in it strictly inside the goal region: reached at the first
 // finite path length, not reached after kMissesToDecide points without one
 // (a point may be seen by no node although its component is reached). The
