@@ -97,7 +97,7 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     }
     return std::nullopt;
   };
-  std::size_t negligible = 0;  // samples past the overlap and new-space filters that add less than min_gain_m2
+  std::size_t negligible = 0;  // samples past the overlap filter that see at most min_gain_m or add less than min_gain_m2
   std::size_t unlocalised = 0;  // samples that would add min_gain_m2 but see too little solid edge to align
   for (std::uint32_t k = 0; k < c.samples; ++k) {
     std::optional<core::Vec2> q;
@@ -110,11 +110,13 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     });
     if (revisit) continue;
     const ViewEstimate v = estimator_.evaluate(*q);
-    if (!(v.overlap_m > c.min_overlap_m && v.new_space_m > c.min_gain_m)) {
+    if (!(v.overlap_m > c.min_overlap_m)) {
       if (v.new_area_m2 >= c.min_gain_m2 && v.new_space_m > c.min_gain_m) ++unlocalised;
       continue;
     }
-    if (v.new_area_m2 < c.min_gain_m2) {
+    // A view that can localise and sees at most min_gain_m of new space
+    // adds as little as one under min_gain_m2: both are negligible.
+    if (!(v.new_space_m > c.min_gain_m) || v.new_area_m2 < c.min_gain_m2) {
       ++negligible;
       continue;
     }

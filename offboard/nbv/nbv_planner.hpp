@@ -16,12 +16,14 @@
 //      the laser's range (the merged views' polylines, ViewEstimator)
 //      exceed min_overlap_m (so alignment will work at q) and its new-space
 //      estimate (summed ray length) exceeds min_gain_m (ViewEstimator), and
-//      its new area reaches min_gain_m2; when samples pass the first two
-//      filters but none adds min_gain_m2 (and no sample that would add it
-//      failed only the overlap filter), the run is complete, its open
-//      long free edges closed as negligible-gain: a view there would add
-//      less area than the threshold (a building's run otherwise spends its
-//      last tens of views on tenths of a square metre each);
+//      its new area reaches min_gain_m2; when samples pass the overlap
+//      filter but none sees more than min_gain_m or adds min_gain_m2 (and
+//      no sample that would add it failed only the overlap filter), the
+//      run is complete, its open long free edges closed as
+//      negligible-gain: a view there would add less than the thresholds (a
+//      building's run otherwise spends its last tens of views on tenths of
+//      a square metre each, or ends no-candidate beside slivers no view
+//      sees into);
 //   4. scores q by goodness = A * exp(-lambda * L), with A the unexplored
 //      area its rays' sectors see beyond F (coverage counts area, so area
 //      rather than the paper's summed ray length), L the shortest

@@ -259,6 +259,34 @@ TEST(NbvPlanner, CompleteWhenNoViewAddsTheMinimumArea) {
   EXPECT_LT(go.gain_m2, reach);
 }
 
+TEST(NbvPlanner, CompleteWhenNoViewSeesMoreThanTheMinimumNewSpace) {
+  // A 4 m room whose top wall is free from x = 1 to 1.6, and 1 cm behind it
+  // the solid wall of the room above (a sliver between two rooms' walls):
+  // every ray through the edge meets that wall within a few centimetres, so
+  // no view sees min_gain_m of new space although the edge is in plain view.
+  // That is as negligible as too little area: complete, the edge closed as
+  // negligible-gain, not no-candidate.
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{0, 0}, {4, 0}, {4, 4}, {1.6, 4}, {1.0, 4}, {0, 4}}, {S, S, S, F, S, S}));
+  f.rings.push_back(ring({{0, 4.01}, {4, 4.01}, {4, 8}, {0, 8}}, {S, S, S, S}));
+  PlannerParams p;
+  p.sensing = sensing(0.0, 5.0, 85.0);
+  ViewEstimator estimator(p.sensing, p.candidates.rays, p.max_free_edge_m);
+  estimator.build(f);
+  double most = 0.0;
+  for (double x = 0.4; x <= 3.6; x += 0.1) {
+    for (double y = 0.4; y <= 3.6; y += 0.1) most = std::max(most, estimator.evaluate({x, y}).new_space_m);
+  }
+  ASSERT_GT(most, 0.0);
+  ASSERT_LT(most, p.candidates.min_gain_m);
+  NbvPlanner planner(p);
+  const Plan r = planner.plan(f, {2.0, 2.0});
+  EXPECT_EQ(r.status, PlanStatus::kComplete);
+  ASSERT_EQ(r.closed.size(), 1U);
+  EXPECT_EQ(r.closed[0].reason, ClosedReason::kNegligibleGain);
+  EXPECT_NEAR(core::norm(r.closed[0].b - r.closed[0].a), 0.6, 1e-3);
+}
+
 TEST(NbvPlanner, AnAreaThatOnlyUnalignablePlacesSeeIsNoCandidateNotComplete) {
   // [-2, 2]^2 with only its left wall solid, R = 2: near the left wall a view
   // aligns but adds little; near the right corners it would add more but
