@@ -183,11 +183,12 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     }
   }
   if (best == nullptr) {
-    // Views that localise and see past the free edges exist, but none adds
+    // Views that localise exist, but none sees more than min_gain_m or adds
     // min_gain_m2: what is left open is not worth a view. Complete, with
     // every open edge closed for that reason. Not when some place would add
-    // that much but could not be aligned there: that is no-candidate.
-    if (dropped_for_gain == candidates_.size() && negligible > 0 && unlocalised == 0) {
+    // that much but could not be aligned there, nor from a start that
+    // reaches nothing (the robot's estimate off F): that is no-candidate.
+    if (dropped_for_gain == candidates_.size() && negligible > 0 && unlocalised == 0 && graph_.start_usable()) {
       std::size_t e = 0;
       for (const layout::LabelledRing& ring : region.rings) {
         for (std::size_t i = 0; i < ring.size(); ++i, ++e) {
