@@ -18,9 +18,9 @@
 //      estimate (summed ray length) exceeds min_gain_m (ViewEstimator), and
 //      its new area reaches min_gain_m2; when samples pass the overlap
 //      filter but none both sees more than min_gain_m and adds min_gain_m2
-//      (and no sample that would failed only the overlap filter, and the
-//      robot's start is usable), the run is complete, its open long free
-//      edges closed as
+//      (and no sample that would have failed only the overlap filter, and
+//      the robot's start is usable), the run is complete, its open long
+//      free edges closed as
 //      negligible-gain: a view there would add less than the thresholds (a
 //      building's run otherwise spends its last tens of views on tenths of
 //      a square metre each, or ends no-candidate beside slivers no view
