@@ -5,12 +5,17 @@
 // right to left, so beam 0 is the rightmost bearing (angle_min, -pi/2 for a
 // 180 deg scan).
 //
-// Invalid beams (no echo, dazzle, max range, NaN/inf/negative input) hold NaN.
-// A beam known to have returned beyond the sensing model's R holds +inf, as
-// in ROS REP-117 ("no object within range"): it is not valid (no reading to
-// fit or align), but it says the ray is free up to R. Only the base's
-// rebuild of a local model from the link's polylines makes such beams
-// (offboard/explorer/link_model_adapter.hpp); raw scans never hold +inf.
+// Invalid beams (no echo, dazzle, overflow, NaN/negative input) hold NaN:
+// they say nothing about their ray. A beam that saw no object within the
+// sensor's range holds +inf, as in ROS REP-117 ("no object within range"):
+// the LMS 2xx reports it as its own code (0x1FF7, "measured value greater
+// than the maximum", onboard/sick/measured_values.hpp), and the simulator's
+// laser and log replay report a reading at or beyond their maximum range so.
+// It is not valid (no reading to fit or align), but it says the ray is free
+// up to the sensing model's R, which is never longer than the laser's range.
+// The link carries such beams as open sectors (offboard_link/local_model.hpp)
+// and the base's rebuild of a local model restores them
+// (offboard/explorer/link_model_adapter.hpp).
 // Capacity is fixed: the largest LMS 2xx scan has 401 values (100 deg at
 // 0.25 deg). Memory: 8 + 4 * N + 16 bytes (about 1.6 kB for kMaxBeams),
 // preallocated; every call O(1).
@@ -20,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 namespace nbvscout::core {
 
@@ -43,12 +49,12 @@ struct BasicScan {
 
 using Scan = BasicScan<kMaxBeams>;
 
-// Marks a raw range invalid (NaN) unless it is finite and inside
-// [min_valid_m, max_valid_m). Used by every scan source.
+// A raw range as a scan holds it: NaN (invalid) when NaN, not positive or
+// under min_valid_m; +inf (no object within range) at or beyond
+// max_valid_m; else the range. Used by every scan source.
 [[nodiscard]] inline float sanitize_range(double r, double min_valid_m, double max_valid_m) noexcept {
-  if (!std::isfinite(r) || r < min_valid_m || r >= max_valid_m || r <= 0.0) {
-    return std::nanf("");
-  }
+  if (std::isnan(r) || r <= 0.0 || r < min_valid_m) return std::nanf("");
+  if (r >= max_valid_m) return std::numeric_limits<float>::infinity();
   return static_cast<float>(r);
 }
 

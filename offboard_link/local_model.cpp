@@ -44,6 +44,16 @@ bool LocalModel::add_apex(core::Point2f apex) noexcept {
   return true;
 }
 
+bool LocalModel::add_open_sector(OpenSector sector) noexcept {
+  if (open_sector_count >= kMaxOpenSectors || !(sector.begin_rad < sector.end_rad) ||
+      !(sector.begin_rad >= -kMaxSectorBearingRad) || !(sector.end_rad <= kMaxSectorBearingRad)) {
+    return false;
+  }
+  if (open_sector_count > 0 && sector.begin_rad < open_sectors[open_sector_count - 1].end_rad) return false;
+  open_sectors[open_sector_count++] = sector;
+  return true;
+}
+
 std::span<const core::Point2f> LocalModel::polyline(std::size_t i) const noexcept {
   std::size_t begin = 0;
   for (std::size_t k = 0; k < i && k < polyline_count; ++k) begin += polyline_vertices[k];
@@ -58,7 +68,7 @@ std::size_t max_local_model_bytes() noexcept {
   const std::size_t point = 2 * varint_bytes(zigzag_encode(-2 * kLocalLength.max_steps()));
   return kVarint32 + kVarint64 + 3 * kVarint64 + 4 * kVarint64 + 1 + varint_bytes(kMaxPolylines) +
          kMaxPolylines * varint_bytes(kMaxVertices) + kMaxVertices * point + varint_bytes(kMaxApexes) +
-         kMaxApexes * point;
+         kMaxApexes * point + varint_bytes(kMaxOpenSectors) + kMaxOpenSectors * 2 * kVarint64;
 }
 
 EncodeResult encode_local_model(const LocalModel& m, std::span<std::uint8_t> out) noexcept {
@@ -72,6 +82,16 @@ EncodeResult encode_local_model(const LocalModel& m, std::span<std::uint8_t> out
   }
   if (total != m.vertex_count) return {CodecStatus::kInconsistent, 0};
   if (m.view_stop > kMaxViewStop) return {CodecStatus::kUnencodable, 0};
+  if (m.open_sector_count > kMaxOpenSectors) return {CodecStatus::kTooMany, 0};
+  for (std::size_t i = 0; i < m.open_sector_count; ++i) {
+    const OpenSector& o = m.open_sectors[i];
+    if (!(o.begin_rad < o.end_rad) || (i > 0 && o.begin_rad < m.open_sectors[i - 1].end_rad)) {
+      return {CodecStatus::kInconsistent, 0};
+    }
+    if (!(o.begin_rad >= -kMaxSectorBearingRad) || !(o.end_rad <= kMaxSectorBearingRad)) {
+      return {CodecStatus::kUnencodable, 0};
+    }
+  }
 
   ByteWriter w(out);
   w.varint(m.model_seq);
@@ -90,6 +110,12 @@ EncodeResult encode_local_model(const LocalModel& m, std::span<std::uint8_t> out
   prev = StepPoint{};
   for (std::size_t i = 0; values_ok && i < m.apex_count; ++i) {
     values_ok = put_point_delta(w, m.apexes[i].x, m.apexes[i].y, kLocalLength, prev);
+  }
+  w.varint(m.open_sector_count);
+  for (std::size_t i = 0; values_ok && i < m.open_sector_count; ++i) {
+    const OpenSector& o = m.open_sectors[i];
+    values_ok = put_signed(w, o.begin_rad, kAngle) &&
+                put_unsigned(w, static_cast<double>(o.end_rad) - static_cast<double>(o.begin_rad), kAngle);
   }
   if (!values_ok) return {CodecStatus::kUnencodable, 0};
   if (!w.ok()) return {CodecStatus::kBufferTooSmall, 0};
@@ -134,6 +160,19 @@ CodecStatus decode_local_model(std::span<const std::uint8_t> in, LocalModel& m) 
     double y = 0.0;
     if (!get_point_delta(r, kLocalLength, prev, x, y)) return r.ok() ? CodecStatus::kOutOfRange : reader_status(r);
     m.apexes[i] = core::Point2f{static_cast<float>(x), static_cast<float>(y)};
+  }
+  if (!r.ok()) return reader_status(r);
+  const std::uint64_t sectors = r.varint();
+  if (sectors > kMaxOpenSectors) return r.ok() ? CodecStatus::kTooMany : reader_status(r);
+  m.open_sector_count = 0;
+  for (std::size_t i = 0; i < sectors && r.ok(); ++i) {
+    double begin = 0.0;
+    double width = 0.0;
+    if (!get_signed(r, kAngle, begin) || !get_unsigned(r, kAngle, width)) {
+      return r.ok() ? CodecStatus::kOutOfRange : reader_status(r);
+    }
+    const OpenSector o{static_cast<float>(begin), static_cast<float>(begin + width)};
+    if (!m.add_open_sector(o)) return CodecStatus::kInconsistent;
   }
   return reader_status(r);
 }

@@ -8,6 +8,12 @@
 
 namespace nbvscout::link {
 
+namespace {
+
+constexpr std::int64_t kBeyondSteps = -1;  // no object within range
+
+}  // namespace
+
 EncodeResult encode_raw_scan(const RawScan& s, std::span<std::uint8_t> out) noexcept {
   if (s.count > kMaxRawBeams) return {CodecStatus::kTooMany, 0};
   if (!std::isfinite(s.angle_min) || !std::isfinite(s.angle_increment)) return {CodecStatus::kUnencodable, 0};
@@ -21,7 +27,11 @@ EncodeResult encode_raw_scan(const RawScan& s, std::span<std::uint8_t> out) noex
   for (std::size_t i = 0; values_ok && i < s.count; ++i) {
     std::int64_t mm = 0;
     const float r = s.range[i];
-    if (std::isfinite(r) && r > 0.0F) values_ok = to_steps(r, kRange, mm);
+    if (std::isfinite(r) && r > 0.0F) {
+      values_ok = to_steps(r, kRange, mm);
+    } else if (std::isinf(r) && r > 0.0F) {
+      mm = kBeyondSteps;
+    }
     w.zigzag(mm - prev);
     prev = mm;
   }
@@ -46,9 +56,12 @@ CodecStatus decode_raw_scan(std::span<const std::uint8_t> in, RawScan& s) noexce
   s.count = static_cast<std::uint16_t>(count);
   std::int64_t mm = 0;
   for (std::size_t i = 0; i < s.count && r.ok(); ++i) {
-    if (!get_delta_step(r, kRange, mm) || mm < 0) return r.ok() ? CodecStatus::kOutOfRange : reader_status(r);
-    s.range[i] = mm == 0 ? std::numeric_limits<float>::quiet_NaN()
-                         : static_cast<float>(from_steps(mm, kRange));
+    if (!get_delta_step(r, kRange, mm) || mm < kBeyondSteps) return r.ok() ? CodecStatus::kOutOfRange : reader_status(r);
+    if (mm == kBeyondSteps) {
+      s.range[i] = std::numeric_limits<float>::infinity();
+    } else {
+      s.range[i] = mm == 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(from_steps(mm, kRange));
+    }
   }
   return reader_status(r);
 }

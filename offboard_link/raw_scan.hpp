@@ -4,7 +4,9 @@
 // Payload layout: varint stamp (us) | zigzag odometry x, y (mm), theta
 // (1e-5 rad) | angle_min and angle_increment as float32 bit patterns (so
 // the beam geometry arrives exactly) | varint count | count ranges in mm,
-// 0 = invalid beam, each a zig-zag delta from the previous range (from 0).
+// 0 = invalid beam (NaN), -1 = no object within range (+inf, core/scan.hpp;
+// since frame version 2), each a zig-zag delta from the previous value
+// (from 0).
 //
 // Memory: 1.6 KiB inline; codecs use the caller's spans, O(count).
 #pragma once

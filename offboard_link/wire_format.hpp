@@ -31,7 +31,7 @@
 namespace nbvscout::link {
 
 inline constexpr std::array<std::uint8_t, 2> kMagic{0x4E, 0x56};  // "NV"
-inline constexpr std::uint8_t kVersion = 1;
+inline constexpr std::uint8_t kVersion = 2;  // 2: open sectors (local_model.hpp), beyond-range raw beams (raw_scan.hpp)
 inline constexpr std::size_t kHeaderBytes = 10;
 inline constexpr std::size_t kTagBytes = 32;  // crypto_auth_BYTES
 inline constexpr std::size_t kMaxPayloadBytes = 6144;

@@ -49,6 +49,7 @@ bool LinkModelAdapter::convert(const link::LocalModel& in, layout::LocalModel& o
   scan.angle_min = static_cast<float>(-0.5 * sp.fov_rad);
   fit::FitResult& fit = *fit_;
   fit.clear();
+  std::size_t sector = 0;
   for (std::size_t i = 0; i < count; ++i) {
     const double bearing = scan.bearing(i);
     const double c = std::cos(bearing);
@@ -60,8 +61,16 @@ bool LinkModelAdapter::convert(const link::LocalModel& in, layout::LocalModel& o
       for (std::size_t k = 0; k + 1 < n; ++k) best = std::min(best, ray_hit(c, s, in.vertices[v + k], in.vertices[v + k + 1]));
       v += n;
     }
-    scan.range[i] = std::isfinite(best) && best >= sp.max_range_m ? std::numeric_limits<float>::infinity()
-                                                                   : core::sanitize_range(best, sp.min_range_m, sp.max_range_m);
+    // Open sectors are increasing and disjoint, and so are the bearings.
+    while (sector < in.open_sector_count && static_cast<double>(in.open_sectors[sector].end_rad) <= bearing) ++sector;
+    const bool open = sector < in.open_sector_count && static_cast<double>(in.open_sectors[sector].begin_rad) <= bearing;
+    if (!std::isfinite(best)) {
+      scan.range[i] = open ? std::numeric_limits<float>::infinity() : std::numeric_limits<float>::quiet_NaN();
+    } else if (best >= sp.max_range_m) {
+      scan.range[i] = std::numeric_limits<float>::infinity();
+    } else {
+      scan.range[i] = core::sanitize_range(best, sp.min_range_m, sp.max_range_m);
+    }
   }
   const double lo = scan.angle_min;
   const double step = scan.angle_increment;

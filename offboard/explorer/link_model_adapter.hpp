@@ -5,10 +5,12 @@
 // so the base rebuilds it with the same LocalModelBuilder the offline tools
 // use: the polylines are cast at regularly spaced bearings across alpha
 // (beam_increment_rad) to give the readings a scan would have had on them,
-// beams that meet no polyline carry no reading, beams whose first polyline
-// is at R or farther returned beyond R (+inf, core/scan.hpp: free up to R,
-// as the robot's laser saw a surface there), and each polyline covers the
-// beams between its end bearings. So the robot sends its polylines to the
+// beams whose first polyline is at R or farther returned beyond R (+inf,
+// core/scan.hpp: free up to R, as the robot's laser saw a surface there),
+// beams that meet no polyline carry no reading unless they lie in one of
+// the model's open sectors (the robot's laser saw no object within its
+// range there: +inf too), and each polyline covers the beams between its
+// end bearings. So the robot sends its polylines to the
 // laser's physical range, not cut at R: a room wider than 2R is then still
 // known free in its middle, and a wall that leaves the range circle is not
 // taken for a wall's real end. The readings the robot's fitter left out of

@@ -4,7 +4,7 @@
 // (encode_local_model). The process handles the model decoded from these
 // very bytes, live and on replay, so both see the same values.
 //
-// Memory: the caller's vector and LocalModel (4.1 KiB). O(model size).
+// Memory: the caller's vector and LocalModel (4.6 KiB). O(model size).
 #pragma once
 
 #include <cstdint>

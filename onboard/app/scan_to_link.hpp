@@ -8,7 +8,7 @@
 // polyline go as apexes (fit_to_link.hpp). view_stop tells the base which stop of a
 // 360-degree view the scan is (1..4), 0 for any other scan.
 //
-// Memory: none; the caller's LocalModel (4.1 KiB) and RawScan (1.6 KiB) are
+// Memory: none; the caller's LocalModel (4.6 KiB) and RawScan (1.6 KiB) are
 // overwritten. O(vertices) and O(beams).
 #pragma once
 

@@ -15,6 +15,7 @@ bool to_local_model(const core::Scan& scan, const fit::FitResult& fit, double st
   out.polyline_count = 0;
   out.vertex_count = 0;
   out.apex_count = 0;
+  out.open_sector_count = 0;
   bool complete = true;
   for (const fit::Polyline& p : fit.polylines) {
     const auto v = fit.vertices_of(p);
@@ -39,6 +40,18 @@ bool to_local_model(const core::Scan& scan, const fit::FitResult& fit, double st
     if (discarded[i] < scan.count && scan.valid(discarded[i])) apex(discarded[i]);
     if (e > i && discarded[e] < scan.count && scan.valid(discarded[e])) apex(discarded[e]);
     i = e + 1;
+  }
+  // Each run of beams with no object within range, widened by half a beam
+  // spacing either side (a full model drops the rest: their beams then carry
+  // no reading at the base, which only shrinks f).
+  const double half = 0.5 * static_cast<double>(scan.angle_increment);
+  for (std::size_t i = 0; i < scan.count; ++i) {
+    if (!scan.beyond(i)) continue;
+    std::size_t e = i;
+    while (e + 1 < scan.count && scan.beyond(e + 1)) ++e;
+    const link::OpenSector sector{static_cast<float>(scan.bearing(i) - half), static_cast<float>(scan.bearing(e) + half)};
+    if (!out.add_open_sector(sector)) break;
+    i = e;
   }
   return complete;
 }

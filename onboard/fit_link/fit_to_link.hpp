@@ -13,13 +13,17 @@
 // bearing order (the rest are not sent). They claim no surface, but the
 // base's rebuilt safe region must not reach past them: without them a thin
 // wall seen end-on, its faces grazing, left f free through the wall.
+// Each run of beams that saw no object within the laser's range (+inf,
+// core/scan.hpp) is sent as an open sector, its bearings widened by half a
+// beam spacing either side, up to kMaxOpenSectors in bearing order (the rest
+// are not sent, which leaves the base's f smaller, never larger).
 //
 // It is one unit so that the robot program (onboard/app, on every fitted
 // scan) and the offline tools (offboard/cli, replaying logs through the
 // production input path) build the wire model the same way.
 //
-// Memory: none; the caller's LocalModel (4.1 KiB) is overwritten.
-// Complexity: O(vertices + discarded beams). noexcept, no allocation: safe in the onboard loop.
+// Memory: none; the caller's LocalModel (4.6 KiB) is overwritten.
+// Complexity: O(vertices + beams). noexcept, no allocation: safe in the onboard loop.
 #pragma once
 
 #include <cstdint>

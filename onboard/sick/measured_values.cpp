@@ -41,9 +41,13 @@ DecodeStatus decode_measured_values(const TelegramView& telegram, MeasuredValues
     const auto raw = static_cast<std::uint16_t>(data[pos] | (data[pos + 1] << 8U));
     pos += 2;
     const std::uint16_t range = raw & kRangeMask;
-    ranges_m[i] = (range == 0 || range >= kFirstErrorCode)
-                      ? std::numeric_limits<float>::quiet_NaN()
-                      : static_cast<float>(range) * scale;
+    if (range == kBeyondRangeCode) {
+      ranges_m[i] = std::numeric_limits<float>::infinity();
+    } else if (range == 0 || range > kFirstErrorCode) {
+      ranges_m[i] = std::numeric_limits<float>::quiet_NaN();
+    } else {
+      ranges_m[i] = static_cast<float>(range) * scale;
+    }
   }
   const std::size_t trailer = data.size() - pos;
   if (trailer == 3) {

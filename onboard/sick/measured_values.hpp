@@ -21,8 +21,13 @@
 //   the sensor's status byte (always last; lms_status.hpp decodes it).
 // So the bytes after the values are exactly 1 (status) or 3 (indices and
 // status); anything else does not decode.
-// Range codes 0x1FF7..0x1FFF are the sensor's error codes (no echo, dazzle,
-// overflow, ...) and 0 is "too close": they all decode as invalid beams.
+// Range codes 0x1FF7..0x1FFF are the sensor's codes instead of a range
+// (the telegram listing's table of measured-value codes, as the reference
+// driver sicktoolbox_wrapper reads it): 0x1FF7 "measured value greater than
+// the maximum value" decodes as +inf, no object within range (core/scan.hpp,
+// REP-117); the others (0x1FFA channel-1 error, 0x1FFB signal-to-noise too
+// small, 0x1FFD overflow, 0x1FFE dazzle, 0x1FFF not valid, ...) and 0 ("too
+// close") decode as invalid beams, NaN.
 //
 // Memory: writes into a caller-provided span of ranges; no heap. O(count).
 #pragma once
@@ -62,9 +67,11 @@ struct MeasuredValuesHeader {
 
 inline constexpr std::uint16_t kRangeMask = 0x1FFF;
 inline constexpr std::uint16_t kFirstErrorCode = 0x1FF7;
+inline constexpr std::uint16_t kBeyondRangeCode = 0x1FF7;  // no object within range
+inline constexpr std::uint16_t kInvalidCode = 0x1FFF;      // measured value not valid
 
 // Decodes the values of `telegram` into metres in `ranges_m` (invalid beams
-// become NaN). On kOk, header.count values were written.
+// become NaN, beams with no object within range +inf). On kOk, header.count values were written.
 DecodeStatus decode_measured_values(const TelegramView& telegram, MeasuredValuesHeader& header,
                                     std::span<float> ranges_m) noexcept;
 

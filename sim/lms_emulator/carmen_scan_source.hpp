@@ -7,7 +7,8 @@
 // so the replay keeps the log's own timing. Both wrap at the end of the log.
 // Each log scan is resampled to the emulated sensor's beams by nearest
 // bearing (BearingConvention for 180/360-beam logs as in sim/carmen);
-// readings at or beyond max_range_m become "no echo".
+// readings at or beyond max_range_m become +inf, no object within range
+// (the log's max-range readings).
 //
 // Memory: the whole log (it is read at start-up). scan_at() is O(beams).
 #pragma once

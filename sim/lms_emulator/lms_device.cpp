@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "onboard/sick/lms_commands.hpp"
 #include "onboard/sick/lms_status.hpp"
@@ -22,13 +23,15 @@ void copy_chars(std::array<char, sick::kVersionChars>& to, const char* from) noe
   for (std::size_t i = 0; i < to.size(); ++i) to[i] = from[i];
 }
 
+// NaN (no echo) is "measured value not valid"; +inf (no object within
+// range) and ranges past the largest value are "greater than the maximum".
 std::uint16_t encode_range(float r, bool mm) noexcept {
-  constexpr std::uint16_t kOverflow = 0x1FFF;
-  if (!std::isfinite(r) || r <= 0.0F) return kOverflow;
+  if (std::isinf(r) && r > 0.0F) return sick::kBeyondRangeCode;
+  if (!std::isfinite(r) || r <= 0.0F) return sick::kInvalidCode;
   const double units = static_cast<double>(r) * (mm ? 1000.0 : 100.0);
   const long v = std::lround(units);
-  if (v <= 0) return kOverflow;
-  if (v >= sick::kFirstErrorCode) return kOverflow;
+  if (v <= 0) return sick::kInvalidCode;
+  if (v >= sick::kFirstErrorCode) return sick::kBeyondRangeCode;
   return static_cast<std::uint16_t>(v);
 }
 
@@ -325,17 +328,24 @@ void LmsDevice::on_scan(std::span<const float> ranges_m, double now_s) {
   if (mean_count_ == 0) {
     mean_sum_.assign(ranges_m.size(), 0.0);
     mean_valid_.assign(ranges_m.size(), 0);
+    mean_beyond_.assign(ranges_m.size(), 0);
   }
   for (std::size_t i = 0; i < ranges_m.size() && i < mean_sum_.size(); ++i) {
     if (std::isfinite(ranges_m[i])) {
       mean_sum_[i] += ranges_m[i];
       ++mean_valid_[i];
+    } else if (std::isinf(ranges_m[i]) && ranges_m[i] > 0.0F) {
+      ++mean_beyond_[i];
     }
   }
   if (++mean_count_ < mean_of_) return;
   std::vector<float> mean(mean_sum_.size());
   for (std::size_t i = 0; i < mean.size(); ++i) {
-    mean[i] = mean_valid_[i] == 0 ? std::nanf("") : static_cast<float>(mean_sum_[i] / mean_valid_[i]);
+    if (mean_valid_[i] > 0) {
+      mean[i] = static_cast<float>(mean_sum_[i] / mean_valid_[i]);
+    } else {
+      mean[i] = mean_beyond_[i] > 0 ? std::numeric_limits<float>::infinity() : std::nanf("");
+    }
   }
   mean_count_ = 0;
   send_scan(mean, mean_of_, now_s);

@@ -78,7 +78,8 @@ class LmsDevice {
 
   // Bytes from the host (already through the wire model) at time now_s.
   void receive(std::span<const std::uint8_t> bytes, double now_s);
-  // One new scan from the source, ranges in metres (NaN = no echo), one
+  // One new scan from the source, ranges in metres (NaN = no echo, +inf =
+  // no object within range: sent as the sensor's own codes), one
   // value per beam of the current variant (see beams()).
   void on_scan(std::span<const float> ranges_m, double now_s);
 
@@ -132,6 +133,7 @@ class LmsDevice {
   std::uint8_t telegram_index_ = 0;
   std::vector<double> mean_sum_;
   std::vector<std::uint16_t> mean_valid_;
+  std::vector<std::uint16_t> mean_beyond_;  // scans of the mean with no object within range
   std::uint8_t mean_count_ = 0;
   Counters counters_{};
 };

@@ -1,6 +1,7 @@
 // RaycastScanSource: an LMS scan ray cast from the sensor's pose into a
 // floor plan (any RayCaster). Beam i goes along world angle theta + bearing
-// of beam i; ranges beyond max_range_m are "no echo" (NaN). The pose can be
+// of beam i; where nothing lies within max_range_m the beam reads +inf (no
+// object within range, sent as the LMS's own code). The pose can be
 // moved between scans (the world simulator will drive it). O(beams) casts
 // per scan, no memory of its own.
 #pragma once
@@ -8,6 +9,7 @@
 #include <cmath>
 
 #include "core/pose2.hpp"
+#include "core/scan.hpp"
 #include "sim/lms_emulator/ray_caster.hpp"
 #include "sim/lms_emulator/scan_source.hpp"
 
@@ -25,7 +27,7 @@ class RaycastScanSource final : public ScanSource {
     for (std::size_t i = 0; i < g.beams && i < ranges_m.size(); ++i) {
       const double bearing = g.angle_min + static_cast<double>(i) * g.increment;
       const double r = world_.cast(pose_.x, pose_.y, pose_.theta + bearing, max_range_);
-      ranges_m[i] = std::isfinite(r) ? static_cast<float>(r) : std::nanf("");
+      ranges_m[i] = core::sanitize_range(r, 0.0, max_range_);
     }
     return true;
   }

@@ -21,7 +21,8 @@ struct BeamGeometry {
 class ScanSource {
  public:
   virtual ~ScanSource() = default;
-  // Writes geometry.beams ranges (metres, NaN = no echo) into `ranges_m`.
+  // Writes geometry.beams ranges (metres, NaN = no echo, +inf = no object
+  // within range) into `ranges_m`.
   // False when the source has nothing (e.g. an empty log).
   virtual bool scan_at(double t_s, const BeamGeometry& geometry, std::span<float> ranges_m) = 0;
 };

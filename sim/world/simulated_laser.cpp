@@ -10,6 +10,7 @@ namespace nbvscout::world {
 namespace {
 
 constexpr float kNoReturn = std::numeric_limits<float>::quiet_NaN();
+constexpr float kBeyondRange = std::numeric_limits<float>::infinity();
 // Scans store bearings as float: the edge beams of a 180 deg scan lie up to
 // about 5e-8 rad outside the field of view and must still be cast.
 constexpr double kFovToleranceRad = 1e-6;
@@ -47,8 +48,8 @@ float SimulatedLaser::beam(const core::Pose2& sensor, double bearing) noexcept {
   }
   const RayHit hit = exact(sensor, bearing);
   if (!hit.hit) {
-    ++counters_.no_return;
-    return kNoReturn;
+    ++counters_.beyond_range;
+    return kBeyondRange;
   }
   double sigma = params_.range_sigma_m;
   if (hit.cos_incidence < cos_incidence_limit_) {
@@ -60,7 +61,11 @@ float SimulatedLaser::beam(const core::Pose2& sensor, double bearing) noexcept {
     sigma = params_.grazing_range_sigma_m;
   }
   const double r = sigma > 0.0 ? hit.range + sigma * gaussian() : hit.range;
-  if (r < params_.min_range_m || r >= params_.max_range_m || r <= 0.0) {
+  if (r >= params_.max_range_m) {
+    ++counters_.beyond_range;
+    return kBeyondRange;
+  }
+  if (r < params_.min_range_m || r <= 0.0) {
     ++counters_.no_return;
     return kNoReturn;
   }

@@ -5,8 +5,9 @@
 //
 // The caller owns the buffers: cast() fills ranges[i] for bearings[i]
 // (radians in the sensor frame, REP-103), cast_regular() for the bearings
-// angle_min + i * angle_increment of an LMS telegram. Metres, NaN for no
-// return. The sensor frame is taken at one instant (no motion during a scan).
+// angle_min + i * angle_increment of an LMS telegram. Metres; NaN for no
+// echo (outside the field of view, a grazing dropout, under the minimum
+// range), +inf where no wall lies within max range (core/scan.hpp). The sensor frame is taken at one instant (no motion during a scan).
 //
 // Memory: the generator's 2.5 KiB state plus the parameters; no heap. cast()
 // and cast_regular() allocate nothing, throw nothing, and cost one
@@ -29,7 +30,8 @@ struct LaserCounters {
   std::uint64_t beams = 0;             // beams cast
   std::uint64_t returns = 0;           // beams with a finite range
   std::uint64_t outside_fov = 0;       // bearing outside the field of view
-  std::uint64_t no_return = 0;         // no wall within max range, or measured outside [min, max)
+  std::uint64_t beyond_range = 0;      // no wall within max range, or measured at or past it (+inf)
+  std::uint64_t no_return = 0;         // measured under the minimum range (NaN)
   std::uint64_t grazing_dropouts = 0;  // lost beyond the incidence limit
   std::uint64_t grazing_returns = 0;   // kept beyond the incidence limit, with grazing noise
   std::uint64_t bad_calls = 0;         // mismatched spans or non-finite pose

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <type_traits>
 
@@ -100,6 +101,14 @@ TEST(Vocabulary, OnboardValueTypesKeepTheirFixedSizes) {
   EXPECT_NEAR(s.bearing(90), 0.0, 1e-6);
   EXPECT_TRUE(std::isnan(sanitize_range(-1.0, 0.0, 80.0)));
   EXPECT_FLOAT_EQ(sanitize_range(2.5, 0.0, 80.0), 2.5F);
+  EXPECT_TRUE(std::isnan(sanitize_range(std::nan(""), 0.0, 80.0)));
+  EXPECT_TRUE(std::isnan(sanitize_range(0.05, 0.1, 80.0)));
+  // At or beyond the maximum: no object within range (REP-117 +inf), not invalid.
+  s.count = 2;
+  s.range[0] = sanitize_range(80.0, 0.0, 80.0);
+  s.range[1] = sanitize_range(std::numeric_limits<double>::infinity(), 0.0, 80.0);
+  EXPECT_TRUE(s.beyond(0) && s.beyond(1));
+  EXPECT_FALSE(s.valid(0) || s.valid(1));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <vector>
 
@@ -35,6 +36,8 @@ inline LocalModel sample_model(std::uint32_t i) {
   EXPECT_TRUE(m.add_polyline(wall));
   EXPECT_TRUE(m.add_polyline(box));
   EXPECT_TRUE(m.add_apex(core::Point2f{1.5F, 0.2F + d}));
+  EXPECT_TRUE(m.add_open_sector(OpenSector{-1.2F, -0.9F + d}));
+  EXPECT_TRUE(m.add_open_sector(OpenSector{0.4F, 0.4125F}));
   return m;
 }
 
@@ -61,6 +64,11 @@ inline void expect_same_model(const LocalModel& a, const LocalModel& b) {
     EXPECT_NEAR(a.apexes[i].x, b.apexes[i].x, 0.5e-3 + 1e-6);
     EXPECT_NEAR(a.apexes[i].y, b.apexes[i].y, 0.5e-3 + 1e-6);
   }
+  ASSERT_EQ(a.open_sector_count, b.open_sector_count);
+  for (std::size_t i = 0; i < a.open_sector_count; ++i) {
+    EXPECT_NEAR(a.open_sectors[i].begin_rad, b.open_sectors[i].begin_rad, 0.5e-5 + 1e-6);
+    EXPECT_NEAR(a.open_sectors[i].end_rad, b.open_sectors[i].end_rad, 1e-5 + 1e-6);
+  }
 }
 
 inline RawScan sample_raw_scan() {
@@ -72,6 +80,8 @@ inline RawScan sample_raw_scan() {
   s.count = 181;
   for (std::size_t i = 0; i < s.count; ++i) s.range[i] = 1.0F + 0.01F * static_cast<float>(i);
   s.range[7] = std::nanf("");
+  s.range[8] = std::numeric_limits<float>::infinity();  // no object within range
+  s.range[180] = std::numeric_limits<float>::infinity();
   return s;
 }
 

@@ -69,7 +69,7 @@ TEST(Varint, RejectsNonCanonicalOverlongAndTruncated) {
 TEST(FrameHeader, LayoutAndChecks) {
   std::array<std::uint8_t, kHeaderBytes> b{};
   write_header(FrameHeader{kVersion, 4, 0x01020304U, 0x0506}, b);
-  EXPECT_EQ(b, (std::array<std::uint8_t, kHeaderBytes>{0x4E, 0x56, 1, 4, 0x04, 0x03, 0x02, 0x01, 0x06, 0x05}));
+  EXPECT_EQ(b, (std::array<std::uint8_t, kHeaderBytes>{0x4E, 0x56, 2, 4, 0x04, 0x03, 0x02, 0x01, 0x06, 0x05}));
   FrameHeader h;
   EXPECT_EQ(read_header(b, h), HeaderStatus::kOk);
   EXPECT_EQ(h.sequence, 0x01020304U);
@@ -79,7 +79,9 @@ TEST(FrameHeader, LayoutAndChecks) {
   bad[0] = 0x4F;
   EXPECT_EQ(read_header(bad, h), HeaderStatus::kBadMagic);
   bad = b;
-  bad[2] = 2;
+  bad[2] = 1;  // a peer from before the open sectors
+  EXPECT_EQ(read_header(bad, h), HeaderStatus::kUnknownVersion);
+  bad[2] = 3;
   EXPECT_EQ(read_header(bad, h), HeaderStatus::kUnknownVersion);
   bad = b;
   bad[9] = 0x18;  // 0x1806 > kMaxPayloadBytes
@@ -106,8 +108,60 @@ TEST(LocalModelCodec, HandLayout) {
   ASSERT_EQ(e.status, CodecStatus::kOk);
   out.resize(e.size);
   // seq | stamp | pose x y theta | alpha r R eta | view stop | 1 polyline | 2 vertices |
-  // (+1, -1) mm | (+128, 0) mm | 0 apexes
-  EXPECT_EQ(out, (Bytes{0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0, 0x01, 0x02, 0x02, 0x01, 0x80, 0x02, 0x00, 0x00}));
+  // (+1, -1) mm | (+128, 0) mm | 0 apexes | 0 open sectors
+  EXPECT_EQ(out, (Bytes{0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0, 0x01, 0x02, 0x02, 0x01, 0x80, 0x02, 0x00, 0x00, 0x00}));
+  // One open sector from -1e-5 rad, 3e-5 rad wide: zigzag -1, then 3.
+  ASSERT_TRUE(m.add_open_sector(OpenSector{-1e-5F, 2e-5F}));
+  out.assign(64, 0);
+  const EncodeResult with = encode_local_model(m, out);
+  ASSERT_EQ(with.status, CodecStatus::kOk);
+  out.resize(with.size);
+  EXPECT_EQ(out, (Bytes{0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0, 0x01, 0x02, 0x02, 0x01, 0x80, 0x02, 0x00, 0x00, 0x01, 0x01,
+                        0x03}));
+}
+
+// Open sectors are non-empty and in increasing bearing, on both sides of the link.
+TEST(LocalModelCodec, OpenSectorsAreIncreasingAndDisjoint) {
+  LocalModel m;
+  EXPECT_FALSE(m.add_open_sector(OpenSector{0.5F, 0.5F}));
+  EXPECT_FALSE(m.add_open_sector(OpenSector{0.5F, 0.4F}));
+  ASSERT_TRUE(m.add_open_sector(OpenSector{0.1F, 0.2F}));
+  EXPECT_FALSE(m.add_open_sector(OpenSector{0.15F, 0.3F}));  // overlaps the last
+  ASSERT_TRUE(m.add_open_sector(OpenSector{0.2F, 0.3F}));     // touches it
+  EXPECT_FALSE(m.add_open_sector(OpenSector{0.4F, 7.0F}));   // more than a turn
+  EXPECT_FALSE(m.add_open_sector(OpenSector{0.4F, std::nanf("")}));
+  Bytes out(64);
+  LocalModel bad = m;
+  bad.open_sectors[1] = OpenSector{0.0F, 0.3F};
+  EXPECT_EQ(encode_local_model(bad, out).status, CodecStatus::kInconsistent);
+  bad.open_sectors[1] = OpenSector{0.2F, 9000.0F};
+  EXPECT_EQ(encode_local_model(bad, out).status, CodecStatus::kUnencodable);
+  bad.open_sector_count = kMaxOpenSectors + 1;
+  EXPECT_EQ(encode_local_model(bad, out).status, CodecStatus::kTooMany);
+  // Decoded: a second sector that begins before the first ends.
+  // ... 0 polylines | 0 apexes | 2 sectors: 0.1 rad + 0.1 rad, then 0.15 rad + 0.1 rad.
+  Bytes b{0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0, 0x00, 0x00, 0x02};
+  const auto angle = [&b](std::uint64_t code) {
+    Bytes v(10);
+    ByteWriter w(v);
+    w.varint(code);
+    b.insert(b.end(), v.begin(), v.begin() + static_cast<std::ptrdiff_t>(w.size()));
+  };
+  angle(zigzag_encode(10000));
+  angle(10000);
+  angle(zigzag_encode(15000));
+  angle(10000);
+  LocalModel back;
+  EXPECT_EQ(decode_local_model(b, back), CodecStatus::kInconsistent);
+  // A sector that ends 9000 rad on: no bearing, and beyond a float's step there.
+  b.resize(13);
+  b[12] = 0x01;
+  angle(zigzag_encode(10000));
+  angle(900000000);
+  EXPECT_EQ(decode_local_model(b, back), CodecStatus::kInconsistent);
+  // 65 sectors: over kMaxOpenSectors.
+  const Bytes many{0x01, 0x01, 0, 0, 0, 0, 0, 0, 0, 0, 0x00, 0x00, 0x41};
+  EXPECT_EQ(decode_local_model(many, back), CodecStatus::kTooMany);
 }
 
 TEST(LocalModelCodec, RoundTripAndEveryTruncation) {
@@ -141,6 +195,9 @@ TEST(LocalModelCodec, WorstCaseFitsThePayloadLimit) {
   }
   while (m.add_apex(m.apex_count % 2 ? core::Point2f{1000.0F, 1000.0F} : core::Point2f{-1000.0F, -1000.0F})) {
   }
+  for (float b = -6.2F; m.add_open_sector(OpenSector{b, b + 0.09F}); b += 0.19F) {
+  }
+  ASSERT_EQ(m.open_sector_count, kMaxOpenSectors);
   Bytes out(kMaxPayloadBytes);
   const EncodeResult e = encode_local_model(m, out);
   ASSERT_EQ(e.status, CodecStatus::kOk);
@@ -191,7 +248,7 @@ TEST(LocalModelCodec, ViewStopIsOneByteAfterTheSensorAndAtMostFour) {
     m.view_stop = k;
     const EncodeResult e = encode_local_model(m, out);
     ASSERT_EQ(e.status, CodecStatus::kOk);
-    ASSERT_EQ(e.size, 12U);  // seq, stamp, 3 pose, 4 sensor, view stop, 0 polylines, 0 apexes
+    ASSERT_EQ(e.size, 13U);  // seq, stamp, 3 pose, 4 sensor, view stop, 0 polylines, 0 apexes, 0 open sectors
     EXPECT_EQ(out[9], k);
     LocalModel back;
     ASSERT_EQ(decode_local_model(std::span<const std::uint8_t>(out.data(), e.size), back), CodecStatus::kOk);
@@ -220,6 +277,8 @@ TEST(RawScanCodec, RoundTrip) {
   for (std::size_t i = 0; i < s.count; ++i) {
     if (std::isnan(s.range[i])) {
       EXPECT_TRUE(std::isnan(back.range[i]));
+    } else if (std::isinf(s.range[i])) {
+      EXPECT_TRUE(std::isinf(back.range[i]) && back.range[i] > 0.0F) << i;
     } else {
       EXPECT_NEAR(back.range[i], s.range[i], 0.5e-3 + 1e-6);
     }

@@ -56,6 +56,10 @@ struct ScanSpec {
   double fov_rad = 180.0 * kDegree;
   double max_range_m = 50.0;
   double noise_sigma_m = 0.0;
+  // Beams that meet no wall within max_range_m: +inf (no object within
+  // range, as the LMS reports it: core/scan.hpp), or NaN when false (a
+  // sensor that says nothing there).
+  bool beyond_range_reads_inf = true;
 };
 
 inline core::Scan cast(const Scene& scene, const core::Pose2& sensor, const ScanSpec& spec = {}, std::mt19937* rng = nullptr) {
@@ -78,6 +82,7 @@ inline core::Scan cast(const Scene& scene, const core::Pose2& sensor, const Scan
     }
     if (best < spec.max_range_m && spec.noise_sigma_m > 0.0 && rng != nullptr) best += noise(*rng);
     s.range[i] = core::sanitize_range(best, 0.0, spec.max_range_m);
+    if (!spec.beyond_range_reads_inf && s.beyond(i)) s.range[i] = std::nanf("");
   }
   return s;
 }

@@ -77,6 +77,48 @@ TEST(LinkModelAdapter, APolylineBeyondRMakesItsBeamsFreeUpToR) {
   EXPECT_TRUE(m.empty());
 }
 
+// A hall wider than the laser's range: no beam met anything, and the
+// robot says so with open sectors. Where a sector says so, f reaches R;
+// beyond it the beams carry no reading, and the field of view's edge there
+// bounds f by its spiral. Without the sectors the scan says nothing.
+TEST(LinkModelAdapter, AnOpenSectorIsFreeUpToR) {
+  link::LocalModel lm;
+  lm.sensor = link::SensorParams{std::numbers::pi, 0.0, 8.0, 60.0 * layout::kDegree};
+  LinkModelAdapter adapter(layout::LocalModelParams{}, 0.5 * layout::kDegree);
+  layout::LocalModel m;
+  const auto reach = [&m](double bearing) {
+    double r = 0.0;  // f's farthest vertex within 1 deg of the bearing
+    for (const core::Vec2& v : m.region) {
+      if (std::abs(std::atan2(v.y, v.x) - bearing) <= layout::kDegree) r = std::max(r, core::norm(v));
+    }
+    return r;
+  };
+  ASSERT_TRUE(adapter.convert(lm, m));
+  EXPECT_TRUE(m.empty());
+  const float half_beam = static_cast<float>(0.25 * layout::kDegree);
+  const float quarter = static_cast<float>(0.25 * std::numbers::pi);
+  ASSERT_TRUE(lm.add_open_sector(link::OpenSector{-2.0F * quarter - half_beam, half_beam}));  // the right half
+  ASSERT_TRUE(adapter.convert(lm, m));
+  ASSERT_FALSE(m.empty());
+  EXPECT_EQ(m.valid_beams, 0U);
+  EXPECT_NEAR(reach(-quarter), 8.0, 0.01);
+  EXPECT_NEAR(reach(-2.0 * quarter + layout::kDegree), 8.0, 0.01);
+  EXPECT_LT(reach(2.0 * quarter - 10.0 * layout::kDegree), 2.0);  // the left edge's spiral
+  for (const layout::EdgeLabel l : m.labels) EXPECT_NE(l, layout::EdgeLabel::kSolid);
+  // The whole field of view open: the half disc of radius R.
+  lm.open_sector_count = 0;
+  ASSERT_TRUE(lm.add_open_sector(link::OpenSector{-2.0F * quarter - half_beam, 2.0F * quarter + half_beam}));
+  ASSERT_TRUE(adapter.convert(lm, m));
+  double area2 = 0.0;
+  for (std::size_t i = 0; i < m.region.size(); ++i) area2 += core::cross(m.region[i], m.region[(i + 1) % m.region.size()]);
+  EXPECT_NEAR(0.5 * area2, 0.5 * std::numbers::pi * 64.0, 0.01 * 0.5 * std::numbers::pi * 64.0);
+  // A polyline nearer than R inside the sector still bounds f.
+  const std::array<core::Point2f, 2> wall{core::Point2f{3.0F, -1.0F}, core::Point2f{3.0F, 1.0F}};
+  ASSERT_TRUE(lm.add_polyline(wall));
+  ASSERT_TRUE(adapter.convert(lm, m));
+  EXPECT_NEAR(reach(0.0), 3.0, 0.02);
+}
+
 // A thin wall seen end-on: its faces are grazing (no polyline), its 10 cm
 // end too short for the fitter, which sends that reading as an apex. The
 // far wall 4 m ahead is fitted on either side of the end's shadow. The

@@ -110,11 +110,17 @@ TEST(LocalModel, MaximalRangeCutsWallsAndBoundsTheRegion) {
   // Nothing solid beyond R: a wall at 9 m leaves the half disc of radius R, all free.
   Scene far;
   far.walls.push_back({{9.0, -20.0}, {9.0, 20.0}});
-  const LocalModel mf = test::local_model(far, core::Pose2{}, params_with(70.0, 8.0));
-  EXPECT_TRUE(edges(mf, EdgeLabel::kSolid).empty());
-  // The fov edge beams saw nothing either, so from each edge f grows from the
+  const LocalModel open = test::local_model(far, core::Pose2{}, params_with(70.0, 8.0));
+  EXPECT_TRUE(edges(open, EdgeLabel::kSolid).empty());
+  EXPECT_NEAR(as_region(open).area_m2(), 0.5 * std::numbers::pi * 64.0, 0.01 * 0.5 * std::numbers::pi * 64.0);
+  // If the fov edge beams, parallel to the wall, say nothing (NaN instead of
+  // no object within range), then from each edge f grows from the
   // clear radius c along the spiral c exp(tan(eta) (|beta - edge| - d)), d
   // the beam spacing (1 deg), up to R: area = integral of rho^2 / 2.
+  test::ScanSpec silent;
+  silent.beyond_range_reads_inf = false;
+  const LocalModel mf = test::local_model(far, core::Pose2{}, params_with(70.0, 8.0), silent);
+  EXPECT_TRUE(edges(mf, EdgeLabel::kSolid).empty());
   const LayoutParams p70 = params_with(70.0, 8.0);
   const double c = p70.local.clear_radius_m;
   const double k = std::tan(70.0 * kDegree);
@@ -311,7 +317,9 @@ TEST(LocalModel, RegionIsCounterClockwiseWithOneLabelPerEdge) {
 
 TEST(LocalModel, TooFewValidBeamsGiveAnEmptyRegion) {
   const Scene nothing;
-  const LocalModel m = test::local_model(nothing, core::Pose2{}, params_with(70.0));
+  test::ScanSpec silent;  // no beam says anything (not even "no object within range")
+  silent.beyond_range_reads_inf = false;
+  const LocalModel m = test::local_model(nothing, core::Pose2{}, params_with(70.0), silent);
   EXPECT_TRUE(m.empty());
   EXPECT_EQ(m.valid_beams, 0);
 }

@@ -275,9 +275,9 @@ TEST(LinkTcp, CorruptedFramesAreRejectedAndSurvived) {
   ASSERT_TRUE(rig.run_until([&] { return rig.client().counters().commands_accepted == 2; }));
 
   // An unknown version also drops the connection, counted.
-  TcpProxy::Frame v2 = rig.proxy().frames_to_robot().back();
-  v2[2] = 2;
-  rig.proxy().inject(Direction::kBaseToRobot, v2);
+  TcpProxy::Frame other = rig.proxy().frames_to_robot().back();
+  other[2] = kVersion + 1;
+  rig.proxy().inject(Direction::kBaseToRobot, other);
   ASSERT_TRUE(rig.run_until([&] { return rig.client().counters().rejected_unknown_version == 1; }));
   ASSERT_TRUE(rig.run_until([&] { return rig.client().counters().connects == 3; }));
 }

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 
@@ -77,6 +78,36 @@ TEST(FitToLink, SendsTheEndsOfEachRunOfDiscardedBeamsAsApexes) {
     EXPECT_NEAR(m->apexes[k].x, 2.0 * std::cos(b), 1e-5) << k;
     EXPECT_NEAR(m->apexes[k].y, 2.0 * std::sin(b), 1e-5) << k;
   }
+}
+
+// Each run of beams that saw no object within range (+inf) goes as one open
+// sector, widened by half a beam spacing either side; invalid beams (NaN)
+// and readings are in none.
+TEST(FitToLink, SendsEachRunOfBeamsWithNoObjectWithinRangeAsAnOpenSector) {
+  const auto s = scan_of(181, std::numbers::pi);  // 1 deg spacing
+  for (std::size_t i = 0; i < s->count; ++i) s->range[i] = 2.0F;
+  const float inf = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 10; i <= 19; ++i) s->range[i] = inf;
+  s->range[20] = std::nanf("");
+  s->range[21] = inf;
+  s->range[180] = inf;
+  auto f = std::make_unique<fit::FitResult>();
+  auto m = std::make_unique<link::LocalModel>();
+  m->open_sector_count = 5;
+  ASSERT_TRUE(to_local_model(*s, *f, 0.0, core::Pose2{}, SensingLimits{}, 0, *m));
+  ASSERT_EQ(m->open_sector_count, 3U);
+  const double deg = std::numbers::pi / 180.0;
+  EXPECT_NEAR(m->open_sectors[0].begin_rad, s->bearing(10) - 0.5 * deg, 1e-6);
+  EXPECT_NEAR(m->open_sectors[0].end_rad, s->bearing(19) + 0.5 * deg, 1e-6);
+  EXPECT_NEAR(m->open_sectors[1].begin_rad, s->bearing(21) - 0.5 * deg, 1e-6);
+  EXPECT_NEAR(m->open_sectors[1].end_rad, s->bearing(21) + 0.5 * deg, 1e-6);
+  EXPECT_NEAR(m->open_sectors[2].begin_rad, 0.5 * std::numbers::pi - 0.5 * deg, 1e-6);
+  EXPECT_NEAR(m->open_sectors[2].end_rad, 0.5 * std::numbers::pi + 0.5 * deg, 1e-6);
+  // More runs than the model holds: the first kMaxOpenSectors in bearing order.
+  for (std::size_t i = 0; i < s->count; ++i) s->range[i] = i % 2 == 0 ? inf : 2.0F;
+  ASSERT_TRUE(to_local_model(*s, *f, 0.0, core::Pose2{}, SensingLimits{}, 0, *m));
+  ASSERT_EQ(m->open_sector_count, link::kMaxOpenSectors);
+  EXPECT_NEAR(m->open_sectors[link::kMaxOpenSectors - 1].begin_rad, s->bearing(2 * (link::kMaxOpenSectors - 1)) - 0.5 * deg, 1e-6);
 }
 
 }  // namespace

@@ -18,16 +18,19 @@ void put16(Bytes& b, std::uint16_t v) {
 
 TEST(MeasuredValues, DecodesMillimetresFlagsAndErrorCodes) {
   Bytes data;
-  put16(data, static_cast<std::uint16_t>(4 | (1U << 14)));  // 4 values, mm
+  put16(data, static_cast<std::uint16_t>(7 | (1U << 14)));  // 7 values, mm
   put16(data, 1234);
   put16(data, static_cast<std::uint16_t>(2000 | 0xE000));  // flag bits set
-  put16(data, 0x1FFF);                                     // "no measurement"
+  put16(data, 0x1FFF);                                     // "measured value not valid"
   put16(data, 0);                                          // too close
+  put16(data, 0x1FF7);                                     // "greater than the maximum value"
+  put16(data, static_cast<std::uint16_t>(0x1FF7 | 0x2000));  // the same, with a field flag
+  put16(data, 0x1FFE);                                     // dazzle
   data.push_back(0x10);                                    // status byte
   std::array<float, 8> ranges{};
   MeasuredValuesHeader h;
   ASSERT_EQ(decode_measured_values(TelegramView{0x80, 0xB0, data}, h, ranges), DecodeStatus::kOk);
-  EXPECT_EQ(h.count, 4);
+  EXPECT_EQ(h.count, 7);
   EXPECT_EQ(h.units, Units::kMillimetres);
   EXPECT_EQ(h.status, 0x10);
   EXPECT_EQ(h.averaged_scans, 1);
@@ -35,6 +38,10 @@ TEST(MeasuredValues, DecodesMillimetresFlagsAndErrorCodes) {
   EXPECT_NEAR(ranges[1], 2.000F, 1e-6F);
   EXPECT_TRUE(std::isnan(ranges[2]));
   EXPECT_TRUE(std::isnan(ranges[3]));
+  // No object within range is free space up to it, not an invalid beam.
+  EXPECT_TRUE(std::isinf(ranges[4]) && ranges[4] > 0.0F);
+  EXPECT_TRUE(std::isinf(ranges[5]) && ranges[5] > 0.0F);
+  EXPECT_TRUE(std::isnan(ranges[6]));
 }
 
 TEST(MeasuredValues, DecodesCentimetresAndPartialScanBits) {

@@ -29,7 +29,7 @@ TEST(RaycastScanSource, SeesTheWallsOfARectangularRoom) {
   EXPECT_NEAR(r[180], 3.0, 1e-5);  // now facing +y
   RaycastScanSource short_range(room, core::Pose2{2.0, 1.0, 0.0}, 2.0);
   ASSERT_TRUE(short_range.scan_at(0.0, kHalfDegree, r));
-  EXPECT_TRUE(std::isnan(r[180]));
+  EXPECT_TRUE(std::isinf(r[180]) && r[180] > 0.0F);  // no object within range
   EXPECT_NEAR(r[0], 1.0, 1e-5);
 }
 

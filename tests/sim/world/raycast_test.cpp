@@ -58,13 +58,14 @@ TEST(Raycast, MaxRangeMinRangeAndFieldOfView) {
   const std::vector<double> bearings{0.0, kPi / 2, -kPi / 2, kPi, 0.9 * kPi / 2};
   std::vector<float> ranges(bearings.size());
   laser.cast({2.0, 1.0, 0.0}, bearings, ranges);
-  EXPECT_TRUE(std::isnan(ranges[0]));
+  EXPECT_TRUE(std::isinf(ranges[0]) && ranges[0] > 0.0F);  // no object within range
   EXPECT_NEAR(ranges[1], 3.0, 1e-5);
   EXPECT_TRUE(std::isnan(ranges[2]));
   EXPECT_TRUE(std::isnan(ranges[3]));
   EXPECT_NEAR(ranges[4], 3.0 / std::sin(0.9 * kPi / 2), 1e-5);
   EXPECT_EQ(laser.counters().outside_fov, 1U);
-  EXPECT_EQ(laser.counters().no_return, 2U);
+  EXPECT_EQ(laser.counters().no_return, 1U);
+  EXPECT_EQ(laser.counters().beyond_range, 1U);
   EXPECT_EQ(laser.counters().returns, 2U);
   // A hit just inside R returns, just beyond does not.
   const std::vector<double> ahead{0.0};
@@ -72,7 +73,7 @@ TEST(Raycast, MaxRangeMinRangeAndFieldOfView) {
   laser.cast({12.1, 1.0, 0.0}, ahead, one);
   EXPECT_NEAR(one[0], 7.9, 1e-5);
   laser.cast({11.9, 1.0, 0.0}, ahead, one);
-  EXPECT_TRUE(std::isnan(one[0]));
+  EXPECT_TRUE(std::isinf(one[0]) && one[0] > 0.0F);
 }
 
 // A long corridor x in [0, 10]: from (5, 0) a beam at bearing b hits the wall
