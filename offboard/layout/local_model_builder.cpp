@@ -48,9 +48,16 @@ bool LocalModelBuilder::window(const core::Scan& scan, std::size_t& first, std::
 }
 
 void LocalModelBuilder::add_scan_sources(const core::Scan& scan, std::size_t first, std::size_t last, double rotation) {
+  // A run of beams that saw no object within range is a ray seen free up
+  // to R at each of its ends (inside the run the spirals stay above R).
+  const double log_r = std::log(sensing_.max_range_m);
   for (std::size_t i = first; i <= last; ++i) {
+    const double b = core::wrap_angle(scan.bearing(i) + rotation);
     if (scan.valid(i) && scan.range[i] > 0.0F) {
-      sources_.push_back(Source{core::wrap_angle(scan.bearing(i) + rotation), std::log(static_cast<double>(scan.range[i]))});
+      const double r = static_cast<double>(scan.range[i]);
+      sources_.push_back(Source{b, std::log(r), r >= sensing_.max_range_m});
+    } else if (scan.beyond(i) && (i == first || i == last || !scan.beyond(i - 1) || !scan.beyond(i + 1))) {
+      sources_.push_back(Source{b, log_r, true});
     }
   }
 }
@@ -88,8 +95,8 @@ void LocalModelBuilder::build(const core::Scan& scan, const fit::FitResult& fit,
     if (!scan.valid(edge) && !scan.beyond(edge)) sources_.push_back(Source{scan.bearing(edge), clear_log});
   }
   for (const Piece& p : pieces_) {
-    sources_.push_back(Source{p.t0, std::log(norm(p.p0))});
-    sources_.push_back(Source{p.t1, std::log(norm(p.p1))});
+    sources_.push_back(Source{p.t0, std::log(norm(p.p0)), true});
+    sources_.push_back(Source{p.t1, std::log(norm(p.p1)), true});
   }
   std::sort(sources_.begin(), sources_.end(),
             [](const Source& a, const Source& b) { return a.bearing < b.bearing; });
@@ -192,14 +199,14 @@ bool LocalModelBuilder::build_view(std::span<const core::Scan* const> scans, std
   out.valid_beams = static_cast<std::uint16_t>(std::min<std::uint32_t>(valid, UINT16_MAX));
   if (valid + beyond < params_.min_valid_beams) return true;
   for (const Piece& p : pieces_) {
-    sources_.push_back(Source{p.t0, std::log(norm(p.p0))});
-    sources_.push_back(Source{p.t1, std::log(norm(p.p1))});
+    sources_.push_back(Source{p.t0, std::log(norm(p.p0)), true});
+    sources_.push_back(Source{p.t1, std::log(norm(p.p1)), true});
   }
   // The spirals wrap round: each source also one turn before and after.
   const std::size_t n = sources_.size();
   for (std::size_t i = 0; i < n; ++i) {
-    sources_.push_back(Source{sources_[i].bearing - 2.0 * std::numbers::pi, sources_[i].log_range});
-    sources_.push_back(Source{sources_[i].bearing + 2.0 * std::numbers::pi, sources_[i].log_range});
+    sources_.push_back(Source{sources_[i].bearing - 2.0 * std::numbers::pi, sources_[i].log_range, sources_[i].seen_ray});
+    sources_.push_back(Source{sources_[i].bearing + 2.0 * std::numbers::pi, sources_[i].log_range, sources_[i].seen_ray});
   }
   std::sort(sources_.begin(), sources_.end(),
             [](const Source& a, const Source& b) { return a.bearing < b.bearing; });
@@ -441,27 +448,42 @@ void LocalModelBuilder::profile(double lo, double hi, bool full_circle, LocalMod
   const std::size_t ns = b.size();
 
   // Lower envelope of the spirals, in ln rho: forward and backward sweeps
-  // from each source's flat top's ends, then the flat tops themselves.
+  // from each source's flat top's ends, then the flat tops themselves. A
+  // sweep passing a seen ray forgets the spirals from behind it.
   const double k = std::tan(sensing_.max_incidence_rad);
   const double dt = flat_rad_;
   const double inf = std::numeric_limits<double>::infinity();
   gap_.assign(ns, inf);
   double best = inf;
+  double cutoff = -inf;
   std::size_t j = 0;
+  std::size_t jr = 0;
   for (std::size_t i = 0; i < ns; ++i) {
-    while (j < sources_.size() && sources_[j].bearing + dt <= b[i] + kBearingTol) {
+    for (; jr < sources_.size() && sources_[jr].bearing <= b[i] + kBearingTol; ++jr) {
+      if (!sources_[jr].seen_ray) continue;
+      best = inf;
+      cutoff = sources_[jr].bearing;
+    }
+    for (; j < sources_.size() && sources_[j].bearing + dt <= b[i] + kBearingTol; ++j) {
+      if (sources_[j].bearing < cutoff - kBearingTol) continue;
       best = std::min(best, sources_[j].log_range - k * (sources_[j].bearing + dt));
-      ++j;
     }
     gap_[i] = best + k * b[i];
   }
   best = inf;
-  std::ptrdiff_t jb = static_cast<std::ptrdiff_t>(sources_.size()) - 1;
+  cutoff = inf;
+  auto jb = static_cast<std::ptrdiff_t>(sources_.size()) - 1;
+  auto jbr = jb;
   for (std::size_t ii = ns; ii-- > 0;) {
-    while (jb >= 0 && sources_[static_cast<std::size_t>(jb)].bearing - dt >= b[ii] - kBearingTol) {
+    for (; jbr >= 0 && sources_[static_cast<std::size_t>(jbr)].bearing >= b[ii] - kBearingTol; --jbr) {
+      if (!sources_[static_cast<std::size_t>(jbr)].seen_ray) continue;
+      best = inf;
+      cutoff = sources_[static_cast<std::size_t>(jbr)].bearing;
+    }
+    for (; jb >= 0 && sources_[static_cast<std::size_t>(jb)].bearing - dt >= b[ii] - kBearingTol; --jb) {
       const Source& s = sources_[static_cast<std::size_t>(jb)];
+      if (s.bearing > cutoff + kBearingTol) continue;
       best = std::min(best, s.log_range + k * (s.bearing - dt));
-      --jb;
     }
     gap_[ii] = std::min(gap_[ii], best - k * b[ii]);
   }

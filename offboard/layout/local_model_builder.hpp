@@ -17,11 +17,19 @@
 //     (r_j, theta_j) stays beyond the logarithmic spiral
 //     r_j exp(tan eta |beta - theta_j|), so
 //       rho(beta) = min(R, min_j r_j exp(tan eta |beta - theta_j|))
-//     over every seen point j (valid readings and piece ends), except that
+//     over the seen points j (valid readings and piece ends), except that
 //     within one beam spacing d of theta_j the bound is flat, r_j: a surface
 //     that is seen nowhere may still pass between two beams, so the spiral
 //     starts at theta_j +- d, the next beam that saw nothing nearer:
 //       rho(beta) = min(R, min_j r_j exp(tan eta max(0, |beta - theta_j| - d))).
+//     A ray seen free out to R (a reading at or beyond R, the ends of a run
+//     of beams that saw no object within range, taken at R) or to a solid
+//     piece's end cannot be crossed nearer, so the min runs only over seen
+//     points between beta and the nearest such ray on either side (that
+//     ray's own point included): a door jamb 0.5 m away would otherwise cut
+//     the view through the door, seen out to R, down to a wedge. Readings
+//     nearer than R off the pieces (grazing surfaces, small objects) do not
+//     stop the spirals: the paper's sensor does not see them reliably.
 //     Without the flat top, the occluding end of a wall lets f cut across
 //     the wall's corner between two beams (tests/offboard/layout ground truth). This is the
 //     free curve: spirals, arcs at R, and, where it meets a farther piece,
@@ -118,6 +126,7 @@ class LocalModelBuilder {
   struct Source {
     double bearing = 0.0;
     double log_range = 0.0;
+    bool seen_ray = false;  // its ray was seen free up to it: spirals from behind it stop there
   };
 
   // The beams of `scan` inside the field of view, [first, last]; false if fewer than two.

@@ -113,8 +113,10 @@ TEST(LocalModel, MaximalRangeCutsWallsAndBoundsTheRegion) {
   const LocalModel open = test::local_model(far, core::Pose2{}, params_with(70.0, 8.0));
   EXPECT_TRUE(edges(open, EdgeLabel::kSolid).empty());
   EXPECT_NEAR(as_region(open).area_m2(), 0.5 * std::numbers::pi * 64.0, 0.01 * 0.5 * std::numbers::pi * 64.0);
-  // If the fov edge beams, parallel to the wall, say nothing (NaN instead of
-  // no object within range), then from each edge f grows from the
+  // If the beams that miss the wall (|bearing| > atan(20 / 9) = 65.8 deg)
+  // say nothing (NaN instead of no object within range), f is still R out
+  // to the last beam that met the wall (65 deg: seen beyond R), and from each
+  // fov edge grows from the
   // clear radius c along the spiral c exp(tan(eta) (|beta - edge| - d)), d
   // the beam spacing (1 deg), up to R: area = integral of rho^2 / 2.
   test::ScanSpec silent;
@@ -129,11 +131,53 @@ TEST(LocalModel, MaximalRangeCutsWallsAndBoundsTheRegion) {
   for (int i = 0; i < kSteps; ++i) {
     const double beta = -0.5 * std::numbers::pi + std::numbers::pi * (i + 0.5) / kSteps;
     const double from_edge = 0.5 * std::numbers::pi - std::abs(beta);
-    const double rho = std::min(8.0, c * std::exp(k * std::max(0.0, from_edge - kDegree)));
+    const double spiral = std::min(8.0, c * std::exp(k * std::max(0.0, from_edge - kDegree)));
+    const double rho = std::abs(beta) <= 65.0 * kDegree ? 8.0 : spiral;
     area += 0.5 * rho * rho * std::numbers::pi / kSteps;
   }
   EXPECT_NEAR(as_region(mf).area_m2(), area, 0.02 * area);
   EXPECT_LT(area, 0.5 * std::numbers::pi * 64.0);
+}
+
+// The robot 0.5 m in front of a 0.9 m door, facing it; the room beyond
+// ends 12 m away, beyond R = 8 (valid readings, no solid piece). Every beam
+// through the door passed its jambs, so f reaches R across the door's whole
+// width: the jambs' spirals (0.67 m away; 2.3 m at the door's middle) do
+// not cut across rays seen beyond them. If those beams say nothing (NaN),
+// the jambs' spirals bound f there.
+TEST(LocalModel, RaysSeenThroughADoorAreFreeBeyondTheJambsSpirals) {
+  Scene s;
+  s.walls.push_back({{-5.0, 0.5}, {-0.45, 0.5}});
+  s.walls.push_back({{0.45, 0.5}, {5.0, 0.5}});
+  s.walls.push_back({{-20.0, 12.0}, {20.0, 12.0}});
+  const core::Pose2 facing_door{0.0, 0.0, 0.5 * std::numbers::pi};
+  const auto reach = [](const LocalModel& m, double bearing) {
+    double r = 0.0;  // f's farthest vertex within 1 deg of the bearing (sensor frame)
+    for (const core::Vec2& v : m.region) {
+      if (std::abs(std::atan2(v.y, v.x) - bearing) <= kDegree) r = std::max(r, norm(v));
+    }
+    return r;
+  };
+  const LocalModel m = test::local_model(s, facing_door, params_with(60.0, 8.0));
+  ASSERT_FALSE(m.empty());
+  const double jamb = std::atan2(0.45, 0.5);  // the door's half width, seen from the sensor
+  for (const double b : {0.0, 0.5 * jamb, -0.5 * jamb, 0.8 * jamb}) EXPECT_NEAR(reach(m, b), 8.0, 0.01) << b;
+  // No part of f lies behind the door's wall (beyond it, within its ends 5 m out).
+  for (const core::Vec2& v : m.region) {
+    if (v.x > 0.5 + 0.02 && std::abs(v.y) < 9.0 * v.x) {
+      EXPECT_LE(std::abs(v.y), 0.45 * v.x / 0.5 + 0.02) << v.x << "," << v.y;
+    }
+  }
+  // The far wall gone and the beams silent: the jambs' spirals bound f.
+  Scene near;
+  near.walls = {s.walls[0], s.walls[1]};
+  test::ScanSpec silent;
+  silent.beyond_range_reads_inf = false;
+  const LocalModel blind = test::local_model(near, facing_door, params_with(60.0, 8.0), silent);
+  ASSERT_FALSE(blind.empty());
+  const double k = std::tan(60.0 * kDegree);
+  const double d = kDegree;  // the scan's beam spacing
+  EXPECT_NEAR(reach(blind, 0.0), std::hypot(0.45, 0.5) * std::exp(k * (jamb - d)), 0.1);
 }
 
 TEST(LocalModel, MinimalRangeExcludesTheNearDisc) {
