@@ -206,4 +206,10 @@ double FreeEdgeCloser::best_view(std::size_t i, FreeSpaceGraph& graph) {
   return best;
 }
 
+bool FreeEdgeCloser::reached(core::Vec2 q) const noexcept {
+  if (component_reached_.empty()) return false;
+  const std::uint32_t c = raster_.component(q);
+  return c != 0 && c < component_reached_.size() && component_reached_[c] == 1;
+}
+
 }  // namespace nbvscout::nbv

@@ -107,6 +107,11 @@ class FreeEdgeCloser {
   [[nodiscard]] const std::vector<ClosedEdge>& closed_edges() const noexcept { return closed_edges_; }
   // Free edges longer than min_length_m that some reachable position observes.
   [[nodiscard]] std::size_t open_count() const noexcept { return open_; }
+  // After decide(): the goal region's component that holds q is reached (a
+  // node the robot's paths reach, or a place given as visited, lies in it).
+  // False outside the goal region, for a component the decision left open,
+  // and from an unusable start. O(1).
+  [[nodiscard]] bool reached(core::Vec2 q) const noexcept;
 
  private:
   // The best cosine of incidence of a confirmed sight line onto edge i; -1 if none.

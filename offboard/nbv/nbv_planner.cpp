@@ -183,16 +183,31 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     }
   }
   if (best == nullptr) {
-    // Views that localise exist, but none sees more than min_gain_m or adds
-    // min_gain_m2: what is left open is not worth a view. Complete, with
-    // every open edge closed for that reason. Not when some place would add
-    // that much but could not be aligned there, nor from a start that
-    // reaches nothing (the robot's estimate off F): that is no-candidate.
-    if (dropped_for_gain == candidates_.size() && negligible > 0 && unlocalised == 0 && graph_.start_usable()) {
+    // Views that localise exist, but none the robot can reach sees more than
+    // min_gain_m or adds min_gain_m2: what is left open is not worth a view.
+    // Complete, with every open edge closed for that reason. Not when some
+    // place would add that much but could not be aligned there, nor from a
+    // start that reaches nothing (the robot's estimate off F): that is
+    // no-candidate. Every candidate left was dropped for its gain or because
+    // no path reaches it. Those that would add more but lie where the robot
+    // cannot go count only if their component of the goal region is reached
+    // by neither the robot's paths nor a place it sensed from (space behind
+    // a gap narrower than the robot): one in a component it stood in means a
+    // passage F lost, which is no-candidate.
+    const std::size_t unreachable = candidates_.size() - dropped_for_gain;
+    if ((negligible > 0 || unreachable > 0) && unlocalised == 0 && graph_.start_usable()) {
+      if (unreachable > 0) {
+        closer_.decide(region, graph_, walls, visited);
+        for (std::size_t i = 0; i < candidates_.size(); ++i) {
+          if (length_[i] == FreeSpaceGraph::kUnreachable && closer_.reached(candidates_[i].q)) return out;
+        }
+        out.closed = closer_.closed_edges();
+      }
+      const std::span<const std::uint8_t> flags = closer_.closed_flags();
       std::size_t e = 0;
       for (const layout::LabelledRing& ring : region.rings) {
         for (std::size_t i = 0; i < ring.size(); ++i, ++e) {
-          if (ring.labels[i] != layout::EdgeLabel::kFree || closed[e] != 0) continue;
+          if (ring.labels[i] != layout::EdgeLabel::kFree || flags[e] != 0) continue;
           const core::Vec2 a = layout::to_m(ring.path[i]);
           const core::Vec2 b = layout::to_m(ring.next(i));
           if (core::norm(b - a) > params_.max_free_edge_m) out.closed.push_back({a, b, ClosedReason::kNegligibleGain, 0.0});

@@ -19,7 +19,10 @@
 //      its new area reaches min_gain_m2; when samples pass the overlap
 //      filter but none both sees more than min_gain_m and adds min_gain_m2
 //      (and no sample that would have failed only the overlap filter, and
-//      the robot's start is usable), the run is complete, its open long
+//      the robot's start is usable; a sample no path reaches counts only if
+//      its component of the goal region holds neither a node the robot
+//      reaches nor a place it sensed from: space behind a gap narrower than
+//      the robot), the run is complete, its open long
 //      free edges closed as
 //      negligible-gain: a view there would add less than the thresholds (a
 //      building's run otherwise spends its last tens of views on tenths of

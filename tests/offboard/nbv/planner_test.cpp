@@ -287,6 +287,40 @@ TEST(NbvPlanner, CompleteWhenNoViewSeesMoreThanTheMinimumNewSpace) {
   EXPECT_NEAR(core::norm(r.closed[0].b - r.closed[0].a), 0.6, 1e-3);
 }
 
+TEST(NbvPlanner, ViewsOnlyBehindAGapNarrowerThanTheRobotDoNotKeepARunOpen) {
+  // Room A [0, 4]^2 and room B above it, [0, 4] x [4.3, 8.3], joined by a
+  // 0.3 m neck: the robot (radius 0.25 m + 0.1 m clearance) cannot pass, so
+  // the goal region is two rooms. B's top edge is free and in plain view
+  // from A through the neck, but the views A affords add less than
+  // min_gain_m2 and only views in B add more. Nobody stood in B: complete,
+  // the edge closed as negligible-gain for the robot. Had the robot sensed
+  // from B, the neck would be a passage F lost: no-candidate.
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{0, 0}, {4, 0}, {4, 4}, {2.15, 4}, {2.15, 4.3}, {4, 4.3}, {4, 8.3}, {0, 8.3}, {0, 4.3},
+                          {1.85, 4.3}, {1.85, 4}, {0, 4}},
+                         {S, S, S, S, S, S, F, S, S, S, S, S}));
+  PlannerParams p;
+  p.sensing = sensing(0.0, 5.0, 85.0);
+  ViewEstimator estimator(p.sensing, p.candidates.rays, p.max_free_edge_m);
+  estimator.build(f);
+  double in_a = 0.0;
+  double in_b = 0.0;
+  for (double x = 0.4; x <= 3.6; x += 0.1) {
+    for (double y = 0.4; y <= 3.6; y += 0.1) in_a = std::max(in_a, estimator.evaluate({x, y}).new_area_m2);
+    for (double y = 4.7; y <= 7.9; y += 0.1) in_b = std::max(in_b, estimator.evaluate({x, y}).new_area_m2);
+  }
+  ASSERT_GT(in_b, in_a + 1.0);
+  p.candidates.min_gain_m2 = std::max(p.candidates.min_gain_m2, 0.5 * (in_a + in_b));
+  NbvPlanner planner(p);
+  const Plan r = planner.plan(f, {2.0, 2.0});
+  EXPECT_EQ(r.status, PlanStatus::kComplete);
+  ASSERT_EQ(r.closed.size(), 1U);
+  EXPECT_EQ(r.closed[0].reason, ClosedReason::kNegligibleGain);
+  EXPECT_NEAR(r.closed[0].a.y, 8.3, 1e-3);
+  const std::vector<core::Vec2> sensed_in_b{{2.0, 2.0}, {2.0, 6.0}};
+  EXPECT_EQ(planner.plan(f, {2.0, 2.0}, {}, {}, sensed_in_b).status, PlanStatus::kNoCandidate);
+}
+
 TEST(NbvPlanner, AnAreaThatOnlyUnalignablePlacesSeeIsNoCandidateNotComplete) {
   // [-2, 2]^2 with only its left wall solid, R = 2: near the left wall a view
   // aligns but adds little; near the right corners it would add more but
