@@ -38,6 +38,14 @@ PlannerSensing sensing(double r, double big_r, double eta_deg) {
   return {r, big_r, eta_deg * std::numbers::pi / 180.0};
 }
 
+// The estimate at every point of a 0.1 m grid over [x0, x1] x [y0, y1].
+template <typename Visit>
+void estimate_grid(ViewEstimator& estimator, double x0, double x1, double y0, double y1, Visit visit) {
+  for (double x = x0; x <= x1; x += 0.1) {
+    for (double y = y0; y <= y1; y += 0.1) visit(estimator.evaluate({x, y}));
+  }
+}
+
 TEST(ViewEstimator, NewSpaceOfFourRaysThroughFreeEdges) {
   // Rays at 0, 90, 180, 270 deg leave the 2 m square at 1 m; R = 3 m leaves 2 m outside each.
   ViewEstimator est(sensing(0.0, 3.0, 85.0), 4);
@@ -274,9 +282,7 @@ TEST(NbvPlanner, CompleteWhenNoViewSeesMoreThanTheMinimumNewSpace) {
   ViewEstimator estimator(p.sensing, p.candidates.rays, p.max_free_edge_m);
   estimator.build(f);
   double most = 0.0;
-  for (double x = 0.4; x <= 3.6; x += 0.1) {
-    for (double y = 0.4; y <= 3.6; y += 0.1) most = std::max(most, estimator.evaluate({x, y}).new_space_m);
-  }
+  estimate_grid(estimator, 0.4, 3.6, 0.4, 3.6, [&](const ViewEstimate& v) { most = std::max(most, v.new_space_m); });
   ASSERT_GT(most, 0.0);
   ASSERT_LT(most, p.candidates.min_gain_m);
   NbvPlanner planner(p);
@@ -305,10 +311,8 @@ TEST(NbvPlanner, ViewsOnlyBehindAGapNarrowerThanTheRobotDoNotKeepARunOpen) {
   estimator.build(f);
   double in_a = 0.0;
   double in_b = 0.0;
-  for (double x = 0.4; x <= 3.6; x += 0.1) {
-    for (double y = 0.4; y <= 3.6; y += 0.1) in_a = std::max(in_a, estimator.evaluate({x, y}).new_area_m2);
-    for (double y = 4.7; y <= 7.9; y += 0.1) in_b = std::max(in_b, estimator.evaluate({x, y}).new_area_m2);
-  }
+  estimate_grid(estimator, 0.4, 3.6, 0.4, 3.6, [&](const ViewEstimate& v) { in_a = std::max(in_a, v.new_area_m2); });
+  estimate_grid(estimator, 0.4, 3.6, 4.7, 7.9, [&](const ViewEstimate& v) { in_b = std::max(in_b, v.new_area_m2); });
   ASSERT_GT(in_b, in_a + 1.0);
   p.candidates.min_gain_m2 = std::max(p.candidates.min_gain_m2, 0.5 * (in_a + in_b));
   NbvPlanner planner(p);
@@ -332,13 +336,10 @@ TEST(NbvPlanner, AnAreaThatOnlyUnalignablePlacesSeeIsNoCandidateNotComplete) {
   estimator.build(f);
   double aligned = 0.0;
   double unaligned = 0.0;
-  for (double x = -1.6; x <= 1.6; x += 0.1) {
-    for (double y = -1.6; y <= 1.6; y += 0.1) {
-      const ViewEstimate v = estimator.evaluate({x, y});
-      double& best = v.overlap_m > p.candidates.min_overlap_m ? aligned : unaligned;
-      best = std::max(best, v.new_area_m2);
-    }
-  }
+  estimate_grid(estimator, -1.6, 1.6, -1.6, 1.6, [&](const ViewEstimate& v) {
+    double& best = v.overlap_m > p.candidates.min_overlap_m ? aligned : unaligned;
+    best = std::max(best, v.new_area_m2);
+  });
   ASSERT_GT(unaligned, aligned + 0.5);
   p.candidates.min_gain_m2 = 0.5 * (aligned + unaligned);
   NbvPlanner planner(p);
