@@ -278,9 +278,10 @@ bool LocalModelBuilder::real_end(const core::Scan& scan, std::size_t beam, int s
   if (re > sensing_.max_range_m || re < sensing_.min_range_m || re <= 0.0) return false;
   const double len = norm(along);
   if (len <= 0.0) return false;
+  const core::Vec2 u = (1.0 / len) * along;
   // |sin(ray, segment)| = cos(incidence) must be >= cos(eta), and the beams
   // must be close along the surface there: r dphi / cos(incidence).
-  const double cos_incidence = std::abs(cross((1.0 / re) * end, (1.0 / len) * along));
+  const double cos_incidence = std::abs(cross((1.0 / re) * end, u));
   if (cos_incidence < std::cos(sensing_.max_incidence_rad)) return false;
   const double spacing = re * std::abs(static_cast<double>(scan.angle_increment)) / cos_incidence;
   if (spacing > params_.real_end_max_spacing_m) return false;
@@ -289,9 +290,8 @@ bool LocalModelBuilder::real_end(const core::Scan& scan, std::size_t beam, int s
   // beyond R, so an end at the incidence limit says nothing of the surface.
   const double next_bearing = scan.bearing(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(beam) + step));
   const core::Vec2 ray{std::cos(next_bearing), std::sin(next_bearing)};
-  const core::Vec2 u = (1.0 / len) * along;
-  const double cos_next = std::abs(cross(ray, u));
   const double den = cross(ray, u);
+  const double cos_next = std::abs(den);
   const double t_next = std::abs(den) > 1e-12 ? cross(end, u) / den : -1.0;  // range of the continuation on that beam
   if (cos_next < std::cos(sensing_.max_incidence_rad) || !(t_next > 0.0) || t_next > sensing_.max_range_m) {
     return false;

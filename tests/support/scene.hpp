@@ -87,10 +87,8 @@ inline core::Scan cast(const Scene& scene, const core::Pose2& sensor, const Scan
   return s;
 }
 
-// Ray casts, fits with the onboard fitter and builds the local model.
-inline LocalModel local_model(const Scene& scene, const core::Pose2& sensor, const LayoutParams& params,
-                              const ScanSpec& spec = {}, std::mt19937* rng = nullptr) {
-  const core::Scan scan = cast(scene, sensor, spec, rng);
+// Fits `scan` with the onboard fitter and builds the local model.
+inline LocalModel local_model(const core::Scan& scan, const LayoutParams& params) {
   auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
   auto result = std::make_unique<fit::FitResult>();
   fitter->fit(scan, *result);
@@ -98,6 +96,12 @@ inline LocalModel local_model(const Scene& scene, const core::Pose2& sensor, con
   LocalModelBuilder builder(params.sensing, params.local);
   builder.build(scan, *result, m);
   return m;
+}
+
+// Ray casts, fits with the onboard fitter and builds the local model.
+inline LocalModel local_model(const Scene& scene, const core::Pose2& sensor, const LayoutParams& params,
+                              const ScanSpec& spec = {}, std::mt19937* rng = nullptr) {
+  return local_model(cast(scene, sensor, spec, rng), params);
 }
 
 }  // namespace nbvscout::layout::test

@@ -403,12 +403,7 @@ struct NearWallEnds {
 };
 
 NearWallEnds near_wall_ends(const core::Scan& scan, const LayoutParams& p) {
-  auto fitter = std::make_unique<fit::ScanFitter>(fit::FitParams{});
-  auto fit = std::make_unique<fit::FitResult>();
-  fitter->fit(scan, *fit);
-  LocalModel m;
-  LocalModelBuilder builder(p.sensing, p.local);
-  builder.build(scan, *fit, m);
+  const LocalModel m = test::local_model(scan, p);
   EXPECT_FALSE(m.empty());
   NearWallEnds e;
   for (const LocalSegment& sg : m.segments) {
