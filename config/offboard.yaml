@@ -26,6 +26,14 @@ explorer:                      # offboard/explorer/explorer_params.hpp
   relocalise_min_quality: 0.4  # ... and accepted only if reliable and matching at least this share of its usable length
   relocalise_attempts: 3       # this many relocalisation views failing end the run ("relocalisation failed")
   path_record_m: 0.2           # path_m is journaled each time it grows this much (kept across an NBV restart)
+  track_while_driving: true    # continuous mode (5 scans/s): each scan streamed while driving is aligned with the layout (not merged) and moves the estimate and the path's transform
+  track_min_quality: 0.3       # ... when reliable and matching at least this share of its usable length, fused with the estimate by their uncertainties:
+  track_sigma_m: 0.01          # the estimate's translation sigma at a merged stop (m)
+  track_sigma_rad: 0.005       # ... and its heading sigma (rad)
+  track_sigma_per_m: 0.02      # odometry's translation sigma grows this much per metre driven (m/m)
+  track_sigma_rad_per_m: 0.0175  # ... its heading sigma this much per metre driven (1 deg/m)
+  track_sigma_rad_per_rad: 0.02  # ... and this much per radian turned
+  track_gate_chi2: 11.34       # an alignment whose innovation's chi-square exceeds this (99 % of 3 dof) is left out: a wrong association
   view_turn_translation_sigma_m: 0.01  # odometry's translation uncertainty between two stops of a 360 deg view (the base turns in place); alignment weighs it in a corridor's axis
   stop_grace_s: 2.0            # kStopped/kFault this long after a path was sent fails the goal
   view_timeout_s: 40.0         # a 360 deg view not finished in this time is asked for again

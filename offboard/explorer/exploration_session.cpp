@@ -59,7 +59,8 @@ ExplorationSession::ExplorationSession(const ExplorerParams& params, const layou
       planner_(planner),
       frontier_(planner, planner.strategy == nbv::Strategy::kExploreLite ? nbv::FrontierStrategy::kExploreLite
                                                                          : nbv::FrontierStrategy::kNearest),
-      relocaliser_(relocalisation_params(layout.align, params)) {}
+      relocaliser_(relocalisation_params(layout.align, params)),
+      continuous_(params.track_while_driving) {}
 
 bool ExplorationSession::relocalising() const noexcept {
   return phase_ == Phase::kRelocalising || (phase_ == Phase::kWaitingForRobot && resume_phase_ == Phase::kRelocalising);
@@ -213,6 +214,7 @@ void ExplorationSession::on_model(double t, const ModelEvent& m, Output& out) {
     ++models_streamed_;
     if (relocalising()) return;  // no frame to show it in yet
     stream_ = *m.local;
+    if (params_.track_while_driving && phase_ == Phase::kDriving && have_frame_) track(*m.local, sensor_odom);
     stream_pose_ = to_odometry().inverse().compose(sensor_odom);
     return;
   }
@@ -240,6 +242,7 @@ void ExplorationSession::merge_stop(const ModelEvent& m, const core::Pose2& prio
   have_frame_ = true;
   estimate_ = r.alignment.pose;
   odom_sensor_ = sensor_pose(m.odometry);
+  reset_covariance();
   if (r.merged) ++models_merged_;
   SessionRecord rec;
   rec.kind = SessionRecordKind::kModel;
@@ -253,6 +256,54 @@ void ExplorationSession::merge_stop(const ModelEvent& m, const core::Pose2& prio
   if (!r.alignment.reliable) message_ = "view stop " + std::to_string(m.view_stop) + ": alignment unreliable";
 }
 
+void ExplorationSession::track(const layout::LocalModel& local, const core::Pose2& sensor_odom) {
+  const core::Pose2 step = odom_sensor_.between(sensor_odom);
+  const core::Pose2 prior = estimate_.compose(step);
+  const layout::AlignmentResult a = builder_.align_only(local, prior);
+  if (!a.reliable || a.quality < params_.track_min_quality) return;
+  // The estimate's covariance grows with the odometry since the last fix;
+  // the alignment's information (none along a degenerate direction) is
+  // fused with it, so a scan that fixes its rotation poorly moves it little.
+  const double d = std::hypot(step.x, step.y);
+  const double st = params_.track_sigma_per_m * d;
+  const double sr = params_.track_sigma_rad_per_m * d + params_.track_sigma_rad_per_rad * std::abs(step.theta);
+  Eigen::Matrix3d predicted = covariance_;
+  predicted(0, 0) += st * st;
+  predicted(1, 1) += st * st;
+  predicted(2, 2) += sr * sr;
+  const Eigen::Matrix3d posterior = (predicted.inverse() + a.information).inverse();
+  const Eigen::Vector3d innovation(a.pose.x - prior.x, a.pose.y - prior.y, core::wrap_angle(a.pose.theta - prior.theta));
+  const Eigen::Vector3d dx = posterior * a.information * innovation;
+  // The innovation's chi-square over the directions the lines fix: the
+  // prior's part plus the alignment's part of the fused cost (a wrong wall
+  // associated, a copy of a wall a few centimetres off, is far outside both).
+  const Eigen::Vector3d rest = innovation - dx;
+  const double chi2 = dx.dot(predicted.inverse() * dx) + rest.dot(a.information * rest);
+  if (!(chi2 <= params_.track_gate_chi2)) {
+    ++models_gated_;
+    return;
+  }
+  const core::Pose2 fused{prior.x + dx.x(), prior.y + dx.y(), prior.theta + dx.z()};
+  builder_.move_estimate(prior, fused);
+  covariance_ = posterior;
+  ++models_tracked_;
+  // The remaining path and the goal stay where they are in F; their
+  // odometry-frame copies follow the new transform.
+  const core::Pose2 from_odometry = to_odometry().inverse();
+  estimate_ = fused;
+  odom_sensor_ = sensor_odom;
+  const core::Pose2 to = to_odometry().compose(from_odometry);
+  for (core::Vec2& w : path_odom_) w = to.apply(w);
+  goal_odom_ = to.apply(goal_odom_);
+}
+
+void ExplorationSession::reset_covariance() {
+  covariance_ = Eigen::Matrix3d::Zero();
+  covariance_(0, 0) = params_.track_sigma_m * params_.track_sigma_m;
+  covariance_(1, 1) = covariance_(0, 0);
+  covariance_(2, 2) = params_.track_sigma_rad * params_.track_sigma_rad;
+}
+
 void ExplorationSession::optimise_graph(Output& out) {
   if (!builder_.optimisation_due()) return;
   const layout::GraphReport g = builder_.optimise(true);
@@ -263,6 +314,7 @@ void ExplorationSession::optimise_graph(Output& out) {
   ++optimisations_;
   last_graph_ = g;
   estimate_ = builder_.estimate();
+  reset_covariance();
   SessionRecord rec;
   rec.kind = SessionRecordKind::kGraph;
   rec.poses.assign(builder_.graph().poses().begin(), builder_.graph().poses().end());
@@ -514,6 +566,14 @@ void ExplorationSession::complete(const std::string& reason, Output& out) {
   rec.kind = SessionRecordKind::kComplete;
   rec.reason = reason;
   out.records.push_back(rec);
+  // Nothing more to track or show: the robot stops streaming, and stops.
+  if (continuous_) {
+    continuous_ = false;
+    link::Command c;
+    c.kind = link::CommandKind::kSetContinuous;
+    c.continuous = false;
+    emit(out, c);
+  }
   command(out, link::CommandKind::kStop);
 }
 

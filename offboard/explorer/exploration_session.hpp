@@ -35,8 +35,29 @@
 // Pause holds the robot (kStop) without leaving the phase; resume re-issues
 // the phase's command. Commands are never queued while the robot is gone;
 // on reconnect the phase resumes: the path is sent again, or View360 if the
-// view was incomplete (the stops already merged stay merged). Streamed
-// models (view_stop 0, continuous mode) are kept for display only.
+// view was incomplete (the stops already merged stay merged).
+// Tracking while driving (explorer.track_while_driving, the default): the
+// session turns continuous mode on at every connection, and each streamed
+// model (view_stop 0) that arrives while driving is aligned with the
+// layout's reference (LayoutBuilder::align_only) from the estimate composed
+// with odometry, never merged. A reliable one matching track_min_quality is
+// fused with that prior by their uncertainties, an extended Kalman update
+// in information form: the prior's covariance is the estimate's at the last
+// merged stop (track_sigma_m, track_sigma_rad) grown by the odometry since
+// (track_sigma_per_m, track_sigma_rad_per_m, track_sigma_rad_per_rad, per
+// metre and radian), the alignment's its matched lines' information (none
+// along a corridor's axis, so there odometry decides), unless the
+// innovation's chi-square over the directions the lines fix exceeds
+// track_gate_chi2 (a wrong association: left out, counted). The fused pose is
+// the new estimate: the transform to odometry follows it, and the remaining
+// path and goal are carried into the odometry frame again, so the robot
+// follows its path in F and the next view's first stop is pre-aligned from
+// a fraction of a second of odometry rather than a whole drive's (without
+// it that stop, which faces new space and often matches too little to
+// align, was merged at the drive's odometry error). Tracking is not
+// journaled: after an NBV restart the transform is the last merged stop's
+// until the next streamed model. Otherwise streamed models are for
+// display only.
 // New robot boot: on_connected() carries the robot's boot identity from
 // the link's Hello. A boot other than the one whose odometry the session
 // holds means the robot program restarted and its odometry frame began
@@ -72,12 +93,15 @@
 // the first connection.
 //
 // Memory: the layout model and planner indexes (see LayoutBuilder,
-// NbvPlanner) plus O(views + waypoints); while relocalising, the held
+// NbvPlanner) plus O(views + waypoints) and the estimate's 3x3 covariance; while relocalising, the held
 // stops (four local models) and the reference segments of 16 views.
-// Complexity: on_model one LayoutBuilder step; a relocalisation one
+// Complexity: on_model one LayoutBuilder step (a tracked model one
+// ModelAligner::align, a 3x3 inverse and O(waypoints)); a relocalisation one
 // ModelAligner::align with up to 20000 hypotheses plus four steps; a plan
 // one NbvPlanner::plan; the rest O(waypoints).
 #pragma once
+
+#include <Eigen/Dense>
 
 #include <cstdint>
 #include <optional>
@@ -153,6 +177,10 @@ class ExplorationSession {
   [[nodiscard]] std::uint32_t robot_boots() const noexcept { return robot_boots_; }
   [[nodiscard]] std::uint64_t robot_boot_id() const noexcept { return boot_; }
   [[nodiscard]] std::uint64_t models_streamed() const noexcept { return models_streamed_; }
+  // Streamed models whose alignment moved the estimate (tracking while driving).
+  [[nodiscard]] std::uint64_t models_tracked() const noexcept { return models_tracked_; }
+  // Streamed models whose reliable alignment disagreed with the prior beyond track_gate_chi2 (left out).
+  [[nodiscard]] std::uint64_t models_gated() const noexcept { return models_gated_; }
   // The latest streamed scan's local model and its sensor pose in F's frame.
   [[nodiscard]] const layout::LocalModel& stream_model() const noexcept { return stream_; }
   [[nodiscard]] const core::Pose2& stream_pose() const noexcept { return stream_pose_; }
@@ -179,6 +207,11 @@ class ExplorationSession {
   // Leaves out of the path the waypoints the robot (its latest status) is
   // within waypoint_pass_m of, never the last.
   void drop_passed_waypoints();
+  // A streamed model while driving (explorer.track_while_driving): aligned,
+  // and when taken the estimate and the odometry-frame path move.
+  void track(const layout::LocalModel& local, const core::Pose2& sensor_odom);
+  // The estimate where the layout has it: at a merged stop, or moved by an optimisation.
+  void reset_covariance();
   // Optimises the pose graph if a loop closed, journals kGraph, moves the estimate.
   void optimise_graph(Output& out);
   [[nodiscard]] core::Vec2 robot_position() const noexcept;
@@ -195,7 +228,6 @@ class ExplorationSession {
   Phase phase_ = Phase::kWaitingForRobot;
   Phase resume_phase_ = Phase::kSensing;  // what the first connection starts
   bool paused_ = false;
-  bool continuous_ = false;
   bool connected_ = false;
   std::string stop_reason_;
   std::string message_;
@@ -206,6 +238,7 @@ class ExplorationSession {
   bool have_frame_ = false;
   core::Pose2 estimate_;     // sensor, F's frame, of the latest view-stop model
   core::Pose2 odom_sensor_;  // the same sensor pose, odometry frame
+  Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Zero();  // of estimate_ (x, y, theta), F's frame, while tracking
   bool have_status_ = false;
   core::Pose2 status_odom_;  // robot, odometry frame
 
@@ -237,6 +270,7 @@ class ExplorationSession {
     layout::LocalModel local;
   };
   layout::ModelAligner relocaliser_;
+  bool continuous_ = false;
   std::vector<layout::ModelSegment> reference_;
   std::vector<HeldStop> held_;        // the relocalisation view's stops so far
   core::Pose2 reloc_from_;          // the last known robot pose, F's frame
@@ -252,6 +286,8 @@ class ExplorationSession {
   std::uint32_t optimisations_ = 0;
   layout::GraphReport last_graph_;
   std::uint64_t models_streamed_ = 0;
+  std::uint64_t models_tracked_ = 0;
+  std::uint64_t models_gated_ = 0;
   layout::LocalModel stream_;
   core::Pose2 stream_pose_;
 };

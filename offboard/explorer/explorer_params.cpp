@@ -24,6 +24,16 @@ std::string_view validate(const ExplorerParams& p) noexcept {
     return "explorer.relocalise_min_quality must be in (0, 1]";
   }
   if (p.relocalise_attempts == 0) return "explorer.relocalise_attempts must be >= 1";
+  if (!positive(p.track_min_quality) || p.track_min_quality > 1.0) {
+    return "explorer.track_min_quality must be in (0, 1]";
+  }
+  const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  if (!positive(p.track_sigma_m)) return "explorer.track_sigma_m must be > 0";
+  if (!positive(p.track_sigma_rad)) return "explorer.track_sigma_rad must be > 0";
+  if (!non_negative(p.track_sigma_per_m)) return "explorer.track_sigma_per_m must be >= 0";
+  if (!non_negative(p.track_sigma_rad_per_m)) return "explorer.track_sigma_rad_per_m must be >= 0";
+  if (!non_negative(p.track_sigma_rad_per_rad)) return "explorer.track_sigma_rad_per_rad must be >= 0";
+  if (!positive(p.track_gate_chi2)) return "explorer.track_gate_chi2 must be > 0";
   if (!positive(p.path_record_m)) return "explorer.path_record_m must be > 0";
   if (!positive(p.beam_increment_rad) || p.beam_increment_rad > 0.1) {
     return "explorer.beam_increment_rad must be in (0, 0.1]";

@@ -40,6 +40,29 @@ struct ExplorerParams {
   // degenerate direction (a corridor's axis), where the default,
   // alignment.prior_translation_sigma_m, is a whole step's.
   double view_turn_translation_sigma_m = 0.01;
+  // Tracking while driving: the robot streams a scan's local model
+  // (continuous mode, 5 scans/s) and each one that arrives while it drives
+  // to a goal is aligned with the layout (not merged). One that is reliable
+  // and matches at least track_min_quality of its usable length moves the
+  // estimate, and so the transform the path is sent with: the next view's
+  // prior is then a fraction of a second of odometry old, not a whole
+  // drive's.
+  // The alignment is fused with the estimate by their uncertainties: the
+  // estimate's sigma is track_sigma_m and track_sigma_rad at a merged stop,
+  // and grows by track_sigma_per_m and track_sigma_rad_per_m per metre
+  // driven and track_sigma_rad_per_rad per radian turned (the base's
+  // odometry error); the alignment's is its matched lines' information.
+  bool track_while_driving = true;
+  double track_min_quality = 0.3;
+  double track_sigma_m = 0.01;
+  double track_sigma_rad = 0.005;
+  double track_sigma_per_m = 0.02;
+  double track_sigma_rad_per_m = 0.0175;
+  double track_sigma_rad_per_rad = 0.02;
+  // An alignment whose innovation's chi-square (3 degrees of freedom at
+  // most) exceeds this disagrees with odometry beyond both uncertainties and
+  // is left out: 11.34 is the 99 % quantile.
+  double track_gate_chi2 = 11.34;
   double beam_increment_rad = 0.008726646259971648;  // bearings at which received polylines are cast (0.5 deg)
   core::Pose2 sensor_mount;         // the laser's pose on the base, robot frame (m, rad)
 };

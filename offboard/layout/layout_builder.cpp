@@ -56,6 +56,26 @@ StepReport LayoutBuilder::add_at(const LocalModel& local, const core::Pose2& pri
   return step(local, prior, align, nullptr, translation_sigma_m);
 }
 
+AlignmentResult LayoutBuilder::align_only(const LocalModel& local, const core::Pose2& prior) {
+  AlignmentResult a;
+  a.pose = prior;
+  if (!started_ || model_.views.empty() || local.empty()) {
+    a.reason = "nothing to align with";
+    return a;
+  }
+  if (!std::isfinite(prior.x) || !std::isfinite(prior.y) || !std::isfinite(prior.theta)) {
+    a.reason = "the prior pose is not finite";
+    return a;
+  }
+  select_reference(prior);
+  return aligner_.align(local, prior);
+}
+
+void LayoutBuilder::move_estimate(const core::Pose2& prior, const core::Pose2& pose) {
+  if (since_node_) since_node_ = since_node_->compose(estimate_.between(prior));
+  estimate_ = pose;
+}
+
 StepReport LayoutBuilder::replay_at(const LocalModel& local, const core::Pose2& estimate,
                                     std::span<const posegraph::Edge> edges) {
   return step(local, estimate, false, &edges);

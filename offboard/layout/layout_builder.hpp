@@ -102,6 +102,16 @@ class LayoutBuilder {
   // A journaled local model merged at its journaled estimate, with its
   // journaled graph edges (journal replay: the model and graph as they were).
   StepReport replay_at(const LocalModel& local, const core::Pose2& estimate, std::span<const posegraph::Edge> edges);
+  // Tracking between merged views: `local` (a scan streamed while the
+  // robot drives) aligned at `prior` with the reference a step would use,
+  // but neither merged nor a graph node nor a path entry. Unreliable (with
+  // its reason) when there is nothing to align with.
+  [[nodiscard]] AlignmentResult align_only(const LocalModel& local, const core::Pose2& prior);
+  // The estimate moves from `prior` (the last estimate composed with the
+  // odometry since) to `pose`, found by tracking: the next prior starts
+  // there, and the odometry since the last merged view takes in the
+  // increment to `prior`, so the next view's odometry edge stays odometry.
+  void move_estimate(const core::Pose2& prior, const core::Pose2& pose);
   // The next prior is not the last estimate composed with odometry (the
   // robot restarted): no odometry edge to the next merged view.
   void break_odometry() noexcept { since_node_.reset(); }

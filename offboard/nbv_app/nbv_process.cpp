@@ -347,6 +347,10 @@ void NbvProcess::flush_link(double seconds) {
     driver_->run_once(std::chrono::milliseconds(10), link::LinkClock::now());
     while (server_->pop_command_ack()) {
     }
+    // Models still in flight (a scan streamed as the run ended) are journaled and acked too.
+    while (const std::optional<link::LocalModel> m = server_->pop_model()) {
+      if (!take_model(*m, now())) return;
+    }
   }
 }
 
@@ -482,6 +486,8 @@ bool NbvProcess::write_outputs(const std::string& ended) {
   r["model_gaps"] = lc.model_gaps;
   r["models_merged"] = session_->models_merged();
   r["models_streamed"] = session_->models_streamed();
+  r["models_tracked"] = session_->models_tracked();
+  r["models_gated"] = session_->models_gated();
   r["models_bad"] = models_bad_;
   r["models_replayed"] = models_replayed_;
   r["models_reprocessed"] = models_reprocessed_;

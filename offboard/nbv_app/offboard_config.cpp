@@ -21,7 +21,7 @@ constexpr yaml_config::Range kAny{};
 // explorer:, every key optional (ExplorerParams' initialisers are the
 // defaults; max_views is planner.exploration.max_views); the ranges are
 // explorer::validate()'s, after the read.
-constexpr std::array<yaml_config::Field<E>, 18> kExplorer{
+constexpr std::array<yaml_config::Field<E>, 26> kExplorer{
     field<&E::resend_period_s>("resend_period_s", "s", kAny, "the remaining path is sent again this often"),
     field<&E::arrival_tolerance_m>("arrival_tolerance_m", "m", kAny, "at the goal when the odometry is this close"),
     field<&E::waypoint_pass_m>("waypoint_pass_m", "m", kAny, "a waypoint this close is passed"),
@@ -36,6 +36,14 @@ constexpr std::array<yaml_config::Field<E>, 18> kExplorer{
     field<&E::relocalise_min_quality>("relocalise_min_quality", "", kAny, "... accepted at this matched share"),
     field<&E::relocalise_attempts>("relocalise_attempts", "", kAny, "failed relocalisation views that end the run"),
     field<&E::path_record_m>("path_record_m", "m", kAny, "path_m is journaled each time it grows this much"),
+    field<&E::track_while_driving>("track_while_driving", "", kAny, "align streamed scans while driving and move the estimate"),
+    field<&E::track_min_quality>("track_min_quality", "", kAny, "... taken at this matched share"),
+    field<&E::track_sigma_m>("track_sigma_m", "m", kAny, "the estimate's translation sigma at a merged stop"),
+    field<&E::track_sigma_rad>("track_sigma_rad", "rad", kAny, "... and its heading sigma"),
+    field<&E::track_sigma_per_m>("track_sigma_per_m", "m/m", kAny, "odometry's translation sigma per metre driven"),
+    field<&E::track_sigma_rad_per_m>("track_sigma_rad_per_m", "rad/m", kAny, "odometry's heading sigma per metre driven"),
+    field<&E::track_sigma_rad_per_rad>("track_sigma_rad_per_rad", "rad/rad", kAny, "odometry's heading sigma per radian turned"),
+    field<&E::track_gate_chi2>("track_gate_chi2", "", kAny, "a tracked alignment beyond this chi-square is left out"),
     field<&E::view_turn_translation_sigma_m>("view_turn_translation_sigma_m", "m", kAny, "odometry's translation sigma between a view's stops"),
     field<&E::sensor_mount, &core::Pose2::x>("sensor_mount.x_m", "m", kAny, "the laser on the base, forward"),
     field<&E::sensor_mount, &core::Pose2::y>("sensor_mount.y_m", "m", kAny, "the laser on the base, left"),

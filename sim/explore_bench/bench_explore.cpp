@@ -91,6 +91,8 @@ void add_bench_explore_options(CLI::App& app, BenchExploreOptions& o) {
   app.add_option("--odometry-turn-error", o.odometry_turn_error, "odometry reads every turn 1 + this large");
   app.add_option("--odometry-drift-rad-per-m", o.odometry_drift_rad_per_m,
                  "odometry's heading creeps this much per metre driven (rad/m)");
+  app.add_flag("--no-track", o.no_track,
+               "explorer.track_while_driving off: no scans streamed and aligned while driving (the comparison)");
 }
 
 int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExploreSummary* summary) {
@@ -165,6 +167,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   explorer::ExplorerParams ep;
   ep.max_views = pp.exploration.max_views;
   ep.sensor_mount = wc.sensor_mount;
+  if (o.no_track) ep.track_while_driving = false;
   if (const std::string_view e = explorer::validate(ep); !e.empty()) {
     log << me << e << "\n";
     return 2;
@@ -344,6 +347,9 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   s.path_m = session.path_m();
   s.collisions = robot.collisions();
   s.protective_stops = robot.protective_stops();
+  s.models_streamed = session.models_streamed();
+  s.models_tracked = session.models_tracked();
+  s.models_gated = session.models_gated();
   if (!plan_s.empty()) s.plan_ms_p95 = layout::error_stats(plan_s).p95 * 1e3;
 
   const auto points = [](const std::vector<core::Vec2>& v) {
@@ -363,6 +369,9 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   report["plan_ms_p95"] = s.plan_ms_p95;
   report["collisions"] = s.collisions;
   report["protective_stops"] = s.protective_stops;
+  report["models_streamed"] = s.models_streamed;
+  report["models_tracked"] = s.models_tracked;
+  report["models_gated"] = s.models_gated;
   report["stop"] = s.stop;
   report["pose_error_max_m"] = s.pose_error_max_m;
   report["view_error_max_m"] = s.view_error_max_m;

@@ -27,7 +27,9 @@
 // sensing_positions (the session's view positions in F, whose frame is
 // the odometry frame at power-on, as nbvscout-nbv's report has them),
 // plan_ms_p95 (wall time of the session's planning steps), collisions,
-// protective_stops,
+// protective_stops, models_streamed / models_tracked / models_gated
+// (continuous-mode models received, those whose alignment moved the
+// estimate while driving, and those the chi-square gate left out),
 // views_to_95 / path_m_to_95 (first curve point with coverage >= 0.95,
 // null if never), stop, pose_error_max_m (largest distance between a
 // view's estimate and the truth), view_error_max_m (the same for every
@@ -77,6 +79,7 @@ struct BenchExploreOptions {
   double odometry_scale_error = 0.0;
   double odometry_turn_error = 0.0;
   double odometry_drift_rad_per_m = 0.0;
+  bool no_track = false;  // explorer.track_while_driving off (the robot does not stream while driving)
 };
 
 struct BenchExploreSummary {
@@ -86,6 +89,9 @@ struct BenchExploreSummary {
   double plan_ms_p95 = 0.0;
   std::uint32_t collisions = 0;
   std::uint32_t protective_stops = 0;  // the simulated robot's onboard protective stop engaged
+  std::uint64_t models_streamed = 0;   // continuous-mode models the session received
+  std::uint64_t models_tracked = 0;    // ... whose alignment moved the estimate while driving
+  std::uint64_t models_gated = 0;      // ... whose alignment the chi-square gate left out
   double pose_error_max_m = 0.0;  // largest distance between the layout's and the simulator's robot position
   double view_error_max_m = 0.0;  // largest distance between a final view pose and its true sensor position
   // Per final view: layout step, its pose minus the true sensor pose (x m, y m, theta rad).

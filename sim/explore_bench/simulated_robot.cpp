@@ -118,8 +118,14 @@ void SimulatedRobot::command(const link::Command& c) {
     case link::CommandKind::kView360:
       view_.start(to_ns(time_s()));
       break;
+    case link::CommandKind::kSetContinuous:
+      continuous_ = c.continuous;
+      break;
+    case link::CommandKind::kSetSpeedMode:
+      if (c.scans_per_s > 0) stream_period_s_ = 1.0 / static_cast<double>(c.scans_per_s);
+      break;
     default:
-      break;  // sensor modes: only a view's scans are simulated
+      break;  // other sensor modes do not change what is simulated
   }
   if (accepted && moves) {
     stopped_by_command_ = false;
@@ -129,16 +135,17 @@ void SimulatedRobot::command(const link::Command& c) {
   }
 }
 
-void SimulatedRobot::take_scan(RobotOutput& out) {
+void SimulatedRobot::take_scan(RobotOutput& out, bool view) {
   core::Scan& s = scan_->raw.scan;
   cast(s);
   scan_->raw.stamp_ns = to_ns(time_s());
   fitter_->fit(s, scan_->fit);
   scan_->fitted = true;
-  static_cast<void>(app::to_local_model(*scan_, odometry(), params_.sensing, view_.scanning_stop(), *model_));
+  static_cast<void>(app::to_local_model(*scan_, odometry(), params_.sensing,
+                                        view ? view_.scanning_stop() : std::uint8_t{0}, *model_));
   model_->model_seq = ++model_seq_;
   out.models.push_back(*model_);
-  view_.scan_sent();
+  if (view) view_.scan_sent();
 }
 
 link::RobotState SimulatedRobot::state() const noexcept {
@@ -165,7 +172,12 @@ void SimulatedRobot::step(RobotOutput& out) {
     watchdog_tripped_ = true;
   }
   const app::View360::Request r = view_.on_cycle(to_ns(now), at_rest());
-  if (r.take_scan) take_scan(out);
+  if (r.take_scan) take_scan(out, true);
+  if (continuous_ && !view_.active() && now >= next_stream_s_) {
+    next_stream_s_ += stream_period_s_;
+    if (next_stream_s_ < now) next_stream_s_ = now + stream_period_s_;
+    take_scan(out, false);
+  }
   if (r.rotate && follower_.rotate_by(app::View360::kStepRad, odometry()) != base::PathFollower::LoadResult::kOk) {
     view_.rotation_refused();
   }

@@ -26,8 +26,10 @@
 // motion (latency field_latency_s, the onboard loop's 66 ms); a return
 // inside it cancels the motion (the limiter brakes to rest) and the Status
 // says kStopped with kProtectiveStop, until a new command (a new
-// command_id) whose first segment is clear in a fresh scan. Streamed
-// (continuous) scans are not sent; a view's scans are the only models.
+// command_id) whose first segment is clear in a fresh scan. In continuous
+// mode (kSetContinuous, at kSetSpeedMode's scans_per_s, 5 by default) a
+// scan's model is streamed (view_stop 0) at that rate while no view runs,
+// as the onboard sensor server streams between a view's scans.
 //
 // Memory: one ServedScan and one LocalModel (about 14 KiB) plus the
 // output vectors. Complexity per step: O(1) control plus, when a scan is
@@ -116,7 +118,8 @@ class SimulatedRobot {
   [[nodiscard]] std::uint32_t protective_refusals() const noexcept { return protective_refusals_; }
 
  private:
-  void take_scan(RobotOutput& out);
+  // `view`: the view's scan at its stop, else a streamed one (view_stop 0).
+  void take_scan(RobotOutput& out, bool view);
   void cast(core::Scan& scan);
   void check_field();
   [[nodiscard]] bool release_protective_stop(const link::Command& c);
@@ -144,6 +147,9 @@ class SimulatedRobot {
   double fault_until_s_ = -1.0;
   std::uint32_t collisions_ = 0;
   std::uint32_t model_seq_ = 0;
+  bool continuous_ = false;
+  double stream_period_s_ = 0.2;
+  double next_stream_s_ = 0.0;
   safety::ProtectiveField field_;
   std::unique_ptr<core::Scan> field_scan_;
   std::vector<core::Vec2> field_points_;

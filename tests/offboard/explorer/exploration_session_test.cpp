@@ -41,8 +41,11 @@ TEST(ExplorationSession, ConnectSensePlanDrive) {
   EXPECT_EQ(s.phase(), Phase::kSensing);
   ASSERT_NE(last_of(out, CommandKind::kView360), nullptr);
   EXPECT_NEAR(last_of(out, CommandKind::kView360)->rate_rad_s, rig.params.view_rate_rad_s, 1e-12);
+  // Tracking while driving (the default) asks the robot to stream 5 scans/s.
   ASSERT_NE(last_of(out, CommandKind::kSetContinuous), nullptr);
-  EXPECT_FALSE(last_of(out, CommandKind::kSetContinuous)->continuous);
+  EXPECT_TRUE(last_of(out, CommandKind::kSetContinuous)->continuous);
+  ASSERT_NE(last_of(out, CommandKind::kSetSpeedMode), nullptr);
+  EXPECT_EQ(last_of(out, CommandKind::kSetSpeedMode)->scans_per_s, 5U);
   out.clear();
   rig.view(s, out, 3);
   EXPECT_EQ(s.phase(), Phase::kSensing);  // three stops: the view is not done
@@ -147,6 +150,94 @@ TEST(ExplorationSession, ArrivalStartsTheNextViewAndTheTransformFollowsTheDrift)
   EXPECT_NEAR(to.apply(here).x, rig.drift.apply(here).x, 0.03);
   EXPECT_NEAR(to.apply(here).y, rig.drift.apply(here).y, 0.03);
   EXPECT_NEAR(to.theta, rig.drift.theta, 0.02);
+}
+
+// The robot drives 1 m towards its goal and its odometry slips by 4 cm and
+// 0.6 deg on the way. Each scan streamed while driving is aligned with the
+// first view's walls and fused with odometry by their uncertainties: the
+// transform to odometry follows the slip, and so does the path the robot
+// is sent next (its goal where F has it).
+TEST(ExplorationSession, TrackingWhileDrivingFollowsTheOdometrysSlip) {
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, s, out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  const core::Vec2 goal = *s.goal();
+  const core::Pose2 before = s.to_odometry();
+  EXPECT_NEAR(before.x, 0.0, 0.01);
+  EXPECT_NEAR(before.theta, 0.0, 0.005);
+  rig.truth = core::Pose2{2.8, 1.3, 0.3};
+  rig.drift = core::Pose2{0.04, -0.01, 0.01};
+  out.clear();
+  rig.feed_model(s, 0, out);
+  EXPECT_EQ(s.models_tracked(), 1U);
+  EXPECT_TRUE(out.records.empty());     // nothing journaled: the layout is not changed
+  EXPECT_EQ(s.model().views.size(), 4U);  // nor merged into
+  const core::Pose2 once = s.to_odometry();
+  // The first fix moves most of the way: the slip is 2 sigma of 1 m of odometry.
+  EXPECT_LT(std::abs(once.x - rig.drift.x), 0.5 * std::abs(rig.drift.x));
+  EXPECT_LT(std::abs(once.theta - rig.drift.theta), 0.5 * std::abs(rig.drift.theta));
+  for (int k = 0; k < 4; ++k) rig.feed_model(s, 0, out);
+  EXPECT_EQ(s.models_tracked(), 5U);
+  const core::Pose2 to = s.to_odometry();
+  const core::Vec2 here = rig.truth.translation();
+  EXPECT_NEAR(to.apply(here).x, rig.drift.apply(here).x, 0.01);
+  EXPECT_NEAR(to.apply(here).y, rig.drift.apply(here).y, 0.01);
+  EXPECT_NEAR(to.theta, rig.drift.theta, 0.003);
+  // The next resend carries the goal where F has it, in the slipped odometry frame.
+  rig.t += 1.0;
+  out.clear();
+  s.on_tick(rig.t, out);
+  const link::Command* path = last_of(out, CommandKind::kWaypointPath);
+  ASSERT_NE(path, nullptr);
+  const link::Waypoint& last = path->waypoints[path->waypoint_count - 1];
+  EXPECT_NEAR(last.x_m, rig.drift.apply(goal).x, 0.02);
+  EXPECT_NEAR(last.y_m, rig.drift.apply(goal).y, 0.02);
+  EXPECT_GT(std::hypot(last.x_m - before.apply(goal).x, last.y_m - before.apply(goal).y), 0.03);
+}
+
+// The robot moves 0.1 m but its odometry jumps 0.3 m on the way: the scan
+// aligns where the robot is, 0.3 m from a prior known to about 1 cm. That
+// is far outside both uncertainties (as a wrong wall association is), so
+// the gate leaves it out and the transform stays the view's.
+TEST(ExplorationSession, TrackingLeavesOutAnAlignmentFarBeyondBothUncertainties) {
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, s, out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  const core::Pose2 before = s.to_odometry();
+  rig.truth = core::Pose2{2.1, 1.5, 0.0};
+  rig.drift = core::Pose2{0.3, 0.0, 0.0};
+  rig.feed_model(s, 0, out);
+  EXPECT_EQ(s.models_tracked(), 0U);
+  EXPECT_EQ(s.models_gated(), 1U);
+  EXPECT_DOUBLE_EQ(s.to_odometry().x, before.x);
+  EXPECT_DOUBLE_EQ(s.to_odometry().theta, before.theta);
+}
+
+// With tracking off the robot is not asked to stream, and a streamed model
+// while driving moves nothing: the transform stays the last view's.
+TEST(ExplorationSession, WithoutTrackingAStreamedModelMovesNothing) {
+  Rig rig;
+  rig.params.track_while_driving = false;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  s.on_connected(0.0, out);
+  ASSERT_NE(last_of(out, CommandKind::kSetContinuous), nullptr);
+  EXPECT_FALSE(last_of(out, CommandKind::kSetContinuous)->continuous);
+  out.clear();
+  rig.view(s, out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  const core::Pose2 before = s.to_odometry();
+  rig.truth = core::Pose2{2.8, 1.3, 0.3};
+  rig.drift = core::Pose2{0.04, -0.01, 0.01};
+  rig.feed_model(s, 0, out);
+  EXPECT_EQ(s.models_streamed(), 1U);
+  EXPECT_EQ(s.models_tracked(), 0U);
+  EXPECT_DOUBLE_EQ(s.to_odometry().x, before.x);
+  EXPECT_DOUBLE_EQ(s.to_odometry().theta, before.theta);
 }
 
 TEST(ExplorationSession, GoalTimeoutAndRobotStopFailTheGoal) {

@@ -53,6 +53,42 @@ TEST(ViewGraph, CorridorAlignmentCarriesNoInformationAlongTheCorridor) {
   EXPECT_NEAR(r.edges[1].measurement.y, r.alignment.pose.y, 1e-9);
 }
 
+// Tracking between views (LayoutBuilder::align_only, move_estimate): a
+// scan aligned while driving moves the estimate the next prior starts from,
+// and leaves the layout alone; the next view's odometry edge is still the
+// odometry driven (0.5 m and 0.1 rad here), not the tracked correction.
+TEST(ViewGraph, TrackingMovesTheEstimateAndTheOdometryEdgeStaysOdometry) {
+  LayoutParams params;
+  std::mt19937 rng(3);
+  test::ScanSpec spec;
+  spec.noise_sigma_m = 0.01;
+  LayoutBuilder builder(params);
+  (void)builder.add_at(test::local_model(room(), core::Pose2{}, params, spec, &rng), core::Pose2{}, false);
+  const core::Pose2 mid{0.3, 0.1, 0.05};     // the truth while driving
+  const core::Pose2 slipped{0.36, 0.08, 0.07};  // odometry's prior there
+  const AlignmentResult a = builder.align_only(test::local_model(room(), mid, params, spec, &rng), slipped);
+  ASSERT_TRUE(a.reliable) << a.reason;
+  EXPECT_NEAR(a.pose.x, mid.x, 0.02);
+  EXPECT_NEAR(a.pose.y, mid.y, 0.02);
+  EXPECT_NEAR(a.pose.theta, mid.theta, 0.01);
+  EXPECT_EQ(builder.model().views.size(), 1U);
+  EXPECT_EQ(builder.model().path.size(), 1U);
+  builder.move_estimate(slipped, a.pose);
+  EXPECT_DOUBLE_EQ(builder.estimate().x, a.pose.x);
+  // Odometry from the tracked scan to the next view: 0.2 m on, 0.05 rad more.
+  const core::Pose2 step{0.2, 0.0, 0.05};
+  const core::Pose2 b = mid.compose(step);
+  const StepReport r = builder.add_at(test::local_model(room(), b, params, spec, &rng), a.pose.compose(step), true);
+  ASSERT_TRUE(r.alignment.reliable) << r.alignment.reason;
+  EXPECT_NEAR(r.alignment.pose.x, b.x, 0.02);
+  ASSERT_FALSE(r.edges.empty());
+  ASSERT_EQ(r.edges[0].kind, posegraph::EdgeKind::kOdometry);
+  const core::Pose2 driven = slipped.compose(step);  // what odometry says from the first view
+  EXPECT_NEAR(r.edges[0].measurement.x, driven.x, 1e-9);
+  EXPECT_NEAR(r.edges[0].measurement.y, driven.y, 1e-9);
+  EXPECT_NEAR(r.edges[0].measurement.theta, driven.theta, 1e-9);
+}
+
 TEST(ViewGraph, ConstrainedAlignmentInformationIsFullRank) {
   const core::Pose2 b{0.8, 0.3, 0.35};
   const StepReport r = second_view(room(), b, core::Pose2{b.x + 0.2, b.y - 0.1, b.theta - 5.0 * kDegree});

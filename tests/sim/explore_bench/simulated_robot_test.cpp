@@ -3,7 +3,8 @@
 // path kept alive as the session does is followed and the Status odometry
 // ends at the goal; without resends the watchdog stops it; a path into a
 // wall is a collision without the protective stop, and with it the robot
-// rests short of the wall.
+// rests short of the wall; in continuous mode a scan's model is streamed
+// at the speed mode's rate while no view runs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -124,6 +125,59 @@ TEST_F(SimulatedRobotTest, APathKeptAliveIsFollowedToItsGoal) {
   EXPECT_NEAR(body_.pose().x, 3.0, 0.02);
   EXPECT_NEAR(body_.pose().y, 3.0, 0.02);
   EXPECT_EQ(robot.collisions(), 0U);
+}
+
+TEST_F(SimulatedRobotTest, ContinuousModeStreamsModelsWhileDrivingAndNotDuringAView) {
+  SimulatedRobot robot = make();
+  link::Command on;
+  on.kind = link::CommandKind::kSetContinuous;
+  on.continuous = true;
+  robot.command(on);
+  link::Command rate;
+  rate.kind = link::CommandKind::kSetSpeedMode;
+  rate.scans_per_s = 5;
+  robot.command(rate);
+  const link::Command c = path({{1.0, 0.0}}, 1);
+  robot.command(c);
+  RobotOutput all;
+  run(robot, 4.0, all, &c);
+  // 5 scans/s for 4 s, each with the odometry it was taken at.
+  ASSERT_GE(all.models.size(), 19U);
+  ASSERT_LE(all.models.size(), 21U);
+  for (std::size_t k = 0; k < all.models.size(); ++k) {
+    EXPECT_EQ(all.models[k].view_stop, 0U);
+    EXPECT_EQ(all.models[k].model_seq, k + 1);
+    EXPECT_GT(all.models[k].polyline_count, 0U);
+    if (k > 0) {
+      EXPECT_NEAR(all.models[k].stamp_s - all.models[k - 1].stamp_s, 0.2, 0.021);
+    }
+  }
+  EXPECT_GT(all.models.back().odometry.x, 0.9);  // taken along the way
+  EXPECT_LT(all.models.front().odometry.x, 0.1);
+  // A view: its four stops only, none streamed while it lasts.
+  link::Command view;
+  view.kind = link::CommandKind::kView360;
+  view.command_id = 50;
+  robot.command(view);
+  all.clear();
+  while (robot.view_active() || all.models.empty()) {
+    RobotOutput out;
+    robot.step(out);
+    for (const link::LocalModel& m : out.models) all.models.push_back(m);
+    ASSERT_LT(robot.time_s(), 60.0);
+  }
+  // (Streaming resumes in the cycle the view ends.)
+  std::vector<const link::LocalModel*> stops;
+  for (const link::LocalModel& m : all.models) {
+    if (m.view_stop != 0) stops.push_back(&m);
+  }
+  ASSERT_EQ(stops.size(), 4U);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(stops[k]->view_stop, k + 1);
+  for (const link::LocalModel& m : all.models) {
+    if (m.view_stop == 0) {
+      EXPECT_GT(m.stamp_s, stops[3]->stamp_s);
+    }
+  }
 }
 
 TEST_F(SimulatedRobotTest, WithoutResendsTheWatchdogStopsThePath) {
