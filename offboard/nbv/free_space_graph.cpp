@@ -100,7 +100,7 @@ ClipperLib::Paths keep_off(const ClipperLib::Paths& free, const ClipperLib::Path
 }  // namespace
 
 void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
-                           std::span<const layout::ModelSegment> walls) {
+                           std::span<const layout::ModelSegment> walls, std::span<const core::Vec2> anchors) {
   start_ = start;
   ClipperLib::Paths chains = solid_chains(region);
   if (!walls.empty()) {
@@ -203,6 +203,50 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
       }
     }
   }
+  // Anchors: a place the robot stood within reach of two or more outer
+  // rings of the goal region (a doorway the region is pinched shut in) is a node,
+  // and so is the nearest point of each such ring that it reaches by a move
+  // crossing no solid edge of F, through F. A node's own neighbours stand
+  // in for its tangent test: with both set to the node, every line is a
+  // tangent there, as from the start.
+  anchor_links_.clear();
+  const double reach_m = 2.0 * (params_.robot_radius_m + params_.clearance_m);
+  constexpr double kSamePlaceM = 0.05;
+  std::vector<core::Vec2> placed;
+  for (const core::Vec2 a : anchors) {
+    if (!region.contains(a)) continue;
+    if (std::any_of(placed.begin(), placed.end(), [&](core::Vec2 b) { return core::norm(a - b) < kSamePlaceM; })) continue;
+    placed.push_back(a);
+    snaps_.clear();
+    for (const ClipperLib::Path& path : nodes_region_) {
+      if (!ClipperLib::Orientation(path)) continue;  // a hole: the same part of the region as its outer ring
+      double best = reach_m;
+      std::optional<core::Vec2> at;
+      for (std::size_t i = 0; i < path.size(); ++i) {
+        const core::Vec2 p = layout::to_m(path[i]);
+        const core::Vec2 e = layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]) - p;
+        const double len2 = core::dot(e, e);
+        const double t = len2 > 0.0 ? std::clamp(core::dot(a - p, e) / len2, 0.0, 1.0) : 0.0;
+        const core::Vec2 c = p + t * e;
+        if (core::norm(c - a) <= best) {
+          best = core::norm(c - a);
+          at = c;
+        }
+      }
+      if (at && region.contains(0.5 * (a + *at)) && crosses_no_solid_edge(a, *at)) snaps_.push_back(*at);
+    }
+    if (snaps_.size() < 2) continue;
+    const std::size_t anchor = nodes_.size();
+    nodes_.push_back(a);
+    tangent_u_.push_back(a);
+    tangent_w_.push_back(a);
+    for (const core::Vec2 c : snaps_) {
+      anchor_links_.emplace_back(anchor, nodes_.size());
+      nodes_.push_back(c);
+      tangent_u_.push_back(c);
+      tangent_w_.push_back(c);
+    }
+  }
   const std::size_t n = nodes_.size();
   std::vector<std::vector<std::pair<std::size_t, double>>> adj(n);
   const bool start_safe = start_ok && safe(graph_start);
@@ -223,6 +267,11 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
       adj[i].emplace_back(j, len);
       adj[j].emplace_back(i, len);
     }
+  }
+  for (const auto& [anchor, snap] : anchor_links_) {
+    const double len = core::norm(nodes_[snap] - nodes_[anchor]);
+    adj[anchor].emplace_back(snap, len);
+    adj[snap].emplace_back(anchor, len);
   }
   dist_.assign(n, kUnreachable);
   parent_.assign(n, n);

@@ -20,6 +20,17 @@
 //     keep both of the vertex's neighbours on one side, so only such
 //     tangent pairs are tested for visibility); as nodes lie strictly
 //     inside the walls' region, "no wall edge crossed" is exact.
+//   * Anchors: places the robot's disc is known to have stood (where it
+//     sensed from). A doorway F fitted a little narrower than it is (jamb
+//     polylines, small objects, alignment error) pinches the goal region
+//     shut though the robot stood in it. So a place within
+//     2 (robot radius + clearance) of two or more of the goal region's
+//     outer rings is a node, joined to the nearest point of each such ring that a
+//     straight move crossing no solid edge of F, through F, reaches; those
+//     points are nodes too, seen from the graph's other nodes. A passage the
+//     robot sensed from stays a passage. Without this the rooms behind such
+//     a door were out of reach, and the run ended `complete` with them
+//     unexplored (Figure 9's sensor, from a doorway).
 //   * Paths: Dijkstra over the visibility graph from the start (with the
 //     start as a node). A start that is not strictly inside the walls'
 //     region (as after an alignment error) first moves straight to the
@@ -34,7 +45,8 @@
 // Memory: O(V + T) for V graph nodes and T tangent visible pairs, plus
 // O(E) edges. Complexity: build O(E log E) for the Clipper offsets and
 // clips, plus O(V^2) tangent tests and a sight test (O(cells along it +
-// edges in them)) per tangent pair, plus Dijkstra O(T log V); distance_to
+// edges in them)) per tangent pair, plus O(A E) distance tests for A
+// anchors and a solid edge walk per ring within their reach, plus Dijkstra O(T log V); distance_to
 // O(V log V) plus a sight test per node tried; path_to the same plus O(V).
 #pragma once
 
@@ -64,7 +76,9 @@ class FreeSpaceGraph {
   // Builds the regions and the graph, and runs Dijkstra from `start`.
   // `walls`: the views' fitted polylines in F's frame (NbvPlanner::walls),
   // or empty; their parts deep inside F are kept off as F's solid edges are.
-  void build(const layout::SafeRegion& region, core::Vec2 start, std::span<const layout::ModelSegment> walls = {});
+  // `anchors`: places the robot stood (its sensing positions, F's frame).
+  void build(const layout::SafeRegion& region, core::Vec2 start, std::span<const layout::ModelSegment> walls = {},
+             std::span<const core::Vec2> anchors = {});
 
   [[nodiscard]] bool empty() const noexcept { return nodes_region_.empty(); }
   // q strictly inside the walls' region (the robot's centre may be there).
@@ -115,6 +129,8 @@ class FreeSpaceGraph {
   std::vector<core::Vec2> eb_;
   layout::SegmentGrid edge_grid_{kGridOptions};
   std::vector<core::Vec2> nodes_;  // nodes_[0] is the start
+  std::vector<std::pair<std::size_t, std::size_t>> anchor_links_;  // an anchor's node and one of its snaps' (nodes_)
+  std::vector<core::Vec2> snaps_;
   std::vector<core::Vec2> tangent_u_;  // each reflex node's neighbours on its ring
   std::vector<core::Vec2> tangent_w_;
   std::vector<std::pair<double, std::size_t>> order_;

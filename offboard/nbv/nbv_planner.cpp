@@ -36,7 +36,7 @@ Plan NbvPlanner::plan(const layout::SafeRegion& region, core::Vec2 position, std
     out.status = PlanStatus::kComplete;
     return out;
   }
-  graph_.build(region, position, walls);
+  graph_.build(region, position, walls, visited);
   closer_.decide(region, graph_, walls);
   out.closed = closer_.closed_edges();
   if (closer_.open_count() == 0) {

@@ -391,6 +391,50 @@ TEST(FreeSpaceGraph, ShortestPathGoesAroundAnObstacle) {
   EXPECT_EQ(g.distance_to({0.0, 0.0}), FreeSpaceGraph::kUnreachable);
 }
 
+TEST(FreeSpaceGraph, APlaceTheRobotStoodInKeepsAPinchedDoorwayAPassage) {
+  // Rooms A [0, 4]^2 and B [0, 4] x [4.1, 8.1] behind a 0.1 m wall, joined
+  // by a door F has 0.56 m wide: shrunk by the robot's 0.25 m and the
+  // clearance, the goal region is two rings and the walls' region is shut
+  // too. The robot stood in the doorway, at (2, 4.05).
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{0, 0}, {4, 0}, {4, 4}, {2.28, 4}, {2.28, 4.1}, {4, 4.1}, {4, 8.1}, {0, 8.1}, {0, 4.1},
+                          {1.72, 4.1}, {1.72, 4}, {0, 4}},
+                         {S, S, S, S, S, S, S, S, S, S, S, S}));
+  PathParams params;
+  const core::Vec2 start{2.0, 2.0};
+  const core::Vec2 goal{2.0, 6.0};
+  FreeSpaceGraph plain(params);
+  plain.build(f, start);
+  EXPECT_EQ(plain.goal_region().size(), 2U);
+  EXPECT_EQ(plain.distance_to(goal), FreeSpaceGraph::kUnreachable);
+  // A place in the middle of A is within reach of one ring only: nothing changes.
+  const std::vector<core::Vec2> in_a{{2.0, 2.0}, {1.0, 1.0}};
+  FreeSpaceGraph mid(params);
+  mid.build(f, start, {}, in_a);
+  EXPECT_EQ(mid.node_count(), plain.node_count());
+  EXPECT_EQ(mid.distance_to(goal), FreeSpaceGraph::kUnreachable);
+  // The doorway: up to A's ring (y = 3.65), through the door, from B's (y = 4.45).
+  const std::vector<core::Vec2> doorway{{2.0, 2.0}, {2.0, 4.05}};
+  FreeSpaceGraph g(params);
+  g.build(f, start, {}, doorway);
+  const double c = params.robot_radius_m + params.clearance_m;
+  EXPECT_NEAR(g.distance_to(goal), (4.0 - c - 2.0) + 0.4 + 0.4 + (6.0 - 4.1 - c), 0.02);
+  const std::vector<core::Vec2> path = g.path_to(goal);
+  ASSERT_EQ(path.size(), 5U);
+  EXPECT_NEAR(path[1].y, 4.0 - c, 0.01);
+  EXPECT_NEAR(path[2].x, 2.0, 1e-9);
+  EXPECT_NEAR(path[2].y, 4.05, 1e-9);
+  EXPECT_NEAR(path[3].y, 4.1 + c, 0.01);
+  EXPECT_EQ(path.back(), goal);
+  // With the door walled up, the place in it reaches A's ring only: B stays out of reach.
+  layout::SafeRegion walled;
+  walled.rings.push_back(ring({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {S, S, S, S}));
+  walled.rings.push_back(ring({{0, 4.1}, {4, 4.1}, {4, 8.1}, {0, 8.1}}, {S, S, S, S}));
+  FreeSpaceGraph shut(params);
+  shut.build(walled, start, {}, std::vector<core::Vec2>{{2.0, 3.95}});
+  EXPECT_EQ(shut.distance_to(goal), FreeSpaceGraph::kUnreachable);
+}
+
 // Whether segment [a, b] crosses or touches a solid edge of f.
 bool crosses_solid(const layout::SafeRegion& f, core::Vec2 a, core::Vec2 b) {
   const auto orient = [](core::Vec2 p, core::Vec2 q, core::Vec2 r) { return core::cross(q - p, r - p); };
