@@ -271,14 +271,15 @@ void ExplorationSession::track(const layout::LocalModel& local, const core::Pose
   predicted(0, 0) += st * st;
   predicted(1, 1) += st * st;
   predicted(2, 2) += sr * sr;
-  const Eigen::Matrix3d posterior = (predicted.inverse() + a.information).inverse();
+  const Eigen::Matrix3d prior_information = predicted.inverse();
+  const Eigen::Matrix3d posterior = (prior_information + a.information).inverse();
   const Eigen::Vector3d innovation(a.pose.x - prior.x, a.pose.y - prior.y, core::wrap_angle(a.pose.theta - prior.theta));
   const Eigen::Vector3d dx = posterior * a.information * innovation;
   // The innovation's chi-square over the directions the lines fix: the
   // prior's part plus the alignment's part of the fused cost (a wrong wall
   // associated, a copy of a wall a few centimetres off, is far outside both).
   const Eigen::Vector3d rest = innovation - dx;
-  const double chi2 = dx.dot(predicted.inverse() * dx) + rest.dot(a.information * rest);
+  const double chi2 = dx.dot(prior_information * dx) + rest.dot(a.information * rest);
   if (!(chi2 <= params_.track_gate_chi2)) {
     ++models_gated_;
     return;

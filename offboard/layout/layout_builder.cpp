@@ -14,6 +14,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+bool finite(const core::Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+
 }  // namespace
 
 LayoutBuilder::LayoutBuilder(const LayoutParams& params)
@@ -63,7 +65,7 @@ AlignmentResult LayoutBuilder::align_only(const LocalModel& local, const core::P
     a.reason = "nothing to align with";
     return a;
   }
-  if (!std::isfinite(prior.x) || !std::isfinite(prior.y) || !std::isfinite(prior.theta)) {
+  if (!finite(prior)) {
     a.reason = "the prior pose is not finite";
     return a;
   }
@@ -88,7 +90,7 @@ StepReport LayoutBuilder::step(const LocalModel& local, const core::Pose2& prior
   report.prior = prior;
   report.alignment.pose = prior;
   const std::int64_t last_node = static_cast<std::int64_t>(model_.views.size()) - 1;
-  if (!std::isfinite(prior.x) || !std::isfinite(prior.y) || !std::isfinite(prior.theta)) {
+  if (!finite(prior)) {
     report.alignment.pose = estimate_;
     report.alignment.reason = "the prior pose is not finite";
     model_.path.push_back(SensingPosition{estimate_, local.stamp_s, false, false});

@@ -29,6 +29,15 @@ int classify(const ClipperLib::Paths& paths, core::Vec2 p) {
 
 double orient(core::Vec2 a, core::Vec2 b, core::Vec2 c) { return core::cross(b - a, c - a); }
 
+// The point of edge i of closed path `path` (mm) nearest p, in metres.
+core::Vec2 nearest_on_edge(const ClipperLib::Path& path, std::size_t i, core::Vec2 p) {
+  const core::Vec2 a = layout::to_m(path[i]);
+  const core::Vec2 e = layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]) - a;
+  const double len2 = core::dot(e, e);
+  const double t = len2 > 0.0 ? std::clamp(core::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
+  return a + t * e;
+}
+
 bool on_segment(core::Vec2 a, core::Vec2 b, core::Vec2 p) {
   return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
          p.y <= std::max(a.y, b.y);
@@ -213,34 +222,31 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
   const double reach_m = 2.0 * (params_.robot_radius_m + params_.clearance_m);
   constexpr double kSamePlaceM = 0.05;
   std::vector<core::Vec2> placed;
+  std::vector<core::Vec2> snaps;
   for (const core::Vec2 a : anchors) {
     if (!region.contains(a)) continue;
     if (std::any_of(placed.begin(), placed.end(), [&](core::Vec2 b) { return core::norm(a - b) < kSamePlaceM; })) continue;
     placed.push_back(a);
-    snaps_.clear();
+    snaps.clear();
     for (const ClipperLib::Path& path : nodes_region_) {
       if (!ClipperLib::Orientation(path)) continue;  // a hole: the same part of the region as its outer ring
       double best = reach_m;
       std::optional<core::Vec2> at;
       for (std::size_t i = 0; i < path.size(); ++i) {
-        const core::Vec2 p = layout::to_m(path[i]);
-        const core::Vec2 e = layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]) - p;
-        const double len2 = core::dot(e, e);
-        const double t = len2 > 0.0 ? std::clamp(core::dot(a - p, e) / len2, 0.0, 1.0) : 0.0;
-        const core::Vec2 c = p + t * e;
+        const core::Vec2 c = nearest_on_edge(path, i, a);
         if (core::norm(c - a) <= best) {
           best = core::norm(c - a);
           at = c;
         }
       }
-      if (at && region.contains(0.5 * (a + *at)) && crosses_no_solid_edge(a, *at)) snaps_.push_back(*at);
+      if (at && region.contains(0.5 * (a + *at)) && crosses_no_solid_edge(a, *at)) snaps.push_back(*at);
     }
-    if (snaps_.size() < 2) continue;
+    if (snaps.size() < 2) continue;
     const std::size_t anchor = nodes_.size();
     nodes_.push_back(a);
     tangent_u_.push_back(a);
     tangent_w_.push_back(a);
-    for (const core::Vec2 c : snaps_) {
+    for (const core::Vec2 c : snaps) {
       anchor_links_.emplace_back(anchor, nodes_.size());
       nodes_.push_back(c);
       tangent_u_.push_back(c);
@@ -320,12 +326,7 @@ std::optional<core::Vec2> FreeSpaceGraph::clear_snap(core::Vec2 p) {
   std::vector<std::pair<double, core::Vec2>> points;
   for (const ClipperLib::Path& path : nodes_region_) {
     for (std::size_t i = 0; i < path.size(); ++i) {
-      const core::Vec2 a = layout::to_m(path[i]);
-      const core::Vec2 b = layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]);
-      const core::Vec2 e = b - a;
-      const double len2 = core::dot(e, e);
-      const double t = len2 > 0.0 ? std::clamp(core::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
-      const core::Vec2 c = a + t * e;
+      const core::Vec2 c = nearest_on_edge(path, i, p);
       points.emplace_back(core::norm(p - c), c);
     }
   }
@@ -392,12 +393,7 @@ std::optional<core::Vec2> FreeSpaceGraph::nearest_goal(core::Vec2 p) const {
   double best_d = kUnreachable;
   for (const ClipperLib::Path& path : nodes_region_) {
     for (std::size_t i = 0; i < path.size(); ++i) {
-      const core::Vec2 a = layout::to_m(path[i]);
-      const core::Vec2 b = layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]);
-      const core::Vec2 e = b - a;
-      const double len2 = core::dot(e, e);
-      const double t = len2 > 0.0 ? std::clamp(core::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
-      const core::Vec2 c = a + t * e;
+      const core::Vec2 c = nearest_on_edge(path, i, p);
       const double d = core::norm(p - c);
       if (d < best_d) {
         best_d = d;

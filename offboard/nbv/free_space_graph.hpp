@@ -130,7 +130,6 @@ class FreeSpaceGraph {
   layout::SegmentGrid edge_grid_{kGridOptions};
   std::vector<core::Vec2> nodes_;  // nodes_[0] is the start
   std::vector<std::pair<std::size_t, std::size_t>> anchor_links_;  // an anchor's node and one of its snaps' (nodes_)
-  std::vector<core::Vec2> snaps_;
   std::vector<core::Vec2> tangent_u_;  // each reflex node's neighbours on its ring
   std::vector<core::Vec2> tangent_w_;
   std::vector<std::pair<double, std::size_t>> order_;

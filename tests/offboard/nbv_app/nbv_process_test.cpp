@@ -333,9 +333,12 @@ TEST_F(NbvProcessTest, KilledMidRunRestartsOnItsJournalAndLosesNoAckedModel) {
   ASSERT_FALSE(seqs.empty());
   for (std::size_t i = 0; i < seqs.size(); ++i) EXPECT_EQ(seqs[i], i + 1) << "at " << i;
   EXPECT_EQ(r["model_gaps"], 0);
-  // What the robot says it had acked when the run ended is all in the journal.
+  // What the robot says it had acked when the run ended is all in the
+  // journal. Its last Status lags the journal by the models still in flight:
+  // a view's four stops, or the scans it streams while tracking (5/s) over
+  // a status period and the 0.3 s the process flushes the link at the end.
   EXPECT_LE(r["robot_models_acked_max"].get<std::uint64_t>(), seqs.size());
-  EXPECT_GE(r["robot_models_acked_max"].get<std::uint64_t>(), seqs.size() - 4);
+  EXPECT_GE(r["robot_models_acked_max"].get<std::uint64_t>(), seqs.size() - 8);
   pump();
   EXPECT_EQ(count(sim_.output(), "\"type\":\"collision\""), 0U);
   // path_m is journaled: the restarted process reports the whole path the
