@@ -43,7 +43,10 @@ TEST(BenchExplore, NbvCoversTheOfficeWithoutCollisions) {
   EXPECT_GT(s.coverage, 0.95) << log.str();
   EXPECT_EQ(s.collisions, 0U) << log.str();
   EXPECT_NE(s.stop, "timeout") << log.str();
-  EXPECT_GT(s.simulated_s, 10.0 * seconds) << "no real-time pacing";
+  // Paced in real time, simulated time could not run ahead of the wall
+  // clock; unpaced it does by far (about 80x in release, 2.5x under ASan
+  // since every scan streamed while driving is aligned).
+  EXPECT_GT(s.simulated_s, 1.2 * seconds) << "no real-time pacing";
   ASSERT_EQ(s.curve.size(), s.views);
   for (std::size_t i = 1; i < s.curve.size(); ++i) EXPECT_GE(s.curve[i][1], s.curve[i - 1][1]);  // path grows
   std::ifstream in(o.out);
