@@ -70,6 +70,11 @@ graph:                         # the pose graph of the merged views (loop closur
   loop_min_travel_m: 0.5       # search again after moving this far ...
   loop_min_turn_rad: 1.0       # ... or turning this far (57 deg)
   loop_min_quality: 0.3        # a loop edge's alignment matches at least this share of its usable length
+  loop_drift_sigma_m: 0.03     # loop gate: the drift between two views, sigma floor ...
+  loop_drift_sigma_per_m: 0.01 # ... plus this per metre of path between them (m/m)
+  loop_drift_sigma_rad: 0.008726646259971648  # 0.5 deg: loop gate, rotation drift floor ...
+  loop_drift_sigma_rad_per_m: 0.0017453292519943296  # 0.1 deg/m: ... plus this per metre of path
+  loop_gate_chi2: 11.34        # a loop disagreeing with the graph beyond this chi-square (99 %, 3 dof) is left out
   loop_window_m: 1.2           # the loop aligner searches this far around the current estimate
   loop_samples: 40             # random segment pairs per loop alignment
   max_iterations: 50           # Levenberg-Marquardt

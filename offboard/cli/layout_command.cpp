@@ -310,6 +310,7 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
     s.graph_nodes = builder.graph().nodes();
     s.graph_edges = builder.graph().edges().size();
     s.loop_edges = builder.graph().loop_edges();
+    s.loops_gated = builder.graph().loops_gated();
     if (!g.solve.ok) log << "nbvscout layout: the pose graph optimisation failed: " << g.solve.message << "\n";
   }
   const layout::LayoutModel& model = builder.model();
@@ -391,7 +392,7 @@ int run_layout(const LayoutOptions& options, std::ostream& log, LayoutSummary* s
       << " cm\n";
   if (builder.graph_enabled()) {
     log << "  pose graph: " << s.graph_nodes << " views, " << s.graph_edges << " edges (" << s.loop_edges
-        << " loop closures), " << s.optimisations << " optimisations in " << s.optimise_total_s * 1e3
+        << " loop closures, " << s.loops_gated << " gated), " << s.optimisations << " optimisations in " << s.optimise_total_s * 1e3
         << " ms; the last: solve " << s.final_optimise_s * 1e3 << " ms, re-merge " << s.final_remerge_s * 1e3
         << " ms, views moved up to " << s.final_max_shift_m * 100.0 << " cm; loop search median "
         << s.loop_median_ms << " ms per view\n  last solve: " << final_solve << "\n";

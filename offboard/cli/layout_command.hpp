@@ -67,6 +67,7 @@ struct LayoutSummary {
   std::size_t graph_nodes = 0;
   std::size_t graph_edges = 0;
   std::size_t loop_edges = 0;
+  std::size_t loops_gated = 0;  // loop alignments that disagreed with the graph, left out
   std::size_t optimisations = 0;
   double optimise_total_s = 0.0;   // every solve of the run
   double final_optimise_s = 0.0;   // the last one's solve ...

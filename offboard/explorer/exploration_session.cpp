@@ -6,6 +6,8 @@
 #include <numbers>
 #include <utility>
 
+#include "offboard/layout/pose_fusion.hpp"
+
 namespace nbvscout::explorer {
 
 const char* describe(Phase p) noexcept {
@@ -267,26 +269,20 @@ void ExplorationSession::track(const layout::LocalModel& local, const core::Pose
   const double d = std::hypot(step.x, step.y);
   const double st = params_.track_sigma_per_m * d;
   const double sr = params_.track_sigma_rad_per_m * d + params_.track_sigma_rad_per_rad * std::abs(step.theta);
-  Eigen::Matrix3d predicted = covariance_;
-  predicted(0, 0) += st * st;
-  predicted(1, 1) += st * st;
-  predicted(2, 2) += sr * sr;
-  const Eigen::Matrix3d prior_information = predicted.inverse();
-  const Eigen::Matrix3d posterior = (prior_information + a.information).inverse();
-  const Eigen::Vector3d innovation(a.pose.x - prior.x, a.pose.y - prior.y, core::wrap_angle(a.pose.theta - prior.theta));
-  const Eigen::Vector3d dx = posterior * a.information * innovation;
-  // The innovation's chi-square over the directions the lines fix: the
-  // prior's part plus the alignment's part of the fused cost (a wrong wall
-  // associated, a copy of a wall a few centimetres off, is far outside both).
-  const Eigen::Vector3d rest = innovation - dx;
-  const double chi2 = dx.dot(prior_information * dx) + rest.dot(a.information * rest);
-  if (!(chi2 <= params_.track_gate_chi2)) {
+  Eigen::Matrix3d prior_covariance = covariance_;
+  prior_covariance(0, 0) += st * st;
+  prior_covariance(1, 1) += st * st;
+  prior_covariance(2, 2) += sr * sr;
+  // The innovation's chi-square over the directions the lines fix (a wrong
+  // wall associated, a copy of a wall a few centimetres off, is far outside).
+  const layout::PoseFusion fusion = layout::PoseFusion::fuse(prior, prior_covariance, a.pose, a.information);
+  if (!(fusion.chi2 <= params_.track_gate_chi2)) {
     ++models_gated_;
     return;
   }
-  const core::Pose2 fused{prior.x + dx.x(), prior.y + dx.y(), prior.theta + dx.z()};
+  const core::Pose2 fused = fusion.apply(prior);
   builder_.move_estimate(prior, fused);
-  covariance_ = posterior;
+  covariance_ = fusion.covariance;
   ++models_tracked_;
   // The remaining path and the goal stay where they are in F; their
   // odometry-frame copies follow the new transform.

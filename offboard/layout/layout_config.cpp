@@ -16,7 +16,7 @@ constexpr yaml_config::Range kAny{};
 
 // layout.yaml; every key optional (the structs' initialisers are the
 // defaults); the ranges are validate()'s and fit::validate()'s, after the read.
-constexpr std::array<yaml_config::Field<C>, 71> kFields{
+constexpr std::array<yaml_config::Field<C>, 76> kFields{
     field<&C::layout, &P::sensing, &SensingModel::fov_rad>("sensing.fov_rad", "rad", kAny, "alpha: the scan's field of view"),
     field<&C::layout, &P::sensing, &SensingModel::min_range_m>("sensing.min_range_m", "m", kAny, "r: shorter returns are dropped"),
     field<&C::layout, &P::sensing, &SensingModel::max_range_m>("sensing.max_range_m", "m", kAny, "R: longest return trusted"),
@@ -76,6 +76,11 @@ constexpr std::array<yaml_config::Field<C>, 71> kFields{
     field<&C::layout, &P::graph, &GraphParams::loop_min_travel_m>("graph.loop_min_travel_m", "m", kAny, "search again after moving this far ..."),
     field<&C::layout, &P::graph, &GraphParams::loop_min_turn_rad>("graph.loop_min_turn_rad", "rad", kAny, "... or turning this far"),
     field<&C::layout, &P::graph, &GraphParams::loop_min_quality>("graph.loop_min_quality", "", kAny, "a loop edge's alignment matches at least this share"),
+    field<&C::layout, &P::graph, &GraphParams::loop_drift_sigma_m>("graph.loop_drift_sigma_m", "m", kAny, "loop gate: drift between two views, floor"),
+    field<&C::layout, &P::graph, &GraphParams::loop_drift_sigma_per_m>("graph.loop_drift_sigma_per_m", "m/m", kAny, "... plus this per metre of path between them"),
+    field<&C::layout, &P::graph, &GraphParams::loop_drift_sigma_rad>("graph.loop_drift_sigma_rad", "rad", kAny, "loop gate: rotation drift, floor"),
+    field<&C::layout, &P::graph, &GraphParams::loop_drift_sigma_rad_per_m>("graph.loop_drift_sigma_rad_per_m", "rad/m", kAny, "... plus this per metre of path"),
+    field<&C::layout, &P::graph, &GraphParams::loop_gate_chi2>("graph.loop_gate_chi2", "", kAny, "a loop disagreeing with the graph beyond this chi-square is left out"),
     field<&C::layout, &P::graph, &GraphParams::loop_window_m>("graph.loop_window_m", "m", kAny, "the loop aligner searches this far around the estimate"),
     field<&C::layout, &P::graph, &GraphParams::loop_samples>("graph.loop_samples", "", kAny, "random segment pairs per loop alignment"),
     field<&C::layout, &P::graph, &GraphParams::max_iterations>("graph.max_iterations", "", kAny, "Levenberg-Marquardt iterations at most"),

@@ -74,6 +74,10 @@ std::string_view validate(const LayoutParams& p) noexcept {
     return "graph.loop_min_* must be >= 0";
   }
   if (!(g.loop_min_quality >= 0.0 && g.loop_min_quality <= 1.0)) return "graph.loop_min_quality must be in [0, 1]";
+  if (!positive(g.loop_drift_sigma_m) || !positive(g.loop_drift_sigma_rad) || !non_negative(g.loop_drift_sigma_per_m) ||
+      !non_negative(g.loop_drift_sigma_rad_per_m) || !positive(g.loop_gate_chi2)) {
+    return "graph.loop_drift_sigma_* must be > 0 (floors) and >= 0 (rates), and loop_gate_chi2 > 0";
+  }
   if (g.max_iterations == 0 || !positive(g.robust_scale)) return "graph.max_iterations and robust_scale must be > 0";
   if (!positive(p.termination.max_free_edge_m)) return "termination.max_free_edge_m must be > 0";
   if (!non_negative(p.robot_radius_m)) return "robot_radius_m must be >= 0";

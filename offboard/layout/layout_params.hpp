@@ -161,12 +161,22 @@ struct GraphParams {
   // and that share at least loop_min_overlap_m of polyline: the length of
   // each view's polylines within R of the other's position, the smaller of
   // the two. The edge is added when that alignment is reliable with at
-  // least loop_min_quality of its usable length matched.
+  // least loop_min_quality of its usable length matched, and when it agrees
+  // with the view's pose within the drift the path between the two views may
+  // have built up: sigma loop_drift_sigma_m + loop_drift_sigma_per_m per
+  // metre of path (and the same in rotation), chi-square at most
+  // loop_gate_chi2 (99 % on 3 degrees of freedom). The drift rates are the
+  // aligner's: a few centimetres and a few tenths of a degree per view.
   std::uint16_t loop_candidates = 3;
   double loop_min_overlap_m = 2.0;
   double loop_min_travel_m = 0.5;
   double loop_min_turn_rad = 1.0;
   double loop_min_quality = 0.3;
+  double loop_drift_sigma_m = 0.03;
+  double loop_drift_sigma_per_m = 0.01;
+  double loop_drift_sigma_rad = 0.5 * kDegree;
+  double loop_drift_sigma_rad_per_m = 0.1 * kDegree;
+  double loop_gate_chi2 = 11.34;
   // The loop aligner searches this far (m) around the current estimate
   // (alignment's own gate is translation_gate_m), with loop_samples random
   // pairs: the drift a loop closes is larger than one step's.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "offboard/layout/pose_fusion.hpp"
+
 namespace nbvscout::layout {
 
 namespace {
@@ -36,11 +38,23 @@ Eigen::Matrix3d ViewGraph::odometry_information(const core::Pose2& increment) co
   return Eigen::Vector3d(1.0 / (st * st), 1.0 / (st * st), 1.0 / (sr * sr)).asDiagonal();
 }
 
+std::uint32_t ViewGraph::add_node(const LocalModel& local, const core::Pose2& pose) {
+  travel_.push_back(travel_.empty() ? 0.0 : travel_.back() + norm(pose.translation() - graph_.poses().back().translation()));
+  locals_.push_back(local);
+  return graph_.add_node(pose);
+}
+
+Eigen::Matrix3d ViewGraph::drift_covariance(double path_m) const {
+  const GraphParams& g = params_.graph;
+  const double st = g.loop_drift_sigma_m + g.loop_drift_sigma_per_m * path_m;
+  const double sr = g.loop_drift_sigma_rad + g.loop_drift_sigma_rad_per_m * path_m;
+  return Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal();
+}
+
 std::uint32_t ViewGraph::add_view(const LocalModel& local, const core::Pose2& pose,
                                   const std::optional<core::Pose2>& odometry, const AlignmentResult* alignment,
                                   std::vector<posegraph::Edge>& added) {
-  const std::uint32_t node = graph_.add_node(pose);
-  locals_.push_back(local);
+  const std::uint32_t node = add_node(local, pose);
   if (node == 0) return node;
   const std::uint32_t prev = node - 1;
   const core::Pose2& prev_pose = graph_.poses()[prev];
@@ -68,8 +82,7 @@ std::uint32_t ViewGraph::add_view(const LocalModel& local, const core::Pose2& po
 
 std::uint32_t ViewGraph::replay_view(const LocalModel& local, const core::Pose2& pose,
                                      std::span<const posegraph::Edge> edges) {
-  const std::uint32_t node = graph_.add_node(pose);
-  locals_.push_back(local);
+  const std::uint32_t node = add_node(local, pose);
   for (const posegraph::Edge& e : edges) {
     if (graph_.add_edge(e) && e.kind == posegraph::EdgeKind::kLoop) {
       ++loops_;
@@ -125,6 +138,14 @@ std::size_t ViewGraph::close_loops(std::span<const MergedView> views, std::vecto
     loop_aligner_.set_model(reference_);
     const AlignmentResult a = loop_aligner_.align(locals_[node], latest.pose);
     if (!a.reliable || a.quality < g.loop_min_quality) continue;
+    // The loop must agree with where the graph has the view, to within the
+    // drift the path between the two views may have built up.
+    const std::uint32_t j = candidates_[c].second;
+    const PoseFusion gate = PoseFusion::fuse(latest.pose, drift_covariance(travel_[node] - travel_[j]), a.pose, a.information);
+    if (!(gate.chi2 <= g.loop_gate_chi2)) {
+      ++loops_gated_;
+      continue;
+    }
     posegraph::Edge e{candidates_[c].second, node, v.pose.between(a.pose), to_frame(a.information, v.pose.theta),
                       posegraph::EdgeKind::kLoop};
     if (!graph_.add_edge(e)) continue;

@@ -16,7 +16,12 @@
 //     decides;
 //   - loop closures (close_loops): the view aligned alone with each of a
 //     few earlier, non-recent views that share polylines within R with it,
-//     kept when reliable and well matched.
+//     kept when reliable, well matched, and consistent with the graph: the
+//     loop's innovation against the view's pose, under the loop's
+//     information and the drift that the path between the two views may
+//     have built up (loop_drift_*), passes a chi-square gate (PoseFusion).
+//     A loop closed on a wrong wall is as "reliable" as a right one; its
+//     disagreement with everything else is what gives it away.
 // Every edge carries Cauchy's loss (posegraph::PoseGraph), so a wrong match
 // or a wheel slip cannot bend the building. optimise() solves the graph; the
 // caller (LayoutBuilder) re-merges the views at the new poses.
@@ -67,6 +72,8 @@ class ViewGraph {
   [[nodiscard]] std::span<const posegraph::Edge> edges() const noexcept { return graph_.edges(); }
   [[nodiscard]] const LocalModel& local(std::uint32_t node) const { return locals_.at(node); }
   [[nodiscard]] std::size_t loop_edges() const noexcept { return loops_; }
+  // Loop alignments left out because they disagree with the graph.
+  [[nodiscard]] std::size_t loops_gated() const noexcept { return loops_gated_; }
 
   // The odometry edge's information for an increment (GraphParams' sigmas).
   [[nodiscard]] Eigen::Matrix3d odometry_information(const core::Pose2& increment) const;
@@ -79,10 +86,15 @@ class ViewGraph {
   std::vector<ModelSegment> reference_;
   std::vector<std::pair<double, std::uint32_t>> candidates_;
   std::optional<core::Pose2> last_search_;
+  std::vector<double> travel_;  // per node: the path to it along the estimates (m)
   std::size_t loops_ = 0;
+  std::size_t loops_gated_ = 0;
   std::size_t loops_since_ = 0;
 
   [[nodiscard]] double overlap_m(const MergedView& a, const MergedView& b) const;
+  std::uint32_t add_node(const LocalModel& local, const core::Pose2& pose);
+  // The covariance of the drift over `path_m` of path (GraphParams::loop_drift_*).
+  [[nodiscard]] Eigen::Matrix3d drift_covariance(double path_m) const;
 };
 
 }  // namespace nbvscout::layout

@@ -512,6 +512,7 @@ bool NbvProcess::write_outputs(const std::string& ended) {
   r["pose_graph"] = {{"views", session_->graph().nodes()},
                      {"edges", session_->graph().edges().size()},
                      {"loop_closures", session_->graph().loop_edges()},
+                     {"loops_gated", session_->graph().loops_gated()},
                      {"optimisations", session_->optimisations()},
                      {"last_max_shift_m", session_->last_optimisation().max_shift_m}};
   {

@@ -343,6 +343,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
     s.optimise_nodes = optimise_nodes;
   }
   s.loop_closures = session.graph().loop_edges();
+  s.loops_gated = session.graph().loops_gated();
   s.simulated_s = robot.time_s();
   s.path_m = session.path_m();
   s.collisions = robot.collisions();
@@ -379,6 +380,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   report["wall_deviation_max_m"] = s.wall_deviation_max_m;
   report["wall_beyond_5cm_m"] = s.wall_beyond_5cm_m;
   report["loop_closures"] = s.loop_closures;
+  report["loops_gated"] = s.loops_gated;
   report["optimisations"] = s.optimisations;
   report["optimise_ms_p95"] = s.optimise_ms_p95;
   report["optimise_ms_max"] = s.optimise_ms_max;
@@ -407,7 +409,7 @@ int run_bench_explore(const BenchExploreOptions& o, std::ostream& log, BenchExpl
   log << "bench-explore " << report["map"].get<std::string>() << " " << nbv::describe(pp.strategy) << ": " << s.views
       << " views, " << s.path_m << " m, coverage " << s.coverage << ", plan p95 " << s.plan_ms_p95
       << " ms, collisions " << s.collisions << ", protective stops " << s.protective_stops << ", stop " << s.stop << ", max pose error " << s.pose_error_max_m << " m, max view error " << s.view_error_max_m << " m, wall deviation max " << s.wall_deviation_max_m
-      << " m (" << s.wall_beyond_5cm_m << " m of wall beyond 5 cm), loop closures " << s.loop_closures << ", optimisations " << s.optimisations << " (solve + re-merge p95 "
+      << " m (" << s.wall_beyond_5cm_m << " m of wall beyond 5 cm), loop closures " << s.loop_closures << " (" << s.loops_gated << " gated), optimisations " << s.optimisations << " (solve + re-merge p95 "
       << s.optimise_ms_p95 << " ms, max " << s.optimise_ms_max << " ms, last on " << s.optimise_nodes
       << " views), simulated " << s.simulated_s << " s\n";
   bool io_ok = true;

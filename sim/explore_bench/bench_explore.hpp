@@ -36,7 +36,8 @@
 // view of the final layout, after the pose graph's last optimisation),
 // wall_deviation_max_m and wall_beyond_5cm_m (its solid edges against the
 // floor plan's walls, WallDeviation),
-// loop_closures, optimisations and optimise_ms_p95 / optimise_ms_max /
+// loop_closures, loops_gated (loop alignments that disagreed with the
+// graph, left out), optimisations and optimise_ms_p95 / optimise_ms_max /
 // optimise_nodes (the pose graph's, solve + re-merge), start, max_range_m
 // (R), laser_max_range_m, incidence_rad, simulated_s, closed_free_edges (the session's, as
 // nbvscout-nbv's report).
@@ -99,6 +100,7 @@ struct BenchExploreSummary {
   double wall_deviation_max_m = 0.0;  // the final layout's solid edges against the floor plan's walls (WallDeviation)
   double wall_beyond_5cm_m = 0.0;     // solid length farther than 5 cm from a true wall
   std::size_t loop_closures = 0;  // pose graph loop-closure edges
+  std::size_t loops_gated = 0;    // loop alignments left out by the graph's gate
   std::uint32_t optimisations = 0;
   double optimise_ms_p95 = 0.0;   // solve + re-merge per optimisation (wall time)
   double optimise_ms_max = 0.0;

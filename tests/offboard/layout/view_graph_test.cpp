@@ -168,6 +168,40 @@ TEST(ViewGraph, WalkAroundThePillarClosesLoopsAndTheOptimisedViewsAreTrue) {
   EXPECT_GT(builder.model().region.area_m2(), 30.0);
 }
 
+// The walk's eleventh view merged 0.6 m from the truth without alignment:
+// the loop aligner finds it where it really is, but that disagrees with the
+// graph far beyond the drift the 4-10 m of path from the loop's other views
+// may build up (3 cm + 1 %/m: 7-13 cm), so the loops are left out; a drift
+// allowance of 20 %/m lets them in.
+std::size_t loops_at_a_misplaced_view(const LayoutParams& params, const Walk& w, std::size_t& gated) {
+  LayoutBuilder builder(params);
+  constexpr std::size_t kMisplaced = 10;
+  for (std::size_t k = 0; k < kMisplaced; ++k) EXPECT_TRUE(builder.add(w.models[k], w.odometry[k]).merged);
+  const core::Pose2& t = w.truth[kMisplaced];
+  const StepReport r = builder.add_at(w.models[kMisplaced], core::Pose2{t.x + 0.6, t.y, t.theta}, false);
+  EXPECT_TRUE(r.merged);
+  for (const posegraph::Edge& e : r.edges) {
+    if (e.kind != posegraph::EdgeKind::kLoop) continue;
+    // The loop measures where the view really is.
+    const core::Pose2 truth = w.truth[e.from].between(w.truth[e.to]);
+    EXPECT_NEAR(e.measurement.x, truth.x, 0.05) << e.from << " -> " << e.to;
+    EXPECT_NEAR(e.measurement.y, truth.y, 0.05) << e.from << " -> " << e.to;
+  }
+  gated = builder.graph().loops_gated();
+  return r.loops;
+}
+
+TEST(ViewGraph, ALoopFarOutsideTheDriftItsPathAllowsIsLeftOut) {
+  LayoutParams params;
+  const Walk w = walk_around(params);
+  std::size_t gated = 0;
+  EXPECT_EQ(loops_at_a_misplaced_view(params, w, gated), 0U);
+  EXPECT_GE(gated, 1U);
+  params.graph.loop_drift_sigma_per_m = 0.2;
+  EXPECT_GE(loops_at_a_misplaced_view(params, w, gated), 1U);
+  EXPECT_EQ(gated, 0U);
+}
+
 TEST(ViewGraph, ReplayOfTheJournaledEdgesAndPosesRebuildsTheSameModel) {
   LayoutParams params;
   const Walk w = walk_around(params);
