@@ -132,7 +132,8 @@ std::size_t ViewGraph::close_loops(std::span<const MergedView> views, std::vecto
                     [](const auto& a, const auto& b) { return a.first > b.first; });
   std::size_t found = 0;
   for (std::size_t c = 0; c < keep; ++c) {
-    const MergedView& v = views[candidates_[c].second];
+    const std::uint32_t j = candidates_[c].second;
+    const MergedView& v = views[j];
     reference_.clear();
     v.append_world_segments(reference_);
     loop_aligner_.set_model(reference_);
@@ -140,14 +141,12 @@ std::size_t ViewGraph::close_loops(std::span<const MergedView> views, std::vecto
     if (!a.reliable || a.quality < g.loop_min_quality) continue;
     // The loop must agree with where the graph has the view, to within the
     // drift the path between the two views may have built up.
-    const std::uint32_t j = candidates_[c].second;
-    const PoseFusion gate = PoseFusion::fuse(latest.pose, drift_covariance(travel_[node] - travel_[j]), a.pose, a.information);
-    if (!(gate.chi2 <= g.loop_gate_chi2)) {
+    const Eigen::Matrix3d drift = drift_covariance(travel_[node] - travel_[j]);
+    if (!(PoseFusion::fuse(latest.pose, drift, a.pose, a.information).chi2 <= g.loop_gate_chi2)) {
       ++loops_gated_;
       continue;
     }
-    posegraph::Edge e{candidates_[c].second, node, v.pose.between(a.pose), to_frame(a.information, v.pose.theta),
-                      posegraph::EdgeKind::kLoop};
+    posegraph::Edge e{j, node, v.pose.between(a.pose), to_frame(a.information, v.pose.theta), posegraph::EdgeKind::kLoop};
     if (!graph_.add_edge(e)) continue;
     added.push_back(e);
     ++found;
