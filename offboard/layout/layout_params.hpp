@@ -165,8 +165,9 @@ struct GraphParams {
   // with the view's pose within the drift the path between the two views may
   // have built up: sigma loop_drift_sigma_m + loop_drift_sigma_per_m per
   // metre of path (and the same in rotation), chi-square at most
-  // loop_gate_chi2 (99 % on 3 degrees of freedom). The drift rates are the
-  // aligner's: a few centimetres and a few tenths of a degree per view.
+  // loop_gate_chi2 (99 % on 3 degrees of freedom). The rates are the
+  // aligner's per-step accuracy (a few centimetres and a few tenths of a
+  // degree per view, views a few metres apart) taken as a rate per metre.
   std::uint16_t loop_candidates = 3;
   double loop_min_overlap_m = 2.0;
   double loop_min_travel_m = 0.5;

@@ -1,6 +1,7 @@
 // The pose graph of the views on hand-made scenes: the alignment's
 // information (none along a corridor), the edges a view adds, loop closures
-// in a room walked around, the optimisation and re-merge, and a replay from
+// in a room walked around (and a loop that disagrees with the graph beyond
+// the drift its path allows, left out), the optimisation and re-merge, and a replay from
 // the journaled edges and poses that rebuilds the same model.
 #include <gtest/gtest.h>
 
