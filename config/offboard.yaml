@@ -13,9 +13,7 @@ link:
 layout:
   file: layout.yaml            # alignment, merging, termination; sensing: is config/sensing.yaml (each LocalModel brings its own r, R, eta too)
 planner:
-  file: planner.yaml           # the NBV planner: samples, gain, path, termination
-  exploration:
-    max_views: 40              # 360 deg views before the run gives up (--max-views overrides)
+  file: planner.yaml           # the NBV planner: samples, gain, path, termination, exploration.max_views (--max-views overrides)
 explorer:                      # offboard/explorer/explorer_params.hpp
   resend_period_s: 0.4         # the remaining path is sent again this often (the robot's watchdog: 1 s)
   arrival_tolerance_m: 0.15    # at the goal when the robot's odometry is this close

@@ -40,5 +40,5 @@ frontier:                       # the baselines' frontiers (chains of free edges
   blacklist_radius_m: 0.3       # a frontier goal this close to a past sensing position is not chosen again
 
 exploration:                    # the NBV process (offboard.yaml) and nbvscout-bench-explore
-  max_views: 60                 # 360 deg views before the run gives up
+  max_views: 200                # 360 deg views before the run gives up: a building's budget (the shared frieburg plan, 100 m x 90 m, takes 104-121 at the default sensor)
   beams: 361                    # nbvscout-bench-explore: beams of the simulated robot's 180 deg scan (0.5 deg)

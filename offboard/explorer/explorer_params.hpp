@@ -23,7 +23,7 @@ struct ExplorerParams {
   double view_timeout_s = 40.0;       // a 360 deg view not finished in this time is sent again
   double view_rate_rad_s = 1.2;       // turn rate asked for between the view's scans
   double cruise_speed_m_s = 0.5;      // per-waypoint speed sent with the path
-  std::uint32_t max_views = 60;       // stop after this many 360 deg views
+  std::uint32_t max_views = 200;      // stop after this many 360 deg views
   std::uint32_t max_failed_in_row = 5;  // this many goals given up in a row ends the run ("stuck")
   // A new robot boot (its odometry frame restarted): a 360 deg view is
   // aligned with no odometry prior, any heading, within relocalise_window_m

@@ -56,7 +56,7 @@ struct FrontierParams {
 };
 
 struct ExplorationParams {
-  std::uint32_t max_views = 60;
+  std::uint32_t max_views = 200;
   std::uint16_t beams = 361;
 };
 

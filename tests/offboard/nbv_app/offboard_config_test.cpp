@@ -23,7 +23,7 @@ TEST(OffboardConfig, TheShippedFileLoads) {
   EXPECT_EQ(c->link.server_port, 47800);        // from link.yaml
   EXPECT_NEAR(c->layout.layout.sensing.max_range_m, 8.0, 1e-12);
   EXPECT_NEAR(c->layout.layout.sensing.max_incidence_rad, 1.0471975511965976, 1e-15);  // config/sensing.yaml via layout.yaml
-  EXPECT_EQ(c->explorer.max_views, 40U);  // planner.exploration.max_views
+  EXPECT_EQ(c->explorer.max_views, 200U);  // planner.yaml's exploration.max_views
   EXPECT_NEAR(c->explorer.resend_period_s, 0.4, 1e-12);
   EXPECT_NEAR(c->explorer.relocalise_window_m, 1.5, 1e-12);
   EXPECT_NEAR(c->explorer.relocalise_min_quality, 0.4, 1e-12);
@@ -98,7 +98,7 @@ TEST_F(BadConfig, ErrorsNameTheIncludedFileTheKeySitsIn) {
     const char* name;
     std::string from;
     std::string to;
-  } cases[] = {{"planner.yaml", "max_views: 60", "max_views: many"},
+  } cases[] = {{"planner.yaml", "max_views: 200", "max_views: many"},
                {"layout.yaml", "samples: 40", "samples: many"},
                {"link.yaml", "server_port: 47800", "server_port: 0"}};
   for (const auto& c : cases) {
