@@ -182,11 +182,11 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
   core::Vec2 graph_start = start;
   snap_m_ = 0.0;
   bool start_ok = true;
-  if (!safe(start)) {
+  if (!goal_region_interior(start)) {
     if (const std::optional<core::Vec2> g = clear_snap(start)) {
       graph_start = *g;
       snap_m_ = core::norm(*g - start);
-    } else {
+    } else if (!safe(start)) {
       start_ok = false;
     }
   }
@@ -257,9 +257,11 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
   std::vector<std::vector<std::pair<std::size_t, double>>> adj(n);
   const bool start_safe = start_ok && safe(graph_start);
   // A shortest path bends at a reflex vertex only along a line that keeps both of its neighbours on
-  // one side (a tangent); other pairs are never tested for visibility.
+  // one side (a tangent); other pairs are never tested for visibility. Not from the start: on the
+  // goal region's boundary (snapped there), or left inside the band, the lines to the nearest
+  // vertices run along or into the region's edges, not tangent to them, to rounding; every node
+  // it sees is its neighbour.
   const auto tangent = [&](std::size_t i, core::Vec2 x) {
-    if (i == 0) return true;
     const double s1 = core::cross(x - nodes_[i], tangent_u_[i] - nodes_[i]);
     const double s2 = core::cross(x - nodes_[i], tangent_w_[i] - nodes_[i]);
     return s1 * s2 >= 0.0;
@@ -267,7 +269,7 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
   for (std::size_t i = 0; i < n; ++i) {
     if (i == 0 && !start_safe) continue;
     for (std::size_t j = i + 1; j < n; ++j) {
-      if (!tangent(i, nodes_[j]) || !tangent(j, nodes_[i])) continue;
+      if (i != 0 && (!tangent(i, nodes_[j]) || !tangent(j, nodes_[i]))) continue;
       if (!visible(nodes_[i], nodes_[j])) continue;
       const double len = core::norm(nodes_[j] - nodes_[i]);
       adj[i].emplace_back(j, len);

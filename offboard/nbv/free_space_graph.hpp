@@ -32,10 +32,16 @@
 //     a door were out of reach, and the run ended `complete` with them
 //     unexplored (Figure 9's sensor, from a doorway).
 //   * Paths: Dijkstra over the visibility graph from the start (with the
-//     start as a node). A start that is not strictly inside the walls'
-//     region (as after an alignment error) first moves straight to the
-//     nearest point of the goal region's boundary whose move crosses no
-//     solid edge of F; when there is none, nothing is reachable. The
+//     start as a node, joined to every node it sees, tangent or not). A
+//     start that is not strictly inside the goal region first moves
+//     straight to the nearest point of the goal region's boundary whose
+//     move crosses no solid edge of F: beyond the walls' region after an
+//     alignment error, or within the clearance band, where a goal reached
+//     within the arrival tolerance can leave the robot (from there the
+//     nearest vertices are seen only along lines into the band, and from
+//     its outer boundary, to rounding, no line clears the walls' region).
+//     When there is no such move, nothing is reachable from outside the
+//     walls' region, and a start inside it stays where it is. The
 //     distance to any point q is then min over nodes v seeing q of
 //     dist(v) + |v q|: nodes are tried in increasing dist(v) + |v q| and
 //     the first that sees q is the answer. path_to(q) returns the waypoints.

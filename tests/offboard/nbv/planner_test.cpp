@@ -482,6 +482,40 @@ TEST(FreeSpaceGraph, AFittedWallInsideFIsKeptOffLikeAnEdge) {
   EXPECT_NEAR(outer.distance_to(goal), 4.0, 1e-6);
 }
 
+TEST(FreeSpaceGraph, AStartWithinTheClearanceOfAnObstacleReachesWhatLiesBehindIt) {
+  // The square and obstacle above; the robot stands in the band above the obstacle's top edge,
+  // in the walls' region (0.3 m) but not in the goal region (0.35 m), as a goal reached within
+  // the arrival tolerance can leave it: inside it (0.32 m) and on its outer boundary (0.30 m, to
+  // rounding). The goal region's corners at (+-1.35, 2.35), the nearest graph nodes, see the
+  // first only along lines into the goal region's hole, not tangent to it (it reached nothing,
+  // and an office run ended no-candidate); from the second, on a notched boundary of a real
+  // layout, no line cleared the walls' region (simple_rooms). Each first moves up onto the
+  // goal region, then around the obstacle.
+  layout::SafeRegion f;
+  f.rings.push_back(ring({{-5, -5}, {5, -5}, {5, 5}, {-5, 5}}, {S, S, S, S}));
+  f.rings.push_back(ring({{-1, -2}, {-1, 2}, {1, 2}, {1, -2}}, {S, S, S, S}));
+  const PathParams params;
+  const double c = params.robot_radius_m + params.clearance_m;
+  const core::Vec2 goal{0.0, -3.0};
+  for (const double y : {2.32, 2.0 + params.robot_radius_m + 0.5 * params.clearance_m}) {
+    SCOPED_TRACE(y);
+    FreeSpaceGraph g(params);
+    const core::Vec2 start{0.0, y};
+    g.build(f, start);
+    EXPECT_FALSE(g.goal_region_interior(start));
+    ASSERT_TRUE(g.start_usable());
+    const double expected = (2.0 + c - y) + (1.0 + c) + 2.0 * (2.0 + c) + std::hypot(1.0 + c, 3.0 - 2.0 - c);
+    EXPECT_NEAR(g.distance_to(goal), expected, 0.01);
+    const std::vector<core::Vec2> path = g.path_to(goal);
+    ASSERT_EQ(path.size(), 5U);
+    EXPECT_EQ(path.front(), start);
+    EXPECT_NEAR(path[1].x, 0.0, 0.005);
+    EXPECT_NEAR(path[1].y, 2.0 + c, 0.005);
+    EXPECT_EQ(path.back(), goal);
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) EXPECT_FALSE(crosses_solid(f, path[i], path[i + 1]));
+  }
+}
+
 TEST(FreeSpaceGraph, FirstMoveFromAStartTooNearAWallIsChecked) {
   // Room [0, 4]^2 and, 0.1 m beyond its top wall, a 0.4 m pocket [0, 4] x [4.1, 4.5]
   // (narrower than the robot: no goal region), both walled all round.
