@@ -193,11 +193,8 @@ void SimulatedRobot::step(RobotOutput& out) {
   if (twist.v != 0.0 || twist.w != 0.0) {
     switch (body_.step(twist.v, twist.w, dt)) {
       case world::MoveStatus::kMoved:
-        in_contact_ = false;
         break;
       case world::MoveStatus::kCollision:
-        if (!in_contact_) ++collisions_;
-        in_contact_ = true;
         // The drives fault on the wall (following error): the base stops at
         // once and reports the fault until the controller has reset it.
         fault_until_s_ = now + params_.fault_reset_s;

@@ -109,7 +109,7 @@ class SimulatedRobot {
   [[nodiscard]] core::Pose2 odometry() const noexcept;
   // The true pose in the odometry frame's coordinates (what odometry would read without error).
   [[nodiscard]] core::Pose2 true_odometry() const noexcept;
-  [[nodiscard]] std::uint32_t collisions() const noexcept { return collisions_; }
+  [[nodiscard]] std::uint32_t collisions() const noexcept { return body_.contacts(); }  // contact events
   [[nodiscard]] bool view_active() const noexcept { return view_.active(); }
   [[nodiscard]] bool at_rest() const noexcept;
   [[nodiscard]] std::uint64_t models_sent() const noexcept { return model_seq_; }
@@ -143,9 +143,7 @@ class SimulatedRobot {
   double last_motion_s_ = -1.0e9;
   bool stopped_by_command_ = false;
   bool watchdog_tripped_ = false;
-  bool in_contact_ = false;
   double fault_until_s_ = -1.0;
-  std::uint32_t collisions_ = 0;
   std::uint32_t model_seq_ = 0;
   bool continuous_ = false;
   double stream_period_s_ = 0.2;

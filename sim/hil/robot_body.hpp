@@ -4,9 +4,9 @@
 //   v = (left + right) / (2 dt),   omega = (right - left) / (track dt),
 // which world::DiffDriveRobot integrates as an exact arc and sweeps against
 // the walls; so the ground-truth pose comes from the world, and a wall stops
-// the robot at the contact pose. A collision event is the step on which the
-// robot comes into contact after moving freely (the steps that keep pushing
-// against the same wall are one event); take_new_collision() hands each
+// the robot at the contact pose. A collision event is a contact of
+// DiffDriveRobot (the steps that keep pushing against the same wall, and
+// creeping steps that do not leave it, are one event); take_new_collision() hands each
 // event out once, for the simulator to report it; pushing() says the last
 // step drove into the wall (the wheels are stalled), for the simulator to
 // fault the drives whenever they push.
@@ -39,16 +39,14 @@ class RobotBody final : public drive_emulator::WheelTravelSink {
       case world::MoveStatus::kMoved:
         v_ = v;
         omega_ = omega;
-        in_contact_ = false;
         pushing_ = false;
         break;
       case world::MoveStatus::kCollision:
         v_ = omega_ = 0.0;
-        if (!in_contact_) {
-          ++collisions_;
+        if (robot_.contacts() != reported_) {
+          reported_ = robot_.contacts();
           pending_ = true;
         }
-        in_contact_ = true;
         pushing_ = true;
         break;
       case world::MoveStatus::kBadCommand:
@@ -63,9 +61,9 @@ class RobotBody final : public drive_emulator::WheelTravelSink {
     pending_ = false;
     return p;
   }
-  [[nodiscard]] std::uint32_t collisions() const noexcept { return collisions_; }
-  // Touching a wall since the last collision (until a free move).
-  [[nodiscard]] bool in_contact() const noexcept { return in_contact_; }
+  [[nodiscard]] std::uint32_t collisions() const noexcept { return robot_.contacts(); }
+  // Touching a wall since the last collision (until the robot has left it).
+  [[nodiscard]] bool in_contact() const noexcept { return robot_.in_contact(); }
   // The last step drove into the wall.
   [[nodiscard]] bool pushing() const noexcept { return pushing_; }
   [[nodiscard]] std::uint64_t bad_steps() const noexcept { return bad_steps_; }
@@ -78,9 +76,8 @@ class RobotBody final : public drive_emulator::WheelTravelSink {
   double track_;
   double v_ = 0.0;
   double omega_ = 0.0;
-  std::uint32_t collisions_ = 0;
+  std::uint32_t reported_ = 0;
   std::uint64_t bad_steps_ = 0;
-  bool in_contact_ = false;
   bool pending_ = false;
   bool pushing_ = false;
 };

@@ -33,6 +33,7 @@ PlaceStatus DiffDriveRobot::place(const core::Pose2& pose) noexcept {
   if (plan_.index().touches(c, c, radius_)) return PlaceStatus::kTouchesWall;
   pose_ = pose;
   placed_ = true;
+  in_contact_ = false;
   return PlaceStatus::kOk;
 }
 
@@ -69,6 +70,8 @@ MoveStatus DiffDriveRobot::step(double v, double omega, double dt) noexcept {
       pose_ = advance(from, v, omega, free_t);
       odometer_m_ += std::abs(v) * (k * piece + free_t);
       ++collisions_;
+      if (!in_contact_) ++contacts_;
+      in_contact_ = true;
       if (!first_collision_) first_collision_ = pose_;
       return MoveStatus::kCollision;
     }
@@ -76,6 +79,10 @@ MoveStatus DiffDriveRobot::step(double v, double omega, double dt) noexcept {
   }
   pose_ = from;
   odometer_m_ += std::abs(v) * dt;
+  if (in_contact_) {
+    const core::Vec2 c{pose_.x, pose_.y};
+    in_contact_ = walls.touches(c, c, radius_ + kContactReleaseM);
+  }
   return MoveStatus::kMoved;
 }
 

@@ -11,6 +11,13 @@
 // the collision is counted and its pose kept; a collision fails a run. A
 // turn in place never collides (the disc is round).
 //
+// A contact is one event however long the robot keeps pushing: it begins
+// with a colliding step and ends only once the disc stands more than
+// kContactReleaseM clear of every wall. The bisection leaves the disc a
+// fraction of a micrometre from the wall, so a creeping step (a drive
+// ramping up again, a short integration step) can be free without the robot
+// having left the wall; such a step does not end the contact.
+//
 // Memory: a few poses and counters; no heap. step() allocates nothing,
 // throws nothing, and costs O(chords * capsule query), chords <= 64.
 #pragma once
@@ -49,10 +56,15 @@ class DiffDriveRobot {
   // v: m/s (forward, x of the robot), omega: rad/s (counter-clockwise), dt: s.
   MoveStatus step(double v, double omega, double dt) noexcept;
 
+  // Clearance (m) beyond the radius that ends a contact.
+  static constexpr double kContactReleaseM = 0.005;
+
   [[nodiscard]] const core::Pose2& pose() const noexcept { return pose_; }
   [[nodiscard]] double radius() const noexcept { return radius_; }
   [[nodiscard]] double odometer_m() const noexcept { return odometer_m_; }  // path length driven
-  [[nodiscard]] std::uint32_t collisions() const noexcept { return collisions_; }
+  [[nodiscard]] std::uint32_t collisions() const noexcept { return collisions_; }  // colliding steps
+  [[nodiscard]] std::uint32_t contacts() const noexcept { return contacts_; }      // contact events
+  [[nodiscard]] bool in_contact() const noexcept { return in_contact_; }
   [[nodiscard]] const std::optional<core::Pose2>& first_collision() const noexcept { return first_collision_; }
   [[nodiscard]] std::uint32_t bad_commands() const noexcept { return bad_commands_; }
 
@@ -63,6 +75,8 @@ class DiffDriveRobot {
   bool placed_ = false;
   double odometer_m_ = 0.0;
   std::uint32_t collisions_ = 0;
+  std::uint32_t contacts_ = 0;
+  bool in_contact_ = false;
   std::uint32_t bad_commands_ = 0;
   std::optional<core::Pose2> first_collision_;
 };

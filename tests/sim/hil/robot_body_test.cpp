@@ -79,6 +79,26 @@ TEST_F(RobotBodyTest, AWallStopsTheRobotAndIsOneCollision) {
   EXPECT_EQ(body_.bad_steps(), 0U);
 }
 
+TEST_F(RobotBodyTest, DrivesRampingUpAgainstTheWallStayOneCollision) {
+  // A re-enabled drive ramps up from rest: its first steps travel less than
+  // the gap the contact left, and are free, without the robot leaving the wall.
+  ASSERT_EQ(robot_.place({5.0001234, 2.0, 0.0}), world::PlaceStatus::kOk);
+  drive(0.5, 0.5, 3.0);
+  ASSERT_TRUE(body_.take_new_collision());
+  ASSERT_GT(5.75 - robot_.pose().x, 1e-9);  // the contact left a gap
+  for (int fault = 0; fault < 5; ++fault) {
+    for (int i = 1; i <= 100; ++i) {
+      const double travel_m = 1e-9 * i * i;  // 1 nm to 10 um per 1 ms step, growing from rest
+      body_.on_wheel_travel(travel_m, travel_m, kDt);
+    }
+    body_.on_wheel_travel(0.0, 0.0, kDt);  // faulted again: the wheels stand
+  }
+  EXPECT_EQ(body_.collisions(), 1U);
+  EXPECT_FALSE(body_.take_new_collision());
+  EXPECT_TRUE(body_.in_contact());
+  EXPECT_LE(robot_.pose().x, 6.0 - 0.25);
+}
+
 TEST_F(RobotBodyTest, StandingWheelsMoveNothing) {
   ASSERT_EQ(robot_.place({2.0, 2.0, 0.5}), world::PlaceStatus::kOk);
   drive(0.0, 0.0, 1.0);

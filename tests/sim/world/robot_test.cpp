@@ -94,6 +94,36 @@ TEST(DiffDrive, ArcIntoAWall) {
   EXPECT_NEAR(wide.odometer_m(), 5.0 * phi, 1e-2);
 }
 
+TEST(DiffDrive, PushingAndCreepingAgainstAWallIsOneContactUntilTheRobotLeavesIt) {
+  const FloorPlan plan = test::room(0, 0, 10, 10);
+  DiffDriveRobot robot(plan, 0.3);
+  ASSERT_EQ(robot.place({9.0, 5.0, 0.0}), PlaceStatus::kOk);
+  while (robot.step(0.3, 0.0, 0.01) == MoveStatus::kMoved) {
+  }
+  EXPECT_EQ(robot.contacts(), 1U);
+  EXPECT_TRUE(robot.in_contact());
+  // The bisection stops the disc short of the wall by less than a
+  // micrometre: creeping steps shorter than that gap are free, but the robot
+  // has not left the wall.
+  const double gap_m = 9.7 - robot.pose().x;
+  ASSERT_GT(gap_m, 0.0);
+  ASSERT_LT(gap_m, 1e-6);
+  ASSERT_EQ(robot.step(0.25 * gap_m / 1e-3, 0.0, 1e-3), MoveStatus::kMoved);
+  EXPECT_TRUE(robot.in_contact());
+  EXPECT_EQ(robot.step(0.3, 0.0, 0.01), MoveStatus::kCollision);
+  EXPECT_EQ(robot.contacts(), 1U);
+  EXPECT_EQ(robot.collisions(), 2U);
+  // Backing off by less than the release clearance keeps the contact; by more, ends it.
+  ASSERT_EQ(robot.step(-0.5 * DiffDriveRobot::kContactReleaseM, 0.0, 1.0), MoveStatus::kMoved);
+  EXPECT_TRUE(robot.in_contact());
+  ASSERT_EQ(robot.step(-DiffDriveRobot::kContactReleaseM, 0.0, 1.0), MoveStatus::kMoved);
+  EXPECT_FALSE(robot.in_contact());
+  while (robot.step(0.3, 0.0, 0.01) == MoveStatus::kMoved) {
+  }
+  EXPECT_EQ(robot.contacts(), 2U);
+  EXPECT_NEAR(robot.pose().x, 9.7, 1e-4);
+}
+
 TEST(DiffDrive, DoorsWideEnoughAndTooNarrow) {
   // Door 1 m wide: a 0.3 m disc passes along its middle, a 0.55 m one cannot.
   const std::vector<Ring> rings{test::two_rooms(1.0, 2.0)};
