@@ -653,8 +653,9 @@ void ExplorationSession::on_tick(double t, Output& out) {
     if (t - last_send_t_ >= params_.resend_period_s) send_path(t, out);
   } else if (phase_ == Phase::kSensing && t - view_started_t_ > params_.view_timeout_s) {
     if (protective_stop_) {
-      // The robot refuses to turn: a return inside its disc. Counted as a
-      // goal given up, so that a robot wedged somewhere ends the run as stuck.
+      // The robot did not turn under the protective stop (the release was
+      // refused, or the stop engaged again). Counted as a goal given up, so
+      // that a robot wedged somewhere ends the run as stuck.
       if (++failed_in_row_ >= params_.max_failed_in_row) {
         complete("stuck: " + std::to_string(failed_in_row_) + " goals given up in a row", out);
         return;

@@ -10,6 +10,7 @@ namespace {
 
 constexpr double kMinSpeed = 1e-3;      // m/s: below this the base does not translate
 constexpr double kStraightTurn = 1e-6;  // rad: |kappa| * L below this is a straight sweep
+constexpr double kApproach = 1e-6;      // m: a path this much nearer a return than the centre approaches it
 
 // Distance from p to the segment [0, L] on the x axis.
 double to_segment(core::Vec2 p, double length) noexcept {
@@ -101,8 +102,8 @@ FieldCheck ProtectiveField::sweep(std::span<const core::Vec2> points, double dir
     } else {
       d = to_segment(p, out.length_m);
     }
-    if (d >= r) continue;
     const double range = std::hypot(p0.x, p0.y);
+    if (d >= std::min(r, range - kApproach)) continue;
     if (out.offending == 0 || range < out.nearest_range_m) {
       out.nearest = p0;
       out.nearest_range_m = range;

@@ -16,8 +16,16 @@
 // in place or standing still) the field is the disc alone: a rotation sweeps
 // nothing beyond it. A return is inside the field when its distance to the
 // centre's path (a segment, or an arc of radius 1/|kappa| about the turning
-// centre, up to a whole circle) is below r. The nearest offending return
-// (smallest distance to the robot's centre) is reported.
+// centre, up to a whole circle) is below r. A return already inside the
+// disc (nearer the centre than r: range noise beside a wall the robot was
+// stopped at, or something that came up against it) is inside the field
+// only if the motion brings the centre nearer it: its distance to the path
+// is below its distance now. So a robot wedged by such a return may still
+// turn in place and drive away from it, which is the only way out, and may
+// not drive into it; without this a return inside the disc held the stop
+// against every command, and the robot stood there until the run gave up.
+// The nearest offending return (smallest distance to the robot's centre) is
+// reported.
 //
 // Beam points come in the robot frame (REP-103: x forward, y left);
 // to_robot_frame() turns a core::Scan taken at the sensor mount into them.

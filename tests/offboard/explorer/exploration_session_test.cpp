@@ -290,7 +290,7 @@ TEST(ExplorationSession, AProtectiveStopOnThePathIsFollowedByANewViewWhereTheRob
   EXPECT_EQ(count_of(out, CommandKind::kView360), 1U);
   EXPECT_EQ(count_of(out, CommandKind::kWaypointPath), 0U);
   EXPECT_FALSE(s.goal().has_value());
-  // If the robot cannot even turn (a return inside its disc), the view times
+  // If the robot does not turn under the stop (its release refused), the view times
   // out: that counts as a goal given up, and a plan follows instead of
   // sending the view again.
   out.clear();

@@ -1,7 +1,7 @@
 // ProtectiveField on tiny hand-made scans: returns just inside and just
 // outside the swept disc, straight and on an arc, forward and reverse,
-// rotation in place, a return behind the robot while driving forward, and
-// the release test of a new command.
+// rotation in place, a return behind the robot while driving forward, a
+// return already inside the disc, and the release test of a new command.
 #include "onboard/safety/protective_field.hpp"
 
 #include <gtest/gtest.h>
@@ -124,8 +124,9 @@ TEST(ProtectiveFieldTest, RotationInPlaceSweepsOnlyTheDisc) {
   const ProtectiveField f = field();
   const Twist2D spin{0.0, 1.0};
   EXPECT_FALSE(at(f, {{kRadius + 0.005, 0.0}, {0.0, kRadius + 0.005}, {-kRadius - 0.005, 0.0}}, spin, spin).blocked);
+  // A return inside the disc: turning on the centre brings it no nearer.
   const FieldCheck in = at(f, {{kRadius - 0.005, 0.0}}, spin, spin);
-  EXPECT_TRUE(in.blocked);
+  EXPECT_FALSE(in.blocked);
   EXPECT_NEAR(in.length_m, 0.0, 1e-12);
   // Standing still: the same disc.
   EXPECT_FALSE(at(f, {{kRadius + 0.005, 0.0}}, Twist2D{}, Twist2D{}).blocked);
@@ -135,7 +136,26 @@ TEST(ProtectiveFieldTest, ReturnBehindTheRobotWhileDrivingForwardIsClear) {
   const ProtectiveField f = field();
   const Twist2D v{0.3, 0.0};
   EXPECT_FALSE(at(f, {{-(kRadius + 0.005), 0.0}, {-0.3, 0.1}, {-1.0, 0.0}}, v, v).blocked);
-  EXPECT_TRUE(at(f, {{-(kRadius - 0.005), 0.0}}, v, v).blocked) << "inside the disc is always blocked";
+  EXPECT_FALSE(at(f, {{-(kRadius - 0.005), 0.0}}, v, v).blocked) << "inside the disc, but left behind";
+}
+
+TEST(ProtectiveFieldTest, AReturnInsideTheDiscBlocksOnlyTheMotionsThatApproachIt) {
+  const ProtectiveField f = field();
+  // 0.18 m from the centre, ahead and to the left.
+  const std::vector<Vec2> wedged{{0.1, 0.15}};
+  EXPECT_TRUE(at(f, wedged, Twist2D{0.3, 0.0}, Twist2D{0.3, 0.0}).blocked);
+  EXPECT_TRUE(at(f, wedged, Twist2D{0.3, -1.0}, Twist2D{0.3, -1.0}).blocked) << "a right turn still starts toward it";
+  EXPECT_FALSE(at(f, wedged, Twist2D{-0.3, 0.0}, Twist2D{-0.3, 0.0}).blocked);
+  EXPECT_FALSE(at(f, wedged, Twist2D{0.0, 1.0}, Twist2D{0.0, 1.0}).blocked);
+  EXPECT_TRUE(f.check_straight(wedged, std::numbers::pi / 2.0, 0.3).blocked);
+  EXPECT_FALSE(f.check_straight(wedged, -std::numbers::pi / 2.0, 0.3).blocked);
+  // Sideways past it, at right angles to the line to it: the distance never shrinks.
+  EXPECT_FALSE(f.check_straight(std::vector<Vec2>{{0.0, 0.15}}, 0.0, 0.3).blocked);
+  // Away from it, but toward another return beyond the disc: that one blocks.
+  const FieldCheck both = f.check_straight(std::vector<Vec2>{{0.1, 0.15}, {-0.4, 0.0}}, std::numbers::pi, 0.3);
+  EXPECT_TRUE(both.blocked);
+  EXPECT_EQ(both.offending, 1U);
+  EXPECT_NEAR(both.nearest.x, -0.4, 1e-12);
 }
 
 TEST(ProtectiveFieldTest, SpeedIsTheLargerOfCommandedAndMeasured) {
@@ -176,7 +196,13 @@ TEST(ProtectiveFieldTest, ReleaseChecksTheFirstWaypointTheFollowerDrivesTo) {
   EXPECT_NEAR(f.check_release(ahead, near, pose, 0.02, 0.3, kLatency).length_m, 0.04 + kMargin, 1e-9);
   // No path (a rotation in place) or only waypoints within tolerance: the disc alone.
   EXPECT_FALSE(f.check_release(ahead, {}, pose, 0.1, 0.3, kLatency).blocked);
-  EXPECT_TRUE(f.check_release(std::vector<Vec2>{{0.2, 0.0}}, {}, pose, 0.1, 0.3, kLatency).blocked);
+  EXPECT_FALSE(f.check_release(std::vector<Vec2>{{0.2, 0.0}}, {}, pose, 0.1, 0.3, kLatency).blocked);
+  // Wedged by a return inside the disc: a path that leaves it behind is released, one into it is not.
+  const std::vector<Vec2> wedged{{0.0, 0.2}};  // 0.2 m to the robot's left, i.e. toward -x in odometry
+  EXPECT_FALSE(f.check_release(wedged, std::vector<nbvscout::base::Waypoint>{{2.0, 1.0}}, pose, 0.1, 0.3, kLatency)
+                   .blocked);
+  EXPECT_TRUE(f.check_release(wedged, std::vector<nbvscout::base::Waypoint>{{0.0, 1.0}}, pose, 0.1, 0.3, kLatency)
+                  .blocked);
   const std::vector<nbvscout::base::Waypoint> here{{1.02, 1.0}};
   EXPECT_NEAR(f.check_release(ahead, here, pose, 0.1, 0.3, kLatency).length_m, 0.0, 1e-12);
 }
