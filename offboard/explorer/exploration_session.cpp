@@ -441,6 +441,8 @@ void ExplorationSession::plan(double t, core::Vec2 from, Output& out) {
     return;
   }
   const auto t0 = std::chrono::steady_clock::now();
+  const core::Vec2 robot = from;
+  from = clear_of_small_objects(robot);
   nbv::Plan p;
   if (planner_params_.strategy == nbv::Strategy::kNbv) {
     nbv::NbvPlanner::walls(builder_.model(), walls_);
@@ -466,7 +468,21 @@ void ExplorationSession::plan(double t, core::Vec2 from, Output& out) {
     complete(nbv::describe(p.status), out);
     return;
   }
+  if (from != robot) p.path.insert(p.path.begin(), robot);
   start_goal(t, p.goal, p.path, false, out);
+}
+
+core::Vec2 ExplorationSession::clear_of_small_objects(core::Vec2 robot) const {
+  const nbv::PathParams& path = planner_params_.path;
+  const layout::SafeRegion& f = builder_.model().region;
+  for (const layout::SmallObject& o : builder_.model().small_objects.objects()) {
+    const core::Vec2 away = robot - o.centre;
+    const double d = core::norm(away);
+    if (d <= 0.0 || d - o.radius_m >= path.robot_radius_m + 0.5 * path.clearance_m) continue;
+    const core::Vec2 to = o.centre + ((o.radius_m + path.robot_radius_m + path.clearance_m) / d) * away;
+    if (f.contains(to) && f.contains(0.5 * (robot + to))) return to;
+  }
+  return robot;
 }
 
 void ExplorationSession::start_goal(double t, core::Vec2 goal, const std::vector<core::Vec2>& path, bool user,

@@ -32,6 +32,13 @@
 // laser saw the path blocked where F is clear) is followed by a new 360 deg
 // view where the robot stands, not by a plan on the same model; a view
 // that times out while the protective stop holds counts as a goal given up.
+// Paths are planned in F, which leaves small objects out (a post, a wall's
+// end seen head-on). A robot standing nearer one than its radius plus half
+// the path clearance (stopped by its protective field beside it) would be
+// sent along paths that start into it and stop again each time; it is first
+// sent straight away from the object's centre, to the radius plus the whole
+// clearance (where that point and the way to it lie in F), and the plan is
+// made from there.
 // Pause holds the robot (kStop) without leaving the phase; resume re-issues
 // the phase's command. Commands are never queued while the robot is gone;
 // on reconnect the phase resumes: the path is sent again, or View360 if the
@@ -191,6 +198,7 @@ class ExplorationSession {
   void enter_sensing(double t, Output& out);
   void view_done(double t, Output& out);
   void plan(double t, core::Vec2 from, Output& out);
+  [[nodiscard]] core::Vec2 clear_of_small_objects(core::Vec2 robot) const;
   void start_goal(double t, core::Vec2 goal, const std::vector<core::Vec2>& path, bool user, Output& out);
   void send_path(double t, Output& out);
   void set_budget();

@@ -308,6 +308,39 @@ TEST(ExplorationSession, AProtectiveStopOnThePathIsFollowedByANewViewWhereTheRob
   EXPECT_NE(s.stop_reason().find("stuck"), std::string::npos) << s.stop_reason();
 }
 
+TEST(ExplorationSession, ARobotBesideASmallObjectFirstMovesStraightAwayFromIt) {
+  // A 0.1 m post whose near face is 0.27 m to the robot's left (within its
+  // radius plus half the clearance, 0.30 m): the path starts with a move
+  // away from the post's centre, to its radius plus the whole clearance.
+  // With the post 0.6 m away the path starts where the robot stands.
+  for (const double gap : {0.27, 0.6}) {
+    SCOPED_TRACE(gap);
+    Rig rig;
+    rig.scene.box({1.95, 1.5 + gap}, {2.05, 1.6 + gap});
+    ExplorationSession s(rig.params, rig.layout, rig.planner);
+    Output out;
+    first_view(rig, s, out);
+    ASSERT_EQ(s.phase(), Phase::kDriving) << s.message();
+    const std::vector<layout::SmallObject>& objects = s.model().small_objects.objects();
+    ASSERT_EQ(objects.size(), 1U);
+    const layout::SmallObject& post = objects.front();
+    EXPECT_NEAR(post.centre.x, 2.0, 0.05);
+    EXPECT_NEAR(post.centre.y, 1.55 + gap, 0.06);
+    const link::Command path = *last_of(out, CommandKind::kWaypointPath);
+    ASSERT_GE(path.waypoint_count, 2U);
+    const core::Vec2 first = s.to_odometry().inverse().apply({path.waypoints[0].x_m, path.waypoints[0].y_m});
+    const core::Vec2 robot{2.0, 1.5};
+    if (gap < 0.3) {
+      const double away = post.radius_m + rig.planner.path.robot_radius_m + rig.planner.path.clearance_m;
+      EXPECT_NEAR(core::norm(first - post.centre), away, 1e-6);
+      EXPECT_GT(core::dot(first - robot, robot - post.centre), 0.0) << "away from the post";
+      EXPECT_NEAR(core::cross(first - robot, robot - post.centre), 0.0, 0.02 * core::norm(robot - post.centre));
+    } else {
+      EXPECT_GT(core::norm(first - robot), 0.5) << "the plan's own first corner";
+    }
+  }
+}
+
 TEST(ExplorationSession, PauseHoldsTheRobotAndResumeResendsThePath) {
   Rig rig;
   ExplorationSession s(rig.params, rig.layout, rig.planner);
