@@ -447,9 +447,11 @@ void ExplorationSession::plan(double t, core::Vec2 from, Output& out) {
   if (planner_params_.strategy == nbv::Strategy::kNbv) {
     nbv::NbvPlanner::walls(builder_.model(), walls_);
     sensed_from_.clear();
-    for (const layout::MergedView& v : builder_.model().views) {
+    const std::vector<layout::MergedView>& views = builder_.model().views;
+    for (const layout::MergedView& v : views) {
       sensed_from_.push_back(v.pose.compose(params_.sensor_mount.inverse()).translation());
     }
+    for (const core::Vec2 d : driven_places()) sensed_from_.push_back(d);
     p = planner_.plan(builder_.model().region, from, avoid_, walls_, sensed_from_);
   } else {
     p = frontier_.plan(builder_.model().region, from, avoid_);
@@ -470,6 +472,23 @@ void ExplorationSession::plan(double t, core::Vec2 from, Output& out) {
   }
   if (from != robot) p.path.insert(p.path.begin(), robot);
   start_goal(t, p.goal, p.path, false, out);
+}
+
+std::vector<core::Vec2> ExplorationSession::driven_places() const {
+  const std::vector<layout::MergedView>& views = builder_.model().views;
+  std::vector<core::Vec2> out;
+  for (const DrivenPlace& d : driven_) {
+    if (d.view < views.size()) out.push_back(views[d.view].pose.apply(d.at));
+  }
+  return out;
+}
+
+void ExplorationSession::keep_driven_place() {
+  const std::vector<layout::MergedView>& views = builder_.model().views;
+  const double step_m = planner_params_.path.robot_radius_m + planner_params_.path.clearance_m;
+  if (views.empty() || !have_frame_ || path_m_ - driven_mark_m_ < step_m) return;
+  driven_mark_m_ = path_m_;
+  driven_.push_back(DrivenPlace{views.size() - 1, views.back().pose.inverse().apply(robot_position())});
 }
 
 core::Vec2 ExplorationSession::clear_of_small_objects(core::Vec2 robot) const {
@@ -621,6 +640,7 @@ void ExplorationSession::on_status(double t, const StatusEvent& s, Output& out) 
     return;
   }
   if (phase_ != Phase::kDriving || paused_ || !connected_ || !goal_) return;
+  keep_driven_place();
   drop_passed_waypoints();  // on every status, however briefly the robot stands at a corner
   if (path_pending_) {
     nbv::FreeSpaceGraph& graph = planner_.graph();

@@ -32,6 +32,17 @@
 // laser saw the path blocked where F is clear) is followed by a new 360 deg
 // view where the robot stands, not by a plan on the same model; a view
 // that times out while the protective stop holds counts as a goal given up.
+// Places the robot drove through count as places it stood in the planner's
+// anchors and reachability (nbv::FreeSpaceGraph anchors, FreeEdgeCloser):
+// one is kept every robot radius + clearance of path while driving, in the
+// sensor frame of the stop merged last before it, so that it moves with
+// that stop when the pose graph moves it. A doorway the robot drove
+// through, that F later pinched shut (a jamb fitted nearer, a re-merge at
+// optimised poses), stays a passage; without them a robot that drove into a
+// room through such a door found nothing else reachable, every long free
+// edge elsewhere closed out of reach, and the run ended `complete` with
+// rooms unexplored (hospital_section seed 1). Not journaled: after an NBV
+// restart only the sensing positions count, until the robot drives again.
 // Paths are planned in F, which leaves small objects out (a post, a wall's
 // end seen head-on). A robot standing nearer one than its radius plus half
 // the path clearance (stopped by its protective field beside it) would be
@@ -160,6 +171,8 @@ class ExplorationSession {
   [[nodiscard]] double path_m() const noexcept { return path_m_; }
   [[nodiscard]] const layout::LayoutModel& model() const noexcept { return builder_.model(); }
   [[nodiscard]] const std::vector<core::Vec2>& visited() const noexcept { return visited_; }
+  // Places on the robot's drives, one every robot radius + clearance of path (F's frame as it is now).
+  [[nodiscard]] std::vector<core::Vec2> driven_places() const;
   [[nodiscard]] const std::vector<core::Vec2>& failed_goals() const noexcept { return failed_; }
   [[nodiscard]] const std::optional<core::Vec2>& goal() const noexcept { return goal_; }
   // The remaining path in F's frame.
@@ -199,6 +212,7 @@ class ExplorationSession {
   void view_done(double t, Output& out);
   void plan(double t, core::Vec2 from, Output& out);
   [[nodiscard]] core::Vec2 clear_of_small_objects(core::Vec2 robot) const;
+  void keep_driven_place();
   void start_goal(double t, core::Vec2 goal, const std::vector<core::Vec2>& path, bool user, Output& out);
   void send_path(double t, Output& out);
   void set_budget();
@@ -241,7 +255,15 @@ class ExplorationSession {
   std::string message_;
   std::vector<nbv::ClosedEdge> closed_edges_;
   std::vector<layout::ModelSegment> walls_;  // the layout's polylines, for the planner's wall-behind test
-  std::vector<core::Vec2> sensed_from_;      // the robot's centre at every merged view, F's frame as it is now
+  std::vector<core::Vec2> sensed_from_;      // the robot's centre at every merged view and on its drives, F's frame as it is now
+  // A place on a drive, in the sensor frame of the view stop merged last before it, so that it moves
+  // with that stop when the pose graph moves it.
+  struct DrivenPlace {
+    std::size_t view = 0;
+    core::Vec2 at;
+  };
+  std::vector<DrivenPlace> driven_;
+  double driven_mark_m_ = 0.0;  // path_m_ at the last driven place kept
 
   bool have_frame_ = false;
   core::Pose2 estimate_;     // sensor, F's frame, of the latest view-stop model

@@ -223,23 +223,45 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
   constexpr double kSamePlaceM = 0.05;
   std::vector<core::Vec2> placed;
   std::vector<core::Vec2> snaps;
+  std::vector<std::pair<std::size_t, core::Vec2>> nearest;  // (outer ring, its nearest point) within reach
+  if (!anchors.empty()) {
+    ga_.clear();
+    gb_.clear();
+    gring_.clear();
+    for (std::size_t r = 0; r < nodes_region_.size(); ++r) {
+      const ClipperLib::Path& path = nodes_region_[r];
+      if (!ClipperLib::Orientation(path)) continue;  // a hole: the same part of the region as its outer ring
+      for (std::size_t i = 0; i < path.size(); ++i) {
+        ga_.push_back(layout::to_m(path[i]));
+        gb_.push_back(layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]));
+        gring_.push_back(r);
+      }
+    }
+    goal_grid_.build(ga_, gb_);
+  }
+  const core::Vec2 pad{reach_m, reach_m};
   for (const core::Vec2 a : anchors) {
-    if (!region.contains(a)) continue;
+    nearest.clear();
+    goal_grid_.query(a - pad, a + pad, [&](std::size_t i) {
+      const core::Vec2 e = gb_[i] - ga_[i];
+      const double len2 = core::dot(e, e);
+      const double t = len2 > 0.0 ? std::clamp(core::dot(a - ga_[i], e) / len2, 0.0, 1.0) : 0.0;
+      const core::Vec2 c = ga_[i] + t * e;
+      const double d = core::norm(c - a);
+      if (d > reach_m) return;
+      const auto it = std::find_if(nearest.begin(), nearest.end(), [&](const auto& n) { return n.first == gring_[i]; });
+      if (it == nearest.end()) {
+        nearest.emplace_back(gring_[i], c);
+      } else if (d < core::norm(it->second - a)) {
+        it->second = c;
+      }
+    });
+    if (nearest.size() < 2 || !region.contains(a)) continue;
     if (std::any_of(placed.begin(), placed.end(), [&](core::Vec2 b) { return core::norm(a - b) < kSamePlaceM; })) continue;
     placed.push_back(a);
     snaps.clear();
-    for (const ClipperLib::Path& path : nodes_region_) {
-      if (!ClipperLib::Orientation(path)) continue;  // a hole: the same part of the region as its outer ring
-      double best = reach_m;
-      std::optional<core::Vec2> at;
-      for (std::size_t i = 0; i < path.size(); ++i) {
-        const core::Vec2 c = nearest_on_edge(path, i, a);
-        if (core::norm(c - a) <= best) {
-          best = core::norm(c - a);
-          at = c;
-        }
-      }
-      if (at && region.contains(0.5 * (a + *at)) && crosses_no_solid_edge(a, *at)) snaps.push_back(*at);
+    for (const auto& [ring, c] : nearest) {
+      if (region.contains(0.5 * (a + c)) && crosses_no_solid_edge(a, c)) snaps.push_back(c);
     }
     if (snaps.size() < 2) continue;
     const std::size_t anchor = nodes_.size();

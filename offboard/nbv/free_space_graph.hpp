@@ -21,7 +21,7 @@
 //     tangent pairs are tested for visibility); as nodes lie strictly
 //     inside the walls' region, "no wall edge crossed" is exact.
 //   * Anchors: places the robot's disc is known to have stood (where it
-//     sensed from). A doorway F fitted a little narrower than it is (jamb
+//     sensed from, and places on its drives: ExplorationSession). A doorway F fitted a little narrower than it is (jamb
 //     polylines, small objects, alignment error) pinches the goal region
 //     shut though the robot stood in it. So a place within
 //     2 (robot radius + clearance) of two or more of the goal region's
@@ -51,8 +51,10 @@
 // Memory: O(V + T) for V graph nodes and T tangent visible pairs, plus
 // O(E) edges. Complexity: build O(E log E) for the Clipper offsets and
 // clips, plus O(V^2) tangent tests and a sight test (O(cells along it +
-// edges in them)) per tangent pair, plus O(A E) distance tests for A
-// anchors and a solid edge walk per ring within their reach, plus Dijkstra O(T log V); distance_to
+// edges in them)) per tangent pair, plus for A anchors a grid of the goal
+// region's edges (O(E)) and, per anchor, distance tests to the edges in the
+// cells within reach, a point-in-F test (O(E)) when two rings are in reach
+// and a solid edge walk per such ring, plus Dijkstra O(T log V); distance_to
 // O(V log V) plus a sight test per node tried; path_to the same plus O(V).
 #pragma once
 
@@ -134,6 +136,10 @@ class FreeSpaceGraph {
   std::vector<core::Vec2> ea_;  // every edge of F, to find the polylines off its boundary
   std::vector<core::Vec2> eb_;
   layout::SegmentGrid edge_grid_{kGridOptions};
+  std::vector<core::Vec2> ga_;  // the goal region's outer rings' edges, to find an anchor's nearest rings
+  std::vector<core::Vec2> gb_;
+  std::vector<std::size_t> gring_;  // the ring (of nodes_region_) of each
+  layout::SegmentGrid goal_grid_{kGridOptions};
   std::vector<core::Vec2> nodes_;  // nodes_[0] is the start
   std::vector<std::pair<std::size_t, std::size_t>> anchor_links_;  // an anchor's node and one of its snaps' (nodes_)
   std::vector<core::Vec2> tangent_u_;  // each reflex node's neighbours on its ring

@@ -152,6 +152,42 @@ TEST(ExplorationSession, ArrivalStartsTheNextViewAndTheTransformFollowsTheDrift)
   EXPECT_NEAR(to.theta, rig.drift.theta, 0.02);
 }
 
+TEST(ExplorationSession, PlacesOnADriveAreKeptEveryRobotRadiusPlusClearance) {
+  // Statuses every 4 cm along the first 1.5 m of the path: a place is kept
+  // each time the path since the last one reaches r + c (0.35 m), where the
+  // robot stood then: every 9th status, 0.36 m apart.
+  Rig rig;
+  ExplorationSession s(rig.params, rig.layout, rig.planner);
+  Output out;
+  first_view(rig, s, out);
+  ASSERT_EQ(s.phase(), Phase::kDriving);
+  const link::Command path = *last_of(out, CommandKind::kWaypointPath);
+  const core::Vec2 from = rig.status().odometry.translation();
+  s.on_status(rig.t, rig.status(), out);
+  EXPECT_TRUE(s.driven_places().empty());
+  const core::Vec2 to{path.waypoints[0].x_m, path.waypoints[0].y_m};
+  const double leg = std::min(1.5, core::norm(to - from));
+  ASSERT_GT(leg, 0.8);
+  const core::Vec2 u = (1.0 / core::norm(to - from)) * (to - from);
+  constexpr double kStatusStep = 0.04;
+  for (int k = 1; kStatusStep * k <= leg; ++k) {
+    rig.drive_to_odometry(from + (kStatusStep * k) * u);
+    rig.t += 0.1;
+    s.on_status(rig.t, rig.status(), out);
+  }
+  ASSERT_NEAR(rig.planner.path.robot_radius_m + rig.planner.path.clearance_m, 0.35, 1e-12);
+  const double spacing = 9 * kStatusStep;
+  const std::vector<core::Vec2> places = s.driven_places();
+  ASSERT_EQ(places.size(), static_cast<std::size_t>(std::floor(leg / spacing)));
+  const core::Pose2 back = s.to_odometry().inverse();
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    SCOPED_TRACE(i);
+    const core::Vec2 expected = back.apply(from + (static_cast<double>(i + 1) * spacing) * u);
+    EXPECT_NEAR(places[i].x, expected.x, 1e-6);
+    EXPECT_NEAR(places[i].y, expected.y, 1e-6);
+  }
+}
+
 // The robot drives 1 m towards its goal and its odometry slips by 4 cm and
 // 0.6 deg on the way. Each scan streamed while driving is aligned with the
 // first view's walls and fused with odometry by their uncertainties: the
