@@ -228,6 +228,7 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
     ga_.clear();
     gb_.clear();
     gring_.clear();
+    gvertex_.clear();
     for (std::size_t r = 0; r < nodes_region_.size(); ++r) {
       const ClipperLib::Path& path = nodes_region_[r];
       if (!ClipperLib::Orientation(path)) continue;  // a hole: the same part of the region as its outer ring
@@ -235,6 +236,7 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
         ga_.push_back(layout::to_m(path[i]));
         gb_.push_back(layout::to_m(path[i + 1 == path.size() ? 0 : i + 1]));
         gring_.push_back(r);
+        gvertex_.push_back(i);
       }
     }
     goal_grid_.build(ga_, gb_);
@@ -243,10 +245,7 @@ void FreeSpaceGraph::build(const layout::SafeRegion& region, core::Vec2 start,
   for (const core::Vec2 a : anchors) {
     nearest.clear();
     goal_grid_.query(a - pad, a + pad, [&](std::size_t i) {
-      const core::Vec2 e = gb_[i] - ga_[i];
-      const double len2 = core::dot(e, e);
-      const double t = len2 > 0.0 ? std::clamp(core::dot(a - ga_[i], e) / len2, 0.0, 1.0) : 0.0;
-      const core::Vec2 c = ga_[i] + t * e;
+      const core::Vec2 c = nearest_on_edge(nodes_region_[gring_[i]], gvertex_[i], a);
       const double d = core::norm(c - a);
       if (d > reach_m) return;
       const auto it = std::find_if(nearest.begin(), nearest.end(), [&](const auto& n) { return n.first == gring_[i]; });

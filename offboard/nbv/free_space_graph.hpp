@@ -138,7 +138,8 @@ class FreeSpaceGraph {
   layout::SegmentGrid edge_grid_{kGridOptions};
   std::vector<core::Vec2> ga_;  // the goal region's outer rings' edges, to find an anchor's nearest rings
   std::vector<core::Vec2> gb_;
-  std::vector<std::size_t> gring_;  // the ring (of nodes_region_) of each
+  std::vector<std::size_t> gring_;    // the ring (of nodes_region_) of each
+  std::vector<std::size_t> gvertex_;  // and its first vertex there
   layout::SegmentGrid goal_grid_{kGridOptions};
   std::vector<core::Vec2> nodes_;  // nodes_[0] is the start
   std::vector<std::pair<std::size_t, std::size_t>> anchor_links_;  // an anchor's node and one of its snaps' (nodes_)
